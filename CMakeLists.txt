@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.10)
+project(hdr_stereo)
+
+# C++17 is what Noetic's compilers (GCC 9) and Debian 12's (GCC 12) both give.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HDR_STEREO_WERROR "Treat compiler warnings as errors (the test command turns this on)" OFF)
+
+set(HDR_STEREO_CATKIN_COMPONENTS
+  roscpp std_msgs std_srvs geometry_msgs sensor_msgs stereo_msgs visualization_msgs
+  rosgraph_msgs tf2 tf2_ros tf2_eigen image_transport cv_bridge message_filters
+  camera_info_manager dynamic_reconfigure diagnostic_updater message_generation)
+find_package(catkin REQUIRED COMPONENTS ${HDR_STEREO_CATKIN_COMPONENTS})
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d photo)
+find_package(Eigen3 REQUIRED)
+find_package(octomap REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(DC1394 REQUIRED libdc1394-2)
+find_package(benchmark QUIET)
+
+add_message_files(FILES ExposureInfo.msg ExposureLimits.msg DisparityStats.msg MapStats.msg)
+add_service_files(FILES SaveMap.srv)
+generate_messages(DEPENDENCIES std_msgs)
+generate_dynamic_reconfigure_options(cfg/Camera.cfg cfg/Stereo.cfg cfg/Mapper.cfg)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES hdr_stereo_core
+  CATKIN_DEPENDS message_runtime roscpp std_msgs sensor_msgs stereo_msgs
+  DEPENDS OpenCV EIGEN3 OCTOMAP)
+
+include(cmake/hdr_stereo_targets.cmake)
+
+# hdr_stereo_core: the ROS-free library (no ROS include, no ROS link) that holds
+# all of the method. hdr_stereo_ros: message conversions shared by the nodes.
+# Each module file adds its sources to these, and declares its node, tests and
+# benchmarks, so that a module's build lives in one place.
+hdr_stereo_add_core_library()
+hdr_stereo_add_ros_library()
+include(cmake/common.cmake)
+include(cmake/exposure.cmake)
+include(cmake/camera.cmake)
+include(cmake/sim.cmake)
+include(cmake/stereo.cmake)
+include(cmake/mapping.cmake)
+include(cmake/ros.cmake)
+
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch config scenes DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

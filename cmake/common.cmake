@@ -1,0 +1,4 @@
+# common: value types every module shares (the stereo camera model).
+target_sources(hdr_stereo_core PRIVATE src/common/stereo_camera_model.cpp)
+
+hdr_stereo_add_gtest(test_stereo_camera_model test/test_stereo_camera_model.cpp)

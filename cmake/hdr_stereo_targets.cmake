@@ -1,0 +1,91 @@
+# Helpers every module file uses, so that warnings, include paths and test
+# registration are decided in one place.
+
+set(HDR_STEREO_WARNING_FLAGS -Wall -Wextra)
+if(HDR_STEREO_WERROR)
+  list(APPEND HDR_STEREO_WARNING_FLAGS -Werror)
+endif()
+
+# Dependencies' headers are SYSTEM so that their warnings are not ours.
+set(HDR_STEREO_SYSTEM_INCLUDES ${OpenCV_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OCTOMAP_INCLUDE_DIRS}
+  ${YAML_CPP_INCLUDE_DIR} ${DC1394_INCLUDE_DIRS})
+
+function(hdr_stereo_configure target)
+  target_compile_options(${target} PRIVATE ${HDR_STEREO_WARNING_FLAGS})
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+  target_include_directories(${target} SYSTEM PUBLIC ${HDR_STEREO_SYSTEM_INCLUDES})
+endfunction()
+
+# The ROS-free core library; modules add sources with target_sources.
+function(hdr_stereo_add_core_library)
+  add_library(hdr_stereo_core SHARED "")
+  hdr_stereo_configure(hdr_stereo_core)
+  target_link_libraries(hdr_stereo_core PUBLIC ${OpenCV_LIBRARIES} ${OCTOMAP_LIBRARIES}
+    ${YAML_CPP_LIBRARIES} ${DC1394_LIBRARIES})
+  install(TARGETS hdr_stereo_core
+    ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+    LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+endfunction()
+
+# Conversions between ROS messages and core types, shared by the nodes.
+function(hdr_stereo_add_ros_library)
+  add_library(hdr_stereo_ros SHARED "")
+  hdr_stereo_configure(hdr_stereo_ros)
+  target_include_directories(hdr_stereo_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+  target_link_libraries(hdr_stereo_ros PUBLIC hdr_stereo_core ${catkin_LIBRARIES})
+  add_dependencies(hdr_stereo_ros ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
+  install(TARGETS hdr_stereo_ros
+    ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+    LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+endfunction()
+
+# A ROS node: the only kind of target that sees catkin's (ROS) include paths.
+function(hdr_stereo_add_node name)
+  add_executable(${name} ${ARGN})
+  hdr_stereo_configure(${name})
+  target_link_libraries(${name} hdr_stereo_ros)
+  install(TARGETS ${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endfunction()
+
+# A gtest of the core: no ROS master, no ROS includes needed.
+function(hdr_stereo_add_gtest name)
+  if(CATKIN_ENABLE_TESTING)
+    catkin_add_gtest(${name} ${ARGN} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    if(TARGET ${name})
+      hdr_stereo_configure(${name})
+      target_link_libraries(${name} hdr_stereo_core ${GTEST_MAIN_LIBRARIES})
+      target_compile_definitions(${name} PRIVATE
+        HDR_STEREO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        HDR_STEREO_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+    endif()
+  endif()
+endfunction()
+
+# A rostest launch file; DEPENDENCIES names the nodes (and test nodes) it starts.
+function(hdr_stereo_add_rostest file)
+  if(CATKIN_ENABLE_TESTING)
+    find_package(rostest REQUIRED)
+    add_rostest(${file} ${ARGN})
+  endif()
+endfunction()
+
+# Executable of a rostest-gtest (registered by add_rostest_gtest with its launch file).
+function(hdr_stereo_add_rostest_gtest name launch_file)
+  if(CATKIN_ENABLE_TESTING)
+    find_package(rostest REQUIRED)
+    add_rostest_gtest(${name} ${launch_file} ${ARGN})
+    if(TARGET ${name})
+      hdr_stereo_configure(${name})
+      target_link_libraries(${name} hdr_stereo_ros)
+    endif()
+  endif()
+endfunction()
+
+# A Google Benchmark binary, built with `all` when libbenchmark is present.
+function(hdr_stereo_add_benchmark name)
+  if(benchmark_FOUND)
+    add_executable(${name} ${ARGN})
+    hdr_stereo_configure(${name})
+    target_link_libraries(${name} hdr_stereo_core benchmark::benchmark)
+  endif()
+endfunction()

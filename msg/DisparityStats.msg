@@ -1,0 +1,13 @@
+# Statistics of one disparity image, published by stereo_node for every frame.
+# The header stamp equals the stamp of the stereo pair it was computed from;
+# camera_node matches probe frames by this stamp.
+std_msgs/Header header
+
+uint32 valid_count          # N: pixels with a valid disparity [pixels]
+uint32 total_count          # pixels in the image [pixels]
+float64 valid_fraction      # valid_count / total_count [0..1]
+float64 mean_confidence     # mean texture confidence over all pixels [confidence units]
+float64 mean_valid_confidence  # mean confidence over valid pixels [confidence units]
+bool has_exposure           # true when an ExposureInfo with this stamp was seen
+float64 exposure_setting    # effective exposure setting of the frame [0..100]
+float64 processing_time_s   # wall time of matching and statistics [s]

@@ -1,0 +1,29 @@
+# Exposure state of one stereo frame. Published by camera_node with the same
+# header stamp as the left/right images of that frame.
+std_msgs/Header header
+
+# Modes (the value of `mode`).
+uint8 MODE_BRACKET=0   # cycling between the probed limits
+uint8 MODE_PROBE=1     # frame taken during a limit probe
+uint8 MODE_AUTO=2      # grey-world auto exposure (or the camera's own)
+uint8 MODE_FIXED=3     # one fixed setting
+uint8 MODE_SWEEP=4     # stepping through settings with settling
+
+uint8 mode
+
+# Exposure setting E on the package's exposure scale, 0..100 (dimensionless):
+# 0 = shortest shutter at minimum gain, 100 = longest shutter at maximum gain,
+# linear in log exposure (shutter first, then gain).
+float64 commanded_setting   # last setting commanded before this frame [0..100]
+float64 effective_setting   # setting this frame was actually exposed at [0..100]
+bool settled                # true when effective_setting is known, not estimated
+
+float64 shutter_s           # effective shutter time [s]
+uint32 shutter_raw          # effective IIDC SHUTTER register value [raw counts]
+float64 gain_db             # effective analog gain [dB]
+uint32 gain_raw             # effective IIDC GAIN register value [raw counts]
+
+uint32 cycle_index          # position in the exposure cycle [0..n_exposures-1]
+uint32 n_exposures          # number of settings in the cycle (nE)
+float64 limit_min           # current lower exposure limit Emin [0..100]
+float64 limit_max           # current upper exposure limit Emax [0..100]

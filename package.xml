@@ -1,0 +1,48 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>hdr_stereo</name>
+  <version>0.1.0</version>
+  <description>
+    High dynamic range stereo for mobile robots (Hrabar, Corke and Bosse, ICRA 2009):
+    exposure bracketing between adaptively probed limits, SAD block matching with a
+    texture confidence, and fusion of all exposures into a log-odds OctoMap through
+    tf2 poses. Ships a simulated HDR stereo camera as the default backend.
+  </description>
+  <maintainer email="hdr_stereo@example.com">hdr_stereo developers</maintainer>
+  <license>BSD</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <build_depend>message_generation</build_depend>
+  <exec_depend>message_runtime</exec_depend>
+
+  <depend>roscpp</depend>
+  <depend>std_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>stereo_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_ros</depend>
+  <depend>tf2_eigen</depend>
+  <depend>image_transport</depend>
+  <depend>cv_bridge</depend>
+  <depend>message_filters</depend>
+  <depend>camera_info_manager</depend>
+  <depend>dynamic_reconfigure</depend>
+  <depend>diagnostic_updater</depend>
+  <depend>octomap</depend>
+  <depend>libopencv-dev</depend>
+  <depend>eigen</depend>
+  <depend>libdc1394-dev</depend>
+  <depend>yaml-cpp</depend>
+
+  <exec_depend>rosbag</exec_depend>
+  <exec_depend>roslaunch</exec_depend>
+
+  <test_depend>rostest</test_depend>
+  <test_depend>rosunit</test_depend>
+  <test_depend>gtest</test_depend>
+  <test_depend>rosbag</test_depend>
+</package>
