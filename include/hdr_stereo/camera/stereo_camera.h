@@ -1,0 +1,67 @@
+#pragma once
+
+// The seam between camera_node and a stereo camera. Two backends implement it:
+// the simulator (sim, the default) and libdc1394 (IIDC cameras). The node
+// commands exposure in absolute units; a backend clamps to what its device
+// reports and says what it applied.
+
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "hdr_stereo/common/stereo_camera_model.h"
+
+namespace hdr_stereo {
+namespace camera {
+
+// An exposure in the camera's absolute units.
+struct Exposure {
+  double shutter_s = 0.0;  // integration time [s]
+  double gain_db = 0.0;    // analog gain [dB]
+};
+
+// What the device can do: absolute limits and, for IIDC, the raw register range.
+struct ExposureRange {
+  double shutter_min_s = 0.0;
+  double shutter_max_s = 0.0;
+  double gain_min_db = 0.0;
+  double gain_max_db = 0.0;
+  uint32_t shutter_raw_min = 0;
+  uint32_t shutter_raw_max = 0;
+  uint32_t gain_raw_min = 0;
+  uint32_t gain_raw_max = 0;
+};
+
+struct StereoFrame {
+  cv::Mat left;            // CV_8UC1
+  cv::Mat right;           // CV_8UC1, same size
+  double stamp_s = 0.0;    // capture time: wall clock on hardware, scene time on the simulator
+  uint64_t sequence = 0;   // frame counter of the backend
+  // The exposure the frame was really taken with, where the backend knows it
+  // (the simulator does; on hardware it is inferred from the command history).
+  std::optional<Exposure> true_exposure;
+  // Ground-truth pose of the left optical frame in the world (simulator only).
+  std::optional<Eigen::Isometry3d> world_from_camera;
+};
+
+class StereoCamera {
+ public:
+  virtual ~StereoCamera() = default;
+
+  // Rectified model of the pair (image size, intrinsics, baseline).
+  virtual StereoCameraModel model() const = 0;
+  virtual ExposureRange exposureRange() const = 0;
+  // Nominal time between frames [s].
+  virtual double framePeriod() const = 0;
+  // Commands a new exposure; it takes effect after the camera's response delay.
+  virtual void commandExposure(const Exposure& exposure) = 0;
+  // The next frame. Hardware blocks until it arrives; the simulator renders it
+  // and advances its clock by one frame period. False with `error` set on failure.
+  virtual bool grab(StereoFrame* frame, std::string* error) = 0;
+};
+
+}  // namespace camera
+}  // namespace hdr_stereo
