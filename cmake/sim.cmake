@@ -1,2 +1,20 @@
-# sim: see DESIGN.md. Add core sources with target_sources(hdr_stereo_core ...),
-# the node with hdr_stereo_add_node, tests with hdr_stereo_add_gtest / _rostest.
+# sim: the simulated HDR stereo camera (scenes, lighting, sensor model,
+# trajectories, ground truth) and the simulator backend of the camera interface.
+target_sources(hdr_stereo_core PRIVATE
+  src/sim/trajectory.cpp
+  src/sim/scene_file.cpp
+  src/sim/surface_texture.cpp
+  src/sim/rasterizer.cpp
+  src/sim/light_maps.cpp
+  src/sim/scene_renderer.cpp
+  src/sim/sensor_model.cpp
+  src/camera/sim_stereo_camera.cpp)
+set_property(SOURCE src/sim/scene_file.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  HDR_STEREO_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+
+hdr_stereo_add_gtest(test_sim_camera test/test_sim_camera.cpp)
+
+# Tools: snapshots of scenes.
+add_executable(sim_snapshot tools/sim_snapshot.cpp)
+hdr_stereo_configure(sim_snapshot)
+target_link_libraries(sim_snapshot hdr_stereo_core)

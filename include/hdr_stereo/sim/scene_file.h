@@ -1,0 +1,32 @@
+#pragma once
+
+// Scene files: YAML read at run time, so new scenes need no rebuild. The
+// format is described in doc/simulator.md. Errors name the file and line.
+
+#include <stdexcept>
+#include <string>
+
+#include "hdr_stereo/sim/scene.h"
+
+namespace hdr_stereo {
+namespace sim {
+
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Parses a scene file; throws SceneError ("<file>:<line>: <what>") on a missing
+// file, bad YAML, an unknown key, a missing key or a value out of range.
+Scene loadSceneFile(const std::string& path);
+
+// The same from YAML text; `source_name` stands for the file in messages and
+// relative image paths are resolved against `base_dir`.
+Scene parseScene(const std::string& yaml_text, const std::string& source_name,
+                 const std::string& base_dir = ".");
+
+// The shipped scenes' directory (<package>/scenes) as built into the library.
+std::string shippedScenesDirectory();
+
+}  // namespace sim
+}  // namespace hdr_stereo

@@ -1,0 +1,181 @@
+#include "hdr_stereo/sim/scene_renderer.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "hdr_stereo/sim/surface_texture.h"
+
+namespace hdr_stereo {
+namespace sim {
+
+namespace {
+constexpr int kMaxMipLevels = 12;
+
+// Bilinear lookup at texture coordinates s, t in [0, 1] (clamped at the border).
+inline float sampleBilinear(const cv::Mat1f& texture, float s, float t) {
+  const float x = std::clamp(s * texture.cols - 0.5f, 0.0f, texture.cols - 1.001f);
+  const float y = std::clamp(t * texture.rows - 0.5f, 0.0f, texture.rows - 1.001f);
+  const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+  const float fx = x - x0, fy = y - y0;
+  const float* row0 = texture.ptr<float>(y0) + x0;
+  const float* row1 = texture.ptr<float>(y0 + 1) + x0;
+  const float top = row0[0] + fx * (row0[1] - row0[0]);
+  const float bottom = row1[0] + fx * (row1[1] - row1[0]);
+  return top + fy * (bottom - top);
+}
+}  // namespace
+
+SceneRenderer::SceneRenderer(Scene scene) : scene_(std::move(scene)) {
+  light_maps_ = computeLightMaps(scene_);
+  surfaces_.resize(scene_.quads.size());
+  for (size_t i = 0; i < scene_.quads.size(); ++i) {
+    Surface& surface = surfaces_[i];
+    surface.albedo = makeAlbedoTexture(scene_.quads[i]);
+    surface.texel_m = std::max(scene_.quads[i].edge_u.norm() / surface.albedo.cols,
+                               scene_.quads[i].edge_v.norm() / surface.albedo.rows);
+  }
+  for (size_t l = 0; l < scene_.lights.size(); ++l) {
+    if (scene_.lights[l].kind == Light::Kind::kSky) sky_ = static_cast<int>(l);
+  }
+  lamp_on_.resize(scene_.lights.size());
+  for (size_t l = 0; l < scene_.lights.size(); ++l) lamp_on_[l] = scene_.lights[l].isOnAt(0.0);
+  for (size_t i = 0; i < surfaces_.size(); ++i) combine(i);
+}
+
+bool SceneRenderer::setLampSchedule(const std::string& lamp,
+                                    const std::vector<LampInterval>& schedule) {
+  const int index = scene_.findLamp(lamp);
+  if (index < 0) return false;
+  scene_.lights[index].schedule = schedule;
+  const double now = time_s_;
+  time_s_ = std::numeric_limits<double>::quiet_NaN();  // forces the re-evaluation
+  lamp_on_[index] = !scene_.lights[index].isOnAt(now);
+  setTime(now);
+  return true;
+}
+
+void SceneRenderer::setTime(double time_s) {
+  std::vector<bool> changed(scene_.lights.size(), false);
+  bool any = false;
+  for (size_t l = 0; l < scene_.lights.size(); ++l) {
+    const bool on = scene_.lights[l].isOnAt(time_s);
+    if (on != lamp_on_[l]) {
+      lamp_on_[l] = on;
+      changed[l] = any = true;
+    }
+  }
+  time_s_ = time_s;
+  if (!any) return;
+  for (size_t i = 0; i < surfaces_.size(); ++i) {
+    for (size_t l = 0; l < changed.size(); ++l) {
+      if (changed[l] && !light_maps_[i].lamps[l].empty()) {
+        combine(i);
+        break;
+      }
+    }
+  }
+}
+
+void SceneRenderer::combine(size_t index) {
+  const Quad& quad = scene_.quads[index];
+  Surface& surface = surfaces_[index];
+  cv::Mat1f luminance;
+  if (quad.emission_cd_m2 > 0.0) {
+    const double mean = std::max(cv::mean(surface.albedo)[0], 1e-6);
+    luminance = surface.albedo * (quad.emission_cd_m2 / mean);
+  } else {
+    const FaceLightMap& map = light_maps_[index];
+    cv::Mat1f irradiance = map.fixed.clone();
+    for (size_t l = 0; l < map.lamps.size(); ++l) {
+      if (lamp_on_[l] && !map.lamps[l].empty()) irradiance += map.lamps[l];
+    }
+    cv::Mat1f upsampled;
+    cv::resize(irradiance, upsampled, surface.albedo.size(), 0, 0, cv::INTER_LINEAR);
+    // Lambertian: L = albedo * E / pi.
+    luminance = surface.albedo.mul(upsampled) * (1.0 / M_PI);
+  }
+  surface.mips.assign(1, luminance);
+  while (static_cast<int>(surface.mips.size()) < kMaxMipLevels &&
+         std::min(surface.mips.back().cols, surface.mips.back().rows) > 2) {
+    cv::Mat1f half;
+    const cv::Mat1f& last = surface.mips.back();
+    cv::resize(last, half, cv::Size((last.cols + 1) / 2, (last.rows + 1) / 2), 0, 0,
+               cv::INTER_AREA);
+    surface.mips.push_back(half);
+  }
+}
+
+void SceneRenderer::render(const Eigen::Isometry3d& world_from_camera,
+                           const StereoCameraModel& model, cv::Mat1f* luminance, cv::Mat1f* depth) {
+  View view;
+  view.width = model.width;
+  view.height = model.height;
+  view.fx = model.fx;
+  view.fy = model.fy;
+  view.cx = model.cx;
+  view.cy = model.cy;
+  view.world_from_view = world_from_camera;
+  view.far_m = scene_.max_range_m;
+  rasterize(scene_.quads, view, &raster_);
+
+  // Per visible face: the homography in float and the mip scale (texels per pixel per metre).
+  struct FaceView {
+    float h[9];
+    float mip_per_z;
+    int max_level;
+  };
+  std::vector<FaceView> faces(scene_.quads.size());
+  for (size_t i = 0; i < faces.size(); ++i) {
+    const Eigen::Matrix3d& h = raster_.pixel_to_plane[i];
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) faces[i].h[3 * r + c] = static_cast<float>(h(r, c));
+    }
+    faces[i].mip_per_z = static_cast<float>(1.0 / (model.fx * surfaces_[i].texel_m));
+    faces[i].max_level = static_cast<int>(surfaces_[i].mips.size()) - 1;
+  }
+
+  // Sky luminance depends on the ray's elevation: world z of (x/z, y/z, 1).
+  const Eigen::Matrix3d& rotation = world_from_camera.linear();
+  const Light* sky = sky_ >= 0 ? &scene_.lights[sky_] : nullptr;
+
+  luminance->create(model.height, model.width);
+  if (depth) depth->create(model.height, model.width);
+  const float infinity = std::numeric_limits<float>::infinity();
+  for (int v = 0; v < model.height; ++v) {
+    const short* ids = raster_.quad.ptr<short>(v);
+    const float* keys = raster_.key.ptr<float>(v);
+    float* out = luminance->ptr<float>(v);
+    float* z_out = depth ? depth->ptr<float>(v) : nullptr;
+    const float fv = static_cast<float>(v);
+    for (int u = 0; u < model.width; ++u) {
+      const int id = ids[u];
+      if (id < 0) {
+        double value = scene_.background_cd_m2;
+        if (sky) {
+          const Eigen::Vector3d ray((u - model.cx) / model.fx, (v - model.cy) / model.fy, 1.0);
+          const double elevation = std::max(0.0, (rotation * ray).z() / ray.norm());
+          value = sky->horizon_cd_m2 + (sky->zenith_cd_m2 - sky->horizon_cd_m2) * elevation;
+        }
+        out[u] = static_cast<float>(value);
+        if (z_out) z_out[u] = infinity;
+        continue;
+      }
+      const FaceView& face = faces[id];
+      const float fu = static_cast<float>(u);
+      const float w = keys[u];
+      const float inv_w = 1.0f / w;
+      const float s = (face.h[0] * fu + face.h[1] * fv + face.h[2]) * inv_w;
+      const float t = (face.h[3] * fu + face.h[4] * fv + face.h[5]) * inv_w;
+      const float footprint = inv_w * face.mip_per_z;
+      const int level = footprint < 2.0f ? 0 : std::min(std::ilogb(footprint), face.max_level);
+      out[u] = sampleBilinear(surfaces_[id].mips[level], s, t);
+      if (z_out) z_out[u] = inv_w;
+    }
+  }
+}
+
+}  // namespace sim
+}  // namespace hdr_stereo
