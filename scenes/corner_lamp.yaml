@@ -1,7 +1,7 @@
 # The paper's static test (Sec. IV-A): two textured partitions forming a
 # convex 90 degree corner 3 m ahead, each 45 degrees off the optical axis; a
 # bright halogen lamp just out of frame lights the left one, the right one is
-# in shadow, lit only by the room (~1000:1). The lamp is on all the time here;
+# in shadow, lit only by the room (~500:1). The lamp is on all the time here;
 # for the off/on/off test give the camera a schedule for lamp "halogen", e.g.
 # [[10, 20]] (on at 10 s, off at 20 s).
 name: corner_lamp
@@ -21,8 +21,8 @@ objects:
      center: [3.0, 0.0, 1.5], size: [12.0, 10.0, 3.0]}
 
 lights:
-  - {type: ambient, name: room_lights, illuminance_lux: 12}
-  - {type: lamp, name: halogen, position: [2.2, 1.3, 1.4], intensity_cd: 40000,
+  - {type: ambient, name: room_lights, illuminance_lux: 60}
+  - {type: lamp, name: halogen, position: [2.2, 1.3, 1.4], intensity_cd: 100000,
      direction: [1.33, -0.77, -0.5], cone_deg: 35, falloff_deg: 15}
 
 trajectory:
