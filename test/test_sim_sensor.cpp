@@ -116,21 +116,21 @@ TEST(SensorModel, DeterministicPerSeedAndStream) {
 TEST(SimStereoCamera, DoublingTheShutterDoublesTheSceneMean) {
   camera::SimStereoCameraOptions options;
   options.response_delay_s = 0.0;
-  options.initial_exposure = {100e-6, 0.0};
+  options.initial_exposure = {50e-6, 0.0};
   camera::SimStereoCamera cam(shippedScenesDirectory() + "/corner_lamp.yaml", options);
   camera::StereoFrame frame;
   std::string error;
   ASSERT_TRUE(cam.grab(&frame, &error));
   const cv::Mat left_half = frame.left(cv::Rect(0, 0, 300, 480));  // the lamp-lit partition
   const double a = cv::mean(left_half)[0] + 0.375;
-  cam.commandExposure({200e-6, 0.0});
+  cam.commandExposure({100e-6, 0.0});
   ASSERT_TRUE(cam.grab(&frame, &error));
   const cv::Mat lit = frame.left(cv::Rect(0, 0, 300, 480));
   double lo, hi;
   cv::minMaxLoc(lit, &lo, &hi);
   ASSERT_LT(hi, 250.0);
   const double b = cv::mean(lit)[0] + 0.375;
-  std::printf("lit partition mean: %.2f at 100 us, %.2f at 200 us\n", a - 0.375, b - 0.375);
+  std::printf("lit partition mean: %.2f at 50 us, %.2f at 100 us\n", a - 0.375, b - 0.375);
   EXPECT_NEAR(b / a, 2.0, 0.04);
 }
 
