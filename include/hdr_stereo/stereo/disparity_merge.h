@@ -1,0 +1,35 @@
+#pragma once
+
+// The paper's static merge: from K disparity images of one static scene (one
+// exposure cycle, or any K frames), per pixel the disparity of the source with
+// the highest confidence among the sources that matched that pixel.
+
+#include <vector>
+
+#include "hdr_stereo/stereo/block_matcher.h"
+
+namespace hdr_stereo {
+namespace stereo {
+
+// Merged confidence: the winner's where some source matched; elsewhere the
+// highest confidence any source had (texture seen, but no valid match).
+class DisparityMerger {
+ public:
+  void reset();
+  // Throws std::invalid_argument if the size or type differs from earlier sources.
+  void add(const DisparityImage& source);
+  int sourceCount() const { return sources_; }
+  // Empty matrices before the first add().
+  const DisparityImage& merged() const { return merged_; }
+
+ private:
+  DisparityImage merged_;
+  cv::Mat best_valid_confidence_;  // CV_32FC1, -1 where no source matched yet
+  int sources_ = 0;
+};
+
+// One-shot merge of a set; throws std::invalid_argument on an empty set or mismatched sizes.
+DisparityImage mergeByConfidence(const std::vector<DisparityImage>& sources);
+
+}  // namespace stereo
+}  // namespace hdr_stereo

@@ -1,0 +1,171 @@
+#include "hdr_stereo/stereo/block_matcher.h"
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core/utility.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "hdr_stereo/stereo/prefilter.h"
+#include "sad_kernel.h"
+
+namespace hdr_stereo {
+namespace stereo {
+
+namespace {
+
+// Costs are int16: the largest window SAD, window^2 x 2 cap, must stay below 2^15.
+constexpr int kMaxWindowSad = 32767;
+// Below this, a band's start-up (window rows summed from scratch) costs more than it gains.
+constexpr int kMinBandRows = 32;
+
+template <typename T>
+bool outside(T value, T low, T high) {
+  return !(value >= low && value <= high);
+}
+
+}  // namespace
+
+std::string MatcherParams::validate() const {
+  std::ostringstream error;
+  if (outside(window_size, 5, 21) || window_size % 2 == 0) {
+    error << "window_size = " << window_size << " must be odd in [5, 21] pixels";
+  } else if (outside(min_disparity, -128, 128)) {
+    error << "min_disparity = " << min_disparity << " must lie in [-128, 128] pixels";
+  } else if (outside(num_disparities, 16, 256) || num_disparities % 16 != 0) {
+    error << "num_disparities = " << num_disparities
+          << " must be a multiple of 16 in [16, 256] pixels";
+  } else if (outside(prefilter_size, 5, 255) || prefilter_size % 2 == 0) {
+    error << "prefilter_size = " << prefilter_size << " must be odd in [5, 255] pixels";
+  } else if (outside(prefilter_cap, 1, 63)) {
+    error << "prefilter_cap = " << prefilter_cap << " must lie in [1, 63] grey levels";
+  } else if (window_size * window_size * 2 * prefilter_cap > kMaxWindowSad) {
+    error << "prefilter_cap = " << prefilter_cap << " must be at most "
+          << kMaxWindowSad / (2 * window_size * window_size) << " for window_size " << window_size
+          << " (16-bit SAD)";
+  } else if (outside(texture_threshold, 0.0, 1e6)) {
+    error << "texture_threshold = " << texture_threshold << " must lie in [0, 1e6]";
+  } else if (outside(uniqueness_ratio, 0.0, 100.0)) {
+    error << "uniqueness_ratio = " << uniqueness_ratio << " must lie in [0, 100] %";
+  } else if (outside(left_right_max_diff, 0, 256)) {
+    error << "left_right_max_diff = " << left_right_max_diff << " must lie in [0, 256] pixels";
+  } else if (outside(speckle_size, 0, 100000)) {
+    error << "speckle_size = " << speckle_size << " must lie in [0, 100000] pixels";
+  } else if (outside(speckle_range, 0.0, 256.0)) {
+    error << "speckle_range = " << speckle_range << " must lie in [0, 256] pixels";
+  } else if (outside(black_level, -1, 254)) {
+    error << "black_level = " << black_level << " must lie in [-1, 254] grey levels (-1: none)";
+  } else if (outside(saturation_level, black_level + 1, 256)) {
+    error << "saturation_level = " << saturation_level << " must lie in [black_level + 1, 256]"
+          << " grey levels (256: none)";
+  } else if (outside(max_clipped_fraction, 0.0, 1.0)) {
+    error << "max_clipped_fraction = " << max_clipped_fraction << " must lie in [0, 1]";
+  } else if (outside(threads, 0, 64)) {
+    error << "threads = " << threads << " must lie in [0, 64] (0: OpenCV's thread count)";
+  }
+  return error.str();
+}
+
+BlockMatcher::BlockMatcher(const MatcherParams& params) {
+  setParams(params);
+}
+
+void BlockMatcher::setParams(const MatcherParams& params) {
+  const std::string error = params.validate();
+  if (!error.empty()) throw std::invalid_argument("block matcher: " + error);
+  params_ = params;
+}
+
+DisparityImage BlockMatcher::compute(const cv::Mat& left, const cv::Mat& right) {
+  DisparityImage result;
+  compute(left, right, result);
+  return result;
+}
+
+void BlockMatcher::compute(const cv::Mat& left, const cv::Mat& right, DisparityImage& result) {
+  const MatcherParams& p = params_;
+  if (left.type() != CV_8UC1 || right.type() != CV_8UC1) {
+    throw std::invalid_argument("block matcher: left and right must be 8-bit single-channel");
+  }
+  if (left.size() != right.size()) {
+    std::ostringstream error;
+    error << "block matcher: left is " << left.cols << "x" << left.rows << ", right is "
+          << right.cols << "x" << right.rows;
+    throw std::invalid_argument(error.str());
+  }
+  if (left.cols < p.window_size || left.rows < p.window_size) {
+    throw std::invalid_argument("block matcher: image smaller than the correlation window");
+  }
+  const int half = p.window_size / 2;
+  const int width = left.cols;
+  const int height = left.rows;
+
+  prefilter(left, p.prefilter, p.prefilter_size, p.prefilter_cap, left_prefiltered_);
+  prefilter(right, p.prefilter, p.prefilter_size, p.prefilter_cap, right_prefiltered_);
+  // The right image padded with "no response" so that every column's disparity
+  // range can be read without bounds checks; padded columns never yield a match.
+  const int pad_left = std::max(0, p.min_disparity + p.num_disparities - 1);
+  const int pad_right = std::max(0, -p.min_disparity) + 16;
+  cv::copyMakeBorder(right_prefiltered_, right_padded_, 0, 0, pad_left, pad_right,
+                     cv::BORDER_CONSTANT, cv::Scalar(p.prefilter_cap));
+  clippedMask(left, p.black_level, p.saturation_level, left_clipped_);
+
+  const int16_t invalid = static_cast<int16_t>(16 * (p.min_disparity - 1));
+  disparity16_.create(height, width, CV_16SC1);
+  result.confidence.create(height, width, CV_32FC1);
+  disparity16_.rowRange(0, half).setTo(invalid);
+  disparity16_.rowRange(height - half, height).setTo(invalid);
+  result.confidence.rowRange(0, half).setTo(0.0f);
+  result.confidence.rowRange(height - half, height).setTo(0.0f);
+
+  SadKernelConfig config;
+  config.window_size = p.window_size;
+  config.min_disparity = p.min_disparity;
+  config.num_disparities = p.num_disparities;
+  config.cap = p.prefilter_cap;
+  config.texture_threshold = p.texture_threshold;
+  config.uniqueness_ratio = p.uniqueness_ratio;
+  config.left_right_check = p.left_right_check;
+  config.left_right_max_diff = p.left_right_max_diff;
+  config.subpixel = p.subpixel;
+  config.max_clipped_count =
+      static_cast<int>(std::floor(p.max_clipped_fraction * p.window_size * p.window_size));
+
+  // Row bands, each with its own running sums: the bands are independent.
+  const int rows = height - 2 * half;
+  const int threads = p.threads > 0 ? p.threads : std::max(1, cv::getNumThreads());
+  const int bands = std::max(1, std::min(threads, rows / kMinBandRows));
+  cv::Mat& confidence = result.confidence;
+  cv::parallel_for_(
+      cv::Range(0, bands),
+      [&](const cv::Range& range) {
+        for (int band = range.start; band < range.end; ++band) {
+          const int begin = half + rows * band / bands;
+          const int end = half + rows * (band + 1) / bands;
+          matchRowBand(config, left_prefiltered_, right_padded_, pad_left, left_clipped_, begin,
+                       end, disparity16_, confidence);
+        }
+      },
+      bands);
+
+  if (p.speckle_size > 0) {
+    cv::filterSpeckles(disparity16_, invalid, p.speckle_size, std::lround(16.0 * p.speckle_range),
+                       speckle_buffer_);
+  }
+
+  result.disparity.create(height, width, CV_32FC1);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (int y = 0; y < height; ++y) {
+    const int16_t* in = disparity16_.ptr<int16_t>(y);
+    float* out = result.disparity.ptr<float>(y);
+    for (int x = 0; x < width; ++x) {
+      out[x] = in[x] == invalid ? nan : in[x] * (1.0f / 16.0f);
+    }
+  }
+}
+
+}  // namespace stereo
+}  // namespace hdr_stereo

@@ -1,0 +1,64 @@
+#include "hdr_stereo/stereo/disparity_merge.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace hdr_stereo {
+namespace stereo {
+
+void DisparityMerger::reset() {
+  merged_ = DisparityImage();
+  best_valid_confidence_.release();
+  sources_ = 0;
+}
+
+void DisparityMerger::add(const DisparityImage& source) {
+  if (source.disparity.type() != CV_32FC1 || source.confidence.type() != CV_32FC1 ||
+      source.disparity.size() != source.confidence.size()) {
+    throw std::invalid_argument(
+        "disparity merge: a source needs CV_32FC1 disparity and confidence of one size");
+  }
+  if (sources_ == 0) {
+    merged_.disparity = source.disparity.clone();
+    merged_.confidence = source.confidence.clone();
+    best_valid_confidence_.create(source.disparity.size(), CV_32FC1);
+    for (int y = 0; y < source.disparity.rows; ++y) {
+      const float* d = source.disparity.ptr<float>(y);
+      const float* c = source.confidence.ptr<float>(y);
+      float* best = best_valid_confidence_.ptr<float>(y);
+      for (int x = 0; x < source.disparity.cols; ++x) best[x] = std::isnan(d[x]) ? -1.0f : c[x];
+    }
+    sources_ = 1;
+    return;
+  }
+  if (source.disparity.size() != merged_.disparity.size()) {
+    throw std::invalid_argument("disparity merge: sources differ in size");
+  }
+  for (int y = 0; y < source.disparity.rows; ++y) {
+    const float* d = source.disparity.ptr<float>(y);
+    const float* c = source.confidence.ptr<float>(y);
+    float* md = merged_.disparity.ptr<float>(y);
+    float* mc = merged_.confidence.ptr<float>(y);
+    float* best = best_valid_confidence_.ptr<float>(y);
+    for (int x = 0; x < source.disparity.cols; ++x) {
+      if (!std::isnan(d[x]) && c[x] > best[x]) {
+        best[x] = c[x];
+        md[x] = d[x];
+        mc[x] = c[x];
+      } else if (best[x] < 0.0f && c[x] > mc[x]) {
+        mc[x] = c[x];  // still unmatched: keep the highest texture seen
+      }
+    }
+  }
+  ++sources_;
+}
+
+DisparityImage mergeByConfidence(const std::vector<DisparityImage>& sources) {
+  if (sources.empty()) throw std::invalid_argument("disparity merge: no sources");
+  DisparityMerger merger;
+  for (const auto& source : sources) merger.add(source);
+  return merger.merged();
+}
+
+}  // namespace stereo
+}  // namespace hdr_stereo

@@ -1,0 +1,62 @@
+// The static merge: per pixel the disparity of the highest-confidence source.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hdr_stereo/stereo/disparity_merge.h"
+
+namespace hdr_stereo {
+namespace stereo {
+namespace {
+
+DisparityImage source(float disparity, float confidence) {
+  DisparityImage image;
+  image.disparity = cv::Mat(4, 6, CV_32FC1, cv::Scalar(disparity));
+  image.confidence = cv::Mat(4, 6, CV_32FC1, cv::Scalar(confidence));
+  return image;
+}
+
+TEST(DisparityMerge, PicksTheHighestConfidenceSourcePerPixel) {
+  std::vector<DisparityImage> sources = {source(10, 100), source(20, 300), source(30, 200)};
+  // Pixel (0,0): the third source is best there.
+  sources[2].confidence.at<float>(0, 0) = 900;
+  // Pixel (1,1): the most confident source has no valid match; the next one wins.
+  sources[1].disparity.at<float>(1, 1) = std::nanf("");
+  // Pixel (2,2): no source matched.
+  for (auto& s : sources) s.disparity.at<float>(2, 2) = std::nanf("");
+
+  const DisparityImage merged = mergeByConfidence(sources);
+  EXPECT_EQ(merged.disparity.at<float>(0, 0), 30.0f);
+  EXPECT_EQ(merged.confidence.at<float>(0, 0), 900.0f);
+  EXPECT_EQ(merged.disparity.at<float>(1, 1), 30.0f);
+  EXPECT_EQ(merged.confidence.at<float>(1, 1), 200.0f);
+  EXPECT_TRUE(std::isnan(merged.disparity.at<float>(2, 2)));
+  EXPECT_EQ(merged.confidence.at<float>(2, 2), 300.0f);
+  EXPECT_EQ(merged.disparity.at<float>(3, 5), 20.0f);
+
+  // The order of the sources does not matter.
+  std::vector<DisparityImage> reversed(sources.rbegin(), sources.rend());
+  const DisparityImage again = mergeByConfidence(reversed);
+  EXPECT_EQ(again.disparity.at<float>(0, 0), 30.0f);
+  EXPECT_EQ(again.disparity.at<float>(1, 1), 30.0f);
+  EXPECT_EQ(again.disparity.at<float>(3, 5), 20.0f);
+}
+
+TEST(DisparityMerge, RejectsMismatchedSourcesAndCanBeReset) {
+  DisparityMerger merger;
+  merger.add(source(1, 1));
+  DisparityImage other;
+  other.disparity = cv::Mat(5, 6, CV_32FC1, cv::Scalar(1));
+  other.confidence = cv::Mat(5, 6, CV_32FC1, cv::Scalar(1));
+  EXPECT_THROW(merger.add(other), std::invalid_argument);
+  EXPECT_EQ(merger.sourceCount(), 1);
+  merger.reset();
+  EXPECT_EQ(merger.sourceCount(), 0);
+  merger.add(other);
+  EXPECT_EQ(merger.merged().disparity.rows, 5);
+  EXPECT_THROW(mergeByConfidence({}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace stereo
+}  // namespace hdr_stereo
