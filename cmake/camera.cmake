@@ -3,3 +3,14 @@ hdr_stereo_add_node(camera_node src/nodes/camera_node.cpp)
 
 hdr_stereo_add_rostest_gtest(test_camera_info_contents test/camera_node_camera_info.test
   test/test_camera_info_contents.cpp)
+
+# camera, dc1394 backend (IIDC cameras through libdc1394). Only
+# src/camera/dc1394_libdc1394.cpp includes <dc1394/dc1394.h>; the rest is tested
+# against a fake bus.
+target_sources(hdr_stereo_core PRIVATE
+  src/camera/dc1394_options.cpp
+  src/camera/dc1394_open.cpp
+  src/camera/dc1394_exposure.cpp
+  src/camera/dc1394_stereo_camera.cpp
+  src/camera/dc1394_libdc1394.cpp)
+hdr_stereo_add_gtest(test_camera_dc1394_libdc1394 test/test_camera_dc1394_libdc1394.cpp)

@@ -1,0 +1,63 @@
+#pragma once
+
+// The exposure features of one IIDC camera (camera1394's features.cpp job, for
+// the three features the method drives): SHUTTER and GAIN in manual mode (IRIS
+// too where fitted, so that nothing but our commands changes the exposure),
+// absolute control (s, dB) where the camera has it, else raw register values
+// through a configured linear map, always clamped to what the device reports.
+
+#include <string>
+#include <vector>
+
+#include "hdr_stereo/camera/dc1394_bus.h"
+#include "hdr_stereo/camera/dc1394_options.h"
+#include "hdr_stereo/camera/stereo_camera.h"
+
+namespace hdr_stereo {
+namespace camera {
+
+// How one feature of one camera is commanded.
+struct Dc1394FeatureControl {
+  Dc1394Feature feature = Dc1394Feature::kShutter;
+  bool absolute = false;  // commands in units; else raw register values
+  uint32_t raw_min = 0;   // device's register range
+  uint32_t raw_max = 0;
+  double unit_min = 0.0;  // range in units: the device's absolute range, or
+  double unit_max = 0.0;  // the configured span of the raw range
+
+  double clamp(double units) const;
+  // Raw register value for a setting in units (linear map, rounded, clamped).
+  uint32_t toRaw(double units) const;
+  double fromRaw(uint32_t raw) const;
+};
+
+struct Dc1394ExposureFeatures {
+  Dc1394FeatureControl shutter;
+  Dc1394FeatureControl gain;
+  bool iris_fitted = false;
+};
+
+// Queries SHUTTER, GAIN and IRIS, puts them in manual mode and selects absolute
+// or raw control. frame_period_s spans the raw shutter range when
+// options.raw_shutter_max_s is 0. False with `error` naming feature and call.
+bool setUpDc1394Exposure(Dc1394Device& device, const Dc1394Options& options, double frame_period_s,
+                         Dc1394ExposureFeatures* features, std::string* error);
+
+// Writes an exposure (already within range) to the camera; `applied` is what
+// the registers now hold in units (raw control rounds to register steps).
+bool applyDc1394Exposure(Dc1394Device& device, const Dc1394ExposureFeatures& features,
+                         const Exposure& exposure, Exposure* applied, std::string* error);
+
+// SHUTTER and GAIN in the camera's auto mode.
+bool setDc1394AutoExposure(Dc1394Device& device, std::string* error);
+
+// The range every camera of the pair can do (the intersection), in units and raw.
+ExposureRange dc1394ExposureRange(const std::vector<Dc1394ExposureFeatures>& cameras);
+
+// The range assumed before any camera is open: the configured raw-map span.
+ExposureRange configuredDc1394ExposureRange(const Dc1394Options& options, double frame_period_s);
+
+Exposure clampExposure(const Exposure& exposure, const ExposureRange& range);
+
+}  // namespace camera
+}  // namespace hdr_stereo

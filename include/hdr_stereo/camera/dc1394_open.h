@@ -1,0 +1,33 @@
+#pragma once
+
+// Finding and opening the stereo pair on the bus (camera1394's
+// dev_camera1394.cpp open(), with modes.cpp and format7.cpp): the cameras the
+// options name, by GUID, each set to the video mode, frame rate, Format7 ROI and
+// ISO speed, and capturing. Errors name the bus, the GUIDs and the failed call.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hdr_stereo/camera/dc1394_bus.h"
+#include "hdr_stereo/camera/dc1394_options.h"
+
+namespace hdr_stereo {
+namespace camera {
+
+struct Dc1394OpenCamera {
+  std::unique_ptr<Dc1394Device> device;
+  std::string eye;  // "left", "right" or "interleaved stereo"
+};
+
+// Opens the left and right cameras (or the one interleaved device), in that
+// order. Nothing stays open on failure; `error` says what was looked for.
+bool openDc1394Cameras(Dc1394Bus& bus, const Dc1394Options& options,
+                       std::vector<Dc1394OpenCamera>* cameras, std::string* error);
+
+// "camera GUID 0x... (left, Vendor Model) on FireWire bus (...)", for errors.
+std::string describeDc1394Camera(const Dc1394Bus& bus, uint64_t guid, const std::string& eye,
+                                 const std::string& model = "");
+
+}  // namespace camera
+}  // namespace hdr_stereo

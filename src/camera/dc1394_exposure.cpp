@@ -1,0 +1,186 @@
+#include "hdr_stereo/camera/dc1394_exposure.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace hdr_stereo {
+namespace camera {
+namespace {
+
+std::string failed(Dc1394Feature feature, const Dc1394Result& result) {
+  return std::string(dc1394FeatureName(feature)) + ": " + result.call + " failed: " + result.text;
+}
+
+bool setUpFeature(Dc1394Device& device, Dc1394Feature feature, double raw_unit_min,
+                  double raw_unit_max, Dc1394FeatureControl* control, std::string* error) {
+  Dc1394FeatureInfo info;
+  Dc1394Result result = device.featureInfo(feature, &info);
+  if (!result.ok()) {
+    *error = failed(feature, result);
+    return false;
+  }
+  if (!info.available || !info.manual_capable) {
+    *error = std::string(dc1394FeatureName(feature)) +
+             (info.available ? " has no manual mode" : " is not fitted") +
+             " (dc1394_feature_get): the exposure cannot be commanded";
+    return false;
+  }
+  result = device.setFeatureMode(feature, true);
+  if (!result.ok()) {
+    *error = failed(feature, result);
+    return false;
+  }
+  control->feature = feature;
+  control->raw_min = std::min(info.raw_min, info.raw_max);
+  control->raw_max = std::max(info.raw_min, info.raw_max);
+  control->absolute = info.absolute_capable && info.absolute_max > info.absolute_min;
+  if (control->absolute) {
+    result = device.setAbsoluteControl(feature, true);
+    // A camera that refuses absolute control is still usable through raw values.
+    control->absolute = result.ok();
+  }
+  if (control->absolute) {
+    control->unit_min = info.absolute_min;
+    control->unit_max = info.absolute_max;
+  } else {
+    if (info.absolute_capable) device.setAbsoluteControl(feature, false);
+    control->unit_min = raw_unit_min;
+    control->unit_max = raw_unit_max;
+  }
+  return true;
+}
+
+}  // namespace
+
+const char* dc1394FeatureName(Dc1394Feature feature) {
+  switch (feature) {
+    case Dc1394Feature::kShutter:
+      return "SHUTTER";
+    case Dc1394Feature::kGain:
+      return "GAIN";
+    case Dc1394Feature::kIris:
+      return "IRIS";
+  }
+  return "(unknown feature)";
+}
+
+double Dc1394FeatureControl::clamp(double units) const {
+  return std::min(std::max(units, unit_min), unit_max);
+}
+
+uint32_t Dc1394FeatureControl::toRaw(double units) const {
+  if (raw_max == raw_min || unit_max <= unit_min) return raw_min;
+  const double fraction = (clamp(units) - unit_min) / (unit_max - unit_min);
+  const double raw = std::rint(raw_min + fraction * (static_cast<double>(raw_max) - raw_min));
+  return static_cast<uint32_t>(std::min<double>(std::max<double>(raw, raw_min), raw_max));
+}
+
+double Dc1394FeatureControl::fromRaw(uint32_t raw) const {
+  if (raw_max == raw_min) return unit_min;
+  const uint32_t clamped = std::min(std::max(raw, raw_min), raw_max);
+  return unit_min + (unit_max - unit_min) * (static_cast<double>(clamped) - raw_min) /
+                        (static_cast<double>(raw_max) - raw_min);
+}
+
+bool setUpDc1394Exposure(Dc1394Device& device, const Dc1394Options& options, double frame_period_s,
+                         Dc1394ExposureFeatures* features, std::string* error) {
+  const double shutter_max =
+      options.raw_shutter_max_s > 0.0 ? options.raw_shutter_max_s : frame_period_s;
+  if (!setUpFeature(device, Dc1394Feature::kShutter, options.raw_shutter_min_s, shutter_max,
+                    &features->shutter, error) ||
+      !setUpFeature(device, Dc1394Feature::kGain, options.raw_gain_min_db, options.raw_gain_max_db,
+                    &features->gain, error)) {
+    return false;
+  }
+  // IRIS where fitted: manual, at whatever aperture the operator set.
+  Dc1394FeatureInfo iris;
+  const Dc1394Result result = device.featureInfo(Dc1394Feature::kIris, &iris);
+  features->iris_fitted = result.ok() && iris.available && iris.manual_capable;
+  if (features->iris_fitted) {
+    const Dc1394Result manual = device.setFeatureMode(Dc1394Feature::kIris, true);
+    if (!manual.ok()) {
+      *error = failed(Dc1394Feature::kIris, manual);
+      return false;
+    }
+  }
+  return true;
+}
+
+bool applyDc1394Exposure(Dc1394Device& device, const Dc1394ExposureFeatures& features,
+                         const Exposure& exposure, Exposure* applied, std::string* error) {
+  auto apply = [&](const Dc1394FeatureControl& control, double units, double* result) {
+    Dc1394Result written;
+    if (control.absolute) {
+      *result = control.clamp(units);
+      written = device.setAbsoluteValue(control.feature, *result);
+    } else {
+      const uint32_t raw = control.toRaw(units);
+      *result = control.fromRaw(raw);
+      written = device.setRawValue(control.feature, raw);
+    }
+    if (!written.ok()) *error = failed(control.feature, written);
+    return written.ok();
+  };
+  return apply(features.shutter, exposure.shutter_s, &applied->shutter_s) &&
+         apply(features.gain, exposure.gain_db, &applied->gain_db);
+}
+
+bool setDc1394AutoExposure(Dc1394Device& device, std::string* error) {
+  for (const Dc1394Feature feature : {Dc1394Feature::kShutter, Dc1394Feature::kGain}) {
+    const Dc1394Result result = device.setFeatureMode(feature, false);
+    if (!result.ok()) {
+      *error = failed(feature, result);
+      return false;
+    }
+  }
+  return true;
+}
+
+ExposureRange dc1394ExposureRange(const std::vector<Dc1394ExposureFeatures>& cameras) {
+  ExposureRange range;
+  for (size_t i = 0; i < cameras.size(); ++i) {
+    const auto& s = cameras[i].shutter;
+    const auto& g = cameras[i].gain;
+    if (i == 0) {
+      range = {s.unit_min, s.unit_max, g.unit_min, g.unit_max,
+               s.raw_min,  s.raw_max,  g.raw_min,  g.raw_max};
+      continue;
+    }
+    range.shutter_min_s = std::max(range.shutter_min_s, s.unit_min);
+    range.shutter_max_s = std::min(range.shutter_max_s, s.unit_max);
+    range.gain_min_db = std::max(range.gain_min_db, g.unit_min);
+    range.gain_max_db = std::min(range.gain_max_db, g.unit_max);
+    range.shutter_raw_min = std::max(range.shutter_raw_min, s.raw_min);
+    range.shutter_raw_max = std::min(range.shutter_raw_max, s.raw_max);
+    range.gain_raw_min = std::max(range.gain_raw_min, g.raw_min);
+    range.gain_raw_max = std::min(range.gain_raw_max, g.raw_max);
+  }
+  // Disjoint ranges (mismatched cameras) collapse to their upper bound's side.
+  range.shutter_max_s = std::max(range.shutter_max_s, range.shutter_min_s);
+  range.gain_max_db = std::max(range.gain_max_db, range.gain_min_db);
+  range.shutter_raw_max = std::max(range.shutter_raw_max, range.shutter_raw_min);
+  range.gain_raw_max = std::max(range.gain_raw_max, range.gain_raw_min);
+  return range;
+}
+
+ExposureRange configuredDc1394ExposureRange(const Dc1394Options& options, double frame_period_s) {
+  ExposureRange range;
+  range.shutter_min_s = options.raw_shutter_min_s;
+  range.shutter_max_s =
+      options.raw_shutter_max_s > 0.0 ? options.raw_shutter_max_s : frame_period_s;
+  range.gain_min_db = options.raw_gain_min_db;
+  range.gain_max_db = options.raw_gain_max_db;
+  return range;
+}
+
+Exposure clampExposure(const Exposure& exposure, const ExposureRange& range) {
+  Exposure clamped;
+  clamped.shutter_s =
+      std::min(std::max(exposure.shutter_s, range.shutter_min_s), range.shutter_max_s);
+  clamped.gain_db = std::min(std::max(exposure.gain_db, range.gain_min_db), range.gain_max_db);
+  return clamped;
+}
+
+}  // namespace camera
+}  // namespace hdr_stereo
