@@ -1,2 +1,14 @@
-# exposure: see DESIGN.md. Add core sources with target_sources(hdr_stereo_core ...),
-# the node with hdr_stereo_add_node, tests with hdr_stereo_add_gtest / _rostest.
+# exposure: the exposure space, cycle patterns, the limit prober and the
+# scheduler that interleaves cycling and probing (all ROS-free).
+target_sources(hdr_stereo_core PRIVATE
+  src/exposure/exposure_space.cpp
+  src/exposure/cycle_pattern.cpp
+  src/exposure/limit_prober.cpp
+  src/exposure/grey_world_controller.cpp
+  src/exposure/command_history.cpp
+  src/exposure/exposure_scheduler.cpp)
+
+hdr_stereo_add_gtest(test_exposure_space test/test_exposure_space.cpp)
+hdr_stereo_add_gtest(test_exposure_cycle_pattern test/test_exposure_cycle_pattern.cpp)
+hdr_stereo_add_gtest(test_exposure_limit_prober test/test_exposure_limit_prober.cpp)
+hdr_stereo_add_gtest(test_exposure_scheduler test/test_exposure_scheduler.cpp)

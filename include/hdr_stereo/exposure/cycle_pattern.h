@@ -1,0 +1,50 @@
+#pragma once
+
+// The exposure cycle: the order in which the nE settings between the limits
+// are commanded, one per frame (paper, section IV-B).
+// - ramp up-ramp down (default): E0 .. E(nE-1), E(nE-1) .. E0; no large step,
+//   and each half period is a full set, so a 25 Hz camera with nE = 5 yields a
+//   full set at 5 Hz;
+// - saw-tooth: E0 .. E(nE-1), then back to E0 in one step;
+// - sinusoidal: the ramp's order, but the settings are a sine sampled at nE
+//   evenly spaced phases from trough to crest, so they bunch near the limits.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hdr_stereo/exposure/exposure_limits.h"
+
+namespace hdr_stereo {
+namespace exposure {
+
+enum class CyclePatternType { kRampUpDown, kSawTooth, kSine };
+
+// "ramp", "sawtooth", "sine" (the names of cfg/Camera.cfg); empty if unknown.
+std::optional<CyclePatternType> parseCyclePattern(const std::string& name);
+std::string cyclePatternName(CyclePatternType type);
+
+class CyclePattern {
+ public:
+  // Throws std::invalid_argument if n_exposures < 1.
+  CyclePattern(CyclePatternType type, int n_exposures);
+
+  CyclePatternType type() const { return type_; }
+  int nExposures() const { return n_exposures_; }
+  // Frames in one period of the pattern.
+  int period() const;
+  // Index in [0, nE) of the setting commanded at cycle step `step`.
+  int index(uint64_t step) const;
+  // The nE settings in [limits.min, limits.max], ascending.
+  std::vector<double> settings(const ExposureLimits& limits) const;
+  // The setting of `index` between the limits.
+  double setting(int index, const ExposureLimits& limits) const;
+
+ private:
+  CyclePatternType type_;
+  int n_exposures_;
+};
+
+}  // namespace exposure
+}  // namespace hdr_stereo

@@ -1,0 +1,17 @@
+#pragma once
+
+// The exposure limits [Emin, Emax] between which the cycle runs, on the
+// exposure space's scale [0, 100].
+
+#include "hdr_stereo/exposure/exposure_space.h"
+
+namespace hdr_stereo {
+namespace exposure {
+
+struct ExposureLimits {
+  double min = kMinSetting;
+  double max = kMaxSetting;
+};
+
+}  // namespace exposure
+}  // namespace hdr_stereo

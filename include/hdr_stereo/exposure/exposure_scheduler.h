@@ -1,0 +1,135 @@
+#pragma once
+
+// The scheduler: decides, frame by frame, which exposure setting to command
+// next, interleaving the exposure cycle with the limit probe (bracket mode),
+// or running one of the baselines (auto, fixed) or a sweep of settings for the
+// N versus setting curve. It runs on frame stamps only, so it is the same on a
+// real camera (wall time) and on the simulator (scene time), and a test can
+// drive it with synthetic stamps.
+//
+// Timing model: a command issued after the frame stamped t is in force from the
+// next frame (t + frame period); a frame is "settled" when its command has been
+// in force for at least the settle time. A probe commands each probe setting,
+// waits for the first settled frame (the probe sample), then commands the next:
+// one probe takes probe_settings x (settle time + about one frame).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hdr_stereo/exposure/cycle_pattern.h"
+#include "hdr_stereo/exposure/grey_world_controller.h"
+#include "hdr_stereo/exposure/limit_prober.h"
+
+namespace hdr_stereo {
+namespace exposure {
+
+enum class ExposureMode { kBracket, kAuto, kFixed, kSweep };
+// What a frame was commanded for (ExposureInfo.mode).
+enum class FrameRole { kCycle, kProbe, kAuto, kFixed, kSweep };
+
+// "bracket", "auto", "fixed", "sweep" (cfg/Camera.cfg); empty if unknown.
+std::optional<ExposureMode> parseExposureMode(const std::string& name);
+std::string exposureModeName(ExposureMode mode);
+
+struct SchedulerConfig {
+  ExposureMode mode = ExposureMode::kBracket;
+  CyclePatternType pattern = CyclePatternType::kRampUpDown;
+  int n_exposures = 5;               // nE
+  double probe_period_s = 5.0;       // probe start to probe start [s]
+  int probe_settings = 8;            // settings per probe over the full range
+  double settle_time_s = 0.2;        // command to first usable frame [s]
+  double threshold_fraction = 0.25;  // of the best N
+  uint32_t min_valid_count = 200;    // absolute threshold floor [pixels]
+  double sample_timeout_s = 1.0;     // N of a probe arriving later than this after its last
+                                     // sample frame counts as missing [s]
+  double fixed_setting = 50.0;       // fixed mode [0..100]
+  double auto_target = 0.18;         // grey-world target mean, fraction of full scale
+  int sweep_settings = 11;           // settings per sweep over the full range
+};
+
+// Empty if usable, else the first field out of range, with its range.
+std::string validate(const SchedulerConfig& config);
+
+// What the scheduler knows about the frame just grabbed.
+struct FrameLabel {
+  FrameRole role = FrameRole::kCycle;
+  std::optional<double> commanded_setting;  // in force for this frame; empty before any
+  bool settled = false;                     // the command had been in force for the settle time
+  int cycle_index = 0;  // index of the commanded setting in the cycle (cycle frames)
+  int n_exposures = 0;
+  int sample_index = -1;  // >= 0: the probe (or sweep) sample of that setting index
+  ExposureLimits limits;  // limits in force
+};
+
+struct FramePlan {
+  FrameLabel frame;
+  std::optional<double> command;  // setting to command now, for the following frames
+};
+
+class ExposureScheduler {
+ public:
+  // Throws std::invalid_argument if the config does not validate.
+  ExposureScheduler(const SchedulerConfig& config, double frame_period_s, double span_db);
+
+  // New parameters (dynamic_reconfigure). A running probe or sweep restarts if
+  // its parameters or the mode change; limits are kept.
+  void configure(const SchedulerConfig& config);
+  const SchedulerConfig& config() const { return config_; }
+
+  // Once per grabbed frame, in stamp order. `mean_level`: the frame's mean grey
+  // level as a fraction of full scale (used by auto mode).
+  FramePlan onFrame(double stamp_s, double mean_level = 0.0);
+
+  // N of the frame stamped `stamp_s` (from the stereo node); true if it was a
+  // probe sample that was waiting for it.
+  bool onValidCount(double stamp_s, uint32_t valid_count);
+  // True while a probe sample frame has been taken whose N has not arrived.
+  bool awaitingValidCount() const;
+
+  // The outcome of the latest finished probe, once.
+  std::optional<ProbeResult> takeProbeResult();
+  const ExposureLimits& limits() const { return limits_; }
+  bool probing() const { return probe_.active; }
+
+ private:
+  struct Probe {
+    bool active = false;      // commanding probe settings
+    bool evaluating = false;  // all samples taken, waiting for their N
+    std::vector<double> settings;
+    size_t next = 0;  // index of the setting being settled
+    std::vector<std::optional<double>> sample_stamps;
+    std::vector<std::optional<uint32_t>> counts;
+    double finished_s = 0.0;
+  };
+
+  void command(double setting, FrameRole role, int cycle_index, double stamp_s, FramePlan* plan);
+  void startProbe(const std::vector<double>& settings);
+  // Probe or sweep: records the sample and commands the next setting; returns
+  // false once every setting is sampled.
+  bool advanceProbe(double stamp_s, bool settled, FramePlan* plan, FrameRole role);
+  void commandCycle(double stamp_s, FramePlan* plan);
+  void finishEvaluation(double stamp_s, bool force);
+
+  SchedulerConfig config_;
+  double frame_period_s_;
+  double span_db_;
+  double tolerance_s_;  // stamps closer than this are the same frame [s]
+  GreyWorldController grey_world_;
+  CyclePattern pattern_;
+  ExposureLimits limits_;
+
+  std::optional<double> commanded_;
+  double command_in_force_s_ = 0.0;  // stamp from which the command applies
+  FrameRole commanded_role_ = FrameRole::kCycle;
+  int commanded_cycle_index_ = 0;
+
+  uint64_t cycle_step_ = 0;
+  std::optional<double> next_probe_s_;  // empty: probe at the next frame
+  Probe probe_;
+  std::optional<ProbeResult> result_;
+};
+
+}  // namespace exposure
+}  // namespace hdr_stereo

@@ -1,0 +1,244 @@
+#include "hdr_stereo/exposure/exposure_scheduler.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace hdr_stereo {
+namespace exposure {
+namespace {
+
+template <typename T>
+bool outside(std::ostringstream& message, const char* name, T value, T lo, T hi) {
+  if (value >= lo && value <= hi) return false;  // NaN fails this too
+  message << name << " = " << value << " is outside [" << lo << ", " << hi << "]";
+  return true;
+}
+
+FrameRole roleOf(ExposureMode mode) {
+  switch (mode) {
+    case ExposureMode::kBracket:
+      return FrameRole::kCycle;
+    case ExposureMode::kAuto:
+      return FrameRole::kAuto;
+    case ExposureMode::kFixed:
+      return FrameRole::kFixed;
+    case ExposureMode::kSweep:
+      return FrameRole::kSweep;
+  }
+  return FrameRole::kCycle;
+}
+
+}  // namespace
+
+std::optional<ExposureMode> parseExposureMode(const std::string& name) {
+  if (name == "bracket") return ExposureMode::kBracket;
+  if (name == "auto") return ExposureMode::kAuto;
+  if (name == "fixed") return ExposureMode::kFixed;
+  if (name == "sweep") return ExposureMode::kSweep;
+  return std::nullopt;
+}
+
+std::string exposureModeName(ExposureMode mode) {
+  switch (mode) {
+    case ExposureMode::kBracket:
+      return "bracket";
+    case ExposureMode::kAuto:
+      return "auto";
+    case ExposureMode::kFixed:
+      return "fixed";
+    case ExposureMode::kSweep:
+      return "sweep";
+  }
+  return "unknown";
+}
+
+std::string validate(const SchedulerConfig& c) {
+  std::ostringstream m;
+  if (outside(m, "n_exposures", c.n_exposures, 1, 64) ||
+      outside(m, "probe_period", c.probe_period_s, 0.01, 1e6) ||
+      outside(m, "probe_settings", c.probe_settings, 2, 256) ||
+      outside(m, "settle_time", c.settle_time_s, 0.0, 60.0) ||
+      outside(m, "threshold_fraction", c.threshold_fraction, 0.0, 1.0) ||
+      outside(m, "sample_timeout", c.sample_timeout_s, 0.0, 600.0) ||
+      outside(m, "fixed_setting", c.fixed_setting, kMinSetting, kMaxSetting) ||
+      outside(m, "auto_target", c.auto_target, 0.001, 1.0) ||
+      outside(m, "sweep_settings", c.sweep_settings, 2, 1001)) {
+    return m.str();
+  }
+  return "";
+}
+
+ExposureScheduler::ExposureScheduler(const SchedulerConfig& config, double frame_period_s,
+                                     double span_db)
+    : config_(config),
+      frame_period_s_(frame_period_s),
+      span_db_(span_db),
+      tolerance_s_(0.05 * frame_period_s),
+      grey_world_(config.auto_target, span_db),
+      pattern_(config.pattern, std::max(config.n_exposures, 1)) {
+  const std::string error = validate(config);
+  if (!error.empty()) throw std::invalid_argument("exposure scheduler: " + error);
+  if (!(frame_period_s > 0.0)) throw std::invalid_argument("exposure scheduler: frame period");
+}
+
+void ExposureScheduler::configure(const SchedulerConfig& config) {
+  const std::string error = validate(config);
+  if (!error.empty()) throw std::invalid_argument("exposure scheduler: " + error);
+  const SchedulerConfig old = config_;
+  config_ = config;
+  grey_world_ = GreyWorldController(config.auto_target, span_db_);
+  pattern_ = CyclePattern(config.pattern, config.n_exposures);
+  if (old.pattern != config.pattern || old.n_exposures != config.n_exposures) cycle_step_ = 0;
+  const bool probe_changed =
+      old.mode != config.mode || old.probe_settings != config.probe_settings ||
+      old.sweep_settings != config.sweep_settings || old.settle_time_s != config.settle_time_s;
+  if (probe_changed && (probe_.active || probe_.evaluating)) probe_ = Probe{};
+  if (old.mode != config.mode) {
+    next_probe_s_.reset();
+  } else if (old.probe_period_s != config.probe_period_s && next_probe_s_) {
+    *next_probe_s_ += config.probe_period_s - old.probe_period_s;
+  }
+}
+
+void ExposureScheduler::command(double setting, FrameRole role, int cycle_index, double stamp_s,
+                                FramePlan* plan) {
+  commanded_ = setting;
+  commanded_role_ = role;
+  commanded_cycle_index_ = cycle_index;
+  command_in_force_s_ = stamp_s + frame_period_s_;
+  plan->command = setting;
+}
+
+void ExposureScheduler::startProbe(const std::vector<double>& settings) {
+  probe_ = Probe{};
+  probe_.active = true;
+  probe_.settings = settings;
+  probe_.sample_stamps.assign(settings.size(), std::nullopt);
+  probe_.counts.assign(settings.size(), std::nullopt);
+}
+
+bool ExposureScheduler::advanceProbe(double stamp_s, bool settled, FramePlan* plan,
+                                     FrameRole role) {
+  const bool at_probe_setting =
+      commanded_ && commanded_role_ == role && *commanded_ == probe_.settings[probe_.next];
+  if (!at_probe_setting) {
+    command(probe_.settings[probe_.next], role, 0, stamp_s, plan);
+    return true;
+  }
+  if (!settled) return true;
+  plan->frame.sample_index = static_cast<int>(probe_.next);
+  probe_.sample_stamps[probe_.next] = stamp_s;
+  ++probe_.next;
+  if (probe_.next == probe_.settings.size()) return false;
+  command(probe_.settings[probe_.next], role, 0, stamp_s, plan);
+  return true;
+}
+
+void ExposureScheduler::commandCycle(double stamp_s, FramePlan* plan) {
+  const int index = pattern_.index(cycle_step_++);
+  command(pattern_.setting(index, limits_), FrameRole::kCycle, index, stamp_s, plan);
+}
+
+void ExposureScheduler::finishEvaluation(double stamp_s, bool force) {
+  if (!probe_.evaluating) return;
+  const bool complete = std::all_of(probe_.counts.begin(), probe_.counts.end(),
+                                    [](const auto& n) { return n.has_value(); });
+  if (!complete && !force && stamp_s < probe_.finished_s + config_.sample_timeout_s) return;
+  std::vector<ProbeSample> samples;
+  for (size_t i = 0; i < probe_.settings.size(); ++i) {
+    samples.push_back({probe_.settings[i], probe_.counts[i]});
+  }
+  ProbeResult result =
+      evaluateProbe(samples, config_.threshold_fraction, config_.min_valid_count, limits_);
+  limits_ = result.limits;
+  result_ = std::move(result);
+  probe_.evaluating = false;
+}
+
+FramePlan ExposureScheduler::onFrame(double stamp_s, double mean_level) {
+  FramePlan plan;
+  FrameLabel& label = plan.frame;
+  label.commanded_setting = commanded_;
+  label.role = commanded_ ? commanded_role_ : roleOf(config_.mode);
+  label.settled =
+      commanded_ && stamp_s + tolerance_s_ >= command_in_force_s_ + config_.settle_time_s;
+  label.cycle_index = commanded_cycle_index_;
+  label.n_exposures = config_.n_exposures;
+
+  finishEvaluation(stamp_s, false);
+  switch (config_.mode) {
+    case ExposureMode::kBracket:
+      if (probe_.active) {
+        if (!advanceProbe(stamp_s, label.settled, &plan, FrameRole::kProbe)) {
+          probe_.active = false;
+          probe_.evaluating = true;
+          probe_.finished_s = stamp_s;
+          finishEvaluation(stamp_s, false);
+          cycle_step_ = 0;
+          commandCycle(stamp_s, &plan);
+        }
+      } else if (!probe_.evaluating &&
+                 (!next_probe_s_ || stamp_s + tolerance_s_ >= *next_probe_s_)) {
+        next_probe_s_ = stamp_s + config_.probe_period_s;
+        startProbe(probeSettings(config_.probe_settings));
+        advanceProbe(stamp_s, false, &plan, FrameRole::kProbe);
+      } else {
+        commandCycle(stamp_s, &plan);
+      }
+      break;
+    case ExposureMode::kSweep:
+      if (!probe_.active) startProbe(probeSettings(config_.sweep_settings));
+      if (!advanceProbe(stamp_s, label.settled, &plan, FrameRole::kSweep)) {
+        startProbe(probeSettings(config_.sweep_settings));
+        advanceProbe(stamp_s, false, &plan, FrameRole::kSweep);
+      }
+      break;
+    case ExposureMode::kFixed:
+      if (!commanded_ || commanded_role_ != FrameRole::kFixed ||
+          *commanded_ != config_.fixed_setting) {
+        command(config_.fixed_setting, FrameRole::kFixed, 0, stamp_s, &plan);
+      }
+      break;
+    case ExposureMode::kAuto:
+      if (!commanded_ || commanded_role_ != FrameRole::kAuto) {
+        command(config_.fixed_setting, FrameRole::kAuto, 0, stamp_s, &plan);
+      } else if (label.settled) {
+        command(grey_world_.next(*commanded_, mean_level), FrameRole::kAuto, 0, stamp_s, &plan);
+      }
+      break;
+  }
+  label.limits = limits_;
+  return plan;
+}
+
+bool ExposureScheduler::onValidCount(double stamp_s, uint32_t valid_count) {
+  if (!probe_.active && !probe_.evaluating) return false;
+  for (size_t i = 0; i < probe_.sample_stamps.size(); ++i) {
+    const auto& sample = probe_.sample_stamps[i];
+    if (sample && !probe_.counts[i] && std::abs(*sample - stamp_s) <= tolerance_s_) {
+      probe_.counts[i] = valid_count;
+      if (probe_.evaluating) finishEvaluation(stamp_s, false);
+      return true;
+    }
+  }
+  return false;
+}
+
+bool ExposureScheduler::awaitingValidCount() const {
+  if (!probe_.active && !probe_.evaluating) return false;
+  for (size_t i = 0; i < probe_.sample_stamps.size(); ++i) {
+    if (probe_.sample_stamps[i] && !probe_.counts[i]) return true;
+  }
+  return false;
+}
+
+std::optional<ProbeResult> ExposureScheduler::takeProbeResult() {
+  std::optional<ProbeResult> result;
+  result.swap(result_);
+  return result;
+}
+
+}  // namespace exposure
+}  // namespace hdr_stereo
