@@ -1,4 +1,6 @@
 # common: value types every module shares (the stereo camera model).
-target_sources(hdr_stereo_core PRIVATE src/common/stereo_camera_model.cpp)
+target_sources(hdr_stereo_core PRIVATE
+  src/common/stereo_camera_model.cpp
+  src/common/line_plot.cpp)
 
 hdr_stereo_add_gtest(test_stereo_camera_model test/test_stereo_camera_model.cpp)

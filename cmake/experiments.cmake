@@ -1,0 +1,6 @@
+# experiments: tools that reproduce the paper's experiments on the simulator
+# with the core library alone (no ROS master), writing tables and PNG figures.
+add_executable(corner_experiment tools/corner_experiment.cpp)
+hdr_stereo_configure(corner_experiment)
+target_link_libraries(corner_experiment hdr_stereo_core)
+target_compile_definitions(corner_experiment PRIVATE HDR_STEREO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,357 @@
+// corner_experiment: the paper's static-camera tests (Sec. V-C) on the
+// simulated corner_lamp scene, with the package's own camera model, scheduler
+// and matcher (no ROS).
+//   Table I: valid disparities and mean confidence of five merged frames for
+//            auto exposure, the best fixed exposure and bracketing.
+//   Fig. 5:  the lamp off, on from 10 s to 20 s, off again: merged five-frame
+//            sets over time for auto, bracketing (cycle with limit probing),
+//            a fixed exposure for low light and one for bright light.
+// usage: corner_experiment [--out DIR] [--scene FILE] [--duration S] [--width W --height H]
+// Writes DIR/table1.md, DIR/table1_disparity.png, DIR/fig5.csv, DIR/fig5.png.
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "hdr_stereo/camera/sim_stereo_camera.h"
+#include "hdr_stereo/common/line_plot.h"
+#include "hdr_stereo/exposure/exposure_scheduler.h"
+#include "hdr_stereo/exposure/exposure_space.h"
+#include "hdr_stereo/stereo/block_matcher.h"
+#include "hdr_stereo/stereo/disparity_merge.h"
+#include "hdr_stereo/stereo/disparity_statistics.h"
+
+namespace hs = hdr_stereo;
+
+namespace {
+
+struct Options {
+  std::string out = "results/corner";
+  std::string scene = std::string(HDR_STEREO_SOURCE_DIR) + "/scenes/corner_lamp.yaml";
+  double duration_s = 30.0;
+  double lamp_on_s = 10.0;
+  double lamp_off_s = 20.0;
+  int width = 640;
+  int height = 480;
+  int frames_per_set = 5;  // the paper merges five frames for every technique
+};
+
+// One simulated camera with the exposure space and matcher the nodes use.
+class Rig {
+ public:
+  Rig(const Options& options, bool lamp_on_always) {
+    hs::camera::SimStereoCameraOptions sim;
+    sim.width = options.width;
+    sim.height = options.height;
+    if (!lamp_on_always) {
+      sim.lamp_schedules["halogen"] = {{options.lamp_on_s, options.lamp_off_s}};
+    }
+    camera_ = std::make_unique<hs::camera::SimStereoCamera>(options.scene, sim);
+    space_ = std::make_unique<hs::exposure::ExposureSpace>(camera_->exposureRange(),
+                                                           camera_->framePeriod());
+  }
+
+  hs::camera::SimStereoCamera& camera() { return *camera_; }
+  const hs::exposure::ExposureSpace& space() const { return *space_; }
+
+  void command(double setting) { camera_->commandExposure(space_->toExposure(setting)); }
+
+  hs::camera::StereoFrame grab() {
+    hs::camera::StereoFrame frame;
+    std::string error;
+    if (!camera_->grab(&frame, &error)) throw std::runtime_error(error);
+    return frame;
+  }
+
+  // The first frame really taken at `setting` (waits out the response delay).
+  hs::camera::StereoFrame grabSettled(double setting) {
+    command(setting);
+    const hs::camera::Exposure wanted = space_->toExposure(setting);
+    for (int i = 0; i < 100; ++i) {
+      auto frame = grab();
+      if (std::abs(frame.true_exposure->shutter_s - wanted.shutter_s) <= 1e-9 &&
+          std::abs(frame.true_exposure->gain_db - wanted.gain_db) <= 1e-9) {
+        return frame;
+      }
+    }
+    throw std::runtime_error("exposure command never took effect");
+  }
+
+  hs::stereo::DisparityImage match(const hs::camera::StereoFrame& frame) {
+    return matcher_.compute(frame.left, frame.right);
+  }
+
+ private:
+  std::unique_ptr<hs::camera::SimStereoCamera> camera_;
+  std::unique_ptr<hs::exposure::ExposureSpace> space_;
+  hs::stereo::BlockMatcher matcher_;
+};
+
+struct TechniqueResult {
+  std::string name;
+  hs::stereo::DisparityStatistics stats;
+  hs::stereo::DisparityImage merged;
+};
+
+hs::stereo::DisparityStatistics mergedStats(const std::vector<hs::stereo::DisparityImage>& set) {
+  return hs::stereo::computeStatistics(hs::stereo::mergeByConfidence(set));
+}
+
+double meanLevel(const cv::Mat& image) {
+  return cv::mean(image)[0] / 255.0;
+}
+
+// The setting (of `candidates`) whose single settled frame has the most valid disparities.
+double bestFixedSetting(Rig& rig, const std::vector<double>& candidates) {
+  double best = candidates.front();
+  uint32_t best_count = 0;
+  for (double setting : candidates) {
+    const auto stats = hs::stereo::computeStatistics(rig.match(rig.grabSettled(setting)));
+    if (stats.valid_count > best_count) {
+      best_count = stats.valid_count;
+      best = setting;
+    }
+  }
+  return best;
+}
+
+std::vector<double> evenSettings(int count) {
+  std::vector<double> settings;
+  for (int i = 0; i < count; ++i) settings.push_back(100.0 * i / (count - 1));
+  return settings;
+}
+
+// Auto exposure: the grey-world scheduler, run until it has settled.
+hs::exposure::ExposureScheduler makeScheduler(Rig& rig, hs::exposure::ExposureMode mode,
+                                              double fixed_setting = 50.0) {
+  hs::exposure::SchedulerConfig config;
+  config.mode = mode;
+  config.fixed_setting = fixed_setting;
+  return hs::exposure::ExposureScheduler(config, rig.camera().framePeriod(), rig.space().spanDb());
+}
+
+// Runs the scheduler for one frame: returns the frame, commanding what it plans.
+hs::camera::StereoFrame step(Rig& rig, hs::exposure::ExposureScheduler& scheduler) {
+  auto frame = rig.grab();
+  const auto plan = scheduler.onFrame(frame.stamp_s, meanLevel(frame.left));
+  if (plan.command) rig.command(*plan.command);
+  return frame;
+}
+
+std::vector<TechniqueResult> tableOne(const Options& options, std::ostream& report) {
+  const std::vector<double> bracket = evenSettings(options.frames_per_set);
+  std::vector<TechniqueResult> results;
+
+  {  // Auto: let the grey-world loop settle for 4 s, then take five frames.
+    Rig rig(options, true);
+    auto scheduler = makeScheduler(rig, hs::exposure::ExposureMode::kAuto);
+    for (int i = 0; i < 100; ++i) step(rig, scheduler);
+    std::vector<hs::stereo::DisparityImage> set;
+    for (int i = 0; i < options.frames_per_set; ++i) set.push_back(rig.match(step(rig, scheduler)));
+    auto merged = hs::stereo::mergeByConfidence(set);
+    results.push_back({"Auto", hs::stereo::computeStatistics(merged), merged});
+  }
+  double best_fixed = 0.0;
+  {  // Best fixed: the best of the bracketed settings, five frames at it.
+    Rig rig(options, true);
+    best_fixed = bestFixedSetting(rig, bracket);
+    std::vector<hs::stereo::DisparityImage> set;
+    set.push_back(rig.match(rig.grabSettled(best_fixed)));
+    while (static_cast<int>(set.size()) < options.frames_per_set)
+      set.push_back(rig.match(rig.grab()));
+    auto merged = hs::stereo::mergeByConfidence(set);
+    results.push_back({"Best fixed manual", hs::stereo::computeStatistics(merged), merged});
+  }
+  {  // Bracketed: five exposures over the full shutter and gain range.
+    Rig rig(options, true);
+    std::vector<hs::stereo::DisparityImage> set;
+    for (double setting : bracket) set.push_back(rig.match(rig.grabSettled(setting)));
+    auto merged = hs::stereo::mergeByConfidence(set);
+    results.push_back({"Bracketed", hs::stereo::computeStatistics(merged), merged});
+  }
+
+  report << "## Table I: static corner, lamp on, five frames merged per technique\n\n"
+         << "Simulated corner_lamp, " << options.width << "x" << options.height
+         << ", matcher defaults (window 15, 64 disparities). Bracket settings:";
+  for (double s : bracket) report << " " << s;
+  report << "; best fixed setting " << best_fixed << ".\n\n"
+         << "| Exposure method | Mean confidence | Valid disparities | Valid fraction |\n"
+         << "|---|---|---|---|\n";
+  for (const auto& r : results) {
+    report << "| " << r.name << " | " << std::fixed << std::setprecision(0)
+           << r.stats.mean_confidence << " | " << r.stats.valid_count << " | "
+           << std::setprecision(3) << r.stats.valid_fraction << " |\n";
+  }
+  report << "\nPaper (real camera): Auto 530 / 22104, Best fixed 795 / 48916, "
+            "Bracketed 1248 / 97993 (mean confidence / valid disparities).\n";
+  report << std::defaultfloat;
+  return results;
+}
+
+cv::Mat colourDisparity(const cv::Mat& disparity, double max_disparity) {
+  cv::Mat scaled(disparity.size(), CV_8UC1, cv::Scalar(0));
+  cv::Mat valid = disparity == disparity;  // false at NaN
+  disparity.convertTo(scaled, CV_8UC1, 255.0 / max_disparity);
+  cv::Mat coloured;
+  cv::applyColorMap(scaled, coloured, cv::COLORMAP_JET);
+  coloured.setTo(cv::Scalar(0, 0, 0), ~valid);
+  return coloured;
+}
+
+void writeDisparityMontage(const std::vector<TechniqueResult>& results, const std::string& path) {
+  std::vector<cv::Mat> tiles;
+  for (const auto& r : results) {
+    cv::Mat tile = colourDisparity(r.merged.disparity, 64.0);
+    std::ostringstream label;
+    label << r.name << ": " << r.stats.valid_count << " valid";
+    cv::putText(tile, label.str(), cv::Point(10, 30), cv::FONT_HERSHEY_SIMPLEX, 0.8,
+                cv::Scalar(255, 255, 255), 2, cv::LINE_AA);
+    cv::resize(tile, tile, cv::Size(), 0.5, 0.5, cv::INTER_AREA);
+    tiles.push_back(tile);
+  }
+  cv::Mat montage;
+  cv::hconcat(tiles, montage);
+  cv::imwrite(path, montage);
+}
+
+struct Timeline {
+  std::string name;
+  cv::Scalar colour;
+  std::vector<double> time_s;
+  std::vector<double> valid_count;
+};
+
+// Fig. 5: one technique over the lamp schedule; a point per merged set of five
+// consecutive frames (200 ms), for every technique alike.
+Timeline runTimeline(const Options& options, const std::string& name, cv::Scalar colour,
+                     hs::exposure::ExposureMode mode, double fixed_setting) {
+  Rig rig(options, false);
+  auto scheduler = makeScheduler(rig, mode, fixed_setting);
+  if (mode == hs::exposure::ExposureMode::kFixed) rig.command(fixed_setting);
+  Timeline timeline{name, colour, {}, {}};
+  std::vector<hs::stereo::DisparityImage> set;
+  while (rig.camera().nextFrameTime() < options.duration_s) {
+    auto frame = step(rig, scheduler);
+    auto disparity = rig.match(frame);
+    // The bracket scheduler's limit prober needs N of every frame it samples.
+    scheduler.onValidCount(frame.stamp_s, hs::stereo::computeStatistics(disparity).valid_count);
+    set.push_back(std::move(disparity));
+    if (static_cast<int>(set.size()) == options.frames_per_set) {
+      timeline.time_s.push_back(frame.stamp_s);
+      timeline.valid_count.push_back(mergedStats(set).valid_count);
+      set.clear();
+    }
+  }
+  return timeline;
+}
+
+void figureFive(const Options& options, std::ostream& report) {
+  double fixed_low = 0.0, fixed_bright = 0.0;
+  {
+    Options off = options;
+    off.lamp_on_s = off.lamp_off_s = 1e9;  // lamp never on
+    Rig rig(off, false);
+    fixed_low = bestFixedSetting(rig, evenSettings(21));
+    Rig lit(options, true);
+    fixed_bright = bestFixedSetting(lit, evenSettings(21));
+  }
+  std::vector<Timeline> timelines;
+  timelines.push_back(runTimeline(options, "auto", cv::Scalar(0, 140, 255),
+                                  hs::exposure::ExposureMode::kAuto, 50.0));
+  timelines.push_back(runTimeline(options, "cycle", cv::Scalar(200, 0, 0),
+                                  hs::exposure::ExposureMode::kBracket, 50.0));
+  timelines.push_back(runTimeline(options, "fixed low light", cv::Scalar(0, 160, 0),
+                                  hs::exposure::ExposureMode::kFixed, fixed_low));
+  timelines.push_back(runTimeline(options, "fixed bright light", cv::Scalar(160, 0, 160),
+                                  hs::exposure::ExposureMode::kFixed, fixed_bright));
+
+  std::ofstream csv(options.out + "/fig5.csv");
+  csv << "technique,time_s,valid_count\n";
+  std::vector<hs::PlotSeries> series;
+  report << "\n## Fig. 5: lamp off, on " << options.lamp_on_s << "-" << options.lamp_off_s
+         << " s, off; valid disparities of merged five-frame sets\n\n"
+         << "Fixed low light: setting " << fixed_low << "; fixed bright light: setting "
+         << fixed_bright << ".\n\n"
+         << "| Technique | mean N lamp off (before) | mean N lamp on | mean N lamp off (after) |\n"
+         << "|---|---|---|---|\n";
+  for (const auto& t : timelines) {
+    double sums[3] = {0, 0, 0};
+    int counts[3] = {0, 0, 0};
+    for (size_t i = 0; i < t.time_s.size(); ++i) {
+      csv << t.name << "," << t.time_s[i] << "," << t.valid_count[i] << "\n";
+      const int phase = t.time_s[i] < options.lamp_on_s    ? 0
+                        : t.time_s[i] < options.lamp_off_s ? 1
+                                                           : 2;
+      sums[phase] += t.valid_count[i];
+      ++counts[phase];
+    }
+    report << "| " << t.name;
+    for (int p = 0; p < 3; ++p)
+      report << " | " << std::lround(counts[p] ? sums[p] / counts[p] : 0.0);
+    report << " |\n";
+    series.push_back({t.name, t.time_s, t.valid_count, t.colour});
+  }
+  hs::PlotOptions plot;
+  plot.title = "corner_lamp: valid disparities of merged 5-frame sets";
+  plot.x_label = "time [s]";
+  plot.y_label = "valid disparities";
+  plot.shaded_x = {{options.lamp_on_s, options.lamp_off_s}};
+  plot.shaded_label = "lamp on";
+  cv::imwrite(options.out + "/fig5.png", hs::renderLinePlot(series, plot));
+}
+
+Options parse(int argc, char** argv) {
+  Options options;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "--out")
+      options.out = value();
+    else if (arg == "--scene")
+      options.scene = value();
+    else if (arg == "--duration")
+      options.duration_s = std::stod(value());
+    else if (arg == "--width")
+      options.width = std::stoi(value());
+    else if (arg == "--height")
+      options.height = std::stoi(value());
+    else
+      throw std::invalid_argument("unknown argument " + arg +
+                                  " (known: --out --scene --duration --width --height)");
+  }
+  return options;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const Options options = parse(argc, argv);
+    if (std::system(("mkdir -p '" + options.out + "'").c_str()) != 0) {
+      throw std::runtime_error("cannot create " + options.out);
+    }
+    std::ostringstream report;
+    report << "# corner_lamp experiments (paper Sec. V-C)\n\n";
+    const auto results = tableOne(options, report);
+    writeDisparityMontage(results, options.out + "/table1_disparity.png");
+    figureFive(options, report);
+    std::ofstream(options.out + "/report.md") << report.str();
+    std::cout << report.str() << "\nWritten to " << options.out << "/\n";
+  } catch (const std::exception& error) {
+    std::cerr << "corner_experiment: " << error.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
