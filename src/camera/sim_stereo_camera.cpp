@@ -79,6 +79,14 @@ bool SimStereoCamera::setLampSchedule(const std::string& lamp,
   return renderer_->setLampSchedule(lamp, schedule);
 }
 
+void SimStereoCamera::skipFrames(uint64_t frames) {
+  next_sequence_ += frames;
+  while (!pending_.empty() && pending_.front().sequence < next_sequence_) {
+    current_ = pending_.front().exposure;
+    pending_.pop_front();
+  }
+}
+
 bool SimStereoCamera::grab(StereoFrame* frame, std::string* error) {
   if (!frame) {
     if (error) *error = "grab needs a frame to fill";

@@ -108,21 +108,47 @@ void rasterize(const std::vector<Quad>& quads, const View& view, Raster* raster)
     const Eigen::RowVector3d key_row = -raster->depth_row[index] * h;
     const short id = static_cast<short>(index);
     for (int v = bounds.v0; v <= bounds.v1; ++v) {
+      // Along a row, s*w, t*w, w and the key are affine in u: each inside
+      // condition is a half-line, so the face covers one span of the row.
+      const Eigen::Vector3d at0 = h * Eigen::Vector3d(0.0, v, 1.0);
+      const Eigen::Vector3d du = h.col(0);
+      double lo = bounds.u0, hi = bounds.u1;
+      auto keep = [&lo, &hi](double a, double b) {  // a * u + b >= 0
+        if (a > 0.0) {
+          lo = std::max(lo, -b / a);
+        } else if (a < 0.0) {
+          hi = std::min(hi, -b / a);
+        } else if (b < 0.0) {
+          hi = -1.0;
+          lo = 1.0;
+        }
+      };
+      const double slack_w = kEdgeSlack;
+      keep(du.x() + slack_w * du.z(), at0.x() + slack_w * at0.z());                     // s >= 0
+      keep(du.z() - du.x() + slack_w * du.z(), at0.z() - at0.x() + slack_w * at0.z());  // s <= 1
+      keep(du.y() + slack_w * du.z(), at0.y() + slack_w * at0.z());                     // t >= 0
+      keep(du.z() - du.y() + slack_w * du.z(), at0.z() - at0.y() + slack_w * at0.z());  // t <= 1
+      double key_a = key_row(0), key_b = key_row(1) * v + key_row(2);
+      if (!view.orthographic) {
+        key_a = du.z();
+        key_b = at0.z();
+        keep(key_a, key_b - 1e-12);                       // in front of the eye
+        keep(-key_a, max_key - key_b);                    // beyond the near plane
+        if (min_key > 0.0) keep(key_a, key_b - min_key);  // within the far limit
+      }
+      if (!(lo <= hi)) continue;  // also before the casts: lo may be huge
+      const int u_begin = static_cast<int>(std::ceil(lo - 1e-9));
+      const int u_end = static_cast<int>(std::floor(hi + 1e-9));
+      if (u_begin > u_end) continue;
       float* key = raster->key.ptr<float>(v);
       short* ids = raster->quad.ptr<short>(v);
-      Eigen::Vector3d p = h * Eigen::Vector3d(bounds.u0, v, 1.0);
-      double ortho_key = key_row.dot(Eigen::Vector3d(bounds.u0, v, 1.0));
-      const Eigen::Vector3d step = h.col(0);
-      const double key_step = key_row(0);
-      for (int u = bounds.u0; u <= bounds.u1; ++u, p += step, ortho_key += key_step) {
-        const double w = p.z();
-        if (!view.orthographic && w <= 0.0) continue;
-        const double slack = kEdgeSlack * std::abs(w);
-        if (p.x() < -slack || p.x() > w + slack || p.y() < -slack || p.y() > w + slack) continue;
-        const double depth_key = view.orthographic ? ortho_key : w;
-        if (depth_key <= key[u] || depth_key > max_key || depth_key < min_key) continue;
-        key[u] = static_cast<float>(depth_key);
-        ids[u] = id;
+      float k = static_cast<float>(key_a * u_begin + key_b);
+      const float k_step = static_cast<float>(key_a);
+      for (int u = u_begin; u <= u_end; ++u, k += k_step) {
+        if (k > key[u]) {
+          key[u] = k;
+          ids[u] = id;
+        }
       }
     }
   }

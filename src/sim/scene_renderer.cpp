@@ -144,22 +144,33 @@ void SceneRenderer::render(const Eigen::Isometry3d& world_from_camera,
   luminance->create(model.height, model.width);
   if (depth) depth->create(model.height, model.width);
   const float infinity = std::numeric_limits<float>::infinity();
+  const float horizon = sky ? static_cast<float>(sky->horizon_cd_m2) : 0.0f;
+  const float zenith_minus_horizon =
+      sky ? static_cast<float>(sky->zenith_cd_m2 - sky->horizon_cd_m2) : 0.0f;
+  const float background = static_cast<float>(scene_.background_cd_m2);
+  const float inv_fx = static_cast<float>(1.0 / model.fx);
   for (int v = 0; v < model.height; ++v) {
     const short* ids = raster_.quad.ptr<short>(v);
     const float* keys = raster_.key.ptr<float>(v);
     float* out = luminance->ptr<float>(v);
     float* z_out = depth ? depth->ptr<float>(v) : nullptr;
     const float fv = static_cast<float>(v);
+    // Ray (x, y, 1) of pixel u: x = (u - cx) / fx; its world z is affine in x.
+    const float y = static_cast<float>((v - model.cy) / model.fy);
+    const float up_x = static_cast<float>(rotation(2, 0));
+    const float up_rest = static_cast<float>(rotation(2, 1) * y + rotation(2, 2));
+    const float y2_plus_1 = y * y + 1.0f;
     for (int u = 0; u < model.width; ++u) {
       const int id = ids[u];
-      if (id < 0) {
-        double value = scene_.background_cd_m2;
+      if (id < 0 || !(keys[u] > 0.0f)) {
+        float value = background;
         if (sky) {
-          const Eigen::Vector3d ray((u - model.cx) / model.fx, (v - model.cy) / model.fy, 1.0);
-          const double elevation = std::max(0.0, (rotation * ray).z() / ray.norm());
-          value = sky->horizon_cd_m2 + (sky->zenith_cd_m2 - sky->horizon_cd_m2) * elevation;
+          const float x = (u - static_cast<float>(model.cx)) * inv_fx;
+          const float elevation =
+              std::max(0.0f, (up_x * x + up_rest) / std::sqrt(x * x + y2_plus_1));
+          value = horizon + zenith_minus_horizon * elevation;
         }
-        out[u] = static_cast<float>(value);
+        out[u] = value;
         if (z_out) z_out[u] = infinity;
         continue;
       }

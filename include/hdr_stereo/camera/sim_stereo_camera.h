@@ -49,6 +49,9 @@ class SimStereoCamera : public StereoCamera {
   // (time of the last grabbed frame + response delay), and never the one already grabbed.
   void commandExposure(const Exposure& exposure) override;
   bool grab(StereoFrame* frame, std::string* error) override;
+  // Advances the clock by `frames` periods without rendering (pending
+  // commands that fall due are applied as if those frames were grabbed).
+  void skipFrames(uint64_t frames);
 
   // Ground truth of the last grabbed frame, left view: z of the visible surface
   // [m] (+inf where none, e.g. sky) and disparity f*B/z [px] (0 where none). CV_32F.
