@@ -8,6 +8,8 @@ target_sources(hdr_stereo_core PRIVATE
   src/sim/light_maps.cpp
   src/sim/scene_renderer.cpp
   src/sim/sensor_model.cpp
+  src/sim/visible_surfaces.cpp
+  src/sim/image_scene.cpp
   src/camera/sim_stereo_camera.cpp)
 set_property(SOURCE src/sim/scene_file.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   HDR_STEREO_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
@@ -22,3 +24,6 @@ hdr_stereo_add_benchmark(bench_sim bench/bench_sim.cpp)
 hdr_stereo_add_gtest(test_sim_sensor test/test_sim_sensor.cpp)
 hdr_stereo_add_gtest(test_sim_dynamic_range test/test_sim_dynamic_range.cpp)
 hdr_stereo_add_gtest(test_sim_geometry test/test_sim_geometry.cpp)
+add_executable(sim_doc_images tools/sim_doc_images.cpp)
+hdr_stereo_configure(sim_doc_images)
+target_link_libraries(sim_doc_images hdr_stereo_core)

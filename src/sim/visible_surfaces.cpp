@@ -1,0 +1,83 @@
+#include "hdr_stereo/sim/visible_surfaces.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_set>
+
+namespace hdr_stereo {
+namespace sim {
+
+namespace {
+
+bool keyLess(const Eigen::Vector3i& a, const Eigen::Vector3i& b) {
+  return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+}
+
+// 21 bits per axis: +-1e6 voxels, beyond any scene here.
+uint64_t pack(const Eigen::Vector3i& key) {
+  constexpr int64_t kOffset = 1 << 20;
+  return (static_cast<uint64_t>(key.x() + kOffset) << 42) |
+         (static_cast<uint64_t>(key.y() + kOffset) << 21) |
+         static_cast<uint64_t>(key.z() + kOffset);
+}
+
+Eigen::Vector3i unpack(uint64_t packed) {
+  constexpr int64_t kOffset = 1 << 20;
+  constexpr uint64_t kMask = (1u << 21) - 1;
+  return Eigen::Vector3i(static_cast<int>(static_cast<int64_t>(packed >> 42 & kMask) - kOffset),
+                         static_cast<int>(static_cast<int64_t>(packed >> 21 & kMask) - kOffset),
+                         static_cast<int>(static_cast<int64_t>(packed & kMask) - kOffset));
+}
+
+}  // namespace
+
+Eigen::Vector3i VoxelSet::keyOf(const Eigen::Vector3d& point, double resolution_m) {
+  return Eigen::Vector3i(static_cast<int>(std::floor(point.x() / resolution_m)),
+                         static_cast<int>(std::floor(point.y() / resolution_m)),
+                         static_cast<int>(std::floor(point.z() / resolution_m)));
+}
+
+bool VoxelSet::contains(const Eigen::Vector3i& key) const {
+  return std::binary_search(keys.begin(), keys.end(), key, keyLess);
+}
+
+VoxelSet computeVisibleSurfaceVoxels(SceneRenderer* renderer, const StereoCameraModel& model,
+                                     const VisibleSurfaceOptions& options) {
+  const Trajectory& trajectory = renderer->scene().trajectory;
+  const int step = options.pixel_step > 0
+                       ? options.pixel_step
+                       : std::max(1, static_cast<int>(options.resolution_m * model.fx /
+                                                      (2.0 * options.max_range_m)));
+  std::vector<double> times;
+  for (double t = 0.0; t < trajectory.duration(); t += options.time_step_s) times.push_back(t);
+  times.push_back(trajectory.duration());
+
+  std::unordered_set<uint64_t> seen;
+  cv::Mat1f luminance, depth;
+  const double saved_time = renderer->time();
+  for (const double t : times) {
+    renderer->setTime(t);
+    const Eigen::Isometry3d pose = trajectory.worldFromCamera(t);
+    renderer->render(pose, model, &luminance, &depth);
+    for (int v = step / 2; v < model.height; v += step) {
+      const float* z = depth.ptr<float>(v);
+      for (int u = step / 2; u < model.width; u += step) {
+        if (!(z[u] <= options.max_range_m)) continue;  // also +inf: nothing there
+        const Eigen::Vector3d camera_point((u - model.cx) * z[u] / model.fx,
+                                           (v - model.cy) * z[u] / model.fy, z[u]);
+        seen.insert(pack(VoxelSet::keyOf(pose * camera_point, options.resolution_m)));
+      }
+    }
+  }
+  renderer->setTime(saved_time);
+
+  VoxelSet voxels;
+  voxels.resolution_m = options.resolution_m;
+  voxels.keys.reserve(seen.size());
+  for (const uint64_t packed : seen) voxels.keys.push_back(unpack(packed));
+  std::sort(voxels.keys.begin(), voxels.keys.end(), keyLess);
+  return voxels;
+}
+
+}  // namespace sim
+}  // namespace hdr_stereo
