@@ -6,11 +6,27 @@ target_sources(hdr_stereo_core PRIVATE
   src/stereo/sad_kernel.cpp
   src/stereo/disparity_merge.cpp
   src/stereo/disparity_statistics.cpp
-  src/stereo/reprojection.cpp)
+  src/stereo/reprojection.cpp
+  src/stereo/rectification.cpp)
 # The matcher's inner loops: -O3 lets the compiler unroll and vectorise them
 # (still baseline SSE2 on x86-64, no -march).
 set_source_files_properties(src/stereo/sad_kernel.cpp src/stereo/prefilter.cpp
   PROPERTIES COMPILE_OPTIONS "-O3")
 
+target_sources(hdr_stereo_ros PRIVATE
+  src/ros/stereo_conversion.cpp
+  src/ros/stereo_config.cpp)
+
+hdr_stereo_add_node(stereo_node src/nodes/stereo_node.cpp)
+
 hdr_stereo_add_gtest(test_stereo_matcher test/test_stereo_matcher.cpp)
 hdr_stereo_add_gtest(test_stereo_merge test/test_stereo_merge.cpp)
+
+hdr_stereo_add_benchmark(bench_stereo bench/bench_stereo.cpp)
+if(TARGET bench_stereo)
+  target_compile_definitions(bench_stereo PRIVATE
+    HDR_STEREO_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+endif()
+
+hdr_stereo_add_rostest_gtest(test_stereo_node_pipeline test/stereo_node_pipeline.test
+  test/test_stereo_node_pipeline.cpp)

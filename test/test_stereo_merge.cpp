@@ -57,6 +57,28 @@ TEST(DisparityMerge, RejectsMismatchedSourcesAndCanBeReset) {
   EXPECT_THROW(mergeByConfidence({}), std::invalid_argument);
 }
 
+TEST(CycleMerger, MergesEachCompletedExposureCycle) {
+  CycleMerger merger(3);
+  // A cycle of 3 tagged frames: the merge comes with the last one.
+  EXPECT_FALSE(merger.add(source(1, 10), 0, 3));
+  EXPECT_FALSE(merger.add(source(2, 30), 1, 3));
+  EXPECT_TRUE(merger.add(source(3, 20), 2, 3));
+  EXPECT_EQ(merger.mergedFrames(), 3);
+  EXPECT_EQ(merger.merged().disparity.at<float>(0, 0), 2.0f);
+  // A lost frame: index 1 then 0 starts a new cycle, the old partial one is dropped.
+  EXPECT_FALSE(merger.add(source(9, 99), 1, 3));
+  EXPECT_FALSE(merger.add(source(4, 5), 0, 3));
+  EXPECT_FALSE(merger.add(source(5, 6), 1, 3));
+  EXPECT_TRUE(merger.add(source(6, 4), 2, 3));
+  EXPECT_EQ(merger.mergedFrames(), 3);
+  EXPECT_EQ(merger.merged().disparity.at<float>(0, 0), 5.0f);
+  // Untagged frames: groups of frames_per_merge.
+  EXPECT_FALSE(merger.add(source(7, 1), 0, 0));
+  EXPECT_FALSE(merger.add(source(8, 3), 0, 0));
+  EXPECT_TRUE(merger.add(source(9, 2), 0, 0));
+  EXPECT_EQ(merger.merged().disparity.at<float>(0, 0), 8.0f);
+}
+
 }  // namespace
 }  // namespace stereo
 }  // namespace hdr_stereo

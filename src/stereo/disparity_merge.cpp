@@ -1,5 +1,6 @@
 #include "hdr_stereo/stereo/disparity_merge.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -51,6 +52,30 @@ void DisparityMerger::add(const DisparityImage& source) {
     }
   }
   ++sources_;
+}
+
+CycleMerger::CycleMerger(int frames_per_merge) : frames_per_merge_(std::max(1, frames_per_merge)) {}
+
+bool CycleMerger::add(const DisparityImage& frame, int cycle_index, int n_exposures) {
+  const bool tagged = n_exposures > 0;
+  if (tagged && (cycle_index <= last_index_ || cycle_index == 0)) current_.reset();
+  if (current_.sourceCount() > 0 && current_.merged().disparity.size() != frame.disparity.size()) {
+    current_.reset();  // the image size changed: start over
+  }
+  current_.add(frame);
+  last_index_ = tagged ? cycle_index : -1;
+  const bool done =
+      tagged ? cycle_index >= n_exposures - 1 : current_.sourceCount() >= frames_per_merge_;
+  if (done) complete();
+  return done;
+}
+
+void CycleMerger::complete() {
+  merged_.disparity = current_.merged().disparity.clone();
+  merged_.confidence = current_.merged().confidence.clone();
+  merged_frames_ = current_.sourceCount();
+  current_.reset();
+  last_index_ = -1;
 }
 
 DisparityImage mergeByConfidence(const std::vector<DisparityImage>& sources) {

@@ -191,32 +191,164 @@ inline uint32_t packedTexture(uint8_t prefiltered, uint8_t clipped, int cap) {
          (static_cast<uint32_t>(clipped) << 16);
 }
 
-}  // namespace
+#ifdef HDR_STEREO_USE_SSE2
+// The SSE2 path keeps the window SAD of all disparities in registers (kBlocks
+// vectors of 8) while it slides along the row; the running column sums live in
+// memory (width x D int16).
+#define HDR_STEREO_INLINE inline __attribute__((always_inline))
 
-void matchRowBand(const SadKernelConfig& config, const cv::Mat& left, const cv::Mat& right_padded,
-                  int pad_left, const cv::Mat& clipped, int row_begin, int row_end,
-                  cv::Mat& disparity16, cv::Mat& confidence) {
-  const int width = left.cols;
-  const int count = config.num_disparities;
-  const int half = config.window_size / 2;
-  const int window = config.window_size;
-  CV_Assert(count % 16 == 0 && count <= kMaxDisparities);
-  CV_Assert(row_begin >= half && row_end <= left.rows - half);
-  if (row_begin >= row_end) return;
-  // Padded right column of left column x at k = 0.
-  const int offset = pad_left - config.min_disparity - count + 1;
-  CV_Assert(offset >= 0 && width - 1 + offset + count <= right_padded.cols);
-  // Columns whose whole disparity range lies inside the right image.
-  const int full_begin = std::max(half, config.min_disparity + count - 1 + half);
-  const int full_end = std::min(width - half, width - half + config.min_disparity);
-  const int16_t invalid = static_cast<int16_t>(16 * (config.min_disparity - 1));
-  const int cap = config.cap;
+template <int kBlocks, bool kUpdate, bool kSubtract>
+HDR_STEREO_INLINE void slideColumnRegisters(__m128i (&sad)[kBlocks], int16_t* hs,
+                                            const int16_t* old, uint8_t lnew, const uint8_t* rnew,
+                                            uint8_t lold, const uint8_t* rold) {
+  const __m128i zero = _mm_setzero_si128();
+  const __m128i ln = _mm_set1_epi8(static_cast<char>(lnew));
+  const __m128i lo = _mm_set1_epi8(static_cast<char>(lold));
+  for (int b = 0; b < kBlocks; b += 2) {
+    __m128i* h = reinterpret_cast<__m128i*>(hs + 8 * b);
+    __m128i h0 = _mm_load_si128(h);
+    __m128i h1 = _mm_load_si128(h + 1);
+    if (kUpdate) {
+      const __m128i rn = _mm_loadu_si128(reinterpret_cast<const __m128i*>(rnew + 8 * b));
+      const __m128i ro = _mm_loadu_si128(reinterpret_cast<const __m128i*>(rold + 8 * b));
+      const __m128i an = _mm_or_si128(_mm_subs_epu8(ln, rn), _mm_subs_epu8(rn, ln));
+      const __m128i ao = _mm_or_si128(_mm_subs_epu8(lo, ro), _mm_subs_epu8(ro, lo));
+      h0 = _mm_add_epi16(h0,
+                         _mm_sub_epi16(_mm_unpacklo_epi8(an, zero), _mm_unpacklo_epi8(ao, zero)));
+      h1 = _mm_add_epi16(h1,
+                         _mm_sub_epi16(_mm_unpackhi_epi8(an, zero), _mm_unpackhi_epi8(ao, zero)));
+      _mm_store_si128(h, h0);
+      _mm_store_si128(h + 1, h1);
+    }
+    sad[b] = _mm_add_epi16(sad[b], h0);
+    sad[b + 1] = _mm_add_epi16(sad[b + 1], h1);
+    if (kSubtract) {
+      const __m128i* o = reinterpret_cast<const __m128i*>(old + 8 * b);
+      sad[b] = _mm_sub_epi16(sad[b], _mm_load_si128(o));
+      sad[b + 1] = _mm_sub_epi16(sad[b + 1], _mm_load_si128(o + 1));
+    }
+  }
+}
+
+// Smallest cost, then the first block holding it: cheaper than carrying
+// indices through the minimum.
+template <int kBlocks>
+HDR_STEREO_INLINE int bestIndexRegisters(const __m128i (&sad)[kBlocks], int* min_cost) {
+  __m128i min_v = sad[0];
+  for (int b = 1; b < kBlocks; ++b) min_v = _mm_min_epi16(min_v, sad[b]);
+  const int16_t best = horizontalMin(min_v);
+  *min_cost = best;
+  const __m128i best_v = _mm_set1_epi16(best);
+  for (int b = 0; b < kBlocks; ++b) {
+    const int mask = _mm_movemask_epi8(_mm_cmpeq_epi16(sad[b], best_v));
+    if (mask != 0) return 8 * b + __builtin_ctz(static_cast<unsigned>(mask)) / 2;
+  }
+  return 0;  // not reached: some block holds the minimum
+}
+
+// Uniqueness by counting: the costs within the threshold must all be the best
+// one and its two neighbours (sad_memory holds the same costs, for those).
+template <int kBlocks>
+HDR_STEREO_INLINE bool isUniqueRegisters(const __m128i (&sad)[kBlocks], const int16_t* sad_memory,
+                                         int count, int best_k, int threshold) {
+  const __m128i limit = _mm_set1_epi16(static_cast<int16_t>(threshold + 1));
+  __m128i close = _mm_setzero_si128();
+  for (int b = 0; b < kBlocks; ++b) close = _mm_sub_epi16(close, _mm_cmpgt_epi16(limit, sad[b]));
+  __m128i sum = _mm_madd_epi16(close, _mm_set1_epi16(1));
+  sum = _mm_add_epi32(sum, _mm_shuffle_epi32(sum, _MM_SHUFFLE(1, 0, 3, 2)));
+  sum = _mm_add_epi32(sum, _mm_shuffle_epi32(sum, _MM_SHUFFLE(2, 3, 0, 1)));
+  const int total = _mm_cvtsi128_si32(sum);
+  int neighbours = 1;  // the best itself
+  if (best_k > 0 && sad_memory[best_k - 1] <= threshold) ++neighbours;
+  if (best_k < count - 1 && sad_memory[best_k + 1] <= threshold) ++neighbours;
+  return total == neighbours;
+}
+
+template <int kBlocks>
+HDR_STEREO_INLINE void updateRightBestRegisters(const __m128i (&sad)[kBlocks], int16_t* right_min,
+                                                int16_t* right_k) {
+  const __m128i eight = _mm_set1_epi16(8);
+  __m128i k_v = _mm_setr_epi16(0, 1, 2, 3, 4, 5, 6, 7);
+  for (int b = 0; b < kBlocks; ++b) {
+    __m128i* m = reinterpret_cast<__m128i*>(right_min + 8 * b);
+    __m128i* i = reinterpret_cast<__m128i*>(right_k + 8 * b);
+    const __m128i m_v = _mm_loadu_si128(m);
+    const __m128i lower = _mm_cmpgt_epi16(m_v, sad[b]);
+    _mm_storeu_si128(m, _mm_min_epi16(m_v, sad[b]));
+    _mm_storeu_si128(
+        i, _mm_or_si128(_mm_and_si128(lower, k_v), _mm_andnot_si128(lower, _mm_loadu_si128(i))));
+    k_v = _mm_add_epi16(k_v, eight);
+  }
+}
+#endif
+
+// Everything one band needs, decided once per call.
+struct BandSetup {
+  int width, count, half, window, offset, full_begin, full_end, sad_begin, cap, min_disparity;
+  int16_t invalid;
+  int texture_threshold;  // smallest integer energy that passes
+  int uniqueness_q16;     // uniqueness_ratio / 100 in 1/65536
+};
+
+// Texture energy (with the clipped rule) of every centre column of one row.
+inline void textureRow(const BandSetup& s, int max_clipped, const uint32_t* texture_columns,
+                       float* confidence_row, int* energy_row) {
+  uint32_t sum = 0;
+  for (int x = 0; x < s.window - 1; ++x) sum += texture_columns[x];
+  for (int x = s.window - 1; x < s.width; ++x) {
+    sum += texture_columns[x];
+    if (x >= s.window) sum -= texture_columns[x - s.window];
+    const int xc = x - s.half;
+    const int energy =
+        static_cast<int>(sum >> 16) > max_clipped ? 0 : static_cast<int>(sum & 0xffff);
+    energy_row[xc] = energy;
+    confidence_row[xc] = static_cast<float>(energy);
+  }
+}
+
+// The decision at one centre column from its costs: winner, uniqueness, subpixel.
+inline int16_t decide(const BandSetup& s, bool subpixel, const int16_t* sad, int best_k,
+                      int min_cost) {
+  int value = 16 * (s.min_disparity + s.count - 1 - best_k);
+  if (subpixel && best_k > 0 && best_k < s.count - 1) {
+    // Equiangular fit: SAD is V-shaped around its minimum, not parabolic.
+    const int towards_larger = sad[best_k - 1];   // cost at disparity + 1
+    const int towards_smaller = sad[best_k + 1];  // cost at disparity - 1
+    const int denominator = 2 * (std::max(towards_larger, towards_smaller) - min_cost);
+    if (denominator > 0) {
+      const int numerator = 16 * (towards_smaller - towards_larger);
+      // Rounded integer division, either sign.
+      value += (numerator >= 0 ? numerator + denominator / 2 : numerator - denominator / 2) /
+               denominator;
+    }
+  }
+  return static_cast<int16_t>(value);
+}
+
+inline int uniquenessThreshold(const BandSetup& s, int min_cost) {
+  const int threshold =
+      min_cost + static_cast<int>((static_cast<int64_t>(min_cost) * s.uniqueness_q16) >> 16);
+  return std::min<int>(threshold, kMaxCost - 1);
+}
+
+template <int kBlocks>
+void matchRowBandImpl(const SadKernelConfig& config, const BandSetup& s, const cv::Mat& left,
+                      const cv::Mat& right_padded, const cv::Mat& clipped, int row_begin,
+                      int row_end, cv::Mat& disparity16, cv::Mat& confidence) {
+  const int width = s.width;
+  const int count = s.count;
+  const int half = s.half;
+  const int window = s.window;
+  const int offset = s.offset;
+  const int cap = s.cap;
+  const bool check_right = config.left_right_check;
 
   cv::Mat column_sums(width, count, CV_16SC1, cv::Scalar(0));
-  alignas(16) int16_t sad[kMaxDisparities];
+  alignas(16) int16_t sad_memory[kMaxDisparities];
   std::vector<uint32_t> texture_columns(width, 0);
+  std::vector<int> energy(width, 0);
   std::vector<int16_t> right_min, right_k;
-  if (config.left_right_check) {
+  if (check_right) {
     right_min.resize(right_padded.cols + count);
     right_k.resize(right_padded.cols + count);
   }
@@ -227,10 +359,9 @@ void matchRowBand(const SadKernelConfig& config, const cv::Mat& left, const cv::
     const uint8_t* l = left.ptr<uint8_t>(r);
     const uint8_t* rp = right_padded.ptr<uint8_t>(r) + offset;
     const uint8_t* c = clipped.ptr<uint8_t>(r);
-    for (int x = 0; x < width; ++x) {
+    for (int x = s.sad_begin; x < width; ++x)
       addRow(column_sums.ptr<int16_t>(x), l[x], rp + x, count);
-      texture_columns[x] += packedTexture(l[x], c[x], cap);
-    }
+    for (int x = 0; x < width; ++x) texture_columns[x] += packedTexture(l[x], c[x], cap);
   }
 
   for (int y = row_begin; y < row_end; ++y) {
@@ -241,81 +372,156 @@ void matchRowBand(const SadKernelConfig& config, const cv::Mat& left, const cv::
     const uint8_t* l_old = left.ptr<uint8_t>(old_row);
     const uint8_t* r_new = right_padded.ptr<uint8_t>(new_row) + offset;
     const uint8_t* r_old = right_padded.ptr<uint8_t>(old_row) + offset;
-    const uint8_t* c_new = clipped.ptr<uint8_t>(new_row);
-    const uint8_t* c_old = clipped.ptr<uint8_t>(old_row);
     int16_t* disparity_row = disparity16.ptr<int16_t>(y);
     float* confidence_row = confidence.ptr<float>(y);
-    std::fill(disparity_row, disparity_row + width, invalid);
-    std::fill(confidence_row, confidence_row + width, 0.0f);
-    std::memset(sad, 0, sizeof(sad));
-    if (config.left_right_check) std::fill(right_min.begin(), right_min.end(), kMaxCost);
-    uint32_t texture_sum = 0;
+    std::fill(disparity_row, disparity_row + width, s.invalid);
+    std::fill(confidence_row, confidence_row + half, 0.0f);
+    std::fill(confidence_row + width - half, confidence_row + width, 0.0f);
+    if (update) {
+      const uint8_t* c_new = clipped.ptr<uint8_t>(new_row);
+      const uint8_t* c_old = clipped.ptr<uint8_t>(old_row);
+      for (int x = 0; x < width; ++x) {
+        texture_columns[x] +=
+            packedTexture(l_new[x], c_new[x], cap) - packedTexture(l_old[x], c_old[x], cap);
+      }
+    }
+    textureRow(s, config.max_clipped_count, texture_columns.data(), confidence_row, energy.data());
+    if (check_right) std::fill(right_min.begin(), right_min.end(), kMaxCost);
 
-    for (int x = 0; x < width; ++x) {
+#ifdef HDR_STEREO_USE_SSE2
+    __m128i sad[kBlocks];
+    for (int b = 0; b < kBlocks; ++b) sad[b] = _mm_setzero_si128();
+#else
+    int16_t* sad = sad_memory;
+    std::fill(sad, sad + count, 0);
+#endif
+    for (int x = s.sad_begin; x < width; ++x) {
       int16_t* hs = column_sums.ptr<int16_t>(x);
-      const int16_t* old = x >= window ? column_sums.ptr<int16_t>(x - window) : nullptr;
+      const bool full = x >= s.sad_begin + window;
+      const int16_t* old = full ? column_sums.ptr<int16_t>(x - window) : nullptr;
+#ifdef HDR_STEREO_USE_SSE2
       if (update) {
-        if (old) {
+        if (full) {
+          slideColumnRegisters<kBlocks, true, true>(sad, hs, old, l_new[x], r_new + x, l_old[x],
+                                                    r_old + x);
+        } else {
+          slideColumnRegisters<kBlocks, true, false>(sad, hs, old, l_new[x], r_new + x, l_old[x],
+                                                     r_old + x);
+        }
+      } else if (full) {
+        slideColumnRegisters<kBlocks, false, true>(sad, hs, old, 0, nullptr, 0, nullptr);
+      } else {
+        slideColumnRegisters<kBlocks, false, false>(sad, hs, old, 0, nullptr, 0, nullptr);
+      }
+#else
+      if (update) {
+        if (full) {
           slideColumn<true, true>(hs, old, sad, l_new[x], r_new + x, l_old[x], r_old + x, count);
         } else {
           slideColumn<true, false>(hs, old, sad, l_new[x], r_new + x, l_old[x], r_old + x, count);
         }
-        texture_columns[x] +=
-            packedTexture(l_new[x], c_new[x], cap) - packedTexture(l_old[x], c_old[x], cap);
-      } else if (old) {
+      } else if (full) {
         slideColumn<false, true>(hs, old, sad, 0, nullptr, 0, nullptr, count);
       } else {
         slideColumn<false, false>(hs, old, sad, 0, nullptr, 0, nullptr, count);
       }
-      texture_sum += texture_columns[x];
-      if (x >= window) texture_sum -= texture_columns[x - window];
-      if (x < window - 1) continue;
-
+#endif
+      if (x < s.sad_begin + window - 1) continue;
       const int xc = x - half;
-      const int clipped_count = static_cast<int>(texture_sum >> 16);
-      const float energy = clipped_count > config.max_clipped_count
-                               ? 0.0f
-                               : static_cast<float>(texture_sum & 0xffff);
-      confidence_row[xc] = energy;
-      if (config.left_right_check) {
+      if (check_right) {
+#ifdef HDR_STEREO_USE_SSE2
+        updateRightBestRegisters<kBlocks>(sad, right_min.data() + xc + offset,
+                                          right_k.data() + xc + offset);
+#else
         updateRightBest(sad, right_min.data() + xc + offset, right_k.data() + xc + offset, count);
+#endif
       }
-      if (xc < full_begin || xc >= full_end || !(energy > 0.0f) ||
-          energy < config.texture_threshold) {
+      if (xc < s.full_begin || xc >= s.full_end || energy[xc] < s.texture_threshold) continue;
+      int min_cost = 0;
+#ifdef HDR_STEREO_USE_SSE2
+      const int best_k = bestIndexRegisters<kBlocks>(sad, &min_cost);
+      for (int b = 0; b < kBlocks; ++b) {
+        _mm_store_si128(reinterpret_cast<__m128i*>(sad_memory + 8 * b), sad[b]);
+      }
+      if (s.uniqueness_q16 > 0 && !isUniqueRegisters<kBlocks>(sad, sad_memory, count, best_k,
+                                                              uniquenessThreshold(s, min_cost))) {
         continue;
       }
-      int min_cost = 0;
+#else
       const int best_k = bestIndex(sad, count, &min_cost);
-      if (config.uniqueness_ratio > 0.0) {
-        const int threshold = std::min<int>(
-            min_cost + static_cast<int>(min_cost * config.uniqueness_ratio / 100.0), kMaxCost - 1);
-        if (!isUnique(sad, count, best_k, threshold)) continue;
+      if (s.uniqueness_q16 > 0 && !isUnique(sad, count, best_k, uniquenessThreshold(s, min_cost))) {
+        continue;
       }
-      const int disparity = config.min_disparity + count - 1 - best_k;
-      int value = 16 * disparity;
-      if (config.subpixel && best_k > 0 && best_k < count - 1) {
-        // Equiangular fit: SAD is V-shaped around its minimum, not parabolic.
-        const int towards_larger = sad[best_k - 1];   // cost at disparity + 1
-        const int towards_smaller = sad[best_k + 1];  // cost at disparity - 1
-        const int denominator = 2 * (std::max(towards_larger, towards_smaller) - min_cost);
-        if (denominator > 0) {
-          value += static_cast<int>(
-              std::lround(16.0 * (towards_smaller - towards_larger) / denominator));
-        }
-      }
-      disparity_row[xc] = static_cast<int16_t>(value);
+#endif
+      disparity_row[xc] = decide(s, config.subpixel, sad_memory, best_k, min_cost);
       best_ks[xc] = static_cast<int16_t>(best_k);
     }
 
-    if (config.left_right_check) {
-      for (int xc = full_begin; xc < full_end; ++xc) {
-        if (disparity_row[xc] == invalid) continue;
+    if (check_right) {
+      for (int xc = s.full_begin; xc < s.full_end; ++xc) {
+        if (disparity_row[xc] == s.invalid) continue;
         const int k = best_ks[xc];
         if (std::abs(right_k[xc + offset + k] - k) > config.left_right_max_diff) {
-          disparity_row[xc] = invalid;
+          disparity_row[xc] = s.invalid;
         }
       }
     }
+  }
+}
+
+}  // namespace
+
+void matchRowBand(const SadKernelConfig& config, const cv::Mat& left, const cv::Mat& right_padded,
+                  int pad_left, const cv::Mat& clipped, int row_begin, int row_end,
+                  cv::Mat& disparity16, cv::Mat& confidence) {
+  BandSetup s;
+  s.width = left.cols;
+  s.count = config.num_disparities;
+  s.half = config.window_size / 2;
+  s.window = config.window_size;
+  CV_Assert(s.count % 16 == 0 && s.count <= kMaxDisparities);
+  CV_Assert(row_begin >= s.half && row_end <= left.rows - s.half);
+  if (row_begin >= row_end) return;
+  // Padded right column of left column x at k = 0.
+  s.offset = pad_left - config.min_disparity - s.count + 1;
+  CV_Assert(s.offset >= 0 && s.width - 1 + s.offset + s.count <= right_padded.cols);
+  // Columns whose whole disparity range lies inside the right image.
+  s.full_begin = std::max(s.half, config.min_disparity + s.count - 1 + s.half);
+  s.full_end = std::min(s.width - s.half, s.width - s.half + config.min_disparity);
+  // Without the left-right check, costs left of the first full window serve nothing.
+  s.sad_begin = config.left_right_check ? 0 : std::max(0, std::min(s.full_begin, s.width) - s.half);
+  s.invalid = static_cast<int16_t>(16 * (config.min_disparity - 1));
+  s.cap = config.cap;
+  s.min_disparity = config.min_disparity;
+  // energy is an integer: energy >= threshold  <=>  energy >= ceil(threshold); and > 0 always.
+  s.texture_threshold = std::max(1, static_cast<int>(std::ceil(config.texture_threshold)));
+  s.uniqueness_q16 = static_cast<int>(std::lround(config.uniqueness_ratio / 100.0 * 65536.0));
+
+  switch (s.count / 8) {
+#define HDR_STEREO_BLOCKS(n)                                                                     \
+  case n:                                                                                        \
+    matchRowBandImpl<n>(config, s, left, right_padded, clipped, row_begin, row_end, disparity16, \
+                        confidence);                                                             \
+    break;
+    HDR_STEREO_BLOCKS(2)
+    HDR_STEREO_BLOCKS(4)
+    HDR_STEREO_BLOCKS(6)
+    HDR_STEREO_BLOCKS(8)
+    HDR_STEREO_BLOCKS(10)
+    HDR_STEREO_BLOCKS(12)
+    HDR_STEREO_BLOCKS(14)
+    HDR_STEREO_BLOCKS(16)
+    HDR_STEREO_BLOCKS(18)
+    HDR_STEREO_BLOCKS(20)
+    HDR_STEREO_BLOCKS(22)
+    HDR_STEREO_BLOCKS(24)
+    HDR_STEREO_BLOCKS(26)
+    HDR_STEREO_BLOCKS(28)
+    HDR_STEREO_BLOCKS(30)
+    HDR_STEREO_BLOCKS(32)
+#undef HDR_STEREO_BLOCKS
+    default:
+      CV_Error(cv::Error::StsBadArg, "num_disparities must be a multiple of 16 up to 256");
   }
 }
 

@@ -28,6 +28,29 @@ class DisparityMerger {
   int sources_ = 0;
 };
 
+// Groups a stream of frames into exposure cycles and merges each one as it
+// completes. A frame tagged with its place in the cycle (cycle_index of
+// n_exposures, from ExposureInfo) completes the cycle at index n_exposures - 1;
+// an index that does not increase starts a new cycle (frames were lost).
+// Untagged frames (n_exposures = 0) are merged in groups of frames_per_merge.
+class CycleMerger {
+ public:
+  explicit CycleMerger(int frames_per_merge = 5);
+  // True when this frame completed a cycle; merged() then holds its merge.
+  bool add(const DisparityImage& frame, int cycle_index, int n_exposures);
+  const DisparityImage& merged() const { return merged_; }
+  int mergedFrames() const { return merged_frames_; }
+
+ private:
+  DisparityMerger current_;
+  DisparityImage merged_;
+  int merged_frames_ = 0;
+  int last_index_ = -1;
+  int frames_per_merge_;
+
+  void complete();
+};
+
 // One-shot merge of a set; throws std::invalid_argument on an empty set or mismatched sizes.
 DisparityImage mergeByConfidence(const std::vector<DisparityImage>& sources);
 

@@ -1,0 +1,122 @@
+// Matcher speed: hdr_stereo's block matcher (with confidence) against OpenCV's
+// StereoBM on the same 640x480 pairs (the six Middlebury scenes, resized), same
+// window (11) and disparities (64), other settings as stereo_image_proc's
+// defaults. Names differ only in hdr_stereo / opencv_stereobm.
+//   build/devel/lib/hdr_stereo/bench_stereo --benchmark_repetitions=10
+//     --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "hdr_stereo/stereo/block_matcher.h"
+
+#ifndef HDR_STEREO_DATA_DIR
+#define HDR_STEREO_DATA_DIR "../shared/data"
+#endif
+
+namespace {
+
+using Pair = std::pair<cv::Mat, cv::Mat>;
+
+const std::vector<Pair>& pairs() {
+  static const std::vector<Pair> loaded = [] {
+    std::vector<Pair> result;
+    for (const char* scene : {"Aloe", "Art", "Books", "Cloth1", "Dolls", "Moebius"}) {
+      const std::string dir = std::string(HDR_STEREO_DATA_DIR) + "/middlebury/" + scene + "/";
+      cv::Mat left = cv::imread(dir + "view1.png", cv::IMREAD_GRAYSCALE);
+      cv::Mat right = cv::imread(dir + "view5.png", cv::IMREAD_GRAYSCALE);
+      if (left.empty() || right.empty()) continue;
+      cv::resize(left, left, cv::Size(640, 480), 0, 0, cv::INTER_LINEAR);
+      cv::resize(right, right, cv::Size(640, 480), 0, 0, cv::INTER_LINEAR);
+      result.emplace_back(left, right);
+    }
+    return result;
+  }();
+  return loaded;
+}
+
+constexpr int kWindow = 11;
+constexpr int kDisparities = 64;
+
+void hdrStereo(benchmark::State& state, int threads) {
+  cv::setNumThreads(threads);
+  hdr_stereo::stereo::MatcherParams params;
+  params.window_size = kWindow;
+  params.num_disparities = kDisparities;
+  params.speckle_size = 100;
+  params.speckle_range = 4.0 / 16.0;  // stereo_image_proc's 4, in StereoBM's 1/16 pixels
+  params.threads = threads;
+  hdr_stereo::stereo::BlockMatcher matcher(params);
+  hdr_stereo::stereo::DisparityImage result;
+  const auto& input = pairs();
+  if (input.empty()) {
+    state.SkipWithError("Middlebury pairs not found under " HDR_STEREO_DATA_DIR);
+    return;
+  }
+  size_t i = 0;
+  for (auto _ : state) {
+    const Pair& pair = input[i++ % input.size()];
+    matcher.compute(pair.first, pair.second, result);
+    benchmark::DoNotOptimize(result.disparity.data);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void openCvStereoBm(benchmark::State& state, int threads) {
+  cv::setNumThreads(threads);
+  cv::Ptr<cv::StereoBM> bm = cv::StereoBM::create(kDisparities, kWindow);
+  bm->setPreFilterType(cv::StereoBM::PREFILTER_XSOBEL);
+  bm->setPreFilterSize(9);
+  bm->setPreFilterCap(31);
+  bm->setMinDisparity(0);
+  bm->setTextureThreshold(10);
+  bm->setUniquenessRatio(15);
+  bm->setSpeckleWindowSize(100);
+  bm->setSpeckleRange(4);
+  cv::Mat disparity16;
+  const auto& input = pairs();
+  if (input.empty()) {
+    state.SkipWithError("Middlebury pairs not found under " HDR_STEREO_DATA_DIR);
+    return;
+  }
+  size_t i = 0;
+  for (auto _ : state) {
+    const Pair& pair = input[i++ % input.size()];
+    bm->compute(pair.first, pair.second, disparity16);
+    benchmark::DoNotOptimize(disparity16.data);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+// On a shared machine the fastest repetition is the least disturbed one.
+double minimum(const std::vector<double>& values) {
+  return *std::min_element(values.begin(), values.end());
+}
+
+const int registered = [] {
+  for (int threads : {1, 2}) {
+    const std::string suffix = "/640x480/window11/disparities64/threads:" + std::to_string(threads);
+    benchmark::RegisterBenchmark(("BM_match/hdr_stereo" + suffix).c_str(), hdrStereo, threads)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->ComputeStatistics("min", minimum);
+    benchmark::RegisterBenchmark(("BM_match/opencv_stereobm" + suffix).c_str(), openCvStereoBm,
+                                 threads)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->ComputeStatistics("min", minimum);
+  }
+  return 0;
+}();
+
+}  // namespace
+
+BENCHMARK_MAIN();

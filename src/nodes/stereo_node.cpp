@@ -1,0 +1,263 @@
+// stereo_node: SAD block matching with texture confidence on a stereo pair; a
+// drop-in for stereo_image_proc's disparity + point_cloud2 nodelets.
+//
+// Subscribes  left/image_rect, right/image_rect (left/image_raw, right/image_raw
+//             with ~rectify), left/camera_info, right/camera_info, exposure_info
+// Publishes   disparity (stereo_msgs/DisparityImage), confidence (sensor_msgs/Image,
+//             ~confidence_encoding), points2 (PointCloud2: x y z intensity confidence),
+//             disparity_stats (hdr_stereo/DisparityStats, every frame),
+//             merged_disparity, merged_confidence, merged_disparity_stats (latched;
+//             the static merge of the last completed exposure cycle).
+// Parameters  cfg/Stereo.cfg (dynamic_reconfigure) and, at start only: queue_size,
+//             approximate_sync, rectify, confidence_encoding, merge_frames, threads.
+#include <dynamic_reconfigure/server.h>
+#include <image_transport/image_transport.h>
+#include <image_transport/subscriber_filter.h>
+#include <message_filters/subscriber.h>
+#include <message_filters/sync_policies/approximate_time.h>
+#include <message_filters/sync_policies/exact_time.h>
+#include <message_filters/synchronizer.h>
+#include <ros/ros.h>
+
+#include <boost/bind/bind.hpp>
+
+#include <chrono>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+
+#include "hdr_stereo/ros/camera_info_conversion.h"
+#include "hdr_stereo/ros/parameters.h"
+#include "hdr_stereo/ros/stereo_config.h"
+#include "hdr_stereo/ros/stereo_conversion.h"
+#include "hdr_stereo/stereo/block_matcher.h"
+#include "hdr_stereo/stereo/disparity_merge.h"
+#include "hdr_stereo/stereo/disparity_statistics.h"
+#include "hdr_stereo/stereo/reprojection.h"
+
+namespace {
+
+using namespace boost::placeholders;
+using sensor_msgs::CameraInfo;
+using sensor_msgs::CameraInfoConstPtr;
+using sensor_msgs::Image;
+using sensor_msgs::ImageConstPtr;
+
+constexpr double kThrottleS = 5.0;
+constexpr size_t kExposureMemory = 100;  // ExposureInfos kept for matching stamps
+
+class StereoNode {
+ public:
+  StereoNode(ros::NodeHandle nh, ros::NodeHandle pnh)
+      : nh_(nh), pnh_(pnh), it_(nh), reconfigure_(reconfigure_mutex_, pnh) {
+    const int queue_size = hdr_stereo_ros::boundedParam(pnh, "queue_size", 5, 1, 1000, "messages");
+    const bool approximate = pnh.param("approximate_sync", false);
+    rectify_ = pnh.param("rectify", false);
+    confidence_encoding_ =
+        hdr_stereo_ros::choiceParam(pnh, "confidence_encoding", "32FC1", {"32FC1", "16UC1"});
+    const int merge_frames =
+        hdr_stereo_ros::boundedParam(pnh, "merge_frames", 5, 1, 1000, "frames");
+    threads_ = hdr_stereo_ros::boundedParam(pnh, "threads", 0, 0, 64, "(0: OpenCV's count)");
+    merger_ = hdr_stereo::stereo::CycleMerger(merge_frames);
+    hdr_stereo::StereoConfig config = hdr_stereo_ros::startStereoConfig(pnh);
+    matcher_.setParams(hdr_stereo_ros::toMatcherParams(config, threads_));
+
+    disparity_pub_ = nh.advertise<stereo_msgs::DisparityImage>("disparity", 1);
+    confidence_pub_ = nh.advertise<Image>("confidence", 1);
+    points_pub_ = nh.advertise<sensor_msgs::PointCloud2>("points2", 1);
+    stats_pub_ = nh.advertise<hdr_stereo::DisparityStats>("disparity_stats", 10);
+    merged_pub_ = nh.advertise<stereo_msgs::DisparityImage>("merged_disparity", 1, true);
+    merged_confidence_pub_ = nh.advertise<Image>("merged_confidence", 1, true);
+    merged_stats_pub_ = nh.advertise<hdr_stereo::DisparityStats>("merged_disparity_stats", 1, true);
+
+    {
+      std::lock_guard<boost::recursive_mutex> lock(reconfigure_mutex_);
+      reconfigure_.updateConfig(config);
+    }
+    reconfigure_.setCallback([this](hdr_stereo::StereoConfig& c, uint32_t) { reconfigure(c); });
+
+    exposure_sub_ = nh.subscribe("exposure_info", 50, &StereoNode::exposureCallback, this);
+    const std::string image = rectify_ ? "image_raw" : "image_rect";
+    image_transport::TransportHints hints("raw", ros::TransportHints(), pnh);
+    left_image_.subscribe(it_, "left/" + image, 1, hints);
+    right_image_.subscribe(it_, "right/" + image, 1, hints);
+    left_info_.subscribe(nh, "left/camera_info", 1);
+    right_info_.subscribe(nh, "right/camera_info", 1);
+    if (approximate) {
+      approximate_.reset(new ApproximateSync(ApproximatePolicy(queue_size), left_image_, left_info_,
+                                             right_image_, right_info_));
+      approximate_->registerCallback(boost::bind(&StereoNode::pairCallback, this, _1, _2, _3, _4));
+    } else {
+      exact_.reset(new ExactSync(ExactPolicy(queue_size), left_image_, left_info_, right_image_,
+                                 right_info_));
+      exact_->registerCallback(boost::bind(&StereoNode::pairCallback, this, _1, _2, _3, _4));
+    }
+    ROS_INFO("stereo_node: matching %s pairs (%s sync), window %d, disparities %d..%d",
+             image.c_str(), approximate ? "approximate" : "exact", config.correlation_window_size,
+             config.min_disparity, config.min_disparity + config.disparity_range - 1);
+  }
+
+ private:
+  using ExactPolicy =
+      message_filters::sync_policies::ExactTime<Image, CameraInfo, Image, CameraInfo>;
+  using ApproximatePolicy =
+      message_filters::sync_policies::ApproximateTime<Image, CameraInfo, Image, CameraInfo>;
+  using ExactSync = message_filters::Synchronizer<ExactPolicy>;
+  using ApproximateSync = message_filters::Synchronizer<ApproximatePolicy>;
+
+  void reconfigure(hdr_stereo::StereoConfig& config) {
+    const std::string changes = hdr_stereo_ros::sanitizeStereoConfig(config);
+    if (!changes.empty()) ROS_WARN("stereo_node: reconfigure: %s", changes.c_str());
+    try {
+      std::lock_guard<std::mutex> lock(matcher_mutex_);
+      matcher_.setParams(hdr_stereo_ros::toMatcherParams(config, threads_));
+    } catch (const std::invalid_argument& error) {
+      ROS_ERROR("stereo_node: reconfigure rejected, previous parameters kept: %s", error.what());
+    }
+  }
+
+  void exposureCallback(const hdr_stereo::ExposureInfoConstPtr& info) {
+    std::lock_guard<std::mutex> lock(exposure_mutex_);
+    exposures_.push_back(info);
+    if (exposures_.size() > kExposureMemory) exposures_.pop_front();
+  }
+
+  hdr_stereo::ExposureInfoConstPtr exposureAt(const ros::Time& stamp) {
+    std::lock_guard<std::mutex> lock(exposure_mutex_);
+    for (auto it = exposures_.rbegin(); it != exposures_.rend(); ++it) {
+      if ((*it)->header.stamp == stamp) return *it;
+    }
+    return nullptr;
+  }
+
+  // The rectified grey image of one eye, or throws with what is wrong.
+  cv::Mat prepare(const Image& image, const CameraInfo& info,
+                  hdr_stereo::stereo::Rectifier& rectifier) {
+    if (image.width != info.width || image.height != info.height) {
+      throw hdr_stereo_ros::ImageError(
+          "image " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+          " differs from its camera_info " + std::to_string(info.width) + "x" +
+          std::to_string(info.height));
+    }
+    cv::Mat grey = hdr_stereo_ros::toMono8(image);
+    if (!rectify_) return grey;
+    rectifier.setCalibration(hdr_stereo_ros::toEyeCalibration(info));
+    cv::Mat rectified;
+    rectifier.rectify(grey, rectified);
+    return rectified;
+  }
+
+  // Each distinct reason once per kThrottleS, so that one bad input does not
+  // hide another.
+  void reportDrop(const std::string& reason) {
+    const ros::WallTime now = ros::WallTime::now();
+    auto it = last_reported_.find(reason);
+    if (it != last_reported_.end() && (now - it->second).toSec() < kThrottleS) return;
+    last_reported_[reason] = now;
+    ROS_ERROR("stereo_node: frame dropped: %s", reason.c_str());
+  }
+
+  void pairCallback(const ImageConstPtr& left_msg, const CameraInfoConstPtr& left_info,
+                    const ImageConstPtr& right_msg, const CameraInfoConstPtr& right_info) {
+    hdr_stereo::StereoCameraModel model;
+    cv::Mat left, right;
+    try {
+      model = hdr_stereo_ros::fromCameraInfo(*left_info, *right_info);
+      left = prepare(*left_msg, *left_info, left_rectifier_);
+      right = prepare(*right_msg, *right_info, right_rectifier_);
+    } catch (const std::invalid_argument& error) {
+      reportDrop(error.what());
+      return;
+    }
+    const std_msgs::Header& header = left_info->header;
+    hdr_stereo::stereo::MatcherParams params;
+    const auto start = std::chrono::steady_clock::now();
+    try {
+      std::lock_guard<std::mutex> lock(matcher_mutex_);
+      matcher_.compute(left, right, result_);
+      params = matcher_.params();
+    } catch (const std::invalid_argument& error) {
+      reportDrop(error.what());
+      return;
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    const auto exposure = exposureAt(header.stamp);
+    stats_pub_.publish(hdr_stereo_ros::toDisparityStatsMsg(
+        hdr_stereo::stereo::computeStatistics(result_, seconds), header, exposure.get()));
+
+    // stereo_image_proc's d = u_l - u_r - (cx_l - cx_r), for verged principal points.
+    const double offset = left_info->P[2] - right_info->P[2];
+    const cv::Mat disparity = hdr_stereo_ros::correctedDisparity(result_.disparity, offset);
+    if (disparity_pub_.getNumSubscribers() > 0) {
+      disparity_pub_.publish(hdr_stereo_ros::toDisparityImageMsg(disparity, model, params, header));
+    }
+    if (confidence_pub_.getNumSubscribers() > 0) {
+      confidence_pub_.publish(
+          hdr_stereo_ros::toConfidenceImage(result_.confidence, confidence_encoding_, header));
+    }
+    if (points_pub_.getNumSubscribers() > 0) {
+      const cv::Mat points = hdr_stereo::stereo::reprojectTo3d(disparity, model);
+      points_pub_.publish(hdr_stereo_ros::toPointCloud2(points, left, result_.confidence, header));
+    }
+
+    const bool bracketing = exposure && exposure->mode == hdr_stereo::ExposureInfo::MODE_BRACKET;
+    if (exposure && !bracketing) return;  // probe, auto, fixed frames are not part of a cycle
+    const int n = bracketing ? static_cast<int>(exposure->n_exposures) : 0;
+    const int index = bracketing ? static_cast<int>(exposure->cycle_index) : 0;
+    if (merger_.add(result_, index, n)) publishMerged(model, params, header, offset);
+  }
+
+  void publishMerged(const hdr_stereo::StereoCameraModel& model,
+                     const hdr_stereo::stereo::MatcherParams& params,
+                     const std_msgs::Header& header, double offset) {
+    const auto& merged = merger_.merged();
+    const cv::Mat disparity = hdr_stereo_ros::correctedDisparity(merged.disparity, offset);
+    merged_pub_.publish(hdr_stereo_ros::toDisparityImageMsg(disparity, model, params, header));
+    merged_confidence_pub_.publish(
+        hdr_stereo_ros::toConfidenceImage(merged.confidence, confidence_encoding_, header));
+    merged_stats_pub_.publish(hdr_stereo_ros::toDisparityStatsMsg(
+        hdr_stereo::stereo::computeStatistics(merged), header, nullptr));
+    ROS_DEBUG("stereo_node: merged %d frames", merger_.mergedFrames());
+  }
+
+  ros::NodeHandle nh_, pnh_;
+  image_transport::ImageTransport it_;
+  boost::recursive_mutex reconfigure_mutex_;
+  dynamic_reconfigure::Server<hdr_stereo::StereoConfig> reconfigure_;
+  image_transport::SubscriberFilter left_image_, right_image_;
+  message_filters::Subscriber<CameraInfo> left_info_, right_info_;
+  std::unique_ptr<ExactSync> exact_;
+  std::unique_ptr<ApproximateSync> approximate_;
+  ros::Subscriber exposure_sub_;
+  ros::Publisher disparity_pub_, confidence_pub_, points_pub_, stats_pub_;
+  ros::Publisher merged_pub_, merged_confidence_pub_, merged_stats_pub_;
+
+  bool rectify_ = false;
+  std::string confidence_encoding_;
+  int threads_ = 0;
+  std::mutex matcher_mutex_;  // reconfigure vs. matching, should spinners be added
+  hdr_stereo::stereo::BlockMatcher matcher_;
+  hdr_stereo::stereo::DisparityImage result_;
+  hdr_stereo::stereo::Rectifier left_rectifier_, right_rectifier_;
+  hdr_stereo::stereo::CycleMerger merger_;
+  std::mutex exposure_mutex_;
+  std::deque<hdr_stereo::ExposureInfoConstPtr> exposures_;
+  std::map<std::string, ros::WallTime> last_reported_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "stereo_node");
+  try {
+    StereoNode node{ros::NodeHandle(), ros::NodeHandle("~")};
+    ros::spin();
+  } catch (const hdr_stereo_ros::ParameterError& error) {
+    ROS_FATAL("stereo_node: %s", error.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,99 @@
+#include "hdr_stereo/ros/stereo_config.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include "hdr_stereo/ros/parameters.h"
+
+namespace hdr_stereo_ros {
+
+namespace {
+constexpr int kMaxWindowSad = 32767;  // the matcher's int16 costs
+}
+
+std::string sanitizeStereoConfig(hdr_stereo::StereoConfig& config) {
+  std::ostringstream changes;
+  if (config.correlation_window_size % 2 == 0) {
+    config.correlation_window_size |= 1;
+    changes << "correlation_window_size made odd (" << config.correlation_window_size << "); ";
+  }
+  if (config.prefilter_size % 2 == 0) {
+    config.prefilter_size |= 1;
+    changes << "prefilter_size made odd (" << config.prefilter_size << "); ";
+  }
+  if (config.disparity_range % 16 != 0) {
+    config.disparity_range = std::max(16, config.disparity_range / 16 * 16);
+    changes << "disparity_range rounded to a multiple of 16 (" << config.disparity_range << "); ";
+  }
+  const int window = config.correlation_window_size;
+  const int max_cap = kMaxWindowSad / (2 * window * window);
+  if (config.prefilter_cap > max_cap) {
+    config.prefilter_cap = max_cap;
+    changes << "prefilter_cap limited to " << max_cap << " for window " << window << "; ";
+  }
+  if (config.saturation_level <= config.black_level) {
+    config.saturation_level = config.black_level + 1;
+    changes << "saturation_level raised above black_level (" << config.saturation_level << "); ";
+  }
+  return changes.str();
+}
+
+hdr_stereo::stereo::MatcherParams toMatcherParams(const hdr_stereo::StereoConfig& config,
+                                                  int threads) {
+  hdr_stereo::stereo::MatcherParams params;
+  params.prefilter = config.prefilter_type == 1 ? hdr_stereo::stereo::Prefilter::kNormalizedResponse
+                                                : hdr_stereo::stereo::Prefilter::kXSobel;
+  params.prefilter_size = config.prefilter_size;
+  params.prefilter_cap = config.prefilter_cap;
+  params.window_size = config.correlation_window_size;
+  params.min_disparity = config.min_disparity;
+  params.num_disparities = config.disparity_range;
+  params.texture_threshold = config.texture_threshold;
+  params.uniqueness_ratio = config.uniqueness_ratio;
+  params.speckle_size = config.speckle_size;
+  params.speckle_range = config.speckle_range;
+  params.left_right_check = config.left_right_check;
+  params.left_right_max_diff = config.left_right_max_diff;
+  params.subpixel = config.subpixel;
+  params.black_level = config.black_level;
+  params.saturation_level = config.saturation_level;
+  params.max_clipped_fraction = config.max_clipped_fraction;
+  params.threads = threads;
+  return params;
+}
+
+hdr_stereo::StereoConfig startStereoConfig(const ros::NodeHandle& nh) {
+  const auto def = hdr_stereo::StereoConfig::__getDefault__();
+  const auto lo = hdr_stereo::StereoConfig::__getMin__();
+  const auto hi = hdr_stereo::StereoConfig::__getMax__();
+  hdr_stereo::StereoConfig c = def;
+#define HDR_STEREO_BOUNDED(name, unit) \
+  c.name = boundedParam(nh, #name, def.name, lo.name, hi.name, unit)
+  HDR_STEREO_BOUNDED(prefilter_type, "(0 xsobel, 1 normalized_response)");
+  HDR_STEREO_BOUNDED(prefilter_size, "pixels");
+  HDR_STEREO_BOUNDED(prefilter_cap, "grey levels");
+  HDR_STEREO_BOUNDED(correlation_window_size, "pixels");
+  HDR_STEREO_BOUNDED(min_disparity, "pixels");
+  HDR_STEREO_BOUNDED(disparity_range, "pixels");
+  HDR_STEREO_BOUNDED(texture_threshold, "confidence units");
+  HDR_STEREO_BOUNDED(uniqueness_ratio, "%");
+  HDR_STEREO_BOUNDED(speckle_size, "pixels");
+  HDR_STEREO_BOUNDED(speckle_range, "pixels");
+  HDR_STEREO_BOUNDED(left_right_max_diff, "pixels");
+  HDR_STEREO_BOUNDED(black_level, "grey levels");
+  HDR_STEREO_BOUNDED(saturation_level, "grey levels");
+  HDR_STEREO_BOUNDED(max_clipped_fraction, "");
+#undef HDR_STEREO_BOUNDED
+  nh.param("left_right_check", c.left_right_check, def.left_right_check);
+  nh.param("subpixel", c.subpixel, def.subpixel);
+  // Constraints beyond a range: the matcher's own check names the parameter.
+  const std::string error = toMatcherParams(c, 0).validate();
+  if (!error.empty()) {
+    throw ParameterError("stereo parameters: " + error +
+                         " (window_size is ~correlation_window_size, num_disparities is"
+                         " ~disparity_range)");
+  }
+  return c;
+}
+
+}  // namespace hdr_stereo_ros
