@@ -7,7 +7,8 @@ target_sources(hdr_stereo_core PRIVATE
   src/stereo/disparity_merge.cpp
   src/stereo/disparity_statistics.cpp
   src/stereo/reprojection.cpp
-  src/stereo/rectification.cpp)
+  src/stereo/rectification.cpp
+  src/stereo/disparity_quality.cpp)
 # The matcher's inner loops: -O3 lets the compiler unroll and vectorise them
 # (still baseline SSE2 on x86-64, no -march).
 set_source_files_properties(src/stereo/sad_kernel.cpp src/stereo/prefilter.cpp
@@ -21,6 +22,7 @@ hdr_stereo_add_node(stereo_node src/nodes/stereo_node.cpp)
 
 hdr_stereo_add_gtest(test_stereo_matcher test/test_stereo_matcher.cpp)
 hdr_stereo_add_gtest(test_stereo_merge test/test_stereo_merge.cpp)
+hdr_stereo_add_gtest(test_stereo_quality test/test_stereo_quality.cpp)
 
 hdr_stereo_add_benchmark(bench_stereo bench/bench_stereo.cpp)
 if(TARGET bench_stereo)
@@ -30,3 +32,12 @@ endif()
 
 hdr_stereo_add_rostest_gtest(test_stereo_node_pipeline test/stereo_node_pipeline.test
   test/test_stereo_node_pipeline.cpp)
+
+# The quality table against StereoBM on the Middlebury scenes (built by `all`).
+add_executable(stereo_quality tools/stereo_quality.cpp)
+hdr_stereo_configure(stereo_quality)
+target_link_libraries(stereo_quality hdr_stereo_core)
+target_compile_definitions(stereo_quality PRIVATE
+  HDR_STEREO_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+set_target_properties(stereo_quality PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})

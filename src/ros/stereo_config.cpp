@@ -55,6 +55,8 @@ hdr_stereo::stereo::MatcherParams toMatcherParams(const hdr_stereo::StereoConfig
   params.left_right_check = config.left_right_check;
   params.left_right_max_diff = config.left_right_max_diff;
   params.subpixel = config.subpixel;
+  params.border_search = config.border_search;
+  params.min_border_disparities = std::min(config.min_border_disparities, config.disparity_range);
   params.black_level = config.black_level;
   params.saturation_level = config.saturation_level;
   params.max_clipped_fraction = config.max_clipped_fraction;
@@ -80,12 +82,14 @@ hdr_stereo::StereoConfig startStereoConfig(const ros::NodeHandle& nh) {
   HDR_STEREO_BOUNDED(speckle_size, "pixels");
   HDR_STEREO_BOUNDED(speckle_range, "pixels");
   HDR_STEREO_BOUNDED(left_right_max_diff, "pixels");
+  HDR_STEREO_BOUNDED(min_border_disparities, "pixels");
   HDR_STEREO_BOUNDED(black_level, "grey levels");
   HDR_STEREO_BOUNDED(saturation_level, "grey levels");
   HDR_STEREO_BOUNDED(max_clipped_fraction, "");
 #undef HDR_STEREO_BOUNDED
   nh.param("left_right_check", c.left_right_check, def.left_right_check);
   nh.param("subpixel", c.subpixel, def.subpixel);
+  nh.param("border_search", c.border_search, def.border_search);
   // Constraints beyond a range: the matcher's own check names the parameter.
   const std::string error = toMatcherParams(c, 0).validate();
   if (!error.empty()) {

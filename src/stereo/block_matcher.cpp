@@ -63,6 +63,9 @@ std::string MatcherParams::validate() const {
           << " grey levels (256: none)";
   } else if (outside(max_clipped_fraction, 0.0, 1.0)) {
     error << "max_clipped_fraction = " << max_clipped_fraction << " must lie in [0, 1]";
+  } else if (outside(min_border_disparities, 2, num_disparities)) {
+    error << "min_border_disparities = " << min_border_disparities
+          << " must lie in [2, num_disparities] pixels";
   } else if (outside(threads, 0, 64)) {
     error << "threads = " << threads << " must lie in [0, 64] (0: OpenCV's thread count)";
   }
@@ -131,6 +134,8 @@ void BlockMatcher::compute(const cv::Mat& left, const cv::Mat& right, DisparityI
   config.left_right_check = p.left_right_check;
   config.left_right_max_diff = p.left_right_max_diff;
   config.subpixel = p.subpixel;
+  config.border_search = p.border_search;
+  config.min_border_disparities = p.min_border_disparities;
   config.max_clipped_count =
       static_cast<int>(std::floor(p.max_clipped_fraction * p.window_size * p.window_size));
 

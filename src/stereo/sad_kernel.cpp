@@ -285,6 +285,7 @@ HDR_STEREO_INLINE void updateRightBestRegisters(const __m128i (&sad)[kBlocks], i
 // Everything one band needs, decided once per call.
 struct BandSetup {
   int width, count, half, window, offset, full_begin, full_end, sad_begin, cap, min_disparity;
+  int match_begin;  // first column matched: full_begin, or earlier with border_search
   int16_t invalid;
   int texture_threshold;  // smallest integer energy that passes
   int uniqueness_q16;     // uniqueness_ratio / 100 in 1/65536
@@ -436,29 +437,52 @@ void matchRowBandImpl(const SadKernelConfig& config, const BandSetup& s, const c
         updateRightBest(sad, right_min.data() + xc + offset, right_k.data() + xc + offset, count);
 #endif
       }
-      if (xc < s.full_begin || xc >= s.full_end || energy[xc] < s.texture_threshold) continue;
+      if (xc < s.match_begin || xc >= s.full_end || energy[xc] < s.texture_threshold) continue;
       int min_cost = 0;
+      int best_k = 0;
+      if (xc < s.full_begin) {
+        // Left border: only the disparities whose window fits in the right image.
 #ifdef HDR_STEREO_USE_SSE2
-      const int best_k = bestIndexRegisters<kBlocks>(sad, &min_cost);
-      for (int b = 0; b < kBlocks; ++b) {
-        _mm_store_si128(reinterpret_cast<__m128i*>(sad_memory + 8 * b), sad[b]);
-      }
-      if (s.uniqueness_q16 > 0 && !isUniqueRegisters<kBlocks>(sad, sad_memory, count, best_k,
-                                                              uniquenessThreshold(s, min_cost))) {
-        continue;
-      }
-#else
-      const int best_k = bestIndex(sad, count, &min_cost);
-      if (s.uniqueness_q16 > 0 && !isUnique(sad, count, best_k, uniquenessThreshold(s, min_cost))) {
-        continue;
-      }
+        for (int b = 0; b < kBlocks; ++b) {
+          _mm_store_si128(reinterpret_cast<__m128i*>(sad_memory + 8 * b), sad[b]);
+        }
 #endif
+        const int first_k = s.min_disparity + count - 1 - xc + half;
+        alignas(16) int16_t masked[kMaxDisparities];
+        std::copy(sad_memory, sad_memory + count, masked);
+        std::fill(masked, masked + first_k, kMaxCost);
+        best_k = bestIndex(masked, count, &min_cost);
+        // A minimum on the cut-off is no minimum: the match may lie beyond it.
+        if (best_k == first_k) continue;
+        if (s.uniqueness_q16 > 0 &&
+            !isUnique(masked, count, best_k, uniquenessThreshold(s, min_cost))) {
+          continue;
+        }
+        std::copy(masked, masked + count, sad_memory);
+      } else {
+#ifdef HDR_STEREO_USE_SSE2
+        best_k = bestIndexRegisters<kBlocks>(sad, &min_cost);
+        for (int b = 0; b < kBlocks; ++b) {
+          _mm_store_si128(reinterpret_cast<__m128i*>(sad_memory + 8 * b), sad[b]);
+        }
+        if (s.uniqueness_q16 > 0 && !isUniqueRegisters<kBlocks>(sad, sad_memory, count, best_k,
+                                                                uniquenessThreshold(s, min_cost))) {
+          continue;
+        }
+#else
+        best_k = bestIndex(sad, count, &min_cost);
+        if (s.uniqueness_q16 > 0 &&
+            !isUnique(sad, count, best_k, uniquenessThreshold(s, min_cost))) {
+          continue;
+        }
+#endif
+      }
       disparity_row[xc] = decide(s, config.subpixel, sad_memory, best_k, min_cost);
       best_ks[xc] = static_cast<int16_t>(best_k);
     }
 
     if (check_right) {
-      for (int xc = s.full_begin; xc < s.full_end; ++xc) {
+      for (int xc = s.match_begin; xc < s.full_end; ++xc) {
         if (disparity_row[xc] == s.invalid) continue;
         const int k = best_ks[xc];
         if (std::abs(right_k[xc + offset + k] - k) > config.left_right_max_diff) {
@@ -489,7 +513,16 @@ void matchRowBand(const SadKernelConfig& config, const cv::Mat& left, const cv::
   s.full_begin = std::max(s.half, config.min_disparity + s.count - 1 + s.half);
   s.full_end = std::min(s.width - s.half, s.width - s.half + config.min_disparity);
   // Without the left-right check, costs left of the first full window serve nothing.
-  s.sad_begin = config.left_right_check ? 0 : std::max(0, std::min(s.full_begin, s.width) - s.half);
+  // Left-border columns searched over the disparities that fit, when asked,
+  // from where at least kMinBorderDisparities of them do.
+  s.match_begin = config.border_search
+                      ? std::min(s.full_begin, std::max(s.half, config.min_disparity + s.half - 1 +
+                                                                    config.min_border_disparities))
+                      : s.full_begin;
+  // Costs left of the first matched window serve nothing, unless the
+  // left-right check needs them.
+  s.sad_begin =
+      config.left_right_check ? 0 : std::max(0, std::min(s.match_begin, s.width) - s.half);
   s.invalid = static_cast<int16_t>(16 * (config.min_disparity - 1));
   s.cap = config.cap;
   s.min_disparity = config.min_disparity;

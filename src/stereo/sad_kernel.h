@@ -22,7 +22,9 @@ struct SadKernelConfig {
   bool left_right_check = false;
   int left_right_max_diff = 1;
   bool subpixel = true;
-  int max_clipped_count = 0;  // confidence 0 when more window pixels are clipped
+  int max_clipped_count = 0;   // confidence 0 when more window pixels are clipped
+  bool border_search = false;  // match left-border columns over the disparities that fit
+  int min_border_disparities = 16;
 };
 
 // Rows [row_begin, row_end) of disparity16 (CV_16SC1, 16 x disparity, invalid =

@@ -28,15 +28,19 @@ struct MatcherParams {
   int min_disparity = 0;     // first disparity searched, -128..128 [pixels]
   int num_disparities = 64;  // disparities searched, multiple of 16, 16..256 [pixels]
   Prefilter prefilter = Prefilter::kXSobel;
-  int prefilter_size = 9;             // normalized-response window, odd, 5..255 [pixels]
-  int prefilter_cap = 31;             // bound on the prefiltered response, 1..63 [grey levels]
-  double texture_threshold = 10.0;    // minimum confidence of a valid match [confidence units]
-  double uniqueness_ratio = 15.0;     // best SAD must beat every non-neighbour by this [%]
-  bool left_right_check = false;      // keep only matches the right image agrees with
-  int left_right_max_diff = 1;        // allowed left-right disagreement [pixels]
-  bool subpixel = true;               // equiangular (V) fit of the SAD minimum
-  int speckle_size = 100;             // reject connected regions smaller than this [pixels], 0: off
-  double speckle_range = 1.0;         // max disparity step inside one region [pixels]
+  int prefilter_size = 9;           // normalized-response window, odd, 5..255 [pixels]
+  int prefilter_cap = 31;           // bound on the prefiltered response, 1..63 [grey levels]
+  double texture_threshold = 10.0;  // minimum confidence of a valid match [confidence units]
+  double uniqueness_ratio = 15.0;   // best SAD must beat every non-neighbour by this [%]
+  bool left_right_check = true;     // keep only matches the right image agrees with
+  int left_right_max_diff = 1;      // allowed left-right disagreement [pixels]
+  bool subpixel = true;             // equiangular (V) fit of the SAD minimum
+  int speckle_size = 100;           // reject connected regions smaller than this [pixels], 0: off
+  double speckle_range = 1.0;       // max disparity step inside one region [pixels]
+  // Left-border columns (where StereoBM gives up) searched over the disparities
+  // whose window fits in the right image, if at least min_border_disparities do.
+  bool border_search = true;
+  int min_border_disparities = 16;    // [pixels], 2..num_disparities
   int black_level = 4;                // pixels <= this are clipped black [grey levels]
   int saturation_level = 251;         // pixels >= this are saturated [grey levels]
   double max_clipped_fraction = 0.5;  // confidence 0 if more of the window is clipped [0..1]

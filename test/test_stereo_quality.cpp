@@ -1,0 +1,55 @@
+// The matcher against OpenCV StereoBM on the six Middlebury scenes: with the same
+// window (15) and disparity range (64) as stereo_image_proc's defaults, ours
+// must reach StereoBM's valid fraction at no higher bad-2 rate, scene by scene.
+// (tools/stereo_quality prints the same comparison as a table.)
+#include <gtest/gtest.h>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <string>
+
+#include "hdr_stereo/stereo/block_matcher.h"
+#include "hdr_stereo/stereo/disparity_quality.h"
+
+namespace hdr_stereo {
+namespace stereo {
+namespace {
+
+class MiddleburyQuality : public testing::TestWithParam<std::string> {};
+
+TEST_P(MiddleburyQuality, ValidAtLeastStereoBmAtNoHigherBad2) {
+  const std::string dir = std::string(HDR_STEREO_DATA_DIR) + "/middlebury/" + GetParam() + "/";
+  const cv::Mat left = cv::imread(dir + "view1.png", cv::IMREAD_GRAYSCALE);
+  const cv::Mat right = cv::imread(dir + "view5.png", cv::IMREAD_GRAYSCALE);
+  ASSERT_FALSE(left.empty() || right.empty()) << "missing " << dir;
+  const cv::Mat truth = readMiddleburyTruth(dir + "disp1.png");
+
+  MatcherParams ours;  // defaults: window 15, disparities 0..63
+  MatcherParams bm;    // stereo_image_proc's StereoBM settings
+  bm.speckle_range = 4.0 / 16.0;
+  const DisparityQuality q_ours =
+      evaluateDisparity(BlockMatcher(ours).compute(left, right).disparity, truth);
+  const DisparityQuality q_bm = evaluateDisparity(stereoBmDisparity(left, right, bm), truth);
+  // Sanity: the comparison is about real matching, not an empty image.
+  EXPECT_GT(q_bm.valid_fraction(), 0.3);
+  EXPECT_GE(q_ours.valid_fraction(), q_bm.valid_fraction());
+  EXPECT_LE(q_ours.bad_rate(), q_bm.bad_rate());
+}
+
+INSTANTIATE_TEST_SUITE_P(SixScenes, MiddleburyQuality,
+                         testing::Values("Aloe", "Art", "Books", "Cloth1", "Dolls", "Moebius"));
+
+TEST(DisparityQuality, CountsValidKnownAndBadPixels) {
+  cv::Mat disparity = (cv::Mat_<float>(1, 4) << 10.0f, 13.0f, std::nanf(""), 7.0f);
+  cv::Mat truth = (cv::Mat_<float>(1, 4) << 11.0f, 10.0f, 5.0f, 0.0f);
+  const DisparityQuality q = evaluateDisparity(disparity, truth);
+  EXPECT_EQ(q.total, 4);
+  EXPECT_EQ(q.valid, 3);
+  EXPECT_EQ(q.valid_known, 2);
+  EXPECT_EQ(q.bad, 1);
+  EXPECT_DOUBLE_EQ(q.bad_rate(), 0.5);
+}
+
+}  // namespace
+}  // namespace stereo
+}  // namespace hdr_stereo

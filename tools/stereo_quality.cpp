@@ -1,0 +1,83 @@
+// stereo_quality: the matcher against OpenCV StereoBM on the six Middlebury
+// scenes (../shared/data/middlebury, single exposure), same window and disparity
+// range (stereo_image_proc's defaults: 15 and 64) and StereoBM otherwise at
+// stereo_image_proc's defaults. Prints valid fraction and bad-2 rate per scene.
+//   build/devel/lib/hdr_stereo/stereo_quality [data_dir] [window] [disparities]
+// Exit status 0 when ours reaches StereoBM's valid fraction at no higher bad-2
+// on every scene, 1 otherwise, 2 on missing data.
+#include <opencv2/imgcodecs.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "hdr_stereo/stereo/block_matcher.h"
+#include "hdr_stereo/stereo/disparity_quality.h"
+
+#ifndef HDR_STEREO_DATA_DIR
+#define HDR_STEREO_DATA_DIR "../shared/data"
+#endif
+
+namespace {
+void accumulate(hdr_stereo::stereo::DisparityQuality& sum,
+                const hdr_stereo::stereo::DisparityQuality& scene) {
+  sum.total += scene.total;
+  sum.valid += scene.valid;
+  sum.valid_known += scene.valid_known;
+  sum.bad += scene.bad;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace hdr_stereo::stereo;
+  const std::string data = argc > 1 ? argv[1] : HDR_STEREO_DATA_DIR;
+  MatcherParams ours;  // our defaults for everything but window and range
+  ours.window_size = argc > 2 ? std::atoi(argv[2]) : 15;
+  ours.num_disparities = argc > 3 ? std::atoi(argv[3]) : 64;
+  // StereoBM as stereo_image_proc configures it (Disparity.cfg defaults; its
+  // speckle_range 4 is in StereoBM's 1/16 pixels).
+  MatcherParams bm;
+  bm.window_size = ours.window_size;
+  bm.num_disparities = ours.num_disparities;
+  bm.prefilter = Prefilter::kXSobel;
+  bm.prefilter_size = 9;
+  bm.prefilter_cap = 31;
+  bm.texture_threshold = 10;
+  bm.uniqueness_ratio = 15;
+  bm.speckle_size = 100;
+  bm.speckle_range = 4.0 / 16.0;
+
+  BlockMatcher matcher(ours);
+  std::printf("window %d, disparities %d..%d; bad-2: valid pixels > 2 px from known truth\n",
+              ours.window_size, ours.min_disparity, ours.maxDisparity());
+  std::printf("%-8s | %12s %10s | %12s %10s | %s\n", "scene", "ours valid", "ours bad2", "bm valid",
+              "bm bad2", "ours >= bm valid, <= bm bad-2");
+  bool all_pass = true;
+  DisparityQuality sum_ours, sum_bm;
+  for (const char* scene : {"Aloe", "Art", "Books", "Cloth1", "Dolls", "Moebius"}) {
+    const std::string dir = data + "/middlebury/" + scene + "/";
+    const cv::Mat left = cv::imread(dir + "view1.png", cv::IMREAD_GRAYSCALE);
+    const cv::Mat right = cv::imread(dir + "view5.png", cv::IMREAD_GRAYSCALE);
+    if (left.empty() || right.empty()) {
+      std::fprintf(stderr, "missing %sview1.png / view5.png\n", dir.c_str());
+      return 2;
+    }
+    const cv::Mat truth = readMiddleburyTruth(dir + "disp1.png");
+    const DisparityQuality q_ours =
+        evaluateDisparity(matcher.compute(left, right).disparity, truth);
+    const DisparityQuality q_bm = evaluateDisparity(stereoBmDisparity(left, right, bm), truth);
+    const bool pass =
+        q_ours.valid_fraction() >= q_bm.valid_fraction() && q_ours.bad_rate() <= q_bm.bad_rate();
+    all_pass = all_pass && pass;
+    std::printf("%-8s | %11.2f%% %9.2f%% | %11.2f%% %9.2f%% | %s\n", scene,
+                100 * q_ours.valid_fraction(), 100 * q_ours.bad_rate(), 100 * q_bm.valid_fraction(),
+                100 * q_bm.bad_rate(), pass ? "yes" : "NO");
+    accumulate(sum_ours, q_ours);
+    accumulate(sum_bm, q_bm);
+  }
+  std::printf("%-8s | %11.2f%% %9.2f%% | %11.2f%% %9.2f%% | %s\n", "all",
+              100 * sum_ours.valid_fraction(), 100 * sum_ours.bad_rate(),
+              100 * sum_bm.valid_fraction(), 100 * sum_bm.bad_rate(),
+              all_pass ? "yes on every scene" : "NOT on every scene");
+  return all_pass ? 0 : 1;
+}
