@@ -158,30 +158,9 @@ inline bool isUnique(const int16_t* sad, int count, int best_k, int threshold) {
 }
 
 // Right-image minima for the left-right check: the left pixel's cost at index k
-// belongs to right pixel (base + k), so both arrays are walked contiguously.
-inline void updateRightBest(const int16_t* sad, int16_t* right_min, int16_t* right_k, int count) {
-#ifdef HDR_STEREO_USE_SSE2
-  const __m128i eight = _mm_set1_epi16(8);
-  __m128i k_v = _mm_setr_epi16(0, 1, 2, 3, 4, 5, 6, 7);
-  for (int k = 0; k < count; k += 8) {
-    const __m128i s = _mm_load_si128(reinterpret_cast<const __m128i*>(sad + k));
-    __m128i* m = reinterpret_cast<__m128i*>(right_min + k);
-    __m128i* i = reinterpret_cast<__m128i*>(right_k + k);
-    const __m128i m_v = _mm_loadu_si128(m);
-    const __m128i lower = _mm_cmpgt_epi16(m_v, s);
-    _mm_storeu_si128(m, _mm_min_epi16(m_v, s));
-    _mm_storeu_si128(
-        i, _mm_or_si128(_mm_and_si128(lower, k_v), _mm_andnot_si128(lower, _mm_loadu_si128(i))));
-    k_v = _mm_add_epi16(k_v, eight);
-  }
-#else
-  for (int k = 0; k < count; ++k) {
-    if (sad[k] < right_min[k]) {
-      right_min[k] = sad[k];
-      right_k[k] = static_cast<int16_t>(k);
-    }
-  }
-#endif
+// belongs to right pixel (base + k), so both are walked contiguously.
+inline void updateRightMin(const int16_t* sad, int16_t* right_min, int count) {
+  for (int k = 0; k < count; ++k) right_min[k] = std::min(right_min[k], sad[k]);
 }
 
 // Texture energy and clipped count of one pixel, packed so that one running sum
@@ -265,19 +244,10 @@ HDR_STEREO_INLINE bool isUniqueRegisters(const __m128i (&sad)[kBlocks], const in
 }
 
 template <int kBlocks>
-HDR_STEREO_INLINE void updateRightBestRegisters(const __m128i (&sad)[kBlocks], int16_t* right_min,
-                                                int16_t* right_k) {
-  const __m128i eight = _mm_set1_epi16(8);
-  __m128i k_v = _mm_setr_epi16(0, 1, 2, 3, 4, 5, 6, 7);
+HDR_STEREO_INLINE void updateRightMinRegisters(const __m128i (&sad)[kBlocks], int16_t* right_min) {
   for (int b = 0; b < kBlocks; ++b) {
     __m128i* m = reinterpret_cast<__m128i*>(right_min + 8 * b);
-    __m128i* i = reinterpret_cast<__m128i*>(right_k + 8 * b);
-    const __m128i m_v = _mm_loadu_si128(m);
-    const __m128i lower = _mm_cmpgt_epi16(m_v, sad[b]);
-    _mm_storeu_si128(m, _mm_min_epi16(m_v, sad[b]));
-    _mm_storeu_si128(
-        i, _mm_or_si128(_mm_and_si128(lower, k_v), _mm_andnot_si128(lower, _mm_loadu_si128(i))));
-    k_v = _mm_add_epi16(k_v, eight);
+    _mm_storeu_si128(m, _mm_min_epi16(_mm_loadu_si128(m), sad[b]));
   }
 }
 #endif
@@ -348,10 +318,11 @@ void matchRowBandImpl(const SadKernelConfig& config, const BandSetup& s, const c
   alignas(16) int16_t sad_memory[kMaxDisparities];
   std::vector<uint32_t> texture_columns(width, 0);
   std::vector<int> energy(width, 0);
-  std::vector<int16_t> right_min, right_k;
+  std::vector<int16_t> right_min;
+  cv::Mat row_costs;  // width x D costs of the current row, for the left-right check
   if (check_right) {
     right_min.resize(right_padded.cols + count);
-    right_k.resize(right_padded.cols + count);
+    row_costs.create(width, count, CV_16SC1);
   }
   std::vector<int16_t> best_ks(width, 0);
 
@@ -429,27 +400,32 @@ void matchRowBandImpl(const SadKernelConfig& config, const BandSetup& s, const c
 #endif
       if (x < s.sad_begin + window - 1) continue;
       const int xc = x - half;
-      if (check_right) {
+      // This column's costs in memory: kept for the whole row when the
+      // left-right check needs its neighbours' costs, else scratch.
+      int16_t* costs = check_right ? row_costs.ptr<int16_t>(xc) : sad_memory;
 #ifdef HDR_STEREO_USE_SSE2
-        updateRightBestRegisters<kBlocks>(sad, right_min.data() + xc + offset,
-                                          right_k.data() + xc + offset);
-#else
-        updateRightBest(sad, right_min.data() + xc + offset, right_k.data() + xc + offset, count);
-#endif
+      const bool decide_here =
+          xc >= s.match_begin && xc < s.full_end && energy[xc] >= s.texture_threshold;
+      if (check_right || decide_here) {
+        for (int b = 0; b < kBlocks; ++b) {
+          _mm_store_si128(reinterpret_cast<__m128i*>(costs + 8 * b), sad[b]);
+        }
       }
+      if (check_right) updateRightMinRegisters<kBlocks>(sad, right_min.data() + xc + offset);
+      if (!decide_here) continue;
+#else
+      if (costs != sad) std::copy(sad, sad + count, costs);
+      if (check_right) updateRightMin(sad, right_min.data() + xc + offset, count);
       if (xc < s.match_begin || xc >= s.full_end || energy[xc] < s.texture_threshold) continue;
+#endif
       int min_cost = 0;
       int best_k = 0;
+      const int16_t* decision_costs = costs;
+      alignas(16) int16_t masked[kMaxDisparities];
       if (xc < s.full_begin) {
         // Left border: only the disparities whose window fits in the right image.
-#ifdef HDR_STEREO_USE_SSE2
-        for (int b = 0; b < kBlocks; ++b) {
-          _mm_store_si128(reinterpret_cast<__m128i*>(sad_memory + 8 * b), sad[b]);
-        }
-#endif
         const int first_k = s.min_disparity + count - 1 - xc + half;
-        alignas(16) int16_t masked[kMaxDisparities];
-        std::copy(sad_memory, sad_memory + count, masked);
+        std::copy(costs, costs + count, masked);
         std::fill(masked, masked + first_k, kMaxCost);
         best_k = bestIndex(masked, count, &min_cost);
         // A minimum on the cut-off is no minimum: the match may lie beyond it.
@@ -458,36 +434,45 @@ void matchRowBandImpl(const SadKernelConfig& config, const BandSetup& s, const c
             !isUnique(masked, count, best_k, uniquenessThreshold(s, min_cost))) {
           continue;
         }
-        std::copy(masked, masked + count, sad_memory);
+        decision_costs = masked;
       } else {
 #ifdef HDR_STEREO_USE_SSE2
         best_k = bestIndexRegisters<kBlocks>(sad, &min_cost);
-        for (int b = 0; b < kBlocks; ++b) {
-          _mm_store_si128(reinterpret_cast<__m128i*>(sad_memory + 8 * b), sad[b]);
-        }
-        if (s.uniqueness_q16 > 0 && !isUniqueRegisters<kBlocks>(sad, sad_memory, count, best_k,
+        if (s.uniqueness_q16 > 0 && !isUniqueRegisters<kBlocks>(sad, costs, count, best_k,
                                                                 uniquenessThreshold(s, min_cost))) {
           continue;
         }
 #else
-        best_k = bestIndex(sad, count, &min_cost);
+        best_k = bestIndex(costs, count, &min_cost);
         if (s.uniqueness_q16 > 0 &&
-            !isUnique(sad, count, best_k, uniquenessThreshold(s, min_cost))) {
+            !isUnique(costs, count, best_k, uniquenessThreshold(s, min_cost))) {
           continue;
         }
 #endif
       }
-      disparity_row[xc] = decide(s, config.subpixel, sad_memory, best_k, min_cost);
+      disparity_row[xc] = decide(s, config.subpixel, decision_costs, best_k, min_cost);
       best_ks[xc] = static_cast<int16_t>(best_k);
     }
 
     if (check_right) {
+      // Consistent when the right pixel's best cost (over all left pixels that
+      // see it) is reached within left_right_max_diff of this disparity: the
+      // cost of (xc + j, k - j) belongs to the same right pixel.
+      const int first_x = s.sad_begin + half;
+      const int last_x = width - 1 - half;
       for (int xc = s.match_begin; xc < s.full_end; ++xc) {
         if (disparity_row[xc] == s.invalid) continue;
         const int k = best_ks[xc];
-        if (std::abs(right_k[xc + offset + k] - k) > config.left_right_max_diff) {
-          disparity_row[xc] = s.invalid;
+        const int right_best = right_min[xc + offset + k];
+        bool consistent = false;
+        for (int j = -config.left_right_max_diff; j <= config.left_right_max_diff && !consistent;
+             ++j) {
+          const int xj = xc + j;
+          const int kj = k - j;
+          if (xj < first_x || xj > last_x || kj < 0 || kj >= count) continue;
+          consistent = row_costs.ptr<int16_t>(xj)[kj] <= right_best;
         }
+        if (!consistent) disparity_row[xc] = s.invalid;
       }
     }
   }

@@ -1,0 +1,154 @@
+// stereo_node's message conversions, without a ROS master: DisparityImage fields
+// as stereo_image_proc fills them, confidence encodings, the organised cloud,
+// DisparityStats, image encodings and the Stereo.cfg mapping.
+#include <gtest/gtest.h>
+#include <sensor_msgs/image_encodings.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "hdr_stereo/ros/stereo_config.h"
+#include "hdr_stereo/ros/stereo_conversion.h"
+#include "hdr_stereo/stereo/reprojection.h"
+
+namespace {
+
+float floatAt(const std::vector<uint8_t>& data, size_t offset) {
+  float value;
+  std::memcpy(&value, &data[offset], sizeof(value));
+  return value;
+}
+
+TEST(DisparityImageMsg, FollowsStereoImageProcConventions) {
+  const auto model = hdr_stereo::StereoCameraModel::reference(64, 48);
+  hdr_stereo::stereo::MatcherParams params;
+  params.window_size = 9;
+  params.min_disparity = 2;
+  params.num_disparities = 32;
+  cv::Mat disparity(48, 64, CV_32FC1, cv::Scalar(std::nanf("")));
+  disparity.at<float>(10, 40) = 12.5f;
+  std_msgs::Header header;
+  header.stamp = ros::Time(3.0);
+  header.frame_id = "left_optical";
+  const auto msg = hdr_stereo_ros::toDisparityImageMsg(disparity, model, params, header);
+  EXPECT_EQ(msg.header.stamp, header.stamp);
+  EXPECT_EQ(msg.image.header.frame_id, "left_optical");
+  EXPECT_EQ(msg.image.encoding, sensor_msgs::image_encodings::TYPE_32FC1);
+  EXPECT_EQ(msg.image.step, 64u * 4u);
+  EXPECT_FLOAT_EQ(msg.f, static_cast<float>(model.fx));
+  EXPECT_FLOAT_EQ(msg.T, static_cast<float>(model.baseline_m));
+  EXPECT_FLOAT_EQ(msg.min_disparity, 2.0f);
+  EXPECT_FLOAT_EQ(msg.max_disparity, 33.0f);
+  EXPECT_FLOAT_EQ(msg.delta_d, 1.0f / 16.0f);
+  // stereo_image_proc's window: left = range + min + border - 1, right = width - 1 - (border +
+  // min).
+  EXPECT_EQ(msg.valid_window.x_offset, 32u + 2u + 4u - 1u);
+  EXPECT_EQ(msg.valid_window.y_offset, 4u);
+  EXPECT_EQ(msg.valid_window.width, (64u - 1u - (4u + 2u)) - 37u);
+  EXPECT_EQ(msg.valid_window.height, (48u - 1u - 4u) - 4u);
+  EXPECT_FLOAT_EQ(floatAt(msg.image.data, 10 * msg.image.step + 40 * 4), 12.5f);
+  // Invalid pixels lie below min_disparity.
+  EXPECT_FLOAT_EQ(floatAt(msg.image.data, 0), 1.0f);
+  params.subpixel = false;
+  EXPECT_FLOAT_EQ(hdr_stereo_ros::toDisparityImageMsg(disparity, model, params, header).delta_d,
+                  1.0f);
+}
+
+TEST(DisparityImageMsg, PrincipalPointOffsetIsSubtracted) {
+  cv::Mat disparity = (cv::Mat_<float>(1, 2) << 10.0f, std::nanf(""));
+  const cv::Mat corrected = hdr_stereo_ros::correctedDisparity(disparity, 2.5);
+  EXPECT_FLOAT_EQ(corrected.at<float>(0, 0), 7.5f);
+  EXPECT_TRUE(std::isnan(corrected.at<float>(0, 1)));
+}
+
+TEST(ConfidenceImage, EncodesAs32FOr16U) {
+  cv::Mat confidence = (cv::Mat_<float>(1, 2) << 1234.4f, 70000.0f);
+  std_msgs::Header header;
+  const auto f = hdr_stereo_ros::toConfidenceImage(confidence, "32FC1", header);
+  EXPECT_FLOAT_EQ(floatAt(f.data, 0), 1234.4f);
+  const auto u = hdr_stereo_ros::toConfidenceImage(confidence, "16UC1", header);
+  uint16_t values[2];
+  std::memcpy(values, u.data.data(), sizeof(values));
+  EXPECT_EQ(values[0], 1234);
+  EXPECT_EQ(values[1], 65535);  // saturates (cannot happen for real confidences)
+  EXPECT_THROW(hdr_stereo_ros::toConfidenceImage(confidence, "8UC1", header),
+               std::invalid_argument);
+}
+
+TEST(PointCloud2, IsOrganisedWithIntensityAndConfidence) {
+  const auto model = hdr_stereo::StereoCameraModel::reference(8, 4);
+  cv::Mat disparity(4, 8, CV_32FC1, cv::Scalar(std::nanf("")));
+  disparity.at<float>(2, 5) = 4.0f;
+  const cv::Mat points = hdr_stereo::stereo::reprojectTo3d(disparity, model);
+  const cv::Mat intensity(4, 8, CV_8UC1, cv::Scalar(77));
+  const cv::Mat confidence(4, 8, CV_32FC1, cv::Scalar(500.0f));
+  const auto cloud =
+      hdr_stereo_ros::toPointCloud2(points, intensity, confidence, std_msgs::Header());
+  EXPECT_EQ(cloud.width, 8u);
+  EXPECT_EQ(cloud.height, 4u);
+  EXPECT_EQ(cloud.point_step, 20u);
+  EXPECT_FALSE(cloud.is_dense);
+  const size_t at = 2 * cloud.row_step + 5 * cloud.point_step;
+  EXPECT_NEAR(floatAt(cloud.data, at + 8), model.depthFromDisparity(4.0), 1e-4);
+  EXPECT_FLOAT_EQ(floatAt(cloud.data, at + 12), 77.0f);
+  EXPECT_FLOAT_EQ(floatAt(cloud.data, at + 16), 500.0f);
+  EXPECT_TRUE(std::isnan(floatAt(cloud.data, 0)));
+}
+
+TEST(DisparityStatsMsg, CarriesTheExposureSettingWhenKnown) {
+  hdr_stereo::stereo::DisparityStatistics stats;
+  stats.valid_count = 5;
+  stats.total_count = 10;
+  stats.valid_fraction = 0.5;
+  hdr_stereo::ExposureInfo exposure;
+  exposure.effective_setting = 62.5;
+  const auto with = hdr_stereo_ros::toDisparityStatsMsg(stats, std_msgs::Header(), &exposure);
+  EXPECT_TRUE(with.has_exposure);
+  EXPECT_DOUBLE_EQ(with.exposure_setting, 62.5);
+  EXPECT_EQ(with.valid_count, 5u);
+  const auto without = hdr_stereo_ros::toDisparityStatsMsg(stats, std_msgs::Header(), nullptr);
+  EXPECT_FALSE(without.has_exposure);
+}
+
+TEST(ToMono8, AcceptsGreyAndColourRejectsOthers) {
+  sensor_msgs::Image image;
+  image.width = 2;
+  image.height = 1;
+  image.encoding = "rgb8";
+  image.step = 6;
+  image.data = {255, 0, 0, 0, 0, 255};
+  const cv::Mat grey = hdr_stereo_ros::toMono8(image);
+  ASSERT_EQ(grey.type(), CV_8UC1);
+  EXPECT_GT(grey.at<uint8_t>(0, 0), grey.at<uint8_t>(0, 1));  // red is brighter than blue
+  image.encoding = "mono16";
+  EXPECT_THROW(hdr_stereo_ros::toMono8(image), hdr_stereo_ros::ImageError);
+  image.encoding = "mono8";
+  image.data.resize(1);
+  EXPECT_THROW(hdr_stereo_ros::toMono8(image), hdr_stereo_ros::ImageError);
+}
+
+TEST(StereoConfig, SanitizesAndMapsOntoMatcherParams) {
+  auto config = hdr_stereo::StereoConfig::__getDefault__();
+  config.correlation_window_size = 20;
+  config.disparity_range = 70;
+  config.prefilter_cap = 63;
+  EXPECT_FALSE(hdr_stereo_ros::sanitizeStereoConfig(config).empty());
+  const auto params = hdr_stereo_ros::toMatcherParams(config, 1);
+  EXPECT_EQ(params.window_size, 21);
+  EXPECT_EQ(params.num_disparities, 64);
+  EXPECT_TRUE(params.validate().empty()) << params.validate();
+  // The cfg defaults are the core's defaults.
+  const auto defaults =
+      hdr_stereo_ros::toMatcherParams(hdr_stereo::StereoConfig::__getDefault__(), 0);
+  const hdr_stereo::stereo::MatcherParams core;
+  EXPECT_EQ(defaults.window_size, core.window_size);
+  EXPECT_EQ(defaults.num_disparities, core.num_disparities);
+  EXPECT_EQ(defaults.left_right_check, core.left_right_check);
+  EXPECT_EQ(defaults.border_search, core.border_search);
+  EXPECT_DOUBLE_EQ(defaults.speckle_range, core.speckle_range);
+  EXPECT_DOUBLE_EQ(defaults.uniqueness_ratio, core.uniqueness_ratio);
+  EXPECT_EQ(defaults.black_level, core.black_level);
+  EXPECT_EQ(defaults.saturation_level, core.saturation_level);
+}
+
+}  // namespace
