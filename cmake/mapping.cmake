@@ -1,2 +1,24 @@
-# mapping: see DESIGN.md. Add core sources with target_sources(hdr_stereo_core ...),
-# the node with hdr_stereo_add_node, tests with hdr_stereo_add_gtest / _rostest.
+# mapping: binning into hit voxels, ray tracing into a log-odds OctoMap, map
+# statistics and files, comparison with ground truth; mapper_node.
+target_sources(hdr_stereo_core PRIVATE
+  src/mapping/point_cloud.cpp
+  src/mapping/mapper_params.cpp
+  src/mapping/hit_voxel_binning.cpp
+  src/mapping/voxel_key_set.cpp
+  src/mapping/cloud_integrator.cpp
+  src/mapping/tree_update.cpp
+  src/mapping/occupied_voxels.cpp
+  src/mapping/map_statistics.cpp
+  src/mapping/map_file.cpp
+  src/mapping/occupancy_map.cpp
+  src/mapping/ground_truth_comparison.cpp)
+
+hdr_stereo_add_gtest(test_mapping_voxel_ray test/test_mapping_voxel_ray.cpp)
+hdr_stereo_add_gtest(test_mapping_integrator test/test_mapping_integrator.cpp)
+hdr_stereo_add_gtest(test_mapping_map test/test_mapping_map.cpp)
+
+hdr_stereo_add_benchmark(bench_mapper bench/bench_mapper.cpp)
+if(TARGET bench_mapper)
+  target_compile_definitions(bench_mapper PRIVATE
+    HDR_STEREO_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+endif()

@@ -1,0 +1,131 @@
+// Speed of integrating one realistic 640x480 stereo cloud (Middlebury ground
+// truth scaled to depths up to 15 m) into an empty OcTree: our integrator
+// (binning, deduplicated exact rays, one sorted tree pass) against OctoMap's
+// insertPointCloud, raw (octomap_server's path) and discretized. Names differ
+// only in hdr_stereo / octomap_raw / octomap_discrete, so ratios read off
+// directly. Run: build/devel/lib/hdr_stereo/bench_mapper (or build/bench_mapper).
+#include <benchmark/benchmark.h>
+#include <octomap/OcTree.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "../test/middlebury_cloud.h"
+#include "hdr_stereo/mapping/cloud_integrator.h"
+
+namespace {
+
+using hdr_stereo::mapping::CloudIntegrator;
+using hdr_stereo::mapping::IntegrationParams;
+using hdr_stereo::mapping::PointCloud;
+
+constexpr double kMaxRange = 15.0;
+
+struct Cloud {
+  PointCloud points;                   // organised, with NaN for unknown disparity
+  octomap::Pointcloud octomap_points;  // finite points only, as octomap_server passes them
+  Eigen::Vector3f origin;
+};
+
+const std::vector<Cloud>& clouds() {
+  static const std::vector<Cloud> all = [] {
+    std::vector<Cloud> out;
+    int index = 0;
+    for (const std::string& scene : hdr_stereo::test::middleburyScenes()) {
+      for (int view : {1, 5}) {
+        const auto pose = hdr_stereo::test::worldFromCamera(0.1 * index++);
+        Cloud cloud;
+        cloud.points = hdr_stereo::mapping::transformCloud(
+            hdr_stereo::test::middleburyCloud(HDR_STEREO_DATA_DIR, scene, view, kMaxRange), pose);
+        for (const auto& p : cloud.points) {
+          if (p.allFinite()) cloud.octomap_points.push_back(p.x(), p.y(), p.z());
+        }
+        cloud.origin = pose.translation().cast<float>();
+        out.push_back(std::move(cloud));
+      }
+    }
+    return out;
+  }();
+  return all;
+}
+
+enum class Method { kHdrStereo, kOctomapRaw, kOctomapDiscrete };
+
+void integrateCloud(benchmark::State& state, Method method, double resolution, int threads,
+                    int hit_threshold) {
+  const auto& all = clouds();
+  IntegrationParams params;
+  params.min_range = 0.0;
+  params.max_range = kMaxRange;
+  params.hit_threshold = hit_threshold;
+  params.threads = threads;
+  CloudIntegrator integrator(params);
+  std::size_t index = 0;
+  std::size_t points = 0;
+  std::size_t leaves = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto tree = std::make_unique<octomap::OcTree>(resolution);
+    const Cloud& cloud = all[index++ % all.size()];
+    state.ResumeTiming();
+    switch (method) {
+      case Method::kHdrStereo:
+        integrator.integrate(cloud.points, cloud.origin, *tree);
+        break;
+      case Method::kOctomapRaw:
+      case Method::kOctomapDiscrete:
+        tree->insertPointCloud(
+            cloud.octomap_points,
+            octomap::point3d(cloud.origin.x(), cloud.origin.y(), cloud.origin.z()), kMaxRange,
+            false, method == Method::kOctomapDiscrete);
+        break;
+    }
+    state.PauseTiming();
+    points += cloud.points.size();
+    leaves += tree->getNumLeafNodes();
+    tree.reset();
+    state.ResumeTiming();
+  }
+  state.counters["points_per_s"] =
+      benchmark::Counter(static_cast<double>(points), benchmark::Counter::kIsRate);
+  state.counters["leaves"] =
+      benchmark::Counter(static_cast<double>(leaves), benchmark::Counter::kAvgIterations);
+}
+
+void registerAll() {
+  const std::pair<Method, const char*> methods[] = {{Method::kHdrStereo, "hdr_stereo"},
+                                                    {Method::kOctomapRaw, "octomap_raw"},
+                                                    {Method::kOctomapDiscrete, "octomap_discrete"}};
+  for (double resolution : {0.25, 0.1}) {
+    const std::string res = resolution == 0.25 ? "res_0.25m" : "res_0.10m";
+    for (const auto& [method, name] : methods) {
+      // Threshold 1: the same map as octomap_discrete, so equal work.
+      benchmark::RegisterBenchmark(
+          ("integrate_cloud/" + std::string(name) + "/" + res + "/threads_1").c_str(),
+          integrateCloud, method, resolution, 1, 1)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+    }
+    benchmark::RegisterBenchmark(("integrate_cloud/hdr_stereo/" + res + "/threads_2").c_str(),
+                                 integrateCloud, Method::kHdrStereo, resolution, 2, 1)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark(
+        ("integrate_cloud/hdr_stereo/" + res + "/threads_1/hit_threshold_2").c_str(),
+        integrateCloud, Method::kHdrStereo, resolution, 1, 2)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  registerAll();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,38 @@
+#pragma once
+
+#include <octomap/OcTree.h>
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <vector>
+
+#include "hdr_stereo/mapping/voxel_key.h"
+
+namespace hdr_stereo::mapping {
+
+// Precision and recall of a map's occupied voxels against a reference (the
+// voxels of the surfaces a perfect sensor would have seen, from the simulator's
+// ground truth). A voxel counts as matched when a voxel of the other set lies
+// within `tolerance_voxels` voxels along every axis (Chebyshev distance), which
+// forgives the one-voxel quantisation jitter of a correct map.
+struct MapComparison {
+  std::size_t map_voxels = 0;         // occupied voxels of the map
+  std::size_t reference_voxels = 0;   // distinct reference voxels
+  std::size_t matched_map = 0;        // map voxels near a reference voxel
+  std::size_t matched_reference = 0;  // reference voxels near a map voxel
+  double precision = 0.0;             // matched_map / map_voxels (1 when the map is empty)
+  double recall = 0.0;                // matched_reference / reference_voxels (1 when empty)
+};
+
+// Compares two voxel key sets of the same resolution.
+MapComparison compareVoxels(const std::vector<PackedKey>& map_voxels,
+                            const std::vector<PackedKey>& reference_voxels, int tolerance_voxels);
+
+// The reference as points [m] in the map frame (voxel centres or surface samples
+// at any density): each is keyed at the map's resolution, duplicates merged,
+// points outside the map's range ignored.
+MapComparison compareWithReference(const octomap::OcTree& map,
+                                   const std::vector<Eigen::Vector3d>& reference_points,
+                                   int tolerance_voxels = 1);
+
+}  // namespace hdr_stereo::mapping

@@ -1,0 +1,81 @@
+#include "hdr_stereo/mapping/ground_truth_comparison.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <unordered_set>
+
+#include "hdr_stereo/mapping/occupied_voxels.h"
+
+namespace hdr_stereo::mapping {
+
+namespace {
+
+// How many voxels of `voxels` have a voxel of `others` within the tolerance.
+std::size_t countMatched(const std::vector<PackedKey>& voxels,
+                         const std::unordered_set<PackedKey>& others, int tolerance) {
+  std::size_t matched = 0;
+  for (PackedKey packed : voxels) {
+    const octomap::OcTreeKey key = unpackKey(packed);
+    bool found = false;
+    for (int dz = -tolerance; dz <= tolerance && !found; ++dz) {
+      for (int dy = -tolerance; dy <= tolerance && !found; ++dy) {
+        for (int dx = -tolerance; dx <= tolerance && !found; ++dx) {
+          const int x = key[0] + dx;
+          const int y = key[1] + dy;
+          const int z = key[2] + dz;
+          if (x < 0 || y < 0 || z < 0 || x > 0xffff || y > 0xffff || z > 0xffff) continue;
+          const octomap::OcTreeKey neighbour(static_cast<octomap::key_type>(x),
+                                             static_cast<octomap::key_type>(y),
+                                             static_cast<octomap::key_type>(z));
+          found = others.count(packKey(neighbour)) > 0;
+        }
+      }
+    }
+    if (found) ++matched;
+  }
+  return matched;
+}
+
+std::vector<PackedKey> distinct(std::vector<PackedKey> keys) {
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  return keys;
+}
+
+}  // namespace
+
+MapComparison compareVoxels(const std::vector<PackedKey>& map_voxels,
+                            const std::vector<PackedKey>& reference_voxels, int tolerance_voxels) {
+  if (tolerance_voxels < 0) throw std::invalid_argument("tolerance_voxels must be >= 0");
+  const std::vector<PackedKey> map = distinct(map_voxels);
+  const std::vector<PackedKey> reference = distinct(reference_voxels);
+  MapComparison comparison;
+  comparison.map_voxels = map.size();
+  comparison.reference_voxels = reference.size();
+  comparison.matched_map = countMatched(
+      map, std::unordered_set<PackedKey>(reference.begin(), reference.end()), tolerance_voxels);
+  comparison.matched_reference = countMatched(
+      reference, std::unordered_set<PackedKey>(map.begin(), map.end()), tolerance_voxels);
+  comparison.precision =
+      map.empty() ? 1.0 : static_cast<double>(comparison.matched_map) / map.size();
+  comparison.recall = reference.empty()
+                          ? 1.0
+                          : static_cast<double>(comparison.matched_reference) / reference.size();
+  return comparison;
+}
+
+MapComparison compareWithReference(const octomap::OcTree& map,
+                                   const std::vector<Eigen::Vector3d>& reference_points,
+                                   int tolerance_voxels) {
+  std::vector<PackedKey> reference;
+  reference.reserve(reference_points.size());
+  octomap::OcTreeKey key;
+  for (const Eigen::Vector3d& p : reference_points) {
+    if (p.allFinite() && map.coordToKeyChecked(p.x(), p.y(), p.z(), key)) {
+      reference.push_back(packKey(key));
+    }
+  }
+  return compareVoxels(occupiedVoxelKeys(map), reference, tolerance_voxels);
+}
+
+}  // namespace hdr_stereo::mapping

@@ -1,0 +1,55 @@
+#include "hdr_stereo/mapping/mapper_params.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace hdr_stereo::mapping {
+
+namespace {
+
+// "" when min <= value <= max (NaN fails), else the field and its range.
+std::string checkRange(const char* name, double value, double min, double max) {
+  if (value >= min && value <= max) return "";
+  std::ostringstream message;
+  message << name << " = " << value << " is outside [" << min << ", " << max << "]";
+  return message.str();
+}
+
+}  // namespace
+
+std::string OccupancyParams::validate() const {
+  for (const std::string& error :
+       {checkRange("resolution", resolution, 0.001, 100.0),
+        checkRange("prob_hit", prob_hit, 0.5, 1.0), checkRange("prob_miss", prob_miss, 0.0, 0.5),
+        checkRange("clamp_min", clamp_min, 0.0, 0.5),
+        checkRange("clamp_max", clamp_max, 0.5, 1.0)}) {
+    if (!error.empty()) return error;
+  }
+  // Probabilities of exactly 0 or 1 are infinite log-odds.
+  if (prob_hit >= 1.0 || prob_miss <= 0.0 || clamp_min <= 0.0 || clamp_max >= 1.0) {
+    return "prob_hit, clamp_max must be < 1 and prob_miss, clamp_min > 0 (finite log-odds)";
+  }
+  return "";
+}
+
+std::unique_ptr<octomap::OcTree> makeOcTree(const OccupancyParams& params) {
+  auto tree = std::make_unique<octomap::OcTree>(params.resolution);
+  tree->setProbHit(params.prob_hit);
+  tree->setProbMiss(params.prob_miss);
+  tree->setClampingThresMin(params.clamp_min);
+  tree->setClampingThresMax(params.clamp_max);
+  return tree;
+}
+
+std::string IntegrationParams::validate() const {
+  for (const std::string& error : {checkRange("min_range", min_range, 0.0, 1.0e5),
+                                   checkRange("max_range", max_range, 0.0, 1.0e5),
+                                   checkRange("hit_threshold", hit_threshold, 1, 1.0e6),
+                                   checkRange("threads", threads, 1, 64)}) {
+    if (!error.empty()) return error;
+  }
+  if (!(max_range > min_range)) return "max_range must be greater than min_range";
+  return "";
+}
+
+}  // namespace hdr_stereo::mapping

@@ -1,0 +1,60 @@
+#include "hdr_stereo/mapping/occupancy_map.h"
+
+#include <stdexcept>
+
+#include "hdr_stereo/mapping/map_file.h"
+
+namespace hdr_stereo::mapping {
+
+namespace {
+
+const OccupancyParams& validated(const OccupancyParams& params) {
+  const std::string error = params.validate();
+  if (!error.empty()) throw std::invalid_argument(error);
+  return params;
+}
+
+}  // namespace
+
+OccupancyMap::OccupancyMap(const OccupancyParams& occupancy, const IntegrationParams& integration)
+    : occupancy_(validated(occupancy)), integrator_(integration), tree_(makeOcTree(occupancy)) {}
+
+IntegrationResult OccupancyMap::integrate(const PointCloud& cloud, const Eigen::Vector3f& origin) {
+  const IntegrationResult result = integrator_.integrate(cloud, origin, *tree_);
+  ++counters_.clouds_integrated;
+  counters_.points_integrated += result.binned_points;
+  counters_.hit_voxels_last_cloud = result.hit_voxels;
+  counters_.insertion_time_s = result.time_s;
+  return result;
+}
+
+void OccupancyMap::reset() {
+  tree_->clear();
+  counters_ = MapStatistics();
+}
+
+void OccupancyMap::save(const std::string& path) const {
+  saveMap(*tree_, path);
+}
+
+void OccupancyMap::load(const std::string& path) {
+  std::unique_ptr<octomap::OcTree> loaded = loadMap(path);
+  loaded->setProbHit(occupancy_.prob_hit);
+  loaded->setProbMiss(occupancy_.prob_miss);
+  loaded->setClampingThresMin(occupancy_.clamp_min);
+  loaded->setClampingThresMax(occupancy_.clamp_max);
+  occupancy_.resolution = loaded->getResolution();
+  tree_ = std::move(loaded);
+  counters_ = MapStatistics();
+}
+
+MapStatistics OccupancyMap::statistics() const {
+  MapStatistics stats = treeStatistics(*tree_);
+  stats.clouds_integrated = counters_.clouds_integrated;
+  stats.points_integrated = counters_.points_integrated;
+  stats.hit_voxels_last_cloud = counters_.hit_voxels_last_cloud;
+  stats.insertion_time_s = counters_.insertion_time_s;
+  return stats;
+}
+
+}  // namespace hdr_stereo::mapping
