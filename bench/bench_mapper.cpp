@@ -3,7 +3,8 @@
 // (binning, deduplicated exact rays, one sorted tree pass) against OctoMap's
 // insertPointCloud, raw (octomap_server's path) and discretized. Names differ
 // only in hdr_stereo / octomap_raw / octomap_discrete, so ratios read off
-// directly. Run: build/devel/lib/hdr_stereo/bench_mapper (or build/bench_mapper).
+// directly. Time is per iteration = all 12 clouds; items_per_second = clouds/s.
+// Run: build/devel/lib/hdr_stereo/bench_mapper
 #include <benchmark/benchmark.h>
 #include <octomap/OcTree.h>
 
@@ -61,36 +62,39 @@ void integrateCloud(benchmark::State& state, Method method, double resolution, i
   params.hit_threshold = hit_threshold;
   params.threads = threads;
   CloudIntegrator integrator(params);
-  std::size_t index = 0;
-  std::size_t points = 0;
+  // Every iteration integrates all clouds, each into an empty tree, so that
+  // all methods do the same work; items are clouds.
   std::size_t leaves = 0;
+  std::size_t voxels_changed = 0;
   for (auto _ : state) {
-    state.PauseTiming();
-    auto tree = std::make_unique<octomap::OcTree>(resolution);
-    const Cloud& cloud = all[index++ % all.size()];
-    state.ResumeTiming();
-    switch (method) {
-      case Method::kHdrStereo:
-        integrator.integrate(cloud.points, cloud.origin, *tree);
-        break;
-      case Method::kOctomapRaw:
-      case Method::kOctomapDiscrete:
-        tree->insertPointCloud(
-            cloud.octomap_points,
-            octomap::point3d(cloud.origin.x(), cloud.origin.y(), cloud.origin.z()), kMaxRange,
-            false, method == Method::kOctomapDiscrete);
-        break;
+    for (const Cloud& cloud : all) {
+      state.PauseTiming();
+      auto tree = std::make_unique<octomap::OcTree>(resolution);
+      state.ResumeTiming();
+      switch (method) {
+        case Method::kHdrStereo:
+          integrator.integrate(cloud.points, cloud.origin, *tree);
+          break;
+        case Method::kOctomapRaw:
+        case Method::kOctomapDiscrete:
+          tree->insertPointCloud(
+              cloud.octomap_points,
+              octomap::point3d(cloud.origin.x(), cloud.origin.y(), cloud.origin.z()), kMaxRange,
+              false, method == Method::kOctomapDiscrete);
+          break;
+      }
+      state.PauseTiming();
+      leaves += tree->getNumLeafNodes();
+      voxels_changed += tree->size();
+      tree.reset();
+      state.ResumeTiming();
     }
-    state.PauseTiming();
-    points += cloud.points.size();
-    leaves += tree->getNumLeafNodes();
-    tree.reset();
-    state.ResumeTiming();
   }
-  state.counters["points_per_s"] =
-      benchmark::Counter(static_cast<double>(points), benchmark::Counter::kIsRate);
-  state.counters["leaves"] =
-      benchmark::Counter(static_cast<double>(leaves), benchmark::Counter::kAvgIterations);
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * all.size()));
+  state.counters["leaves_per_cloud"] = benchmark::Counter(
+      static_cast<double>(leaves) / static_cast<double>(state.iterations() * all.size()));
+  state.counters["nodes_per_cloud"] = benchmark::Counter(
+      static_cast<double>(voxels_changed) / static_cast<double>(state.iterations() * all.size()));
 }
 
 void registerAll() {

@@ -4,6 +4,7 @@
 #include <random>
 #include <vector>
 
+#include "hdr_stereo/mapping/voxel_key.h"
 #include "hdr_stereo/mapping/voxel_ray.h"
 
 namespace hdr_stereo::mapping {
@@ -55,6 +56,50 @@ TEST(VoxelRay, OutsideTreeIsRejected) {
   EXPECT_FALSE(traceVoxelRay(tree, octomap::point3d(0, 0, 0), octomap::point3d(1000, 0, 0),
                              [&](const octomap::OcTreeKey&) { ++visits; }));
   EXPECT_EQ(visits, 0);
+}
+
+// KeyQuantizer must give coordToKeyChecked's keys and range verdicts, also on
+// voxel borders, at negative coordinates and at the edges of the tree.
+TEST(KeyQuantizer, EqualsCoordToKeyChecked) {
+  std::mt19937 rng(7);
+  for (double resolution : {0.25, 0.1, 0.05, 0.01}) {
+    octomap::OcTree tree(resolution);
+    const KeyQuantizer quantizer(tree);
+    const float edge = static_cast<float>(32768 * resolution);
+    std::uniform_real_distribution<float> coord(-1.2f * edge, 1.2f * edge);
+    std::uniform_int_distribution<int> voxel(-40000, 40000);
+    for (int i = 0; i < 200000; ++i) {
+      float c[3];
+      for (float& v : c) {
+        switch (i % 3) {
+          case 0:
+            v = coord(rng);
+            break;
+          case 1:
+            v = static_cast<float>(voxel(rng) * resolution);
+            break;  // on a border
+          default:
+            v = std::nextafter(static_cast<float>(voxel(rng) * resolution), 0.0f);
+        }
+      }
+      octomap::OcTreeKey ours;
+      octomap::OcTreeKey theirs;
+      const bool ours_ok = quantizer.key(c[0], c[1], c[2], ours);
+      const bool theirs_ok = tree.coordToKeyChecked(octomap::point3d(c[0], c[1], c[2]), theirs);
+      ASSERT_EQ(ours_ok, theirs_ok) << c[0] << " " << c[1] << " " << c[2];
+      if (ours_ok) {
+        ASSERT_EQ(ours, theirs) << c[0] << " " << c[1] << " " << c[2];
+      }
+    }
+    octomap::OcTreeKey key;
+    EXPECT_FALSE(quantizer.key(std::nanf(""), 0.0f, 0.0f, key));
+    for (float c : {edge, -edge, std::nextafter(edge, 0.0f), std::nextafter(-edge, 0.0f),
+                    std::nextafter(edge, 2 * edge), std::nextafter(-edge, -2 * edge)}) {
+      EXPECT_EQ(quantizer.key(c, 0.0f, 0.0f, key),
+                tree.coordToKeyChecked(octomap::point3d(c, 0.0f, 0.0f), key))
+          << c;
+    }
+  }
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "hdr_stereo/mapping/cloud_integrator.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -15,6 +16,38 @@ namespace {
 octomap::point3d toPoint3d(const Eigen::Vector3f& p) {
   return octomap::point3d(p.x(), p.y(), p.z());
 }
+
+// The inner box of the voxel the last binned point fell into, when every point
+// of the voxel passes the range filter.
+struct InnerVoxel {
+  bool valid = false;
+  PackedKey key = 0;
+  float lo[3] = {0, 0, 0};
+  float hi[3] = {0, 0, 0};
+
+  bool contains(const Eigen::Vector3f& p) const {
+    return valid && p.x() >= lo[0] && p.x() <= hi[0] && p.y() >= lo[1] && p.y() <= hi[1] &&
+           p.z() >= lo[2] && p.z() <= hi[2];
+  }
+
+  void set(const octomap::OcTreeKey& k, const KeyQuantizer& quantizer,
+           const Eigen::Vector3f& origin, float min_range_sq, float max_range_sq) {
+    double nearest_sq = 0.0;
+    double farthest_sq = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      quantizer.innerInterval(k[i], lo[i], hi[i]);
+      const double below = static_cast<double>(lo[i]) - origin[i];
+      const double above = static_cast<double>(hi[i]) - origin[i];
+      const double gap = below > 0 ? below : (above < 0 ? -above : 0.0);
+      nearest_sq += gap * gap;
+      farthest_sq += std::max(below * below, above * above);
+    }
+    // The float range test of a point errs by ~1e-7 relative; 1e-4 is safe.
+    valid = farthest_sq * (1.0 + 1e-4) < max_range_sq &&
+            (min_range_sq == 0.0f || nearest_sq * (1.0 - 1e-4) > min_range_sq);
+    key = packKey(k);
+  }
+};
 
 }  // namespace
 
@@ -45,8 +78,25 @@ IntegrationResult CloudIntegrator::computeUpdate(const PointCloud& cloud,
   far_voxels_.clear(params_.clear_beyond_max_range ? cloud.size() : 0);
   const float min_range_sq = static_cast<float>(params_.min_range * params_.min_range);
   const float max_range_sq = static_cast<float>(params_.max_range * params_.max_range);
+  const KeyQuantizer quantizer(tree);
   octomap::OcTreeKey key;
+  // Fast path: runs of neighbouring pixels inside one voxel that lies wholly
+  // within the range limits are counted by 6 comparisons a point (NaN fails
+  // them), without range test or key computation. Exact: the box is a
+  // conservative inner box of the voxel, the range margin far above rounding.
+  InnerVoxel run_voxel;
+  std::uint32_t run = 0;
+  auto flush_run = [&] {
+    if (run > 0) binning_.add(run_voxel.key, run);
+    result.binned_points += run;
+    run = 0;
+  };
   for (const Eigen::Vector3f& p : cloud) {
+    if (run_voxel.contains(p)) {
+      ++run;
+      continue;
+    }
+    flush_run();
     if (!p.allFinite()) {
       ++result.non_finite_points;
       continue;
@@ -62,7 +112,7 @@ IntegrationResult CloudIntegrator::computeUpdate(const PointCloud& cloud,
       // Far points are binned too (one clearing ray per voxel, as OctoMap's
       // discretize); points beyond the tree's range cannot be keyed: dropped.
       if (params_.clear_beyond_max_range) {
-        if (tree.coordToKeyChecked(toPoint3d(p), key)) {
+        if (quantizer.key(p.x(), p.y(), p.z(), key)) {
           far_voxels_.add(packKey(key));
         } else {
           ++result.outside_map_points;
@@ -70,13 +120,15 @@ IntegrationResult CloudIntegrator::computeUpdate(const PointCloud& cloud,
       }
       continue;
     }
-    if (!tree.coordToKeyChecked(toPoint3d(p), key)) {
+    if (!quantizer.key(p.x(), p.y(), p.z(), key)) {
       ++result.outside_map_points;
       continue;
     }
     binning_.add(packKey(key));
     ++result.binned_points;
+    run_voxel.set(key, quantizer, origin, min_range_sq, max_range_sq);
   }
+  flush_run();
   result.binned_voxels = binning_.voxelCount();
   binning_.hitVoxels(static_cast<std::uint32_t>(params_.hit_threshold), update.hit_voxels);
 

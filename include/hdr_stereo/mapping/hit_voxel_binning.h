@@ -17,20 +17,20 @@ class HitVoxelBinning {
   // Forgets all bins; `expected_points` sizes the table (no rehash below it).
   void clear(std::size_t expected_points);
 
-  // Adds one point to the bin of `key`.
-  void add(PackedKey key) {
+  // Adds `points` points to the bin of `key`.
+  void add(PackedKey key, std::uint32_t points = 1) {
     // Neighbouring pixels mostly fall into the same voxel: skip the lookup.
     if (key == last_key_) {
-      ++counts_[last_slot_];
+      counts_[last_slot_] += points;
       return;
     }
     if (2 * (keys_in_order_.size() + 1) > capacity()) grow();
     const std::size_t slot = findSlot(key);
     if (slots_[slot] != kEmpty) {
-      ++counts_[slot];
+      counts_[slot] += points;
     } else {
       slots_[slot] = key;
-      counts_[slot] = 1;
+      counts_[slot] = points;
       keys_in_order_.push_back(slot);
     }
     last_key_ = key;
