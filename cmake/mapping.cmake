@@ -22,3 +22,15 @@ if(TARGET bench_mapper)
   target_compile_definitions(bench_mapper PRIVATE
     HDR_STEREO_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 endif()
+
+target_sources(hdr_stereo_ros PRIVATE
+  src/ros/point_cloud_conversion.cpp
+  src/ros/map_conversion.cpp)
+hdr_stereo_add_node(mapper_node
+  src/nodes/mapper_node.cpp
+  src/nodes/mapper/mapper.cpp
+  src/nodes/mapper/mapper_node_params.cpp)
+hdr_stereo_add_rostest_gtest(test_mapper_node test/mapper_node_tf.test test/test_mapper_node.cpp)
+if(TARGET test_mapper_node)
+  add_dependencies(test_mapper_node mapper_node)
+endif()

@@ -9,3 +9,4 @@ uint64 clouds_integrated           # clouds integrated since start or reset [clo
 uint64 points_integrated           # points integrated since start or reset [points]
 uint32 hit_voxels_last_cloud       # hit voxels of the last cloud [voxels]
 float64 insertion_time_s           # wall time to integrate the last cloud [s]
+uint64 clouds_dropped              # clouds dropped (no tf within tf_timeout, bad fields) since start or reset [clouds]

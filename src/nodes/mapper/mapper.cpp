@@ -1,0 +1,197 @@
+#include "mapper.h"
+
+#include <tf2_eigen/tf2_eigen.h>
+
+#include <stdexcept>
+
+#include "hdr_stereo/mapping/map_file.h"
+#include "hdr_stereo/ros/map_conversion.h"
+#include "hdr_stereo/ros/point_cloud_conversion.h"
+
+namespace hdr_stereo_ros {
+
+namespace {
+
+const char* reasonText(tf2_ros::FilterFailureReason reason) {
+  switch (reason) {
+    case tf2_ros::filter_failure_reasons::OutTheBack:
+      return "its stamp is older than the tf buffer";
+    case tf2_ros::filter_failure_reasons::EmptyFrameID:
+      return "its frame_id is empty";
+    default:
+      return "the queue of clouds waiting for tf overflowed";
+  }
+}
+
+}  // namespace
+
+Mapper::Mapper(ros::NodeHandle nh, ros::NodeHandle pnh)
+    : nh_(nh),
+      pnh_(pnh),
+      params_(readMapperNodeParams(pnh)),
+      map_(params_.occupancy, params_.integration),
+      tf_listener_(tf_buffer_) {
+  if (!params_.map_file.empty()) {
+    map_.load(params_.map_file);
+    ROS_INFO("loaded map %s: %zu occupied voxels at %.3f m", params_.map_file.c_str(),
+             static_cast<std::size_t>(map_.statistics().occupied_voxels),
+             map_.tree().getResolution());
+  }
+  markers_pub_ =
+      nh_.advertise<visualization_msgs::MarkerArray>("occupied_cells_vis_array", 1, true);
+  centres_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("octomap_point_cloud_centers", 1, true);
+  stats_pub_ = nh_.advertise<hdr_stereo::MapStats>("map_stats", 10);
+  save_srv_ = nh_.advertiseService("save_map", &Mapper::saveMap, this);
+  reset_srv_ = nh_.advertiseService("reset", &Mapper::reset, this);
+
+  tf_filter_ = std::make_unique<tf2_ros::MessageFilter<sensor_msgs::PointCloud2>>(
+      tf_buffer_, params_.world_frame, static_cast<std::uint32_t>(params_.queue_size), nh_);
+  tf_filter_->registerCallback(&Mapper::cloudTransformable, this);
+  tf_filter_->registerFailureCallback(
+      [this](const sensor_msgs::PointCloud2ConstPtr& cloud, tf2_ros::FilterFailureReason reason) {
+        cloudFailed(cloud, reason);
+      });
+  cloud_sub_ = nh_.subscribe("points2", static_cast<std::uint32_t>(params_.queue_size),
+                             &Mapper::cloudReceived, this);
+  const double check_period = std::max(0.01, std::min(0.1, params_.tf_timeout_s / 4));
+  timeout_timer_ =
+      nh_.createWallTimer(ros::WallDuration(check_period), &Mapper::dropTimedOutClouds, this);
+
+  publish_timer_ =
+      nh_.createTimer(ros::Duration(1.0 / params_.publish_rate_hz), &Mapper::publishMap, this);
+  // The server starts from the (validated) parameter server values.
+  reconfigure_server_ =
+      std::make_unique<dynamic_reconfigure::Server<hdr_stereo::MapperConfig>>(pnh_);
+  reconfigure_server_->setCallback([this](hdr_stereo::MapperConfig& config, std::uint32_t level) {
+    reconfigure(config, level);
+  });
+}
+
+void Mapper::cloudReceived(const sensor_msgs::PointCloud2ConstPtr& cloud) {
+  pending_[cloud.get()] = Pending{ros::WallTime::now(), false};
+  tf_filter_->add(cloud);  // may call cloudTransformable or cloudFailed right away
+}
+
+void Mapper::cloudTransformable(const sensor_msgs::PointCloud2ConstPtr& cloud) {
+  const auto it = pending_.find(cloud.get());
+  const bool timed_out = it != pending_.end() && it->second.timed_out;
+  if (it != pending_.end()) pending_.erase(it);
+  if (!timed_out) integrate(*cloud);
+}
+
+void Mapper::cloudFailed(const sensor_msgs::PointCloud2ConstPtr& cloud,
+                         tf2_ros::FilterFailureReason reason) {
+  const auto it = pending_.find(cloud.get());
+  const bool timed_out = it != pending_.end() && it->second.timed_out;
+  if (it != pending_.end()) pending_.erase(it);
+  if (!timed_out) dropCloud(*cloud, reasonText(reason));
+}
+
+void Mapper::dropTimedOutClouds(const ros::WallTimerEvent&) {
+  const ros::WallTime now = ros::WallTime::now();
+  for (auto& [cloud, pending] : pending_) {
+    if (!pending.timed_out && (now - pending.arrival).toSec() > params_.tf_timeout_s) {
+      pending.timed_out = true;
+      dropCloud(*cloud,
+                "no transform within tf_timeout = " + std::to_string(params_.tf_timeout_s) + " s");
+    }
+  }
+}
+
+void Mapper::dropCloud(const sensor_msgs::PointCloud2& cloud, const std::string& why) {
+  ++clouds_dropped_;
+  ROS_WARN_THROTTLE(5.0, "dropping cloud in frame '%s' at %.3f (to '%s'): %s [%llu dropped]",
+                    cloud.header.frame_id.c_str(), cloud.header.stamp.toSec(),
+                    params_.world_frame.c_str(), why.c_str(),
+                    static_cast<unsigned long long>(clouds_dropped_));
+}
+
+void Mapper::integrate(const sensor_msgs::PointCloud2& cloud) {
+  try {
+    const Eigen::Isometry3d world_from_sensor = tf2::transformToEigen(
+        tf_buffer_.lookupTransform(params_.world_frame, cloud.header.frame_id, cloud.header.stamp));
+    const auto points =
+        hdr_stereo::mapping::transformCloud(fromPointCloud2(cloud), world_from_sensor);
+    map_.integrate(points, world_from_sensor.translation().cast<float>());
+  } catch (const tf2::TransformException& error) {
+    dropCloud(cloud, error.what());
+    return;
+  } catch (const std::invalid_argument& error) {  // bad fields or origin outside the map
+    dropCloud(cloud, error.what());
+    return;
+  }
+  map_changed_ = true;
+  std_msgs::Header header = cloud.header;
+  header.frame_id = params_.world_frame;
+  publishStats(header);
+}
+
+void Mapper::publishStats(const std_msgs::Header& header) {
+  hdr_stereo::MapStats stats = toMapStats(map_.statistics(), header);
+  stats.clouds_dropped = clouds_dropped_;
+  stats_pub_.publish(stats);
+}
+
+void Mapper::publishMap(const ros::TimerEvent&) {
+  if (!map_changed_) return;
+  map_changed_ = false;
+  const ros::Time now = ros::Time::now();
+  if (markers_pub_.getNumSubscribers() > 0 || markers_pub_.isLatched()) {
+    markers_pub_.publish(toOccupiedCellsMarkers(map_.tree(), params_.world_frame, now));
+  }
+  centres_pub_.publish(toOccupiedCentres(map_.tree(), params_.world_frame, now));
+}
+
+bool Mapper::saveMap(hdr_stereo::SaveMap::Request& request,
+                     hdr_stereo::SaveMap::Response& response) {
+  try {
+    map_.save(request.path);
+    response.success = true;
+    response.message = "wrote " + std::to_string(map_.statistics().occupied_voxels) +
+                       " occupied voxels to " + request.path;
+    ROS_INFO("%s", response.message.c_str());
+  } catch (const hdr_stereo::mapping::MapFileError& error) {
+    response.success = false;
+    response.message = error.what();
+    ROS_ERROR("save_map: %s", error.what());
+  }
+  return true;
+}
+
+bool Mapper::reset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+  map_.reset();
+  clouds_dropped_ = 0;
+  map_changed_ = true;
+  publishMap(ros::TimerEvent());
+  std_msgs::Header header;
+  header.stamp = ros::Time::now();
+  header.frame_id = params_.world_frame;
+  publishStats(header);
+  ROS_INFO("map reset");
+  return true;
+}
+
+void Mapper::reconfigure(hdr_stereo::MapperConfig& config, std::uint32_t) {
+  hdr_stereo::mapping::IntegrationParams integration = map_.integrationParams();
+  integration.min_range = config.min_range;
+  integration.max_range = config.max_range;
+  integration.clear_beyond_max_range = config.clear_beyond_max_range;
+  integration.hit_threshold = config.hit_threshold;
+  const std::string error = integration.validate();
+  if (!error.empty()) {
+    ROS_ERROR("reconfigure rejected: %s; keeping the previous settings", error.c_str());
+    const auto& kept = map_.integrationParams();
+    config.min_range = kept.min_range;
+    config.max_range = kept.max_range;
+    config.clear_beyond_max_range = kept.clear_beyond_max_range;
+    config.hit_threshold = kept.hit_threshold;
+  } else {
+    map_.setIntegrationParams(integration);
+  }
+  if (config.publish_rate != params_.publish_rate_hz) {
+    params_.publish_rate_hz = config.publish_rate;
+    publish_timer_.setPeriod(ros::Duration(1.0 / config.publish_rate));
+  }
+}
+
+}  // namespace hdr_stereo_ros

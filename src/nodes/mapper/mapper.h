@@ -1,0 +1,74 @@
+#pragma once
+
+#include <dynamic_reconfigure/server.h>
+#include <hdr_stereo/MapperConfig.h>
+#include <hdr_stereo/SaveMap.h>
+#include <ros/ros.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <std_srvs/Empty.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/message_filter.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <map>
+#include <memory>
+
+#include "hdr_stereo/mapping/occupancy_map.h"
+#include "mapper_node_params.h"
+
+namespace hdr_stereo_ros {
+
+// mapper_node's ROS side: points2 through a tf2 MessageFilter into the world
+// frame, each cloud integrated into the OccupancyMap; markers and centres at a
+// fixed rate, MapStats per cloud, save_map and reset services. Everything runs
+// on the node's single callback queue (ros::spin), so no state is shared
+// between threads.
+class Mapper {
+ public:
+  // Throws ParameterError (bad parameter) or MapFileError (map_file unreadable).
+  Mapper(ros::NodeHandle nh, ros::NodeHandle pnh);
+
+ private:
+  void cloudReceived(const sensor_msgs::PointCloud2ConstPtr& cloud);
+  void cloudTransformable(const sensor_msgs::PointCloud2ConstPtr& cloud);
+  void cloudFailed(const sensor_msgs::PointCloud2ConstPtr& cloud,
+                   tf2_ros::FilterFailureReason reason);
+  void dropTimedOutClouds(const ros::WallTimerEvent& event);
+  void dropCloud(const sensor_msgs::PointCloud2& cloud, const std::string& why);
+  void integrate(const sensor_msgs::PointCloud2& cloud);
+  void publishStats(const std_msgs::Header& header);
+  void publishMap(const ros::TimerEvent& event);
+  bool saveMap(hdr_stereo::SaveMap::Request& request, hdr_stereo::SaveMap::Response& response);
+  bool reset(std_srvs::Empty::Request& request, std_srvs::Empty::Response& response);
+  void reconfigure(hdr_stereo::MapperConfig& config, std::uint32_t level);
+
+  ros::NodeHandle nh_;
+  ros::NodeHandle pnh_;
+  MapperNodeParams params_;
+  hdr_stereo::mapping::OccupancyMap map_;
+  std::uint64_t clouds_dropped_ = 0;
+  bool map_changed_ = true;
+
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  ros::Subscriber cloud_sub_;
+  std::unique_ptr<tf2_ros::MessageFilter<sensor_msgs::PointCloud2>> tf_filter_;
+  // Clouds inside the filter: when they arrived, and whether they timed out
+  // (then the filter's later verdict on them is ignored).
+  struct Pending {
+    ros::WallTime arrival;
+    bool timed_out = false;
+  };
+  std::map<const sensor_msgs::PointCloud2*, Pending> pending_;
+  ros::WallTimer timeout_timer_;
+
+  ros::Publisher markers_pub_;
+  ros::Publisher centres_pub_;
+  ros::Publisher stats_pub_;
+  ros::ServiceServer save_srv_;
+  ros::ServiceServer reset_srv_;
+  ros::Timer publish_timer_;
+  std::unique_ptr<dynamic_reconfigure::Server<hdr_stereo::MapperConfig>> reconfigure_server_;
+};
+
+}  // namespace hdr_stereo_ros

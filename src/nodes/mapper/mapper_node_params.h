@@ -1,0 +1,25 @@
+#pragma once
+
+#include <ros/node_handle.h>
+
+#include <string>
+
+#include "hdr_stereo/mapping/mapper_params.h"
+
+namespace hdr_stereo_ros {
+
+// mapper_node's private parameters, each validated against its range at start
+// (hdr_stereo_ros::ParameterError names the parameter and the range).
+struct MapperNodeParams {
+  std::string world_frame;  // frame of the map; clouds are transformed into it
+  std::string map_file;     // .bt or .ot loaded at start; empty: start empty
+  double tf_timeout_s;      // a cloud waits this long for its transform, then is dropped
+  int queue_size;           // clouds waiting for their transform
+  double publish_rate_hz;
+  hdr_stereo::mapping::OccupancyParams occupancy;
+  hdr_stereo::mapping::IntegrationParams integration;
+};
+
+MapperNodeParams readMapperNodeParams(const ros::NodeHandle& pnh);
+
+}  // namespace hdr_stereo_ros

@@ -1,0 +1,90 @@
+#include "hdr_stereo/ros/point_cloud_conversion.h"
+
+#include <sensor_msgs/point_cloud2_iterator.h>
+
+#include <cstring>
+#include <stdexcept>
+
+namespace hdr_stereo_ros {
+
+namespace {
+
+const sensor_msgs::PointField& field(const sensor_msgs::PointCloud2& msg, const std::string& name) {
+  for (const auto& f : msg.fields) {
+    if (f.name == name) return f;
+  }
+  throw std::invalid_argument("PointCloud2 has no field '" + name + "'");
+}
+
+template <typename T>
+T read(const std::uint8_t* data) {
+  T value;
+  std::memcpy(&value, data, sizeof(T));
+  return value;
+}
+
+}  // namespace
+
+hdr_stereo::mapping::PointCloud fromPointCloud2(const sensor_msgs::PointCloud2& msg) {
+  const sensor_msgs::PointField* xyz[3] = {&field(msg, "x"), &field(msg, "y"), &field(msg, "z")};
+  const std::uint8_t type = xyz[0]->datatype;
+  if ((type != sensor_msgs::PointField::FLOAT32 && type != sensor_msgs::PointField::FLOAT64) ||
+      xyz[1]->datatype != type || xyz[2]->datatype != type) {
+    throw std::invalid_argument("PointCloud2 x, y, z must all be FLOAT32 or all FLOAT64");
+  }
+  if (msg.is_bigendian) throw std::invalid_argument("big-endian PointCloud2 is not supported");
+  const std::size_t size = type == sensor_msgs::PointField::FLOAT32 ? 4 : 8;
+  for (const auto* f : xyz) {
+    if (f->offset + size > msg.point_step) {
+      throw std::invalid_argument("PointCloud2 field '" + f->name + "' lies beyond point_step");
+    }
+  }
+  const std::size_t points = static_cast<std::size_t>(msg.width) * msg.height;
+  if (msg.row_step < static_cast<std::size_t>(msg.width) * msg.point_step ||
+      msg.data.size() < static_cast<std::size_t>(msg.height) * msg.row_step) {
+    throw std::invalid_argument("PointCloud2 data is shorter than width, height and steps say");
+  }
+  hdr_stereo::mapping::PointCloud cloud;
+  cloud.reserve(points);
+  for (std::uint32_t row = 0; row < msg.height; ++row) {
+    const std::uint8_t* p = msg.data.data() + static_cast<std::size_t>(row) * msg.row_step;
+    for (std::uint32_t col = 0; col < msg.width; ++col, p += msg.point_step) {
+      if (size == 4) {
+        cloud.emplace_back(read<float>(p + xyz[0]->offset), read<float>(p + xyz[1]->offset),
+                           read<float>(p + xyz[2]->offset));
+      } else {
+        cloud.emplace_back(static_cast<float>(read<double>(p + xyz[0]->offset)),
+                           static_cast<float>(read<double>(p + xyz[1]->offset)),
+                           static_cast<float>(read<double>(p + xyz[2]->offset)));
+      }
+    }
+  }
+  return cloud;
+}
+
+sensor_msgs::PointCloud2 toPointCloud2(const std::vector<Eigen::Vector3f>& points,
+                                       const std::string& frame_id, const ros::Time& stamp) {
+  sensor_msgs::PointCloud2 msg;
+  msg.header.frame_id = frame_id;
+  msg.header.stamp = stamp;
+  sensor_msgs::PointCloud2Modifier modifier(msg);
+  modifier.setPointCloud2FieldsByString(1, "xyz");
+  modifier.resize(points.size());
+  msg.height = 1;
+  msg.width = static_cast<std::uint32_t>(points.size());
+  msg.is_dense = true;
+  sensor_msgs::PointCloud2Iterator<float> x(msg, "x");
+  sensor_msgs::PointCloud2Iterator<float> y(msg, "y");
+  sensor_msgs::PointCloud2Iterator<float> z(msg, "z");
+  for (const Eigen::Vector3f& p : points) {
+    *x = p.x();
+    *y = p.y();
+    *z = p.z();
+    ++x;
+    ++y;
+    ++z;
+  }
+  return msg;
+}
+
+}  // namespace hdr_stereo_ros
