@@ -34,3 +34,7 @@ hdr_stereo_add_rostest_gtest(test_mapper_node test/mapper_node_tf.test test/test
 if(TARGET test_mapper_node)
   add_dependencies(test_mapper_node mapper_node)
 endif()
+hdr_stereo_add_gtest(test_mapping_ros_conversion test/test_mapping_ros_conversion.cpp)
+if(TARGET test_mapping_ros_conversion)
+  target_link_libraries(test_mapping_ros_conversion hdr_stereo_ros)
+endif()

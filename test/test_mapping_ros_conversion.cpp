@@ -1,0 +1,79 @@
+#include <gtest/gtest.h>
+#include <octomap/OcTree.h>
+#include <sensor_msgs/point_cloud2_iterator.h>
+
+#include <cmath>
+#include <limits>
+
+#include "hdr_stereo/ros/map_conversion.h"
+#include "hdr_stereo/ros/point_cloud_conversion.h"
+
+namespace hdr_stereo_ros {
+namespace {
+
+TEST(PointCloudConversion, RoundTripsPointsIncludingNaN) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const std::vector<Eigen::Vector3f> points = {{1, 2, 3}, {nan, nan, nan}, {-4.5f, 0.25f, 1e3f}};
+  const auto msg = toPointCloud2(points, "cam", ros::Time(12, 5));
+  EXPECT_EQ(msg.header.frame_id, "cam");
+  EXPECT_EQ(msg.width, 3u);
+  const auto back = fromPointCloud2(msg);
+  ASSERT_EQ(back.size(), 3u);
+  EXPECT_EQ(back[0], points[0]);
+  EXPECT_TRUE(std::isnan(back[1].x()));
+  EXPECT_EQ(back[2], points[2]);
+}
+
+TEST(PointCloudConversion, ReadsDoubleFieldsAndOrganisedRowPadding) {
+  sensor_msgs::PointCloud2 msg;
+  sensor_msgs::PointCloud2Modifier modifier(msg);
+  modifier.setPointCloud2Fields(3, "x", 1, sensor_msgs::PointField::FLOAT64, "y", 1,
+                                sensor_msgs::PointField::FLOAT64, "z", 1,
+                                sensor_msgs::PointField::FLOAT64);
+  modifier.resize(4);
+  msg.height = 2;
+  msg.width = 2;
+  msg.row_step = 2 * msg.point_step;
+  sensor_msgs::PointCloud2Iterator<double> x(msg, "x");
+  for (int i = 0; i < 4; ++i, ++x) {
+    x[0] = i;
+    x[1] = 10 + i;
+    x[2] = 20 + i;
+  }
+  const auto cloud = fromPointCloud2(msg);
+  ASSERT_EQ(cloud.size(), 4u);
+  EXPECT_EQ(cloud[3], Eigen::Vector3f(3, 13, 23));
+}
+
+TEST(PointCloudConversion, RejectsMissingFieldsAndShortData) {
+  sensor_msgs::PointCloud2 msg;
+  sensor_msgs::PointCloud2Modifier modifier(msg);
+  modifier.setPointCloud2FieldsByString(1, "rgb");
+  modifier.resize(2);
+  EXPECT_THROW(fromPointCloud2(msg), std::invalid_argument);
+  auto good = toPointCloud2({{1, 2, 3}, {4, 5, 6}}, "f", ros::Time());
+  good.data.resize(good.data.size() - 1);
+  EXPECT_THROW(fromPointCloud2(good), std::invalid_argument);
+}
+
+TEST(MapConversion, MarkersHoldOneCubePerOccupiedLeafColouredByHeight) {
+  octomap::OcTree tree(0.25);
+  tree.updateNode(octomap::point3d(1.1f, 0.1f, 0.1f), true);
+  tree.updateNode(octomap::point3d(1.1f, 0.1f, 2.1f), true);
+  tree.updateNode(octomap::point3d(0.6f, 0.1f, 0.1f), false);
+  const auto markers = toOccupiedCellsMarkers(tree, "world", ros::Time(3));
+  ASSERT_EQ(markers.markers.size(), tree.getTreeDepth() + 1);
+  const auto& leaves = markers.markers.back();
+  EXPECT_EQ(leaves.action, visualization_msgs::Marker::ADD);
+  EXPECT_EQ(leaves.header.frame_id, "world");
+  EXPECT_DOUBLE_EQ(leaves.scale.x, 0.25);
+  ASSERT_EQ(leaves.points.size(), 2u);
+  ASSERT_EQ(leaves.colors.size(), 2u);
+  EXPECT_NE(leaves.colors[0].r, leaves.colors[1].r);
+  EXPECT_EQ(markers.markers.front().action, visualization_msgs::Marker::DELETE);
+  const auto centres = toOccupiedCentres(tree, "world", ros::Time(3));
+  EXPECT_EQ(centres.width, 2u);
+}
+
+}  // namespace
+}  // namespace hdr_stereo_ros
