@@ -1,8 +1,24 @@
 # camera: the stereo camera interface, its backends (sim, dc1394) and camera_node.
-hdr_stereo_add_node(camera_node src/nodes/camera_node.cpp)
+hdr_stereo_add_node(camera_node src/nodes/camera_node.cpp
+  src/nodes/camera/camera_driver.cpp
+  src/nodes/camera/exposure_messages.cpp
+  src/nodes/camera/stereo_camera_info.cpp
+  src/nodes/camera/sim_backend.cpp
+  src/nodes/camera/dc1394_backend.cpp)
 
 hdr_stereo_add_rostest_gtest(test_camera_info_contents test/camera_node_camera_info.test
   test/test_camera_info_contents.cpp)
+
+# camera_node on the simulator: frames, camera infos, pose on tf and /clock
+# (hztest in simulated time), and the closed exposure loop with the lamp.
+if(CATKIN_ENABLE_TESTING)
+  # Stands in for stereo_node in the closed-loop test: real N from the core matcher.
+  hdr_stereo_add_node(disparity_stats_double test/disparity_stats_double.cpp)
+endif()
+hdr_stereo_add_rostest_gtest(test_camera_node_sim test/camera_node_sim.test
+  test/test_camera_node_sim.cpp)
+hdr_stereo_add_rostest_gtest(test_camera_node_lamp test/camera_node_lamp.test
+  test/test_camera_node_lamp.cpp)
 
 # camera, dc1394 backend (IIDC cameras through libdc1394). Only
 # src/camera/dc1394_libdc1394.cpp includes <dc1394/dc1394.h>; the rest is tested

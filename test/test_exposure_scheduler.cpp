@@ -187,6 +187,8 @@ TEST(ExposureScheduler, AwaitsValidCountsOfProbeSamples) {
     const FramePlan plan = scheduler.onFrame(stampOf(k));
     if (plan.frame.sample_index >= 0) {
       EXPECT_TRUE(scheduler.awaitingValidCount());
+      EXPECT_TRUE(scheduler.awaitingValidCount(stampOf(k)));
+      EXPECT_FALSE(scheduler.awaitingValidCount(stampOf(k - 1)));
       awaited = true;
       EXPECT_FALSE(scheduler.onValidCount(stampOf(k) + 0.5 * kFramePeriod, 10));
       EXPECT_TRUE(scheduler.onValidCount(stampOf(k), 10));

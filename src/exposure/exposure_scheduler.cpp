@@ -234,6 +234,15 @@ bool ExposureScheduler::awaitingValidCount() const {
   return false;
 }
 
+bool ExposureScheduler::awaitingValidCount(double stamp_s) const {
+  if (!probe_.active && !probe_.evaluating) return false;
+  for (size_t i = 0; i < probe_.sample_stamps.size(); ++i) {
+    const auto& sample = probe_.sample_stamps[i];
+    if (sample && !probe_.counts[i] && std::abs(*sample - stamp_s) <= tolerance_s_) return true;
+  }
+  return false;
+}
+
 std::optional<ProbeResult> ExposureScheduler::takeProbeResult() {
   std::optional<ProbeResult> result;
   result.swap(result_);

@@ -87,6 +87,8 @@ class ExposureScheduler {
   bool onValidCount(double stamp_s, uint32_t valid_count);
   // True while a probe sample frame has been taken whose N has not arrived.
   bool awaitingValidCount() const;
+  // True while the probe sample stamped `stamp_s` waits for its N.
+  bool awaitingValidCount(double stamp_s) const;
 
   // The outcome of the latest finished probe, once.
   std::optional<ProbeResult> takeProbeResult();

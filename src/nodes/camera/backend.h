@@ -1,0 +1,28 @@
+#pragma once
+
+// The backends camera_node can drive, made from its private parameters:
+// `sim` (the simulator, default) and `dc1394` (IIDC cameras on FireWire).
+
+#include <ros/node_handle.h>
+
+#include <memory>
+#include <string>
+
+#include "hdr_stereo/camera/dc1394_stereo_camera.h"
+#include "hdr_stereo/camera/stereo_camera.h"
+
+namespace hdr_stereo_camera {
+
+struct Backend {
+  std::unique_ptr<hdr_stereo::camera::StereoCamera> camera;
+  // Set on the dc1394 backend: it can run the camera's own auto exposure.
+  hdr_stereo::camera::Dc1394StereoCamera* dc1394 = nullptr;
+  bool simulated = false;
+  std::string hardware_id;  // for diagnostics
+};
+
+// Throw hdr_stereo_ros::ParameterError naming a bad parameter and its range.
+Backend makeSimBackend(const ros::NodeHandle& pnh);
+Backend makeDc1394Backend(const ros::NodeHandle& pnh);
+
+}  // namespace hdr_stereo_camera

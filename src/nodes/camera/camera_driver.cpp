@@ -1,0 +1,369 @@
+#include "camera_driver.h"
+
+#include <cv_bridge/cv_bridge.h>
+#include <rosgraph_msgs/Clock.h>
+#include <tf2_eigen/tf2_eigen.h>
+
+#include <opencv2/core.hpp>
+
+#include "exposure_messages.h"
+#include "hdr_stereo/ros/parameters.h"
+
+namespace hdr_stereo_camera {
+namespace {
+
+using hdr_stereo::CameraConfig;
+using hdr_stereo::exposure::ExposureMode;
+
+// The start values of cfg/Camera.cfg's parameters, each checked against the
+// range declared there (the one place the ranges live).
+CameraConfig startConfig(const ros::NodeHandle& pnh) {
+  using hdr_stereo_ros::boundedParam;
+  const CameraConfig d = CameraConfig::__getDefault__();
+  const CameraConfig lo = CameraConfig::__getMin__();
+  const CameraConfig hi = CameraConfig::__getMax__();
+  CameraConfig c = d;
+  c.mode = hdr_stereo_ros::choiceParam(pnh, "mode", d.mode, {"bracket", "auto", "fixed", "sweep"});
+  c.pattern = hdr_stereo_ros::choiceParam(pnh, "pattern", d.pattern, {"ramp", "sawtooth", "sine"});
+  c.n_exposures = boundedParam(pnh, "n_exposures", d.n_exposures, lo.n_exposures, hi.n_exposures);
+  c.probe_period =
+      boundedParam(pnh, "probe_period", d.probe_period, lo.probe_period, hi.probe_period, "s");
+  c.probe_settings =
+      boundedParam(pnh, "probe_settings", d.probe_settings, lo.probe_settings, hi.probe_settings);
+  c.settle_time =
+      boundedParam(pnh, "settle_time", d.settle_time, lo.settle_time, hi.settle_time, "s");
+  c.threshold_fraction = boundedParam(pnh, "threshold_fraction", d.threshold_fraction,
+                                      lo.threshold_fraction, hi.threshold_fraction);
+  c.min_valid_count = boundedParam(pnh, "min_valid_count", d.min_valid_count, lo.min_valid_count,
+                                   hi.min_valid_count, "pixels");
+  c.sample_timeout = boundedParam(pnh, "sample_timeout", d.sample_timeout, lo.sample_timeout,
+                                  hi.sample_timeout, "s");
+  c.fixed_setting =
+      boundedParam(pnh, "fixed_setting", d.fixed_setting, lo.fixed_setting, hi.fixed_setting);
+  c.sweep_settings =
+      boundedParam(pnh, "sweep_settings", d.sweep_settings, lo.sweep_settings, hi.sweep_settings);
+  c.auto_target = boundedParam(pnh, "auto_target", d.auto_target, lo.auto_target, hi.auto_target);
+  return c;
+}
+
+hdr_stereo::exposure::SchedulerConfig schedulerConfig(const CameraConfig& c) {
+  hdr_stereo::exposure::SchedulerConfig s;
+  s.mode = hdr_stereo::exposure::parseExposureMode(c.mode).value_or(ExposureMode::kBracket);
+  s.pattern = hdr_stereo::exposure::parseCyclePattern(c.pattern).value_or(
+      hdr_stereo::exposure::CyclePatternType::kRampUpDown);
+  s.n_exposures = c.n_exposures;
+  s.probe_period_s = c.probe_period;
+  s.probe_settings = c.probe_settings;
+  s.settle_time_s = c.settle_time;
+  s.threshold_fraction = c.threshold_fraction;
+  s.min_valid_count = static_cast<uint32_t>(c.min_valid_count);
+  s.sample_timeout_s = c.sample_timeout;
+  s.fixed_setting = c.fixed_setting;
+  s.sweep_settings = c.sweep_settings;
+  s.auto_target = c.auto_target;
+  return s;
+}
+
+bool sameRange(const hdr_stereo::camera::ExposureRange& a,
+               const hdr_stereo::camera::ExposureRange& b) {
+  return a.shutter_min_s == b.shutter_min_s && a.shutter_max_s == b.shutter_max_s &&
+         a.gain_min_db == b.gain_min_db && a.gain_max_db == b.gain_max_db &&
+         a.shutter_raw_min == b.shutter_raw_min && a.shutter_raw_max == b.shutter_raw_max &&
+         a.gain_raw_min == b.gain_raw_min && a.gain_raw_max == b.gain_raw_max;
+}
+
+sensor_msgs::ImagePtr toImage(const cv::Mat& image, const std_msgs::Header& header) {
+  return cv_bridge::CvImage(header, "mono8", image).toImageMsg();
+}
+
+}  // namespace
+
+CameraDriver::CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
+    : nh_(nh),
+      pnh_(pnh),
+      history_(hdr_stereo_ros::boundedParam(pnh, "response_delay", 0.2, 0.0, 1.0, "s")),
+      image_transport_(nh),
+      diagnostics_(nh, pnh) {
+  backend_name_ = hdr_stereo_ros::choiceParam(pnh_, "backend", "sim", {"sim", "dc1394"});
+  const CameraConfig start = startConfig(pnh_);
+  pnh_.param<std::string>("frame_id", frame_id_, "stereo_optical");
+  pnh_.param<std::string>("world_frame", world_frame_, "world");
+  const bool simulated = backend_name_ == "sim";
+  pnh_.param("publish_rect", publish_rect_, simulated);
+  pnh_.param("publish_tf", publish_tf_, true);
+  pnh_.param("publish_clock", publish_clock_, false);
+  rate_factor_ = hdr_stereo_ros::boundedParam(pnh_, "rate_factor", 1.0, 0.0, 1000.0,
+                                              "x real time (0: as fast as possible)");
+  pnh_.param("wait_for_probe_stats", wait_for_probe_stats_, true);
+  stats_wait_timeout_s_ =
+      hdr_stereo_ros::boundedParam(pnh_, "stats_wait_timeout", 5.0, 0.0, 600.0, "s wall time");
+  clock_start_s_ =
+      hdr_stereo_ros::boundedParam(pnh_, "clock_start", 1.0, 0.0, 1e9, "s of ROS time");
+  if (publish_clock_ && !simulated) {
+    throw hdr_stereo_ros::ParameterError("parameter ~publish_clock needs ~backend sim");
+  }
+
+  backend_ = simulated ? makeSimBackend(pnh_) : makeDc1394Backend(pnh_);
+  const auto model = backend_.camera->model();
+  if (simulated) {
+    camera_info_ = std::make_unique<StereoCameraInfo>(model, frame_id_);
+  } else {
+    std::string left_url, right_url;
+    pnh_.param<std::string>("left_camera_info_url", left_url, "");
+    pnh_.param<std::string>("right_camera_info_url", right_url, "");
+    camera_info_ = std::make_unique<StereoCameraInfo>(nh_, model, frame_id_, left_url, right_url);
+  }
+  refreshExposureSpace();
+  expected_rate_hz_ = 1.0 / backend_.camera->framePeriod();
+  try {
+    scheduler_ = std::make_unique<hdr_stereo::exposure::ExposureScheduler>(
+        schedulerConfig(start), backend_.camera->framePeriod(), space_->spanDb());
+  } catch (const std::invalid_argument& e) {
+    throw hdr_stereo_ros::ParameterError(e.what());
+  }
+
+  left_raw_pub_ = image_transport_.advertise("left/image_raw", 5);
+  right_raw_pub_ = image_transport_.advertise("right/image_raw", 5);
+  if (publish_rect_) {
+    left_rect_pub_ = image_transport_.advertise("left/image_rect", 5);
+    right_rect_pub_ = image_transport_.advertise("right/image_rect", 5);
+  }
+  left_info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("left/camera_info", 5);
+  right_info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("right/camera_info", 5);
+  exposure_info_pub_ = nh_.advertise<hdr_stereo::ExposureInfo>("exposure_info", 5);
+  exposure_limits_pub_ = nh_.advertise<hdr_stereo::ExposureLimits>("exposure_limits", 5, true);
+  if (publish_clock_) clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 5);
+  stats_sub_ = nh_.subscribe("disparity_stats", 50, &CameraDriver::onDisparityStats, this);
+
+  // The server reads the (already checked) start values and calls back once.
+  reconfigure_ = std::make_unique<dynamic_reconfigure::Server<CameraConfig>>(pnh_);
+  reconfigure_->setCallback(
+      [this](CameraConfig& config, uint32_t level) { onReconfigure(config, level); });
+
+  diagnostics_.setHardwareID(backend_.hardware_id);
+  frame_rate_ = std::make_unique<diagnostic_updater::FrequencyStatus>(
+      diagnostic_updater::FrequencyStatusParam(&expected_rate_hz_, &expected_rate_hz_, 0.1, 10),
+      "frame rate");
+  diagnostics_.add(*frame_rate_);
+  diagnostics_.add("camera", this, &CameraDriver::diagnoseCamera);
+  diagnostics_.add("exposure", this, &CameraDriver::diagnoseExposure);
+  ROS_INFO("camera_node: backend %s (%s), %dx%d at %.3g Hz, mode %s", backend_name_.c_str(),
+           backend_.hardware_id.c_str(), model.width, model.height, expected_rate_hz_,
+           start.mode.c_str());
+}
+
+void CameraDriver::refreshExposureSpace() {
+  const auto range = backend_.camera->exposureRange();
+  if (space_ && sameRange(range, space_->range())) return;
+  try {
+    space_ = std::make_unique<hdr_stereo::exposure::ExposureSpace>(range,
+                                                                   backend_.camera->framePeriod());
+  } catch (const std::invalid_argument& e) {
+    throw hdr_stereo_ros::ParameterError(std::string("camera reports an unusable ") + e.what());
+  }
+}
+
+void CameraDriver::onReconfigure(CameraConfig& config, uint32_t /*level*/) {
+  if (!scheduler_) return;
+  try {
+    scheduler_->configure(schedulerConfig(config));
+    applyMode();
+  } catch (const std::invalid_argument& e) {
+    ROS_ERROR("camera_node: reconfigure rejected: %s", e.what());
+  }
+}
+
+void CameraDriver::applyMode() {
+  // On a real camera, auto mode is the camera's own auto exposure.
+  const bool want_camera_auto = backend_.dc1394 && scheduler_->config().mode == ExposureMode::kAuto;
+  if (want_camera_auto && !camera_auto_) {
+    std::string error;
+    if (!backend_.dc1394->setCameraAutoExposure(&error)) {
+      ROS_WARN("camera_node: camera auto exposure not set yet: %s", error.c_str());
+    }
+  }
+  camera_auto_ = want_camera_auto;
+}
+
+ros::Time CameraDriver::rosStamp(double stamp_s) {
+  if (!stamp_offset_s_) {
+    if (!backend_.simulated) {
+      stamp_offset_s_ = 0.0;  // the backend stamps with the wall clock
+    } else if (publish_clock_) {
+      // Scene time starts at clock_start (not 0: ROS reads time 0 as "unset").
+      stamp_offset_s_ = clock_start_s_;
+    } else {
+      stamp_offset_s_ = ros::WallTime::now().toSec() - stamp_s;
+    }
+  }
+  return ros::Time(stamp_s + *stamp_offset_s_);
+}
+
+double CameraDriver::sceneStamp(const ros::Time& stamp) const {
+  return stamp.toSec() - stamp_offset_s_.value_or(0.0);
+}
+
+void CameraDriver::spin() {
+  while (ros::ok()) step();
+}
+
+void CameraDriver::step() {
+  hdr_stereo::camera::StereoFrame frame;
+  std::string error;
+  if (!backend_.camera->grab(&frame, &error)) {
+    ++grab_failures_;
+    last_error_ = error;
+    ROS_ERROR_THROTTLE(5.0, "camera_node (%s): %s", backend_name_.c_str(), error.c_str());
+    ros::spinOnce();
+    diagnostics_.update();
+    return;
+  }
+  last_error_.clear();
+  ++frames_;
+  refreshExposureSpace();
+
+  const double mean_level = scheduler_->config().mode == ExposureMode::kAuto && !frame.left.empty()
+                                ? cv::mean(frame.left)[0] / 255.0
+                                : 0.0;
+  const auto plan = scheduler_->onFrame(frame.stamp_s, mean_level);
+  const ros::Time stamp = rosStamp(frame.stamp_s);
+  if (publish_clock_) {
+    rosgraph_msgs::Clock clock;
+    clock.clock = stamp;
+    clock_pub_.publish(clock);
+  }
+  publishFrame(frame, plan, stamp);
+  if (plan.command && !camera_auto_) {
+    backend_.camera->commandExposure(space_->toExposure(*plan.command));
+    history_.record(frame.stamp_s + backend_.camera->framePeriod(), *plan.command);
+  }
+  frame_rate_->tick();
+  ros::spinOnce();
+  if (plan.frame.sample_index >= 0) awaitProbeStats(frame.stamp_s);
+  publishProbeResult(stamp);
+  diagnostics_.update();
+  pace(frame.stamp_s);
+}
+
+void CameraDriver::publishFrame(const hdr_stereo::camera::StereoFrame& frame,
+                                const hdr_stereo::exposure::FramePlan& plan,
+                                const ros::Time& stamp) {
+  std_msgs::Header header;
+  header.stamp = stamp;
+  header.frame_id = frame_id_;
+  header.seq = static_cast<uint32_t>(frame.sequence);
+
+  if (publish_tf_ && frame.world_from_camera) {
+    geometry_msgs::TransformStamped pose = tf2::eigenToTransform(*frame.world_from_camera);
+    pose.header.stamp = stamp;
+    pose.header.frame_id = world_frame_;
+    pose.child_frame_id = frame_id_;
+    tf_broadcaster_.sendTransform(pose);
+  }
+
+  double effective = plan.frame.commanded_setting.value_or(0.0);
+  if (frame.true_exposure) {
+    effective = space_->toSetting(*frame.true_exposure);
+  } else if (const auto known = history_.effectiveAt(frame.stamp_s)) {
+    effective = *known;
+  }
+  hdr_stereo::ExposureInfo info = toExposureInfo(plan.frame, effective, *space_);
+  info.header = header;
+  exposure_info_pub_.publish(info);
+
+  const auto left = toImage(frame.left, header);
+  const auto right = toImage(frame.right, header);
+  left_raw_pub_.publish(left);
+  right_raw_pub_.publish(right);
+  if (publish_rect_) {
+    left_rect_pub_.publish(left);
+    right_rect_pub_.publish(right);
+  }
+  left_info_pub_.publish(camera_info_->left(stamp, frame.left.cols, frame.left.rows));
+  right_info_pub_.publish(camera_info_->right(stamp, frame.right.cols, frame.right.rows));
+}
+
+void CameraDriver::awaitProbeStats(double stamp_s) {
+  // Only a simulated camera can wait; and only for a stereo node that is there.
+  if (!backend_.simulated || !wait_for_probe_stats_ || stats_sub_.getNumPublishers() == 0) return;
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(stats_wait_timeout_s_);
+  while (ros::ok() && scheduler_->awaitingValidCount(stamp_s)) {
+    if (ros::WallTime::now() > deadline) {
+      ++stats_waits_timed_out_;
+      ROS_WARN("camera_node: no disparity_stats for probe frame %.3f within %.1f s (wall)", stamp_s,
+               stats_wait_timeout_s_);
+      break;
+    }
+    ros::WallDuration(0.001).sleep();
+    ros::spinOnce();
+  }
+  // The pause is not the camera's: do not catch up on it.
+  pace_scene_s_.reset();
+}
+
+void CameraDriver::publishProbeResult(const ros::Time& stamp) {
+  const auto result = scheduler_->takeProbeResult();
+  if (!result) return;
+  hdr_stereo::ExposureLimits message = toExposureLimits(*result);
+  message.header.stamp = stamp;
+  message.header.frame_id = frame_id_;
+  exposure_limits_pub_.publish(message);
+  if (!result->limits_updated) {
+    ++probes_kept_;
+    ROS_WARN("camera_node: limit probe: %s", result->status.c_str());
+  } else {
+    result->fell_back_to_full_range ? ++probes_full_range_ : ++probes_updated_;
+    ROS_DEBUG("camera_node: limit probe: %s", result->status.c_str());
+  }
+  last_probe_status_ = result->status;
+}
+
+void CameraDriver::pace(double stamp_s) {
+  if (!backend_.simulated || rate_factor_ <= 0.0) return;
+  const ros::WallTime now = ros::WallTime::now();
+  if (!pace_scene_s_) {
+    pace_scene_s_ = stamp_s;
+    pace_wall_ = now;
+  }
+  // The next frame is due one frame period (scaled) after this one.
+  const double due = (stamp_s - *pace_scene_s_ + backend_.camera->framePeriod()) / rate_factor_;
+  const ros::WallTime when = pace_wall_ + ros::WallDuration(due);
+  if (when > now) {
+    (when - now).sleep();
+  } else if ((now - when).toSec() > 2.0 * backend_.camera->framePeriod() / rate_factor_) {
+    pace_scene_s_.reset();  // fell behind: run on at the rate from here, no burst
+  }
+}
+
+void CameraDriver::onDisparityStats(const hdr_stereo::DisparityStats::ConstPtr& stats) {
+  scheduler_->onValidCount(sceneStamp(stats->header.stamp), stats->valid_count);
+}
+
+void CameraDriver::diagnoseCamera(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  if (!last_error_.empty()) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::ERROR, last_error_);
+  } else {
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "capturing");
+  }
+  status.add("backend", backend_name_);
+  status.add("frames", frames_);
+  status.add("failed grabs", grab_failures_);
+}
+
+void CameraDriver::diagnoseExposure(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  const auto& limits = scheduler_->limits();
+  const auto level = probes_kept_ > 0 || stats_waits_timed_out_ > 0
+                         ? diagnostic_msgs::DiagnosticStatus::WARN
+                         : diagnostic_msgs::DiagnosticStatus::OK;
+  status.summary(level, last_probe_status_.empty() ? "no probe finished yet" : last_probe_status_);
+  status.add("mode", hdr_stereo::exposure::exposureModeName(scheduler_->config().mode));
+  status.add("limit min", limits.min);
+  status.add("limit max", limits.max);
+  status.add("probes updated", probes_updated_);
+  status.add("probes kept (N missing)", probes_kept_);
+  status.add("probes fell back to full range", probes_full_range_);
+  status.add("probe N waits timed out", stats_waits_timed_out_);
+  status.add("camera auto exposure", camera_auto_);
+}
+
+}  // namespace hdr_stereo_camera

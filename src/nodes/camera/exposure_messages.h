@@ -1,0 +1,22 @@
+#pragma once
+
+// The exposure core's per-frame labels and probe results as hdr_stereo
+// messages (ExposureInfo, ExposureLimits).
+
+#include <hdr_stereo/ExposureInfo.h>
+#include <hdr_stereo/ExposureLimits.h>
+
+#include "hdr_stereo/exposure/exposure_scheduler.h"
+#include "hdr_stereo/exposure/exposure_space.h"
+
+namespace hdr_stereo_camera {
+
+// `effective_setting`: the setting the frame was really exposed at (the
+// simulator's truth, or the command a response delay old on hardware).
+hdr_stereo::ExposureInfo toExposureInfo(const hdr_stereo::exposure::FrameLabel& label,
+                                        double effective_setting,
+                                        const hdr_stereo::exposure::ExposureSpace& space);
+
+hdr_stereo::ExposureLimits toExposureLimits(const hdr_stereo::exposure::ProbeResult& result);
+
+}  // namespace hdr_stereo_camera

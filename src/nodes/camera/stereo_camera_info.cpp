@@ -1,0 +1,57 @@
+#include "stereo_camera_info.h"
+
+#include <ros/console.h>
+
+#include "hdr_stereo/ros/camera_info_conversion.h"
+
+namespace hdr_stereo_camera {
+
+StereoCameraInfo::StereoCameraInfo(const hdr_stereo::StereoCameraModel& model,
+                                   const std::string& frame_id)
+    : frame_id_(frame_id),
+      left_model_(hdr_stereo_ros::toCameraInfo(model, hdr_stereo_ros::Eye::kLeft, frame_id)),
+      right_model_(hdr_stereo_ros::toCameraInfo(model, hdr_stereo_ros::Eye::kRight, frame_id)) {}
+
+StereoCameraInfo::StereoCameraInfo(const ros::NodeHandle& nh,
+                                   const hdr_stereo::StereoCameraModel& model,
+                                   const std::string& frame_id, const std::string& left_url,
+                                   const std::string& right_url)
+    : StereoCameraInfo(model, frame_id) {
+  left_manager_ = std::make_unique<camera_info_manager::CameraInfoManager>(
+      ros::NodeHandle(nh, "left"), "left", left_url);
+  right_manager_ = std::make_unique<camera_info_manager::CameraInfoManager>(
+      ros::NodeHandle(nh, "right"), "right", right_url);
+}
+
+sensor_msgs::CameraInfo StereoCameraInfo::info(camera_info_manager::CameraInfoManager* manager,
+                                               const sensor_msgs::CameraInfo& fallback,
+                                               const char* eye, const ros::Time& stamp, int width,
+                                               int height) {
+  sensor_msgs::CameraInfo result = fallback;
+  if (manager && manager->isCalibrated()) {
+    result = manager->getCameraInfo();
+    if (static_cast<int>(result.width) != width || static_cast<int>(result.height) != height) {
+      ROS_WARN_THROTTLE(10.0, "%s calibration is for %ux%u images, the camera gives %dx%d", eye,
+                        result.width, result.height, width, height);
+    }
+  } else if (manager && !warned_[manager == left_manager_.get() ? 0 : 1]) {
+    ROS_WARN(
+        "no calibration for the %s camera (~%s_camera_info_url): publishing the reference "
+        "rig's rectified model",
+        eye, eye);
+    warned_[manager == left_manager_.get() ? 0 : 1] = true;
+  }
+  result.header.stamp = stamp;
+  result.header.frame_id = frame_id_;
+  return result;
+}
+
+sensor_msgs::CameraInfo StereoCameraInfo::left(const ros::Time& stamp, int width, int height) {
+  return info(left_manager_.get(), left_model_, "left", stamp, width, height);
+}
+
+sensor_msgs::CameraInfo StereoCameraInfo::right(const ros::Time& stamp, int width, int height) {
+  return info(right_manager_.get(), right_model_, "right", stamp, width, height);
+}
+
+}  // namespace hdr_stereo_camera
