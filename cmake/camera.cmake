@@ -14,3 +14,5 @@ target_sources(hdr_stereo_core PRIVATE
   src/camera/dc1394_stereo_camera.cpp
   src/camera/dc1394_libdc1394.cpp)
 hdr_stereo_add_gtest(test_camera_dc1394_libdc1394 test/test_camera_dc1394_libdc1394.cpp)
+hdr_stereo_add_gtest(test_camera_dc1394_options test/test_camera_dc1394_options.cpp)
+hdr_stereo_add_gtest(test_camera_dc1394 test/test_camera_dc1394.cpp)
