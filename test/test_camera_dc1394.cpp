@@ -267,6 +267,7 @@ TEST_F(Dc1394StereoCameraTest, InterleavedDeviceIsDeinterlacedIntoLeftAndRight) 
   options_.guid = formatDc1394Guid(kStereo);
   options_.interleaved = true;
   options_.video_mode = "640x480_mono16";
+  options_.interleaved_first_is_left = true;
   {
     auto camera = make();
     ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;

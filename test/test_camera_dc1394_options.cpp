@@ -79,6 +79,14 @@ TEST(Dc1394Options, InterleavedStereoNeedsSixteenBitPixels) {
   expectRejected(options, "format7_color_coding 'mono8'");
   options.format7_color_coding = "raw16";
   EXPECT_EQ(options.validate(), "");
+  options.video_mode = "640x480_yuv422";  // a stereo head's 16-bit YUV422 stream
+  EXPECT_EQ(options.validate(), "");
+}
+
+TEST(Dc1394Options, ColourModesOnlyCarryInterleavedStereo) {
+  auto options = twoCameras();
+  options.video_mode = "640x480_yuv422";
+  expectRejected(options, "usable only for interleaved stereo");
 }
 
 TEST(Dc1394Options, RetryFailureAndDelayLimitsAreChecked) {

@@ -53,7 +53,12 @@ const std::map<std::string, dc1394video_mode_t>& videoModes() {
       {"format7_mode4", DC1394_VIDEO_MODE_FORMAT7_4},
       {"format7_mode5", DC1394_VIDEO_MODE_FORMAT7_5},
       {"format7_mode6", DC1394_VIDEO_MODE_FORMAT7_6},
-      {"format7_mode7", DC1394_VIDEO_MODE_FORMAT7_7}};
+      {"format7_mode7", DC1394_VIDEO_MODE_FORMAT7_7},
+      {"320x240_yuv422", DC1394_VIDEO_MODE_320x240_YUV422},
+      {"640x480_yuv422", DC1394_VIDEO_MODE_640x480_YUV422},
+      {"800x600_yuv422", DC1394_VIDEO_MODE_800x600_YUV422},
+      {"1024x768_yuv422", DC1394_VIDEO_MODE_1024x768_YUV422},
+      {"1280x960_yuv422", DC1394_VIDEO_MODE_1280x960_YUV422}};
   return modes;
 }
 
@@ -269,9 +274,10 @@ class Libdc1394Device : public Dc1394Device {
     const bool sixteen_bit =
         coding == DC1394_COLOR_CODING_MONO16 || coding == DC1394_COLOR_CODING_RAW16;
     if (deinterlace_stereo) {
-      result = sixteen_bit ? deinterlace(frame, &image->image)
-                           : Dc1394Result::failure("dc1394_deinterlace_stereo_frames",
-                                                   "interleaved stereo needs 16-bit frames");
+      const bool two_bytes = sixteen_bit || coding == DC1394_COLOR_CODING_YUV422;
+      result = two_bytes ? deinterlace(frame, &image->image)
+                         : Dc1394Result::failure("dc1394_deinterlace_stereo_frames",
+                                                 "interleaved stereo needs 16-bit frames");
     } else if (coding == DC1394_COLOR_CODING_MONO8 || coding == DC1394_COLOR_CODING_RAW8) {
       wrapFrame(*frame, 1).copyTo(image->image);
     } else if (sixteen_bit) {

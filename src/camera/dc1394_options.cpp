@@ -10,14 +10,18 @@ namespace hdr_stereo {
 namespace camera {
 namespace {
 
-// The IIDC mono video modes (the backend hands grey images to the matcher) and
-// the eight Format7 modes, named as camera1394 names them.
+// The IIDC mono video modes (the backend hands grey images to the matcher), the
+// eight Format7 modes and the YUV422 modes of interleaved stereo heads, named as
+// camera1394 names them.
 const std::vector<std::string>& videoModeNames() {
   static const std::vector<std::string> names = {
-      "640x480_mono8",   "640x480_mono16", "800x600_mono8",   "800x600_mono16",  "1024x768_mono8",
+      "640x480_mono8", "640x480_mono16", "800x600_mono8", "800x600_mono16", "1024x768_mono8",
       "1024x768_mono16", "1280x960_mono8", "1280x960_mono16", "1600x1200_mono8", "1600x1200_mono16",
-      "format7_mode0",   "format7_mode1",  "format7_mode2",   "format7_mode3",   "format7_mode4",
-      "format7_mode5",   "format7_mode6",  "format7_mode7"};
+      "format7_mode0", "format7_mode1", "format7_mode2", "format7_mode3", "format7_mode4",
+      "format7_mode5", "format7_mode6", "format7_mode7",
+      // 16-bit YUV422 modes carry interleaved stereo on some stereo heads (e.g.
+      // Videre's); only with interleaved = true.
+      "320x240_yuv422", "640x480_yuv422", "800x600_yuv422", "1024x768_yuv422", "1280x960_yuv422"};
   return names;
 }
 
@@ -116,12 +120,18 @@ std::string Dc1394Options::validate() const {
       return error.str();
     }
   }
-  const bool sixteen_bit =
-      format7 ? format7_color_coding != "mono8" : video_mode.find("mono16") != std::string::npos;
+  const bool yuv422 = video_mode.find("yuv422") != std::string::npos;
+  if (yuv422 && !interleaved) {
+    return "video_mode '" + video_mode +
+           "' is a colour mode, usable only for interleaved stereo (interleaved = true); "
+           "use a mono8 or mono16 mode";
+  }
+  const bool sixteen_bit = format7 ? format7_color_coding != "mono8"
+                                   : yuv422 || video_mode.find("mono16") != std::string::npos;
   if (interleaved && !sixteen_bit) {
     return "interleaved stereo needs 16-bit pixels: video_mode '" + video_mode + "'" +
            (format7 ? " with format7_color_coding '" + format7_color_coding + "'" : "") +
-           " is 8-bit (use a mono16 mode, or format7 with mono16 or raw16)";
+           " is 8-bit (use a mono16 or yuv422 mode, or format7 with mono16 or raw16)";
   }
   if (iso_speed != 100 && iso_speed != 200 && iso_speed != 400 && iso_speed != 800) {
     error << "iso_speed " << iso_speed << " is not 100, 200, 400 or 800 Mb/s";

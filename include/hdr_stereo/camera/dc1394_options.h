@@ -31,10 +31,14 @@ struct Dc1394Options {
   std::string guid;
   bool interleaved = false;
   // Interleaved devices: whether the first byte of each pixel is the left eye.
-  bool interleaved_first_is_left = true;
+  // Point Grey's Bumblebee sends the right eye first (its reference code takes
+  // the first deinterlaced image as the right one); check yours by covering the
+  // left lens.
+  bool interleaved_first_is_left = false;
 
   // camera1394's names: "640x480_mono8", "1024x768_mono16", "format7_mode0", ...
-  // (dc1394VideoModeNames() lists them). Interleaved stereo needs a 16-bit mode.
+  // (dc1394VideoModeNames() lists them). Interleaved stereo needs a 16-bit mode
+  // (mono16, yuv422, or Format7 mono16/raw16); yuv422 only for interleaved stereo.
   std::string video_mode = "640x480_mono8";
   // [Hz]. Standard modes: one of 1.875, 3.75, 7.5, 15, 30, 60, 120, 240.
   // Format7: any rate in (0, 240], set through the FRAME_RATE feature where fitted.
