@@ -9,6 +9,9 @@
 // retry_period_s and returns false with an error naming the bus, the GUIDs looked
 // for and the libdc1394 call; after max_consecutive_failures failed captures the
 // device is closed and reopened the same way.
+//
+// Not thread-safe: call grab() and commandExposure() from one thread (the node's
+// capture loop), as the StereoCamera interface's users do.
 
 #include <deque>
 #include <functional>
