@@ -38,3 +38,6 @@ hdr_stereo_add_gtest(test_mapping_ros_conversion test/test_mapping_ros_conversio
 if(TARGET test_mapping_ros_conversion)
   target_link_libraries(test_mapping_ros_conversion hdr_stereo_ros)
 endif()
+
+# The map seen from above (the main job's and the experiments' picture).
+target_sources(hdr_stereo_core PRIVATE src/mapping/top_view.cpp)

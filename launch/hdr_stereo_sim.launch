@@ -1,4 +1,51 @@
-<!-- The main job on the simulated camera. -->
+<!-- The main job on the simulated camera: camera_node (sim backend, exposure
+     bracketing with limit probing), stereo_node and mapper_node on simulated
+     time, until the scene's drive is over; then sim_run_monitor saves the map,
+     draws it from above and compares it with the ground truth.
+       roslaunch hdr_stereo hdr_stereo_sim.launch scene:=shed_drive mode:=bracket
+     Results: $(arg output_dir)/summary.md, map.bt, map_top.png (and run.bag
+     with record:=true). -->
 <launch>
-  <node pkg="hdr_stereo" type="camera_node" name="camera" output="screen" required="true" />
+  <arg name="scene" default="shed_drive" doc="shipped scene name or a scene file path" />
+  <arg name="mode" default="bracket" doc="bracket, auto, fixed or sweep" />
+  <arg name="output_dir" default="$(env PWD)/results/$(arg scene)_$(arg mode)" />
+  <arg name="rate_factor" default="1.0" doc="scene time per wall time; 0: as fast as the pipeline" />
+  <arg name="duration" default="0" doc="scene time to run [s]; 0: the scene's trajectory" />
+  <arg name="resolution" default="0.25" doc="map voxel size [m]" />
+  <arg name="hit_threshold" default="2" />
+  <arg name="record" default="false" doc="record the run's topics to output_dir/run.bag" />
+  <arg name="rviz" default="false" />
+
+  <param name="/use_sim_time" value="true" />
+
+  <node pkg="hdr_stereo" type="camera_node" name="camera" output="screen" required="true">
+    <param name="backend" value="sim" />
+    <param name="scene" value="$(arg scene)" />
+    <param name="mode" value="$(arg mode)" />
+    <param name="publish_clock" value="true" />
+    <param name="rate_factor" value="$(arg rate_factor)" />
+  </node>
+
+  <node pkg="hdr_stereo" type="stereo_node" name="stereo" output="screen" />
+
+  <include file="$(find hdr_stereo)/launch/mapper.launch">
+    <arg name="resolution" value="$(arg resolution)" />
+    <arg name="hit_threshold" value="$(arg hit_threshold)" />
+  </include>
+
+  <node pkg="hdr_stereo" type="sim_run_monitor" name="run_monitor" output="screen" required="true">
+    <param name="scene" value="$(arg scene)" />
+    <param name="mode" value="$(arg mode)" />
+    <param name="output_dir" value="$(arg output_dir)" />
+    <param name="resolution" value="$(arg resolution)" />
+    <param name="duration" value="$(arg duration)" if="$(eval arg('duration') > 0)" />
+  </node>
+
+  <node if="$(arg record)" pkg="rosbag" type="record" name="record"
+        args="-O $(arg output_dir)/run.bag /clock /tf /left/image_rect /right/image_rect
+              /left/camera_info /right/camera_info /exposure_info /exposure_limits
+              /disparity_stats /map_stats" />
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
+        args="-d $(find hdr_stereo)/config/hdr_stereo.rviz" />
 </launch>

@@ -432,5 +432,13 @@ std::string shippedScenesDirectory() {
   return HDR_STEREO_SCENES_DIR;
 }
 
+std::string resolveScenePath(const std::string& name_or_path) {
+  if (name_or_path.find('/') != std::string::npos ||
+      name_or_path.find(".yaml") != std::string::npos) {
+    return name_or_path;
+  }
+  return shippedScenesDirectory() + "/" + name_or_path + ".yaml";
+}
+
 }  // namespace sim
 }  // namespace hdr_stereo

@@ -28,5 +28,9 @@ Scene parseScene(const std::string& yaml_text, const std::string& source_name,
 // The shipped scenes' directory (<package>/scenes) as built into the library.
 std::string shippedScenesDirectory();
 
+// A shipped scene's name ("shed_drive") or a file path (anything with a '/' or
+// ending in .yaml) -> the file to load.
+std::string resolveScenePath(const std::string& name_or_path);
+
 }  // namespace sim
 }  // namespace hdr_stereo

@@ -12,13 +12,6 @@ namespace hdr_stereo_camera {
 namespace {
 
 // A shipped scene by name ("corner_lamp"), or a file path.
-std::string scenePath(const std::string& scene) {
-  if (scene.find('/') != std::string::npos || scene.find(".yaml") != std::string::npos) {
-    return scene;
-  }
-  return hdr_stereo::sim::shippedScenesDirectory() + "/" + scene + ".yaml";
-}
-
 double number(const XmlRpc::XmlRpcValue& value) {
   if (value.getType() == XmlRpc::XmlRpcValue::TypeDouble) return static_cast<double>(value);
   if (value.getType() == XmlRpc::XmlRpcValue::TypeInt) return static_cast<int>(value);
@@ -72,7 +65,7 @@ Backend makeSimBackend(const ros::NodeHandle& pnh) {
 
   Backend backend;
   std::string error;
-  auto camera = hdr_stereo::camera::SimStereoCamera::create(scenePath(scene), options, &error);
+  auto camera = hdr_stereo::camera::SimStereoCamera::create(hdr_stereo::sim::resolveScenePath(scene), options, &error);
   if (!camera) throw hdr_stereo_ros::ParameterError("parameter ~scene = '" + scene + "': " + error);
   backend.hardware_id = "sim " + scene + " seed " + std::to_string(options.seed);
   backend.simulated = true;

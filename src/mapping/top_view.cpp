@@ -1,0 +1,86 @@
+#include "hdr_stereo/mapping/top_view.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "hdr_stereo/mapping/occupied_voxels.h"
+
+namespace hdr_stereo::mapping {
+
+namespace {
+const cv::Scalar kBackground(255, 255, 255);
+const cv::Scalar kPathColour(0, 0, 0);
+const cv::Scalar kTextColour(40, 40, 40);
+}  // namespace
+
+cv::Mat renderTopView(const octomap::OcTree& tree, const TopViewOptions& options) {
+  auto cells = occupiedCells(tree);
+  cells.erase(std::remove_if(cells.begin(), cells.end(),
+                             [&](const OccupiedCell& cell) {
+                               return !(cell.centre.z() >= options.min_z &&
+                                        cell.centre.z() <= options.max_z);
+                             }),
+              cells.end());
+  // Painter's order: lower cells first, so what is seen from above wins.
+  std::sort(cells.begin(), cells.end(), [](const OccupiedCell& a, const OccupiedCell& b) {
+    return a.centre.z() < b.centre.z();
+  });
+  double x_min = std::numeric_limits<double>::infinity(), x_max = -x_min;
+  double y_min = x_min, y_max = -x_min, z_min = x_min, z_max = -x_min;
+  auto extend = [&](const Eigen::Vector3d& p, double half) {
+    x_min = std::min(x_min, p.x() - half);
+    x_max = std::max(x_max, p.x() + half);
+    y_min = std::min(y_min, p.y() - half);
+    y_max = std::max(y_max, p.y() + half);
+  };
+  for (const auto& cell : cells) {
+    extend(cell.centre, cell.size / 2);
+    z_min = std::min(z_min, cell.centre.z());
+    z_max = std::max(z_max, cell.centre.z());
+  }
+  for (const auto& p : options.path) extend(p, 0.0);
+  if (!std::isfinite(x_min)) x_min = y_min = 0.0, x_max = y_max = 1.0;
+  x_min -= options.margin_m, y_min -= options.margin_m;
+  x_max += options.margin_m, y_max += options.margin_m;
+
+  const double scale = options.pixels_per_m;
+  const int width = std::max(1, static_cast<int>(std::ceil((x_max - x_min) * scale)));
+  const int height = std::max(1, static_cast<int>(std::ceil((y_max - y_min) * scale)));
+  cv::Mat image(height, width, CV_8UC3, kBackground);
+  auto pixel = [&](double x, double y) {
+    return cv::Point2d((x - x_min) * scale, (y_max - y) * scale);
+  };
+
+  for (const auto& cell : cells) {
+    const Eigen::Vector3f rgb = heightColour(cell.centre.z(), z_min, z_max);
+    const cv::Scalar bgr(255 * rgb.z(), 255 * rgb.y(), 255 * rgb.x());
+    const double half = cell.size / 2;
+    const cv::Point2d a = pixel(cell.centre.x() - half, cell.centre.y() + half);
+    const cv::Point2d b = pixel(cell.centre.x() + half, cell.centre.y() - half);
+    cv::rectangle(image, cv::Point(std::lround(a.x), std::lround(a.y)),
+                  cv::Point(std::lround(b.x) - 1, std::lround(b.y) - 1), bgr, cv::FILLED);
+  }
+  for (size_t i = 1; i < options.path.size(); ++i) {
+    const cv::Point2d a = pixel(options.path[i - 1].x(), options.path[i - 1].y());
+    const cv::Point2d b = pixel(options.path[i].x(), options.path[i].y());
+    cv::line(image, cv::Point(std::lround(a.x), std::lround(a.y)),
+             cv::Point(std::lround(b.x), std::lround(b.y)), kPathColour, 2, cv::LINE_AA);
+  }
+  if (options.scale_bar_m > 0.0) {
+    const int length = static_cast<int>(std::lround(options.scale_bar_m * scale));
+    const cv::Point start(10, height - 12);
+    cv::line(image, start, start + cv::Point(length, 0), kTextColour, 2);
+    cv::putText(image, cv::format("%g m", options.scale_bar_m), start + cv::Point(length + 6, 5),
+                cv::FONT_HERSHEY_SIMPLEX, 0.45, kTextColour, 1, cv::LINE_AA);
+  }
+  if (!options.title.empty()) {
+    cv::putText(image, options.title, cv::Point(10, 20), cv::FONT_HERSHEY_SIMPLEX, 0.5, kTextColour,
+                1, cv::LINE_AA);
+  }
+  return image;
+}
+
+}  // namespace hdr_stereo::mapping

@@ -1,0 +1,199 @@
+// sim_run_monitor: ends a run of the pipeline on the simulator and reports it.
+// It follows the run on simulated time; when the scene's trajectory is over it
+// has mapper_node save the map, draws the map from above with the vehicle path,
+// compares it with the simulator's ground truth (surfaces a perfect sensor would
+// have seen) and writes a summary, then exits (the launch file marks it
+// required, so the whole run stops).
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <memory>
+#include <sstream>
+#include <vector>
+
+#include "hdr_stereo/DisparityStats.h"
+#include "hdr_stereo/ExposureLimits.h"
+#include "hdr_stereo/MapStats.h"
+#include "hdr_stereo/SaveMap.h"
+#include "hdr_stereo/mapping/ground_truth_comparison.h"
+#include "hdr_stereo/mapping/map_file.h"
+#include "hdr_stereo/mapping/top_view.h"
+#include "hdr_stereo/ros/camera_info_conversion.h"
+#include "hdr_stereo/ros/parameters.h"
+#include "hdr_stereo/sim/scene_file.h"
+#include "hdr_stereo/sim/scene_renderer.h"
+#include "hdr_stereo/sim/visible_surfaces.h"
+
+namespace {
+
+class SimRunMonitor {
+ public:
+  SimRunMonitor() : pnh_("~"), tf_listener_(tf_buffer_) {
+    scene_ = pnh_.param<std::string>("scene", "shed_drive");
+    const std::string path = hdr_stereo::sim::resolveScenePath(scene_);
+    renderer_ =
+        std::make_unique<hdr_stereo::sim::SceneRenderer>(hdr_stereo::sim::loadSceneFile(path));
+    const double trajectory_s = renderer_->scene().trajectory.duration();
+    duration_s_ = hdr_stereo_ros::boundedParam(
+        pnh_, "duration", trajectory_s > 0.0 ? trajectory_s : 10.0, 0.1, 3600.0,
+        "s of scene time (default: the scene's trajectory)");
+    clock_start_s_ = hdr_stereo_ros::boundedParam(pnh_, "clock_start", 1.0, 0.0, 1e9, "s");
+    resolution_m_ = hdr_stereo_ros::boundedParam(pnh_, "resolution", 0.25, 0.01, 10.0, "m");
+    max_range_m_ = hdr_stereo_ros::boundedParam(pnh_, "max_range", 15.0, 0.1, 1000.0, "m");
+    top_view_min_z_ =
+        hdr_stereo_ros::boundedParam(pnh_, "top_view_min_z", 0.25, -100.0, 100.0, "m");
+    top_view_max_z_ = hdr_stereo_ros::boundedParam(pnh_, "top_view_max_z", 2.5, -100.0, 100.0, "m");
+    output_dir_ = pnh_.param<std::string>("output_dir", "results/run");
+    mode_ = pnh_.param<std::string>("mode", "");
+    world_frame_ = pnh_.param<std::string>("world_frame", "world");
+    camera_frame_ = pnh_.param<std::string>("camera_frame", "stereo_optical");
+    if (std::system(("mkdir -p '" + output_dir_ + "'").c_str()) != 0) {
+      throw hdr_stereo_ros::ParameterError("parameter ~output_dir: cannot create " + output_dir_);
+    }
+
+    map_stats_sub_ = nh_.subscribe("map_stats", 10, &SimRunMonitor::onMapStats, this);
+    disparity_stats_sub_ =
+        nh_.subscribe("disparity_stats", 50, &SimRunMonitor::onDisparityStats, this);
+    limits_sub_ = nh_.subscribe("exposure_limits", 10, &SimRunMonitor::onLimits, this);
+    left_info_sub_ = nh_.subscribe("left/camera_info", 1, &SimRunMonitor::onLeftInfo, this);
+    right_info_sub_ = nh_.subscribe("right/camera_info", 1, &SimRunMonitor::onRightInfo, this);
+    save_client_ = nh_.serviceClient<hdr_stereo::SaveMap>("save_map");
+    timer_ = nh_.createTimer(ros::Duration(0.2), &SimRunMonitor::onTimer, this);
+    ROS_INFO("sim_run_monitor: %s, run ends at %.1f s of scene time; results in %s", scene_.c_str(),
+             duration_s_, output_dir_.c_str());
+  }
+
+ private:
+  void onMapStats(const hdr_stereo::MapStats& stats) { map_stats_ = stats; }
+  void onDisparityStats(const hdr_stereo::DisparityStats& stats) {
+    ++frames_matched_;
+    valid_fraction_sum_ += stats.valid_fraction;
+    processing_time_sum_s_ += stats.processing_time_s;
+  }
+  void onLimits(const hdr_stereo::ExposureLimits& limits) {
+    ++probes_;
+    last_limits_ = limits;
+  }
+  void onLeftInfo(const sensor_msgs::CameraInfo& info) { left_info_ = info; }
+  void onRightInfo(const sensor_msgs::CameraInfo& info) { right_info_ = info; }
+
+  void onTimer(const ros::TimerEvent&) {
+    const double scene_time = ros::Time::now().toSec() - clock_start_s_;
+    try {
+      const auto pose = tf_buffer_.lookupTransform(world_frame_, camera_frame_, ros::Time(0));
+      const auto& t = pose.transform.translation;
+      if (path_.empty() || (path_.back() - Eigen::Vector3d(t.x, t.y, t.z)).norm() > 0.05) {
+        path_.emplace_back(t.x, t.y, t.z);
+      }
+    } catch (const tf2::TransformException&) {
+      // No pose yet: the camera has not published its first frame.
+    }
+    if (scene_time >= duration_s_ && !finished_) {
+      finished_ = true;
+      finish();
+      ros::shutdown();
+    }
+  }
+
+  void finish() {
+    std::ostringstream summary;
+    summary << std::fixed << std::setprecision(3);
+    summary << "# hdr_stereo run: " << scene_ << (mode_.empty() ? "" : ", mode " + mode_) << "\n\n"
+            << "- scene time: " << duration_s_ << " s\n"
+            << "- frames matched: " << frames_matched_ << ", mean valid fraction "
+            << (frames_matched_ ? valid_fraction_sum_ / frames_matched_ : 0.0)
+            << ", mean matching time "
+            << (frames_matched_ ? 1e3 * processing_time_sum_s_ / frames_matched_ : 0.0) << " ms\n"
+            << "- limit probes: " << probes_ << ", last limits [" << last_limits_.limit_min << ", "
+            << last_limits_.limit_max << "]\n"
+            << "- clouds integrated: " << map_stats_.clouds_integrated << ", points "
+            << map_stats_.points_integrated << "\n"
+            << "- voxel fill (occupied voxels at " << map_stats_.resolution_m
+            << " m): " << map_stats_.occupied_voxels << ", free voxels " << map_stats_.free_voxels
+            << "\n";
+
+    const std::string map_path = output_dir_ + "/map.bt";
+    hdr_stereo::SaveMap save;
+    save.request.path = map_path;
+    if (!save_client_.waitForExistence(ros::Duration(10.0)) || !save_client_.call(save) ||
+        !save.response.success) {
+      ROS_ERROR("sim_run_monitor: save_map failed: %s", save.response.message.c_str());
+      summary << "- map: not saved (" << save.response.message << ")\n";
+    } else {
+      summarizeMap(map_path, summary);
+    }
+    std::ofstream(output_dir_ + "/summary.md") << summary.str();
+    ROS_INFO_STREAM("sim_run_monitor: run finished\n" << summary.str());
+  }
+
+  void summarizeMap(const std::string& map_path, std::ostringstream& summary) {
+    const auto tree = hdr_stereo::mapping::loadMap(map_path);
+    summary << "- map: " << map_path << "\n";
+    hdr_stereo::mapping::TopViewOptions view;
+    view.path = path_;
+    // Between ground and roof: what a vehicle would hit (the paper's Fig. 7).
+    view.min_z = top_view_min_z_;
+    view.max_z = top_view_max_z_;
+    view.title = scene_ + (mode_.empty() ? "" : " (" + mode_ + ")") +
+                 cv::format(": occupied voxels %.2f-%.2f m high, vehicle path in black", view.min_z,
+                            view.max_z);
+    cv::imwrite(output_dir_ + "/map_top.png", hdr_stereo::mapping::renderTopView(*tree, view));
+    summary << "- top view: " << output_dir_ << "/map_top.png\n";
+
+    if (!left_info_ || !right_info_) {
+      summary << "- ground truth: no camera_info seen, not compared\n";
+      return;
+    }
+    hdr_stereo::sim::VisibleSurfaceOptions truth;
+    truth.resolution_m = resolution_m_;
+    truth.max_range_m = max_range_m_;
+    const auto model = hdr_stereo_ros::fromCameraInfo(*left_info_, *right_info_);
+    const auto voxels = hdr_stereo::sim::computeVisibleSurfaceVoxels(renderer_.get(), model, truth);
+    std::vector<Eigen::Vector3d> centres;
+    for (const auto& key : voxels.keys) centres.push_back(voxels.centre(key));
+    const auto comparison = hdr_stereo::mapping::compareWithReference(*tree, centres, 1);
+    summary << "- against ground truth (" << comparison.reference_voxels
+            << " voxels a perfect sensor sees, tolerance 1 voxel): precision "
+            << comparison.precision << ", recall " << comparison.recall << "\n";
+  }
+
+  ros::NodeHandle nh_;
+  ros::NodeHandle pnh_;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  std::unique_ptr<hdr_stereo::sim::SceneRenderer> renderer_;
+  std::string scene_, output_dir_, mode_, world_frame_, camera_frame_;
+  double top_view_min_z_ = 0.25, top_view_max_z_ = 2.5;
+  double duration_s_ = 0.0, clock_start_s_ = 1.0, resolution_m_ = 0.25, max_range_m_ = 15.0;
+  ros::Subscriber map_stats_sub_, disparity_stats_sub_, limits_sub_, left_info_sub_,
+      right_info_sub_;
+  ros::ServiceClient save_client_;
+  ros::Timer timer_;
+  hdr_stereo::MapStats map_stats_;
+  hdr_stereo::ExposureLimits last_limits_;
+  std::optional<sensor_msgs::CameraInfo> left_info_, right_info_;
+  std::vector<Eigen::Vector3d> path_;
+  uint64_t frames_matched_ = 0, probes_ = 0;
+  double valid_fraction_sum_ = 0.0, processing_time_sum_s_ = 0.0;
+  bool finished_ = false;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "sim_run_monitor");
+  try {
+    SimRunMonitor monitor;
+    ros::spin();
+  } catch (const std::exception& error) {
+    ROS_FATAL("sim_run_monitor: %s", error.what());
+    return 1;
+  }
+  return 0;
+}
