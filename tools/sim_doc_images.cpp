@@ -113,9 +113,11 @@ int main(int argc, char** argv) {
     const auto scene = hdr_stereo::sim::ImageScene::load(middlebury + "/Art");
     const hdr_stereo::sim::SensorModel sensor;
     std::vector<cv::Mat> tiles;
-    for (double shutter : {20e-6, 200e-6, 2e-3, 20e-3}) {
+    hdr_stereo::camera::ExposureRange range{20e-6, 0.04, 0.0, 12.0, 1, 4095, 0, 4095};
+    for (int i = 0; i < 4; ++i) {
+      const Exposure e = exposureAt(range, i / 3.0);
       cv::Mat1b left, right;
-      scene.expose(sensor, shutter, 0.0, 0, &left, &right);
+      scene.expose(sensor, e.shutter_s, e.gain_db, 0, &left, &right);
       tiles.push_back(half(left));
     }
     cv::Mat strip;

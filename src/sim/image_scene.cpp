@@ -56,7 +56,7 @@ cv::Mat1f filledDisparity(const cv::Mat1f& disparity) {
 
 // 3-D points of one view in the left optical frame, and their normals.
 void pointsAndNormals(const cv::Mat1f& disparity, const ImageSceneOptions& o,
-                      const StereoCameraModel& model, double eye_x, cv::Mat3f* points,
+                      const StereoCameraModel& model, double eye_x, double cx, cv::Mat3f* points,
                       cv::Mat3f* normals) {
   const cv::Mat1f filled = filledDisparity(disparity);
   cv::Mat1f depth(filled.size());
@@ -64,12 +64,12 @@ void pointsAndNormals(const cv::Mat1f& disparity, const ImageSceneOptions& o,
     depth(i) = static_cast<float>(o.focal_px * o.baseline_m /
                                   std::max(1.0, filled(i) + o.disparity_offset_px));
   }
-  cv::GaussianBlur(depth, depth, cv::Size(7, 7), 2.0);  // normals from a smooth surface
+  cv::GaussianBlur(depth, depth, cv::Size(21, 21), 4.0);  // normals from a smooth surface
   points->create(depth.size());
   for (int v = 0; v < depth.rows; ++v) {
     for (int u = 0; u < depth.cols; ++u) {
       const float z = depth(v, u);
-      (*points)(v, u) = cv::Vec3f(static_cast<float>((u - model.cx) * z / model.fx + eye_x),
+      (*points)(v, u) = cv::Vec3f(static_cast<float>((u - cx) * z / model.fx + eye_x),
                                   static_cast<float>((v - model.cy) * z / model.fy), z);
     }
   }
@@ -93,8 +93,9 @@ struct Field {
 };
 
 void relight(const cv::Mat1f& albedo, const cv::Mat3f& points, const cv::Mat3f& normals,
-             const Field& field, cv::Mat1f* luminance, cv::Mat1f* lit) {
+             const Field& field, cv::Mat1f* luminance, cv::Mat1f* illuminance, cv::Mat1f* lit) {
   luminance->create(albedo.size());
+  illuminance->create(albedo.size());
   lit->create(albedo.size());
   for (int i = 0; i < static_cast<int>(albedo.total()); ++i) {
     const cv::Vec3f& p = points(i);
@@ -108,6 +109,7 @@ void relight(const cv::Mat1f& albedo, const cv::Mat3f& points, const cv::Mat3f& 
     const double in_light = 0.5 - 0.5 * std::tanh(side / field.softness);
     const double lamp_lux = field.intensity_cd * cosine / (r * r) * in_light;
     (*lit)(i) = static_cast<float>(in_light);
+    (*illuminance)(i) = static_cast<float>(lamp_lux + field.ambient_lux);
     (*luminance)(i) = static_cast<float>(albedo(i) * (lamp_lux + field.ambient_lux) / M_PI);
   }
 }
@@ -134,9 +136,24 @@ ImageScene ImageScene::load(const std::string& folder, const ImageSceneOptions& 
   disp5.convertTo(scene.right_disparity_, CV_32F, 1.0 / options.disparity_scale);
 
   cv::Mat3f left_points, left_normals, right_points, right_normals;
-  pointsAndNormals(scene.left_disparity_, options, scene.model_, 0.0, &left_points, &left_normals);
-  pointsAndNormals(scene.right_disparity_, options, scene.model_, options.baseline_m, &right_points,
-                   &right_normals);
+  // The data's disparity is offset: the right eye's principal point lies
+  // disparity_offset_px further right, so that d + offset is the true disparity.
+  pointsAndNormals(scene.left_disparity_, options, scene.model_, 0.0, scene.model_.cx, &left_points,
+                   &left_normals);
+  pointsAndNormals(scene.right_disparity_, options, scene.model_, options.baseline_m,
+                   scene.model_.cx + options.disparity_offset_px, &right_points, &right_normals);
+
+  // Where both views see a point, the right one takes the left one's normal:
+  // normals from each view's quantised disparity differ, the surface does not.
+  for (int v = 0; v < right_normals.rows; ++v) {
+    for (int ur = 0; ur < right_normals.cols; ++ur) {
+      const float d = scene.right_disparity_(v, ur);
+      const int u = static_cast<int>(std::lround(ur + d));
+      if (d <= 0.0f || u >= right_normals.cols) continue;
+      if (std::abs(scene.left_disparity_(v, u) - d) > 1.0f) continue;
+      right_normals(v, ur) = left_normals(v, u);
+    }
+  }
 
   // The field is placed relative to the scene: its median point and depth.
   std::vector<float> zs;
@@ -155,10 +172,10 @@ ImageScene ImageScene::load(const std::string& folder, const ImageSceneOptions& 
   field.intensity_cd = options.contrast_ratio * options.ambient_lux * r * r;
 
   relight(linearise(view1), left_points, left_normals, field, &scene.left_luminance_,
-          &scene.left_lit_);
+          &scene.left_illuminance_, &scene.left_lit_);
   cv::Mat1f right_lit;
   relight(linearise(view5), right_points, right_normals, field, &scene.right_luminance_,
-          &right_lit);
+          &scene.right_illuminance_, &right_lit);
   return scene;
 }
 

@@ -35,7 +35,9 @@ struct ImageSceneOptions {
   double shadow_offset_m = 0.0;
   double shadow_softness_m = 0.01;
   double contrast_ratio = 1000.0;  // lamp-lit : shadowed illuminance at the median point
-  double ambient_lux = 20.0;       // illuminance in the shadow
+  // Illuminance in the shadow: puts the relit range (~1e5:1 with the data's
+  // albedos) inside what the sensor's exposure range can capture.
+  double ambient_lux = 150.0;
 };
 
 class ImageScene {
@@ -43,7 +45,9 @@ class ImageScene {
   // Throws SceneError naming the file when an image is missing or sizes differ.
   static ImageScene load(const std::string& folder, const ImageSceneOptions& options = {});
 
-  // Rectified model of the pair (the images' size, principal point at the centre).
+  // Rectified model of the pair (the images' size, principal point at the
+  // centre). The data's disparities are offset by disparity_offset_px from
+  // true ones, so depth is f B / (d + offset), not model().depthFromDisparity(d).
   const StereoCameraModel& model() const { return model_; }
   // Luminance [cd/m^2] of the relit views.
   const cv::Mat1f& leftLuminance() const { return left_luminance_; }
@@ -51,6 +55,9 @@ class ImageScene {
   // Ground-truth disparity [px], 0 where unknown (as in the data set).
   const cv::Mat1f& leftDisparity() const { return left_disparity_; }
   const cv::Mat1f& rightDisparity() const { return right_disparity_; }
+  // Illuminance [lux] the field gives each view's surface point.
+  const cv::Mat1f& leftIlluminance() const { return left_illuminance_; }
+  const cv::Mat1f& rightIlluminance() const { return right_illuminance_; }
   // Lamp-lit fraction (0 in shadow, 1 lit) of the left view.
   const cv::Mat1f& leftLit() const { return left_lit_; }
 
@@ -61,6 +68,7 @@ class ImageScene {
  private:
   StereoCameraModel model_;
   cv::Mat1f left_luminance_, right_luminance_, left_disparity_, right_disparity_, left_lit_;
+  cv::Mat1f left_illuminance_, right_illuminance_;
 };
 
 }  // namespace sim

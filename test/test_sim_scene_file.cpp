@@ -1,0 +1,133 @@
+// Scene files: every shipped scene loads; errors name the file and the line.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "hdr_stereo/sim/scene_file.h"
+
+namespace hdr_stereo {
+namespace sim {
+namespace {
+
+std::string errorOf(const std::string& yaml) {
+  try {
+    parseScene(yaml, "bad.yaml");
+  } catch (const SceneError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+const char* kMinimal =
+    "objects:\n"
+    "  - {type: rectangle, origin: [0, 0, 0], u: [1, 0, 0], v: [0, 1, 0]}\n"
+    "trajectory:\n"
+    "  pose: {position: [0, 0, 1]}\n";
+
+TEST(SceneFile, ShippedScenesLoad) {
+  for (const char* name : {"corner_lamp", "shed_drive", "shadow_obstacle", "loading_dock",
+                           "indoor_outdoor_indoor", "industrial_street", "underpass"}) {
+    const Scene scene = loadSceneFile(shippedScenesDirectory() + "/" + name + ".yaml");
+    EXPECT_EQ(scene.name, name);
+    EXPECT_FALSE(scene.quads.empty()) << name;
+    EXPECT_FALSE(scene.lights.empty()) << name;
+    EXPECT_DOUBLE_EQ(scene.frame_rate_hz, 25.0);
+  }
+}
+
+TEST(SceneFile, VehicleRunsHaveThePapersDistances) {
+  // Table II: runs 1..6 drove 13.1, 4.2, 16.9, 24.2, 53.4 and 38.4 m.
+  const std::pair<const char*, double> runs[] = {
+      {"shed_drive", 13.1},        {"shadow_obstacle", 4.2},
+      {"loading_dock", 16.9},      {"indoor_outdoor_indoor", 24.2},
+      {"industrial_street", 53.4}, {"underpass", 38.4}};
+  for (const auto& [name, metres] : runs) {
+    const Scene scene = loadSceneFile(shippedScenesDirectory() + "/" + name + ".yaml");
+    EXPECT_NEAR(scene.trajectory.length(), metres, 0.05) << name;
+    EXPECT_GT(scene.trajectory.duration(), 0.0) << name;
+  }
+}
+
+TEST(SceneFile, BoxBecomesSixOutwardFaces) {
+  const Scene scene = parseScene(
+      "objects:\n"
+      "  - {type: box, center: [1, 2, 3], size: [2, 4, 6]}\n"
+      "trajectory: {pose: {position: [0, 0, 0]}}\n",
+      "box.yaml");
+  ASSERT_EQ(scene.quads.size(), 6u);
+  for (const Quad& q : scene.quads) {
+    const Eigen::Vector3d centre = q.origin + 0.5 * (q.edge_u + q.edge_v);
+    EXPECT_GT(q.normal().dot(centre - Eigen::Vector3d(1, 2, 3)), 0.0) << q.name;
+  }
+}
+
+TEST(SceneFile, MissingFileNamesIt) {
+  try {
+    loadSceneFile("/no/such/scene.yaml");
+    FAIL();
+  } catch (const SceneError& error) {
+    EXPECT_NE(std::string(error.what()).find("/no/such/scene.yaml"), std::string::npos);
+  }
+}
+
+TEST(SceneFile, MinimalSceneParses) {
+  EXPECT_EQ(errorOf(kMinimal), "");
+}
+
+TEST(SceneFile, UnknownKeyNamesFileLineAndKey) {
+  const std::string error = errorOf(
+      "objects:\n"
+      "  - {type: rectangle, origin: [0, 0, 0], u: [1, 0, 0], v: [0, 1, 0],\n"
+      "     colour: red}\n"
+      "trajectory: {pose: {position: [0, 0, 1]}}\n");
+  EXPECT_NE(error.find("bad.yaml:3:"), std::string::npos) << error;
+  EXPECT_NE(error.find("colour"), std::string::npos) << error;
+}
+
+TEST(SceneFile, OutOfRangeValueNamesLineAndRange) {
+  const std::string error = errorOf(
+      "objects:\n"
+      "  - {type: rectangle, origin: [0, 0, 0], u: [1, 0, 0], v: [0, 1, 0]}\n"
+      "lights:\n"
+      "  - {type: sun, elevation_deg: 120, illuminance_lux: 1000}\n"
+      "trajectory: {pose: {position: [0, 0, 1]}}\n");
+  EXPECT_NE(error.find("bad.yaml:4:"), std::string::npos) << error;
+  EXPECT_NE(error.find("elevation_deg"), std::string::npos) << error;
+}
+
+TEST(SceneFile, BadYamlNamesLine) {
+  const std::string error = errorOf("objects:\n  - {type: box\ntrajectory: [\n");
+  EXPECT_EQ(error.rfind("bad.yaml:", 0), 0u) << error;
+}
+
+TEST(SceneFile, MissingTrajectoryAndUnknownTypesAreErrors) {
+  EXPECT_NE(errorOf("objects: []\n").find("trajectory"), std::string::npos);
+  EXPECT_NE(errorOf("objects:\n  - {type: sphere}\ntrajectory: {pose: {position: [0,0,0]}}\n")
+                .find("bad.yaml:2:"),
+            std::string::npos);
+  EXPECT_NE(errorOf("objects:\n  - {type: rectangle, origin: [0,0,0], u: [1,0,0], v: [2,0,0]}\n"
+                    "trajectory: {pose: {position: [0,0,0]}}\n")
+                .find("parallel"),
+            std::string::npos);
+}
+
+TEST(SceneFile, LampScheduleIsRead) {
+  const Scene scene = parseScene(std::string(kMinimal) +
+                                     "lights:\n"
+                                     "  - {type: lamp, name: l, position: [0, 0, 2], "
+                                     "intensity_cd: 100, schedule: [[10, 20], [30, 31]]}\n",
+                                 "lamp.yaml");
+  ASSERT_EQ(scene.findLamp("l"), 0);
+  const Light& lamp = scene.lights[0];
+  EXPECT_FALSE(lamp.isOnAt(9.99));
+  EXPECT_TRUE(lamp.isOnAt(10.0));
+  EXPECT_TRUE(lamp.isOnAt(19.99));
+  EXPECT_FALSE(lamp.isOnAt(20.0));
+  EXPECT_TRUE(lamp.isOnAt(30.5));
+  EXPECT_EQ(scene.findLamp("other"), -1);
+}
+
+}  // namespace
+}  // namespace sim
+}  // namespace hdr_stereo
