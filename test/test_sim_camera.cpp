@@ -3,6 +3,8 @@
 
 #include <opencv2/core.hpp>
 
+#include <cmath>
+
 #include "hdr_stereo/camera/sim_stereo_camera.h"
 #include "hdr_stereo/sim/scene_file.h"
 
@@ -80,6 +82,28 @@ TEST(SimStereoCamera, SameSeedSameImages) {
   ASSERT_TRUE(a.grab(&fa, &error) && b.grab(&fb, &error) && c.grab(&fc, &error));
   EXPECT_EQ(cv::norm(fa.left, fb.left, cv::NORM_L1), 0.0);
   EXPECT_GT(cv::norm(fa.left, fc.left, cv::NORM_L1), 0.0);
+}
+
+// The exposure rostest's off/on/off schedule: lamp on at 10 s, off at 20 s.
+TEST(SimStereoCamera, LampFollowsItsSchedule) {
+  SimStereoCameraOptions options;
+  options.lamp_schedules["halogen"] = sim::parseLampSchedule("10:20");
+  options.initial_exposure = {0.001, 0.0};
+  SimStereoCamera camera(scenePath("corner_lamp"), options);
+  StereoFrame frame;
+  std::string error;
+  auto meanAt = [&](double time_s) {
+    camera.skipFrames(static_cast<uint64_t>(std::llround(time_s / camera.framePeriod())) -
+                      camera.nextSequence());
+    EXPECT_TRUE(camera.grab(&frame, &error)) << error;
+    EXPECT_NEAR(frame.stamp_s, time_s, 1e-9);
+    return cv::mean(frame.left(cv::Rect(0, 0, 300, 480)))[0];
+  };
+  const double before = meanAt(9.96), on = meanAt(10.0), still_on = meanAt(19.96),
+               after = meanAt(20.0);
+  EXPECT_GT(on, 20.0 * (before + 1.0));
+  EXPECT_NEAR(still_on, on, 0.05 * on);
+  EXPECT_NEAR(after, before, 1.0);
 }
 
 TEST(SimStereoCamera, MissingSceneFileIsAnErrorNamingIt) {

@@ -128,6 +128,23 @@ TEST(SceneFile, LampScheduleIsRead) {
   EXPECT_EQ(scene.findLamp("other"), -1);
 }
 
+TEST(LampSchedule, ParsesTextForms) {
+  const auto twice = parseLampSchedule("10:20,30.5:35");
+  ASSERT_EQ(twice.size(), 2u);
+  EXPECT_DOUBLE_EQ(twice[0].on_s, 10.0);
+  EXPECT_DOUBLE_EQ(twice[0].off_s, 20.0);
+  EXPECT_DOUBLE_EQ(twice[1].on_s, 30.5);
+  EXPECT_TRUE(parseLampSchedule("on").empty());
+  EXPECT_TRUE(parseLampSchedule("").empty());
+  Light lamp;
+  lamp.schedule = parseLampSchedule("off");
+  EXPECT_FALSE(lamp.isOnAt(0.0));
+  EXPECT_FALSE(lamp.isOnAt(100.0));
+  EXPECT_THROW(parseLampSchedule("10-20"), SceneError);
+  EXPECT_THROW(parseLampSchedule("20:10"), SceneError);
+  EXPECT_THROW(parseLampSchedule("10:20x"), SceneError);
+}
+
 }  // namespace
 }  // namespace sim
 }  // namespace hdr_stereo

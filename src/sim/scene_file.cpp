@@ -428,6 +428,34 @@ Scene loadSceneFile(const std::string& path) {
   return scene;
 }
 
+std::vector<LampInterval> parseLampSchedule(const std::string& text) {
+  if (text.empty() || text == "on") return {};
+  if (text == "off") return {LampInterval{0.0, 0.0}};
+  std::vector<LampInterval> intervals;
+  std::stringstream list(text);
+  std::string item;
+  while (std::getline(list, item, ',')) {
+    const size_t colon = item.find(':');
+    LampInterval interval;
+    size_t used_on = 0, used_off = 0;
+    try {
+      if (colon == std::string::npos) throw std::invalid_argument("no colon");
+      const std::string on = item.substr(0, colon), off = item.substr(colon + 1);
+      interval.on_s = std::stod(on, &used_on);
+      interval.off_s = std::stod(off, &used_off);
+      if (used_on != on.size() || used_off != off.size()) throw std::invalid_argument("junk");
+    } catch (const std::exception&) {
+      throw SceneError("lamp schedule '" + text + "': '" + item +
+                       "' is not on_s:off_s (e.g. 10:20)");
+    }
+    if (!(interval.off_s >= interval.on_s)) {
+      throw SceneError("lamp schedule '" + text + "': '" + item + "' switches off before on");
+    }
+    intervals.push_back(interval);
+  }
+  return intervals;
+}
+
 std::string shippedScenesDirectory() {
   return HDR_STEREO_SCENES_DIR;
 }

@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "hdr_stereo/sim/scene.h"
 
@@ -24,6 +25,11 @@ Scene loadSceneFile(const std::string& path);
 // relative image paths are resolved against `base_dir`.
 Scene parseScene(const std::string& yaml_text, const std::string& source_name,
                  const std::string& base_dir = ".");
+
+// A lamp schedule from text, e.g. a ROS parameter: "10:20" (on at 10 s, off
+// at 20 s), "10:20,30:35" (twice), "off" (never on), "" or "on" (always on).
+// Throws SceneError naming the bad part.
+std::vector<LampInterval> parseLampSchedule(const std::string& text);
 
 // The shipped scenes' directory (<package>/scenes) as built into the library.
 std::string shippedScenesDirectory();
