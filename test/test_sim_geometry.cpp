@@ -64,6 +64,7 @@ WarpResult warpRightToLeft(camera::SimStereoCamera* cam, const camera::StereoFra
       // Not occluded: the right eye's depth there is the same point's depth.
       const float zr = right_depth(v, static_cast<int>(std::lround(ur)));
       if (!std::isfinite(zr) || std::abs(zr - depth(v, u)) > 0.01f * depth(v, u)) continue;
+      if (left(v, u) <= 5 || left(v, u) >= 250) continue;  // compare where exposed
       sum += std::abs(sampleBilinear(right, ur, v) - left(v, u));
       luminance_sum += std::abs(sampleBilinear(right_luminance, ur, v) - left_luminance(v, u));
       luminance_total += left_luminance(v, u);
@@ -101,6 +102,29 @@ TEST(SimGeometry, RightWarpedByTrueDisparityMatchesLeft) {
   EXPECT_LT(warp.luminance_error, 0.02);
   // A disparity one pixel off is clearly worse: the texture really constrains it.
   EXPECT_GT(off_by_one.luminance_error, 3.0 * warp.luminance_error);
+}
+
+// A drive with occlusions (an obstacle before a facade) and sunlit and
+// shaded parts: compared where the exposure is good and both eyes see the point.
+TEST(SimGeometry, RightWarpedMatchesLeftInADriveWithOcclusions) {
+  camera::SimStereoCameraOptions options;
+  options.initial_exposure = {0.004, 0.0};  // the carport's shade; the facade saturates
+  camera::SimStereoCamera cam(scenePath("shadow_obstacle"), options);
+  cam.skipFrames(static_cast<uint64_t>(cam.trajectoryDuration() / cam.framePeriod()));
+  camera::StereoFrame frame;
+  std::string error;
+  ASSERT_TRUE(cam.grab(&frame, &error)) << error;
+  const WarpResult warp = warpRightToLeft(&cam, frame);
+  const WarpResult off_by_one = warpRightToLeft(&cam, frame, 1.0f);
+  std::printf(
+      "shadow_obstacle: mean |right warped - left| = %.2f grey levels over %.1f%% of "
+      "pixels; noise-free luminance error %.2f%% (%.2f%% with the disparity 1 px off)\n",
+      warp.mean_abs_error, 100.0 * warp.compared_fraction, 100.0 * warp.luminance_error,
+      100.0 * off_by_one.luminance_error);
+  EXPECT_GT(warp.compared_fraction, 0.2);
+  EXPECT_LT(warp.mean_abs_error, 3.0);
+  EXPECT_LT(warp.luminance_error, 0.02);
+  EXPECT_GT(off_by_one.luminance_error, 2.0 * warp.luminance_error);
 }
 
 TEST(SimGeometry, DepthAndDisparityAgreeWithZEqualsFbOverD) {
