@@ -1,2 +1,48 @@
-# stereo: see DESIGN.md. Add core sources with target_sources(hdr_stereo_core ...),
-# the node with hdr_stereo_add_node, tests with hdr_stereo_add_gtest / _rostest.
+# stereo: SAD block matching with texture confidence, the static merge, per-frame
+# statistics and reprojection (core); stereo_node; tests, benchmark, quality tool.
+target_sources(hdr_stereo_core PRIVATE
+  src/stereo/block_matcher.cpp
+  src/stereo/prefilter.cpp
+  src/stereo/sad_kernel.cpp
+  src/stereo/disparity_merge.cpp
+  src/stereo/disparity_statistics.cpp
+  src/stereo/reprojection.cpp
+  src/stereo/rectification.cpp
+  src/stereo/disparity_quality.cpp)
+# The matcher's inner loops: -O3 lets the compiler unroll and vectorise them
+# (still baseline SSE2 on x86-64, no -march).
+set_source_files_properties(src/stereo/sad_kernel.cpp src/stereo/prefilter.cpp
+  PROPERTIES COMPILE_OPTIONS "-O3")
+
+target_sources(hdr_stereo_ros PRIVATE
+  src/ros/stereo_conversion.cpp
+  src/ros/stereo_config.cpp)
+
+hdr_stereo_add_node(stereo_node src/nodes/stereo_node.cpp)
+
+hdr_stereo_add_gtest(test_stereo_matcher test/test_stereo_matcher.cpp)
+hdr_stereo_add_gtest(test_stereo_merge test/test_stereo_merge.cpp)
+hdr_stereo_add_gtest(test_stereo_quality test/test_stereo_quality.cpp)
+# Message conversions: a gtest without master, so it links the ROS adapter library.
+hdr_stereo_add_gtest(test_stereo_conversion test/test_stereo_conversion.cpp)
+if(TARGET test_stereo_conversion)
+  target_link_libraries(test_stereo_conversion hdr_stereo_ros)
+endif()
+
+hdr_stereo_add_benchmark(bench_stereo bench/bench_stereo.cpp)
+if(TARGET bench_stereo)
+  target_compile_definitions(bench_stereo PRIVATE
+    HDR_STEREO_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+endif()
+
+hdr_stereo_add_rostest_gtest(test_stereo_node_pipeline test/stereo_node_pipeline.test
+  test/test_stereo_node_pipeline.cpp)
+
+# The quality table against StereoBM on the Middlebury scenes (built by `all`).
+add_executable(stereo_quality tools/stereo_quality.cpp)
+hdr_stereo_configure(stereo_quality)
+target_link_libraries(stereo_quality hdr_stereo_core)
+target_compile_definitions(stereo_quality PRIVATE
+  HDR_STEREO_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+set_target_properties(stereo_quality PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
