@@ -50,10 +50,7 @@ bool SceneRenderer::setLampSchedule(const std::string& lamp,
   const int index = scene_.findLamp(lamp);
   if (index < 0) return false;
   scene_.lights[index].schedule = schedule;
-  const double now = time_s_;
-  time_s_ = std::numeric_limits<double>::quiet_NaN();  // forces the re-evaluation
-  lamp_on_[index] = !scene_.lights[index].isOnAt(now);
-  setTime(now);
+  setTime(time_s_);  // switches the lamp now if the new schedule says so
   return true;
 }
 
