@@ -105,16 +105,29 @@ void BlockMatcher::compute(const cv::Mat& left, const cv::Mat& right, DisparityI
   const int half = p.window_size / 2;
   const int width = left.cols;
   const int height = left.rows;
+  const int threads = p.threads > 0 ? p.threads : std::max(1, cv::getNumThreads());
 
-  prefilter(left, p.prefilter, p.prefilter_size, p.prefilter_cap, left_prefiltered_);
-  prefilter(right, p.prefilter, p.prefilter_size, p.prefilter_cap, right_prefiltered_);
+  // Both prefilters and the clipped mask in one parallel pass over row stripes.
+  left_prefiltered_.create(left.size(), CV_8UC1);
+  right_prefiltered_.create(right.size(), CV_8UC1);
+  left_clipped_.create(left.size(), CV_8UC1);
+  cv::parallel_for_(
+      cv::Range(0, height),
+      [&](const cv::Range& rows) {
+        prefilterRows(left, p.prefilter, p.prefilter_size, p.prefilter_cap, rows.start, rows.end,
+                      left_prefiltered_);
+        prefilterRows(right, p.prefilter, p.prefilter_size, p.prefilter_cap, rows.start, rows.end,
+                      right_prefiltered_);
+        clippedMaskRows(left, p.black_level, p.saturation_level, rows.start, rows.end,
+                        left_clipped_);
+      },
+      std::max(1, std::min(threads, height / kMinBandRows)));
   // The right image padded with "no response" so that every column's disparity
   // range can be read without bounds checks; padded columns never yield a match.
   const int pad_left = std::max(0, p.min_disparity + p.num_disparities - 1);
   const int pad_right = std::max(0, -p.min_disparity) + 16;
   cv::copyMakeBorder(right_prefiltered_, right_padded_, 0, 0, pad_left, pad_right,
                      cv::BORDER_CONSTANT, cv::Scalar(p.prefilter_cap));
-  clippedMask(left, p.black_level, p.saturation_level, left_clipped_);
 
   const int16_t invalid = static_cast<int16_t>(16 * (p.min_disparity - 1));
   disparity16_.create(height, width, CV_16SC1);
@@ -141,7 +154,6 @@ void BlockMatcher::compute(const cv::Mat& left, const cv::Mat& right, DisparityI
 
   // Row bands, each with its own running sums: the bands are independent.
   const int rows = height - 2 * half;
-  const int threads = p.threads > 0 ? p.threads : std::max(1, cv::getNumThreads());
   const int bands = std::max(1, std::min(threads, rows / kMinBandRows));
   cv::Mat& confidence = result.confidence;
   cv::parallel_for_(
@@ -163,13 +175,18 @@ void BlockMatcher::compute(const cv::Mat& left, const cv::Mat& right, DisparityI
 
   result.disparity.create(height, width, CV_32FC1);
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  for (int y = 0; y < height; ++y) {
-    const int16_t* in = disparity16_.ptr<int16_t>(y);
-    float* out = result.disparity.ptr<float>(y);
-    for (int x = 0; x < width; ++x) {
-      out[x] = in[x] == invalid ? nan : in[x] * (1.0f / 16.0f);
-    }
-  }
+  cv::parallel_for_(
+      cv::Range(0, height),
+      [&](const cv::Range& rows) {
+        for (int y = rows.start; y < rows.end; ++y) {
+          const int16_t* in = disparity16_.ptr<int16_t>(y);
+          float* out = result.disparity.ptr<float>(y);
+          for (int x = 0; x < width; ++x) {
+            out[x] = in[x] == invalid ? nan : in[x] * (1.0f / 16.0f);
+          }
+        }
+      },
+      bands);
 }
 
 }  // namespace stereo

@@ -83,16 +83,21 @@ void prefilter(const cv::Mat& src, Prefilter kind, int prefilter_size, int cap, 
       std::max(1, cv::getNumThreads()));
 }
 
-void clippedMask(const cv::Mat& src, int black_level, int saturation_level, cv::Mat& dst) {
-  CV_Assert(src.type() == CV_8UC1);
-  dst.create(src.size(), CV_8UC1);
-  for (int y = 0; y < src.rows; ++y) {
+void clippedMaskRows(const cv::Mat& src, int black_level, int saturation_level, int row_begin,
+                     int row_end, cv::Mat& dst) {
+  for (int y = row_begin; y < row_end; ++y) {
     const uint8_t* in = src.ptr<uint8_t>(y);
     uint8_t* out = dst.ptr<uint8_t>(y);
     for (int x = 0; x < src.cols; ++x) {
       out[x] = static_cast<uint8_t>((in[x] <= black_level) | (in[x] >= saturation_level));
     }
   }
+}
+
+void clippedMask(const cv::Mat& src, int black_level, int saturation_level, cv::Mat& dst) {
+  CV_Assert(src.type() == CV_8UC1);
+  dst.create(src.size(), CV_8UC1);
+  clippedMaskRows(src, black_level, saturation_level, 0, src.rows, dst);
 }
 
 }  // namespace stereo

@@ -20,6 +20,9 @@ void prefilter(const cv::Mat& src, Prefilter kind, int prefilter_size, int cap, 
 
 // 1 where src <= black_level or src >= saturation_level, else 0 (CV_8UC1).
 void clippedMask(const cv::Mat& src, int black_level, int saturation_level, cv::Mat& dst);
+// Rows [row_begin, row_end) of the same (dst allocated).
+void clippedMaskRows(const cv::Mat& src, int black_level, int saturation_level, int row_begin,
+                     int row_end, cv::Mat& dst);
 
 }  // namespace stereo
 }  // namespace hdr_stereo
