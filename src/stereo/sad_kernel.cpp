@@ -425,6 +425,25 @@ void matchRowBandImpl(const SadKernelConfig& config, const BandSetup& s, const c
       if (xc < s.full_begin) {
         // Left border: only the disparities whose window fits in the right image.
         const int first_k = s.min_disparity + count - 1 - xc + half;
+#ifdef HDR_STEREO_USE_SSE2
+        __m128i masked_sad[kBlocks];
+        const __m128i first_v = _mm_set1_epi16(static_cast<int16_t>(first_k));
+        const __m128i max_v = _mm_set1_epi16(kMaxCost);
+        __m128i k_v = _mm_setr_epi16(0, 1, 2, 3, 4, 5, 6, 7);
+        for (int b = 0; b < kBlocks; ++b) {
+          const __m128i cut = _mm_cmpgt_epi16(first_v, k_v);
+          masked_sad[b] = _mm_or_si128(_mm_and_si128(cut, max_v), _mm_andnot_si128(cut, sad[b]));
+          _mm_store_si128(reinterpret_cast<__m128i*>(masked + 8 * b), masked_sad[b]);
+          k_v = _mm_add_epi16(k_v, _mm_set1_epi16(8));
+        }
+        best_k = bestIndexRegisters<kBlocks>(masked_sad, &min_cost);
+        // A minimum on the cut-off is no minimum: the match may lie beyond it.
+        if (best_k == first_k) continue;
+        if (s.uniqueness_q16 > 0 && !isUniqueRegisters<kBlocks>(masked_sad, masked, count, best_k,
+                                                                uniquenessThreshold(s, min_cost))) {
+          continue;
+        }
+#else
         std::copy(costs, costs + count, masked);
         std::fill(masked, masked + first_k, kMaxCost);
         best_k = bestIndex(masked, count, &min_cost);
@@ -434,6 +453,7 @@ void matchRowBandImpl(const SadKernelConfig& config, const BandSetup& s, const c
             !isUnique(masked, count, best_k, uniquenessThreshold(s, min_cost))) {
           continue;
         }
+#endif
         decision_costs = masked;
       } else {
 #ifdef HDR_STEREO_USE_SSE2
