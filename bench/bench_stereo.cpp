@@ -1,7 +1,8 @@
 // Matcher speed: hdr_stereo's block matcher (with confidence) against OpenCV's
 // StereoBM on the same 640x480 pairs (the six Middlebury scenes, resized), same
 // window (11) and disparities (64), other settings as stereo_image_proc's
-// defaults. Names differ only in hdr_stereo / opencv_stereobm.
+// defaults. Names differ only in hdr_stereo / opencv_stereobm. On a shared
+// machine, pin and prioritise the run (root): chrt -f 10 taskset -c 1 ...
 //   build/devel/lib/hdr_stereo/bench_stereo --benchmark_repetitions=10
 //     --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
@@ -46,7 +47,7 @@ const std::vector<Pair>& pairs() {
 constexpr int kWindow = 11;
 constexpr int kDisparities = 64;
 
-void hdrStereo(benchmark::State& state, int threads) {
+void hdrStereo(benchmark::State& state, int threads, bool checks) {
   cv::setNumThreads(threads);
   hdr_stereo::stereo::MatcherParams params;
   params.window_size = kWindow;
@@ -54,6 +55,8 @@ void hdrStereo(benchmark::State& state, int threads) {
   params.speckle_size = 100;
   params.speckle_range = 4.0 / 16.0;  // stereo_image_proc's 4, in StereoBM's 1/16 pixels
   params.threads = threads;
+  params.left_right_check = checks;
+  params.border_search = checks;
   hdr_stereo::stereo::BlockMatcher matcher(params);
   hdr_stereo::stereo::DisparityImage result;
   const auto& input = pairs();
@@ -70,7 +73,7 @@ void hdrStereo(benchmark::State& state, int threads) {
   state.SetItemsProcessed(state.iterations());
 }
 
-void openCvStereoBm(benchmark::State& state, int threads) {
+void openCvStereoBm(benchmark::State& state, int threads, bool /*checks: ours only*/) {
   cv::setNumThreads(threads);
   cv::Ptr<cv::StereoBM> bm = cv::StereoBM::create(kDisparities, kWindow);
   bm->setPreFilterType(cv::StereoBM::PREFILTER_XSOBEL);
@@ -102,17 +105,25 @@ double minimum(const std::vector<double>& values) {
 }
 
 const int registered = [] {
-  for (int threads : {1, 2}) {
-    const std::string suffix = "/640x480/window11/disparities64/threads:" + std::to_string(threads);
-    benchmark::RegisterBenchmark(("BM_match/hdr_stereo" + suffix).c_str(), hdrStereo, threads)
-        ->Unit(benchmark::kMillisecond)
-        ->UseRealTime()
-        ->ComputeStatistics("min", minimum);
-    benchmark::RegisterBenchmark(("BM_match/opencv_stereobm" + suffix).c_str(), openCvStereoBm,
-                                 threads)
-        ->Unit(benchmark::kMillisecond)
-        ->UseRealTime()
-        ->ComputeStatistics("min", minimum);
+  // checks: our default validity (left-right check and border search, the
+  // settings of the quality table) or neither; StereoBM has neither option, so
+  // its two runs are the same matcher, named to pair with ours.
+  for (bool checks : {true, false}) {
+    for (int threads : {1, 2}) {
+      const std::string suffix =
+          "/640x480/window11/disparities64/checks:" + std::string(checks ? "lr_border" : "none") +
+          "/threads:" + std::to_string(threads);
+      benchmark::RegisterBenchmark(("BM_match/hdr_stereo" + suffix).c_str(), hdrStereo, threads,
+                                   checks)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime()
+          ->ComputeStatistics("min", minimum);
+      benchmark::RegisterBenchmark(("BM_match/opencv_stereobm" + suffix).c_str(), openCvStereoBm,
+                                   threads, checks)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime()
+          ->ComputeStatistics("min", minimum);
+    }
   }
   return 0;
 }();
