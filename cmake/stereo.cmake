@@ -23,6 +23,7 @@ hdr_stereo_add_node(stereo_node src/nodes/stereo_node.cpp)
 hdr_stereo_add_gtest(test_stereo_matcher test/test_stereo_matcher.cpp)
 hdr_stereo_add_gtest(test_stereo_merge test/test_stereo_merge.cpp)
 hdr_stereo_add_gtest(test_stereo_quality test/test_stereo_quality.cpp)
+hdr_stereo_add_gtest(test_stereo_rectification test/test_stereo_rectification.cpp)
 # Message conversions: a gtest without master, so it links the ROS adapter library.
 hdr_stereo_add_gtest(test_stereo_conversion test/test_stereo_conversion.cpp)
 if(TARGET test_stereo_conversion)

@@ -6,6 +6,7 @@
 #include <hdr_stereo/DisparityStats.h>
 #include <hdr_stereo/ExposureInfo.h>
 #include <ros/ros.h>
+#include <rosgraph_msgs/Log.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/PointCloud2.h>
@@ -233,6 +234,28 @@ TEST_F(StereoNodePipeline, DropsBadFramesAndKeepsRunning) {
   })) << "stereo_node stopped after bad frames";
   EXPECT_FALSE(got_.stats.back()->has_exposure);
   EXPECT_GT(got_.stats.back()->valid_fraction, 0.3);
+}
+
+TEST_F(StereoNodePipeline, WarnsWhenCameraInfoIsMissing) {
+  std::vector<std::string> warnings;
+  ros::Subscriber rosout =
+      nh_.subscribe<rosgraph_msgs::Log>("/rosout", 50, [&](const rosgraph_msgs::LogConstPtr& log) {
+        if (log->level == rosgraph_msgs::Log::WARN) warnings.push_back(log->msg);
+      });
+  // Images only, for longer than the node's sync_check_period (1 s in the launch file).
+  for (int i = 0; i < 15; ++i) {
+    const ros::Time stamp(300.0 + 0.1 * i);
+    left_pub_.publish(toImage(left_, "mono8", stamp));
+    right_pub_.publish(toImage(right_, "mono8", stamp));
+    ros::spinOnce();
+    ros::WallDuration(0.2).sleep();
+  }
+  EXPECT_TRUE(waitUntil([&] {
+    for (const auto& w : warnings) {
+      if (w.find("left camera_info 0") != std::string::npos) return true;
+    }
+    return false;
+  })) << "no warning naming the missing camera_info";
 }
 
 }  // namespace

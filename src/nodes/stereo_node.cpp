@@ -9,7 +9,8 @@
 //             merged_disparity, merged_confidence, merged_disparity_stats (latched;
 //             the static merge of the last completed exposure cycle).
 // Parameters  cfg/Stereo.cfg (dynamic_reconfigure) and, at start only: queue_size,
-//             approximate_sync, rectify, confidence_encoding, merge_frames, threads.
+//             approximate_sync, rectify, confidence_encoding, merge_frames, threads,
+//             sync_check_period (warn after this long without a synchronized pair).
 #include <dynamic_reconfigure/server.h>
 #include <image_transport/image_transport.h>
 #include <image_transport/subscriber_filter.h>
@@ -21,6 +22,7 @@
 
 #include <boost/bind/bind.hpp>
 
+#include <atomic>
 #include <chrono>
 #include <deque>
 #include <map>
@@ -45,6 +47,7 @@ using sensor_msgs::Image;
 using sensor_msgs::ImageConstPtr;
 
 constexpr double kThrottleS = 5.0;
+constexpr double kSyncCheckS = 10.0;     // as stereo_image_proc's sync warning
 constexpr size_t kExposureMemory = 100;  // ExposureInfos kept for matching stamps
 
 class StereoNode {
@@ -93,6 +96,15 @@ class StereoNode {
                                  right_info_));
       exact_->registerCallback(boost::bind(&StereoNode::pairCallback, this, _1, _2, _3, _4));
     }
+    // Like stereo_image_proc: say which input is missing when no pair forms
+    // (e.g. no camera_info, or stamps that never match under exact sync).
+    left_image_.registerCallback([this](const ImageConstPtr&) { ++received_[0]; });
+    left_info_.registerCallback([this](const CameraInfoConstPtr&) { ++received_[1]; });
+    right_image_.registerCallback([this](const ImageConstPtr&) { ++received_[2]; });
+    right_info_.registerCallback([this](const CameraInfoConstPtr&) { ++received_[3]; });
+    sync_check_s_ = hdr_stereo_ros::boundedParam(pnh, "sync_check_period", 10.0, 0.5, 3600.0, "s");
+    sync_check_ = nh.createWallTimer(ros::WallDuration(sync_check_s_),
+                                     [this](const ros::WallTimerEvent&) { checkSynchronized(); });
     ROS_INFO("stereo_node: matching %s pairs (%s sync), window %d, disparities %d..%d",
              image.c_str(), approximate ? "approximate" : "exact", config.correlation_window_size,
              config.min_disparity, config.min_disparity + config.disparity_range - 1);
@@ -148,6 +160,18 @@ class StereoNode {
     return rectified;
   }
 
+  void checkSynchronized() {
+    const int pairs = pairs_received_.exchange(0);
+    int counts[4];
+    for (int i = 0; i < 4; ++i) counts[i] = received_[i].exchange(0);
+    if (pairs > 0 || (counts[0] == 0 && counts[2] == 0)) return;
+    ROS_WARN(
+        "stereo_node: no synchronized stereo pair in the last %.0f s, though it received: "
+        "left image %d, left camera_info %d, right image %d, right camera_info %d (a missing "
+        "camera_info, or stamps that differ under exact sync: try ~approximate_sync)",
+        sync_check_s_, counts[0], counts[1], counts[2], counts[3]);
+  }
+
   // Each distinct reason once per kThrottleS, so that one bad input does not
   // hide another.
   void reportDrop(const std::string& reason) {
@@ -160,6 +184,7 @@ class StereoNode {
 
   void pairCallback(const ImageConstPtr& left_msg, const CameraInfoConstPtr& left_info,
                     const ImageConstPtr& right_msg, const CameraInfoConstPtr& right_info) {
+    ++pairs_received_;
     hdr_stereo::StereoCameraModel model;
     cv::Mat left, right;
     try {
@@ -246,6 +271,10 @@ class StereoNode {
   std::mutex exposure_mutex_;
   std::deque<hdr_stereo::ExposureInfoConstPtr> exposures_;
   std::map<std::string, ros::WallTime> last_reported_;
+  std::atomic<int> received_[4] = {{0}, {0}, {0}, {0}};
+  std::atomic<int> pairs_received_{0};
+  ros::WallTimer sync_check_;
+  double sync_check_s_ = 10.0;
 };
 
 }  // namespace
