@@ -249,7 +249,8 @@ TEST(AgainstOctoMapWithMaxRange, NearlyEqualsInsertPointCloudDiscretized) {
             0.99);
 }
 
-// Two tracing threads and the default threshold give the same map as one.
+// Two threads (binning halves merged, rays shared) and the default threshold
+// give the same map as one.
 TEST(CloudIntegrator, TwoThreadsGiveTheSameMap) {
   const auto pose = test::worldFromCamera();
   IntegrationParams params;
@@ -261,8 +262,14 @@ TEST(CloudIntegrator, TwoThreadsGiveTheSameMap) {
   for (const char* scene : {"Dolls", "Cloth1"}) {
     const PointCloud cloud =
         transformCloud(test::middleburyCloud(HDR_STEREO_DATA_DIR, scene), pose);
-    single.integrate(cloud, pose.translation().cast<float>(), one);
-    dual.integrate(cloud, pose.translation().cast<float>(), two);
+    const IntegrationResult a = single.integrate(cloud, pose.translation().cast<float>(), one);
+    const IntegrationResult b = dual.integrate(cloud, pose.translation().cast<float>(), two);
+    EXPECT_EQ(a.binned_points, b.binned_points);
+    EXPECT_EQ(a.non_finite_points, b.non_finite_points);
+    EXPECT_EQ(a.far_points, b.far_points);
+    EXPECT_EQ(a.binned_voxels, b.binned_voxels);
+    EXPECT_EQ(a.hit_voxels, b.hit_voxels);
+    EXPECT_EQ(a.free_voxels, b.free_voxels);
   }
   EXPECT_EQ(test::allNodes(one), test::allNodes(two));
 }

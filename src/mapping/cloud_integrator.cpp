@@ -61,21 +61,13 @@ void CloudIntegrator::setParams(const IntegrationParams& params) {
   params_ = params;
 }
 
-IntegrationResult CloudIntegrator::computeUpdate(const PointCloud& cloud,
-                                                 const Eigen::Vector3f& origin,
-                                                 const octomap::OcTree& tree, CloudUpdate& update) {
-  const auto start = std::chrono::steady_clock::now();
-  octomap::OcTreeKey origin_key;
-  if (!origin.allFinite() || !tree.coordToKeyChecked(toPoint3d(origin), origin_key)) {
-    throw std::invalid_argument("sensor origin is not finite or outside the map");
-  }
-  update.hit_voxels.clear();
-  update.free_voxels.clear();
-
-  IntegrationResult result;
-  result.points = cloud.size();
-  binning_.clear(cloud.size());
-  far_voxels_.clear(params_.clear_beyond_max_range ? cloud.size() : 0);
+void CloudIntegrator::binPoints(const Eigen::Vector3f* begin, const Eigen::Vector3f* end,
+                                const Eigen::Vector3f& origin, const octomap::OcTree& tree,
+                                Bins& bins) const {
+  bins.hits.clear(static_cast<std::size_t>(end - begin));
+  bins.far.clear(params_.clear_beyond_max_range ? static_cast<std::size_t>(end - begin) : 0);
+  bins.counts = BinCounts();
+  BinCounts& result = bins.counts;
   const float min_range_sq = static_cast<float>(params_.min_range * params_.min_range);
   const float max_range_sq = static_cast<float>(params_.max_range * params_.max_range);
   const KeyQuantizer quantizer(tree);
@@ -87,11 +79,12 @@ IntegrationResult CloudIntegrator::computeUpdate(const PointCloud& cloud,
   InnerVoxel run_voxel;
   std::uint32_t run = 0;
   auto flush_run = [&] {
-    if (run > 0) binning_.add(run_voxel.key, run);
+    if (run > 0) bins.hits.add(run_voxel.key, run);
     result.binned_points += run;
     run = 0;
   };
-  for (const Eigen::Vector3f& p : cloud) {
+  for (const Eigen::Vector3f* it = begin; it != end; ++it) {
+    const Eigen::Vector3f& p = *it;
     if (run_voxel.contains(p)) {
       ++run;
       continue;
@@ -113,7 +106,7 @@ IntegrationResult CloudIntegrator::computeUpdate(const PointCloud& cloud,
       // discretize); points beyond the tree's range cannot be keyed: dropped.
       if (params_.clear_beyond_max_range) {
         if (quantizer.key(p.x(), p.y(), p.z(), key)) {
-          far_voxels_.add(packKey(key));
+          bins.far.add(packKey(key));
         } else {
           ++result.outside_map_points;
         }
@@ -124,13 +117,53 @@ IntegrationResult CloudIntegrator::computeUpdate(const PointCloud& cloud,
       ++result.outside_map_points;
       continue;
     }
-    binning_.add(packKey(key));
+    bins.hits.add(packKey(key));
     ++result.binned_points;
     run_voxel.set(key, quantizer, origin, min_range_sq, max_range_sq);
   }
   flush_run();
-  result.binned_voxels = binning_.voxelCount();
-  binning_.hitVoxels(static_cast<std::uint32_t>(params_.hit_threshold), update.hit_voxels);
+}
+
+IntegrationResult CloudIntegrator::computeUpdate(const PointCloud& cloud,
+                                                 const Eigen::Vector3f& origin,
+                                                 const octomap::OcTree& tree, CloudUpdate& update) {
+  const auto start = std::chrono::steady_clock::now();
+  octomap::OcTreeKey origin_key;
+  if (!origin.allFinite() || !tree.coordToKeyChecked(toPoint3d(origin), origin_key)) {
+    throw std::invalid_argument("sensor origin is not finite or outside the map");
+  }
+  update.hit_voxels.clear();
+  update.free_voxels.clear();
+
+  IntegrationResult result;
+  result.points = cloud.size();
+  // Binning is split over the threads by cloud rows; the bins are merged.
+  const std::size_t threads = std::max<std::size_t>(
+      1, std::min<std::size_t>(params_.threads, cloud.size() / kMinPointsPerThread));
+  if (bins_.size() < threads) bins_.resize(threads);
+  auto bin = [&](std::size_t thread) {
+    const std::size_t begin = cloud.size() * thread / threads;
+    const std::size_t end = cloud.size() * (thread + 1) / threads;
+    binPoints(cloud.data() + begin, cloud.data() + end, origin, tree, bins_[thread]);
+  };
+  std::vector<std::thread> workers;
+  for (std::size_t t = 1; t < threads; ++t) workers.emplace_back(bin, t);
+  bin(0);
+  for (std::thread& worker : workers) worker.join();
+  Bins& bins = bins_[0];
+  for (std::size_t t = 1; t < threads; ++t) {
+    bins_[t].hits.mergeInto(bins.hits);
+    bins_[t].far.mergeInto(bins.far);
+    bins.counts += bins_[t].counts;
+  }
+  result.non_finite_points = bins.counts.non_finite_points;
+  result.near_points = bins.counts.near_points;
+  result.far_points = bins.counts.far_points;
+  result.outside_map_points = bins.counts.outside_map_points;
+  result.binned_points = bins.counts.binned_points;
+  octomap::OcTreeKey key;
+  result.binned_voxels = bins.hits.voxelCount();
+  bins.hits.hitVoxels(static_cast<std::uint32_t>(params_.hit_threshold), update.hit_voxels);
 
   // Rays end at hit voxels' centres, and clearing rays at max range on the way
   // to far voxels' centres; the set is seeded with the hit voxels so that
@@ -144,7 +177,7 @@ IntegrationResult CloudIntegrator::computeUpdate(const PointCloud& cloud,
     box.extend(hit_key);
   }
   far_ends_.clear();
-  far_voxels_.hitVoxels(1, far_ends_);
+  bins.far.hitVoxels(1, far_ends_);
   const octomap::point3d origin_point = toPoint3d(origin);
   for (PackedKey far : far_ends_) {
     const octomap::point3d direction =

@@ -69,11 +69,37 @@ class CloudIntegrator {
   const CloudUpdate& lastUpdate() const { return update_; }
 
  private:
+  // Point counts of binning (a part of IntegrationResult), summed over threads.
+  struct BinCounts {
+    std::size_t non_finite_points = 0;
+    std::size_t near_points = 0;
+    std::size_t far_points = 0;
+    std::size_t outside_map_points = 0;
+    std::size_t binned_points = 0;
+    BinCounts& operator+=(const BinCounts& o) {
+      non_finite_points += o.non_finite_points;
+      near_points += o.near_points;
+      far_points += o.far_points;
+      outside_map_points += o.outside_map_points;
+      binned_points += o.binned_points;
+      return *this;
+    }
+  };
+  // One thread's binning: hit voxel candidates, far voxels (counts unused).
+  struct Bins {
+    HitVoxelBinning hits;
+    HitVoxelBinning far;
+    BinCounts counts;
+  };
+  // Below this many points a cloud is binned by one thread.
+  static constexpr std::size_t kMinPointsPerThread = 20000;
+
+  void binPoints(const Eigen::Vector3f* begin, const Eigen::Vector3f* end,
+                 const Eigen::Vector3f& origin, const octomap::OcTree& tree, Bins& bins) const;
   void traceRays(const octomap::OcTree& tree, const octomap::point3d& origin, CloudUpdate& update);
 
   IntegrationParams params_;
-  HitVoxelBinning binning_;
-  HitVoxelBinning far_voxels_;  // voxels of points beyond max range (counts unused)
+  std::vector<Bins> bins_;  // one per thread
   std::vector<PackedKey> far_ends_;
   std::vector<octomap::point3d> ray_ends_;
   std::vector<std::vector<PackedKey>> free_per_thread_;

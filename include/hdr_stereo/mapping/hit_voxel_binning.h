@@ -37,6 +37,11 @@ class HitVoxelBinning {
     last_slot_ = slot;
   }
 
+  // Adds every bin of this binning to `target`.
+  void mergeInto(HitVoxelBinning& target) const {
+    for (std::size_t slot : keys_in_order_) target.add(slots_[slot], counts_[slot]);
+  }
+
   // Number of distinct voxels binned.
   std::size_t voxelCount() const { return keys_in_order_.size(); }
   // Bin count of `key` (0 when no point fell into it).
