@@ -38,3 +38,4 @@ hdr_stereo_add_gtest(test_mapping_ros_conversion test/test_mapping_ros_conversio
 if(TARGET test_mapping_ros_conversion)
   target_link_libraries(test_mapping_ros_conversion hdr_stereo_ros)
 endif()
+hdr_stereo_add_gtest(test_mapping_ground_truth test/test_mapping_ground_truth.cpp)

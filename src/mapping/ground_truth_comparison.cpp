@@ -1,7 +1,9 @@
 #include "hdr_stereo/mapping/ground_truth_comparison.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
+#include <string>
 #include <unordered_set>
 
 #include "hdr_stereo/mapping/occupied_voxels.h"
@@ -76,6 +78,19 @@ MapComparison compareWithReference(const octomap::OcTree& map,
     }
   }
   return compareVoxels(occupiedVoxelKeys(map), reference, tolerance_voxels);
+}
+
+MapComparison compareWithReference(const octomap::OcTree& map, const sim::VoxelSet& reference,
+                                   int tolerance_voxels) {
+  if (std::abs(reference.resolution_m - map.getResolution()) > 1e-9 * map.getResolution()) {
+    throw std::invalid_argument("reference voxels of " + std::to_string(reference.resolution_m) +
+                                " m against a map of " + std::to_string(map.getResolution()) +
+                                " m");
+  }
+  std::vector<Eigen::Vector3d> centres;
+  centres.reserve(reference.keys.size());
+  for (const Eigen::Vector3i& key : reference.keys) centres.push_back(reference.centre(key));
+  return compareWithReference(map, centres, tolerance_voxels);
 }
 
 }  // namespace hdr_stereo::mapping

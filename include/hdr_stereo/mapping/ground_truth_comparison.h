@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "hdr_stereo/mapping/voxel_key.h"
+#include "hdr_stereo/sim/visible_surfaces.h"
 
 namespace hdr_stereo::mapping {
 
@@ -33,6 +34,12 @@ MapComparison compareVoxels(const std::vector<PackedKey>& map_voxels,
 // points outside the map's range ignored.
 MapComparison compareWithReference(const octomap::OcTree& map,
                                    const std::vector<Eigen::Vector3d>& reference_points,
+                                   int tolerance_voxels = 1);
+
+// The simulator's ground truth (visible-surface voxels). Its resolution must be
+// the map's (throws std::invalid_argument otherwise): its voxel centres are
+// OctoMap's at equal resolution, so the sets compare voxel for voxel.
+MapComparison compareWithReference(const octomap::OcTree& map, const sim::VoxelSet& reference,
                                    int tolerance_voxels = 1);
 
 }  // namespace hdr_stereo::mapping

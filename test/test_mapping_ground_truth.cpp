@@ -1,0 +1,85 @@
+// The map of a simulated drive against the simulator's ground truth: clouds
+// from the renderer's true depth along the trajectory, integrated through the
+// poses, must cover the visible surfaces (recall) and little else (precision).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "hdr_stereo/mapping/ground_truth_comparison.h"
+#include "hdr_stereo/mapping/occupancy_map.h"
+#include "hdr_stereo/sim/scene_file.h"
+#include "hdr_stereo/sim/scene_renderer.h"
+#include "hdr_stereo/sim/visible_surfaces.h"
+
+namespace hdr_stereo::mapping {
+namespace {
+
+constexpr double kResolution = 0.25;
+constexpr double kMaxRange = 15.0;
+constexpr double kTimeStep = 0.2;
+
+// The organised cloud a perfect stereo sensor gives at `pose` (NaN: no surface).
+PointCloud trueDepthCloud(sim::SceneRenderer& renderer, const StereoCameraModel& model,
+                          const Eigen::Isometry3d& pose) {
+  cv::Mat1f luminance, depth;
+  renderer.render(pose, model, &luminance, &depth);
+  PointCloud cloud;
+  cloud.reserve(static_cast<std::size_t>(model.width) * model.height);
+  const float nan = std::nanf("");
+  for (int v = 0; v < model.height; ++v) {
+    for (int u = 0; u < model.width; ++u) {
+      const float z = depth(v, u);
+      if (!std::isfinite(z)) {
+        cloud.emplace_back(nan, nan, nan);
+        continue;
+      }
+      cloud.emplace_back(static_cast<float>((u - model.cx) * z / model.fx),
+                         static_cast<float>((v - model.cy) * z / model.fy), z);
+    }
+  }
+  return transformCloud(cloud, pose);
+}
+
+TEST(GroundTruth, TrueDepthDriveMapsTheVisibleSurfaces) {
+  sim::SceneRenderer renderer(
+      sim::loadSceneFile(std::string(HDR_STEREO_SOURCE_DIR) + "/scenes/shadow_obstacle.yaml"));
+  const StereoCameraModel model = StereoCameraModel::reference(640, 480);
+  OccupancyParams occupancy;
+  occupancy.resolution = kResolution;
+  IntegrationParams integration;
+  integration.hit_threshold = 1;
+  integration.max_range = kMaxRange;
+  OccupancyMap map(occupancy, integration);
+  const sim::Trajectory& trajectory = renderer.scene().trajectory;
+  std::vector<double> times;
+  for (double t = 0.0; t < trajectory.duration(); t += kTimeStep) times.push_back(t);
+  times.push_back(trajectory.duration());
+  for (double t : times) {
+    renderer.setTime(t);
+    const Eigen::Isometry3d pose = trajectory.worldFromCamera(t);
+    map.integrate(trueDepthCloud(renderer, model, pose), pose.translation().cast<float>());
+  }
+
+  sim::VisibleSurfaceOptions options;
+  options.resolution_m = kResolution;
+  options.max_range_m = kMaxRange;
+  options.time_step_s = kTimeStep;
+  const sim::VoxelSet truth = sim::computeVisibleSurfaceVoxels(&renderer, model, options);
+  ASSERT_GT(truth.size(), 1000u);
+  const MapComparison comparison = compareWithReference(map.tree(), truth, 1);
+  const MapComparison exact = compareWithReference(map.tree(), truth, 0);
+  std::cout << times.size() << " clouds: " << comparison.map_voxels << " occupied, "
+            << comparison.reference_voxels << " visible; tolerance 1: precision "
+            << comparison.precision << " recall " << comparison.recall
+            << "; tolerance 0: precision " << exact.precision << " recall " << exact.recall << "\n";
+  EXPECT_GE(comparison.precision, 0.95);
+  EXPECT_GE(comparison.recall, 0.95);
+  EXPECT_LE(exact.precision, comparison.precision);
+
+  sim::VoxelSet other_resolution = truth;
+  other_resolution.resolution_m = 0.1;
+  EXPECT_THROW(compareWithReference(map.tree(), other_resolution, 1), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hdr_stereo::mapping
