@@ -4,10 +4,12 @@
 // insertPointCloud, raw (octomap_server's path) and discretized. Names differ
 // only in hdr_stereo / octomap_raw / octomap_discrete, so ratios read off
 // directly. Time is per iteration = all 12 clouds; items_per_second = clouds/s.
-// Run: build/devel/lib/hdr_stereo/bench_mapper
+// Run: build/devel/lib/hdr_stereo/bench_mapper --benchmark_repetitions=5
+//      --benchmark_report_aggregates_only=true (one line)
 #include <benchmark/benchmark.h>
 #include <octomap/OcTree.h>
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -97,6 +99,12 @@ void integrateCloud(benchmark::State& state, Method method, double resolution, i
       static_cast<double>(voxels_changed) / static_cast<double>(state.iterations() * all.size()));
 }
 
+// With --benchmark_repetitions, the fastest repetition: on a shared machine the
+// least disturbed one.
+double minimum(const std::vector<double>& values) {
+  return *std::min_element(values.begin(), values.end());
+}
+
 void registerAll() {
   const std::pair<Method, const char*> methods[] = {{Method::kHdrStereo, "hdr_stereo"},
                                                     {Method::kOctomapRaw, "octomap_raw"},
@@ -109,17 +117,20 @@ void registerAll() {
           ("integrate_cloud/" + std::string(name) + "/" + res + "/threads_1").c_str(),
           integrateCloud, method, resolution, 1, 1)
           ->Unit(benchmark::kMillisecond)
-          ->UseRealTime();
+          ->UseRealTime()
+          ->ComputeStatistics("min", minimum);
     }
     benchmark::RegisterBenchmark(("integrate_cloud/hdr_stereo/" + res + "/threads_2").c_str(),
                                  integrateCloud, Method::kHdrStereo, resolution, 2, 1)
         ->Unit(benchmark::kMillisecond)
-        ->UseRealTime();
+        ->UseRealTime()
+        ->ComputeStatistics("min", minimum);
     benchmark::RegisterBenchmark(
         ("integrate_cloud/hdr_stereo/" + res + "/threads_1/hit_threshold_2").c_str(),
         integrateCloud, Method::kHdrStereo, resolution, 1, 2)
         ->Unit(benchmark::kMillisecond)
-        ->UseRealTime();
+        ->UseRealTime()
+        ->ComputeStatistics("min", minimum);
   }
 }
 

@@ -64,8 +64,9 @@ void CloudIntegrator::setParams(const IntegrationParams& params) {
 void CloudIntegrator::binPoints(const Eigen::Vector3f* begin, const Eigen::Vector3f* end,
                                 const Eigen::Vector3f& origin, const octomap::OcTree& tree,
                                 Bins& bins) const {
-  bins.hits.clear(static_cast<std::size_t>(end - begin));
-  bins.far.clear(params_.clear_beyond_max_range ? static_cast<std::size_t>(end - begin) : 0);
+  // Tables start small and grow to the voxel count of the clouds seen.
+  bins.hits.clear(kInitialVoxels);
+  bins.far.clear(kInitialVoxels);
   bins.counts = BinCounts();
   BinCounts& result = bins.counts;
   const float min_range_sq = static_cast<float>(params_.min_range * params_.min_range);

@@ -26,9 +26,11 @@ void HitVoxelBinning::allocate(std::size_t capacity) {
   shift_ = 64 - log2OfPowerOfTwo(capacity);
 }
 
-void HitVoxelBinning::clear(std::size_t expected_points) {
-  // Load factor at most 1/2 even if every point lands in its own voxel.
-  const std::size_t wanted = powerOfTwoAtLeast(2 * expected_points + 2);
+void HitVoxelBinning::clear(std::size_t expected_voxels) {
+  // Load factor at most 1/2. The table keeps the size it grew to: it follows
+  // the voxels a cloud has (thousands), not its points, so that it stays in
+  // cache; a table sized for every point would miss the cache on each lookup.
+  const std::size_t wanted = powerOfTwoAtLeast(2 * expected_voxels + 2);
   if (wanted > capacity()) {
     allocate(wanted);
   } else {

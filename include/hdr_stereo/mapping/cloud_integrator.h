@@ -93,6 +93,7 @@ class CloudIntegrator {
   };
   // Below this many points a cloud is binned by one thread.
   static constexpr std::size_t kMinPointsPerThread = 20000;
+  static constexpr std::size_t kInitialVoxels = 4096;
 
   void binPoints(const Eigen::Vector3f* begin, const Eigen::Vector3f* end,
                  const Eigen::Vector3f& origin, const octomap::OcTree& tree, Bins& bins) const;

@@ -14,8 +14,8 @@ namespace hdr_stereo::mapping {
 // cloud to cloud, so that binning allocates nothing once it has grown.
 class HitVoxelBinning {
  public:
-  // Forgets all bins; `expected_points` sizes the table (no rehash below it).
-  void clear(std::size_t expected_points);
+  // Forgets all bins; `expected_voxels` sizes the table (no rehash below it).
+  void clear(std::size_t expected_voxels);
 
   // Adds `points` points to the bin of `key`.
   void add(PackedKey key, std::uint32_t points = 1) {
