@@ -38,6 +38,7 @@ hdr_stereo_add_gtest(test_mapping_ros_conversion test/test_mapping_ros_conversio
 if(TARGET test_mapping_ros_conversion)
   target_link_libraries(test_mapping_ros_conversion hdr_stereo_ros)
 endif()
+hdr_stereo_add_gtest(test_mapping_ground_truth test/test_mapping_ground_truth.cpp)
 
 # The map seen from above (the main job's and the experiments' picture).
 target_sources(hdr_stereo_core PRIVATE src/mapping/top_view.cpp)
