@@ -10,11 +10,8 @@ hdr_stereo_add_rostest_gtest(test_camera_info_contents test/camera_node_camera_i
   test/test_camera_info_contents.cpp)
 
 # camera_node on the simulator: frames, camera infos, pose on tf and /clock
-# (hztest in simulated time), and the closed exposure loop with the lamp.
-if(CATKIN_ENABLE_TESTING)
-  # Stands in for stereo_node in the closed-loop test: real N from the core matcher.
-  hdr_stereo_add_node(disparity_stats_double test/disparity_stats_double.cpp)
-endif()
+# (hztest in simulated time), and the closed exposure loop with the lamp
+# (N from stereo_node).
 hdr_stereo_add_rostest_gtest(test_camera_node_sim test/camera_node_sim.test
   test/test_camera_node_sim.cpp)
 hdr_stereo_add_rostest_gtest(test_camera_node_lamp test/camera_node_lamp.test

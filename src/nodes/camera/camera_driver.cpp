@@ -97,6 +97,8 @@ CameraDriver::CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
   pnh_.param("wait_for_probe_stats", wait_for_probe_stats_, true);
   stats_wait_timeout_s_ =
       hdr_stereo_ros::boundedParam(pnh_, "stats_wait_timeout", 5.0, 0.0, 600.0, "s wall time");
+  wait_for_stereo_s_ = hdr_stereo_ros::boundedParam(pnh_, "wait_for_stereo", 0.0, 0.0, 600.0,
+                                                    "s wall time (sim backend)");
   clock_start_s_ =
       hdr_stereo_ros::boundedParam(pnh_, "clock_start", 1.0, 0.0, 1e9, "s of ROS time");
   if (publish_clock_ && !simulated) {
@@ -203,7 +205,37 @@ double CameraDriver::sceneStamp(const ros::Time& stamp) const {
   return stamp.toSec() - stamp_offset_s_.value_or(0.0);
 }
 
+void CameraDriver::awaitStereoNode() {
+  // The simulator can wait for its consumers, so that even the first probe's
+  // frames reach the stereo node: a publisher of disparity_stats and
+  // subscribers of both eyes' images and infos.
+  if (!backend_.simulated || wait_for_stereo_s_ <= 0.0) return;
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(wait_for_stereo_s_);
+  auto connected = [this] {
+    const auto images = [](const image_transport::Publisher& raw,
+                           const image_transport::Publisher& rect) {
+      return raw.getNumSubscribers() + (rect ? rect.getNumSubscribers() : 0) > 0;
+    };
+    return stats_sub_.getNumPublishers() > 0 && images(left_raw_pub_, left_rect_pub_) &&
+           images(right_raw_pub_, right_rect_pub_) && left_info_pub_.getNumSubscribers() > 0 &&
+           right_info_pub_.getNumSubscribers() > 0;
+  };
+  while (ros::ok() && !connected()) {
+    if (ros::WallTime::now() > deadline) {
+      ROS_WARN("camera_node: no stereo node connected within %.1f s (~wait_for_stereo); starting",
+               wait_for_stereo_s_);
+      return;
+    }
+    ros::WallDuration(0.01).sleep();
+    ros::spinOnce();
+  }
+  // Connections complete one topic at a time; give the last ones a moment.
+  ros::WallDuration(0.5).sleep();
+  ros::spinOnce();
+}
+
 void CameraDriver::spin() {
+  awaitStereoNode();
   while (ros::ok()) step();
 }
 

@@ -46,6 +46,7 @@ class CameraDriver {
                     const hdr_stereo::exposure::FramePlan& plan, const ros::Time& stamp);
   void publishProbeResult(const ros::Time& stamp);
   void awaitProbeStats(double stamp_s);
+  void awaitStereoNode();
   void pace(double stamp_s);
   void refreshExposureSpace();
   void applyMode();
@@ -76,6 +77,7 @@ class CameraDriver {
   double rate_factor_ = 1.0;
   bool wait_for_probe_stats_ = true;
   double stats_wait_timeout_s_ = 5.0;
+  double wait_for_stereo_s_ = 0.0;
   double clock_start_s_ = 0.0;
 
   image_transport::ImageTransport image_transport_;
