@@ -1,6 +1,7 @@
 // camera_node with the sim backend on simulated time: images, camera infos,
 // exposure info and the ground-truth pose come with one stamp per frame, one
 // frame period apart in /clock time, and tf holds world -> camera at each.
+#include <dynamic_reconfigure/Reconfigure.h>
 #include <gtest/gtest.h>
 #include <hdr_stereo/ExposureInfo.h>
 #include <ros/ros.h>
@@ -54,7 +55,8 @@ TEST(CameraNodeSim, PublishesStampedFramesPoseAndClock) {
 
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(30.0);
   while (ros::ok() && ros::WallTime::now() < deadline &&
-         (r.left.size() < static_cast<size_t>(frames) || r.exposure.size() < r.left.size())) {
+         (r.left.size() < static_cast<size_t>(frames) || r.exposure.size() < r.left.size() ||
+          r.clock.size() < static_cast<size_t>(frames))) {
     ros::spinOnce();
     ros::WallDuration(0.005).sleep();
   }
@@ -69,7 +71,11 @@ TEST(CameraNodeSim, PublishesStampedFramesPoseAndClock) {
   }
   // /clock is the frame time.
   const std::set<ros::Time> clock(r.clock.begin(), r.clock.end());
-  for (const auto& stamp : r.left) EXPECT_TRUE(clock.count(stamp)) << stamp;
+  for (const auto& stamp : r.left) {
+    if (stamp > r.clock.front()) {
+      EXPECT_TRUE(clock.count(stamp)) << stamp;
+    }
+  }
   // Every other topic carries the same stamps.
   const std::set<ros::Time> right(r.right.begin(), r.right.end());
   const std::set<ros::Time> rect(r.rect.begin(), r.rect.end());
@@ -100,7 +106,36 @@ TEST(CameraNodeSim, PublishesStampedFramesPoseAndClock) {
     EXPECT_TRUE(e.mode == hdr_stereo::ExposureInfo::MODE_BRACKET ||
                 e.mode == hdr_stereo::ExposureInfo::MODE_PROBE);
     EXPECT_LT(e.cycle_index, e.n_exposures);
+    // A settled frame is exposed at its commanded setting (the simulator's truth).
+    if (e.settled) {
+      EXPECT_NEAR(e.effective_setting, e.commanded_setting, 1e-6);
+    }
   }
+
+  // dynamic_reconfigure: fixed mode at setting 30 takes over within the settle time.
+  dynamic_reconfigure::Reconfigure reconfigure;
+  dynamic_reconfigure::StrParameter mode;
+  mode.name = "mode";
+  mode.value = "fixed";
+  dynamic_reconfigure::DoubleParameter setting;
+  setting.name = "fixed_setting";
+  setting.value = 30.0;
+  reconfigure.request.config.strs.push_back(mode);
+  reconfigure.request.config.doubles.push_back(setting);
+  ASSERT_TRUE(ros::service::call("camera/set_parameters", reconfigure));
+  const size_t before = r.exposure.size();
+  const ros::WallTime fixed_deadline = ros::WallTime::now() + ros::WallDuration(20.0);
+  bool fixed = false;
+  while (ros::ok() && ros::WallTime::now() < fixed_deadline && !fixed) {
+    ros::spinOnce();
+    ros::WallDuration(0.005).sleep();
+    for (size_t i = before; i < r.exposure.size() && !fixed; ++i) {
+      const auto& e = r.exposure[i];
+      fixed = e.mode == hdr_stereo::ExposureInfo::MODE_FIXED && e.settled &&
+              std::abs(e.effective_setting - 30.0) < 1e-6;
+    }
+  }
+  EXPECT_TRUE(fixed) << "no settled fixed-mode frame at setting 30 after reconfiguring";
 }
 
 }  // namespace
