@@ -15,8 +15,12 @@ uint8 mode
 # 0 = shortest shutter at minimum gain, 100 = longest shutter at maximum gain,
 # linear in log exposure (shutter first, then gain).
 float64 commanded_setting   # last setting commanded before this frame [0..100]
-float64 effective_setting   # setting this frame was actually exposed at [0..100]
-bool settled                # true when effective_setting is known, not estimated
+float64 effective_setting   # setting this frame was actually exposed at [0..100]: the
+                            # simulator's truth; on hardware the last command issued at least
+                            # the camera's response delay before the frame
+bool settled                # true when the frame is known to be exposed at commanded_setting:
+                            # the command had been in force for the settle time (probe and
+                            # sweep samples, fixed and auto after settling; never while cycling)
 
 float64 shutter_s           # effective shutter time [s]
 uint32 shutter_raw          # effective IIDC SHUTTER register value [raw counts]
