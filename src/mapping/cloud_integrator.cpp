@@ -1,0 +1,204 @@
+#include "hdr_stereo/mapping/cloud_integrator.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <thread>
+
+#include "hdr_stereo/mapping/tree_update.h"
+#include "hdr_stereo/mapping/voxel_ray.h"
+
+namespace hdr_stereo::mapping {
+
+namespace {
+
+octomap::point3d toPoint3d(const Eigen::Vector3f& p) {
+  return octomap::point3d(p.x(), p.y(), p.z());
+}
+
+// The inner box of the voxel the last binned point fell into, when every point
+// of the voxel passes the range filter.
+struct InnerVoxel {
+  bool valid = false;
+  PackedKey key = 0;
+  float lo[3] = {0, 0, 0};
+  float hi[3] = {0, 0, 0};
+
+  bool contains(const Eigen::Vector3f& p) const {
+    return valid && p.x() >= lo[0] && p.x() <= hi[0] && p.y() >= lo[1] && p.y() <= hi[1] &&
+           p.z() >= lo[2] && p.z() <= hi[2];
+  }
+
+  void set(const octomap::OcTreeKey& k, const KeyQuantizer& quantizer,
+           const Eigen::Vector3f& origin, float min_range_sq, float max_range_sq) {
+    double nearest_sq = 0.0;
+    double farthest_sq = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      quantizer.innerInterval(k[i], lo[i], hi[i]);
+      const double below = static_cast<double>(lo[i]) - origin[i];
+      const double above = static_cast<double>(hi[i]) - origin[i];
+      const double gap = below > 0 ? below : (above < 0 ? -above : 0.0);
+      nearest_sq += gap * gap;
+      farthest_sq += std::max(below * below, above * above);
+    }
+    // The float range test of a point errs by ~1e-7 relative; 1e-4 is safe.
+    valid = farthest_sq * (1.0 + 1e-4) < max_range_sq &&
+            (min_range_sq == 0.0f || nearest_sq * (1.0 - 1e-4) > min_range_sq);
+    key = packKey(k);
+  }
+};
+
+}  // namespace
+
+CloudIntegrator::CloudIntegrator(const IntegrationParams& params) {
+  setParams(params);
+}
+
+void CloudIntegrator::setParams(const IntegrationParams& params) {
+  const std::string error = params.validate();
+  if (!error.empty()) throw std::invalid_argument(error);
+  params_ = params;
+}
+
+IntegrationResult CloudIntegrator::computeUpdate(const PointCloud& cloud,
+                                                 const Eigen::Vector3f& origin,
+                                                 const octomap::OcTree& tree, CloudUpdate& update) {
+  const auto start = std::chrono::steady_clock::now();
+  octomap::OcTreeKey origin_key;
+  if (!origin.allFinite() || !tree.coordToKeyChecked(toPoint3d(origin), origin_key)) {
+    throw std::invalid_argument("sensor origin is not finite or outside the map");
+  }
+  update.hit_voxels.clear();
+  update.free_voxels.clear();
+
+  IntegrationResult result;
+  result.points = cloud.size();
+  binning_.clear(cloud.size());
+  far_voxels_.clear(params_.clear_beyond_max_range ? cloud.size() : 0);
+  const float min_range_sq = static_cast<float>(params_.min_range * params_.min_range);
+  const float max_range_sq = static_cast<float>(params_.max_range * params_.max_range);
+  const KeyQuantizer quantizer(tree);
+  octomap::OcTreeKey key;
+  // Fast path: runs of neighbouring pixels inside one voxel that lies wholly
+  // within the range limits are counted by 6 comparisons a point (NaN fails
+  // them), without range test or key computation. Exact: the box is a
+  // conservative inner box of the voxel, the range margin far above rounding.
+  InnerVoxel run_voxel;
+  std::uint32_t run = 0;
+  auto flush_run = [&] {
+    if (run > 0) binning_.add(run_voxel.key, run);
+    result.binned_points += run;
+    run = 0;
+  };
+  for (const Eigen::Vector3f& p : cloud) {
+    if (run_voxel.contains(p)) {
+      ++run;
+      continue;
+    }
+    flush_run();
+    if (!p.allFinite()) {
+      ++result.non_finite_points;
+      continue;
+    }
+    const Eigen::Vector3f ray = p - origin;
+    const float range_sq = ray.squaredNorm();
+    if (range_sq < min_range_sq) {
+      ++result.near_points;
+      continue;
+    }
+    if (range_sq > max_range_sq) {
+      ++result.far_points;
+      // Far points are binned too (one clearing ray per voxel, as OctoMap's
+      // discretize); points beyond the tree's range cannot be keyed: dropped.
+      if (params_.clear_beyond_max_range) {
+        if (quantizer.key(p.x(), p.y(), p.z(), key)) {
+          far_voxels_.add(packKey(key));
+        } else {
+          ++result.outside_map_points;
+        }
+      }
+      continue;
+    }
+    if (!quantizer.key(p.x(), p.y(), p.z(), key)) {
+      ++result.outside_map_points;
+      continue;
+    }
+    binning_.add(packKey(key));
+    ++result.binned_points;
+    run_voxel.set(key, quantizer, origin, min_range_sq, max_range_sq);
+  }
+  flush_run();
+  result.binned_voxels = binning_.voxelCount();
+  binning_.hitVoxels(static_cast<std::uint32_t>(params_.hit_threshold), update.hit_voxels);
+
+  // Rays end at hit voxels' centres, and clearing rays at max range on the way
+  // to far voxels' centres; the set is seeded with the hit voxels so that
+  // occupied wins over free.
+  ray_ends_.clear();
+  KeyBox box;
+  box.extend(origin_key);
+  for (PackedKey hit : update.hit_voxels) {
+    const octomap::OcTreeKey hit_key = unpackKey(hit);
+    ray_ends_.push_back(tree.keyToCoord(hit_key));
+    box.extend(hit_key);
+  }
+  far_ends_.clear();
+  far_voxels_.hitVoxels(1, far_ends_);
+  const octomap::point3d origin_point = toPoint3d(origin);
+  for (PackedKey far : far_ends_) {
+    const octomap::point3d direction =
+        (tree.keyToCoord(unpackKey(far)) - origin_point).normalized();
+    const octomap::point3d end = origin_point + direction * static_cast<float>(params_.max_range);
+    if (tree.coordToKeyChecked(end, key)) {
+      ray_ends_.push_back(end);
+      box.extend(key);
+    }
+  }
+  result.clearing_rays = ray_ends_.size() - update.hit_voxels.size();
+  // One voxel of margin: float rounding may step the DDA one voxel past an end.
+  update_set_.reset(box.padded(1));
+  for (PackedKey hit : update.hit_voxels) update_set_.insert(unpackKey(hit), false);
+  traceRays(tree, origin_point, update);
+
+  result.hit_voxels = update.hit_voxels.size();
+  result.free_voxels = update.free_voxels.size();
+  result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+void CloudIntegrator::traceRays(const octomap::OcTree& tree, const octomap::point3d& origin,
+                                CloudUpdate& update) {
+  const std::size_t threads =
+      std::max<std::size_t>(1, std::min<std::size_t>(params_.threads, ray_ends_.size() / 64));
+  free_per_thread_.resize(threads);
+  const bool concurrent = threads > 1;
+  auto trace = [&](std::size_t thread) {
+    std::vector<PackedKey>& free_voxels = free_per_thread_[thread];
+    free_voxels.clear();
+    // Interleaved, so that near and far rays are shared evenly.
+    for (std::size_t i = thread; i < ray_ends_.size(); i += threads) {
+      traceVoxelRay(tree, origin, ray_ends_[i], [&](const octomap::OcTreeKey& key) {
+        if (update_set_.insert(key, concurrent)) free_voxels.push_back(packKey(key));
+      });
+    }
+  };
+  std::vector<std::thread> workers;
+  for (std::size_t t = 1; t < threads; ++t) workers.emplace_back(trace, t);
+  trace(0);
+  for (std::thread& worker : workers) worker.join();
+  for (const auto& free_voxels : free_per_thread_) {
+    update.free_voxels.insert(update.free_voxels.end(), free_voxels.begin(), free_voxels.end());
+  }
+}
+
+IntegrationResult CloudIntegrator::integrate(const PointCloud& cloud, const Eigen::Vector3f& origin,
+                                             octomap::OcTree& tree) {
+  const auto start = std::chrono::steady_clock::now();
+  IntegrationResult result = computeUpdate(cloud, origin, tree, update_);
+  applyUpdate(update_, tree);
+  result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace hdr_stereo::mapping
