@@ -32,3 +32,7 @@ target_sources(hdr_stereo_core PRIVATE
 hdr_stereo_add_gtest(test_camera_dc1394_libdc1394 test/test_camera_dc1394_libdc1394.cpp)
 hdr_stereo_add_gtest(test_camera_dc1394_options test/test_camera_dc1394_options.cpp)
 hdr_stereo_add_gtest(test_camera_dc1394 test/test_camera_dc1394.cpp)
+# camera_node with backend:=dc1394 and no such cameras: no images, a clear error
+# naming the GUIDs, and still up retrying.
+hdr_stereo_add_rostest_gtest(test_camera_dc1394_no_device test/camera_node_no_device.test
+  test/test_camera_dc1394_no_device.cpp)
