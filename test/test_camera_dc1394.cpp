@@ -390,6 +390,23 @@ TEST_F(Dc1394StereoCameraTest, RawCamerasTakeRegisterValuesClampedToMinMax) {
   EXPECT_TRUE(left->absolute_value.empty());
 }
 
+TEST_F(Dc1394StereoCameraTest, EachRawCameraGetsValuesWithinItsOwnRegisterRange) {
+  auto left = add(rawCamera(kLeft, 10));
+  auto right = add(rawCamera(kRight, 20));
+  right->features[Dc1394Feature::kGain] = rawFeature(0, 1023);  // a finer gain register
+  auto camera = make();
+  ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
+  const ExposureRange range = camera->exposureRange();
+  EXPECT_EQ(range.gain_raw_min, 16u);  // the registers both cameras have
+  EXPECT_EQ(range.gain_raw_max, 64u);
+  camera->commandExposure({0.01, 12.0});  // half the configured 0..24 dB span
+  EXPECT_EQ(left->raw_value.at(Dc1394Feature::kGain), 40u);
+  EXPECT_EQ(right->raw_value.at(Dc1394Feature::kGain), 512u);  // rint(1023 / 2)
+  camera->commandExposure({0.01, 99.0});
+  EXPECT_EQ(left->raw_value.at(Dc1394Feature::kGain), 64u);
+  EXPECT_EQ(right->raw_value.at(Dc1394Feature::kGain), 1023u);
+}
+
 TEST_F(Dc1394StereoCameraTest, ExposureCommandedWhileClosedIsAppliedOnOpen) {
   auto camera = make();
   camera->commandExposure({0.01, 3.0});
