@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "hdr_stereo/camera/sim_stereo_camera.h"
+#include "experiment_rig.h"
 #include "hdr_stereo/common/line_plot.h"
 #include "hdr_stereo/exposure/exposure_scheduler.h"
 #include "hdr_stereo/exposure/exposure_space.h"
@@ -45,56 +45,21 @@ struct Options {
   int frames_per_set = 5;  // the paper merges five frames for every technique
 };
 
-// One simulated camera with the exposure space and matcher the nodes use.
-class Rig {
- public:
-  Rig(const Options& options, bool lamp_on_always) {
-    hs::camera::SimStereoCameraOptions sim;
-    sim.width = options.width;
-    sim.height = options.height;
-    if (!lamp_on_always) {
-      sim.lamp_schedules["halogen"] = {{options.lamp_on_s, options.lamp_off_s}};
-    }
-    camera_ = std::make_unique<hs::camera::SimStereoCamera>(options.scene, sim);
-    space_ = std::make_unique<hs::exposure::ExposureSpace>(camera_->exposureRange(),
-                                                           camera_->framePeriod());
-  }
+using hs::experiments::evenSettings;
+using hs::experiments::ExperimentRig;
 
-  hs::camera::SimStereoCamera& camera() { return *camera_; }
-  const hs::exposure::ExposureSpace& space() const { return *space_; }
-
-  void command(double setting) { camera_->commandExposure(space_->toExposure(setting)); }
-
-  hs::camera::StereoFrame grab() {
-    hs::camera::StereoFrame frame;
-    std::string error;
-    if (!camera_->grab(&frame, &error)) throw std::runtime_error(error);
-    return frame;
-  }
-
-  // The first frame really taken at `setting` (waits out the response delay).
-  hs::camera::StereoFrame grabSettled(double setting) {
-    command(setting);
-    const hs::camera::Exposure wanted = space_->toExposure(setting);
-    for (int i = 0; i < 100; ++i) {
-      auto frame = grab();
-      if (std::abs(frame.true_exposure->shutter_s - wanted.shutter_s) <= 1e-9 &&
-          std::abs(frame.true_exposure->gain_db - wanted.gain_db) <= 1e-9) {
-        return frame;
-      }
-    }
-    throw std::runtime_error("exposure command never took effect");
-  }
-
-  hs::stereo::DisparityImage match(const hs::camera::StereoFrame& frame) {
-    return matcher_.compute(frame.left, frame.right);
-  }
-
- private:
-  std::unique_ptr<hs::camera::SimStereoCamera> camera_;
-  std::unique_ptr<hs::exposure::ExposureSpace> space_;
-  hs::stereo::BlockMatcher matcher_;
-};
+ExperimentRig makeRig(const Options& options, bool lamp_on_always,
+                      hs::exposure::ExposureMode mode = hs::exposure::ExposureMode::kFixed,
+                      double fixed_setting = 50.0) {
+  hs::experiments::RigOptions rig;
+  rig.scene = options.scene;
+  rig.width = options.width;
+  rig.height = options.height;
+  if (!lamp_on_always) rig.lamp_schedules["halogen"] = {{options.lamp_on_s, options.lamp_off_s}};
+  rig.scheduler.mode = mode;
+  rig.scheduler.fixed_setting = fixed_setting;
+  return ExperimentRig(rig);
+}
 
 struct TechniqueResult {
   std::string name;
@@ -106,12 +71,8 @@ hs::stereo::DisparityStatistics mergedStats(const std::vector<hs::stereo::Dispar
   return hs::stereo::computeStatistics(hs::stereo::mergeByConfidence(set));
 }
 
-double meanLevel(const cv::Mat& image) {
-  return cv::mean(image)[0] / 255.0;
-}
-
 // The setting (of `candidates`) whose single settled frame has the most valid disparities.
-double bestFixedSetting(Rig& rig, const std::vector<double>& candidates) {
+double bestFixedSetting(ExperimentRig& rig, const std::vector<double>& candidates) {
   double best = candidates.front();
   uint32_t best_count = 0;
   for (double setting : candidates) {
@@ -124,45 +85,21 @@ double bestFixedSetting(Rig& rig, const std::vector<double>& candidates) {
   return best;
 }
 
-std::vector<double> evenSettings(int count) {
-  std::vector<double> settings;
-  for (int i = 0; i < count; ++i) settings.push_back(100.0 * i / (count - 1));
-  return settings;
-}
-
-// Auto exposure: the grey-world scheduler, run until it has settled.
-hs::exposure::ExposureScheduler makeScheduler(Rig& rig, hs::exposure::ExposureMode mode,
-                                              double fixed_setting = 50.0) {
-  hs::exposure::SchedulerConfig config;
-  config.mode = mode;
-  config.fixed_setting = fixed_setting;
-  return hs::exposure::ExposureScheduler(config, rig.camera().framePeriod(), rig.space().spanDb());
-}
-
-// Runs the scheduler for one frame: returns the frame, commanding what it plans.
-hs::camera::StereoFrame step(Rig& rig, hs::exposure::ExposureScheduler& scheduler) {
-  auto frame = rig.grab();
-  const auto plan = scheduler.onFrame(frame.stamp_s, meanLevel(frame.left));
-  if (plan.command) rig.command(*plan.command);
-  return frame;
-}
-
 std::vector<TechniqueResult> tableOne(const Options& options, std::ostream& report) {
   const std::vector<double> bracket = evenSettings(options.frames_per_set);
   std::vector<TechniqueResult> results;
 
   {  // Auto: let the grey-world loop settle for 4 s, then take five frames.
-    Rig rig(options, true);
-    auto scheduler = makeScheduler(rig, hs::exposure::ExposureMode::kAuto);
-    for (int i = 0; i < 100; ++i) step(rig, scheduler);
+    auto rig = makeRig(options, true, hs::exposure::ExposureMode::kAuto);
+    for (int i = 0; i < 100; ++i) rig.step();
     std::vector<hs::stereo::DisparityImage> set;
-    for (int i = 0; i < options.frames_per_set; ++i) set.push_back(rig.match(step(rig, scheduler)));
+    for (int i = 0; i < options.frames_per_set; ++i) set.push_back(rig.match(rig.step()));
     auto merged = hs::stereo::mergeByConfidence(set);
     results.push_back({"Auto", hs::stereo::computeStatistics(merged), merged});
   }
   double best_fixed = 0.0;
   {  // Best fixed: the best of the bracketed settings, five frames at it.
-    Rig rig(options, true);
+    auto rig = makeRig(options, true);
     best_fixed = bestFixedSetting(rig, bracket);
     std::vector<hs::stereo::DisparityImage> set;
     set.push_back(rig.match(rig.grabSettled(best_fixed)));
@@ -172,7 +109,7 @@ std::vector<TechniqueResult> tableOne(const Options& options, std::ostream& repo
     results.push_back({"Best fixed manual", hs::stereo::computeStatistics(merged), merged});
   }
   {  // Bracketed: five exposures over the full shutter and gain range.
-    Rig rig(options, true);
+    auto rig = makeRig(options, true);
     std::vector<hs::stereo::DisparityImage> set;
     for (double setting : bracket) set.push_back(rig.match(rig.grabSettled(setting)));
     auto merged = hs::stereo::mergeByConfidence(set);
@@ -234,17 +171,12 @@ struct Timeline {
 // consecutive frames (200 ms), for every technique alike.
 Timeline runTimeline(const Options& options, const std::string& name, cv::Scalar colour,
                      hs::exposure::ExposureMode mode, double fixed_setting) {
-  Rig rig(options, false);
-  auto scheduler = makeScheduler(rig, mode, fixed_setting);
-  if (mode == hs::exposure::ExposureMode::kFixed) rig.command(fixed_setting);
+  auto rig = makeRig(options, false, mode, fixed_setting);
   Timeline timeline{name, colour, {}, {}};
   std::vector<hs::stereo::DisparityImage> set;
   while (rig.camera().nextFrameTime() < options.duration_s) {
-    auto frame = step(rig, scheduler);
-    auto disparity = rig.match(frame);
-    // The bracket scheduler's limit prober needs N of every frame it samples.
-    scheduler.onValidCount(frame.stamp_s, hs::stereo::computeStatistics(disparity).valid_count);
-    set.push_back(std::move(disparity));
+    auto frame = rig.step();
+    set.push_back(rig.matchAndReport(frame));
     if (static_cast<int>(set.size()) == options.frames_per_set) {
       timeline.time_s.push_back(frame.stamp_s);
       timeline.valid_count.push_back(mergedStats(set).valid_count);
@@ -259,9 +191,9 @@ void figureFive(const Options& options, std::ostream& report) {
   {
     Options off = options;
     off.lamp_on_s = off.lamp_off_s = 1e9;  // lamp never on
-    Rig rig(off, false);
+    auto rig = makeRig(off, false);
     fixed_low = bestFixedSetting(rig, evenSettings(21));
-    Rig lit(options, true);
+    auto lit = makeRig(options, true);
     fixed_bright = bestFixedSetting(lit, evenSettings(21));
   }
   std::vector<Timeline> timelines;

@@ -1,0 +1,75 @@
+#include "experiment_rig.h"
+
+#include <opencv2/core.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "hdr_stereo/sim/scene_file.h"
+#include "hdr_stereo/stereo/disparity_statistics.h"
+
+namespace hdr_stereo::experiments {
+
+ExperimentRig::ExperimentRig(const RigOptions& options) {
+  camera::SimStereoCameraOptions sim;
+  sim.width = options.width;
+  sim.height = options.height;
+  sim.lamp_schedules = options.lamp_schedules;
+  camera_ = std::make_unique<camera::SimStereoCamera>(sim::resolveScenePath(options.scene), sim);
+  space_ =
+      std::make_unique<exposure::ExposureSpace>(camera_->exposureRange(), camera_->framePeriod());
+  scheduler_ = std::make_unique<exposure::ExposureScheduler>(
+      options.scheduler, camera_->framePeriod(), space_->spanDb());
+  if (options.scheduler.mode == exposure::ExposureMode::kFixed) {
+    command(options.scheduler.fixed_setting);
+  }
+}
+
+void ExperimentRig::command(double setting) {
+  camera_->commandExposure(space_->toExposure(setting));
+}
+
+camera::StereoFrame ExperimentRig::grab() {
+  camera::StereoFrame frame;
+  std::string error;
+  if (!camera_->grab(&frame, &error)) throw std::runtime_error(error);
+  return frame;
+}
+
+camera::StereoFrame ExperimentRig::grabSettled(double setting) {
+  command(setting);
+  const camera::Exposure wanted = space_->toExposure(setting);
+  for (int i = 0; i < 100; ++i) {
+    auto frame = grab();
+    if (std::abs(frame.true_exposure->shutter_s - wanted.shutter_s) <= 1e-9 &&
+        std::abs(frame.true_exposure->gain_db - wanted.gain_db) <= 1e-9) {
+      return frame;
+    }
+  }
+  throw std::runtime_error("exposure command never took effect");
+}
+
+camera::StereoFrame ExperimentRig::step() {
+  auto frame = grab();
+  const auto plan = scheduler_->onFrame(frame.stamp_s, cv::mean(frame.left)[0] / 255.0);
+  if (plan.command) command(*plan.command);
+  return frame;
+}
+
+stereo::DisparityImage ExperimentRig::match(const camera::StereoFrame& frame) {
+  return matcher_.compute(frame.left, frame.right);
+}
+
+stereo::DisparityImage ExperimentRig::matchAndReport(const camera::StereoFrame& frame) {
+  auto disparity = match(frame);
+  scheduler_->onValidCount(frame.stamp_s, stereo::computeStatistics(disparity).valid_count);
+  return disparity;
+}
+
+std::vector<double> evenSettings(int count) {
+  std::vector<double> settings;
+  for (int i = 0; i < count; ++i) settings.push_back(100.0 * i / (count - 1));
+  return settings;
+}
+
+}  // namespace hdr_stereo::experiments

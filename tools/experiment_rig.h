@@ -1,0 +1,57 @@
+#pragma once
+
+// The experiments' camera: one simulated stereo camera with the exposure space,
+// the exposure scheduler and the matcher that the nodes use, stepped frame by
+// frame without ROS (every frame is matched, so results do not depend on the
+// machine's speed).
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hdr_stereo/camera/sim_stereo_camera.h"
+#include "hdr_stereo/exposure/exposure_scheduler.h"
+#include "hdr_stereo/exposure/exposure_space.h"
+#include "hdr_stereo/sim/scene.h"
+#include "hdr_stereo/stereo/block_matcher.h"
+
+namespace hdr_stereo::experiments {
+
+struct RigOptions {
+  std::string scene;  // shipped scene name or file
+  int width = 640;
+  int height = 480;
+  std::map<std::string, std::vector<sim::LampInterval>> lamp_schedules;
+  exposure::SchedulerConfig scheduler;
+};
+
+class ExperimentRig {
+ public:
+  explicit ExperimentRig(const RigOptions& options);
+
+  camera::SimStereoCamera& camera() { return *camera_; }
+  const exposure::ExposureSpace& space() const { return *space_; }
+  exposure::ExposureScheduler& scheduler() { return *scheduler_; }
+
+  void command(double setting);
+  camera::StereoFrame grab();
+  // The first frame really taken at `setting` (waits out the response delay).
+  camera::StereoFrame grabSettled(double setting);
+  // One frame under the scheduler: grabs, then commands what the scheduler plans.
+  camera::StereoFrame step();
+  stereo::DisparityImage match(const camera::StereoFrame& frame);
+  // Matches `frame` and gives its N to the scheduler (the limit prober needs it).
+  stereo::DisparityImage matchAndReport(const camera::StereoFrame& frame);
+
+ private:
+  std::unique_ptr<camera::SimStereoCamera> camera_;
+  std::unique_ptr<exposure::ExposureSpace> space_;
+  std::unique_ptr<exposure::ExposureScheduler> scheduler_;
+  stereo::BlockMatcher matcher_;
+};
+
+// `count` settings evenly over the full exposure range [0, 100].
+std::vector<double> evenSettings(int count);
+
+}  // namespace hdr_stereo::experiments
