@@ -178,6 +178,7 @@ class StereoNode {
     const ros::WallTime now = ros::WallTime::now();
     auto it = last_reported_.find(reason);
     if (it != last_reported_.end() && (now - it->second).toSec() < kThrottleS) return;
+    if (last_reported_.size() > 100) last_reported_.clear();  // reasons carry sizes: bound them
     last_reported_[reason] = now;
     ROS_ERROR("stereo_node: frame dropped: %s", reason.c_str());
   }
