@@ -47,3 +47,5 @@ target_compile_definitions(stereo_quality PRIVATE
   HDR_STEREO_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 set_target_properties(stereo_quality PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+hdr_stereo_add_rostest(test/stereo_node_rectify.test
+  DEPENDENCIES stereo_node test_stereo_node_pipeline)
