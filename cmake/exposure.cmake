@@ -5,7 +5,6 @@ target_sources(hdr_stereo_core PRIVATE
   src/exposure/cycle_pattern.cpp
   src/exposure/limit_prober.cpp
   src/exposure/grey_world_controller.cpp
-  src/exposure/command_history.cpp
   src/exposure/exposure_scheduler.cpp)
 
 hdr_stereo_add_gtest(test_exposure_space test/test_exposure_space.cpp)

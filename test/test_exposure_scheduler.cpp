@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -14,13 +15,13 @@ namespace {
 constexpr double kFramePeriod = 0.04;  // 25 Hz
 constexpr double kSpanDb = 78.0;
 
-// A camera that applies a command a response delay after the frame it was
-// issued after, as the simulator and the reference camera do.
+// A camera that applies a command from the first frame at least its response
+// delay after the frame it was issued after, as SimStereoCamera does.
 class DelayedCamera {
  public:
   explicit DelayedCamera(double delay_s) : delay_s_(delay_s) {}
   void command(double issued_after_stamp, double setting) {
-    commands_[issued_after_stamp + kFramePeriod + delay_s_] = setting;
+    commands_[issued_after_stamp + delay_s_] = setting;
   }
   std::optional<double> effectiveAt(double stamp) const {
     std::optional<double> value;
@@ -124,24 +125,63 @@ TEST(ExposureScheduler, ProbesEveryProbePeriodAndFramesAreLabelled) {
   bool was_probe = false;
   for (size_t k = 1; k < r.plans.size(); ++k) {
     const auto& frame = r.plans[k].frame;
-    // Commanded after the previous frame, between the limits then in force.
-    const auto& limits = r.plans[k - 1].frame.limits;
     const bool probe_frame = frame.role == FrameRole::kProbe;
     if (probe_frame && !was_probe) probe_starts.push_back(stampOf(k));
     was_probe = probe_frame;
-    if (frame.role == FrameRole::kCycle && frame.commanded_setting) {
-      EXPECT_GE(*frame.commanded_setting, limits.min - 1e-9);
-      EXPECT_LE(*frame.commanded_setting, limits.max + 1e-9);
+    if (frame.role == FrameRole::kCycle && frame.effective_setting) {
+      // Exposed at a cycle setting between limits in force when it was commanded.
+      double lo = 100.0, hi = 0.0;
+      for (size_t j = k >= 10 ? k - 10 : 0; j < k; ++j) {
+        lo = std::min(lo, r.plans[j].frame.limits.min);
+        hi = std::max(hi, r.plans[j].frame.limits.max);
+      }
+      EXPECT_GE(*frame.effective_setting, lo - 1e-9) << "frame " << k;
+      EXPECT_LE(*frame.effective_setting, hi + 1e-9) << "frame " << k;
       EXPECT_LT(frame.cycle_index, 5);
     }
   }
-  // Probe frames follow the probe's first command, one frame after its start.
+  // Probe frames: exposed at the probe's first command, issued at 0, 5, 10 s,
+  // from a response delay later.
   ASSERT_EQ(probe_starts.size(), 4u);
   for (size_t i = 0; i < probe_starts.size(); ++i) {
-    EXPECT_NEAR(probe_starts[i], 5.0 * i + kFramePeriod, 1e-9);
+    EXPECT_NEAR(probe_starts[i], 5.0 * i + 0.2, 1e-9);
   }
   // The fourth probe (15 s .. 16.9 s) has not finished in 16 s.
   EXPECT_EQ(r.results.size(), 3u);
+}
+
+TEST(ExposureScheduler, FramesLabelledZeroToFourAreAFullSetOnADelayedCamera) {
+  ExposureScheduler scheduler(SchedulerConfig{}, kFramePeriod, kSpanDb);
+  DelayedCamera camera(0.2);
+  std::vector<std::pair<int, double>> cycle;  // (cycle index, true setting) of cycle frames
+  std::vector<double> set_completed;          // stamps of completed full sets
+  std::vector<double> set;
+  for (int k = 0; k < 25 * 5; ++k) {
+    const FramePlan plan = scheduler.onFrame(stampOf(k));
+    if (plan.frame.sample_index >= 0) {
+      scheduler.onValidCount(stampOf(k),
+                             static_cast<uint32_t>(peakCurve(*plan.frame.commanded_setting)));
+    }
+    if (plan.command) camera.command(stampOf(k), *plan.command);
+    const auto truth = camera.effectiveAt(stampOf(k));
+    if (plan.frame.role != FrameRole::kCycle || !truth || stampOf(k) < 3.0) continue;
+    ASSERT_TRUE(plan.frame.effective_setting);
+    EXPECT_DOUBLE_EQ(*plan.frame.effective_setting, *truth);
+    if (plan.frame.cycle_index == 0) set.clear();
+    set.push_back(*truth);
+    if (plan.frame.cycle_index == 4 && set.size() == 5) {
+      std::sort(set.begin(), set.end());
+      const auto expected =
+          CyclePattern(CyclePatternType::kRampUpDown, 5).settings(plan.frame.limits);
+      for (int i = 0; i < 5; ++i) EXPECT_NEAR(set[i], expected[i], 1e-9);
+      set_completed.push_back(stampOf(k));
+    }
+  }
+  // 3 s .. 5 s of cycling (the next probe starts at 5 s): 2 s at 5 full sets a second.
+  ASSERT_GE(set_completed.size(), 9u);
+  for (size_t i = 1; i < set_completed.size(); ++i) {
+    EXPECT_NEAR(set_completed[i] - set_completed[i - 1], 0.2, 1e-9);
+  }
 }
 
 TEST(ExposureScheduler, ProbeSamplesAreExposedAtTheirSettingOnADelayedCamera) {

@@ -64,7 +64,8 @@ std::string validate(const SchedulerConfig& c) {
       outside(m, "sample_timeout", c.sample_timeout_s, 0.0, 600.0) ||
       outside(m, "fixed_setting", c.fixed_setting, kMinSetting, kMaxSetting) ||
       outside(m, "auto_target", c.auto_target, 0.001, 1.0) ||
-      outside(m, "sweep_settings", c.sweep_settings, 2, 1001)) {
+      outside(m, "sweep_settings", c.sweep_settings, 2, 1001) ||
+      outside(m, "response_delay", c.response_delay_s, 0.0, 10.0)) {
     return m.str();
   }
   return "";
@@ -106,9 +107,21 @@ void ExposureScheduler::command(double setting, FrameRole role, int cycle_index,
                                 FramePlan* plan) {
   commanded_ = setting;
   commanded_role_ = role;
-  commanded_cycle_index_ = cycle_index;
   command_in_force_s_ = stamp_s + frame_period_s_;
+  commands_.push_back({stamp_s, setting, role, cycle_index});
+  // Keep what the response delay can still reach, and a margin.
+  while (commands_.size() > 2 &&
+         commands_[1].issued_after_s + config_.response_delay_s + 4 * frame_period_s_ < stamp_s) {
+    commands_.pop_front();
+  }
   plan->command = setting;
+}
+
+const ExposureScheduler::Command* ExposureScheduler::effectiveAt(double stamp_s) const {
+  for (auto it = commands_.rbegin(); it != commands_.rend(); ++it) {
+    if (it->issued_after_s + config_.response_delay_s <= stamp_s + tolerance_s_) return &*it;
+  }
+  return nullptr;
 }
 
 void ExposureScheduler::startProbe(const std::vector<double>& settings) {
@@ -137,8 +150,9 @@ bool ExposureScheduler::advanceProbe(double stamp_s, bool settled, FramePlan* pl
 }
 
 void ExposureScheduler::commandCycle(double stamp_s, FramePlan* plan) {
-  const int index = pattern_.index(cycle_step_++);
-  command(pattern_.setting(index, limits_), FrameRole::kCycle, index, stamp_s, plan);
+  const uint64_t step = cycle_step_++;
+  command(pattern_.setting(pattern_.index(step), limits_), FrameRole::kCycle,
+          pattern_.position(step), stamp_s, plan);
 }
 
 void ExposureScheduler::finishEvaluation(double stamp_s, bool force) {
@@ -161,11 +175,18 @@ FramePlan ExposureScheduler::onFrame(double stamp_s, double mean_level) {
   FramePlan plan;
   FrameLabel& label = plan.frame;
   label.commanded_setting = commanded_;
-  label.role = commanded_ ? commanded_role_ : roleOf(config_.mode);
   label.settled =
       commanded_ && stamp_s + tolerance_s_ >= command_in_force_s_ + config_.settle_time_s;
-  label.cycle_index = commanded_cycle_index_;
   label.n_exposures = config_.n_exposures;
+  label.role = roleOf(config_.mode);
+  const Command* effective = effectiveAt(stamp_s);
+  if (effective) {
+    label.role = effective->role;
+    label.cycle_index = effective->cycle_index;
+    label.effective_setting = effective->setting;
+  }
+  // Settled: long enough in force, and (by the response delay) what the frame shows.
+  label.settled = label.settled && effective == &commands_.back();
 
   finishEvaluation(stamp_s, false);
   switch (config_.mode) {

@@ -36,6 +36,9 @@ class CyclePattern {
   int period() const;
   // Index in [0, nE) of the setting commanded at cycle step `step`.
   int index(uint64_t step) const;
+  // Position of `step` in its set: every nE steps from a multiple of nE are a
+  // full set of the nE settings (each half of a ramp, each saw-tooth).
+  int position(uint64_t step) const { return static_cast<int>(step % n_exposures_); }
   // The nE settings in [limits.min, limits.max], ascending.
   std::vector<double> settings(const ExposureLimits& limits) const;
   // The setting of `index` between the limits.

@@ -11,9 +11,13 @@
 // next frame (t + frame period); a frame is "settled" when its command has been
 // in force for at least the settle time. A probe commands each probe setting,
 // waits for the first settled frame (the probe sample), then commands the next:
-// one probe takes probe_settings x (settle time + about one frame).
+// one probe takes probe_settings x (settle time + about one frame). The camera
+// really exposes a frame at the last command issued at least its response
+// delay before it; frames are labelled (role, cycle position) by that command,
+// so that nE consecutive frames labelled 0 .. nE-1 are a full set.
 
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,6 +51,7 @@ struct SchedulerConfig {
   double fixed_setting = 50.0;       // fixed mode [0..100]
   double auto_target = 0.18;         // grey-world target mean, fraction of full scale
   int sweep_settings = 11;           // settings per sweep over the full range
+  double response_delay_s = 0.2;     // the camera's: command to first frame taken with it [s]
 };
 
 // Empty if usable, else the first field out of range, with its range.
@@ -54,10 +59,15 @@ std::string validate(const SchedulerConfig& config);
 
 // What the scheduler knows about the frame just grabbed.
 struct FrameLabel {
+  // Role and cycle position of the command the frame is exposed at (the last
+  // one issued a response delay before it).
   FrameRole role = FrameRole::kCycle;
-  std::optional<double> commanded_setting;  // in force for this frame; empty before any
-  bool settled = false;                     // the command had been in force for the settle time
-  int cycle_index = 0;  // index of the commanded setting in the cycle (cycle frames)
+  int cycle_index = 0;  // position in the set of nE (cycle frames), 0 .. nE-1
+  std::optional<double> effective_setting;  // that command's setting; empty before any
+  std::optional<double> commanded_setting;  // the last command; empty before any
+  // The last command had been in force for the settle time and, by the
+  // response delay, is what the frame shows.
+  bool settled = false;
   int n_exposures = 0;
   int sample_index = -1;  // >= 0: the probe (or sweep) sample of that setting index
   ExposureLimits limits;  // limits in force
@@ -122,10 +132,18 @@ class ExposureScheduler {
   CyclePattern pattern_;
   ExposureLimits limits_;
 
+  struct Command {
+    double issued_after_s;  // stamp of the frame after which it was issued
+    double setting;
+    FrameRole role;
+    int cycle_index;
+  };
+  const Command* effectiveAt(double stamp_s) const;
+
   std::optional<double> commanded_;
   double command_in_force_s_ = 0.0;  // stamp from which the command applies
   FrameRole commanded_role_ = FrameRole::kCycle;
-  int commanded_cycle_index_ = 0;
+  std::deque<Command> commands_;  // recent commands, oldest first
 
   uint64_t cycle_step_ = 0;
   std::optional<double> next_probe_s_;  // empty: probe at the next frame

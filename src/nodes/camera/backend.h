@@ -18,7 +18,8 @@ struct Backend {
   // Set on the dc1394 backend: it can run the camera's own auto exposure.
   hdr_stereo::camera::Dc1394StereoCamera* dc1394 = nullptr;
   bool simulated = false;
-  std::string hardware_id;  // for diagnostics
+  double response_delay_s = 0.2;  // command to first frame taken with it [s]
+  std::string hardware_id;        // for diagnostics
 };
 
 // Throw hdr_stereo_ros::ParameterError naming a bad parameter and its range.

@@ -46,8 +46,10 @@ CameraConfig startConfig(const ros::NodeHandle& pnh) {
   return c;
 }
 
-hdr_stereo::exposure::SchedulerConfig schedulerConfig(const CameraConfig& c) {
+hdr_stereo::exposure::SchedulerConfig schedulerConfig(const CameraConfig& c,
+                                                      double response_delay_s) {
   hdr_stereo::exposure::SchedulerConfig s;
+  s.response_delay_s = response_delay_s;
   s.mode = hdr_stereo::exposure::parseExposureMode(c.mode).value_or(ExposureMode::kBracket);
   s.pattern = hdr_stereo::exposure::parseCyclePattern(c.pattern).value_or(
       hdr_stereo::exposure::CyclePatternType::kRampUpDown);
@@ -79,11 +81,7 @@ sensor_msgs::ImagePtr toImage(const cv::Mat& image, const std_msgs::Header& head
 }  // namespace
 
 CameraDriver::CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
-    : nh_(nh),
-      pnh_(pnh),
-      history_(hdr_stereo_ros::boundedParam(pnh, "response_delay", 0.2, 0.0, 1.0, "s")),
-      image_transport_(nh),
-      diagnostics_(nh, pnh) {
+    : nh_(nh), pnh_(pnh), image_transport_(nh), diagnostics_(nh, pnh) {
   backend_name_ = hdr_stereo_ros::choiceParam(pnh_, "backend", "sim", {"sim", "dc1394"});
   const CameraConfig start = startConfig(pnh_);
   pnh_.param<std::string>("frame_id", frame_id_, "stereo_optical");
@@ -119,7 +117,8 @@ CameraDriver::CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
   expected_rate_hz_ = 1.0 / backend_.camera->framePeriod();
   try {
     scheduler_ = std::make_unique<hdr_stereo::exposure::ExposureScheduler>(
-        schedulerConfig(start), backend_.camera->framePeriod(), space_->spanDb());
+        schedulerConfig(start, backend_.response_delay_s), backend_.camera->framePeriod(),
+        space_->spanDb());
   } catch (const std::invalid_argument& e) {
     throw hdr_stereo_ros::ParameterError(e.what());
   }
@@ -168,7 +167,7 @@ void CameraDriver::refreshExposureSpace() {
 void CameraDriver::onReconfigure(CameraConfig& config, uint32_t /*level*/) {
   if (!scheduler_) return;
   try {
-    scheduler_->configure(schedulerConfig(config));
+    scheduler_->configure(schedulerConfig(config, backend_.response_delay_s));
     applyMode();
   } catch (const std::invalid_argument& e) {
     ROS_ERROR("camera_node: reconfigure rejected: %s", e.what());
@@ -267,7 +266,6 @@ void CameraDriver::step() {
   publishFrame(frame, plan, stamp);
   if (plan.command && !camera_auto_) {
     backend_.camera->commandExposure(space_->toExposure(*plan.command));
-    history_.record(frame.stamp_s + backend_.camera->framePeriod(), *plan.command);
   }
   frame_rate_->tick();
   ros::spinOnce();
@@ -293,12 +291,11 @@ void CameraDriver::publishFrame(const hdr_stereo::camera::StereoFrame& frame,
     tf_broadcaster_.sendTransform(pose);
   }
 
-  double effective = plan.frame.commanded_setting.value_or(0.0);
-  if (frame.true_exposure) {
-    effective = space_->toSetting(*frame.true_exposure);
-  } else if (const auto known = history_.effectiveAt(frame.stamp_s)) {
-    effective = *known;
-  }
+  // The backend's truth (simulator) or inference; else the scheduler's.
+  const double effective =
+      frame.true_exposure
+          ? space_->toSetting(*frame.true_exposure)
+          : plan.frame.effective_setting.value_or(plan.frame.commanded_setting.value_or(0.0));
   hdr_stereo::ExposureInfo info = toExposureInfo(plan.frame, effective, *space_);
   info.header = header;
   exposure_info_pub_.publish(info);

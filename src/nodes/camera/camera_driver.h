@@ -25,7 +25,6 @@
 #include <string>
 
 #include "backend.h"
-#include "hdr_stereo/exposure/command_history.h"
 #include "hdr_stereo/exposure/exposure_scheduler.h"
 #include "hdr_stereo/exposure/exposure_space.h"
 #include "stereo_camera_info.h"
@@ -65,7 +64,6 @@ class CameraDriver {
   Backend backend_;
   std::unique_ptr<hdr_stereo::exposure::ExposureSpace> space_;
   std::unique_ptr<hdr_stereo::exposure::ExposureScheduler> scheduler_;
-  hdr_stereo::exposure::CommandHistory history_;
   std::unique_ptr<StereoCameraInfo> camera_info_;
 
   // Parameters.

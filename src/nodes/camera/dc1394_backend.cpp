@@ -57,6 +57,7 @@ Backend makeDc1394Backend(const ros::NodeHandle& pnh) {
   } catch (const std::invalid_argument& e) {
     throw hdr_stereo_ros::ParameterError(e.what());
   }
+  backend.response_delay_s = options.response_delay_s;
   backend.hardware_id = "dc1394 " + (options.interleaved ? "guid " + options.guid
                                                          : "left " + options.left_guid + " right " +
                                                                options.right_guid);

@@ -19,38 +19,28 @@ std::string scenePath(const std::string& scene) {
   return hdr_stereo::sim::shippedScenesDirectory() + "/" + scene + ".yaml";
 }
 
-double number(const XmlRpc::XmlRpcValue& value) {
-  if (value.getType() == XmlRpc::XmlRpcValue::TypeDouble) return static_cast<double>(value);
-  if (value.getType() == XmlRpc::XmlRpcValue::TypeInt) return static_cast<int>(value);
-  throw hdr_stereo_ros::ParameterError("");
-}
-
-// ~lamp_schedules: {lamp name: [on, off, on, off, ...]} in scene time [s].
+// ~lamp_schedules: {lamp name: "on:off,on:off,..."} in scene time [s] (the
+// simulator's text form: "10:20", "off", "on").
 std::map<std::string, std::vector<hdr_stereo::sim::LampInterval>> lampSchedules(
     const ros::NodeHandle& pnh) {
   std::map<std::string, std::vector<hdr_stereo::sim::LampInterval>> schedules;
   XmlRpc::XmlRpcValue value;
   if (!pnh.getParam("lamp_schedules", value)) return schedules;
-  const hdr_stereo_ros::ParameterError bad(
-      "parameter ~lamp_schedules must be a dictionary {lamp name: [on, off, on, off, ...]} of "
-      "increasing scene times [s]");
-  if (value.getType() != XmlRpc::XmlRpcValue::TypeStruct) throw bad;
-  for (auto& [lamp, times] : value) {
-    if (times.getType() != XmlRpc::XmlRpcValue::TypeArray || times.size() % 2 != 0) throw bad;
-    std::vector<hdr_stereo::sim::LampInterval> intervals;
-    double previous = -1e300;
-    for (int i = 0; i < times.size(); i += 2) {
-      try {
-        intervals.push_back({number(times[i]), number(times[i + 1])});
-      } catch (const hdr_stereo_ros::ParameterError&) {
-        throw bad;
-      }
-      if (!(intervals.back().on_s >= previous && intervals.back().off_s >= intervals.back().on_s)) {
-        throw bad;
-      }
-      previous = intervals.back().off_s;
+  const std::string form =
+      "parameter ~lamp_schedules must be a dictionary {lamp name: \"on:off,on:off,...\"} of "
+      "scene times [s], e.g. {halogen: \"10:20\"}";
+  if (value.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
+    throw hdr_stereo_ros::ParameterError(form);
+  }
+  for (auto& [lamp, text] : value) {
+    if (text.getType() != XmlRpc::XmlRpcValue::TypeString) {
+      throw hdr_stereo_ros::ParameterError(form);
     }
-    schedules[lamp] = intervals;
+    try {
+      schedules[lamp] = hdr_stereo::sim::parseLampSchedule(static_cast<std::string>(text));
+    } catch (const std::exception& e) {
+      throw hdr_stereo_ros::ParameterError("parameter ~lamp_schedules/" + lamp + ": " + e.what());
+    }
   }
   return schedules;
 }
@@ -76,6 +66,7 @@ Backend makeSimBackend(const ros::NodeHandle& pnh) {
   if (!camera) throw hdr_stereo_ros::ParameterError("parameter ~scene = '" + scene + "': " + error);
   backend.hardware_id = "sim " + scene + " seed " + std::to_string(options.seed);
   backend.simulated = true;
+  backend.response_delay_s = options.response_delay_s;
   backend.camera = std::move(camera);
   return backend;
 }
