@@ -14,8 +14,8 @@ namespace hdr_stereo::mapping {
 // cloud to cloud, so that binning allocates nothing once it has grown.
 class HitVoxelBinning {
  public:
-  // Forgets all bins; `expected_points` sizes the table (no rehash below it).
-  void clear(std::size_t expected_points);
+  // Forgets all bins; `expected_voxels` sizes the table (no rehash below it).
+  void clear(std::size_t expected_voxels);
 
   // Adds `points` points to the bin of `key`.
   void add(PackedKey key, std::uint32_t points = 1) {
@@ -35,6 +35,11 @@ class HitVoxelBinning {
     }
     last_key_ = key;
     last_slot_ = slot;
+  }
+
+  // Adds every bin of this binning to `target`.
+  void mergeInto(HitVoxelBinning& target) const {
+    for (std::size_t slot : keys_in_order_) target.add(slots_[slot], counts_[slot]);
   }
 
   // Number of distinct voxels binned.

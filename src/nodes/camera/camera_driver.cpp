@@ -160,7 +160,11 @@ void CameraDriver::refreshExposureSpace() {
     space_ = std::make_unique<hdr_stereo::exposure::ExposureSpace>(range,
                                                                    backend_.camera->framePeriod());
   } catch (const std::invalid_argument& e) {
-    throw hdr_stereo_ros::ParameterError(std::string("camera reports an unusable ") + e.what());
+    const std::string error = std::string("camera reports an unusable ") + e.what();
+    // At start there is nothing to fall back on; later the last good range stays.
+    if (!space_) throw hdr_stereo_ros::ParameterError(error);
+    ROS_ERROR_THROTTLE(10.0, "camera_node: %s; keeping the previous exposure range",
+                       error.c_str());
   }
 }
 
