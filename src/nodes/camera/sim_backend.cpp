@@ -11,39 +11,28 @@
 namespace hdr_stereo_camera {
 namespace {
 
-// A shipped scene by name ("corner_lamp"), or a file path.
-double number(const XmlRpc::XmlRpcValue& value) {
-  if (value.getType() == XmlRpc::XmlRpcValue::TypeDouble) return static_cast<double>(value);
-  if (value.getType() == XmlRpc::XmlRpcValue::TypeInt) return static_cast<int>(value);
-  throw hdr_stereo_ros::ParameterError("");
-}
-
-// ~lamp_schedules: {lamp name: [on, off, on, off, ...]} in scene time [s].
+// ~lamp_schedules: {lamp name: "on:off,on:off,..."} in scene time [s] (the
+// simulator's text form: "10:20", "off", "on").
 std::map<std::string, std::vector<hdr_stereo::sim::LampInterval>> lampSchedules(
     const ros::NodeHandle& pnh) {
   std::map<std::string, std::vector<hdr_stereo::sim::LampInterval>> schedules;
   XmlRpc::XmlRpcValue value;
   if (!pnh.getParam("lamp_schedules", value)) return schedules;
-  const hdr_stereo_ros::ParameterError bad(
-      "parameter ~lamp_schedules must be a dictionary {lamp name: [on, off, on, off, ...]} of "
-      "increasing scene times [s]");
-  if (value.getType() != XmlRpc::XmlRpcValue::TypeStruct) throw bad;
-  for (auto& [lamp, times] : value) {
-    if (times.getType() != XmlRpc::XmlRpcValue::TypeArray || times.size() % 2 != 0) throw bad;
-    std::vector<hdr_stereo::sim::LampInterval> intervals;
-    double previous = -1e300;
-    for (int i = 0; i < times.size(); i += 2) {
-      try {
-        intervals.push_back({number(times[i]), number(times[i + 1])});
-      } catch (const hdr_stereo_ros::ParameterError&) {
-        throw bad;
-      }
-      if (!(intervals.back().on_s >= previous && intervals.back().off_s >= intervals.back().on_s)) {
-        throw bad;
-      }
-      previous = intervals.back().off_s;
+  const std::string form =
+      "parameter ~lamp_schedules must be a dictionary {lamp name: \"on:off,on:off,...\"} of "
+      "scene times [s], e.g. {halogen: \"10:20\"}";
+  if (value.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
+    throw hdr_stereo_ros::ParameterError(form);
+  }
+  for (auto& [lamp, text] : value) {
+    if (text.getType() != XmlRpc::XmlRpcValue::TypeString) {
+      throw hdr_stereo_ros::ParameterError(form);
     }
-    schedules[lamp] = intervals;
+    try {
+      schedules[lamp] = hdr_stereo::sim::parseLampSchedule(static_cast<std::string>(text));
+    } catch (const std::exception& e) {
+      throw hdr_stereo_ros::ParameterError("parameter ~lamp_schedules/" + lamp + ": " + e.what());
+    }
   }
   return schedules;
 }
@@ -65,10 +54,12 @@ Backend makeSimBackend(const ros::NodeHandle& pnh) {
 
   Backend backend;
   std::string error;
-  auto camera = hdr_stereo::camera::SimStereoCamera::create(hdr_stereo::sim::resolveScenePath(scene), options, &error);
+  auto camera = hdr_stereo::camera::SimStereoCamera::create(
+      hdr_stereo::sim::resolveScenePath(scene), options, &error);
   if (!camera) throw hdr_stereo_ros::ParameterError("parameter ~scene = '" + scene + "': " + error);
   backend.hardware_id = "sim " + scene + " seed " + std::to_string(options.seed);
   backend.simulated = true;
+  backend.response_delay_s = options.response_delay_s;
   backend.camera = std::move(camera);
   return backend;
 }
