@@ -24,6 +24,8 @@
     <param name="mode" value="$(arg mode)" />
     <param name="publish_clock" value="true" />
     <param name="rate_factor" value="$(arg rate_factor)" />
+    <!-- Start the scene once stereo_node listens, so the first probe gets its N. -->
+    <param name="wait_for_stereo" value="20" />
   </node>
 
   <node pkg="hdr_stereo" type="stereo_node" name="stereo" output="screen" />
