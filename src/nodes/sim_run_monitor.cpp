@@ -188,6 +188,9 @@ class SimRunMonitor {
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "sim_run_monitor");
+  // Outlives the monitor: when the last handle goes, roscpp shuts down and a
+  // FATAL about a bad parameter would never be printed.
+  ros::NodeHandle keep_alive;
   try {
     SimRunMonitor monitor;
     ros::spin();
