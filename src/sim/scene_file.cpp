@@ -123,6 +123,7 @@ class SceneParser {
     const YAML::Node objects = r.required(root, "objects", "the scene");
     if (!objects.IsSequence()) r.fail(objects, "'objects' must be a list");
     for (const auto& object : objects) parseObject(object, &scene);
+    if (scene.quads.size() > 32767) r.fail(objects, "more than 32767 faces");  // int16 ids
     if (const YAML::Node lights = root["lights"]) {
       if (!lights.IsSequence()) r.fail(lights, "'lights' must be a list");
       for (const auto& light : lights) scene.lights.push_back(parseLight(light));
