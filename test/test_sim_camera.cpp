@@ -113,6 +113,36 @@ TEST(SimStereoCamera, MissingSceneFileIsAnErrorNamingIt) {
   EXPECT_NE(error.find("/nonexistent/scene.yaml"), std::string::npos) << error;
 }
 
+TEST(SimStereoCamera, BadOptionsNameTheOption) {
+  std::string error;
+  SimStereoCameraOptions options;
+  options.width = 0;
+  EXPECT_EQ(SimStereoCamera::create(scenePath("corner_lamp"), options, &error), nullptr);
+  EXPECT_NE(error.find("width"), std::string::npos) << error;
+  options = SimStereoCameraOptions();
+  options.response_delay_s = -1.0;
+  EXPECT_EQ(SimStereoCamera::create(scenePath("corner_lamp"), options, &error), nullptr);
+  EXPECT_NE(error.find("response_delay_s"), std::string::npos) << error;
+  options = SimStereoCameraOptions();
+  options.exposure_range.shutter_min_s = 0.0;
+  EXPECT_EQ(SimStereoCamera::create(scenePath("corner_lamp"), options, &error), nullptr);
+  EXPECT_NE(error.find("shutter"), std::string::npos) << error;
+}
+
+TEST(SimStereoCamera, OtherResolutionsKeepTheFieldOfView) {
+  SimStereoCameraOptions options;
+  options.width = 320;
+  options.height = 240;
+  SimStereoCamera camera(scenePath("corner_lamp"), options);
+  StereoFrame frame;
+  std::string error;
+  ASSERT_TRUE(camera.grab(&frame, &error));
+  EXPECT_EQ(frame.left.size(), cv::Size(320, 240));
+  EXPECT_NEAR(camera.model().fx, 1333.333 / 2.0, 0.01);
+  // The corner is still at the centre, 3 m away.
+  EXPECT_NEAR(camera.groundTruthDepth()(120, 160), 3.0, 0.02);
+}
+
 TEST(SimStereoCamera, UnknownLampInScheduleIsRejected) {
   SimStereoCameraOptions options;
   options.lamp_schedules["no_such_lamp"] = {{10.0, 20.0}};
