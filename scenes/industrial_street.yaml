@@ -27,6 +27,7 @@ objects:
   - {type: box, name: truck, texture: metal, center: [5.5, -3.6, 1.5], size: [7, 2.4, 3], omit: [-z]}
   - {type: box, name: container, texture: metal, center: [13, 3.8, 1.3], size: [6, 2.4, 2.6], omit: [-z]}
   - {type: box, name: skip_bin, texture: dark, center: [28, -3.25, 0.65], size: [2, 1.5, 1.3], omit: [-z]}
+  - {type: box, name: street_end, texture: concrete, center: [43, -4.5, 4.5], size: [6, 19, 9], omit: [-z]}
   - {type: box, name: yard_left, texture: concrete, center: [24.5, 19, 3], size: [5, 22, 6], omit: [-z]}
   - {type: box, name: yard_right, texture: brick, center: [38, 19, 4], size: [8, 26, 8], omit: [-z]}
   - {type: box, name: yard_end, texture: brick, center: [33, 38, 5], size: [18, 4, 10], omit: [-z]}

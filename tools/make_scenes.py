@@ -304,6 +304,7 @@ trucks and containers, through a dark covered passage, then a left turn.""")
     s.box("container", (10.0, 2.6, 0), (16.0, 5.0, 2.6), "metal")
     s.box("skip_bin", (27.0, -4.0, 0), (29.0, -2.5, 1.3), "dark")
     # After the turn: a yard towards +y.
+    s.box("street_end", (40.0, -14.0, 0), (46.0, 5.0, 9.0), "concrete")
     s.box("yard_left", (22.0, 8.0, 0), (27.0, 30.0, 6.0), "concrete")
     s.box("yard_right", (34.0, 6.0, 0), (42.0, 32.0, 8.0), "brick")
     s.box("yard_end", (24.0, 36.0, 0), (42.0, 40.0, 10.0), "brick")
