@@ -10,11 +10,8 @@ hdr_stereo_add_rostest_gtest(test_camera_info_contents test/camera_node_camera_i
   test/test_camera_info_contents.cpp)
 
 # camera_node on the simulator: frames, camera infos, pose on tf and /clock
-# (hztest in simulated time), and the closed exposure loop with the lamp.
-if(CATKIN_ENABLE_TESTING)
-  # Stands in for stereo_node in the closed-loop test: real N from the core matcher.
-  hdr_stereo_add_node(disparity_stats_double test/disparity_stats_double.cpp)
-endif()
+# (hztest in simulated time), and the closed exposure loop with the lamp
+# (N from stereo_node).
 hdr_stereo_add_rostest_gtest(test_camera_node_sim test/camera_node_sim.test
   test/test_camera_node_sim.cpp)
 hdr_stereo_add_rostest_gtest(test_camera_node_lamp test/camera_node_lamp.test
@@ -32,3 +29,7 @@ target_sources(hdr_stereo_core PRIVATE
 hdr_stereo_add_gtest(test_camera_dc1394_libdc1394 test/test_camera_dc1394_libdc1394.cpp)
 hdr_stereo_add_gtest(test_camera_dc1394_options test/test_camera_dc1394_options.cpp)
 hdr_stereo_add_gtest(test_camera_dc1394 test/test_camera_dc1394.cpp)
+# camera_node with backend:=dc1394 and no such cameras: no images, a clear error
+# naming the GUIDs, and still up retrying.
+hdr_stereo_add_rostest_gtest(test_camera_dc1394_no_device test/camera_node_no_device.test
+  test/test_camera_dc1394_no_device.cpp)
