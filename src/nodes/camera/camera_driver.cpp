@@ -133,7 +133,9 @@ CameraDriver::CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
   right_info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("right/camera_info", 5);
   exposure_info_pub_ = nh_.advertise<hdr_stereo::ExposureInfo>("exposure_info", 5);
   exposure_limits_pub_ = nh_.advertise<hdr_stereo::ExposureLimits>("exposure_limits", 5, true);
-  if (publish_clock_) clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 5);
+  // Every tick matters to a sim-time node (timers, stamps): a deep queue, as
+  // /clock messages are tiny, so a briefly stalled subscriber misses none.
+  if (publish_clock_) clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 100);
   stats_sub_ = nh_.subscribe("disparity_stats", 50, &CameraDriver::onDisparityStats, this);
 
   // The server reads the (already checked) start values and calls back once.
