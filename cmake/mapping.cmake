@@ -33,6 +33,9 @@ hdr_stereo_add_node(mapper_node
 hdr_stereo_add_rostest_gtest(test_mapper_node test/mapper_node_tf.test test/test_mapper_node.cpp)
 if(TARGET test_mapper_node)
   add_dependencies(test_mapper_node mapper_node)
+  # The test starts the node itself once, with a bad parameter.
+  target_compile_definitions(test_mapper_node PRIVATE
+    HDR_STEREO_MAPPER_NODE="$<TARGET_FILE:mapper_node>")
 endif()
 hdr_stereo_add_gtest(test_mapping_ros_conversion test/test_mapping_ros_conversion.cpp)
 if(TARGET test_mapping_ros_conversion)

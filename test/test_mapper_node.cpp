@@ -12,6 +12,7 @@
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <sys/wait.h>
 #include <unistd.h>
 #include <cmath>
 #include <cstdio>
@@ -189,6 +190,21 @@ TEST_F(MapperNodeTest, LoadsMapFileAtStart) {
   for (const auto& marker : loaded->markers) {
     for (const auto& p : marker.points) EXPECT_NEAR(p.x, 3.125, 1e-6);
   }
+}
+
+// A bad parameter stops the node at start, naming the parameter and its range.
+TEST(MapperNodeParameters, BadParameterStopsTheNodeWithNameAndRange) {
+  FILE* node = ::popen(
+      "timeout 30 " HDR_STEREO_MAPPER_NODE " __name:=bad_params _resolution:=-1.0 2>&1", "r");
+  ASSERT_NE(node, nullptr);
+  std::string output;
+  char buffer[512];
+  while (std::fgets(buffer, sizeof(buffer), node) != nullptr) output += buffer;
+  const int status = ::pclose(node);
+  ASSERT_TRUE(WIFEXITED(status)) << output;
+  EXPECT_EQ(WEXITSTATUS(status), 1) << output;
+  EXPECT_NE(output.find("~resolution"), std::string::npos) << output;
+  EXPECT_NE(output.find("[0.01, 10]"), std::string::npos) << output;
 }
 
 }  // namespace

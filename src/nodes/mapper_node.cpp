@@ -8,8 +8,12 @@
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "mapper_node");
+  // Outlive the try block: destroying the last handle shuts ROS (and its
+  // logging) down, and the error below must still be printed.
+  ros::NodeHandle nh;
+  ros::NodeHandle pnh("~");
   try {
-    hdr_stereo_ros::Mapper mapper(ros::NodeHandle(), ros::NodeHandle("~"));
+    hdr_stereo_ros::Mapper mapper(nh, pnh);
     ros::spin();
   } catch (const hdr_stereo_ros::ParameterError& error) {
     ROS_FATAL("%s", error.what());
