@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
+#include <set>
 
 #include "hdr_stereo/mapping/cloud_integrator.h"
 #include "hdr_stereo/mapping/map_statistics.h"
@@ -247,6 +249,67 @@ TEST(AgainstOctoMapWithMaxRange, NearlyEqualsInsertPointCloudDiscretized) {
   EXPECT_GE(test::jaccard(test::voxelsWhere(our_voxels, ours, false),
                           test::voxelsWhere(their_voxels, theirs, false)),
             0.99);
+}
+
+// The binning shortcuts (runs inside a voxel's inner box, cached voxels known
+// to lie inside the range limits) must count exactly what the plain per-point
+// filter counts, also where the range limits cut through voxels.
+TEST(CloudIntegrator, BinningEqualsPlainPerPointFilter) {
+  const auto pose = test::worldFromCamera();
+  const PointCloud cloud = transformCloud(test::middleburyCloud(HDR_STEREO_DATA_DIR, "Art"), pose);
+  const Eigen::Vector3f origin = pose.translation().cast<float>();
+  for (double resolution : {0.25, 0.1}) {
+    octomap::OcTree tree(resolution);
+    // Limits at the cloud's 20th and 80th range percentiles cut through its surfaces.
+    std::vector<float> ranges;
+    for (const Eigen::Vector3f& p : cloud) {
+      if (p.allFinite()) ranges.push_back((p - origin).norm());
+    }
+    std::sort(ranges.begin(), ranges.end());
+    IntegrationParams params;
+    params.min_range = ranges[ranges.size() / 5];
+    params.max_range = ranges[ranges.size() * 4 / 5];
+    params.hit_threshold = 3;
+    std::map<PackedKey, int> bins;
+    std::set<PackedKey> far;
+    std::size_t near_points = 0;
+    std::size_t far_points = 0;
+    std::size_t binned = 0;
+    const float min_sq = static_cast<float>(params.min_range * params.min_range);
+    const float max_sq = static_cast<float>(params.max_range * params.max_range);
+    for (const Eigen::Vector3f& p : cloud) {
+      if (!p.allFinite()) continue;
+      const float range_sq = (p - origin).squaredNorm();
+      octomap::OcTreeKey key;
+      ASSERT_TRUE(tree.coordToKeyChecked(toPoint3d(p), key));
+      if (range_sq < min_sq) {
+        ++near_points;
+      } else if (range_sq > max_sq) {
+        ++far_points;
+        far.insert(packKey(key));
+      } else {
+        ++bins[packKey(key)];
+        ++binned;
+      }
+    }
+    std::vector<PackedKey> expected_hits;
+    for (const auto& [key, count] : bins) {
+      if (count >= params.hit_threshold) expected_hits.push_back(key);
+    }
+    ASSERT_GT(near_points, 1000u);
+    ASSERT_GT(far_points, 1000u);
+
+    CloudIntegrator integrator(params);
+    CloudUpdate update;
+    const IntegrationResult result = integrator.computeUpdate(cloud, origin, tree, update);
+    EXPECT_EQ(result.near_points, near_points);
+    EXPECT_EQ(result.far_points, far_points);
+    EXPECT_EQ(result.binned_points, binned);
+    EXPECT_EQ(result.binned_voxels, bins.size());
+    std::sort(update.hit_voxels.begin(), update.hit_voxels.end());
+    EXPECT_EQ(update.hit_voxels, expected_hits) << "at " << resolution << " m";
+    EXPECT_LE(result.clearing_rays, far.size());
+  }
 }
 
 // Two threads (binning halves merged, rays shared) and the default threshold

@@ -49,6 +49,13 @@ struct InnerVoxel {
   }
 };
 
+// Inner boxes of recently entered voxels, direct-mapped by key hash.
+struct CachedVoxel {
+  PackedKey key = ~PackedKey{0};
+  InnerVoxel box;
+};
+constexpr int kVoxelCacheBits = 10;
+
 }  // namespace
 
 CloudIntegrator::CloudIntegrator(const IntegrationParams& params) {
@@ -79,6 +86,8 @@ void CloudIntegrator::binPoints(const Eigen::Vector3f* begin, const Eigen::Vecto
   // conservative inner box of the voxel, the range margin far above rounding.
   InnerVoxel run_voxel;
   std::uint32_t run = 0;
+  thread_local std::vector<CachedVoxel> voxel_cache;
+  voxel_cache.assign(std::size_t{1} << kVoxelCacheBits, CachedVoxel());
   auto flush_run = [&] {
     if (run > 0) bins.hits.add(run_voxel.key, run);
     result.binned_points += run;
@@ -94,6 +103,22 @@ void CloudIntegrator::binPoints(const Eigen::Vector3f* begin, const Eigen::Vecto
     if (!p.allFinite()) {
       ++result.non_finite_points;
       continue;
+    }
+    // A voxel wholly inside the range limits (seen before in this cloud: the
+    // row above crossed it) needs no range test; its box becomes the run's.
+    if (quantizer.key(p.x(), p.y(), p.z(), key)) {
+      const PackedKey packed = packKey(key);
+      CachedVoxel& cached = voxel_cache[hashKey(packed) >> (64 - kVoxelCacheBits)];
+      if (cached.key != packed) {
+        cached.key = packed;
+        cached.box.set(key, quantizer, origin, min_range_sq, max_range_sq);
+      }
+      if (cached.box.valid) {
+        run_voxel = cached.box;
+        bins.hits.add(packed);
+        ++result.binned_points;
+        continue;
+      }
     }
     const Eigen::Vector3f ray = p - origin;
     const float range_sq = ray.squaredNorm();
@@ -120,7 +145,6 @@ void CloudIntegrator::binPoints(const Eigen::Vector3f* begin, const Eigen::Vecto
     }
     bins.hits.add(packKey(key));
     ++result.binned_points;
-    run_voxel.set(key, quantizer, origin, min_range_sq, max_range_sq);
   }
   flush_run();
 }
