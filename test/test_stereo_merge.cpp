@@ -65,11 +65,18 @@ TEST(CycleMerger, MergesEachCompletedExposureCycle) {
   EXPECT_TRUE(merger.add(source(3, 20), 2, 3));
   EXPECT_EQ(merger.mergedFrames(), 3);
   EXPECT_EQ(merger.merged().disparity.at<float>(0, 0), 2.0f);
-  // A lost frame: index 1 then 0 starts a new cycle, the old partial one is dropped.
-  EXPECT_FALSE(merger.add(source(9, 99), 1, 3));
-  EXPECT_FALSE(merger.add(source(4, 5), 0, 3));
+  // The ramp turns (2 1 0): the way down is a full set too.
+  EXPECT_FALSE(merger.add(source(4, 1), 2, 3));
+  EXPECT_FALSE(merger.add(source(5, 7), 1, 3));
+  EXPECT_TRUE(merger.add(source(6, 3), 0, 3));
+  EXPECT_EQ(merger.mergedFrames(), 3);
+  EXPECT_EQ(merger.merged().disparity.at<float>(0, 0), 5.0f);
+  // A lost frame: 0, (1 lost), 2, then 2 again starts a new set; the partial one is dropped.
+  EXPECT_FALSE(merger.add(source(9, 99), 0, 3));
+  EXPECT_FALSE(merger.add(source(9, 98), 2, 3));
+  EXPECT_FALSE(merger.add(source(4, 5), 2, 3));
   EXPECT_FALSE(merger.add(source(5, 6), 1, 3));
-  EXPECT_TRUE(merger.add(source(6, 4), 2, 3));
+  EXPECT_TRUE(merger.add(source(6, 4), 0, 3));
   EXPECT_EQ(merger.mergedFrames(), 3);
   EXPECT_EQ(merger.merged().disparity.at<float>(0, 0), 5.0f);
   // Untagged frames: groups of frames_per_merge.

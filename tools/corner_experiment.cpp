@@ -67,10 +67,6 @@ struct TechniqueResult {
   hs::stereo::DisparityImage merged;
 };
 
-hs::stereo::DisparityStatistics mergedStats(const std::vector<hs::stereo::DisparityImage>& set) {
-  return hs::stereo::computeStatistics(hs::stereo::mergeByConfidence(set));
-}
-
 // The setting (of `candidates`) whose single settled frame has the most valid disparities.
 double bestFixedSetting(ExperimentRig& rig, const std::vector<double>& candidates) {
   double best = candidates.front();
@@ -167,20 +163,22 @@ struct Timeline {
   std::vector<double> valid_count;
 };
 
-// Fig. 5: one technique over the lamp schedule; a point per merged set of five
-// consecutive frames (200 ms), for every technique alike.
+// Fig. 5: one technique over the lamp schedule; a point per merged set: for
+// bracketing each full set of the cycle's nE exposures (as stereo_node merges
+// them), for the others (and probe frames) groups of five consecutive frames.
 Timeline runTimeline(const Options& options, const std::string& name, cv::Scalar colour,
                      hs::exposure::ExposureMode mode, double fixed_setting) {
   auto rig = makeRig(options, false, mode, fixed_setting);
   Timeline timeline{name, colour, {}, {}};
-  std::vector<hs::stereo::DisparityImage> set;
+  hs::stereo::CycleMerger merger(options.frames_per_set);
   while (rig.camera().nextFrameTime() < options.duration_s) {
-    auto frame = rig.step();
-    set.push_back(rig.matchAndReport(frame));
-    if (static_cast<int>(set.size()) == options.frames_per_set) {
+    const auto frame = rig.step();
+    const auto disparity = rig.matchAndReport(frame);
+    const auto& label = rig.lastLabel();
+    const bool cycling = label.role == hs::exposure::FrameRole::kCycle;
+    if (merger.add(disparity, cycling ? label.cycle_index : 0, cycling ? label.n_exposures : 0)) {
       timeline.time_s.push_back(frame.stamp_s);
-      timeline.valid_count.push_back(mergedStats(set).valid_count);
-      set.clear();
+      timeline.valid_count.push_back(hs::stereo::computeStatistics(merger.merged()).valid_count);
     }
   }
   return timeline;

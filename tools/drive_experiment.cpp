@@ -216,8 +216,8 @@ int main(int argc, char** argv) {
             << " |\n";
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      std::cerr << "drive_experiment: " << scene << " done in " << std::setprecision(0) << seconds
-                << " s\n";
+      std::cerr << "drive_experiment: " << scene << " done in " << std::fixed
+                << std::setprecision(0) << seconds << " s\n";
     }
     std::ofstream(options.out + "/table2.md") << table.str();
     std::cout << table.str() << "\nWritten to " << options.out << "/\n";

@@ -52,6 +52,7 @@ camera::StereoFrame ExperimentRig::grabSettled(double setting) {
 camera::StereoFrame ExperimentRig::step() {
   auto frame = grab();
   const auto plan = scheduler_->onFrame(frame.stamp_s, cv::mean(frame.left)[0] / 255.0);
+  last_label_ = plan.frame;
   if (plan.command) command(*plan.command);
   return frame;
 }

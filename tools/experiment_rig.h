@@ -40,6 +40,8 @@ class ExperimentRig {
   camera::StereoFrame grabSettled(double setting);
   // One frame under the scheduler: grabs, then commands what the scheduler plans.
   camera::StereoFrame step();
+  // The scheduler's label of the frame the last step() grabbed (role, cycle index).
+  const exposure::FrameLabel& lastLabel() const { return last_label_; }
   stereo::DisparityImage match(const camera::StereoFrame& frame);
   // Matches `frame` and gives its N to the scheduler (the limit prober needs it).
   stereo::DisparityImage matchAndReport(const camera::StereoFrame& frame);
@@ -49,6 +51,7 @@ class ExperimentRig {
   std::unique_ptr<exposure::ExposureSpace> space_;
   std::unique_ptr<exposure::ExposureScheduler> scheduler_;
   stereo::BlockMatcher matcher_;
+  exposure::FrameLabel last_label_;
 };
 
 // `count` settings evenly over the full exposure range [0, 100].

@@ -57,15 +57,21 @@ void DisparityMerger::add(const DisparityImage& source) {
 CycleMerger::CycleMerger(int frames_per_merge) : frames_per_merge_(std::max(1, frames_per_merge)) {}
 
 bool CycleMerger::add(const DisparityImage& frame, int cycle_index, int n_exposures) {
-  const bool tagged = n_exposures > 0;
-  if (tagged && (cycle_index <= last_index_ || cycle_index == 0)) current_.reset();
-  if (current_.sourceCount() > 0 && current_.merged().disparity.size() != frame.disparity.size()) {
-    current_.reset();  // the image size changed: start over
+  const bool tagged =
+      n_exposures > 0 && n_exposures <= 64 && cycle_index >= 0 && cycle_index < n_exposures;
+  const uint64_t bit = tagged ? uint64_t{1} << cycle_index : 0;
+  const bool size_changed =
+      current_.sourceCount() > 0 && current_.merged().disparity.size() != frame.disparity.size();
+  if (tagged != set_tagged_ || (indices_seen_ & bit) || size_changed) {
+    current_.reset();
+    indices_seen_ = 0;
   }
+  set_tagged_ = tagged;
+  indices_seen_ |= bit;
   current_.add(frame);
-  last_index_ = tagged ? cycle_index : -1;
-  const bool done =
-      tagged ? cycle_index >= n_exposures - 1 : current_.sourceCount() >= frames_per_merge_;
+  const bool done = tagged ? indices_seen_ == (n_exposures == 64 ? ~uint64_t{0}
+                                                                 : (uint64_t{1} << n_exposures) - 1)
+                           : current_.sourceCount() >= frames_per_merge_;
   if (done) complete();
   return done;
 }
@@ -75,7 +81,7 @@ void CycleMerger::complete() {
   merged_.confidence = current_.merged().confidence.clone();
   merged_frames_ = current_.sourceCount();
   current_.reset();
-  last_index_ = -1;
+  indices_seen_ = 0;
 }
 
 DisparityImage mergeByConfidence(const std::vector<DisparityImage>& sources) {

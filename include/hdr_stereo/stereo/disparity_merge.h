@@ -4,6 +4,7 @@
 // exposure cycle, or any K frames), per pixel the disparity of the source with
 // the highest confidence among the sources that matched that pixel.
 
+#include <cstdint>
 #include <vector>
 
 #include "hdr_stereo/stereo/block_matcher.h"
@@ -28,11 +29,14 @@ class DisparityMerger {
   int sources_ = 0;
 };
 
-// Groups a stream of frames into exposure cycles and merges each one as it
+// Groups a stream of frames into exposure sets and merges each one as it
 // completes. A frame tagged with its place in the cycle (cycle_index of
-// n_exposures, from ExposureInfo) completes the cycle at index n_exposures - 1;
-// an index that does not increase starts a new cycle (frames were lost).
-// Untagged frames (n_exposures = 0) are merged in groups of frames_per_merge.
+// n_exposures, from ExposureInfo) joins the current set; the set completes when
+// it holds each of the n_exposures indices once, in any order, so a ramp
+// up-down cycle (0 1 2 3 4 4 3 2 1 0) gives a full set every n_exposures frames.
+// An index the set already holds starts a new set (frames were lost, or the
+// ramp turned). Untagged frames (n_exposures = 0, or an index out of range) are
+// merged in groups of frames_per_merge.
 class CycleMerger {
  public:
   explicit CycleMerger(int frames_per_merge = 5);
@@ -45,7 +49,8 @@ class CycleMerger {
   DisparityMerger current_;
   DisparityImage merged_;
   int merged_frames_ = 0;
-  int last_index_ = -1;
+  uint64_t indices_seen_ = 0;  // bit i: the current set holds cycle index i
+  bool set_tagged_ = false;    // the current set is of tagged frames
   int frames_per_merge_;
 
   void complete();
