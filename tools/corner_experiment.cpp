@@ -210,7 +210,9 @@ void figureFive(const Options& options, std::ostream& report) {
   report << "\n## Fig. 5: lamp off, on " << options.lamp_on_s << "-" << options.lamp_off_s
          << " s, off; valid disparities of merged five-frame sets\n\n"
          << "Fixed low light: setting " << fixed_low << "; fixed bright light: setting "
-         << fixed_bright << ".\n\n"
+         << fixed_bright
+         << (fixed_low == fixed_bright ? " (the same setting: their curves coincide)" : "")
+         << ".\n\n"
          << "| Technique | mean N lamp off (before) | mean N lamp on | mean N lamp off (after) |\n"
          << "|---|---|---|---|\n";
   for (const auto& t : timelines) {

@@ -120,11 +120,11 @@ cv::Mat renderLinePlot(const std::vector<PlotSeries>& series, const PlotOptions&
     cv::putText(image, options.shaded_label, cv::Point(legend_x + 30, legend_y),
                 cv::FONT_HERSHEY_SIMPLEX, 0.45, kAxisColor, 1, cv::LINE_AA);
   }
-  cv::putText(image, options.title, cv::Point(kLeftMargin, 25), cv::FONT_HERSHEY_SIMPLEX, 0.6,
+  cv::putText(image, options.title, cv::Point(kLeftMargin, 18), cv::FONT_HERSHEY_SIMPLEX, 0.55,
               kAxisColor, 1, cv::LINE_AA);
   cv::putText(image, options.x_label, cv::Point(kLeftMargin + plot_w / 2 - 40, options.height - 12),
               cv::FONT_HERSHEY_SIMPLEX, 0.5, kAxisColor, 1, cv::LINE_AA);
-  cv::putText(image, options.y_label, cv::Point(8, kTopMargin - 10), cv::FONT_HERSHEY_SIMPLEX, 0.5,
+  cv::putText(image, options.y_label, cv::Point(8, kTopMargin - 5), cv::FONT_HERSHEY_SIMPLEX, 0.45,
               kAxisColor, 1, cv::LINE_AA);
   return image;
 }
