@@ -271,9 +271,7 @@ Options parse(int argc, char** argv) {
 int main(int argc, char** argv) {
   try {
     const Options options = parse(argc, argv);
-    if (std::system(("mkdir -p '" + options.out + "'").c_str()) != 0) {
-      throw std::runtime_error("cannot create " + options.out);
-    }
+    hs::experiments::createOutputDirectory(options.out);
     std::ostringstream report;
     report << "# corner_lamp experiments (paper Sec. V-C)\n\n";
     const auto results = tableOne(options, report);

@@ -160,9 +160,7 @@ Options parse(int argc, char** argv) {
 int main(int argc, char** argv) {
   try {
     const Options options = parse(argc, argv);
-    if (std::system(("mkdir -p '" + options.out + "'").c_str()) != 0) {
-      throw std::runtime_error("cannot create " + options.out);
-    }
+    hs::experiments::createOutputDirectory(options.out);
     std::ostringstream table;
     table << std::fixed << std::setprecision(2)
           << "# Table II on the simulator: auto exposure vs multi-exposure\n\n"

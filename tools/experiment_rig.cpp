@@ -3,6 +3,7 @@
 #include <opencv2/core.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "hdr_stereo/sim/scene_file.h"
@@ -65,6 +66,13 @@ stereo::DisparityImage ExperimentRig::matchAndReport(const camera::StereoFrame& 
   auto disparity = match(frame);
   scheduler_->onValidCount(frame.stamp_s, stereo::computeStatistics(disparity).valid_count);
   return disparity;
+}
+
+void createOutputDirectory(const std::string& path) {
+  // std::filesystem needs -lstdc++fs on Noetic's GCC 9; mkdir -p is everywhere.
+  if (std::system(("mkdir -p '" + path + "'").c_str()) != 0) {
+    throw std::runtime_error("cannot create directory " + path);
+  }
 }
 
 std::vector<double> evenSettings(int count) {

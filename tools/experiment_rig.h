@@ -54,6 +54,9 @@ class ExperimentRig {
   exposure::FrameLabel last_label_;
 };
 
+// Creates `path` and its parents; throws std::runtime_error when it cannot.
+void createOutputDirectory(const std::string& path);
+
 // `count` settings evenly over the full exposure range [0, 100].
 std::vector<double> evenSettings(int count);
 
