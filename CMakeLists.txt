@@ -51,6 +51,7 @@ include(cmake/stereo.cmake)
 include(cmake/mapping.cmake)
 include(cmake/ros.cmake)
 include(cmake/experiments.cmake)
+include(cmake/rviz.cmake)
 
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config scenes DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
