@@ -4,15 +4,11 @@ add_library(hdr_stereo_experiment_rig STATIC tools/experiment_rig.cpp)
 hdr_stereo_configure(hdr_stereo_experiment_rig)
 target_link_libraries(hdr_stereo_experiment_rig hdr_stereo_core)
 
-add_executable(corner_experiment tools/corner_experiment.cpp)
-hdr_stereo_configure(corner_experiment)
-target_link_libraries(corner_experiment hdr_stereo_experiment_rig)
+hdr_stereo_add_tool(corner_experiment tools/corner_experiment.cpp hdr_stereo_experiment_rig)
 target_compile_definitions(corner_experiment PRIVATE HDR_STEREO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The main job's end: saves the map, draws it from above, compares it with the
 # simulator's ground truth and stops the run (launch/hdr_stereo_sim.launch).
 hdr_stereo_add_node(sim_run_monitor src/nodes/sim_run_monitor.cpp)
 
-add_executable(drive_experiment tools/drive_experiment.cpp)
-hdr_stereo_configure(drive_experiment)
-target_link_libraries(drive_experiment hdr_stereo_experiment_rig)
+hdr_stereo_add_tool(drive_experiment tools/drive_experiment.cpp hdr_stereo_experiment_rig)

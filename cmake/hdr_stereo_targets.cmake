@@ -47,6 +47,18 @@ function(hdr_stereo_add_node name)
   install(TARGETS ${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endfunction()
 
+# A command-line tool on the core (experiments, quality tables, doc images),
+# built by `all`; it links hdr_stereo_core unless other libraries are named.
+function(hdr_stereo_add_tool name source)
+  add_executable(${name} ${source})
+  hdr_stereo_configure(${name})
+  if(ARGN)
+    target_link_libraries(${name} ${ARGN})
+  else()
+    target_link_libraries(${name} hdr_stereo_core)
+  endif()
+endfunction()
+
 # A gtest of the core: no ROS master, no ROS includes needed.
 function(hdr_stereo_add_gtest name)
   if(CATKIN_ENABLE_TESTING)

@@ -17,16 +17,12 @@ set_property(SOURCE src/sim/scene_file.cpp APPEND PROPERTY COMPILE_DEFINITIONS
 hdr_stereo_add_gtest(test_sim_camera test/test_sim_camera.cpp)
 
 # Tools: snapshots of scenes.
-add_executable(sim_snapshot tools/sim_snapshot.cpp)
-hdr_stereo_configure(sim_snapshot)
-target_link_libraries(sim_snapshot hdr_stereo_core)
+hdr_stereo_add_tool(sim_snapshot tools/sim_snapshot.cpp)
 hdr_stereo_add_benchmark(bench_sim bench/bench_sim.cpp)
 hdr_stereo_add_gtest(test_sim_sensor test/test_sim_sensor.cpp)
 hdr_stereo_add_gtest(test_sim_dynamic_range test/test_sim_dynamic_range.cpp)
 hdr_stereo_add_gtest(test_sim_geometry test/test_sim_geometry.cpp)
-add_executable(sim_doc_images tools/sim_doc_images.cpp)
-hdr_stereo_configure(sim_doc_images)
-target_link_libraries(sim_doc_images hdr_stereo_core)
+hdr_stereo_add_tool(sim_doc_images tools/sim_doc_images.cpp)
 hdr_stereo_add_gtest(test_sim_scene_file test/test_sim_scene_file.cpp)
 hdr_stereo_add_gtest(test_sim_trajectory test/test_sim_trajectory.cpp)
 hdr_stereo_add_gtest(test_sim_visible_surfaces test/test_sim_visible_surfaces.cpp)

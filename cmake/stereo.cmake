@@ -40,9 +40,7 @@ hdr_stereo_add_rostest_gtest(test_stereo_node_pipeline test/stereo_node_pipeline
   test/test_stereo_node_pipeline.cpp)
 
 # The quality table against StereoBM on the Middlebury scenes (built by `all`).
-add_executable(stereo_quality tools/stereo_quality.cpp)
-hdr_stereo_configure(stereo_quality)
-target_link_libraries(stereo_quality hdr_stereo_core)
+hdr_stereo_add_tool(stereo_quality tools/stereo_quality.cpp)
 target_compile_definitions(stereo_quality PRIVATE
   HDR_STEREO_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 set_target_properties(stereo_quality PROPERTIES
