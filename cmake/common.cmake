@@ -1,6 +1,10 @@
-# common: value types every module shares (the stereo camera model).
+# common: value types every module shares (the stereo camera model, a run's
+# frame accounting and summary).
 target_sources(hdr_stereo_core PRIVATE
   src/common/stereo_camera_model.cpp
-  src/common/line_plot.cpp)
+  src/common/line_plot.cpp
+  src/common/frame_accounting.cpp
+  src/common/run_summary.cpp)
 
 hdr_stereo_add_gtest(test_stereo_camera_model test/test_stereo_camera_model.cpp)
+hdr_stereo_add_gtest(test_run_summary test/test_run_summary.cpp)

@@ -12,3 +12,6 @@ target_compile_definitions(corner_experiment PRIVATE HDR_STEREO_SOURCE_DIR="${PR
 hdr_stereo_add_node(sim_run_monitor src/nodes/sim_run_monitor.cpp)
 
 hdr_stereo_add_tool(drive_experiment tools/drive_experiment.cpp hdr_stereo_experiment_rig)
+
+# scripts/run_demo's last step: the runs side by side (table and top views).
+hdr_stereo_add_tool(demo_report tools/demo_report.cpp)

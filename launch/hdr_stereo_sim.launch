@@ -3,8 +3,8 @@
      time, until the scene's drive is over; then sim_run_monitor saves the map,
      draws it from above and compares it with the ground truth.
        roslaunch hdr_stereo hdr_stereo_sim.launch scene:=shed_drive mode:=bracket
-     Results: $(arg output_dir)/summary.md, map.bt, map_top.png (and run.bag
-     with record:=true). -->
+     Results: $(arg output_dir)/summary.md, run.yaml, map.bt, map_top.png (and
+     run.bag with record:=true); progress.txt while it runs. -->
 <launch>
   <arg name="scene" default="shed_drive" doc="shipped scene name or a scene file path" />
   <arg name="mode" default="bracket" doc="bracket, auto, fixed or sweep" />
@@ -15,6 +15,8 @@
   <arg name="hit_threshold" default="2" />
   <arg name="record" default="false" doc="record the run's topics to output_dir/run.bag" />
   <arg name="rviz" default="false" />
+  <arg name="exit_at_end" default="true"
+       doc="stop the whole launch when the run is over (scripts/run_demo stops it itself)" />
 
   <param name="/use_sim_time" value="true" />
 
@@ -35,7 +37,8 @@
     <arg name="hit_threshold" value="$(arg hit_threshold)" />
   </include>
 
-  <node pkg="hdr_stereo" type="sim_run_monitor" name="run_monitor" output="screen" required="true">
+  <node pkg="hdr_stereo" type="sim_run_monitor" name="run_monitor" output="screen"
+        required="$(arg exit_at_end)">
     <param name="scene" value="$(arg scene)" />
     <param name="mode" value="$(arg mode)" />
     <param name="output_dir" value="$(arg output_dir)" />

@@ -16,7 +16,11 @@ const cv::Scalar kPathColour(0, 0, 0);
 const cv::Scalar kTextColour(40, 40, 40);
 }  // namespace
 
-cv::Mat renderTopView(const octomap::OcTree& tree, const TopViewOptions& options) {
+namespace {
+
+// The occupied cells drawn: those in the height band, lower ones first
+// (painter's order: what is seen from above wins).
+std::vector<OccupiedCell> drawnCells(const octomap::OcTree& tree, const TopViewOptions& options) {
   auto cells = occupiedCells(tree);
   cells.erase(std::remove_if(cells.begin(), cells.end(),
                              [&](const OccupiedCell& cell) {
@@ -24,10 +28,13 @@ cv::Mat renderTopView(const octomap::OcTree& tree, const TopViewOptions& options
                                         cell.centre.z() <= options.max_z);
                              }),
               cells.end());
-  // Painter's order: lower cells first, so what is seen from above wins.
   std::sort(cells.begin(), cells.end(), [](const OccupiedCell& a, const OccupiedCell& b) {
     return a.centre.z() < b.centre.z();
   });
+  return cells;
+}
+
+TopViewExtent extentOf(const std::vector<OccupiedCell>& cells, const TopViewOptions& options) {
   double x_min = std::numeric_limits<double>::infinity(), x_max = -x_min;
   double y_min = x_min, y_max = -x_min, z_min = x_min, z_max = -x_min;
   auto extend = [&](const Eigen::Vector3d& p, double half) {
@@ -42,9 +49,35 @@ cv::Mat renderTopView(const octomap::OcTree& tree, const TopViewOptions& options
     z_max = std::max(z_max, cell.centre.z());
   }
   for (const auto& p : options.path) extend(p, 0.0);
-  if (!std::isfinite(x_min)) x_min = y_min = 0.0, x_max = y_max = 1.0;
-  x_min -= options.margin_m, y_min -= options.margin_m;
-  x_max += options.margin_m, y_max += options.margin_m;
+  TopViewExtent extent;
+  if (std::isfinite(x_min)) {
+    extent.x_min = x_min - options.margin_m, extent.x_max = x_max + options.margin_m;
+    extent.y_min = y_min - options.margin_m, extent.y_max = y_max + options.margin_m;
+  } else {
+    extent.x_min = extent.y_min = -options.margin_m;
+    extent.x_max = extent.y_max = 1.0 + options.margin_m;
+  }
+  if (std::isfinite(z_min)) extent.z_min = z_min, extent.z_max = z_max;
+  return extent;
+}
+
+}  // namespace
+
+TopViewExtent topViewExtent(const octomap::OcTree& tree, const TopViewOptions& options) {
+  return extentOf(drawnCells(tree, options), options);
+}
+
+TopViewExtent unite(const TopViewExtent& a, const TopViewExtent& b) {
+  return {std::min(a.x_min, b.x_min), std::max(a.x_max, b.x_max), std::min(a.y_min, b.y_min),
+          std::max(a.y_max, b.y_max), std::min(a.z_min, b.z_min), std::max(a.z_max, b.z_max)};
+}
+
+cv::Mat renderTopView(const octomap::OcTree& tree, const TopViewOptions& options) {
+  const auto cells = drawnCells(tree, options);
+  const TopViewExtent extent = options.extent ? *options.extent : extentOf(cells, options);
+  const double x_min = extent.x_min, x_max = extent.x_max;
+  const double y_min = extent.y_min, y_max = extent.y_max;
+  const double z_min = extent.z_min, z_max = extent.z_max;
 
   const double scale = options.pixels_per_m;
   const int width = std::max(1, static_cast<int>(std::ceil((x_max - x_min) * scale)));
@@ -81,6 +114,22 @@ cv::Mat renderTopView(const octomap::OcTree& tree, const TopViewOptions& options
                 1, cv::LINE_AA);
   }
   return image;
+}
+
+cv::Mat sideBySide(const std::vector<cv::Mat>& images) {
+  int rows = 0;
+  for (const auto& image : images) rows = std::max(rows, image.rows);
+  std::vector<cv::Mat> row;
+  for (const auto& image : images) {
+    if (!row.empty()) row.push_back(cv::Mat(rows, 4, CV_8UC3, cv::Scalar(0, 0, 0)));
+    cv::Mat padded;
+    cv::copyMakeBorder(image, padded, 0, rows - image.rows, 0, 0, cv::BORDER_CONSTANT, kBackground);
+    row.push_back(padded);
+  }
+  if (row.empty()) return cv::Mat();
+  cv::Mat out;
+  cv::hconcat(row, out);
+  return out;
 }
 
 }  // namespace hdr_stereo::mapping

@@ -1,9 +1,12 @@
 // sim_run_monitor: ends a run of the pipeline on the simulator and reports it.
-// It follows the run on simulated time; when the scene's trajectory is over it
-// has mapper_node save the map, draws the map from above with the vehicle path,
-// compares it with the simulator's ground truth (surfaces a perfect sensor would
-// have seen) and writes a summary, then exits (the launch file marks it
-// required, so the whole run stops).
+// It follows the run on simulated time and accounts for every frame (published
+// by the camera, matched by stereo_node, integrated by mapper_node; the rest are
+// drops), writing a progress line to <output_dir>/progress.txt every second.
+// When the scene's trajectory is over and the pipeline has drained past its end,
+// it has mapper_node save the map, draws the map from above with the vehicle
+// path, compares it with the simulator's ground truth (surfaces a perfect
+// sensor would have seen), writes summary.md and run.yaml, then exits (the
+// launch file marks it required unless told otherwise, so the run stops).
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <tf2_ros/transform_listener.h>
@@ -14,13 +17,17 @@
 #include <fstream>
 #include <iomanip>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <vector>
 
 #include "hdr_stereo/DisparityStats.h"
+#include "hdr_stereo/ExposureInfo.h"
 #include "hdr_stereo/ExposureLimits.h"
 #include "hdr_stereo/MapStats.h"
 #include "hdr_stereo/SaveMap.h"
+#include "hdr_stereo/common/frame_accounting.h"
+#include "hdr_stereo/common/run_summary.h"
 #include "hdr_stereo/mapping/ground_truth_comparison.h"
 #include "hdr_stereo/mapping/map_file.h"
 #include "hdr_stereo/mapping/top_view.h"
@@ -32,9 +39,17 @@
 
 namespace {
 
+// How long the end waits (wall time) for frames still in the pipeline.
+constexpr double kDrainTimeoutS = 5.0;
+
 class SimRunMonitor {
  public:
   SimRunMonitor() : pnh_("~"), tf_listener_(tf_buffer_) {
+    // Listen before anything slow, so that the first frames are counted too.
+    exposure_sub_ = nh_.subscribe("exposure_info", 500, &SimRunMonitor::onExposure, this);
+    map_stats_sub_ = nh_.subscribe("map_stats", 500, &SimRunMonitor::onMapStats, this);
+    disparity_stats_sub_ =
+        nh_.subscribe("disparity_stats", 500, &SimRunMonitor::onDisparityStats, this);
     scene_ = pnh_.param<std::string>("scene", "shed_drive");
     const std::string path = hdr_stereo::sim::resolveScenePath(scene_);
     renderer_ =
@@ -57,21 +72,32 @@ class SimRunMonitor {
       throw hdr_stereo_ros::ParameterError("parameter ~output_dir: cannot create " + output_dir_);
     }
 
-    map_stats_sub_ = nh_.subscribe("map_stats", 10, &SimRunMonitor::onMapStats, this);
-    disparity_stats_sub_ =
-        nh_.subscribe("disparity_stats", 50, &SimRunMonitor::onDisparityStats, this);
     limits_sub_ = nh_.subscribe("exposure_limits", 10, &SimRunMonitor::onLimits, this);
     left_info_sub_ = nh_.subscribe("left/camera_info", 1, &SimRunMonitor::onLeftInfo, this);
     right_info_sub_ = nh_.subscribe("right/camera_info", 1, &SimRunMonitor::onRightInfo, this);
     save_client_ = nh_.serviceClient<hdr_stereo::SaveMap>("save_map");
-    timer_ = nh_.createTimer(ros::Duration(0.2), &SimRunMonitor::onTimer, this);
+    // Wall time: the end must come even if the camera (and so /clock) stalls.
+    timer_ = nh_.createWallTimer(ros::WallDuration(0.2), &SimRunMonitor::onTimer, this);
     ROS_INFO("sim_run_monitor: %s, run ends at %.1f s of scene time; results in %s", scene_.c_str(),
              duration_s_, output_dir_.c_str());
   }
 
  private:
-  void onMapStats(const hdr_stereo::MapStats& stats) { map_stats_ = stats; }
+  double sceneTime(const ros::Time& stamp) const { return stamp.toSec() - clock_start_s_; }
+
+  void onExposure(const hdr_stereo::ExposureInfo& info) {
+    const double t = sceneTime(info.header.stamp);
+    if (!first_frame_wall_) first_frame_wall_ = ros::WallTime::now();
+    accounting_.onPublished(t);
+  }
+  void onMapStats(const hdr_stereo::MapStats& stats) {
+    map_stats_ = stats;
+    accounting_.onIntegrated(sceneTime(stats.header.stamp));
+  }
   void onDisparityStats(const hdr_stereo::DisparityStats& stats) {
+    const double t = sceneTime(stats.header.stamp);
+    accounting_.onMatched(t);
+    if (t > duration_s_) return;
     ++frames_matched_;
     valid_fraction_sum_ += stats.valid_fraction;
     processing_time_sum_s_ += stats.processing_time_s;
@@ -83,8 +109,8 @@ class SimRunMonitor {
   void onLeftInfo(const sensor_msgs::CameraInfo& info) { left_info_ = info; }
   void onRightInfo(const sensor_msgs::CameraInfo& info) { right_info_ = info; }
 
-  void onTimer(const ros::TimerEvent&) {
-    const double scene_time = ros::Time::now().toSec() - clock_start_s_;
+  void onTimer(const ros::WallTimerEvent&) {
+    const double scene_time = sceneTime(ros::Time::now());
     try {
       const auto pose = tf_buffer_.lookupTransform(world_frame_, camera_frame_, ros::Time(0));
       const auto& t = pose.transform.translation;
@@ -94,47 +120,99 @@ class SimRunMonitor {
     } catch (const tf2::TransformException&) {
       // No pose yet: the camera has not published its first frame.
     }
-    if (scene_time >= duration_s_ && !finished_) {
-      finished_ = true;
-      finish();
-      ros::shutdown();
+    if (finished_) return;
+    const ros::WallTime now = ros::WallTime::now();
+    if ((now - last_progress_).toSec() >= 1.0) {
+      last_progress_ = now;
+      writeProgress(std::min(scene_time, duration_s_));
     }
+    if (scene_time < duration_s_) return;
+    // The drive is over: let the frames up to its end through the pipeline.
+    if (!end_wall_) end_wall_ = now;
+    if (!accounting_.drainedPast(duration_s_) && (now - *end_wall_).toSec() < kDrainTimeoutS) {
+      return;
+    }
+    finished_ = true;
+    writeProgress(duration_s_);
+    finish();
+    ros::shutdown();
+  }
+
+  void writeProgress(double scene_time) {
+    const auto counts = accounting_.countsUpTo(scene_time);
+    std::ostringstream line;
+    line << std::fixed << std::setprecision(1) << "scene time " << std::max(0.0, scene_time)
+         << " / " << duration_s_ << " s, frames published " << counts.published << ", matched "
+         << counts.matched << ", integrated " << counts.integrated << ", dropped "
+         << counts.dropped();
+    const std::string path = output_dir_ + "/progress.txt";
+    std::ofstream(path + ".partial") << line.str() << "\n";
+    std::rename((path + ".partial").c_str(), path.c_str());
   }
 
   void finish() {
-    std::ostringstream summary;
-    summary << std::fixed << std::setprecision(3);
-    summary << "# hdr_stereo run: " << scene_ << (mode_.empty() ? "" : ", mode " + mode_) << "\n\n"
-            << "- scene time: " << duration_s_ << " s\n"
-            << "- frames matched: " << frames_matched_ << ", mean valid fraction "
-            << (frames_matched_ ? valid_fraction_sum_ / frames_matched_ : 0.0)
-            << ", mean matching time "
-            << (frames_matched_ ? 1e3 * processing_time_sum_s_ / frames_matched_ : 0.0) << " ms\n"
-            << "- limit probes: " << probes_ << ", last limits [" << last_limits_.limit_min << ", "
-            << last_limits_.limit_max << "]\n"
-            << "- clouds integrated: " << map_stats_.clouds_integrated << ", points "
-            << map_stats_.points_integrated << "\n"
-            << "- voxel fill (occupied voxels at " << map_stats_.resolution_m
-            << " m): " << map_stats_.occupied_voxels << ", free voxels " << map_stats_.free_voxels
-            << "\n";
+    hdr_stereo::RunSummary run;
+    run.scene = scene_;
+    run.mode = mode_;
+    run.scene_time_s = duration_s_;
+    run.wall_time_s = first_frame_wall_ ? (ros::WallTime::now() - *first_frame_wall_).toSec() : 0.0;
+    run.frames = accounting_.countsUpTo(duration_s_);
+    run.mean_valid_fraction = frames_matched_ ? valid_fraction_sum_ / frames_matched_ : 0.0;
+    run.mean_matching_time_ms =
+        frames_matched_ ? 1e3 * processing_time_sum_s_ / frames_matched_ : 0.0;
+    run.limit_probes = probes_;
+    run.limit_min = last_limits_.limit_min;
+    run.limit_max = last_limits_.limit_max;
+    run.resolution_m = map_stats_.resolution_m;
+    run.occupied_voxels = map_stats_.occupied_voxels;
+    run.free_voxels = map_stats_.free_voxels;
+    run.path = path_;
 
     const std::string map_path = output_dir_ + "/map.bt";
     hdr_stereo::SaveMap save;
     save.request.path = map_path;
     if (!save_client_.waitForExistence(ros::Duration(10.0)) || !save_client_.call(save) ||
         !save.response.success) {
-      ROS_ERROR("sim_run_monitor: save_map failed: %s", save.response.message.c_str());
-      summary << "- map: not saved (" << save.response.message << ")\n";
+      run.error =
+          "map not saved: " + (save.response.message.empty() ? std::string("no save_map service")
+                                                             : save.response.message);
+      ROS_ERROR("sim_run_monitor: %s", run.error.c_str());
     } else {
-      summarizeMap(map_path, summary);
+      run.map_path = map_path;
+      summarizeMap(map_path, &run);
     }
+
+    std::ostringstream summary;
+    summary << std::fixed << std::setprecision(3);
+    summary << "# hdr_stereo run: " << scene_ << (mode_.empty() ? "" : ", mode " + mode_) << "\n\n"
+            << "- scene time: " << run.scene_time_s << " s (wall " << run.wall_time_s << " s)\n"
+            << "- frames published " << run.frames.published << ", matched " << run.frames.matched
+            << ", integrated " << run.frames.integrated << ", dropped " << run.frames.dropped()
+            << " (" << run.frames.droppedByStereo() << " by stereo, "
+            << run.frames.droppedByMapper() << " by the mapper)\n"
+            << "- mean valid fraction " << run.mean_valid_fraction << ", mean matching time "
+            << run.mean_matching_time_ms << " ms\n"
+            << "- limit probes: " << run.limit_probes << ", last limits [" << run.limit_min << ", "
+            << run.limit_max << "]\n"
+            << "- voxel fill (occupied voxels at " << run.resolution_m
+            << " m): " << run.occupied_voxels << ", free voxels " << run.free_voxels << "\n";
+    if (!run.map_path.empty()) {
+      summary << "- map: " << run.map_path << ", top view: " << output_dir_ << "/map_top.png\n";
+    }
+    if (run.compared_with_truth) {
+      summary << "- against ground truth (" << run.reference_voxels
+              << " voxels a perfect sensor sees, tolerance 1 voxel): precision " << run.precision
+              << ", recall " << run.recall << "\n";
+    }
+    if (!run.error.empty()) summary << "- incomplete: " << run.error << "\n";
     std::ofstream(output_dir_ + "/summary.md") << summary.str();
+    // Last: its presence says the run is over (scripts/run_demo waits for it).
+    hdr_stereo::writeRunSummary(run, output_dir_ + "/run.yaml");
     ROS_INFO_STREAM("sim_run_monitor: run finished\n" << summary.str());
   }
 
-  void summarizeMap(const std::string& map_path, std::ostringstream& summary) {
+  void summarizeMap(const std::string& map_path, hdr_stereo::RunSummary* run) {
     const auto tree = hdr_stereo::mapping::loadMap(map_path);
-    summary << "- map: " << map_path << "\n";
     hdr_stereo::mapping::TopViewOptions view;
     view.path = path_;
     // Between ground and roof: what a vehicle would hit (the paper's Fig. 7).
@@ -144,10 +222,9 @@ class SimRunMonitor {
                  cv::format(": occupied voxels %.2f-%.2f m high, vehicle path in black", view.min_z,
                             view.max_z);
     cv::imwrite(output_dir_ + "/map_top.png", hdr_stereo::mapping::renderTopView(*tree, view));
-    summary << "- top view: " << output_dir_ << "/map_top.png\n";
 
     if (!left_info_ || !right_info_) {
-      summary << "- ground truth: no camera_info seen, not compared\n";
+      run->error = "no camera_info seen, map not compared with the ground truth";
       return;
     }
     hdr_stereo::sim::VisibleSurfaceOptions truth;
@@ -158,9 +235,10 @@ class SimRunMonitor {
     std::vector<Eigen::Vector3d> centres;
     for (const auto& key : voxels.keys) centres.push_back(voxels.centre(key));
     const auto comparison = hdr_stereo::mapping::compareWithReference(*tree, centres, 1);
-    summary << "- against ground truth (" << comparison.reference_voxels
-            << " voxels a perfect sensor sees, tolerance 1 voxel): precision "
-            << comparison.precision << ", recall " << comparison.recall << "\n";
+    run->compared_with_truth = true;
+    run->reference_voxels = comparison.reference_voxels;
+    run->precision = comparison.precision;
+    run->recall = comparison.recall;
   }
 
   ros::NodeHandle nh_;
@@ -171,10 +249,13 @@ class SimRunMonitor {
   std::string scene_, output_dir_, mode_, world_frame_, camera_frame_;
   double top_view_min_z_ = 0.25, top_view_max_z_ = 2.5;
   double duration_s_ = 0.0, clock_start_s_ = 1.0, resolution_m_ = 0.25, max_range_m_ = 15.0;
-  ros::Subscriber map_stats_sub_, disparity_stats_sub_, limits_sub_, left_info_sub_,
+  ros::Subscriber exposure_sub_, map_stats_sub_, disparity_stats_sub_, limits_sub_, left_info_sub_,
       right_info_sub_;
   ros::ServiceClient save_client_;
-  ros::Timer timer_;
+  ros::WallTimer timer_;
+  hdr_stereo::FrameAccounting accounting_;
+  std::optional<ros::WallTime> first_frame_wall_, end_wall_;
+  ros::WallTime last_progress_;
   hdr_stereo::MapStats map_stats_;
   hdr_stereo::ExposureLimits last_limits_;
   std::optional<sensor_msgs::CameraInfo> left_info_, right_info_;

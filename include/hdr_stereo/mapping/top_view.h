@@ -10,10 +10,19 @@
 #include <opencv2/core.hpp>
 
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace hdr_stereo::mapping {
+
+// The world box a top view shows, margin included [m], and the height range its
+// colours span [m]. Two maps drawn with one extent share scale, position and
+// colours, so that they can be compared side by side.
+struct TopViewExtent {
+  double x_min = 0.0, x_max = 1.0, y_min = 0.0, y_max = 1.0;
+  double z_min = 0.0, z_max = 1.0;
+};
 
 struct TopViewOptions {
   double pixels_per_m = 40.0;
@@ -25,10 +34,22 @@ struct TopViewOptions {
   // obstacles and walls under a roof and above the ground.
   double min_z = -std::numeric_limits<double>::infinity();
   double max_z = std::numeric_limits<double>::infinity();
+  // The box to show; unset: the map's drawn voxels and the path, plus margin_m.
+  std::optional<TopViewExtent> extent;
 };
+
+// What renderTopView shows of this map with these options when no extent is set.
+TopViewExtent topViewExtent(const octomap::OcTree& tree, const TopViewOptions& options);
+
+// The smallest extent holding both.
+TopViewExtent unite(const TopViewExtent& a, const TopViewExtent& b);
 
 // World x points right in the image, world y up. An empty map gives an image
 // of the path (or of 1 m x 1 m) only.
 cv::Mat renderTopView(const octomap::OcTree& tree, const TopViewOptions& options = {});
+
+// Images left to right on white, bottoms padded to the tallest, a thin black
+// rule between them.
+cv::Mat sideBySide(const std::vector<cv::Mat>& images);
 
 }  // namespace hdr_stereo::mapping

@@ -1,0 +1,157 @@
+// demo_report: puts runs of the pipeline side by side (scripts/run_demo's last
+// step). Reads each run folder's run.yaml and map.bt (written by
+// sim_run_monitor) and writes, in --out:
+//   summary.md   one table, a column per run
+//   map_top.png  the runs' maps from above, left to right, at one scale
+// and prints the table.
+//   demo_report --out results/demo results/demo/auto results/demo/bracket
+#include <opencv2/imgcodecs.hpp>
+
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "hdr_stereo/common/run_summary.h"
+#include "hdr_stereo/mapping/map_file.h"
+#include "hdr_stereo/mapping/top_view.h"
+
+namespace hs = hdr_stereo;
+
+namespace {
+
+struct Run {
+  std::string folder;
+  hs::RunSummary summary;
+  std::unique_ptr<octomap::OcTree> map;
+};
+
+std::string fixed(double value, int digits) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(digits) << value;
+  return out.str();
+}
+
+std::string table(const std::vector<Run>& runs) {
+  using Cell = std::function<std::string(const hs::RunSummary&)>;
+  const std::vector<std::pair<std::string, Cell>> rows = {
+      {"voxel fill (occupied voxels)", [](auto& s) { return std::to_string(s.occupied_voxels); }},
+      {"precision vs ground truth",
+       [](auto& s) { return s.compared_with_truth ? fixed(s.precision, 3) : std::string("-"); }},
+      {"recall vs ground truth",
+       [](auto& s) { return s.compared_with_truth ? fixed(s.recall, 3) : std::string("-"); }},
+      {"frames published", [](auto& s) { return std::to_string(s.frames.published); }},
+      {"frames matched", [](auto& s) { return std::to_string(s.frames.matched); }},
+      {"clouds integrated", [](auto& s) { return std::to_string(s.frames.integrated); }},
+      {"frames dropped (by stereo + by mapper)",
+       [](auto& s) {
+         return std::to_string(s.frames.dropped()) + " (" +
+                std::to_string(s.frames.droppedByStereo()) + " + " +
+                std::to_string(s.frames.droppedByMapper()) + ")";
+       }},
+      {"mean valid fraction", [](auto& s) { return fixed(s.mean_valid_fraction, 3); }},
+      {"limit probes", [](auto& s) { return std::to_string(s.limit_probes); }},
+      {"scene time / wall time (s)",
+       [](auto& s) { return fixed(s.scene_time_s, 1) + " / " + fixed(s.wall_time_s, 1); }},
+  };
+  std::ostringstream out;
+  out << "| |";
+  for (const auto& run : runs) out << " " << run.summary.mode << " |";
+  out << "\n|---|";
+  for (size_t i = 0; i < runs.size(); ++i) out << "---|";
+  out << "\n";
+  for (const auto& [name, cell] : rows) {
+    out << "| " << name << " |";
+    for (const auto& run : runs) out << " " << cell(run.summary) << " |";
+    out << "\n";
+  }
+  return out.str();
+}
+
+int usage() {
+  std::cerr << "usage: demo_report --out DIR RUN_FOLDER [RUN_FOLDER ...]\n";
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string out;
+  std::vector<Run> runs;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--out" && i + 1 < argc) {
+      out = argv[++i];
+    } else if (!arg.empty() && arg[0] == '-') {
+      return usage();
+    } else {
+      runs.push_back({arg, {}, nullptr});
+    }
+  }
+  if (out.empty() || runs.empty()) return usage();
+  try {
+    for (auto& run : runs) {
+      run.summary = hs::readRunSummary(run.folder + "/run.yaml");
+      if (!run.summary.map_path.empty()) run.map = hs::mapping::loadMap(run.summary.map_path);
+    }
+    // One extent for all maps, so that they compare at a glance.
+    const octomap::OcTree empty(
+        runs.front().summary.resolution_m > 0 ? runs.front().summary.resolution_m : 0.25);
+    std::vector<hs::mapping::TopViewOptions> views(runs.size());
+    std::optional<hs::mapping::TopViewExtent> extent;
+    for (size_t i = 0; i < runs.size(); ++i) {
+      auto& view = views[i];
+      view.path = runs[i].summary.path;
+      view.min_z = 0.25;  // between ground and roof: what a vehicle would hit
+      view.max_z = 2.5;
+      view.pixels_per_m = 30.0;
+      const auto& s = runs[i].summary;
+      view.title = s.scene + ", " + s.mode + ": " + std::to_string(s.occupied_voxels) + " voxels" +
+                   (s.compared_with_truth
+                        ? ", precision " + fixed(s.precision, 2) + ", recall " + fixed(s.recall, 2)
+                        : std::string());
+      const auto e = hs::mapping::topViewExtent(runs[i].map ? *runs[i].map : empty, view);
+      extent = extent ? hs::mapping::unite(*extent, e) : e;
+    }
+    std::vector<cv::Mat> images;
+    for (size_t i = 0; i < runs.size(); ++i) {
+      views[i].extent = extent;
+      images.push_back(hs::mapping::renderTopView(runs[i].map ? *runs[i].map : empty, views[i]));
+    }
+    const std::string png = out + "/map_top.png";
+    if (!cv::imwrite(png, hs::mapping::sideBySide(images))) {
+      throw std::runtime_error("cannot write " + png);
+    }
+
+    std::ostringstream md;
+    const auto& first = runs.front().summary;
+    md << "# hdr_stereo demo: " << first.scene << ", ";
+    for (size_t i = 0; i < runs.size(); ++i) md << (i ? " vs " : "") << runs[i].summary.mode;
+    md << "\n\nThe live ROS pipeline (camera_node on the simulator, stereo_node, mapper_node) on "
+          "simulated time; map at "
+       << first.resolution_m
+       << " m compared with the voxels a perfect sensor sees along the drive (tolerance one "
+          "voxel). A dropped frame is one the camera published that was never matched, or "
+          "matched but never integrated into the map.\n\n"
+       << table(runs) << "\nMaps from above (left to right as in the table): " << png << "\n";
+    for (const auto& run : runs) {
+      if (!run.summary.error.empty()) {
+        md << "\nRun " << run.summary.mode << " incomplete: " << run.summary.error << "\n";
+      }
+    }
+    std::ofstream(out + "/summary.md") << md.str();
+    std::cout << md.str();
+    for (const auto& run : runs) {
+      if (!run.summary.error.empty()) return 1;
+    }
+  } catch (const std::exception& error) {
+    std::cerr << "demo_report: " << error.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
