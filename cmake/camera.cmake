@@ -23,6 +23,10 @@ hdr_stereo_add_rostest_gtest(test_camera_node_lamp test/camera_node_lamp.test
 target_sources(hdr_stereo_core PRIVATE
   src/camera/dc1394_options.cpp
   src/camera/dc1394_open.cpp
+  src/camera/dc1394_camera_state.cpp
+  src/camera/dc1394_capture.cpp
+  src/camera/dc1394_frame.cpp
+  src/camera/dc1394_delay_measurement.cpp
   src/camera/dc1394_exposure.cpp
   src/camera/dc1394_stereo_camera.cpp
   src/camera/dc1394_libdc1394.cpp)
@@ -33,3 +37,21 @@ hdr_stereo_add_gtest(test_camera_dc1394 test/test_camera_dc1394.cpp)
 # naming the GUIDs, and still up retrying.
 hdr_stereo_add_rostest_gtest(test_camera_dc1394_no_device test/camera_node_no_device.test
   test/test_camera_dc1394_no_device.cpp)
+# camera_node's driver on the fake IIDC bus: a camera stalled mid-run is
+# reopened within max_consecutive_failures capture timeouts, and diagnostics say so.
+if(CATKIN_ENABLE_TESTING)
+  add_executable(fake_dc1394_camera_node test/fake_dc1394_camera_node.cpp
+    src/nodes/camera/camera_driver.cpp
+    src/nodes/camera/exposure_messages.cpp
+    src/nodes/camera/stereo_camera_info.cpp
+    src/nodes/camera/sim_backend.cpp
+    src/nodes/camera/dc1394_backend.cpp)
+  hdr_stereo_configure(fake_dc1394_camera_node)
+  target_include_directories(fake_dc1394_camera_node PRIVATE ${PROJECT_SOURCE_DIR}/src/nodes)
+  target_link_libraries(fake_dc1394_camera_node hdr_stereo_ros)
+endif()
+hdr_stereo_add_rostest_gtest(test_camera_node_dc1394_stall test/camera_node_dc1394_stall.test
+  test/test_camera_node_dc1394_stall.cpp)
+if(TARGET test_camera_node_dc1394_stall)
+  add_dependencies(test_camera_node_dc1394_stall fake_dc1394_camera_node)
+endif()

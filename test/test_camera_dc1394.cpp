@@ -1,14 +1,19 @@
-// The dc1394 backend's logic against a fake bus: opening by GUID or as one
-// interleaved device, splitting the eyes, manual feature modes, absolute versus
-// clamped raw exposure commands, retrying at the retry period on an injected
-// clock, reopening after N consecutive capture failures, and errors that name
-// the bus, the GUIDs and the libdc1394 call.
+// The dc1394 backend's logic against a fake bus (fake_dc1394_bus.h): opening
+// by GUID or as one interleaved device, splitting the eyes, manual feature
+// modes, absolute versus clamped raw exposure commands, retrying at the retry
+// period on an injected clock, reopening after N consecutive capture failures,
+// errors that name the bus, the GUIDs and the libdc1394 call; and what real
+// cameras do that a simple fake does not show (issue 16): rings with a
+// backlog, eyes out of step, stalls, state left by other programs, byte
+// order, exposure the camera did not take, delays in frames, Format7 rates,
+// deep pixels, Bayer mosaics, cameras without auto mode, external trigger.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <map>
 #include <memory>
 
+#include "fake_dc1394_bus.h"
 #include "hdr_stereo/camera/dc1394_stereo_camera.h"
 
 namespace hdr_stereo {
@@ -20,205 +25,36 @@ constexpr uint64_t kRight = 0x00b09d0100a1b2c4ULL;
 constexpr uint64_t kStereo = 0x00b09d0100c0ffeeULL;
 constexpr uint64_t kOther = 0x0814436102000123ULL;
 
-// One camera on the fake bus; it outlives the device objects that open it.
-struct FakeCamera {
-  uint64_t guid = 0;
-  std::map<Dc1394Feature, Dc1394FeatureInfo> features;
-  std::map<Dc1394Feature, bool> manual;
-  std::map<Dc1394Feature, bool> absolute_control;
-  std::map<Dc1394Feature, double> absolute_value;
-  std::map<Dc1394Feature, uint32_t> raw_value;
-  std::vector<std::string> calls;
-  std::string failing_call;  // this libdc1394 call fails
-  int capture_failures = 0;  // the next this many captures fail
-  uint8_t pixel = 0;         // grey level of captured frames
-  int width = 64;
-  int height = 48;
-  int image_type = CV_8UC1;
-  bool open = false;
-  int times_opened = 0;
-  double* clock = nullptr;  // stamps frames with the test's clock
-
-  Dc1394Result call(const std::string& name, const std::string& what) {
-    calls.push_back(what);
-    if (name == failing_call) return Dc1394Result::failure(name, "Generic failure");
-    return Dc1394Result::success();
-  }
-};
-
-Dc1394FeatureInfo absoluteFeature(uint32_t raw_min, uint32_t raw_max, double min, double max) {
-  Dc1394FeatureInfo info;
-  info.available = info.manual_capable = info.auto_capable = info.absolute_capable = true;
-  info.raw_min = raw_min;
-  info.raw_max = raw_max;
-  info.absolute_min = min;
-  info.absolute_max = max;
-  return info;
-}
-
-Dc1394FeatureInfo rawFeature(uint32_t raw_min, uint32_t raw_max) {
-  Dc1394FeatureInfo info;
-  info.available = info.manual_capable = info.auto_capable = true;
-  info.raw_min = raw_min;
-  info.raw_max = raw_max;
-  return info;
-}
-
-std::shared_ptr<FakeCamera> absoluteCamera(uint64_t guid, uint8_t pixel) {
-  auto camera = std::make_shared<FakeCamera>();
-  camera->guid = guid;
-  camera->pixel = pixel;
-  camera->features[Dc1394Feature::kShutter] = absoluteFeature(1, 4095, 20e-6, 0.066);
-  camera->features[Dc1394Feature::kGain] = absoluteFeature(0, 680, 0.0, 24.0);
-  return camera;
-}
-
-std::shared_ptr<FakeCamera> rawCamera(uint64_t guid, uint8_t pixel) {
-  auto camera = std::make_shared<FakeCamera>();
-  camera->guid = guid;
-  camera->pixel = pixel;
-  camera->features[Dc1394Feature::kShutter] = rawFeature(1, 1001);
-  camera->features[Dc1394Feature::kGain] = rawFeature(16, 64);
-  return camera;
-}
-
-class FakeDevice : public Dc1394Device {
- public:
-  explicit FakeDevice(std::shared_ptr<FakeCamera> camera) : camera_(std::move(camera)) {
-    camera_->open = true;
-    ++camera_->times_opened;
-  }
-  ~FakeDevice() override { camera_->open = false; }
-
-  uint64_t guid() const override { return camera_->guid; }
-  std::string model() const override { return "Fake IIDC"; }
-  Dc1394Result setIsoSpeed(int mbps) override {
-    return camera_->call("dc1394_video_set_iso_speed", "iso " + std::to_string(mbps));
-  }
-  Dc1394Result setVideoMode(const std::string& mode) override {
-    return camera_->call("dc1394_video_set_mode", "mode " + mode);
-  }
-  Dc1394Result setFrameRate(const std::string&, double hz) override {
-    return camera_->call("dc1394_video_set_framerate", "rate " + std::to_string(hz));
-  }
-  Dc1394Result setFormat7(const std::string& mode, const Dc1394Roi& roi,
-                          const std::string& coding) override {
-    return camera_->call("dc1394_format7_set_roi",
-                         "format7 " + mode + " " + std::to_string(roi.left) + "," +
-                             std::to_string(roi.top) + " " + std::to_string(roi.width) + "x" +
-                             std::to_string(roi.height) + " " + coding);
-  }
-  Dc1394Result featureInfo(Dc1394Feature feature, Dc1394FeatureInfo* info) override {
-    const auto result = camera_->call("dc1394_feature_get", "");
-    camera_->calls.pop_back();
-    const auto found = camera_->features.find(feature);
-    *info = found == camera_->features.end() ? Dc1394FeatureInfo() : found->second;
-    return result;
-  }
-  Dc1394Result setFeatureMode(Dc1394Feature feature, bool manual) override {
-    const auto result =
-        camera_->call("dc1394_feature_set_mode",
-                      std::string(dc1394FeatureName(feature)) + (manual ? " manual" : " auto"));
-    if (result.ok()) camera_->manual[feature] = manual;
-    return result;
-  }
-  Dc1394Result setAbsoluteControl(Dc1394Feature feature, bool on) override {
-    camera_->absolute_control[feature] = on;
-    return camera_->call("dc1394_feature_set_absolute_control", "");
-  }
-  Dc1394Result setAbsoluteValue(Dc1394Feature feature, double value) override {
-    camera_->absolute_value[feature] = value;
-    return camera_->call("dc1394_feature_set_absolute_value", "");
-  }
-  Dc1394Result setRawValue(Dc1394Feature feature, uint32_t value) override {
-    camera_->raw_value[feature] = value;
-    return camera_->call("dc1394_feature_set_value", "");
-  }
-  Dc1394Result startCapture(int dma_buffers) override {
-    return camera_->call("dc1394_capture_setup", "capture " + std::to_string(dma_buffers));
-  }
-  Dc1394Result capture(bool deinterlace_stereo, Dc1394Image* image) override {
-    if (camera_->capture_failures > 0) {
-      --camera_->capture_failures;
-      return Dc1394Result::failure("dc1394_capture_dequeue", "Generic failure");
-    }
-    image->stamp_s = camera_->clock != nullptr ? *camera_->clock : 0.0;
-    if (deinterlace_stereo) {  // the first bytes stacked above the second ones
-      image->image = cv::Mat(2 * camera_->height, camera_->width, CV_8UC1, cv::Scalar(0));
-      image->image.rowRange(0, camera_->height).setTo(camera_->pixel);
-      image->image.rowRange(camera_->height, 2 * camera_->height).setTo(camera_->pixel + 1);
-    } else if (camera_->image_type == CV_16UC1) {
-      image->image = cv::Mat(camera_->height, camera_->width, CV_16UC1,
-                             cv::Scalar(camera_->pixel * 256 + 255));
-    } else {
-      image->image = cv::Mat(camera_->height, camera_->width, CV_8UC1, cv::Scalar(camera_->pixel));
-    }
-    return Dc1394Result::success();
-  }
-
- private:
-  std::shared_ptr<FakeCamera> camera_;
-};
-
-class FakeBus : public Dc1394Bus {
- public:
-  struct State {
-    std::vector<std::shared_ptr<FakeCamera>> cameras;
-    bool cannot_start = false;
-    int enumerations = 0;
-    bool open = false;
-  };
-  explicit FakeBus(std::shared_ptr<State> state) : state_(std::move(state)) {}
-
-  Dc1394Result open() override {
-    if (state_->cannot_start) {
-      return Dc1394Result::failure("dc1394_new", "libdc1394 found no FireWire platform");
-    }
-    state_->open = true;
-    return Dc1394Result::success();
-  }
-  void close() override { state_->open = false; }
-  std::string name() const override { return "FireWire bus (/dev/fw-fake)"; }
-  Dc1394Result enumerate(std::vector<uint64_t>* guids) override {
-    ++state_->enumerations;
-    guids->clear();
-    for (const auto& camera : state_->cameras) guids->push_back(camera->guid);
-    return Dc1394Result::success();
-  }
-  Dc1394Result openCamera(uint64_t guid, std::unique_ptr<Dc1394Device>* device) override {
-    for (const auto& camera : state_->cameras) {
-      if (camera->guid == guid) {
-        *device = std::make_unique<FakeDevice>(camera);
-        return Dc1394Result::success();
-      }
-    }
-    return Dc1394Result::failure("dc1394_camera_new", "no such camera");
-  }
-
- private:
-  std::shared_ptr<State> state_;
-};
+using fake::absoluteCamera;
+using fake::absoluteFeature;
+using fake::FakeBus;
+using fake::FakeCamera;
+using fake::rawCamera;
+using fake::rawFeature;
 
 class Dc1394StereoCameraTest : public ::testing::Test {
  protected:
   Dc1394StereoCameraTest() : bus_(std::make_shared<FakeBus::State>()) {
     options_.left_guid = formatDc1394Guid(kLeft);
     options_.right_guid = formatDc1394Guid(kRight);
+    options_.measure_response_delay = false;  // its own test; the others count frames exactly
+    clock_.now = [this] { return now_; };
+    clock_.sleep = [this](double s) {
+      slept_ += s;
+      now_ += s;
+    };
+    bus_->clock = &clock_;
   }
 
   std::shared_ptr<FakeCamera> add(std::shared_ptr<FakeCamera> camera) {
-    camera->clock = &now_;
+    camera->clock = &clock_;
     bus_->cameras.push_back(camera);
     return camera;
   }
 
   std::unique_ptr<Dc1394StereoCamera> make() {
-    return std::make_unique<Dc1394StereoCamera>(
-        options_, std::make_unique<FakeBus>(bus_), [this] { return now_; },
-        [this](double s) {
-          slept_ += s;
-          now_ += s;
-        });
+    return std::make_unique<Dc1394StereoCamera>(options_, std::make_unique<FakeBus>(bus_),
+                                                clock_.now, clock_.sleep);
   }
 
   static bool has(const FakeCamera& camera, const std::string& call) {
@@ -227,6 +63,7 @@ class Dc1394StereoCameraTest : public ::testing::Test {
 
   Dc1394Options options_;
   std::shared_ptr<FakeBus::State> bus_;
+  fake::FakeClock clock_;
   double now_ = 1000.0;
   double slept_ = 0.0;
   StereoFrame frame_;
@@ -262,7 +99,7 @@ TEST_F(Dc1394StereoCameraTest, OpensLeftAndRightByGuidAndConfiguresVideo) {
 }
 
 TEST_F(Dc1394StereoCameraTest, InterleavedDeviceIsDeinterlacedIntoLeftAndRight) {
-  add(absoluteCamera(kStereo, 50));
+  add(absoluteCamera(kStereo, 50))->interleaved = true;
   options_.left_guid = options_.right_guid = "";
   options_.guid = formatDc1394Guid(kStereo);
   options_.interleaved = true;
@@ -273,7 +110,7 @@ TEST_F(Dc1394StereoCameraTest, InterleavedDeviceIsDeinterlacedIntoLeftAndRight) 
     ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
     EXPECT_EQ(frame_.left.size(), cv::Size(64, 48));
     EXPECT_EQ(frame_.right.size(), cv::Size(64, 48));
-    EXPECT_EQ(cv::mean(frame_.left)[0], 50.0);  // first bytes
+    EXPECT_EQ(cv::mean(frame_.left)[0], 50.0);  // first bytes (big-endian: the high ones)
     EXPECT_EQ(cv::mean(frame_.right)[0], 51.0);
   }
   options_.interleaved_first_is_left = false;
@@ -417,26 +254,6 @@ TEST_F(Dc1394StereoCameraTest, ExposureCommandedWhileClosedIsAppliedOnOpen) {
   EXPECT_DOUBLE_EQ(left->absolute_value.at(Dc1394Feature::kGain), 3.0);
 }
 
-TEST_F(Dc1394StereoCameraTest, TrueExposureIsTheCommandOlderThanTheResponseDelay) {
-  add(absoluteCamera(kLeft, 10));
-  add(absoluteCamera(kRight, 20));
-  options_.response_delay_s = 0.1;
-  auto camera = make();
-  ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
-  EXPECT_FALSE(frame_.true_exposure);  // nothing commanded yet: unknown
-  camera->commandExposure({0.001, 0.0});
-  now_ += 0.5;
-  camera->commandExposure({0.002, 0.0});
-  now_ += 0.05;  // the second command is younger than the delay
-  ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
-  ASSERT_TRUE(frame_.true_exposure);
-  EXPECT_DOUBLE_EQ(frame_.true_exposure->shutter_s, 0.001);
-  now_ += 0.06;
-  ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
-  ASSERT_TRUE(frame_.true_exposure);
-  EXPECT_DOUBLE_EQ(frame_.true_exposure->shutter_s, 0.002);
-}
-
 TEST_F(Dc1394StereoCameraTest, MissingCamerasAreNamedWithWhatIsOnTheBus) {
   add(absoluteCamera(kLeft, 10));
   add(absoluteCamera(kOther, 7));
@@ -561,13 +378,14 @@ TEST_F(Dc1394StereoCameraTest, FailedExposureCommandIsReportedByTheNextGrab) {
 TEST_F(Dc1394StereoCameraTest, SixteenBitMonoKeepsItsTopByte) {
   auto left = add(absoluteCamera(kLeft, 10));
   auto right = add(absoluteCamera(kRight, 20));
-  left->image_type = right->image_type = CV_16UC1;
+  left->coding = right->coding = "mono16";
+  left->data_depth = right->data_depth = 16;
   options_.video_mode = "640x480_mono16";
   auto camera = make();
   ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
   EXPECT_EQ(frame_.left.type(), CV_8UC1);
-  EXPECT_NEAR(cv::mean(frame_.left)[0], 11.0, 1.0);  // (10 * 256 + 255) / 256
-  EXPECT_NEAR(cv::mean(frame_.right)[0], 21.0, 1.0);
+  EXPECT_EQ(cv::mean(frame_.left)[0], 10.0);  // (10 * 256 + 255) >> 8
+  EXPECT_EQ(cv::mean(frame_.right)[0], 20.0);
 }
 
 TEST_F(Dc1394StereoCameraTest, EyesOfDifferentSizeAreAnError) {
@@ -595,6 +413,382 @@ TEST_F(Dc1394StereoCameraTest, CameraAutoExposureUntilTheNextCommand) {
   camera->commandExposure({0.01, 2.0});
   EXPECT_TRUE(left->manual.at(Dc1394Feature::kShutter));
   EXPECT_TRUE(left->manual.at(Dc1394Feature::kGain));
+}
+
+// Issue 16, point 1: the eyes in step. A camera that loses a frame (a corrupt
+// packet) would pair frame k of one eye with k + 1 of the other from then on
+// if each grab just took one frame per camera.
+TEST_F(Dc1394StereoCameraTest, EyeStampsAreComparedOnEveryGrabAndTheOlderFrameDropped) {
+  auto left = add(absoluteCamera(kLeft, 10));
+  auto right = add(absoluteCamera(kRight, 20));
+  right->phase_s = 0.3 / 30.0;  // free running, out of phase by 0.3 periods
+  auto camera = make();
+  const double period = camera->framePeriod();
+  uint64_t at_start = 0;
+  for (int i = 0; i < 12; ++i) {
+    if (i == 4) left->frames_to_lose = 1;
+    if (i == 8) right->frames_to_lose = 2;
+    ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
+    const double apart = left->delivered.back().time_s - right->delivered.back().time_s;
+    EXPECT_LE(std::abs(apart), 0.5 * period) << "grab " << i;
+    EXPECT_EQ(frame_.stamp_s, left->delivered.back().time_s);
+    if (i == 0) at_start = camera->status().frames_dropped;  // however the first pair fell
+  }
+  // One for the left's loss, two for the right's.
+  EXPECT_EQ(camera->status().frames_dropped - at_start, 3u);
+}
+
+// Point 1: a camera whose transmission takes long to start (or that was
+// opened first) has a backlog in its ring when the other starts.
+TEST_F(Dc1394StereoCameraTest, BothRingsAreEmptiedBeforeTheFirstPair) {
+  auto left = add(absoluteCamera(kLeft, 10));
+  auto right = add(absoluteCamera(kRight, 20));
+  left->transmission_time_s = 0.2;  // six frames at 30 Hz: the 4-frame ring fills
+  right->transmission_time_s = 0.2;
+  auto camera = make();
+  ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
+  const double period = camera->framePeriod();
+  EXPECT_GT(left->lost, 0);  // the ring was full
+  EXPECT_LE(std::abs(left->delivered.back().time_s - right->delivered.back().time_s), 0.5 * period);
+  EXPECT_GE(frame_.stamp_s, now_ - period);        // fresh, not the backlog's oldest
+  EXPECT_EQ(camera->status().frames_dropped, 0u);  // the flush did it, not the pairing
+}
+
+// Point 2: capture cannot hang. Another program switches the right camera's
+// transmission off mid-run: every grab returns within the capture timeout, the
+// failures count, and the reopen (which resets transmission) recovers.
+TEST_F(Dc1394StereoCameraTest, StalledCameraTimesOutAndIsReopenedWithinMaxFailures) {
+  add(absoluteCamera(kLeft, 10));
+  auto right = add(absoluteCamera(kRight, 20));
+  options_.max_consecutive_failures = 3;
+  auto camera = make();
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
+  const double timeout = camera->captureTimeout();
+  EXPECT_DOUBLE_EQ(timeout, 2.0 / 30.0 + 0.066);  // two periods and the longest shutter
+  right->transmission_off_at_s = now_;
+  const double stalled_at = now_;
+  int failures = 0;
+  while (!camera->grab(&frame_, &error_)) {
+    ++failures;
+    ASSERT_LE(failures, 3) << error_;
+    if (failures < 3) {
+      EXPECT_NE(error_.find("(right, Fake IIDC) on FireWire bus (/dev/fw-fake): no frame within"),
+                std::string::npos)
+          << error_;
+    } else {
+      EXPECT_NE(error_.find("(3 of 3 consecutive failures); closing the camera to reopen it"),
+                std::string::npos)
+          << error_;
+    }
+  }
+  EXPECT_EQ(failures, 3);
+  EXPECT_EQ(right->times_opened, 2);
+  EXPECT_EQ(camera->status().reopens, 1);
+  EXPECT_NE(camera->status().last_reopen_cause.find("no frame within"), std::string::npos);
+  // Recovered within max_consecutive_failures timeouts, the reopen and a frame.
+  EXPECT_LE(now_ - stalled_at, 3 * (timeout + 1.0 / 30.0) + 2 * 0.05 + 1.0 / 30.0 + 1e-9);
+}
+
+// Point 3: state another program left in the camera persists across opens.
+TEST_F(Dc1394StereoCameraTest, StateLeftByAnotherProgramIsResetBeforeUse) {
+  auto left = add(absoluteCamera(kLeft, 10));
+  add(absoluteCamera(kRight, 20));
+  left->transmitting = true;  // left sending
+  left->trigger.on = true;    // and waiting for a trigger that never comes
+  Dc1394FeatureInfo switchable = rawFeature(0, 1023);
+  switchable.on_off_capable = true;
+  left->features[Dc1394Feature::kExposure] = switchable;  // the camera's auto exposure, on
+  left->features[Dc1394Feature::kGamma] = switchable;
+  left->features[Dc1394Feature::kBrightness] = rawFeature(0, 255);
+  left->power[Dc1394Feature::kExposure] = left->power[Dc1394Feature::kGamma] = true;
+  left->manual[Dc1394Feature::kBrightness] = false;
+  auto camera = make();
+  ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
+  EXPECT_FALSE(left->trigger.on);
+  EXPECT_FALSE(left->power.at(Dc1394Feature::kExposure));
+  EXPECT_FALSE(left->power.at(Dc1394Feature::kGamma));
+  EXPECT_TRUE(left->manual.at(Dc1394Feature::kBrightness));
+  EXPECT_EQ(left->memory_channel_loads, 1);  // factory defaults first
+  // Transmission was switched off before the ring was set up, then on for both.
+  const auto off = std::find(left->calls.begin(), left->calls.end(), "transmission off");
+  const auto setup = std::find(left->calls.begin(), left->calls.end(), "capture 4");
+  ASSERT_NE(off, left->calls.end());
+  EXPECT_LT(off, setup);
+  camera.reset();
+  EXPECT_FALSE(left->transmitting);  // and off again when we are done
+}
+
+// Point 4: Point Grey cameras can send 16-bit pixels little-endian (their own
+// software sets it), which libdc1394 does not know; the eyes of an interleaved
+// frame then swap.
+TEST_F(Dc1394StereoCameraTest, ImageDataFormatIsSetBigEndianSoTheEyeOrderHolds) {
+  auto stereo = add(absoluteCamera(kStereo, 50));
+  stereo->interleaved = true;
+  stereo->registers[kDc1394ImageDataFormatRegister] = 0x80000000u;  // present, little-endian
+  options_.left_guid = options_.right_guid = "";
+  options_.guid = formatDc1394Guid(kStereo);
+  options_.interleaved = true;
+  options_.video_mode = "640x480_mono16";
+  {
+    auto camera = make();
+    ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
+    EXPECT_EQ(stereo->registers.at(kDc1394ImageDataFormatRegister), 0x80000001u);
+    EXPECT_FALSE(camera->status().little_endian);
+    EXPECT_EQ(cv::mean(frame_.left)[0], 50.0);  // the high byte's eye
+    EXPECT_EQ(cv::mean(frame_.right)[0], 51.0);
+  }
+  // A camera that keeps little-endian: its frames are read as such.
+  stereo->registers[kDc1394ImageDataFormatRegister] = 0x80000000u;
+  stereo->read_only_registers.insert(kDc1394ImageDataFormatRegister);
+  auto camera = make();
+  ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
+  EXPECT_TRUE(camera->status().little_endian);
+  EXPECT_EQ(cv::mean(frame_.left)[0], 50.0);
+  EXPECT_EQ(cv::mean(frame_.right)[0], 51.0);
+}
+
+TEST_F(Dc1394StereoCameraTest, LittleEndianMono16IsAssembledInTheCamerasByteOrder) {
+  auto left = add(absoluteCamera(kLeft, 10));
+  auto right = add(absoluteCamera(kRight, 20));
+  for (auto* eye : {left.get(), right.get()}) {
+    eye->coding = "mono16";
+    eye->data_depth = 16;
+    eye->value16 = 0x12f0;
+    eye->registers[kDc1394ImageDataFormatRegister] = 0x80000000u;
+    eye->read_only_registers.insert(kDc1394ImageDataFormatRegister);
+  }
+  options_.video_mode = "640x480_mono16";
+  auto camera = make();
+  ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
+  EXPECT_EQ(cv::mean(frame_.left)[0], 0x12);  // not 0xf0, the low byte
+  EXPECT_EQ(cv::mean(frame_.right)[0], 0x12);
+}
+
+// Point 5: the exposure a frame is recorded with is what the camera holds:
+// rounded to its register step, or unchanged by a write libdc1394 reported as
+// done (dc1394_feature_set_absolute_value in 2.2.6 always reports success).
+TEST_F(Dc1394StereoCameraTest, AppliedExposureIsReadBackAfterEveryCommand) {
+  auto left = add(absoluteCamera(kLeft, 10));
+  auto right = add(absoluteCamera(kRight, 20));
+  left->absolute_step[Dc1394Feature::kShutter] = right->absolute_step[Dc1394Feature::kShutter] =
+      1e-5;  // finer than a register step of the 4095-step range
+  options_.shutter_delay_frames = options_.gain_delay_frames = 1;
+  left->shutter_delay_frames = left->gain_delay_frames = 1;
+  auto camera = make();
+  ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
+  camera->commandExposure({0.004237, 6.0});
+  EXPECT_NEAR(camera->appliedExposure().shutter_s, 0.00424, 1e-12);  // the step it took
+  EXPECT_EQ(camera->status().exposure_mismatches, 0u);               // a step is not a mismatch
+  ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
+  ASSERT_TRUE(frame_.true_exposure);
+  EXPECT_DOUBLE_EQ(frame_.true_exposure->shutter_s, left->delivered.back().exposure.shutter_s);
+  EXPECT_NEAR(frame_.true_exposure->shutter_s, 0.00424, 1e-12);
+
+  left->swallowed_calls.insert("dc1394_feature_set_absolute_value");
+  camera->commandExposure({0.02, 12.0});
+  EXPECT_DOUBLE_EQ(camera->appliedExposure().gain_db, 6.0);  // the camera kept its value
+  EXPECT_EQ(camera->status().exposure_mismatches, 1u);
+  EXPECT_NE(camera->status().last_exposure_mismatch.find(
+                "(left, Fake IIDC) on FireWire bus (/dev/fw-fake): SHUTTER: wrote 0.02 s, the "
+                "camera holds 0.00424 s (the write was reported as done); GAIN: wrote 12 dB, the "
+                "camera holds 6 dB"),
+            std::string::npos)
+      << camera->status().last_exposure_mismatch;
+  ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
+  ASSERT_TRUE(frame_.true_exposure);
+  EXPECT_DOUBLE_EQ(frame_.true_exposure->gain_db, left->delivered.back().exposure.gain_db);
+  EXPECT_DOUBLE_EQ(frame_.true_exposure->gain_db, 6.0);
+}
+
+// Point 6: the response delay in frames, counted from the frame the command
+// followed on the frames' own stamps, one delay for SHUTTER and one for GAIN.
+TEST_F(Dc1394StereoCameraTest, FrameExposureCountsShutterAndGainDelaysInFrames) {
+  auto left = add(absoluteCamera(kLeft, 10));
+  add(absoluteCamera(kRight, 20));
+  left->shutter_delay_frames = 3;
+  left->gain_delay_frames = 1;
+  options_.shutter_delay_frames = 3;
+  options_.gain_delay_frames = 1;
+  auto camera = make();
+  int checked = 0;
+  for (int i = 0; i < 20; ++i) {
+    if (i == 10) left->frames_to_lose = 1;  // counting survives a lost frame
+    ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
+    ASSERT_TRUE(frame_.true_exposure) << "grab " << i;
+    const Exposure truth = left->delivered.back().exposure;
+    EXPECT_DOUBLE_EQ(frame_.true_exposure->shutter_s, truth.shutter_s) << "grab " << i;
+    EXPECT_DOUBLE_EQ(frame_.true_exposure->gain_db, truth.gain_db) << "grab " << i;
+    ++checked;
+    camera->commandExposure({0.001 * (i + 1), 0.5 * (i + 1)});  // a new one every frame
+  }
+  EXPECT_EQ(checked, 20);
+  // Three frames after the last command's, the shutter of the command before it.
+  EXPECT_DOUBLE_EQ(frame_.true_exposure->shutter_s, 0.001 * 17);
+  EXPECT_DOUBLE_EQ(frame_.true_exposure->gain_db, 0.5 * 19);
+}
+
+// The delays measured on opening: the shutter stepped, then the gain, the
+// mean level watched.
+TEST_F(Dc1394StereoCameraTest, ResponseDelaysAreMeasuredOnOpening) {
+  auto left = add(absoluteCamera(kLeft, 10));
+  auto right = add(absoluteCamera(kRight, 20));
+  for (auto* eye : {left.get(), right.get()}) {
+    eye->level_per_exposure = 4000.0;  // 40 grey levels at the start's 10 ms and 0 dB
+    eye->shutter_delay_frames = 3;
+    eye->gain_delay_frames = 1;
+  }
+  options_.measure_response_delay = true;  // configured 2 and 2: wrong for this camera
+  auto camera = make();
+  int unknown = 0;
+  for (int i = 0; i < 80; ++i) {
+    ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
+    if (!frame_.true_exposure) ++unknown;  // while measuring
+    camera->commandExposure({0.005 + 0.0001 * i, 0.1 * i});
+  }
+  EXPECT_GT(unknown, 20);
+  EXPECT_LT(unknown, 60);
+  EXPECT_EQ(camera->status().shutter_delay_frames, 3);
+  EXPECT_EQ(camera->status().gain_delay_frames, 1);
+  EXPECT_EQ(camera->status().delay_measurement, "SHUTTER 3 frames; GAIN 1 frames");
+  // From then on, the frames' exposures are right with the measured delays.
+  for (int i = 0; i < 10; ++i) {
+    ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
+    ASSERT_TRUE(frame_.true_exposure);
+    EXPECT_DOUBLE_EQ(frame_.true_exposure->shutter_s, left->delivered.back().exposure.shutter_s);
+    EXPECT_DOUBLE_EQ(frame_.true_exposure->gain_db, left->delivered.back().exposure.gain_db);
+    camera->commandExposure({0.004 + 0.001 * i, 0.5 * i});
+  }
+}
+
+TEST_F(Dc1394StereoCameraTest, ADarkSceneKeepsTheConfiguredDelays) {
+  add(absoluteCamera(kLeft, 0));  // lens cap on: the level never moves
+  add(absoluteCamera(kRight, 0));
+  options_.measure_response_delay = true;
+  options_.shutter_delay_frames = 4;
+  options_.gain_delay_frames = 2;
+  auto camera = make();
+  for (int i = 0; i < 60; ++i) ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
+  EXPECT_EQ(camera->status().shutter_delay_frames, 4);
+  EXPECT_EQ(camera->status().gain_delay_frames, 2);
+  EXPECT_NE(camera->status().delay_measurement.find(
+                "SHUTTER: the level moved only 0 grey levels (scene too dark or too bright)"),
+            std::string::npos)
+      << camera->status().delay_measurement;
+  EXPECT_TRUE(frame_.true_exposure);
+}
+
+// Point 7: a Format7 camera without absolute FRAME_RATE runs at the rate its
+// packet size gives, whatever was asked for.
+TEST_F(Dc1394StereoCameraTest, Format7FrameRateIsReadBackFromTheCamera) {
+  auto left = add(rawCamera(kLeft, 10));
+  auto right = add(rawCamera(kRight, 20));
+  left->fixed_rate_hz = right->fixed_rate_hz = 20.0;
+  options_.video_mode = "format7_mode0";
+  options_.frame_rate = 30.0;
+  auto camera = make();
+  EXPECT_DOUBLE_EQ(camera->framePeriod(), 1.0 / 30.0);  // nominal until it opens
+  ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
+  EXPECT_DOUBLE_EQ(camera->framePeriod(), 1.0 / 20.0);
+  EXPECT_DOUBLE_EQ(camera->status().frame_rate_hz, 20.0);
+  EXPECT_NE(camera->status().frame_rate_note.find("asked for 30 Hz, the camera runs at 20 Hz"),
+            std::string::npos);
+  EXPECT_DOUBLE_EQ(camera->exposureRange().shutter_max_s, 1.0 / 20.0);  // raw span: one period
+  const double first = frame_.stamp_s;
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
+  EXPECT_NEAR(frame_.stamp_s - first, 5 * camera->framePeriod(), 1e-9);
+  EXPECT_EQ(camera->status().frames_dropped, 0u);
+}
+
+// Point 8: a 12-bit camera in a 16-bit mode: values up to 4095.
+TEST_F(Dc1394StereoCameraTest, DeepMonoIsShiftedByItsDataDepth) {
+  auto left = add(absoluteCamera(kLeft, 10));
+  auto right = add(absoluteCamera(kRight, 20));
+  left->coding = right->coding = "mono16";
+  left->data_depth = right->data_depth = 12;
+  left->value16 = 0x0abc;
+  right->value16 = 0x0fff;  // full scale
+  options_.video_mode = "640x480_mono16";
+  auto camera = make();
+  ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
+  EXPECT_EQ(cv::mean(frame_.left)[0], 0xab);  // 0xabc >> 4, not 0xabc >> 8
+  EXPECT_EQ(cv::mean(frame_.right)[0], 255.0);
+}
+
+// Point 9: a colour sensor's mosaic is demosaiced before it is made grey. A
+// uniform colour then gives a uniform grey, not the filter's checkerboard.
+TEST_F(Dc1394StereoCameraTest, BayerMosaicIsDemosaicedBeforeGrey) {
+  auto left = add(absoluteCamera(kLeft, 10));
+  auto right = add(absoluteCamera(kRight, 20));
+  for (auto* eye : {left.get(), right.get()}) {
+    eye->bayer = "rggb";
+    eye->colour = cv::Vec3b(200, 100, 40);  // r, g, b
+  }
+  left->registers[kDc1394BayerTileMappingRegister] = 0x52474742u;  // Point Grey's "RGGB"
+  right->coding = "raw8";  // Format7 raw: libdc1394's colour filter says
+  options_.video_mode = "format7_mode0";
+  options_.format7_color_coding = "raw8";
+  auto camera = make();
+  ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
+  EXPECT_EQ(camera->status().bayer, "rggb");
+  const double grey = 0.299 * 200 + 0.587 * 100 + 0.114 * 40;  // cvtColor's luma weights
+  for (const cv::Mat* eye : {&frame_.left, &frame_.right}) {
+    const cv::Mat inner = (*eye)(cv::Rect(2, 2, eye->cols - 4, eye->rows - 4));
+    cv::Scalar mean, deviation;
+    cv::meanStdDev(inner, mean, deviation);
+    EXPECT_NEAR(mean[0], grey, 1.0);
+    EXPECT_LT(deviation[0], 1.0);  // the mosaic itself has a deviation of about 60
+  }
+}
+
+// Point 10: a camera without auto SHUTTER refuses the camera's auto exposure
+// without closing the cameras, on the switch and on every reopen.
+TEST_F(Dc1394StereoCameraTest, CameraWithoutAutoModeStaysOpenAndManual) {
+  auto left = add(absoluteCamera(kLeft, 10));
+  add(absoluteCamera(kRight, 20));
+  left->features[Dc1394Feature::kShutter].auto_capable = false;
+  auto camera = make();
+  ASSERT_TRUE(camera->setCameraAutoExposure(&error_));    // not open yet: asked for
+  ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;  // opens, though auto is refused
+  EXPECT_TRUE(camera->isOpen());
+  EXPECT_NE(camera->status().auto_exposure_error.find(
+                "(left, Fake IIDC) on FireWire bus (/dev/fw-fake): SHUTTER has no auto mode"),
+            std::string::npos)
+      << camera->status().auto_exposure_error;
+  EXPECT_TRUE(left->manual.at(Dc1394Feature::kShutter));
+  EXPECT_FALSE(has(*left, "SHUTTER auto"));
+  EXPECT_TRUE(frame_.true_exposure);  // manual: known
+  EXPECT_FALSE(camera->setCameraAutoExposure(&error_));
+  EXPECT_NE(error_.find("SHUTTER has no auto mode (dc1394_feature_get): exposure stays manual"),
+            std::string::npos)
+      << error_;
+  EXPECT_TRUE(camera->isOpen());
+  ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
+  EXPECT_EQ(left->times_opened, 1);
+}
+
+// External trigger: both cameras expose on the same edge, whatever their phase.
+TEST_F(Dc1394StereoCameraTest, ExternalTriggerPutsBothEyesOnTheSameEdge) {
+  auto left = add(absoluteCamera(kLeft, 10));
+  auto right = add(absoluteCamera(kRight, 20));
+  fake::FakeTriggerPulses pulses;
+  pulses.source = 2;
+  pulses.period_s = 1.0 / 30.0;
+  pulses.phase_s = 0.004;
+  left->pulses = right->pulses = &pulses;
+  right->phase_s = 0.45 / 30.0;  // what they would do free running
+  options_.external_trigger = true;
+  options_.trigger_source = 2;
+  auto camera = make();
+  for (int i = 0; i < 5; ++i) {
+    ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
+    EXPECT_EQ(left->delivered.back().time_s, right->delivered.back().time_s);
+  }
+  EXPECT_TRUE(left->trigger.on);
+  EXPECT_EQ(right->trigger.source, 2);
+  // Wired to another input: no edges, so no frames, and no hang either.
+  pulses.source = 0;
+  EXPECT_FALSE(camera->grab(&frame_, &error_));
+  EXPECT_NE(error_.find("no frame within"), std::string::npos) << error_;
 }
 
 TEST_F(Dc1394StereoCameraTest, InvalidOptionsAreRejectedAtConstruction) {

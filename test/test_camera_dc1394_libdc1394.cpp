@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "hdr_stereo/camera/dc1394_bus.h"
+#include "hdr_stereo/camera/dc1394_frame.h"
 #include "hdr_stereo/camera/dc1394_stereo_camera.h"
 
 namespace hdr_stereo {
@@ -32,6 +33,25 @@ TEST(Libdc1394Deinterlace, FirstByteOfEachPixelGoesToTheTopHalf) {
       EXPECT_EQ(stacked.at<uint8_t>(r + 3, c), 100 + 10 * r + c) << r << "," << c;
     }
   }
+}
+
+// The backend splits interleaved frames itself (so that the fake bus tests
+// it); libdc1394's own deinterlacing is the oracle, on random bytes.
+TEST(Libdc1394Deinterlace, BackendSplitEqualsLibdc1394sOnBigEndianFrames) {
+  cv::Mat interleaved(37, 53, CV_8UC2);
+  cv::randu(interleaved, cv::Scalar::all(0), cv::Scalar::all(256));
+  cv::Mat stacked;
+  const Dc1394Result result = deinterlaceDc1394Stereo(interleaved, &stacked);
+  ASSERT_TRUE(result.ok()) << result.call << ": " << result.text;
+  Dc1394Image frame;
+  frame.bytes = interleaved;
+  frame.coding = "mono16";
+  frame.data_depth = 16;
+  cv::Mat high, low;
+  std::string error;
+  ASSERT_TRUE(splitDc1394Stereo(frame, Dc1394PixelFormat(), &high, &low, &error)) << error;
+  EXPECT_EQ(cv::countNonZero(high != stacked.rowRange(0, 37)), 0);
+  EXPECT_EQ(cv::countNonZero(low != stacked.rowRange(37, 74)), 0);
 }
 
 TEST(Libdc1394Deinterlace, RejectsFramesThatAreNot16Bit) {

@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
+#include <cstdio>
+#include <limits>
 
 namespace hdr_stereo {
 namespace camera {
@@ -32,6 +33,7 @@ bool setUpFeature(Dc1394Device& device, Dc1394Feature feature, double raw_unit_m
     return false;
   }
   control->feature = feature;
+  control->auto_capable = info.auto_capable;
   control->raw_min = std::min(info.raw_min, info.raw_max);
   control->raw_max = std::max(info.raw_min, info.raw_max);
   control->absolute = info.absolute_capable && info.absolute_max > info.absolute_min;
@@ -61,6 +63,14 @@ const char* dc1394FeatureName(Dc1394Feature feature) {
       return "GAIN";
     case Dc1394Feature::kIris:
       return "IRIS";
+    case Dc1394Feature::kExposure:
+      return "EXPOSURE";
+    case Dc1394Feature::kGamma:
+      return "GAMMA";
+    case Dc1394Feature::kBrightness:
+      return "BRIGHTNESS";
+    case Dc1394Feature::kFrameRate:
+      return "FRAME_RATE";
   }
   return "(unknown feature)";
 }
@@ -81,6 +91,10 @@ double Dc1394FeatureControl::fromRaw(uint32_t raw) const {
   const uint32_t clamped = std::min(std::max(raw, raw_min), raw_max);
   return unit_min + (unit_max - unit_min) * (static_cast<double>(clamped) - raw_min) /
                         (static_cast<double>(raw_max) - raw_min);
+}
+
+double Dc1394FeatureControl::step() const {
+  return (unit_max - unit_min) / std::max<double>(1.0, static_cast<double>(raw_max) - raw_min);
 }
 
 bool setUpDc1394Exposure(Dc1394Device& device, const Dc1394Options& options, double frame_period_s,
@@ -107,26 +121,85 @@ bool setUpDc1394Exposure(Dc1394Device& device, const Dc1394Options& options, dou
   return true;
 }
 
+namespace {
+
+bool readBack(Dc1394Device& device, const Dc1394FeatureControl& control, double* units,
+              uint32_t* raw, std::string* error) {
+  Dc1394Result read;
+  if (control.absolute) {
+    read = device.absoluteValue(control.feature, units);
+  } else {
+    read = device.rawValue(control.feature, raw);
+    if (read.ok()) *units = control.fromRaw(*raw);
+  }
+  if (!read.ok()) *error = failed(control.feature, read);
+  return read.ok();
+}
+
+std::string units(const Dc1394FeatureControl& control, double value) {
+  char text[48];
+  if (control.feature == Dc1394Feature::kShutter) {
+    std::snprintf(text, sizeof(text), "%.6g s", value);
+  } else {
+    std::snprintf(text, sizeof(text), "%.4g dB", value);
+  }
+  return text;
+}
+
+}  // namespace
+
 bool applyDc1394Exposure(Dc1394Device& device, const Dc1394ExposureFeatures& features,
-                         const Exposure& exposure, Exposure* applied, std::string* error) {
-  auto apply = [&](const Dc1394FeatureControl& control, double units, double* result) {
+                         const Exposure& exposure, Exposure* applied, std::string* mismatch,
+                         std::string* error) {
+  mismatch->clear();
+  auto apply = [&](const Dc1394FeatureControl& control, double wanted, double* result) {
     Dc1394Result written;
+    double value = 0.0;
+    uint32_t raw = 0;
     if (control.absolute) {
-      *result = control.clamp(units);
-      written = device.setAbsoluteValue(control.feature, *result);
+      value = control.clamp(wanted);
+      written = device.setAbsoluteValue(control.feature, value);
     } else {
-      const uint32_t raw = control.toRaw(units);
-      *result = control.fromRaw(raw);
+      raw = control.toRaw(wanted);
+      value = control.fromRaw(raw);
       written = device.setRawValue(control.feature, raw);
     }
-    if (!written.ok()) *error = failed(control.feature, written);
-    return written.ok();
+    if (!written.ok()) {
+      *error = failed(control.feature, written);
+      return false;
+    }
+    uint32_t held_raw = 0;
+    if (!readBack(device, control, result, &held_raw, error)) return false;
+    const bool taken = control.absolute ? std::abs(*result - value) <= 1.5 * control.step() + 1e-12
+                                        : held_raw == raw;
+    if (!taken) {
+      *mismatch += std::string(mismatch->empty() ? "" : "; ") + dc1394FeatureName(control.feature) +
+                   ": wrote " + units(control, value) + ", the camera holds " +
+                   units(control, *result) + " (the write was reported as done)";
+    }
+    return true;
   };
   return apply(features.shutter, exposure.shutter_s, &applied->shutter_s) &&
          apply(features.gain, exposure.gain_db, &applied->gain_db);
 }
 
-bool setDc1394AutoExposure(Dc1394Device& device, std::string* error) {
+bool readDc1394Exposure(Dc1394Device& device, const Dc1394ExposureFeatures& features,
+                        Exposure* exposure, std::string* error) {
+  uint32_t raw = 0;
+  return readBack(device, features.shutter, &exposure->shutter_s, &raw, error) &&
+         readBack(device, features.gain, &exposure->gain_db, &raw, error);
+}
+
+bool setDc1394AutoExposure(Dc1394Device& device, const Dc1394ExposureFeatures& features,
+                           std::string* error) {
+  for (const auto* control : {&features.shutter, &features.gain}) {
+    if (!control->auto_capable) {
+      *error = std::string(dc1394FeatureName(control->feature)) +
+               " has no auto mode (dc1394_feature_get): the camera cannot run its own auto "
+               "exposure";
+      return false;
+    }
+  }
   for (const Dc1394Feature feature : {Dc1394Feature::kShutter, Dc1394Feature::kGain}) {
     const Dc1394Result result = device.setFeatureMode(feature, false);
     if (!result.ok()) {
@@ -135,6 +208,34 @@ bool setDc1394AutoExposure(Dc1394Device& device, std::string* error) {
     }
   }
   return true;
+}
+
+void Dc1394ExposureHistory::start(const Exposure& exposure) {
+  entries_.clear();
+  entries_.push_back({-std::numeric_limits<double>::infinity(), exposure});
+}
+
+void Dc1394ExposureHistory::command(double after_stamp_s, const Exposure& applied) {
+  entries_.push_back({after_stamp_s, applied});
+}
+
+std::optional<Exposure> Dc1394ExposureHistory::at(double stamp_s, double frame_period_s) {
+  // Frames since the frame a command followed, counted on the stamps.
+  auto frames = [&](const Entry& entry) {
+    if (std::isinf(entry.after_s)) return std::numeric_limits<long>::max();
+    return std::lround((stamp_s - entry.after_s) / frame_period_s);
+  };
+  auto inForce = [&](const Entry& entry, int delay) { return frames(entry) >= delay; };
+  // Older commands are done with once a newer one is in force for both features.
+  const int both = std::max(shutter_delay_, gain_delay_);
+  while (entries_.size() > 1 && inForce(entries_[1], both)) entries_.pop_front();
+  std::optional<double> shutter, gain;
+  for (auto it = entries_.rbegin(); it != entries_.rend(); ++it) {
+    if (!shutter && inForce(*it, shutter_delay_)) shutter = it->exposure.shutter_s;
+    if (!gain && inForce(*it, gain_delay_)) gain = it->exposure.gain_db;
+  }
+  if (!shutter || !gain) return std::nullopt;
+  return Exposure{*shutter, *gain};
 }
 
 ExposureRange dc1394ExposureRange(const std::vector<Dc1394ExposureFeatures>& cameras) {

@@ -4,7 +4,9 @@
 // backend's (dc1394_open.cpp, dc1394_exposure.cpp, dc1394_stereo_camera.cpp).
 #include <dc1394/dc1394.h>
 #include <glob.h>
+#include <poll.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -30,6 +32,14 @@ dc1394feature_t toDc1394(Dc1394Feature feature) {
       return DC1394_FEATURE_GAIN;
     case Dc1394Feature::kIris:
       return DC1394_FEATURE_IRIS;
+    case Dc1394Feature::kExposure:
+      return DC1394_FEATURE_EXPOSURE;
+    case Dc1394Feature::kGamma:
+      return DC1394_FEATURE_GAMMA;
+    case Dc1394Feature::kBrightness:
+      return DC1394_FEATURE_BRIGHTNESS;
+    case Dc1394Feature::kFrameRate:
+      return DC1394_FEATURE_FRAME_RATE;
   }
   return DC1394_FEATURE_SHUTTER;
 }
@@ -76,6 +86,29 @@ cv::Mat wrapFrame(const dc1394video_frame_t& frame, int bytes_per_pixel) {
   return cv::Mat(static_cast<int>(frame.size[1]), static_cast<int>(frame.size[0]),
                  bytes_per_pixel == 2 ? CV_8UC2 : CV_8UC1, frame.image,
                  frame.stride != 0 ? frame.stride : frame.size[0] * bytes_per_pixel);
+}
+
+const char* codingName(dc1394color_coding_t coding) {
+  switch (coding) {
+    case DC1394_COLOR_CODING_MONO8:
+      return "mono8";
+    case DC1394_COLOR_CODING_RAW8:
+      return "raw8";
+    case DC1394_COLOR_CODING_MONO16:
+      return "mono16";
+    case DC1394_COLOR_CODING_RAW16:
+      return "raw16";
+    case DC1394_COLOR_CODING_YUV422:
+      return "yuv422";
+    case DC1394_COLOR_CODING_YUV411:
+      return "yuv411";
+    case DC1394_COLOR_CODING_YUV444:
+      return "yuv444";
+    case DC1394_COLOR_CODING_RGB8:
+      return "rgb8";
+    default:
+      return "a 16-bit signed or colour coding";
+  }
 }
 
 Dc1394Result deinterlace(dc1394video_frame_t* in, cv::Mat* stacked) {
@@ -186,10 +219,93 @@ class Libdc1394Device : public Dc1394Device {
     const int height = roi.height > 0 ? roi.height : static_cast<int>(max_height) - roi.top;
     const dc1394color_coding_t coding = color_coding == "mono16"  ? DC1394_COLOR_CODING_MONO16
                                         : color_coding == "raw16" ? DC1394_COLOR_CODING_RAW16
+                                        : color_coding == "raw8"  ? DC1394_COLOR_CODING_RAW8
                                                                   : DC1394_COLOR_CODING_MONO8;
     return check(dc1394_format7_set_roi(camera_, mode, coding, DC1394_USE_RECOMMENDED, roi.left,
                                         roi.top, width, height),
                  "dc1394_format7_set_roi");
+  }
+
+  Dc1394Result frameRate(const std::string& name, double* hz) override {
+    dc1394video_mode_t mode;
+    const auto known = videoModeOf(name, &mode);
+    if (!known.ok()) return known;
+    if (dc1394_is_video_mode_scalable(mode) != DC1394_TRUE) {
+      dc1394framerate_t rate;
+      auto result = check(dc1394_video_get_framerate(camera_, &rate), "dc1394_video_get_framerate");
+      float value = 0.0f;
+      if (result.ok()) {
+        result = check(dc1394_framerate_as_float(rate, &value), "dc1394_framerate_as_float");
+      }
+      *hz = value;
+      return result;
+    }
+    // FRAME_RATE in absolute control where the camera has it ...
+    dc1394feature_info_t info;
+    std::memset(&info, 0, sizeof(info));
+    info.id = DC1394_FEATURE_FRAME_RATE;
+    dc1394switch_t absolute = DC1394_OFF;
+    float value = 0.0f;
+    if (dc1394_feature_get(camera_, &info) == DC1394_SUCCESS && info.available == DC1394_TRUE &&
+        dc1394_feature_get_absolute_control(camera_, DC1394_FEATURE_FRAME_RATE, &absolute) ==
+            DC1394_SUCCESS &&
+        absolute == DC1394_ON &&
+        dc1394_feature_get_absolute_value(camera_, DC1394_FEATURE_FRAME_RATE, &value) ==
+            DC1394_SUCCESS &&
+        value > 0.0f) {
+      *hz = value;
+      return Dc1394Result::success();
+    }
+    // ... else the mode's frame interval (IIDC 1.31) ...
+    float interval = 0.0f;
+    if (dc1394_format7_get_frame_interval(camera_, mode, &interval) == DC1394_SUCCESS &&
+        interval > 0.0f) {
+      *hz = 1.0 / interval;
+      return Dc1394Result::success();
+    }
+    // ... else one packet per isochronous cycle (8000 per second).
+    uint64_t total_bytes = 0;
+    uint32_t packet_bytes = 0;
+    auto result = check(dc1394_format7_get_total_bytes(camera_, mode, &total_bytes),
+                        "dc1394_format7_get_total_bytes");
+    if (result.ok()) {
+      result = check(dc1394_format7_get_packet_size(camera_, mode, &packet_bytes),
+                     "dc1394_format7_get_packet_size");
+    }
+    if (result.ok() && packet_bytes == 0) {
+      result = Dc1394Result::failure("dc1394_format7_get_packet_size", "packet size 0");
+    }
+    if (result.ok()) {
+      const uint64_t packets = (total_bytes + packet_bytes - 1) / packet_bytes;
+      *hz = packets > 0 ? 8000.0 / static_cast<double>(packets) : 0.0;
+    }
+    return result;
+  }
+
+  Dc1394Result format7ColorFilter(const std::string& name, std::string* pattern) override {
+    dc1394video_mode_t mode;
+    const auto known = videoModeOf(name, &mode);
+    if (!known.ok()) return known;
+    dc1394color_filter_t filter;
+    const auto result = check(dc1394_format7_get_color_filter(camera_, mode, &filter),
+                              "dc1394_format7_get_color_filter");
+    pattern->clear();
+    if (!result.ok()) return result;
+    switch (filter) {
+      case DC1394_COLOR_FILTER_RGGB:
+        *pattern = "rggb";
+        break;
+      case DC1394_COLOR_FILTER_GBRG:
+        *pattern = "gbrg";
+        break;
+      case DC1394_COLOR_FILTER_GRBG:
+        *pattern = "grbg";
+        break;
+      case DC1394_COLOR_FILTER_BGGR:
+        *pattern = "bggr";
+        break;
+    }
+    return result;
   }
 
   Dc1394Result featureInfo(Dc1394Feature feature, Dc1394FeatureInfo* info) override {
@@ -200,6 +316,7 @@ class Libdc1394Device : public Dc1394Device {
     if (!result.ok()) return result;
     *info = Dc1394FeatureInfo();
     info->available = raw.available == DC1394_TRUE;
+    info->on_off_capable = raw.on_off_capable == DC1394_TRUE;
     for (uint32_t i = 0; i < raw.modes.num; ++i) {
       info->manual_capable |= raw.modes.modes[i] == DC1394_FEATURE_MODE_MANUAL;
       info->auto_capable |= raw.modes.modes[i] == DC1394_FEATURE_MODE_AUTO;
@@ -249,56 +366,121 @@ class Libdc1394Device : public Dc1394Device {
                  "dc1394_feature_set_value");
   }
 
-  Dc1394Result startCapture(int dma_buffers) override {
-    auto result = check(dc1394_capture_setup(camera_, static_cast<uint32_t>(dma_buffers),
-                                             DC1394_CAPTURE_FLAGS_DEFAULT),
-                        "dc1394_capture_setup");
-    if (!result.ok()) return result;
-    capturing_ = true;
-    result =
-        check(dc1394_video_set_transmission(camera_, DC1394_ON), "dc1394_video_set_transmission");
-    transmitting_ = result.ok();
+  Dc1394Result setFeaturePower(Dc1394Feature feature, bool on) override {
+    return check(dc1394_feature_set_power(camera_, toDc1394(feature), on ? DC1394_ON : DC1394_OFF),
+                 "dc1394_feature_set_power");
+  }
+
+  Dc1394Result absoluteValue(Dc1394Feature feature, double* value) override {
+    float held = 0.0f;
+    const auto result = check(dc1394_feature_get_absolute_value(camera_, toDc1394(feature), &held),
+                              "dc1394_feature_get_absolute_value");
+    *value = held;
     return result;
   }
 
-  Dc1394Result capture(bool deinterlace_stereo, Dc1394Image* image) override {
+  Dc1394Result rawValue(Dc1394Feature feature, uint32_t* value) override {
+    return check(dc1394_feature_get_value(camera_, toDc1394(feature), value),
+                 "dc1394_feature_get_value");
+  }
+
+  Dc1394Result setTrigger(const Dc1394Trigger& trigger) override {
+    if (trigger.on) {
+      auto result = check(dc1394_external_trigger_set_mode(camera_, DC1394_TRIGGER_MODE_0),
+                          "dc1394_external_trigger_set_mode");
+      if (result.ok()) {
+        result = check(dc1394_external_trigger_set_source(
+                           camera_, static_cast<dc1394trigger_source_t>(DC1394_TRIGGER_SOURCE_0 +
+                                                                        trigger.source)),
+                       "dc1394_external_trigger_set_source");
+      }
+      if (result.ok()) {
+        result = check(
+            dc1394_external_trigger_set_polarity(
+                camera_, trigger.rising ? DC1394_TRIGGER_ACTIVE_HIGH : DC1394_TRIGGER_ACTIVE_LOW),
+            "dc1394_external_trigger_set_polarity");
+      }
+      if (!result.ok()) return result;
+    }
+    return check(dc1394_external_trigger_set_power(camera_, trigger.on ? DC1394_ON : DC1394_OFF),
+                 "dc1394_external_trigger_set_power");
+  }
+
+  Dc1394Result loadMemoryChannel(uint32_t channel) override {
+    return check(dc1394_memory_load(camera_, channel), "dc1394_memory_load");
+  }
+
+  Dc1394Result readRegister(uint64_t offset, uint32_t* value) override {
+    return check(dc1394_get_control_register(camera_, offset, value),
+                 "dc1394_get_control_register");
+  }
+
+  Dc1394Result writeRegister(uint64_t offset, uint32_t value) override {
+    return check(dc1394_set_control_register(camera_, offset, value),
+                 "dc1394_set_control_register");
+  }
+
+  Dc1394Result setupCapture(int dma_buffers) override {
+    if (capturing_) {
+      dc1394_capture_stop(camera_);
+      capturing_ = false;
+    }
+    const auto result = check(dc1394_capture_setup(camera_, static_cast<uint32_t>(dma_buffers),
+                                                   DC1394_CAPTURE_FLAGS_DEFAULT),
+                              "dc1394_capture_setup");
+    capturing_ = result.ok();
+    return result;
+  }
+
+  Dc1394Result setTransmission(bool on) override {
+    const auto result = check(dc1394_video_set_transmission(camera_, on ? DC1394_ON : DC1394_OFF),
+                              "dc1394_video_set_transmission");
+    if (result.ok()) transmitting_ = on;
+    return result;
+  }
+
+  Dc1394Result dequeue(double timeout_s, Dc1394Image* image, bool* got) override {
+    *got = false;
+    if (!capturing_) return Dc1394Result::failure("dc1394_capture_dequeue", "capture not set up");
     dc1394video_frame_t* frame = nullptr;
-    auto result = check(dc1394_capture_dequeue(camera_, DC1394_CAPTURE_POLICY_WAIT, &frame),
+    auto result = check(dc1394_capture_dequeue(camera_, DC1394_CAPTURE_POLICY_POLL, &frame),
                         "dc1394_capture_dequeue");
-    if (!result.ok()) return result;
-    if (frame == nullptr) {
-      return Dc1394Result::failure("dc1394_capture_dequeue", "no frame returned");
+    if (result.ok() && frame == nullptr && timeout_s > 0.0) {
+      // Wait on the capture file descriptor, never longer than the timeout:
+      // POLICY_WAIT polls without one and hangs when the camera stops.
+      pollfd descriptor;
+      descriptor.fd = dc1394_capture_get_fileno(camera_);
+      descriptor.events = POLLIN;
+      descriptor.revents = 0;
+      const int ready = ::poll(&descriptor, 1, static_cast<int>(std::ceil(timeout_s * 1e3)));
+      if (ready < 0 && errno != EINTR) {
+        return Dc1394Result::failure("poll", std::strerror(errno));
+      }
+      if (ready <= 0) return Dc1394Result::success();  // timed out, or a signal (Ctrl-C)
+      result = check(dc1394_capture_dequeue(camera_, DC1394_CAPTURE_POLICY_POLL, &frame),
+                     "dc1394_capture_dequeue");
+    }
+    if (!result.ok() || frame == nullptr) return result;
+    if (dc1394_capture_is_frame_corrupt(camera_, frame) == DC1394_TRUE) {
+      dc1394_capture_enqueue(camera_, frame);
+      return Dc1394Result::failure("dc1394_capture_is_frame_corrupt",
+                                   "frame corrupt (packets lost)");
     }
     image->stamp_s = static_cast<double>(frame->timestamp) * 1e-6;
-    const dc1394color_coding_t coding = frame->color_coding;
-    const bool sixteen_bit =
-        coding == DC1394_COLOR_CODING_MONO16 || coding == DC1394_COLOR_CODING_RAW16;
-    if (deinterlace_stereo) {
-      const bool two_bytes = sixteen_bit || coding == DC1394_COLOR_CODING_YUV422;
-      result = two_bytes ? deinterlace(frame, &image->image)
-                         : Dc1394Result::failure("dc1394_deinterlace_stereo_frames",
-                                                 "interleaved stereo needs 16-bit frames");
-    } else if (coding == DC1394_COLOR_CODING_MONO8 || coding == DC1394_COLOR_CODING_RAW8) {
-      wrapFrame(*frame, 1).copyTo(image->image);
-    } else if (sixteen_bit) {
-      const cv::Mat bytes = wrapFrame(*frame, 2);
-      image->image.create(bytes.rows, bytes.cols, CV_16UC1);
-      const bool little = frame->little_endian == DC1394_TRUE;
-      for (int r = 0; r < bytes.rows; ++r) {
-        const auto* in = bytes.ptr<cv::Vec2b>(r);
-        auto* out = image->image.ptr<uint16_t>(r);
-        for (int c = 0; c < bytes.cols; ++c) {
-          out[c] = little ? static_cast<uint16_t>(in[c][0] | (in[c][1] << 8))
-                          : static_cast<uint16_t>((in[c][0] << 8) | in[c][1]);
-        }
-      }
+    image->coding = codingName(frame->color_coding);
+    image->data_depth = static_cast<int>(frame->data_depth);
+    const bool two_bytes = frame->color_coding == DC1394_COLOR_CODING_MONO16 ||
+                           frame->color_coding == DC1394_COLOR_CODING_RAW16 ||
+                           frame->color_coding == DC1394_COLOR_CODING_YUV422;
+    const bool one_byte = frame->color_coding == DC1394_COLOR_CODING_MONO8 ||
+                          frame->color_coding == DC1394_COLOR_CODING_RAW8;
+    if (two_bytes || one_byte) {
+      wrapFrame(*frame, two_bytes ? 2 : 1).copyTo(image->bytes);  // the ring's buffer goes back
     } else {
-      result = Dc1394Result::failure("dc1394_capture_dequeue",
-                                     "frame has a colour coding (" + std::to_string(coding) +
-                                         "); use a mono8 or mono16 video mode");
+      image->bytes.release();
     }
-    const auto enqueue = check(dc1394_capture_enqueue(camera_, frame), "dc1394_capture_enqueue");
-    return result.ok() ? enqueue : result;
+    *got = true;
+    return check(dc1394_capture_enqueue(camera_, frame), "dc1394_capture_enqueue");
   }
 
  private:

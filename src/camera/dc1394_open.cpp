@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "hdr_stereo/camera/dc1394_camera_state.h"
+
 namespace hdr_stereo {
 namespace camera {
 namespace {
@@ -35,7 +37,9 @@ std::string present(const std::vector<uint64_t>& guids) {
   return text;
 }
 
-bool configure(Dc1394Device& device, const Dc1394Options& options, std::string* failure) {
+bool configure(Dc1394Device& device, const Dc1394Options& options, Dc1394PixelFormat* format,
+               std::string* failure) {
+  if (!resetDc1394CameraState(device, options, failure)) return false;
   const bool format7 = options.video_mode.rfind("format7_", 0) == 0;
   Dc1394Result result = device.setIsoSpeed(options.iso_speed);
   if (result.ok()) result = device.setVideoMode(options.video_mode);
@@ -44,9 +48,11 @@ bool configure(Dc1394Device& device, const Dc1394Options& options, std::string* 
         device.setFormat7(options.video_mode, options.format7_roi, options.format7_color_coding);
   }
   if (result.ok()) result = device.setFrameRate(options.video_mode, options.frame_rate);
-  if (result.ok()) result = device.startCapture(options.dma_buffers);
-  if (!result.ok()) *failure = result.call + " failed: " + result.text;
-  return result.ok();
+  if (!result.ok()) {
+    *failure = result.call + " failed: " + result.text;
+    return false;
+  }
+  return readDc1394PixelFormat(device, options, format, failure);
 }
 
 }  // namespace
@@ -96,7 +102,7 @@ bool openDc1394Cameras(Dc1394Bus& bus, const Dc1394Options& options,
       return false;  // `opened` closes what was opened so far
     }
     std::string failure;
-    if (!configure(*open.device, options, &failure)) {
+    if (!configure(*open.device, options, &open.format, &failure)) {
       *error =
           describeDc1394Camera(bus, camera.guid, camera.eye, open.device->model()) + ": " + failure;
       return false;

@@ -101,7 +101,7 @@ std::string Dc1394Options::validate() const {
       error << "frame_rate " << frame_rate << " Hz is outside (0, 240] Hz";
       return error.str();
     }
-    const std::vector<std::string> codings = {"mono8", "mono16", "raw16"};
+    const std::vector<std::string> codings = {"mono8", "mono16", "raw8", "raw16"};
     if (std::find(codings.begin(), codings.end(), format7_color_coding) == codings.end()) {
       return "format7_color_coding '" + format7_color_coding + "' is not one of: " + join(codings);
     }
@@ -126,7 +126,7 @@ std::string Dc1394Options::validate() const {
            "' is a colour mode, usable only for interleaved stereo (interleaved = true); "
            "use a mono8 or mono16 mode";
   }
-  const bool sixteen_bit = format7 ? format7_color_coding != "mono8"
+  const bool sixteen_bit = format7 ? format7_color_coding.find("16") != std::string::npos
                                    : yuv422 || video_mode.find("mono16") != std::string::npos;
   if (interleaved && !sixteen_bit) {
     return "interleaved stereo needs 16-bit pixels: video_mode '" + video_mode + "'" +
@@ -149,9 +149,21 @@ std::string Dc1394Options::validate() const {
     error << "retry_period_s " << retry_period_s << " is outside [0.1, 60] s";
     return error.str();
   }
-  if (!(response_delay_s >= 0.0 && response_delay_s <= 1.0)) {
-    error << "response_delay_s " << response_delay_s << " is outside [0, 1] s";
+  if (shutter_delay_frames < 0 || shutter_delay_frames > 30) {
+    error << "shutter_delay_frames " << shutter_delay_frames << " is outside [0, 30] frames";
     return error.str();
+  }
+  if (gain_delay_frames < 0 || gain_delay_frames > 30) {
+    error << "gain_delay_frames " << gain_delay_frames << " is outside [0, 30] frames";
+    return error.str();
+  }
+  if (trigger_source < 0 || trigger_source > 3) {
+    error << "trigger_source " << trigger_source << " is outside [0, 3]";
+    return error.str();
+  }
+  const std::vector<std::string> patterns = {"auto", "none", "rggb", "gbrg", "grbg", "bggr"};
+  if (std::find(patterns.begin(), patterns.end(), bayer_pattern) == patterns.end()) {
+    return "bayer_pattern '" + bayer_pattern + "' is not one of: " + join(patterns);
   }
   if (!(raw_shutter_min_s > 0.0 && raw_shutter_min_s <= 1.0)) {
     error << "raw_shutter_min_s " << raw_shutter_min_s << " is outside (0, 1] s";

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <thread>
@@ -32,30 +33,25 @@ std::string sizeOf(const cv::Mat& image) {
   return std::to_string(image.cols) + "x" + std::to_string(image.rows);
 }
 
-// Grey 8-bit images for the matcher; 16-bit mono keeps its top byte.
-bool toMono8(const cv::Mat& image, cv::Mat* mono) {
-  if (image.type() == CV_8UC1) {
-    *mono = image;
-  } else if (image.type() == CV_16UC1) {
-    image.convertTo(*mono, CV_8U, 1.0 / 256.0);
-  } else {
-    return false;
-  }
-  return !image.empty();
-}
-
 }  // namespace
 
 Dc1394StereoCamera::Dc1394StereoCamera(const Dc1394Options& options, std::unique_ptr<Dc1394Bus> bus,
                                        Clock clock, Sleep sleep)
-    : options_(options), bus_(std::move(bus)), clock_(std::move(clock)), sleep_(std::move(sleep)) {
+    : options_(options),
+      bus_(std::move(bus)),
+      clock_(std::move(clock)),
+      sleep_(std::move(sleep)),
+      history_(options.shutter_delay_frames, options.gain_delay_frames) {
   const std::string error = options_.validate();
   if (!error.empty()) throw std::invalid_argument("dc1394 backend: " + error);
   if (!bus_ || !clock_ || !sleep_) {
     throw std::invalid_argument("dc1394 backend: needs a bus, a clock and a sleep function");
   }
   nominalSize(options_, &width_, &height_);
-  range_ = configuredDc1394ExposureRange(options_, framePeriod());
+  frame_period_s_ = 1.0 / options_.frame_rate;
+  range_ = configuredDc1394ExposureRange(options_, frame_period_s_);
+  status_.shutter_delay_frames = options_.shutter_delay_frames;
+  status_.gain_delay_frames = options_.gain_delay_frames;
 }
 
 Dc1394StereoCamera::~Dc1394StereoCamera() {
@@ -73,27 +69,66 @@ ExposureRange Dc1394StereoCamera::exposureRange() const {
 }
 
 double Dc1394StereoCamera::framePeriod() const {
-  return 1.0 / options_.frame_rate;
+  return frame_period_s_;
+}
+
+double Dc1394StereoCamera::captureTimeout() const {
+  return dc1394CaptureTimeout(frame_period_s_, range_.shutter_max_s);
+}
+
+std::string Dc1394StereoCamera::describe(size_t camera) const {
+  const Dc1394Device& device = *cameras_[camera].device;
+  return describeDc1394Camera(*bus_, device.guid(), cameras_[camera].eye, device.model());
 }
 
 void Dc1394StereoCamera::commandExposure(const Exposure& exposure) {
   wanted_ = exposure;
-  if (!isOpen()) return;  // applied when the camera opens
+  if (!isOpen() || measurement_) return;  // applied when the camera opens, or measured
   std::string error;
   if (!applyCommand(&error)) command_error_ = error;
 }
 
 bool Dc1394StereoCamera::setCameraAutoExposure(std::string* error) {
   camera_auto_ = true;
-  for (const auto& camera : cameras_) {
+  if (!isOpen()) return true;  // switched when the camera opens
+  return switchToCameraAuto(error);
+}
+
+bool Dc1394StereoCamera::switchToCameraAuto(std::string* error) {
+  // Every camera must have both auto modes before any is switched, so that a
+  // refusal leaves the pair as it was: open, in manual, at the last command.
+  for (size_t i = 0; i < cameras_.size(); ++i) {
+    for (const auto* control : {&features_[i].shutter, &features_[i].gain}) {
+      if (!control->auto_capable) {
+        camera_auto_ = false;
+        *error = describe(i) + ": " + dc1394FeatureName(control->feature) +
+                 " has no auto mode (dc1394_feature_get): exposure stays manual";
+        status_.auto_exposure_error = *error;
+        return false;
+      }
+    }
+  }
+  for (size_t i = 0; i < cameras_.size(); ++i) {
     std::string failure;
-    if (!setDc1394AutoExposure(*camera.device, &failure)) {
-      *error =
-          describeDc1394Camera(*bus_, camera.device->guid(), camera.eye, camera.device->model()) +
-          ": " + failure;
+    if (!setDc1394AutoExposure(*cameras_[i].device, features_[i], &failure)) {
+      *error = describe(i) + ": " + failure + "; exposure stays manual";
+      status_.auto_exposure_error = *error;
+      // Back to manual on every camera (applyCommand does so while camera_auto_).
+      std::string ignored;
+      if (wanted_) {
+        applyCommand(&ignored);
+      } else {
+        for (auto& camera : cameras_) {
+          camera.device->setFeatureMode(Dc1394Feature::kShutter, true);
+          camera.device->setFeatureMode(Dc1394Feature::kGain, true);
+        }
+      }
+      camera_auto_ = false;
       return false;
     }
   }
+  status_.auto_exposure_error.clear();
+  history_.clear();  // the cameras choose: unknown from here
   return true;
 }
 
@@ -125,36 +160,94 @@ bool Dc1394StereoCamera::tryOpen(std::string* error) {
     bus_->close();
     return false;
   }
-  std::vector<Dc1394ExposureFeatures> features(cameras.size());
-  for (size_t i = 0; i < cameras.size(); ++i) {
-    std::string failure;
-    if (!setUpDc1394Exposure(*cameras[i].device, options_, framePeriod(), &features[i], &failure)) {
-      *error = describeDc1394Camera(*bus_, cameras[i].device->guid(), cameras[i].eye,
-                                    cameras[i].device->model()) +
-               ": " + failure;
-      cameras.clear();
-      bus_->close();
-      return false;
+  cameras_ = std::move(cameras);
+  auto fail = [&](size_t camera, const std::string& failure) {
+    *error = describe(camera) + ": " + failure;
+    closeCameras();
+    bus_->close();
+    return false;
+  };
+  // The rate the cameras really run at (Format7 follows the packet size when
+  // FRAME_RATE cannot be set): the slowest one sets the period.
+  double slowest_hz = 0.0;
+  for (size_t i = 0; i < cameras_.size(); ++i) {
+    double hz = 0.0;
+    if (cameras_[i].device->frameRate(options_.video_mode, &hz).ok() && hz > 0.0) {
+      slowest_hz = slowest_hz > 0.0 ? std::min(slowest_hz, hz) : hz;
     }
   }
-  cameras_ = std::move(cameras);
+  status_.frame_rate_hz = slowest_hz;
+  status_.frame_rate_note.clear();
+  frame_period_s_ = 1.0 / options_.frame_rate;
+  if (slowest_hz > 0.0) {
+    frame_period_s_ = 1.0 / slowest_hz;
+    if (std::abs(slowest_hz - options_.frame_rate) > 0.01 * options_.frame_rate) {
+      char text[160];
+      std::snprintf(text, sizeof(text),
+                    "asked for %.4g Hz, the camera runs at %.4g Hz (Format7: the packet size "
+                    "sets the rate)",
+                    options_.frame_rate, slowest_hz);
+      status_.frame_rate_note = text;
+    }
+  }
+  std::vector<Dc1394ExposureFeatures> features(cameras_.size());
+  for (size_t i = 0; i < cameras_.size(); ++i) {
+    std::string failure;
+    if (!setUpDc1394Exposure(*cameras_[i].device, options_, frame_period_s_, &features[i],
+                             &failure)) {
+      return fail(i, failure);
+    }
+  }
   features_ = std::move(features);
   range_ = dc1394ExposureRange(features_);
   absolute_ = std::all_of(features_.begin(), features_.end(),
                           [](const auto& f) { return f.shutter.absolute && f.gain.absolute; });
+  status_.little_endian = cameras_[0].format.little_endian;
+  status_.bayer = cameras_[0].format.bayer;
   consecutive_failures_ = 0;
   command_error_.clear();
-  bool ok = true;
+  last_stamp_s_.reset();
+  history_.clear();
+  if (wanted_) {
+    if (!applyCommand(error)) return fail(0, *error);
+  } else {
+    std::string failure;
+    if (!readDc1394Exposure(*cameras_[0].device, features_[0], &applied_, &failure)) {
+      return fail(0, failure);
+    }
+  }
+  history_.start(applied_);  // set before capture starts: in force from the first frame
   if (camera_auto_) {
-    ok = setCameraAutoExposure(error);
-  } else if (wanted_) {
-    ok = applyCommand(error);
+    std::string refused;  // kept in status(); the cameras stay open in manual
+    switchToCameraAuto(&refused);
   }
-  if (!ok) {
-    closeCameras();
-    bus_->close();
+  measurement_.reset();
+  if (options_.measure_response_delay && !delay_measured_ && !camera_auto_) {
+    delay_measured_ = true;  // once: the delays are the camera's, not the scene's
+    const int longest = std::max(options_.shutter_delay_frames, options_.gain_delay_frames);
+    measurement_.emplace(applied_, range_, std::min(30, 2 * longest + 4));
+    if (!applyExposure(measurement_->start(), error)) return fail(0, *error);
+    history_.start(applied_);
   }
-  return ok;
+  size_t failed = 0;
+  std::string failure;
+  if (!startDc1394Capture(cameras_, options_.dma_buffers, &failed, &failure)) {
+    return fail(failed, failure);
+  }
+  return true;
+}
+
+bool Dc1394StereoCamera::measureDelay(const cv::Mat& left, std::string* error) {
+  const auto next = measurement_->onFrame(cv::mean(left)[0]);
+  if (next && !applyExposure(*next, error)) return false;
+  if (!measurement_->done()) return true;
+  status_.delay_measurement = measurement_->note();
+  status_.shutter_delay_frames =
+      measurement_->shutterDelayFrames().value_or(options_.shutter_delay_frames);
+  status_.gain_delay_frames = measurement_->gainDelayFrames().value_or(options_.gain_delay_frames);
+  history_.setDelays(status_.shutter_delay_frames, status_.gain_delay_frames);
+  measurement_.reset();
+  return !wanted_ || applyCommand(error);  // what was commanded meanwhile
 }
 
 void Dc1394StereoCamera::closeCameras() {
@@ -163,11 +256,14 @@ void Dc1394StereoCamera::closeCameras() {
 }
 
 bool Dc1394StereoCamera::applyCommand(std::string* error) {
-  const Exposure clamped = clampExposure(*wanted_, range_);
+  return applyExposure(*wanted_, error);
+}
+
+bool Dc1394StereoCamera::applyExposure(const Exposure& exposure, std::string* error) {
+  const Exposure clamped = clampExposure(exposure, range_);
   for (size_t i = 0; i < cameras_.size(); ++i) {
     Dc1394Device& device = *cameras_[i].device;
     std::string failure;
-    Exposure applied;
     bool ok = true;
     if (camera_auto_) {
       for (const Dc1394Feature feature : {Dc1394Feature::kShutter, Dc1394Feature::kGain}) {
@@ -179,26 +275,57 @@ bool Dc1394StereoCamera::applyCommand(std::string* error) {
         }
       }
     }
-    if (ok) ok = applyDc1394Exposure(device, features_[i], clamped, &applied, &failure);
+    Exposure applied;
+    std::string mismatch;
+    if (ok) ok = applyDc1394Exposure(device, features_[i], clamped, &applied, &mismatch, &failure);
     if (!ok) {
-      *error = describeDc1394Camera(*bus_, device.guid(), cameras_[i].eye, device.model()) + ": " +
-               failure;
+      *error = describe(i) + ": " + failure;
       return false;
     }
-    if (i == 0) applied_ = applied;
+    if (!mismatch.empty()) {
+      ++status_.exposure_mismatches;
+      status_.last_exposure_mismatch = describe(i) + ": " + mismatch;
+    }
+    if (i == 0) applied_ = applied;  // what the left eye holds, read back
   }
   camera_auto_ = false;
-  commands_.push_back({clock_(), applied_});
+  // Counted from the last frame delivered; before the first, in force from the start.
+  if (last_stamp_s_) {
+    history_.command(*last_stamp_s_, applied_);
+  } else {
+    history_.start(applied_);
+  }
   return true;
 }
 
-std::optional<Exposure> Dc1394StereoCamera::exposureAt(double stamp_s) {
-  if (camera_auto_) return std::nullopt;  // the camera decides, we do not know
-  const double taken_by = stamp_s - options_.response_delay_s;
-  // The last command at least the response delay old; older ones are done with.
-  while (commands_.size() > 1 && commands_[1].time_s <= taken_by) commands_.pop_front();
-  if (commands_.empty() || commands_.front().time_s > taken_by) return std::nullopt;
-  return commands_.front().exposure;
+bool Dc1394StereoCamera::decode(const std::vector<Dc1394Image>& images, cv::Mat* left,
+                                cv::Mat* right, std::string* error) const {
+  std::string failure;
+  if (options_.interleaved) {
+    cv::Mat high, low;
+    if (!splitDc1394Stereo(images[0], cameras_[0].format, &high, &low, &failure)) {
+      *error = describe(0) + ": " + failure;
+      return false;
+    }
+    *left = options_.interleaved_first_is_left ? high : low;
+    *right = options_.interleaved_first_is_left ? low : high;
+    return true;
+  }
+  cv::Mat* eyes[] = {left, right};
+  for (size_t i = 0; i < 2; ++i) {
+    if (!decodeDc1394Grey(images[i], cameras_[i].format, eyes[i], &failure)) {
+      *error = describe(i) + ": " + failure;
+      return false;
+    }
+  }
+  if (left->size() != right->size()) {
+    *error = "left frame " + sizeOf(*left) + " from " +
+             formatDc1394Guid(cameras_[0].device->guid()) + " and right frame " + sizeOf(*right) +
+             " from " + formatDc1394Guid(cameras_[1].device->guid()) +
+             " differ in size: set both to the same video mode and ROI";
+    return false;
+  }
+  return true;
 }
 
 bool Dc1394StereoCamera::captureFrame(StereoFrame* frame, std::string* error) {
@@ -210,6 +337,8 @@ bool Dc1394StereoCamera::captureFrame(StereoFrame* frame, std::string* error) {
       closeCameras();
       bus_->close();
       open_error_ = what;
+      ++status_.reopens;
+      status_.last_reopen_cause = what;
       attempted_open_ = false;  // reopen at the next grab, then at the retry rate
       *error += "; closing the camera to reopen it";
     }
@@ -220,50 +349,30 @@ bool Dc1394StereoCamera::captureFrame(StereoFrame* frame, std::string* error) {
     command_error_.clear();
     return fail(failure);
   }
-  std::vector<Dc1394Image> images(cameras_.size());
-  for (size_t i = 0; i < cameras_.size(); ++i) {
-    Dc1394Device& device = *cameras_[i].device;
-    const Dc1394Result result = device.capture(options_.interleaved, &images[i]);
-    if (!result.ok()) {
-      return fail(describeDc1394Camera(*bus_, device.guid(), cameras_[i].eye, device.model()) +
-                  ": " + result.call + " failed: " + result.text);
-    }
+  Dc1394Frames frames;
+  size_t failed = 0;
+  std::string failure;
+  if (!dequeueDc1394Frames(cameras_, frame_period_s_, captureTimeout(), options_.dma_buffers + 2,
+                           &frames, &failed, &failure)) {
+    status_.frames_dropped += static_cast<uint64_t>(frames.dropped);
+    return fail(describe(failed) + ": " + failure);
   }
+  status_.frames_dropped += static_cast<uint64_t>(frames.dropped);
   cv::Mat left, right;
-  if (options_.interleaved) {
-    const cv::Mat& stacked = images[0].image;
-    if (stacked.type() != CV_8UC1 || stacked.rows < 2 || stacked.rows % 2 != 0) {
-      return fail(describeDc1394Camera(*bus_, cameras_[0].device->guid(), cameras_[0].eye) +
-                  ": deinterlaced frame " + sizeOf(stacked) +
-                  " is not 8-bit with the two eyes stacked");
-    }
-    const int rows = stacked.rows / 2;
-    const cv::Mat first = stacked.rowRange(0, rows).clone();
-    const cv::Mat second = stacked.rowRange(rows, stacked.rows).clone();
-    left = options_.interleaved_first_is_left ? first : second;
-    right = options_.interleaved_first_is_left ? second : first;
-  } else {
-    if (!toMono8(images[0].image, &left) || !toMono8(images[1].image, &right)) {
-      return fail("frames from " + formatDc1394Guid(cameras_[0].device->guid()) + " (left) and " +
-                  formatDc1394Guid(cameras_[1].device->guid()) +
-                  " (right) are not 8- or 16-bit grey images");
-    }
-    if (left.size() != right.size()) {
-      return fail("left frame " + sizeOf(left) + " from " +
-                  formatDc1394Guid(cameras_[0].device->guid()) + " and right frame " +
-                  sizeOf(right) + " from " + formatDc1394Guid(cameras_[1].device->guid()) +
-                  " differ in size: set both to the same video mode and ROI");
-    }
-  }
+  if (!decode(frames.images, &left, &right, &failure)) return fail(failure);
   consecutive_failures_ = 0;
   width_ = left.cols;
   height_ = left.rows;
   frame->left = left;
   frame->right = right;
-  frame->stamp_s = images[0].stamp_s;
+  frame->stamp_s = frames.images[0].stamp_s;
   frame->sequence = sequence_++;
-  frame->true_exposure = exposureAt(frame->stamp_s);
+  // The camera's auto, or delays being measured: not known.
+  frame->true_exposure =
+      camera_auto_ || measurement_ ? std::nullopt : history_.at(frame->stamp_s, frame_period_s_);
   frame->world_from_camera.reset();
+  last_stamp_s_ = frame->stamp_s;
+  if (measurement_ && !measureDelay(left, &failure)) command_error_ = failure;
   return true;
 }
 

@@ -30,15 +30,20 @@ struct Dc1394Result {
   }
 };
 
-// The IIDC features the exposure method drives.
-enum class Dc1394Feature { kShutter, kGain, kIris };
-const char* dc1394FeatureName(Dc1394Feature feature);  // "SHUTTER", "GAIN", "IRIS"
+// The IIDC features the backend drives: the three of the exposure method, and
+// those it resets so that nothing but its commands changes the image's level
+// (EXPOSURE is the camera's auto-exposure target, GAMMA bends the response,
+// BRIGHTNESS is the black level) or that tell the real frame rate.
+enum class Dc1394Feature { kShutter, kGain, kIris, kExposure, kGamma, kBrightness, kFrameRate };
+// "SHUTTER", "GAIN", "IRIS", "EXPOSURE", "GAMMA", "BRIGHTNESS", "FRAME_RATE"
+const char* dc1394FeatureName(Dc1394Feature feature);
 
 // What dc1394_feature_get reports about one feature.
 struct Dc1394FeatureInfo {
   bool available = false;
   bool manual_capable = false;
   bool auto_capable = false;
+  bool on_off_capable = false;
   bool absolute_capable = false;
   uint32_t raw_min = 0;
   uint32_t raw_max = 0;
@@ -46,14 +51,26 @@ struct Dc1394FeatureInfo {
   double absolute_max = 0.0;
 };
 
-// One captured frame. Interleaved stereo comes back deinterlaced: the first
-// bytes of each pixel stacked above the second ones (CV_8UC1, twice the height).
+// One captured frame, its bytes as they came over the bus: CV_8UC1 for 8-bit
+// pixels, CV_8UC2 for 16-bit ones (the first byte sent, then the second; which
+// is the high byte depends on the camera, see Dc1394PixelFormat). Decoding into
+// grey eyes is the backend's (dc1394_frame.h), so that it is tested without a camera.
 struct Dc1394Image {
-  cv::Mat image;       // CV_8UC1 or CV_16UC1 (host byte order)
-  double stamp_s = 0;  // frame's wall-clock capture time [s] (dc1394 timestamp)
+  cv::Mat bytes;
+  std::string coding;  // "mono8", "raw8", "mono16", "raw16", "yuv422", or another coding's name
+  int data_depth = 8;  // valid bits of each pixel value (dc1394video_frame_t::data_depth)
+  double stamp_s = 0;  // arrival of the frame's first packet on the host clock [s]
 };
 
-// An opened camera. Destruction stops capture and frees it.
+// The IIDC external trigger (mode 0: one frame per edge, exposure by SHUTTER).
+struct Dc1394Trigger {
+  bool on = false;
+  int source = 0;      // trigger input 0..3
+  bool rising = true;  // active edge
+};
+
+// An opened camera. Destruction stops capture and frees it; transmission is
+// switched off if this object switched it on.
 class Dc1394Device {
  public:
   virtual ~Dc1394Device() = default;
@@ -65,20 +82,43 @@ class Dc1394Device {
   virtual Dc1394Result setVideoMode(const std::string& mode) = 0;
   // Standard modes: dc1394_video_set_framerate; Format7: the FRAME_RATE feature.
   virtual Dc1394Result setFrameRate(const std::string& mode, double hz) = 0;
+  // The rate the camera really runs at [Hz]: the standard mode's rate; in
+  // Format7 the FRAME_RATE feature's absolute value, else the mode's frame
+  // interval, else the packets per frame at 8000 isochronous cycles per second.
+  virtual Dc1394Result frameRate(const std::string& mode, double* hz) = 0;
   virtual Dc1394Result setFormat7(const std::string& mode, const Dc1394Roi& roi,
                                   const std::string& color_coding) = 0;
+  // dc1394_format7_get_color_filter: "rggb", "gbrg", "grbg", "bggr" or "" (none).
+  virtual Dc1394Result format7ColorFilter(const std::string& mode, std::string* pattern) = 0;
 
   virtual Dc1394Result featureInfo(Dc1394Feature feature, Dc1394FeatureInfo* info) = 0;
   // Powers the feature on and puts it in manual (or the camera's auto) mode.
   virtual Dc1394Result setFeatureMode(Dc1394Feature feature, bool manual) = 0;
+  virtual Dc1394Result setFeaturePower(Dc1394Feature feature, bool on) = 0;
   virtual Dc1394Result setAbsoluteControl(Dc1394Feature feature, bool on) = 0;
   virtual Dc1394Result setAbsoluteValue(Dc1394Feature feature, double value) = 0;
   virtual Dc1394Result setRawValue(Dc1394Feature feature, uint32_t value) = 0;
+  // What the camera holds now (libdc1394 2.2.6's set_absolute_value reports
+  // success whatever happens: reading back is the only check).
+  virtual Dc1394Result absoluteValue(Dc1394Feature feature, double* value) = 0;
+  virtual Dc1394Result rawValue(Dc1394Feature feature, uint32_t* value) = 0;
 
-  // dc1394_capture_setup and transmission on.
-  virtual Dc1394Result startCapture(int dma_buffers) = 0;
-  // Blocks for the next frame; deinterlace_stereo splits 16-bit stereo pixels.
-  virtual Dc1394Result capture(bool deinterlace_stereo, Dc1394Image* image) = 0;
+  virtual Dc1394Result setTrigger(const Dc1394Trigger& trigger) = 0;
+  // dc1394_memory_load: channel 0 holds the factory defaults.
+  virtual Dc1394Result loadMemoryChannel(uint32_t channel) = 0;
+  // Control and status registers, offset from the command base (0xF0F00000),
+  // for the vendor's registers (Point Grey's IMAGE_DATA_FORMAT, BAYER_TILE_MAPPING).
+  virtual Dc1394Result readRegister(uint64_t offset, uint32_t* value) = 0;
+  virtual Dc1394Result writeRegister(uint64_t offset, uint32_t value) = 0;
+
+  // dc1394_capture_setup: the DMA ring of dma_buffers frames.
+  virtual Dc1394Result setupCapture(int dma_buffers) = 0;
+  virtual Dc1394Result setTransmission(bool on) = 0;
+  // The oldest frame in the ring, waiting for one at most timeout_s (poll() on
+  // the capture file descriptor, then dc1394_capture_dequeue with
+  // DC1394_CAPTURE_POLICY_POLL): never blocks longer. `got` is false when no
+  // frame came in time; timeout 0 takes only what is already there.
+  virtual Dc1394Result dequeue(double timeout_s, Dc1394Image* image, bool* got) = 0;
 };
 
 // The FireWire bus as libdc1394 sees it (one dc1394_t context).
@@ -100,10 +140,10 @@ class Dc1394Bus {
 // The real bus, through libdc1394.
 std::unique_ptr<Dc1394Bus> makeLibdc1394Bus();
 
-// What the real device does with interleaved stereo frames, exposed so that it
-// is tested without a camera: `interleaved` holds the frame's bytes as sent
-// (CV_8UC2, W x H, byte 0 then byte 1 of each pixel); `stacked` becomes CV_8UC1
-// W x 2H, byte 0 of every pixel in the top half, byte 1 in the bottom half.
+// libdc1394's own split of interleaved stereo frames, the oracle the backend's
+// splitDc1394Stereo is tested against: `interleaved` holds the frame's bytes as
+// sent (CV_8UC2, W x H, byte 0 then byte 1 of each pixel); `stacked` becomes
+// CV_8UC1 W x 2H, byte 0 of every pixel in the top half, byte 1 in the bottom.
 Dc1394Result deinterlaceDc1394Stereo(const cv::Mat& interleaved, cv::Mat* stacked);
 // Whether the real device maps this video mode name to a libdc1394 mode.
 bool libdc1394KnowsVideoMode(const std::string& mode);

@@ -4,8 +4,12 @@
 // the three features the method drives): SHUTTER and GAIN in manual mode (IRIS
 // too where fitted, so that nothing but our commands changes the exposure),
 // absolute control (s, dB) where the camera has it, else raw register values
-// through a configured linear map, always clamped to what the device reports.
+// through a configured linear map, always clamped to what the device reports;
+// after every write the value the camera holds is read back, and that is the
+// exposure frames are recorded with.
 
+#include <deque>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,7 +24,8 @@ namespace camera {
 struct Dc1394FeatureControl {
   Dc1394Feature feature = Dc1394Feature::kShutter;
   bool absolute = false;  // commands in units; else raw register values
-  uint32_t raw_min = 0;   // device's register range
+  bool auto_capable = false;
+  uint32_t raw_min = 0;  // device's register range
   uint32_t raw_max = 0;
   double unit_min = 0.0;  // range in units: the device's absolute range, or
   double unit_max = 0.0;  // the configured span of the raw range
@@ -29,6 +34,8 @@ struct Dc1394FeatureControl {
   // Raw register value for a setting in units (linear map, rounded, clamped).
   uint32_t toRaw(double units) const;
   double fromRaw(uint32_t raw) const;
+  // One register step in units: how far a read-back may be from a write.
+  double step() const;
 };
 
 struct Dc1394ExposureFeatures {
@@ -43,13 +50,51 @@ struct Dc1394ExposureFeatures {
 bool setUpDc1394Exposure(Dc1394Device& device, const Dc1394Options& options, double frame_period_s,
                          Dc1394ExposureFeatures* features, std::string* error);
 
-// Writes an exposure (already within range) to the camera; `applied` is what
-// the registers now hold in units (raw control rounds to register steps).
+// Writes an exposure (already within range) to the camera and reads back what
+// it holds: `applied` is that, in units. A camera that kept another value than
+// the one written (more than a register step off: a write libdc1394 reported
+// as done) is not an error, but `mismatch` says so; else it is left empty.
 bool applyDc1394Exposure(Dc1394Device& device, const Dc1394ExposureFeatures& features,
-                         const Exposure& exposure, Exposure* applied, std::string* error);
+                         const Exposure& exposure, Exposure* applied, std::string* mismatch,
+                         std::string* error);
 
-// SHUTTER and GAIN in the camera's auto mode.
-bool setDc1394AutoExposure(Dc1394Device& device, std::string* error);
+// What SHUTTER and GAIN hold now, in units.
+bool readDc1394Exposure(Dc1394Device& device, const Dc1394ExposureFeatures& features,
+                        Exposure* exposure, std::string* error);
+
+// SHUTTER and GAIN in the camera's auto mode; refused, with nothing changed,
+// when either has no auto mode.
+bool setDc1394AutoExposure(Dc1394Device& device, const Dc1394ExposureFeatures& features,
+                           std::string* error);
+
+// Which exposure each frame was taken with. A command counts from the frame it
+// followed, in frames of that frame's stamps (the clock the scheduler counts
+// on), with its own delay for SHUTTER and for GAIN.
+class Dc1394ExposureHistory {
+ public:
+  Dc1394ExposureHistory(int shutter_delay_frames, int gain_delay_frames)
+      : shutter_delay_(shutter_delay_frames), gain_delay_(gain_delay_frames) {}
+  void clear() { entries_.clear(); }
+  void setDelays(int shutter_delay_frames, int gain_delay_frames) {
+    shutter_delay_ = shutter_delay_frames;
+    gain_delay_ = gain_delay_frames;
+  }
+  // In force for every frame from now on (set before capture started).
+  void start(const Exposure& exposure);
+  // Applied after the frame stamped after_stamp_s.
+  void command(double after_stamp_s, const Exposure& applied);
+  // The exposure of the frame stamped stamp_s; nullopt when not known.
+  std::optional<Exposure> at(double stamp_s, double frame_period_s);
+
+ private:
+  struct Entry {
+    double after_s;
+    Exposure exposure;
+  };
+  int shutter_delay_;
+  int gain_delay_;
+  std::deque<Entry> entries_;
+};
 
 // The range every camera of the pair can do (the intersection), in units and raw.
 ExposureRange dc1394ExposureRange(const std::vector<Dc1394ExposureFeatures>& cameras);

@@ -30,11 +30,13 @@ struct Dc1394Options {
   // 16-bit pixel carries one byte per eye, split by dc1394_deinterlace_stereo_frames.
   std::string guid;
   bool interleaved = false;
-  // Interleaved devices: whether the first byte of each pixel is the left eye.
-  // Point Grey's Bumblebee sends the right eye first (its reference code takes
-  // the first deinterlaced image as the right one); check yours by covering the
-  // left lens.
-  bool interleaved_first_is_left = false;
+  // Interleaved devices: whether the first byte of each pixel, in the IIDC
+  // (big-endian) byte order the backend puts Point Grey cameras in through
+  // their IMAGE_DATA_FORMAT register, is the left eye. A Bumblebee2 sends the
+  // left eye first in that order (Point Grey's reference code runs it
+  // little-endian and so takes the first image as the right one). Check yours
+  // by covering the left lens (doc/dc1394.md, hardware check).
+  bool interleaved_first_is_left = true;
 
   // camera1394's names: "640x480_mono8", "1024x768_mono16", "format7_mode0", ...
   // (dc1394VideoModeNames() lists them). Interleaved stereo needs a 16-bit mode
@@ -44,7 +46,8 @@ struct Dc1394Options {
   // Format7: any rate in (0, 240], set through the FRAME_RATE feature where fitted.
   double frame_rate = 30.0;
   Dc1394Roi format7_roi;
-  // Format7 pixel coding: "mono8", "mono16" or "raw16" (interleaved stereo).
+  // Format7 pixel coding: "mono8", "mono16", "raw8" (a colour sensor's mosaic)
+  // or "raw16" (interleaved stereo, or a deep mosaic).
   std::string format7_color_coding = "mono8";
   int iso_speed = 400;  // [Mb/s]: 100, 200, 400 or 800 (800 switches to 1394b)
   int dma_buffers = 4;  // capture ring [frames], 1..32
@@ -53,9 +56,32 @@ struct Dc1394Options {
   int max_consecutive_failures = 5;  // 1..1000
   // Least time between attempts to open an absent or lost camera [s], 0.1..60.
   double retry_period_s = 1.0;
-  // Time from an exposure command until frames show it [s], 0..1: the frame's
-  // true_exposure is the last command issued at least this long before it.
-  double response_delay_s = 0.1;
+  // Frames from an exposure command until frames show it, counted from the
+  // frame the command followed (its stamp: the clock the exposure scheduler
+  // counts on too), one count per feature, as many sensors take shutter and
+  // gain on different frames. 0..30.
+  int shutter_delay_frames = 2;
+  int gain_delay_frames = 2;
+  // Measure both delays on the first opening (Dc1394DelayMeasurement: about
+  // 4 x (2 x the larger delay + 6) frames of steps) and use what was measured;
+  // the configured delays stay where the scene did not let the level move.
+  bool measure_response_delay = true;
+
+  // External trigger (IIDC mode 0) instead of free running: recommended for
+  // two cameras, which then expose on the same edge. Source 0..3.
+  bool external_trigger = false;
+  int trigger_source = 0;
+  bool trigger_rising_edge = true;
+
+  // Colour filter of the sensor: "auto" (Point Grey's BAYER_TILE_MAPPING
+  // register, else Format7's colour filter for raw codings), "none" (grey
+  // sensor), or "rggb", "gbrg", "grbg", "bggr". Mosaics are demosaiced before
+  // they are made grey, so the matcher never sees the filter pattern.
+  std::string bayer_pattern = "auto";
+
+  // Load memory channel 0 (factory defaults) on opening, so that settings
+  // another program saved in the camera do not carry over.
+  bool load_factory_defaults = true;
 
   // Cameras without absolute control: the register range [raw min, raw max] is
   // taken to span these units linearly. A shutter max of 0 means one frame period.

@@ -1,19 +1,21 @@
 #pragma once
 
 // StereoCamera backend for IIDC cameras through libdc1394: a stereo pair as two
-// cameras by GUID or as one interleaved stereo device. Opening, exposure
-// features and capture each live in their own file (dc1394_open, dc1394_exposure,
-// this class); libdc1394 itself sits behind the Dc1394Bus seam.
+// cameras by GUID or as one interleaved stereo device. Opening, camera state,
+// exposure features, capture and frame decoding each live in their own file
+// (dc1394_open, dc1394_camera_state, dc1394_exposure, dc1394_capture,
+// dc1394_frame); this class is the driver that holds them together, and
+// libdc1394 itself sits behind the Dc1394Bus seam.
 //
 // An absent bus or camera is not fatal: grab() tries to open at most once per
 // retry_period_s and returns false with an error naming the bus, the GUIDs looked
-// for and the libdc1394 call; after max_consecutive_failures failed captures the
-// device is closed and reopened the same way.
+// for and the libdc1394 call. No wait is unbounded: a frame not there within
+// dc1394CaptureTimeout() is a failed capture, and after max_consecutive_failures
+// failed captures the device is closed and reopened the same way.
 //
 // Not thread-safe: call grab() and commandExposure() from one thread (the node's
 // capture loop), as the StereoCamera interface's users do.
 
-#include <deque>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -21,6 +23,8 @@
 #include <vector>
 
 #include "hdr_stereo/camera/dc1394_bus.h"
+#include "hdr_stereo/camera/dc1394_capture.h"
+#include "hdr_stereo/camera/dc1394_delay_measurement.h"
 #include "hdr_stereo/camera/dc1394_exposure.h"
 #include "hdr_stereo/camera/dc1394_open.h"
 #include "hdr_stereo/camera/dc1394_options.h"
@@ -39,6 +43,23 @@ class Dc1394StereoCamera : public StereoCamera {
                      Sleep sleep);
   ~Dc1394StereoCamera() override;
 
+  // What the backend has seen, for diagnostics.
+  struct Status {
+    int reopens = 0;                   // closed after max_consecutive_failures and reopened
+    std::string last_reopen_cause;     // the failure that closed it
+    uint64_t frames_dropped = 0;       // dropped to bring the eyes into step
+    double frame_rate_hz = 0.0;        // what the cameras report running at (0: not read)
+    std::string frame_rate_note;       // set when that is not the rate asked for
+    uint64_t exposure_mismatches = 0;  // writes the camera did not take
+    std::string last_exposure_mismatch;
+    std::string auto_exposure_error;  // why the camera's auto exposure was refused
+    int shutter_delay_frames = 0;     // in use: measured, else configured
+    int gain_delay_frames = 0;
+    std::string delay_measurement;  // what the measurement found, or why not
+    bool little_endian = false;     // 16-bit pixels arrive low byte first
+    std::string bayer;              // colour filter demosaiced ("" grey)
+  };
+
   StereoCameraModel model() const override;
   ExposureRange exposureRange() const override;
   double framePeriod() const override;
@@ -46,8 +67,13 @@ class Dc1394StereoCamera : public StereoCamera {
   bool grab(StereoFrame* frame, std::string* error) override;
 
   // The camera's own auto exposure (SHUTTER and GAIN in auto mode), for the
-  // node's auto mode; commandExposure() puts them back in manual.
+  // node's auto mode; commandExposure() puts them back in manual. Refused, with
+  // the cameras left open and in manual, when one has no auto mode.
   bool setCameraAutoExposure(std::string* error);
+
+  const Status& status() const { return status_; }
+  // The timeout of one frame's capture [s].
+  double captureTimeout() const;
 
   bool isOpen() const { return !cameras_.empty(); }
   // Whether the open cameras take absolute (s, dB) exposure commands.
@@ -56,16 +82,16 @@ class Dc1394StereoCamera : public StereoCamera {
   const Exposure& appliedExposure() const { return applied_; }
 
  private:
-  struct Command {
-    double time_s;
-    Exposure exposure;
-  };
-
   bool tryOpen(std::string* error);
   void closeCameras();
   bool applyCommand(std::string* error);
+  bool applyExposure(const Exposure& exposure, std::string* error);
+  bool measureDelay(const cv::Mat& left, std::string* error);
+  bool switchToCameraAuto(std::string* error);
   bool captureFrame(StereoFrame* frame, std::string* error);
-  std::optional<Exposure> exposureAt(double stamp_s);
+  bool decode(const std::vector<Dc1394Image>& images, cv::Mat* left, cv::Mat* right,
+              std::string* error) const;
+  std::string describe(size_t camera) const;
 
   Dc1394Options options_;
   std::unique_ptr<Dc1394Bus> bus_;
@@ -75,12 +101,16 @@ class Dc1394StereoCamera : public StereoCamera {
   std::vector<Dc1394OpenCamera> cameras_;         // left, right; or one interleaved
   std::vector<Dc1394ExposureFeatures> features_;  // one per camera
   ExposureRange range_;
+  double frame_period_s_ = 0.0;  // asked for; what the cameras report once open
   bool absolute_ = false;
   bool camera_auto_ = false;
   std::optional<Exposure> wanted_;  // last command, re-applied after a reopen
   Exposure applied_;
-  std::string command_error_;     // a failed command, reported by the next grab
-  std::deque<Command> commands_;  // applied exposures, for true_exposure
+  std::string command_error_;  // a failed command, reported by the next grab
+  Dc1394ExposureHistory history_;
+  std::optional<Dc1394DelayMeasurement> measurement_;  // running on the first opening
+  bool delay_measured_ = false;
+  std::optional<double> last_stamp_s_;  // of the last frame delivered
   bool attempted_open_ = false;
   double last_open_attempt_s_ = 0.0;
   std::string open_error_;
@@ -88,6 +118,7 @@ class Dc1394StereoCamera : public StereoCamera {
   uint64_t sequence_ = 0;
   int width_ = 0;
   int height_ = 0;
+  Status status_;
 };
 
 // The backend on the real FireWire bus, with the system clock.

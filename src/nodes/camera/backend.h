@@ -25,5 +25,10 @@ struct Backend {
 // Throw hdr_stereo_ros::ParameterError naming a bad parameter and its range.
 Backend makeSimBackend(const ros::NodeHandle& pnh);
 Backend makeDc1394Backend(const ros::NodeHandle& pnh);
+// The same on another bus and clock (a fake bus in the node's tests).
+Backend makeDc1394Backend(const ros::NodeHandle& pnh,
+                          std::unique_ptr<hdr_stereo::camera::Dc1394Bus> bus,
+                          hdr_stereo::camera::Dc1394StereoCamera::Clock clock,
+                          hdr_stereo::camera::Dc1394StereoCamera::Sleep sleep);
 
 }  // namespace hdr_stereo_camera

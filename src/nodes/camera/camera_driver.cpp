@@ -80,7 +80,8 @@ sensor_msgs::ImagePtr toImage(const cv::Mat& image, const std_msgs::Header& head
 
 }  // namespace
 
-CameraDriver::CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh)
+CameraDriver::CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh,
+                           Dc1394BackendMaker make_dc1394)
     : nh_(nh), pnh_(pnh), image_transport_(nh), diagnostics_(nh, pnh) {
   backend_name_ = hdr_stereo_ros::choiceParam(pnh_, "backend", "sim", {"sim", "dc1394"});
   const CameraConfig start = startConfig(pnh_);
@@ -103,7 +104,9 @@ CameraDriver::CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
     throw hdr_stereo_ros::ParameterError("parameter ~publish_clock needs ~backend sim");
   }
 
-  backend_ = simulated ? makeSimBackend(pnh_) : makeDc1394Backend(pnh_);
+  backend_ = simulated     ? makeSimBackend(pnh_)
+             : make_dc1394 ? make_dc1394(pnh_)
+                           : makeDc1394Backend(pnh_);
   const auto model = backend_.camera->model();
   if (simulated) {
     camera_info_ = std::make_unique<StereoCameraInfo>(model, frame_id_);
@@ -183,13 +186,14 @@ void CameraDriver::onReconfigure(CameraConfig& config, uint32_t /*level*/) {
 void CameraDriver::applyMode() {
   // On a real camera, auto mode is the camera's own auto exposure.
   const bool want_camera_auto = backend_.dc1394 && scheduler_->config().mode == ExposureMode::kAuto;
+  bool switched = true;
   if (want_camera_auto && !camera_auto_) {
     std::string error;
-    if (!backend_.dc1394->setCameraAutoExposure(&error)) {
-      ROS_WARN("camera_node: camera auto exposure not set yet: %s", error.c_str());
-    }
+    switched = backend_.dc1394->setCameraAutoExposure(&error);
+    // Refused (no auto mode): the scheduler's own auto exposure commands instead.
+    if (!switched) ROS_WARN("camera_node: camera auto exposure refused: %s", error.c_str());
   }
-  camera_auto_ = want_camera_auto;
+  camera_auto_ = want_camera_auto && switched;
 }
 
 ros::Time CameraDriver::rosStamp(double stamp_s) {
@@ -258,6 +262,7 @@ void CameraDriver::step() {
   last_error_.clear();
   ++frames_;
   refreshExposureSpace();
+  expected_rate_hz_ = 1.0 / backend_.camera->framePeriod();  // hardware: the rate read back
 
   const double mean_level = scheduler_->config().mode == ExposureMode::kAuto && !frame.left.empty()
                                 ? cv::mean(frame.left)[0] / 255.0
@@ -378,11 +383,33 @@ void CameraDriver::diagnoseCamera(diagnostic_updater::DiagnosticStatusWrapper& s
   if (!last_error_.empty()) {
     status.summary(diagnostic_msgs::DiagnosticStatus::ERROR, last_error_);
   } else {
-    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "capturing");
+    const int reopens = backend_.dc1394 ? backend_.dc1394->status().reopens : 0;
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK,
+                   reopens == 0 ? std::string("capturing")
+                                : "capturing; recovered after " + std::to_string(reopens) +
+                                      " reopen(s), last because: " +
+                                      backend_.dc1394->status().last_reopen_cause);
   }
   status.add("backend", backend_name_);
   status.add("frames", frames_);
   status.add("failed grabs", grab_failures_);
+  if (backend_.dc1394) {
+    const auto& dc1394 = backend_.dc1394->status();
+    status.add("reopens", dc1394.reopens);
+    status.add("last reopen cause", dc1394.last_reopen_cause);
+    status.add("frames dropped to keep the eyes in step", dc1394.frames_dropped);
+    status.add("frame rate read back [Hz]", dc1394.frame_rate_hz);
+    if (!dc1394.frame_rate_note.empty()) status.add("frame rate", dc1394.frame_rate_note);
+    status.add("shutter delay [frames]", dc1394.shutter_delay_frames);
+    status.add("gain delay [frames]", dc1394.gain_delay_frames);
+    status.add("delay measurement", dc1394.delay_measurement);
+    status.add("exposure writes not taken", dc1394.exposure_mismatches);
+    status.add("last exposure write not taken", dc1394.last_exposure_mismatch);
+    status.add("camera auto exposure refused", dc1394.auto_exposure_error);
+    status.add("little-endian pixels", dc1394.little_endian);
+    status.add("bayer", dc1394.bayer.empty() ? "none" : dc1394.bayer);
+    status.add("capture timeout [s]", backend_.dc1394->captureTimeout());
+  }
 }
 
 void CameraDriver::diagnoseExposure(diagnostic_updater::DiagnosticStatusWrapper& status) {

@@ -20,6 +20,7 @@
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -33,8 +34,12 @@ namespace hdr_stereo_camera {
 
 class CameraDriver {
  public:
+  // Makes the dc1394 backend from the private parameters (tests: on a fake bus).
+  using Dc1394BackendMaker = std::function<Backend(const ros::NodeHandle& pnh)>;
+
   // Throws hdr_stereo_ros::ParameterError on a bad parameter.
-  CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
+  CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh,
+               Dc1394BackendMaker make_dc1394 = nullptr);
 
   // Grabs and publishes until shutdown.
   void spin();
