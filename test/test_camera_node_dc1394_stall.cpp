@@ -8,6 +8,7 @@
 #include <sensor_msgs/Image.h>
 
 #include <algorithm>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -77,6 +78,8 @@ TEST(CameraNodeDc1394Stall, RecoversWithinMaxConsecutiveFailuresAndSaysSo) {
   // for the right; then the reopen (two fake config-ROM reads of 50 ms) and a
   // frame. 0.5 s of slack for a loaded machine.
   const double bound = failures * (timeout_s + period) + 0.1 + period + 0.5;
+  std::cout << "longest pause between images " << longest << " s (bound " << bound
+            << " s, capture timeout " << timeout_s << " s), " << arrivals.size() << " images\n";
   EXPECT_GT(longest, timeout_s) << "no stall seen: the fake camera never stopped";
   EXPECT_LT(longest, bound) << "images stopped for " << longest << " s (bound " << bound << " s)";
   EXPECT_GT(arrivals.size() - after, 20u) << "images did not come back after the stall";
