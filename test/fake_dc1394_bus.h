@@ -17,6 +17,7 @@
 
 #include <opencv2/core.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <functional>
@@ -199,12 +200,51 @@ struct FakeCamera {
     return frameTime(static_cast<long>(std::floor((now() - framePhase()) / framePeriod())) + 1);
   }
 
+  // The register value of a setting: the value itself under raw control; under
+  // absolute control a map of the camera's own (logarithmic for the shutter,
+  // as many cameras have), which the backend cannot know.
+  uint32_t rawFor(Dc1394Feature feature, double value) const {
+    const auto info = features.find(feature);
+    if (info == features.end() || !info->second.absolute_capable) {
+      return static_cast<uint32_t>(std::lround(value));
+    }
+    const auto& f = info->second;
+    const double span = static_cast<double>(f.raw_max) - f.raw_min;
+    const double fraction =
+        feature == Dc1394Feature::kShutter
+            ? std::log(value / f.absolute_min) / std::log(f.absolute_max / f.absolute_min)
+            : (value - f.absolute_min) / (f.absolute_max - f.absolute_min);
+    return static_cast<uint32_t>(std::lround(f.raw_min + std::clamp(fraction, 0.0, 1.0) * span));
+  }
+
   bool littleEndian() const {
     const auto found = registers.find(kDc1394ImageDataFormatRegister);
     return found != registers.end() && (found->second & 1u) == 0;
   }
 
   cv::Mat bytes(const FakeFrame& frame) const {
+    cv::Mat out = pixels(frame);
+    // Point Grey's embedded image information: big-endian quadlets in the
+    // first bytes, in FRAME_INFO's order (timestamp, gain, shutter).
+    const auto info = registers.find(kDc1394FrameInfoRegister);
+    if (info != registers.end()) {
+      std::vector<uint32_t> quadlets;
+      if (info->second & kDc1394EmbedTimestamp) quadlets.push_back(0x12345678u);
+      if (info->second & kDc1394EmbedGain) {
+        quadlets.push_back(0x82000000u | rawFor(Dc1394Feature::kGain, frame.exposure.gain_db));
+      }
+      if (info->second & kDc1394EmbedShutter) {
+        quadlets.push_back(0x82000000u | rawFor(Dc1394Feature::kShutter, frame.exposure.shutter_s));
+      }
+      uint8_t* row = out.ptr<uint8_t>(0);
+      for (size_t q = 0; q < quadlets.size(); ++q) {
+        for (int b = 0; b < 4; ++b) row[4 * q + b] = (quadlets[q] >> (24 - 8 * b)) & 0xff;
+      }
+    }
+    return out;
+  }
+
+  cv::Mat pixels(const FakeFrame& frame) const {
     if (interleaved) {
       cv::Mat out(height, width, CV_8UC2);
       const uint8_t high = pixel, low = static_cast<uint8_t>(pixel + 1);
@@ -377,7 +417,12 @@ class FakeDevice : public Dc1394Device {
     return Dc1394Result::success();
   }
   Dc1394Result rawValue(Dc1394Feature feature, uint32_t* value) override {
-    *value = camera_->raw_value[feature];
+    const auto absolute = camera_->absolute_value.find(feature);
+    const auto info = camera_->features.find(feature);
+    *value = absolute != camera_->absolute_value.end() && info != camera_->features.end() &&
+                     info->second.absolute_capable
+                 ? camera_->rawFor(feature, absolute->second)
+                 : camera_->raw_value[feature];
     return Dc1394Result::success();
   }
   Dc1394Result setTrigger(const Dc1394Trigger& trigger) override {

@@ -677,6 +677,41 @@ TEST_F(Dc1394StereoCameraTest, ADarkSceneKeepsTheConfiguredDelays) {
   EXPECT_TRUE(frame_.true_exposure);
 }
 
+// Point Grey's embedded image information: each frame carries the SHUTTER and
+// GAIN registers it was taken with, which decide its exposure even when the
+// configured delays are wrong.
+TEST_F(Dc1394StereoCameraTest, EmbeddedShutterAndGainDecideTheFramesExposure) {
+  for (const bool embedded : {true, false}) {
+    bus_->cameras.clear();
+    auto left = add(absoluteCamera(kLeft, 10));
+    add(absoluteCamera(kRight, 20));
+    left->shutter_delay_frames = 3;
+    left->gain_delay_frames = 2;
+    if (embedded) left->registers[kDc1394FrameInfoRegister] = kDc1394RegisterPresent;
+    options_.shutter_delay_frames = options_.gain_delay_frames = 1;  // wrong for this camera
+    auto camera = make();
+    int wrong = 0;
+    for (int i = 0; i < 20; ++i) {
+      ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
+      ASSERT_TRUE(frame_.true_exposure);
+      const Exposure truth = left->delivered.back().exposure;
+      if (frame_.true_exposure->shutter_s != truth.shutter_s ||
+          frame_.true_exposure->gain_db != truth.gain_db) {
+        ++wrong;
+      }
+      camera->commandExposure({0.001 * (i + 1), 0.5 * (i + 1)});
+    }
+    EXPECT_EQ(camera->status().embedded_exposure, embedded);
+    if (embedded) {
+      EXPECT_EQ(left->registers.at(kDc1394FrameInfoRegister),
+                kDc1394RegisterPresent | kDc1394EmbedGain | kDc1394EmbedShutter);
+      EXPECT_EQ(wrong, 0);
+    } else {
+      EXPECT_GT(wrong, 10);  // the count alone, with the wrong delays
+    }
+  }
+}
+
 // Point 7: a Format7 camera without absolute FRAME_RATE runs at the rate its
 // packet size gives, whatever was asked for.
 TEST_F(Dc1394StereoCameraTest, Format7FrameRateIsReadBackFromTheCamera) {

@@ -88,6 +88,20 @@ bool readDc1394PixelFormat(Dc1394Device& device, const Dc1394Options& options,
     }
     format->little_endian = (value & 1u) == 0;
   }
+  // Embedded SHUTTER and GAIN say which exposure each frame had, whatever the
+  // delays. Only those two (the quadlets overwrite the first pixels).
+  if (options.embedded_frame_info && !format->little_endian &&
+      device.readRegister(kDc1394FrameInfoRegister, &value).ok() &&
+      (value & kDc1394RegisterPresent) != 0) {
+    device.writeRegister(kDc1394FrameInfoRegister,
+                         kDc1394RegisterPresent | kDc1394EmbedGain | kDc1394EmbedShutter);
+    if (device.readRegister(kDc1394FrameInfoRegister, &value).ok() &&
+        (value & (kDc1394EmbedGain | kDc1394EmbedShutter)) ==
+            (kDc1394EmbedGain | kDc1394EmbedShutter)) {
+      format->embedded_gain_quadlet = (value & kDc1394EmbedTimestamp) != 0 ? 1 : 0;
+      format->embedded_shutter_quadlet = format->embedded_gain_quadlet + 1;
+    }
+  }
   if (options.bayer_pattern == "none") return true;
   if (options.bayer_pattern != "auto") {
     format->bayer = options.bayer_pattern;

@@ -148,21 +148,44 @@ std::string units(const Dc1394FeatureControl& control, double value) {
 
 }  // namespace
 
+namespace {
+
+// The register value a feature holds: the one written for raw control, read
+// back for absolute control (unset when the camera cannot say).
+std::optional<uint32_t> heldRaw(Dc1394Device& device, const Dc1394FeatureControl& control,
+                                std::optional<uint32_t> raw) {
+  if (!control.absolute) return raw;
+  uint32_t value = 0;
+  if (!device.rawValue(control.feature, &value).ok()) return std::nullopt;
+  return value;
+}
+
+void setRaw(std::optional<Dc1394RawExposure>* raw, std::optional<uint32_t> shutter,
+            std::optional<uint32_t> gain) {
+  if (raw == nullptr) return;
+  raw->reset();
+  if (shutter && gain) *raw = Dc1394RawExposure{*shutter, *gain};
+}
+
+}  // namespace
+
 bool applyDc1394Exposure(Dc1394Device& device, const Dc1394ExposureFeatures& features,
                          const Exposure& exposure, Exposure* applied, std::string* mismatch,
-                         std::string* error) {
+                         std::string* error, std::optional<Dc1394RawExposure>* raw) {
   mismatch->clear();
-  auto apply = [&](const Dc1394FeatureControl& control, double wanted, double* result) {
+  std::optional<uint32_t> shutter_raw, gain_raw;
+  auto apply = [&](const Dc1394FeatureControl& control, double wanted, double* result,
+                   std::optional<uint32_t>* held) {
     Dc1394Result written;
     double value = 0.0;
-    uint32_t raw = 0;
+    uint32_t raw_written = 0;
     if (control.absolute) {
       value = control.clamp(wanted);
       written = device.setAbsoluteValue(control.feature, value);
     } else {
-      raw = control.toRaw(wanted);
-      value = control.fromRaw(raw);
-      written = device.setRawValue(control.feature, raw);
+      raw_written = control.toRaw(wanted);
+      value = control.fromRaw(raw_written);
+      written = device.setRawValue(control.feature, raw_written);
     }
     if (!written.ok()) {
       *error = failed(control.feature, written);
@@ -171,23 +194,32 @@ bool applyDc1394Exposure(Dc1394Device& device, const Dc1394ExposureFeatures& fea
     uint32_t held_raw = 0;
     if (!readBack(device, control, result, &held_raw, error)) return false;
     const bool taken = control.absolute ? std::abs(*result - value) <= 1.5 * control.step() + 1e-12
-                                        : held_raw == raw;
+                                        : held_raw == raw_written;
     if (!taken) {
       *mismatch += std::string(mismatch->empty() ? "" : "; ") + dc1394FeatureName(control.feature) +
                    ": wrote " + units(control, value) + ", the camera holds " +
                    units(control, *result) + " (the write was reported as done)";
     }
+    *held = heldRaw(device, control, held_raw);
     return true;
   };
-  return apply(features.shutter, exposure.shutter_s, &applied->shutter_s) &&
-         apply(features.gain, exposure.gain_db, &applied->gain_db);
+  const bool ok = apply(features.shutter, exposure.shutter_s, &applied->shutter_s, &shutter_raw) &&
+                  apply(features.gain, exposure.gain_db, &applied->gain_db, &gain_raw);
+  setRaw(raw, shutter_raw, gain_raw);
+  return ok;
 }
 
 bool readDc1394Exposure(Dc1394Device& device, const Dc1394ExposureFeatures& features,
-                        Exposure* exposure, std::string* error) {
-  uint32_t raw = 0;
-  return readBack(device, features.shutter, &exposure->shutter_s, &raw, error) &&
-         readBack(device, features.gain, &exposure->gain_db, &raw, error);
+                        Exposure* exposure, std::string* error,
+                        std::optional<Dc1394RawExposure>* raw) {
+  uint32_t shutter_raw = 0, gain_raw = 0;
+  if (!readBack(device, features.shutter, &exposure->shutter_s, &shutter_raw, error) ||
+      !readBack(device, features.gain, &exposure->gain_db, &gain_raw, error)) {
+    return false;
+  }
+  setRaw(raw, heldRaw(device, features.shutter, shutter_raw),
+         heldRaw(device, features.gain, gain_raw));
+  return true;
 }
 
 bool setDc1394AutoExposure(Dc1394Device& device, const Dc1394ExposureFeatures& features,
@@ -210,26 +242,35 @@ bool setDc1394AutoExposure(Dc1394Device& device, const Dc1394ExposureFeatures& f
   return true;
 }
 
-void Dc1394ExposureHistory::start(const Exposure& exposure) {
+void Dc1394ExposureHistory::start(const Exposure& exposure,
+                                  const std::optional<Dc1394RawExposure>& raw) {
   entries_.clear();
-  entries_.push_back({-std::numeric_limits<double>::infinity(), exposure});
+  entries_.push_back({-std::numeric_limits<double>::infinity(), exposure, raw});
 }
 
-void Dc1394ExposureHistory::command(double after_stamp_s, const Exposure& applied) {
-  entries_.push_back({after_stamp_s, applied});
+void Dc1394ExposureHistory::command(double after_stamp_s, const Exposure& applied,
+                                    const std::optional<Dc1394RawExposure>& raw) {
+  entries_.push_back({after_stamp_s, applied, raw});
+  while (entries_.size() > kKept) entries_.pop_front();
 }
 
-std::optional<Exposure> Dc1394ExposureHistory::at(double stamp_s, double frame_period_s) {
+std::optional<Exposure> Dc1394ExposureHistory::at(
+    double stamp_s, double frame_period_s, const std::optional<Dc1394RawExposure>& embedded) {
   // Frames since the frame a command followed, counted on the stamps.
   auto frames = [&](const Entry& entry) {
     if (std::isinf(entry.after_s)) return std::numeric_limits<long>::max();
     return std::lround((stamp_s - entry.after_s) / frame_period_s);
   };
   auto inForce = [&](const Entry& entry, int delay) { return frames(entry) >= delay; };
-  // Older commands are done with once a newer one is in force for both features.
-  const int both = std::max(shutter_delay_, gain_delay_);
-  while (entries_.size() > 1 && inForce(entries_[1], both)) entries_.pop_front();
   std::optional<double> shutter, gain;
+  if (embedded) {
+    // The newest command that set the registers the frame carries.
+    for (auto it = entries_.rbegin(); it != entries_.rend(); ++it) {
+      if (!it->raw || frames(*it) < 1) continue;  // not before the frame after
+      if (!shutter && it->raw->shutter == embedded->shutter) shutter = it->exposure.shutter_s;
+      if (!gain && it->raw->gain == embedded->gain) gain = it->exposure.gain_db;
+    }
+  }
   for (auto it = entries_.rbegin(); it != entries_.rend(); ++it) {
     if (!shutter && inForce(*it, shutter_delay_)) shutter = it->exposure.shutter_s;
     if (!gain && inForce(*it, gain_delay_)) gain = it->exposure.gain_db;

@@ -58,6 +58,26 @@ cv::Mat demosaicToGrey(const cv::Mat& mosaic, const std::string& bayer) {
   return grey;
 }
 
+std::optional<Dc1394RawExposure> embeddedDc1394Exposure(const Dc1394Image& frame,
+                                                        const Dc1394PixelFormat& format) {
+  if (format.embedded_gain_quadlet < 0 || format.embedded_shutter_quadlet < 0) return std::nullopt;
+  const size_t needed =
+      4 * static_cast<size_t>(
+              std::max(format.embedded_gain_quadlet, format.embedded_shutter_quadlet) + 1);
+  if (frame.bytes.empty() || frame.bytes.cols * frame.bytes.elemSize() < needed)
+    return std::nullopt;
+  const uint8_t* row = frame.bytes.ptr<uint8_t>(0);
+  auto quadlet = [&](int index) {
+    const uint8_t* q = row + 4 * index;
+    return (static_cast<uint32_t>(q[0]) << 24) | (static_cast<uint32_t>(q[1]) << 16) |
+           (static_cast<uint32_t>(q[2]) << 8) | q[3];
+  };
+  Dc1394RawExposure raw;
+  raw.gain = quadlet(format.embedded_gain_quadlet) & 0xfffu;
+  raw.shutter = quadlet(format.embedded_shutter_quadlet) & 0xfffu;
+  return raw;
+}
+
 bool decodeDc1394Grey(const Dc1394Image& frame, const Dc1394PixelFormat& format, cv::Mat* grey,
                       std::string* error) {
   const bool eight_bit = frame.coding == "mono8" || frame.coding == "raw8";

@@ -203,6 +203,7 @@ bool Dc1394StereoCamera::tryOpen(std::string* error) {
   absolute_ = std::all_of(features_.begin(), features_.end(),
                           [](const auto& f) { return f.shutter.absolute && f.gain.absolute; });
   status_.little_endian = cameras_[0].format.little_endian;
+  status_.embedded_exposure = cameras_[0].format.embedded_shutter_quadlet >= 0;
   status_.bayer = cameras_[0].format.bayer;
   consecutive_failures_ = 0;
   command_error_.clear();
@@ -212,11 +213,13 @@ bool Dc1394StereoCamera::tryOpen(std::string* error) {
     if (!applyCommand(error)) return fail(0, *error);
   } else {
     std::string failure;
-    if (!readDc1394Exposure(*cameras_[0].device, features_[0], &applied_, &failure)) {
+    if (!readDc1394Exposure(*cameras_[0].device, features_[0], &applied_, &failure,
+                            &applied_raw_)) {
       return fail(0, failure);
     }
   }
-  history_.start(applied_);  // set before capture starts: in force from the first frame
+  history_.start(applied_,
+                 applied_raw_);  // set before capture starts: in force from the first frame
   if (camera_auto_) {
     std::string refused;  // kept in status(); the cameras stay open in manual
     switchToCameraAuto(&refused);
@@ -227,7 +230,7 @@ bool Dc1394StereoCamera::tryOpen(std::string* error) {
     const int longest = std::max(options_.shutter_delay_frames, options_.gain_delay_frames);
     measurement_.emplace(applied_, range_, std::min(30, 2 * longest + 4));
     if (!applyExposure(measurement_->start(), error)) return fail(0, *error);
-    history_.start(applied_);
+    history_.start(applied_, applied_raw_);
   }
   size_t failed = 0;
   std::string failure;
@@ -277,7 +280,10 @@ bool Dc1394StereoCamera::applyExposure(const Exposure& exposure, std::string* er
     }
     Exposure applied;
     std::string mismatch;
-    if (ok) ok = applyDc1394Exposure(device, features_[i], clamped, &applied, &mismatch, &failure);
+    std::optional<Dc1394RawExposure> raw;
+    if (ok) {
+      ok = applyDc1394Exposure(device, features_[i], clamped, &applied, &mismatch, &failure, &raw);
+    }
     if (!ok) {
       *error = describe(i) + ": " + failure;
       return false;
@@ -286,14 +292,17 @@ bool Dc1394StereoCamera::applyExposure(const Exposure& exposure, std::string* er
       ++status_.exposure_mismatches;
       status_.last_exposure_mismatch = describe(i) + ": " + mismatch;
     }
-    if (i == 0) applied_ = applied;  // what the left eye holds, read back
+    if (i == 0) {  // what the left eye holds, read back
+      applied_ = applied;
+      applied_raw_ = raw;
+    }
   }
   camera_auto_ = false;
   // Counted from the last frame delivered; before the first, in force from the start.
   if (last_stamp_s_) {
-    history_.command(*last_stamp_s_, applied_);
+    history_.command(*last_stamp_s_, applied_, applied_raw_);
   } else {
-    history_.start(applied_);
+    history_.start(applied_, applied_raw_);
   }
   return true;
 }
@@ -369,7 +378,10 @@ bool Dc1394StereoCamera::captureFrame(StereoFrame* frame, std::string* error) {
   frame->sequence = sequence_++;
   // The camera's auto, or delays being measured: not known.
   frame->true_exposure =
-      camera_auto_ || measurement_ ? std::nullopt : history_.at(frame->stamp_s, frame_period_s_);
+      camera_auto_ || measurement_
+          ? std::nullopt
+          : history_.at(frame->stamp_s, frame_period_s_,
+                        embeddedDc1394Exposure(frames.images[0], cameras_[0].format));
   frame->world_from_camera.reset();
   last_stamp_s_ = frame->stamp_s;
   if (measurement_ && !measureDelay(left, &failure)) command_error_ = failure;

@@ -23,14 +23,20 @@ namespace camera {
 // (IIDC bit 0) says the register is there.
 constexpr uint64_t kDc1394ImageDataFormatRegister = 0x1048;   // bit 0: 1 big-, 0 little-endian
 constexpr uint64_t kDc1394BayerTileMappingRegister = 0x1040;  // ASCII "RGGB", ...; "YYYY" grey
+constexpr uint64_t kDc1394FrameInfoRegister = 0x12F8;         // embedded image information
 constexpr uint32_t kDc1394RegisterPresent = 0x80000000u;
+// FRAME_INFO's enable bits (IIDC bits 31, 30, 29): quadlets in this order.
+constexpr uint32_t kDc1394EmbedTimestamp = 0x1u;
+constexpr uint32_t kDc1394EmbedGain = 0x2u;
+constexpr uint32_t kDc1394EmbedShutter = 0x4u;
 
 // Before the video mode is set: transmission, memory channel, trigger and the
 // features that change the level. False with `error` naming feature and call.
 bool resetDc1394CameraState(Dc1394Device& device, const Dc1394Options& options, std::string* error);
 
 // After the video mode is set: byte order (set big-endian where the camera has
-// IMAGE_DATA_FORMAT, then read back) and colour filter.
+// IMAGE_DATA_FORMAT, then read back), colour filter, and embedded SHUTTER and
+// GAIN where the camera has FRAME_INFO (big-endian cameras only).
 bool readDc1394PixelFormat(Dc1394Device& device, const Dc1394Options& options,
                            Dc1394PixelFormat* format, std::string* error);
 

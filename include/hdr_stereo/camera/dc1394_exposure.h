@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "hdr_stereo/camera/dc1394_bus.h"
+#include "hdr_stereo/camera/dc1394_frame.h"
 #include "hdr_stereo/camera/dc1394_options.h"
 #include "hdr_stereo/camera/stereo_camera.h"
 
@@ -54,13 +55,16 @@ bool setUpDc1394Exposure(Dc1394Device& device, const Dc1394Options& options, dou
 // it holds: `applied` is that, in units. A camera that kept another value than
 // the one written (more than a register step off: a write libdc1394 reported
 // as done) is not an error, but `mismatch` says so; else it is left empty.
+// `raw`, where not null, gets the register values the camera holds (read back
+// for absolute control too; unset when it cannot say).
 bool applyDc1394Exposure(Dc1394Device& device, const Dc1394ExposureFeatures& features,
                          const Exposure& exposure, Exposure* applied, std::string* mismatch,
-                         std::string* error);
+                         std::string* error, std::optional<Dc1394RawExposure>* raw = nullptr);
 
 // What SHUTTER and GAIN hold now, in units.
 bool readDc1394Exposure(Dc1394Device& device, const Dc1394ExposureFeatures& features,
-                        Exposure* exposure, std::string* error);
+                        Exposure* exposure, std::string* error,
+                        std::optional<Dc1394RawExposure>* raw = nullptr);
 
 // SHUTTER and GAIN in the camera's auto mode; refused, with nothing changed,
 // when either has no auto mode.
@@ -69,7 +73,9 @@ bool setDc1394AutoExposure(Dc1394Device& device, const Dc1394ExposureFeatures& f
 
 // Which exposure each frame was taken with. A command counts from the frame it
 // followed, in frames of that frame's stamps (the clock the scheduler counts
-// on), with its own delay for SHUTTER and for GAIN.
+// on), with its own delay for SHUTTER and for GAIN; where the frame carries
+// the registers it was taken with (Point Grey's embedded image information),
+// the command that set them decides instead of the count.
 class Dc1394ExposureHistory {
  public:
   Dc1394ExposureHistory(int shutter_delay_frames, int gain_delay_frames)
@@ -80,16 +86,22 @@ class Dc1394ExposureHistory {
     gain_delay_ = gain_delay_frames;
   }
   // In force for every frame from now on (set before capture started).
-  void start(const Exposure& exposure);
+  void start(const Exposure& exposure, const std::optional<Dc1394RawExposure>& raw = {});
   // Applied after the frame stamped after_stamp_s.
-  void command(double after_stamp_s, const Exposure& applied);
+  void command(double after_stamp_s, const Exposure& applied,
+               const std::optional<Dc1394RawExposure>& raw = {});
   // The exposure of the frame stamped stamp_s; nullopt when not known.
-  std::optional<Exposure> at(double stamp_s, double frame_period_s);
+  std::optional<Exposure> at(double stamp_s, double frame_period_s,
+                             const std::optional<Dc1394RawExposure>& embedded = {});
+
+  // Commands kept: enough for any delay the options allow, twice over.
+  static constexpr size_t kKept = 64;
 
  private:
   struct Entry {
     double after_s;
     Exposure exposure;
+    std::optional<Dc1394RawExposure> raw;
   };
   int shutter_delay_;
   int gain_delay_;

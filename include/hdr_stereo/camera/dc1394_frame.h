@@ -9,6 +9,7 @@
 
 #include <opencv2/core.hpp>
 
+#include <optional>
 #include <string>
 
 #include "hdr_stereo/camera/dc1394_bus.h"
@@ -20,7 +21,21 @@ namespace camera {
 struct Dc1394PixelFormat {
   bool little_endian = false;  // 16-bit pixels arrive low byte first
   std::string bayer;           // "" for a grey sensor, else "rggb", "gbrg", "grbg" or "bggr"
+  // Point Grey's embedded image information (FRAME_INFO, 0x12F8): the
+  // frame's first bytes carry big-endian quadlets, these two the GAIN and
+  // SHUTTER registers the frame was taken with; -1 when not embedded.
+  int embedded_gain_quadlet = -1;
+  int embedded_shutter_quadlet = -1;
 };
+
+// The raw SHUTTER and GAIN register values (the low 12 bits of the embedded
+// quadlets) a frame was taken with, where the camera embeds them.
+struct Dc1394RawExposure {
+  uint32_t shutter = 0;
+  uint32_t gain = 0;
+};
+std::optional<Dc1394RawExposure> embeddedDc1394Exposure(const Dc1394Image& frame,
+                                                        const Dc1394PixelFormat& format);
 
 // The 16-bit pixel values of a CV_8UC2 frame (CV_16UC1), in the camera's byte order.
 cv::Mat assembleDc1394Pixels(const cv::Mat& bytes, bool little_endian);

@@ -79,6 +79,10 @@ struct Dc1394Options {
   // they are made grey, so the matcher never sees the filter pattern.
   std::string bayer_pattern = "auto";
 
+  // Point Grey cameras: embed SHUTTER and GAIN in each frame's first pixels
+  // (FRAME_INFO, 0x12F8) and take each frame's exposure from them.
+  bool embedded_frame_info = true;
+
   // Load memory channel 0 (factory defaults) on opening, so that settings
   // another program saved in the camera do not carry over.
   bool load_factory_defaults = true;

@@ -55,9 +55,10 @@ class Dc1394StereoCamera : public StereoCamera {
     std::string auto_exposure_error;  // why the camera's auto exposure was refused
     int shutter_delay_frames = 0;     // in use: measured, else configured
     int gain_delay_frames = 0;
-    std::string delay_measurement;  // what the measurement found, or why not
-    bool little_endian = false;     // 16-bit pixels arrive low byte first
-    std::string bayer;              // colour filter demosaiced ("" grey)
+    std::string delay_measurement;   // what the measurement found, or why not
+    bool embedded_exposure = false;  // frames carry SHUTTER and GAIN (Point Grey)
+    bool little_endian = false;      // 16-bit pixels arrive low byte first
+    std::string bayer;               // colour filter demosaiced ("" grey)
   };
 
   StereoCameraModel model() const override;
@@ -106,7 +107,8 @@ class Dc1394StereoCamera : public StereoCamera {
   bool camera_auto_ = false;
   std::optional<Exposure> wanted_;  // last command, re-applied after a reopen
   Exposure applied_;
-  std::string command_error_;  // a failed command, reported by the next grab
+  std::optional<Dc1394RawExposure> applied_raw_;  // its register values
+  std::string command_error_;                     // a failed command, reported by the next grab
   Dc1394ExposureHistory history_;
   std::optional<Dc1394DelayMeasurement> measurement_;  // running on the first opening
   bool delay_measured_ = false;

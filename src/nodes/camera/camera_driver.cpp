@@ -406,6 +406,7 @@ void CameraDriver::diagnoseCamera(diagnostic_updater::DiagnosticStatusWrapper& s
     status.add("exposure writes not taken", dc1394.exposure_mismatches);
     status.add("last exposure write not taken", dc1394.last_exposure_mismatch);
     status.add("camera auto exposure refused", dc1394.auto_exposure_error);
+    status.add("exposure embedded in frames", dc1394.embedded_exposure);
     status.add("little-endian pixels", dc1394.little_endian);
     status.add("bayer", dc1394.bayer.empty() ? "none" : dc1394.bayer);
     status.add("capture timeout [s]", backend_.dc1394->captureTimeout());

@@ -31,6 +31,7 @@ Backend makeDc1394Backend(const ros::NodeHandle& pnh,
   options.bayer_pattern =
       hdr_stereo_ros::choiceParam(pnh, "bayer_pattern", options.bayer_pattern,
                                   {"auto", "none", "rggb", "gbrg", "grbg", "bggr"});
+  pnh.param("embedded_frame_info", options.embedded_frame_info, options.embedded_frame_info);
   pnh.param("load_factory_defaults", options.load_factory_defaults, options.load_factory_defaults);
   pnh.param("external_trigger", options.external_trigger, options.external_trigger);
   options.trigger_source =
