@@ -125,6 +125,9 @@ Dc1394Result deinterlace(dc1394video_frame_t* in, cv::Mat* stacked) {
   return result;
 }
 
+// FRAME_INTERVAL_INQ's offset in a Format7 mode's registers (IIDC 1.31).
+constexpr uint64_t kFrameIntervalInq = 0x050;
+
 class Libdc1394Device : public Dc1394Device {
  public:
   explicit Libdc1394Device(dc1394camera_t* camera) : camera_(camera) {}
@@ -256,29 +259,27 @@ class Libdc1394Device : public Dc1394Device {
       *hz = value;
       return Dc1394Result::success();
     }
-    // ... else the mode's frame interval (IIDC 1.31) ...
-    float interval = 0.0f;
-    if (dc1394_format7_get_frame_interval(camera_, mode, &interval) == DC1394_SUCCESS &&
-        interval > 0.0f) {
-      *hz = 1.0 / interval;
-      return Dc1394Result::success();
+    // ... else the mode's FRAME_INTERVAL_INQ (IIDC 1.31: an IEEE float in
+    // seconds; dc1394_format7_get_frame_interval converts the register's
+    // integer value instead of its bits, so it is read here) ...
+    uint32_t bits = 0;
+    if (dc1394_get_format7_register(camera_, mode, kFrameIntervalInq, &bits) == DC1394_SUCCESS &&
+        bits != 0) {
+      float interval = 0.0f;
+      std::memcpy(&interval, &bits, sizeof(interval));
+      if (interval > 1e-4f && interval < 100.0f) {
+        *hz = 1.0 / interval;
+        return Dc1394Result::success();
+      }
     }
     // ... else one packet per isochronous cycle (8000 per second).
-    uint64_t total_bytes = 0;
-    uint32_t packet_bytes = 0;
-    auto result = check(dc1394_format7_get_total_bytes(camera_, mode, &total_bytes),
-                        "dc1394_format7_get_total_bytes");
-    if (result.ok()) {
-      result = check(dc1394_format7_get_packet_size(camera_, mode, &packet_bytes),
-                     "dc1394_format7_get_packet_size");
+    uint32_t packets = 0;
+    auto result = check(dc1394_format7_get_packets_per_frame(camera_, mode, &packets),
+                        "dc1394_format7_get_packets_per_frame");
+    if (result.ok() && packets == 0) {
+      result = Dc1394Result::failure("dc1394_format7_get_packets_per_frame", "0 packets per frame");
     }
-    if (result.ok() && packet_bytes == 0) {
-      result = Dc1394Result::failure("dc1394_format7_get_packet_size", "packet size 0");
-    }
-    if (result.ok()) {
-      const uint64_t packets = (total_bytes + packet_bytes - 1) / packet_bytes;
-      *hz = packets > 0 ? 8000.0 / static_cast<double>(packets) : 0.0;
-    }
+    if (result.ok()) *hz = 8000.0 / static_cast<double>(packets);
     return result;
   }
 
