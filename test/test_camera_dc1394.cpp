@@ -783,8 +783,10 @@ TEST_F(Dc1394StereoCameraTest, CameraWithoutAutoModeStaysOpenAndManual) {
   left->features[Dc1394Feature::kShutter].auto_capable = false;
   auto camera = make();
   ASSERT_TRUE(camera->setCameraAutoExposure(&error_));    // not open yet: asked for
+  EXPECT_TRUE(camera->cameraAutoExposure());
   ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;  // opens, though auto is refused
   EXPECT_TRUE(camera->isOpen());
+  EXPECT_FALSE(camera->cameraAutoExposure());  // camera_node falls back to its own
   EXPECT_NE(camera->status().auto_exposure_error.find(
                 "(left, Fake IIDC) on FireWire bus (/dev/fw-fake): SHUTTER has no auto mode"),
             std::string::npos)

@@ -72,6 +72,9 @@ class Dc1394StereoCamera : public StereoCamera {
   // the cameras left open and in manual, when one has no auto mode.
   bool setCameraAutoExposure(std::string* error);
 
+  // Whether the camera's own auto exposure is on, or asked for while closed
+  // (false again once a camera refused it).
+  bool cameraAutoExposure() const { return camera_auto_; }
   const Status& status() const { return status_; }
   // The timeout of one frame's capture [s].
   double captureTimeout() const;

@@ -263,6 +263,8 @@ void CameraDriver::step() {
   ++frames_;
   refreshExposureSpace();
   expected_rate_hz_ = 1.0 / backend_.camera->framePeriod();  // hardware: the rate read back
+  // A camera that refused its auto exposure on opening: the scheduler's own then.
+  if (camera_auto_ && !backend_.dc1394->cameraAutoExposure()) camera_auto_ = false;
 
   const double mean_level = scheduler_->config().mode == ExposureMode::kAuto && !frame.left.empty()
                                 ? cv::mean(frame.left)[0] / 255.0
