@@ -161,11 +161,14 @@ bool Dc1394StereoCamera::tryOpen(std::string* error) {
     return false;
   }
   cameras_ = std::move(cameras);
-  auto fail = [&](size_t camera, const std::string& failure) {
-    *error = describe(camera) + ": " + failure;
+  auto closeAgain = [&] {
     closeCameras();
     bus_->close();
     return false;
+  };
+  auto fail = [&](size_t camera, const std::string& failure) {
+    *error = describe(camera) + ": " + failure;
+    return closeAgain();
   };
   // The rate the cameras really run at (Format7 follows the packet size when
   // FRAME_RATE cannot be set): the slowest one sets the period.
@@ -210,7 +213,7 @@ bool Dc1394StereoCamera::tryOpen(std::string* error) {
   last_stamp_s_.reset();
   history_.clear();
   if (wanted_) {
-    if (!applyCommand(error)) return fail(0, *error);
+    if (!applyCommand(error)) return closeAgain();  // the error names the camera
   } else {
     std::string failure;
     if (!readDc1394Exposure(*cameras_[0].device, features_[0], &applied_, &failure,
@@ -218,8 +221,8 @@ bool Dc1394StereoCamera::tryOpen(std::string* error) {
       return fail(0, failure);
     }
   }
-  history_.start(applied_,
-                 applied_raw_);  // set before capture starts: in force from the first frame
+  // Set before capture starts: in force from the first frame.
+  history_.start(applied_, applied_raw_);
   if (camera_auto_) {
     std::string refused;  // kept in status(); the cameras stay open in manual
     switchToCameraAuto(&refused);
@@ -229,7 +232,7 @@ bool Dc1394StereoCamera::tryOpen(std::string* error) {
     delay_measured_ = true;  // once: the delays are the camera's, not the scene's
     const int longest = std::max(options_.shutter_delay_frames, options_.gain_delay_frames);
     measurement_.emplace(applied_, range_, std::min(30, 2 * longest + 4));
-    if (!applyExposure(measurement_->start(), error)) return fail(0, *error);
+    if (!applyExposure(measurement_->start(), error)) return closeAgain();
     history_.start(applied_, applied_raw_);
   }
   size_t failed = 0;
