@@ -10,7 +10,11 @@ target_sources(hdr_stereo_core PRIVATE
   src/sim/sensor_model.cpp
   src/sim/visible_surfaces.cpp
   src/sim/image_scene.cpp
-  src/camera/sim_stereo_camera.cpp)
+  src/sim/lens_glare.cpp
+  src/sim/indirect_light.cpp
+  src/sim/odometry_noise.cpp
+  src/camera/sim_stereo_camera.cpp
+  src/camera/sim_camera_preset.cpp)
 set_property(SOURCE src/sim/scene_file.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   HDR_STEREO_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 
@@ -28,3 +32,6 @@ hdr_stereo_add_gtest(test_sim_trajectory test/test_sim_trajectory.cpp)
 hdr_stereo_add_gtest(test_sim_visible_surfaces test/test_sim_visible_surfaces.cpp)
 hdr_stereo_add_gtest(test_sim_image_scene test/test_sim_image_scene.cpp)
 hdr_stereo_add_gtest(test_sim_lighting test/test_sim_lighting.cpp)
+hdr_stereo_add_gtest(test_sim_realism test/test_sim_realism.cpp)
+hdr_stereo_add_gtest(test_sim_indirect_light test/test_sim_indirect_light.cpp)
+hdr_stereo_add_gtest(test_sim_presets test/test_sim_presets.cpp)

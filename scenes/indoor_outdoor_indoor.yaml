@@ -43,8 +43,8 @@ objects:
 
 lights:
   - {type: lamp, name: ceiling_lamp, position: [-2, 0, 3.7], intensity_cd: 3000}
-  - {type: ambient, name: workshop_bounce, illuminance_lux: 10, region: {min: [-7, -5, 0], max: [4, 5, 4]}}
-  - {type: ambient, name: store_bounce, illuminance_lux: 3, region: {min: [16, -6, 0], max: [28, 6, 5]}}
+  - {type: ambient, name: workshop_bounce, illuminance_lux: 10, bounce: true, region: {min: [-7, -5, 0], max: [4, 5, 4]}}
+  - {type: ambient, name: store_bounce, illuminance_lux: 3, bounce: true, region: {min: [16, -6, 0], max: [28, 6, 5]}}
   - {type: sun, name: sun, azimuth_deg: 120, elevation_deg: 50, illuminance_lux: 80000}
   - {type: sky, name: sky, illuminance_lux: 15000, zenith_cd_m2: 3000, horizon_cd_m2: 6500}
 

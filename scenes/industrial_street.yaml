@@ -36,7 +36,7 @@ objects:
 
 lights:
   - {type: lamp, name: passage_lamp, position: [22, 0, 3.8], intensity_cd: 600}
-  - {type: ambient, name: passage_bounce, illuminance_lux: 8, region: {min: [19, -4.5, 0], max: [25, 4.5, 4]}}
+  - {type: ambient, name: passage_bounce, illuminance_lux: 8, bounce: true, region: {min: [19, -4.5, 0], max: [25, 4.5, 4]}}
   - {type: sun, name: sun, azimuth_deg: 110, elevation_deg: 35, illuminance_lux: 80000}
   - {type: sky, name: sky, illuminance_lux: 15000, zenith_cd_m2: 3000, horizon_cd_m2: 6500}
 

@@ -45,7 +45,7 @@ objects:
 lights:
   - {type: sun, name: sun, azimuth_deg: -70, elevation_deg: 45, illuminance_lux: 80000}
   - {type: sky, name: sky, illuminance_lux: 15000, zenith_cd_m2: 3000, horizon_cd_m2: 6500}
-  - {type: ambient, name: bay_bounce, illuminance_lux: 6, region: {min: [-4, 4.15, 0], max: [26, 8.2, 4.2]}}
+  - {type: ambient, name: bay_bounce, illuminance_lux: 6, bounce: true, region: {min: [-4, 4.15, 0], max: [26, 8.2, 4.2]}}
 
 trajectory:
   speed_mps: 1.5

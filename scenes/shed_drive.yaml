@@ -41,7 +41,7 @@ objects:
 lights:
   - {type: sun, name: sun, azimuth_deg: 155, elevation_deg: 42, illuminance_lux: 80000}
   - {type: sky, name: sky, illuminance_lux: 15000, zenith_cd_m2: 3000, horizon_cd_m2: 6500}
-  - {type: ambient, name: shed_bounce, illuminance_lux: 4, region: {min: [6, -5, 0], max: [18, 5, 4.5]}}
+  - {type: ambient, name: shed_bounce, illuminance_lux: 4, bounce: true, region: {min: [6, -5, 0], max: [18, 5, 4.5]}}
 
 trajectory:
   speed_mps: 1.5

@@ -36,7 +36,7 @@ lights:
   - {type: lamp, name: tunnel_lamp_0, position: [16, 0, 3.5], intensity_cd: 400, range_m: 12}
   - {type: lamp, name: tunnel_lamp_1, position: [20.5, 0, 3.5], intensity_cd: 400, range_m: 12}
   - {type: lamp, name: tunnel_lamp_2, position: [25, 0, 3.5], intensity_cd: 400, range_m: 12}
-  - {type: ambient, name: tunnel_bounce, illuminance_lux: 5, region: {min: [14, -3.5, 0], max: [27, 3.5, 3.6]}}
+  - {type: ambient, name: tunnel_bounce, illuminance_lux: 5, bounce: true, region: {min: [14, -3.5, 0], max: [27, 3.5, 3.6]}}
   - {type: sun, name: sun, azimuth_deg: 200, elevation_deg: 50, illuminance_lux: 80000}
   - {type: sky, name: sky, illuminance_lux: 15000, zenith_cd_m2: 3000, horizon_cd_m2: 6500}
 

@@ -102,9 +102,13 @@ class Scene:
         self.lights.append("{type: sky, name: sky, illuminance_lux: %g, zenith_cd_m2: %g, "
                            "horizon_cd_m2: %g}" % (sky_lux, zenith, horizon))
 
-    def ambient(self, name, lux, lo=None, hi=None):
+    def ambient(self, name, lux, lo=None, hi=None, bounce=False):
+        # bounce=True: a stand-in for indirect light, dropped when the renderer
+        # computes the bounce (the realistic camera preset).
         region = ", region: {min: %s, max: %s}" % (v3(lo), v3(hi)) if lo is not None else ""
-        self.lights.append("{type: ambient, name: %s, illuminance_lux: %g%s}" % (name, lux, region))
+        flag = ", bounce: true" if bounce else ""
+        self.lights.append("{type: ambient, name: %s, illuminance_lux: %g%s%s}" %
+                           (name, lux, flag, region))
 
     def lamp(self, name, position, intensity, direction=None, cone=None, falloff=None,
              range_m=None):
@@ -193,7 +197,7 @@ so the view holds a dark interior and a bright doorway at once (paper Fig. 7).""
     s.box("facade", (28.0, -15.0, 0), (32.0, 15.0, 9.0), "brick")
     s.box("yard_crates", (22.0, 1.5, 0), (23.2, 2.7, 1.2), "crate")
     s.sun_and_sky(azimuth=155, elevation=42)
-    s.ambient("shed_bounce", 4, (6, -5, 0), (18, 5, 4.5))
+    s.ambient("shed_bounce", 4, (6, -5, 0), (18, 5, 4.5), bounce=True)
     # A window of bright sky in the right wall (an emitter).
     s.rect("window", (9.0, 4.88, 2.6), (4.0, 0, 0), (0, 0, 0.9), "concrete",
            emission_cd_m2=6000)
@@ -245,7 +249,7 @@ left, into the bays.""")
     s.box("forklift", (6.2, 1.5, 0), (7.6, 2.6, 2.0), "dark")
     s.box("pallet_stack", (19.0, 1.8, 0), (20.2, 3.0, 1.4), "crate")
     s.sun_and_sky(azimuth=-70, elevation=45)
-    s.ambient("bay_bounce", 6, (-4, 4.15, 0), (26, 8.2, 4.2))
+    s.ambient("bay_bounce", 6, (-4, 4.15, 0), (26, 8.2, 4.2), bounce=True)
     s.drive([((-1.0, -2.0, 1.2), 30), ((15.9, -2.0, 1.2), 30)], speed=1.5)
     s.write()
 
@@ -263,7 +267,7 @@ door into a sunlit courtyard and in through the door of a dark store room.""")
     s.box("machine", (-1.5, -3.5, 0), (0.3, -2.0, 1.6), "metal")
     s.box("tool_cabinet", (1.0, 3.2, 0), (2.2, 4.8, 1.9), "crate")
     s.lamp("ceiling_lamp", (-2.0, 0.0, 3.7), 3000)
-    s.ambient("workshop_bounce", 10, (-7, -5, 0), (4, 5, 4))
+    s.ambient("workshop_bounce", 10, (-7, -5, 0), (4, 5, 4), bounce=True)
     # Courtyard obstacles.
     s.box("planter", (8.0, 1.5, 0), (9.5, 3.0, 0.8), "concrete")
     s.box("van", (10.0, -4.5, 0), (14.5, -2.5, 2.2), "metal")
@@ -274,7 +278,7 @@ door into a sunlit courtyard and in through the door of a dark store room.""")
     s.box("shelf_a", (19.0, 2.5, 0), (24.0, 3.3, 2.2), "crate")
     s.box("shelf_b", (19.0, -3.3, 0), (24.0, -2.5, 2.2), "crate")
     s.box("drums", (22.5, -0.8, 0), (23.3, 0.8, 0.9), "dark")
-    s.ambient("store_bounce", 3, (16, -6, 0), (28, 6, 5))
+    s.ambient("store_bounce", 3, (16, -6, 0), (28, 6, 5), bounce=True)
     s.sun_and_sky(azimuth=120, elevation=50)
     s.drive([((-4.0, 0.0, 1.2), 0), ((20.2, 0.0, 1.2), 0)], speed=1.5)
     s.write()
@@ -298,7 +302,7 @@ trucks and containers, through a dark covered passage, then a left turn.""")
     s.box("passage_wall_left", (19.0, 4.5, 0), (25.0, 6.0, 4.0), "brick")
     s.box("passage_wall_right", (19.0, -6.0, 0), (25.0, -4.5, 4.0), "brick")
     s.lamp("passage_lamp", (22.0, 0.0, 3.8), 600)
-    s.ambient("passage_bounce", 8, (19, -4.5, 0), (25, 4.5, 4))
+    s.ambient("passage_bounce", 8, (19, -4.5, 0), (25, 4.5, 4), bounce=True)
     # Parked vehicles and containers.
     s.box("truck", (2.0, -4.8, 0), (9.0, -2.4, 3.0), "metal")
     s.box("container", (10.0, 2.6, 0), (16.0, 5.0, 2.6), "metal")
@@ -336,7 +340,7 @@ and barriers.""")
     s.box("tunnel_wall_right", (14.0, -12.0, 0), (27.0, -3.5, 3.6), "concrete")
     for i, x in enumerate((16.0, 20.5, 25.0)):
         s.lamp("tunnel_lamp_%d" % i, (x, 0.0, 3.5), 400, range_m=12)
-    s.ambient("tunnel_bounce", 5, (14, -3.5, 0), (27, 3.5, 3.6))
+    s.ambient("tunnel_bounce", 5, (14, -3.5, 0), (27, 3.5, 3.6), bounce=True)
     s.box("pillar", (20.0, -3.4, 0), (20.6, -2.8, 3.6), "concrete")
     s.box("crates_inside", (23.0, 2.2, 0), (24.2, 3.4, 1.2), "crate")
     s.box("bollards", (30.0, -2.0, 0), (30.4, -1.6, 1.0), "dark")

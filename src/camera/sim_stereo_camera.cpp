@@ -6,6 +6,8 @@
 
 #include "hdr_stereo/sim/scene_file.h"
 
+#include <Eigen/Geometry>
+
 namespace hdr_stereo {
 namespace camera {
 
@@ -25,7 +27,19 @@ SimStereoCamera::SimStereoCamera(const std::string& scene_path,
   require(options.frame_rate_hz == 0.0 ||
               (options.frame_rate_hz >= 0.1 && options.frame_rate_hz <= 1000.0),
           "frame_rate_hz must be 0 (the scene's) or in [0.1, 1000] Hz");
-  renderer_ = std::make_unique<sim::SceneRenderer>(sim::loadSceneFile(scene_path));
+  require(options.glare.validate().empty(), options.glare.validate());
+  require(options.motion_blur_step_px >= 0.0 && options.motion_blur_step_px <= 100.0,
+          "motion_blur_step_px must be in [0, 100] pixels (0: no motion blur)");
+  require(options.motion_blur_max_sub_poses >= 1 && options.motion_blur_max_sub_poses <= 64,
+          "motion_blur_max_sub_poses must be in [1, 64]");
+  require(options.right_gain_ratio >= 0.5 && options.right_gain_ratio <= 2.0,
+          "right_gain_ratio must be in [0.5, 2]");
+  require(options.right_rotation_deg.cwiseAbs().maxCoeff() <= 5.0,
+          "right_rotation_deg must be within [-5, 5] degrees about each axis");
+  require(options.pose_noise.validate().empty(), options.pose_noise.validate());
+  options_ = options;
+  renderer_ =
+      std::make_unique<sim::SceneRenderer>(sim::loadSceneFile(scene_path), options.rendering);
   for (const auto& [lamp, schedule] : options.lamp_schedules) {
     require(renderer_->setLampSchedule(lamp, schedule),
             "lamp_schedules names lamp '" + lamp + "', which " + scene_path + " does not have");
@@ -41,6 +55,12 @@ SimStereoCamera::SimStereoCamera(const std::string& scene_path,
   require(range_.gain_min_db <= range_.gain_max_db,
           "exposure_range gain must satisfy gain_min_db <= gain_max_db");
   current_ = clamp(options.initial_exposure);
+  const cv::Size size(model_.width, model_.height);
+  left_pattern_ = sensor_.makeFixedPattern(size, 0, 1.0);
+  right_pattern_ = sensor_.makeFixedPattern(size, 1, options.right_gain_ratio);
+  if (options.pose_noise.enabled()) {
+    pose_noise_ = std::make_unique<sim::OdometryNoise>(options.pose_noise, options.seed);
+  }
 }
 
 std::unique_ptr<SimStereoCamera> SimStereoCamera::create(const std::string& scene_path,
@@ -87,6 +107,66 @@ void SimStereoCamera::skipFrames(uint64_t frames) {
   }
 }
 
+Eigen::Isometry3d SimStereoCamera::rightFromLeft() const {
+  Eigen::Isometry3d right(Eigen::Translation3d(model_.baseline_m, 0.0, 0.0));
+  const Eigen::Vector3d r = options_.right_rotation_deg * (M_PI / 180.0);
+  if (!r.isZero()) {
+    right.linear() = (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) *
+                      Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
+                      Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()))
+                         .toRotationMatrix();
+  }
+  return right;
+}
+
+int SimStereoCamera::subPoses(double time_s, double shutter_s, const Eigen::Isometry3d& left_pose,
+                              const cv::Mat1f& depth) const {
+  const sim::Trajectory& trajectory = renderer_->scene().trajectory;
+  const Eigen::Isometry3d start = trajectory.worldFromCamera(time_s - shutter_s / 2);
+  const Eigen::Isometry3d end = trajectory.worldFromCamera(time_s + shutter_s / 2);
+  // Image motion over the shutter: of the sky (rotation only) and of the
+  // surfaces seen at a grid of pixels (their ground-truth depth).
+  double motion_px =
+      model_.fx * Eigen::AngleAxisd(start.linear().transpose() * end.linear()).angle();
+  const Eigen::Isometry3d start_from_world = start.inverse(), end_from_world = end.inverse();
+  constexpr int kGrid = 16;
+  for (int gy = 0; gy < kGrid; ++gy) {
+    for (int gx = 0; gx < kGrid; ++gx) {
+      const int u = (2 * gx + 1) * model_.width / (2 * kGrid);
+      const int v = (2 * gy + 1) * model_.height / (2 * kGrid);
+      const float z = depth(v, u);
+      if (!std::isfinite(z)) continue;
+      const Eigen::Vector3d point = left_pose * Eigen::Vector3d(z * (u - model_.cx) / model_.fx,
+                                                                z * (v - model_.cy) / model_.fy, z);
+      const Eigen::Vector3d a = start_from_world * point, b = end_from_world * point;
+      if (a.z() < model_.fx * 1e-4 || b.z() < model_.fx * 1e-4) continue;
+      motion_px = std::max(motion_px, std::hypot(model_.fx * (a.x() / a.z() - b.x() / b.z()),
+                                                 model_.fy * (a.y() / a.z() - b.y() / b.z())));
+    }
+  }
+  const int n = static_cast<int>(std::ceil(motion_px / options_.motion_blur_step_px - 1e-9));
+  return std::clamp(n, 1, options_.motion_blur_max_sub_poses);
+}
+
+void SimStereoCamera::renderBlurred(double time_s, double shutter_s, int sub_poses, bool right,
+                                    const cv::Mat1f* centre, cv::Mat1f* luminance) {
+  const sim::Trajectory& trajectory = renderer_->scene().trajectory;
+  const Eigen::Isometry3d right_from_left = rightFromLeft();
+  cv::Mat1f sum(model_.height, model_.width, 0.0f), one;
+  for (int k = 0; k < sub_poses; ++k) {
+    if (centre && sub_poses % 2 == 1 && k == sub_poses / 2) {
+      sum += *centre;  // the mid-shutter pose: already rendered
+      continue;
+    }
+    const double t = time_s + shutter_s * ((k + 0.5) / sub_poses - 0.5);
+    Eigen::Isometry3d pose = trajectory.worldFromCamera(t);
+    if (right) pose = pose * right_from_left;
+    renderer_->render(pose, model_, &one);
+    sum += one;
+  }
+  *luminance = sum * (1.0 / sub_poses);
+}
+
 bool SimStereoCamera::grab(StereoFrame* frame, std::string* error) {
   if (!frame) {
     if (error) *error = "grab needs a frame to fill";
@@ -100,16 +180,28 @@ bool SimStereoCamera::grab(StereoFrame* frame, std::string* error) {
   const double time_s = sequence * period_s_;
   renderer_->setTime(time_s);
   const Eigen::Isometry3d left_pose = renderer_->scene().trajectory.worldFromCamera(time_s);
-  const Eigen::Isometry3d right_pose =
-      left_pose * Eigen::Translation3d(model_.baseline_m, 0.0, 0.0);
+  const Eigen::Isometry3d right_pose = left_pose * rightFromLeft();
 
   // Fresh buffers: a consumer may still hold the last frame's images.
   cv::Mat1f depth, left_luminance, right_luminance;
   renderer_->render(left_pose, model_, &left_luminance, &depth);
-  renderer_->render(right_pose, model_, &right_luminance);
+  last_sub_poses_ = options_.motion_blur_step_px > 0.0
+                        ? subPoses(time_s, current_.shutter_s, left_pose, depth)
+                        : 1;
+  if (last_sub_poses_ > 1) {
+    cv::Mat1f centre = left_luminance;
+    renderBlurred(time_s, current_.shutter_s, last_sub_poses_, false, &centre, &left_luminance);
+    renderBlurred(time_s, current_.shutter_s, last_sub_poses_, true, nullptr, &right_luminance);
+  } else {
+    renderer_->render(right_pose, model_, &right_luminance);
+  }
+  sim::applyVeilingGlare(options_.glare, &left_luminance);
+  sim::applyVeilingGlare(options_.glare, &right_luminance);
   cv::Mat1b left, right;
-  sensor_.expose(left_luminance, current_.shutter_s, current_.gain_db, 2 * sequence, &left);
-  sensor_.expose(right_luminance, current_.shutter_s, current_.gain_db, 2 * sequence + 1, &right);
+  sensor_.expose(left_luminance, current_.shutter_s, current_.gain_db, 2 * sequence, &left,
+                 left_pattern_.gain.empty() ? nullptr : &left_pattern_);
+  sensor_.expose(right_luminance, current_.shutter_s, current_.gain_db, 2 * sequence + 1, &right,
+                 right_pattern_.gain.empty() ? nullptr : &right_pattern_);
 
   cv::Mat1f disparity(depth.size());
   const float fb = static_cast<float>(model_.fx * model_.baseline_m);
@@ -126,7 +218,8 @@ bool SimStereoCamera::grab(StereoFrame* frame, std::string* error) {
   frame->stamp_s = time_s;
   frame->sequence = sequence;
   frame->true_exposure = current_;
-  frame->world_from_camera = left_pose;
+  true_pose_ = left_pose;
+  frame->world_from_camera = pose_noise_ ? pose_noise_->reported(left_pose) : left_pose;
   return true;
 }
 

@@ -141,10 +141,14 @@ class SceneParser {
       return it->second;
     }
     r.checkKeys(node, "a texture",
-                {"albedo", "contrast", "scale_m", "image", "albedo_min", "albedo_max"});
+                {"albedo", "contrast", "realistic_contrast", "scale_m", "image", "albedo_min",
+                 "albedo_max"});
     TextureSpec spec;
     spec.albedo = r.number(node, "albedo", spec.albedo, 0.0, 1.0);
     spec.contrast = r.number(node, "contrast", spec.contrast, 0.0, 0.95);
+    if (node["realistic_contrast"]) {
+      spec.realistic_contrast = r.number(node, "realistic_contrast", 0.0, 0.0, 0.95);
+    }
     spec.scale_m = r.number(node, "scale_m", spec.scale_m, 1e-3, 100.0);
     if (const YAML::Node image = node["image"]) {
       spec.kind = TextureSpec::Kind::kImage;
@@ -299,8 +303,10 @@ class SceneParser {
       light.horizon_cd_m2 = r.number(node, "horizon_cd_m2", light.zenith_cd_m2, 0.0, 1e6);
       light.sky_directions = static_cast<int>(r.number(node, "directions", 24, 1, 256));
     } else if (type == "ambient") {
-      r.checkKeys(node, "an ambient light", {"type", "name", "illuminance_lux", "region"});
+      r.checkKeys(node, "an ambient light",
+                  {"type", "name", "illuminance_lux", "region", "bounce"});
       light.kind = Light::Kind::kAmbient;
+      light.stands_in_for_bounce = r.flag(node, "bounce", false);
       light.illuminance_lux = r.number(r.required(node, "illuminance_lux", "an ambient light"),
                                        "illuminance_lux", 0.0, 2e5);
       if (const YAML::Node region = node["region"]) {

@@ -28,14 +28,34 @@ inline float sampleBilinear(const cv::Mat1f& texture, float s, float t) {
 }
 }  // namespace
 
-SceneRenderer::SceneRenderer(Scene scene) : scene_(std::move(scene)) {
+SceneRenderer::SceneRenderer(Scene scene, const RendererOptions& options)
+    : scene_(std::move(scene)), options_(options) {
+  if (options_.weak_textures) {
+    for (auto& quad : scene_.quads) {
+      if (quad.texture.realistic_contrast >= 0.0) {
+        quad.texture.contrast = quad.texture.realistic_contrast;
+      }
+    }
+  }
+  if (options_.indirect_light) {
+    for (auto& light : scene_.lights) {
+      if (light.kind == Light::Kind::kAmbient && light.stands_in_for_bounce) {
+        light.illuminance_lux = 0.0;
+      }
+    }
+  }
   light_maps_ = computeLightMaps(scene_);
   surfaces_.resize(scene_.quads.size());
+  std::vector<double> mean_albedo(scene_.quads.size());
   for (size_t i = 0; i < scene_.quads.size(); ++i) {
     Surface& surface = surfaces_[i];
     surface.albedo = makeAlbedoTexture(scene_.quads[i]);
     surface.texel_m = std::max(scene_.quads[i].edge_u.norm() / surface.albedo.cols,
                                scene_.quads[i].edge_v.norm() / surface.albedo.rows);
+    mean_albedo[i] = cv::mean(surface.albedo)[0];
+  }
+  if (options_.indirect_light) {
+    addIndirectLight(scene_, mean_albedo, options_.indirect, &light_maps_);
   }
   for (size_t l = 0; l < scene_.lights.size(); ++l) {
     if (scene_.lights[l].kind == Light::Kind::kSky) sky_ = static_cast<int>(l);

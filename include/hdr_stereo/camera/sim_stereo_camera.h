@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "hdr_stereo/camera/stereo_camera.h"
+#include "hdr_stereo/sim/lens_glare.h"
+#include "hdr_stereo/sim/odometry_noise.h"
 #include "hdr_stereo/sim/scene_renderer.h"
 #include "hdr_stereo/sim/sensor_model.h"
 
@@ -30,6 +32,22 @@ struct SimStereoCameraOptions {
   sim::SensorParameters sensor;
   // Per lamp name, on/off intervals in scene time replacing the file's.
   std::map<std::string, std::vector<sim::LampInterval>> lamp_schedules;
+
+  // Realism (doc/simulator.md, "Camera presets"); the defaults are the ideal
+  // camera, sim_camera_preset.h sets them as a whole.
+  sim::RendererOptions rendering;  // indirect light, weakly textured materials
+  sim::GlareParameters glare;      // the lens's veiling glare
+  // Motion blur: > 0 integrates the scene over the shutter (centred on the
+  // frame time) at sub-poses at most this far apart in image motion [px];
+  // 0: the pose at the frame time only.
+  double motion_blur_step_px = 0.0;
+  int motion_blur_max_sub_poses = 16;
+  double right_gain_ratio = 1.0;  // the right eye's gain relative to the left's
+  // Residual rotation of the right eye after rectification, about its optical
+  // x (pitch), y (yaw) and z (roll) axes [deg].
+  Eigen::Vector3d right_rotation_deg = Eigen::Vector3d::Zero();
+  // Drift of the reported pose (frame.world_from_camera); rendering uses the true one.
+  sim::OdometryNoiseParameters pose_noise;
 };
 
 class SimStereoCamera : public StereoCamera {
@@ -57,7 +75,8 @@ class SimStereoCamera : public StereoCamera {
   // [m] (+inf where none, e.g. sky) and disparity f*B/z [px] (0 where none). CV_32F.
   const cv::Mat1f& groundTruthDepth() const { return depth_; }
   const cv::Mat1f& groundTruthDisparity() const { return disparity_; }
-  // Scene luminance [cd/m^2] of the last frame (before the sensor), left and right.
+  // Luminance [cd/m^2] reaching the sensor in the last frame (after motion
+  // blur and glare, before the sensor), left and right.
   const cv::Mat1f& leftLuminance() const { return left_luminance_; }
   const cv::Mat1f& rightLuminance() const { return right_luminance_; }
   double frameRate() const { return 1.0 / period_s_; }
@@ -71,11 +90,23 @@ class SimStereoCamera : public StereoCamera {
   const sim::Scene& scene() const { return renderer_->scene(); }
   sim::SceneRenderer& renderer() { return *renderer_; }
   const sim::SensorModel& sensor() const { return sensor_; }
+  // True pose of the left optical frame of the last frame (the frame's
+  // world_from_camera carries the pose noise, when there is any).
+  const Eigen::Isometry3d& trueWorldFromCamera() const { return true_pose_; }
+  // Sub-poses the last frame's images integrate (1: no motion blur).
+  int lastSubPoses() const { return last_sub_poses_; }
   // False when the scene has no lamp of that name.
   bool setLampSchedule(const std::string& lamp, const std::vector<sim::LampInterval>& schedule);
 
  private:
   Exposure clamp(const Exposure& exposure) const;
+  // Sub-poses needed over [time - shutter / 2, time + shutter / 2].
+  int subPoses(double time_s, double shutter_s, const Eigen::Isometry3d& left_pose,
+               const cv::Mat1f& depth) const;
+  Eigen::Isometry3d rightFromLeft() const;
+  // Luminance of one eye, blurred over the shutter by `sub_poses` poses.
+  void renderBlurred(double time_s, double shutter_s, int sub_poses, bool right,
+                     const cv::Mat1f* centre, cv::Mat1f* luminance);
 
   std::unique_ptr<sim::SceneRenderer> renderer_;
   sim::SensorModel sensor_;
@@ -90,6 +121,11 @@ class SimStereoCamera : public StereoCamera {
   };
   std::deque<Pending> pending_;
   uint64_t next_sequence_ = 0;
+  SimStereoCameraOptions options_;
+  sim::FixedPattern left_pattern_, right_pattern_;
+  std::unique_ptr<sim::OdometryNoise> pose_noise_;
+  Eigen::Isometry3d true_pose_ = Eigen::Isometry3d::Identity();
+  int last_sub_poses_ = 1;
   cv::Mat1f depth_, disparity_, left_luminance_, right_luminance_;
 };
 

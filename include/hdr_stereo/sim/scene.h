@@ -21,8 +21,10 @@ namespace sim {
 struct TextureSpec {
   enum class Kind { kProcedural, kImage };
   Kind kind = Kind::kProcedural;
-  double albedo = 0.5;       // mean reflectance, 0..1
-  double contrast = 0.5;     // relative amplitude of the variation, 0..0.95
+  double albedo = 0.5;    // mean reflectance, 0..1
+  double contrast = 0.5;  // relative amplitude of the variation, 0..0.95
+  // Contrast when rendered with weak textures (RendererOptions); < 0: contrast.
+  double realistic_contrast = -1.0;
   double scale_m = 0.1;      // size of the coarsest texture feature [m]
   std::string image_path;    // kImage: grey image stretched over the face
   double albedo_min = 0.05;  // kImage: reflectance of black
@@ -62,6 +64,9 @@ struct Light {
   double zenith_cd_m2 = 0.0;
   double horizon_cd_m2 = 0.0;
   int sky_directions = 24;  // directions sampled for sky shadows
+  // Ambient: stands in for indirect light (dropped when the renderer
+  // computes the bounce, RendererOptions::indirect_light).
+  bool stands_in_for_bounce = false;
   // Ambient: only inside this box when region is set.
   bool has_region = false;
   Eigen::Vector3d region_min = Eigen::Vector3d::Zero();

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "hdr_stereo/common/stereo_camera_model.h"
+#include "hdr_stereo/sim/indirect_light.h"
 #include "hdr_stereo/sim/light_maps.h"
 #include "hdr_stereo/sim/rasterizer.h"
 #include "hdr_stereo/sim/scene.h"
@@ -19,12 +20,27 @@
 namespace hdr_stereo {
 namespace sim {
 
+// How much of the real world's light and surfaces a scene is rendered with;
+// the defaults render the scene file as the ideal simulator did.
+struct RendererOptions {
+  // One bounce of indirect light into the light maps (indirect_light.h); the
+  // ambient lights marked `bounce: true`, which stood in for it, are dropped.
+  bool indirect_light = false;
+  IndirectLightOptions indirect;
+  // Textures use their `realistic_contrast` where the scene file gives one
+  // (painted walls, roofs: weakly textured), else their `contrast`.
+  bool weak_textures = false;
+};
+
 class SceneRenderer {
  public:
   // Precomputes textures and light maps; throws SceneError on unreadable images.
-  explicit SceneRenderer(Scene scene);
+  explicit SceneRenderer(Scene scene, const RendererOptions& options = RendererOptions());
 
   const Scene& scene() const { return scene_; }
+  const RendererOptions& options() const { return options_; }
+  // The light map of quad `index` (irradiance [lux]), for tests and tools.
+  const FaceLightMap& lightMap(size_t index) const { return light_maps_[index]; }
 
   // Replaces the on/off schedule of the lamp called `lamp` (empty: always on).
   // False when the scene has no such lamp.
@@ -47,6 +63,7 @@ class SceneRenderer {
   void combine(size_t index);
 
   Scene scene_;
+  RendererOptions options_;
   std::vector<FaceLightMap> light_maps_;
   std::vector<Surface> surfaces_;
   std::vector<bool> lamp_on_;

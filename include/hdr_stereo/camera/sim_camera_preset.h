@@ -1,0 +1,29 @@
+#pragma once
+
+// The simulated camera as a whole: `ideal` is the simulator before issue 12
+// (linear 8-bit output, no fixed-pattern noise, no glare, no motion blur,
+// identical eyes, hand-set bounce light, every surface richly textured),
+// `realistic` pays the costs a real camera and site impose on bracketing
+// (doc/simulator.md, "Camera presets"). Experiments and the main job default
+// to `realistic`.
+
+#include <string>
+
+#include "hdr_stereo/camera/sim_stereo_camera.h"
+
+namespace hdr_stereo {
+namespace camera {
+
+enum class SimCameraPreset { kIdeal, kRealistic };
+
+// "ideal" or "realistic"; throws std::invalid_argument naming both otherwise.
+SimCameraPreset parseSimCameraPreset(const std::string& name);
+std::string toString(SimCameraPreset preset);
+
+// Sets the realism options of `options` (sensor response and non-idealities,
+// glare, motion blur, eye gain, scene rendering) to the preset's; size, seed,
+// exposure range, lamps, rectification and pose error options are kept.
+void applySimCameraPreset(SimCameraPreset preset, SimStereoCameraOptions* options);
+
+}  // namespace camera
+}  // namespace hdr_stereo

@@ -1,0 +1,52 @@
+#include "hdr_stereo/camera/sim_camera_preset.h"
+
+#include <stdexcept>
+
+namespace hdr_stereo {
+namespace camera {
+
+SimCameraPreset parseSimCameraPreset(const std::string& name) {
+  if (name == "ideal") return SimCameraPreset::kIdeal;
+  if (name == "realistic") return SimCameraPreset::kRealistic;
+  throw std::invalid_argument("camera preset '" + name + "' is not one of realistic, ideal");
+}
+
+std::string toString(SimCameraPreset preset) {
+  return preset == SimCameraPreset::kIdeal ? "ideal" : "realistic";
+}
+
+void applySimCameraPreset(SimCameraPreset preset, SimStereoCameraOptions* options) {
+  const SimStereoCameraOptions ideal;
+  sim::SensorParameters& sensor = options->sensor;
+  sensor.response = ideal.sensor.response;
+  sensor.prnu = ideal.sensor.prnu;
+  sensor.dsnu_e = ideal.sensor.dsnu_e;
+  sensor.dark_current_e_per_s = ideal.sensor.dark_current_e_per_s;
+  options->rendering = ideal.rendering;
+  options->glare = ideal.glare;
+  options->motion_blur_step_px = ideal.motion_blur_step_px;
+  options->right_gain_ratio = ideal.right_gain_ratio;
+  if (preset == SimCameraPreset::kIdeal) return;
+
+  // The reference sensor (MT9V022) in its companding mode, which 8-bit
+  // machine-vision set-ups use to hold more of the scene.
+  sensor.response = sim::SensorResponse::kCompanded;
+  // Typical of CMOS sensors of its class: ~1 % PRNU, a few electrons of DSNU,
+  // and a dark current of a warm camera (doubling every ~7 K; ~12 e- at 40 ms).
+  sensor.prnu = 0.01;
+  sensor.dsnu_e = 5.0;
+  sensor.dark_current_e_per_s = 300.0;
+  // Veiling glare: 4 % of each point's light over tens of pixels (glare
+  // indices of a few percent are usual for machine-vision lenses).
+  options->glare.components = {{0.02, 8.0}, {0.02, 40.0}};
+  // Sub-poses 1 px of image motion apart: a 40 ms shutter at 1.5 m/s blurs
+  // a surface 3 m ahead ~7 px at the image edge.
+  options->motion_blur_step_px = 1.0;
+  // Two cameras of one model differ by a few percent in gain.
+  options->right_gain_ratio = 1.02;
+  options->rendering.indirect_light = true;
+  options->rendering.weak_textures = true;
+}
+
+}  // namespace camera
+}  // namespace hdr_stereo

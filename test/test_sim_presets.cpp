@@ -1,0 +1,187 @@
+// The simulator's camera presets: `ideal` reproduces the simulator as it was
+// before the realism effects (issue 12) bit for bit; `realistic` differs.
+#include <gtest/gtest.h>
+
+#include <opencv2/core.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "hdr_stereo/camera/sim_camera_preset.h"
+#include "hdr_stereo/camera/sim_stereo_camera.h"
+#include "hdr_stereo/sim/scene_file.h"
+
+#include <fstream>
+
+namespace hdr_stereo {
+namespace {
+
+using camera::SimStereoCamera;
+using camera::SimStereoCameraOptions;
+using camera::StereoFrame;
+
+// FNV-1a over the bytes of a matrix.
+uint64_t hashBytes(const cv::Mat& m, uint64_t h = 1469598103934665603ull) {
+  const cv::Mat c = m.isContinuous() ? m : m.clone();
+  const auto* p = c.ptr<uint8_t>();
+  for (size_t i = 0; i < c.total() * c.elemSize(); ++i) h = (h ^ p[i]) * 1099511628211ull;
+  return h;
+}
+
+// Hash of frames of `scene` at a short and a long exposure, halfway along the
+// trajectory: images, ground-truth depth and luminance of both eyes.
+uint64_t framesHash(const std::string& scene, const SimStereoCameraOptions& options) {
+  SimStereoCamera camera(sim::shippedScenesDirectory() + "/" + scene + ".yaml", options);
+  StereoFrame frame;
+  std::string error;
+  const uint64_t half =
+      static_cast<uint64_t>(camera.trajectoryDuration() / 2 / camera.framePeriod());
+  camera.skipFrames(half);
+  uint64_t h = 1469598103934665603ull;
+  for (const double shutter : {0.002, 0.04}) {
+    camera.commandExposure({shutter, 6.0});
+    for (int i = 0; i < 6; ++i) EXPECT_TRUE(camera.grab(&frame, &error)) << error;
+    h = hashBytes(frame.left, h);
+    h = hashBytes(frame.right, h);
+    h = hashBytes(camera.groundTruthDepth(), h);
+    h = hashBytes(camera.leftLuminance(), h);
+    h = hashBytes(camera.rightLuminance(), h);
+  }
+  return h;
+}
+
+struct Baseline {
+  const char* scene;
+  uint64_t hash;
+};
+
+// Captured with the simulator of commit 9239d3b (before issue 12), options
+// at their defaults, at 320x240 to keep the test quick.
+const Baseline kBaseline[] = {
+    {"corner_lamp", 0x791169bc487ad8d1ull},
+    {"shed_drive", 0x1298e201dff27149ull},
+    {"shadow_obstacle", 0x914e5174957b35c8ull},
+    {"loading_dock", 0xa15863906d05917aull},
+    {"indoor_outdoor_indoor", 0x47dafb55a557f5f6ull},
+    {"industrial_street", 0xbced2a9bf5ee6855ull},
+    {"underpass", 0xa063a8dd23257848ull},
+};
+
+SimStereoCameraOptions small(SimStereoCameraOptions options) {
+  options.width = 320;
+  options.height = 240;
+  return options;
+}
+
+TEST(SimPresets, IdealIsTheFormerSimulatorBitForBit) {
+  for (const auto& baseline : kBaseline) {
+    const uint64_t h = framesHash(baseline.scene, small(SimStereoCameraOptions()));
+    EXPECT_EQ(h, baseline.hash) << baseline.scene;
+  }
+}
+
+TEST(SimPresets, IdealPresetIsTheDefaultOptions) {
+  SimStereoCameraOptions options;
+  camera::applySimCameraPreset(camera::SimCameraPreset::kRealistic, &options);
+  camera::applySimCameraPreset(camera::SimCameraPreset::kIdeal, &options);
+  EXPECT_EQ(framesHash("corner_lamp", small(options)), kBaseline[0].hash);
+}
+
+TEST(SimPresets, RealisticDiffersAndNamesParse) {
+  SimStereoCameraOptions options;
+  camera::applySimCameraPreset(camera::parseSimCameraPreset("realistic"), &options);
+  EXPECT_EQ(options.sensor.response, sim::SensorResponse::kCompanded);
+  EXPECT_GT(options.glare.scatteredFraction(), 0.0);
+  EXPECT_TRUE(options.rendering.indirect_light);
+  EXPECT_NE(framesHash("shed_drive", small(options)), kBaseline[1].hash);
+  EXPECT_EQ(camera::parseSimCameraPreset("ideal"), camera::SimCameraPreset::kIdeal);
+  try {
+    camera::parseSimCameraPreset("perfect");
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("realistic, ideal"), std::string::npos) << e.what();
+  }
+}
+
+// A camera sliding sideways (+y, looking along +x) at `speed` past a wall
+// `distance` m ahead whose left half (y > 0) glows and right half is dark.
+std::string slidingPastAnEdge(double distance, double speed) {
+  const std::string path = testing::TempDir() + "/sliding_edge.yaml";
+  std::ofstream file(path);
+  file << "objects:\n"
+       << "  - {type: rectangle, emission_cd_m2: 1000, texture: {contrast: 0},\n"
+       << "     origin: [" << distance << ", 0, -5], u: [0, 0, 10], v: [0, 10, 0]}\n"
+       << "trajectory: {speed_mps: " << speed << ", waypoints: [\n"
+       << "  {position: [0, -1, 0], yaw_deg: 0}, {position: [0, 1, 0], yaw_deg: 0}]}\n";
+  return path;
+}
+
+// Pixels of row `v` strictly between 2 % and 98 % of the bright level: the
+// width of the blurred edge's ramp.
+int rampWidth(const cv::Mat1f& luminance, int v) {
+  int count = 0;
+  for (int u = 0; u < luminance.cols; ++u) {
+    const float l = luminance(v, u);
+    count += (l > 0.02f * 1000 && l < 0.98f * 1000) ? 1 : 0;
+  }
+  return count;
+}
+
+TEST(SimMotionBlur, EdgeBlursByFocalLengthTimesSpeedTimesShutterOverDepth) {
+  const double distance = 2.0, speed = 1.5;
+  for (const double shutter : {0.004, 0.01, 0.015}) {
+    SimStereoCameraOptions options;
+    options.motion_blur_step_px = 1.0;
+    options.initial_exposure = {shutter, 0.0};
+    SimStereoCamera camera(slidingPastAnEdge(distance, speed), options);
+    camera.skipFrames(16);  // t = 0.64 s: the edge near the image centre
+    StereoFrame frame;
+    std::string error;
+    ASSERT_TRUE(camera.grab(&frame, &error)) << error;
+    const double expected = camera.model().fx * speed * shutter / distance;  // 4, 10, 15 px
+    EXPECT_GE(camera.lastSubPoses(), static_cast<int>(expected));
+    EXPECT_NEAR(rampWidth(camera.leftLuminance(), 240), expected, 1.5) << "shutter " << shutter;
+    // The ground truth stays at the mid-shutter pose: sharp.
+    SimStereoCameraOptions sharp = options;
+    sharp.motion_blur_step_px = 0.0;
+    SimStereoCamera reference(slidingPastAnEdge(distance, speed), sharp);
+    reference.skipFrames(16);
+    ASSERT_TRUE(reference.grab(&frame, &error)) << error;
+    EXPECT_LE(rampWidth(reference.leftLuminance(), 240), 1);
+    EXPECT_EQ(cv::norm(reference.groundTruthDepth(), camera.groundTruthDepth(), cv::NORM_INF), 0.0);
+  }
+}
+
+TEST(SimRectificationError, RightEyeYawShiftsItsImageByFocalLengthTimesAngle) {
+  // A rotation of the right eye about its y axis by a moves the image of
+  // far points by fx tan(a) pixels: a disparity error all over the image.
+  SimStereoCameraOptions options;
+  SimStereoCamera straight(sim::shippedScenesDirectory() + "/corner_lamp.yaml", options);
+  options.right_rotation_deg = Eigen::Vector3d(0.0, 0.2, 0.0);
+  SimStereoCamera turned(sim::shippedScenesDirectory() + "/corner_lamp.yaml", options);
+  StereoFrame frame;
+  std::string error;
+  ASSERT_TRUE(straight.grab(&frame, &error));
+  ASSERT_TRUE(turned.grab(&frame, &error));
+  const double expected = straight.model().fx * std::tan(0.2 * M_PI / 180.0);  // 4.65 px
+  // The shift that best aligns the two right images (centre rows and columns).
+  const cv::Rect centre(160, 120, 320, 240);
+  double best_error = 1e30;
+  int best_shift = 0;
+  for (int shift = -10; shift <= 10; ++shift) {
+    const cv::Mat a = straight.rightLuminance()(centre);
+    const cv::Mat b = turned.rightLuminance()(centre + cv::Point(shift, 0));
+    const double e = cv::norm(a, b, cv::NORM_L1);
+    if (e < best_error) {
+      best_error = e;
+      best_shift = shift;
+    }
+  }
+  // A positive rotation about y (down) turns the eye to its right: what was
+  // at u appears at u - fx tan(a).
+  EXPECT_EQ(best_shift, -static_cast<int>(std::lround(expected)));
+}
+
+}  // namespace
+}  // namespace hdr_stereo
