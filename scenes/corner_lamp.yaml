@@ -10,7 +10,7 @@ lightmap_texel_m: 0.03
 
 materials:
   partition: {albedo: 0.5, contrast: 0.6, scale_m: 0.08}
-  room: {albedo: 0.4, contrast: 0.3, scale_m: 0.4}
+  room: {albedo: 0.4, contrast: 0.3, realistic_contrast: 0.03, scale_m: 0.4}  # painted walls
 
 objects:
   - {type: rectangle, name: left_partition, texture: partition,

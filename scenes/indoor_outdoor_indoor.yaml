@@ -6,13 +6,14 @@ frame_rate_hz: 25
 lightmap_texel_m: 0.08
 
 materials:
-  asphalt: {albedo: 0.18, contrast: 0.5, scale_m: 0.12}
+  asphalt: {albedo: 0.18, contrast: 0.5, realistic_contrast: 0.1, scale_m: 0.12}
   concrete: {albedo: 0.45, contrast: 0.35, scale_m: 0.25}
+  painted: {albedo: 0.45, contrast: 0.35, realistic_contrast: 0.03, scale_m: 0.25}
   brick: {albedo: 0.3, contrast: 0.5, scale_m: 0.15}
   metal: {albedo: 0.35, contrast: 0.4, scale_m: 0.3}
   crate: {albedo: 0.45, contrast: 0.6, scale_m: 0.08}
   dark: {albedo: 0.12, contrast: 0.6, scale_m: 0.1}
-  roof: {albedo: 0.3, contrast: 0.2, scale_m: 0.5}
+  roof: {albedo: 0.3, contrast: 0.2, realistic_contrast: 0.03, scale_m: 0.5}
 
 objects:
   - {type: rectangle, name: ground, texture: asphalt, origin: [-15, -20, 0], u: [55, 0, 0], v: [0, 40, 0]}
@@ -30,12 +31,12 @@ objects:
   - {type: box, name: van, texture: metal, center: [12.25, -3.5, 1.1], size: [4.5, 2, 2.2], omit: [-z]}
   - {type: box, name: wall_court_left, texture: brick, center: [10, 8.15, 1.5], size: [12, 0.3, 3], omit: [-z]}
   - {type: box, name: wall_court_right, texture: brick, center: [10, -8.15, 1.5], size: [12, 0.3, 3], omit: [-z]}
-  - {type: box, name: store_wall_x0_0, texture: concrete, center: [16, -3.8, 2.5], size: [0.2, 4.4, 5], omit: [-z]}
-  - {type: box, name: store_wall_x0_1, texture: concrete, center: [16, 0, 4.1], size: [0.2, 3.2, 1.8]}
-  - {type: box, name: store_wall_x0_2, texture: concrete, center: [16, 3.8, 2.5], size: [0.2, 4.4, 5], omit: [-z]}
-  - {type: box, name: store_wall_x1_0, texture: concrete, center: [28, 0, 2.5], size: [0.2, 12, 5], omit: [-z]}
-  - {type: box, name: store_wall_y0_0, texture: concrete, center: [22, -6, 2.5], size: [11.8, 0.2, 5], omit: [-z]}
-  - {type: box, name: store_wall_y1_0, texture: concrete, center: [22, 6, 2.5], size: [11.8, 0.2, 5], omit: [-z]}
+  - {type: box, name: store_wall_x0_0, texture: painted, center: [16, -3.8, 2.5], size: [0.2, 4.4, 5], omit: [-z]}
+  - {type: box, name: store_wall_x0_1, texture: painted, center: [16, 0, 4.1], size: [0.2, 3.2, 1.8]}
+  - {type: box, name: store_wall_x0_2, texture: painted, center: [16, 3.8, 2.5], size: [0.2, 4.4, 5], omit: [-z]}
+  - {type: box, name: store_wall_x1_0, texture: painted, center: [28, 0, 2.5], size: [0.2, 12, 5], omit: [-z]}
+  - {type: box, name: store_wall_y0_0, texture: painted, center: [22, -6, 2.5], size: [11.8, 0.2, 5], omit: [-z]}
+  - {type: box, name: store_wall_y1_0, texture: painted, center: [22, 6, 2.5], size: [11.8, 0.2, 5], omit: [-z]}
   - {type: box, name: store_roof, texture: roof, center: [22, 0, 5.125], size: [12.2, 12.2, 0.25]}
   - {type: box, name: shelf_a, texture: crate, center: [21.5, 2.9, 1.1], size: [5, 0.8, 2.2], omit: [-z]}
   - {type: box, name: shelf_b, texture: crate, center: [21.5, -2.9, 1.1], size: [5, 0.8, 2.2], omit: [-z]}

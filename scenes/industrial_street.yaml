@@ -7,19 +7,20 @@ frame_rate_hz: 25
 lightmap_texel_m: 0.12
 
 materials:
-  asphalt: {albedo: 0.18, contrast: 0.5, scale_m: 0.12}
+  asphalt: {albedo: 0.18, contrast: 0.5, realistic_contrast: 0.1, scale_m: 0.12}
   concrete: {albedo: 0.45, contrast: 0.35, scale_m: 0.25}
+  painted: {albedo: 0.45, contrast: 0.35, realistic_contrast: 0.03, scale_m: 0.25}
   brick: {albedo: 0.3, contrast: 0.5, scale_m: 0.15}
   metal: {albedo: 0.35, contrast: 0.4, scale_m: 0.3}
   crate: {albedo: 0.45, contrast: 0.6, scale_m: 0.08}
   dark: {albedo: 0.12, contrast: 0.6, scale_m: 0.1}
-  roof: {albedo: 0.3, contrast: 0.2, scale_m: 0.5}
+  roof: {albedo: 0.3, contrast: 0.2, realistic_contrast: 0.03, scale_m: 0.5}
 
 objects:
   - {type: rectangle, name: ground, texture: asphalt, origin: [-10, -25, 0], u: [70, 0, 0], v: [0, 65, 0], texel_m: 0.03}
   - {type: box, name: left_a, texture: brick, center: [1.5, 10, 5], size: [13, 8, 10], omit: [-z]}
-  - {type: box, name: left_b, texture: concrete, center: [13, 9, 2.5], size: [8, 6, 5], omit: [-z]}
-  - {type: box, name: right_a, texture: concrete, center: [3.5, -10, 3.5], size: [17, 8, 7], omit: [-z]}
+  - {type: box, name: left_b, texture: painted, center: [13, 9, 2.5], size: [8, 6, 5], omit: [-z]}
+  - {type: box, name: right_a, texture: painted, center: [3.5, -10, 3.5], size: [17, 8, 7], omit: [-z]}
   - {type: box, name: right_b, texture: brick, center: [19.5, -9, 6], size: [13, 6, 12], omit: [-z]}
   - {type: box, name: passage_roof, texture: brick, center: [22, 0, 6.5], size: [6, 12, 5]}
   - {type: box, name: passage_wall_left, texture: brick, center: [22, 5.25, 2], size: [6, 1.5, 4], omit: [-z]}
@@ -27,7 +28,7 @@ objects:
   - {type: box, name: truck, texture: metal, center: [5.5, -3.6, 1.5], size: [7, 2.4, 3], omit: [-z]}
   - {type: box, name: container, texture: metal, center: [13, 3.8, 1.3], size: [6, 2.4, 2.6], omit: [-z]}
   - {type: box, name: skip_bin, texture: dark, center: [28, -3.25, 0.65], size: [2, 1.5, 1.3], omit: [-z]}
-  - {type: box, name: street_end, texture: concrete, center: [43, -4.5, 4.5], size: [6, 19, 9], omit: [-z]}
+  - {type: box, name: street_end, texture: painted, center: [43, -4.5, 4.5], size: [6, 19, 9], omit: [-z]}
   - {type: box, name: yard_left, texture: concrete, center: [24.5, 19, 3], size: [5, 22, 6], omit: [-z]}
   - {type: box, name: yard_right, texture: brick, center: [38, 19, 4], size: [8, 26, 8], omit: [-z]}
   - {type: box, name: yard_end, texture: brick, center: [33, 38, 5], size: [18, 4, 10], omit: [-z]}

@@ -7,13 +7,14 @@ frame_rate_hz: 25
 lightmap_texel_m: 0.08
 
 materials:
-  asphalt: {albedo: 0.18, contrast: 0.5, scale_m: 0.12}
+  asphalt: {albedo: 0.18, contrast: 0.5, realistic_contrast: 0.1, scale_m: 0.12}
   concrete: {albedo: 0.45, contrast: 0.35, scale_m: 0.25}
+  painted: {albedo: 0.45, contrast: 0.35, realistic_contrast: 0.03, scale_m: 0.25}
   brick: {albedo: 0.3, contrast: 0.5, scale_m: 0.15}
   metal: {albedo: 0.35, contrast: 0.4, scale_m: 0.3}
   crate: {albedo: 0.45, contrast: 0.6, scale_m: 0.08}
   dark: {albedo: 0.12, contrast: 0.6, scale_m: 0.1}
-  roof: {albedo: 0.3, contrast: 0.2, scale_m: 0.5}
+  roof: {albedo: 0.3, contrast: 0.2, realistic_contrast: 0.03, scale_m: 0.5}
 
 objects:
   - {type: rectangle, name: ground, texture: asphalt, origin: [-10, -20, 0], u: [50, 0, 0], v: [0, 35, 0]}
@@ -24,7 +25,7 @@ objects:
   - {type: box, name: front_4, texture: concrete, center: [12.75, 4, 3], size: [2.5, 0.3, 6], omit: [-z]}
   - {type: box, name: front_5, texture: concrete, center: [15.75, 4, 5.1], size: [3.5, 0.3, 1.8]}
   - {type: box, name: front_6, texture: concrete, center: [21.75, 4, 3], size: [8.5, 0.3, 6], omit: [-z]}
-  - {type: box, name: warehouse, texture: concrete, center: [11, 11.1, 3], size: [30, 5.8, 6], omit: [-z]}
+  - {type: box, name: warehouse, texture: painted, center: [11, 11.1, 3], size: [30, 5.8, 6], omit: [-z]}
   - {type: box, name: dock_roof, texture: roof, center: [11, 6.1, 6.15], size: [30, 4.2, 0.3]}
   - {type: box, name: bay0_side_a_0, texture: concrete, center: [1.9, 6.175, 3], size: [0.2, 4.05, 6], omit: [-z]}
   - {type: box, name: bay0_side_b_0, texture: concrete, center: [5.6, 6.175, 3], size: [0.2, 4.05, 6], omit: [-z]}

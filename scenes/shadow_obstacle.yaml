@@ -7,19 +7,20 @@ frame_rate_hz: 25
 lightmap_texel_m: 0.08
 
 materials:
-  asphalt: {albedo: 0.18, contrast: 0.5, scale_m: 0.12}
+  asphalt: {albedo: 0.18, contrast: 0.5, realistic_contrast: 0.1, scale_m: 0.12}
   concrete: {albedo: 0.45, contrast: 0.35, scale_m: 0.25}
+  painted: {albedo: 0.45, contrast: 0.35, realistic_contrast: 0.03, scale_m: 0.25}
   brick: {albedo: 0.3, contrast: 0.5, scale_m: 0.15}
   metal: {albedo: 0.35, contrast: 0.4, scale_m: 0.3}
   crate: {albedo: 0.45, contrast: 0.6, scale_m: 0.08}
   dark: {albedo: 0.12, contrast: 0.6, scale_m: 0.1}
-  roof: {albedo: 0.3, contrast: 0.2, scale_m: 0.5}
+  roof: {albedo: 0.3, contrast: 0.2, realistic_contrast: 0.03, scale_m: 0.5}
 
 objects:
   - {type: rectangle, name: ground, texture: asphalt, origin: [-10, -25, 0], u: [60, 0, 0], v: [0, 50, 0]}
   - {type: box, name: carport_roof, texture: roof, center: [7, 0, 3.325], size: [10, 8, 0.25]}
-  - {type: box, name: carport_wall_left, texture: concrete, center: [7, 3.9, 1.6], size: [10, 0.2, 3.2], omit: [-z]}
-  - {type: box, name: carport_wall_right, texture: concrete, center: [7, -3.9, 1.6], size: [10, 0.2, 3.2], omit: [-z]}
+  - {type: box, name: carport_wall_left, texture: painted, center: [7, 3.9, 1.6], size: [10, 0.2, 3.2], omit: [-z]}
+  - {type: box, name: carport_wall_right, texture: painted, center: [7, -3.9, 1.6], size: [10, 0.2, 3.2], omit: [-z]}
   - {type: box, name: obstacle, texture: crate, center: [9.4, 0.1, 0.55], size: [0.8, 1.6, 1.1], omit: [-z]}
   - {type: box, name: bin, texture: dark, center: [10.9, 2.2, 0.6], size: [0.8, 0.8, 1.2], omit: [-z]}
   - {type: box, name: facade, texture: brick, center: [27, 0, 6], size: [6, 40, 12], omit: [-z]}

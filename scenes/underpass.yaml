@@ -7,13 +7,14 @@ frame_rate_hz: 25
 lightmap_texel_m: 0.1
 
 materials:
-  asphalt: {albedo: 0.18, contrast: 0.5, scale_m: 0.12}
+  asphalt: {albedo: 0.18, contrast: 0.5, realistic_contrast: 0.1, scale_m: 0.12}
   concrete: {albedo: 0.45, contrast: 0.35, scale_m: 0.25}
+  painted: {albedo: 0.45, contrast: 0.35, realistic_contrast: 0.03, scale_m: 0.25}
   brick: {albedo: 0.3, contrast: 0.5, scale_m: 0.15}
   metal: {albedo: 0.35, contrast: 0.4, scale_m: 0.3}
   crate: {albedo: 0.45, contrast: 0.6, scale_m: 0.08}
   dark: {albedo: 0.12, contrast: 0.6, scale_m: 0.1}
-  roof: {albedo: 0.3, contrast: 0.2, scale_m: 0.5}
+  roof: {albedo: 0.3, contrast: 0.2, realistic_contrast: 0.03, scale_m: 0.5}
 
 objects:
   - {type: rectangle, name: ground, texture: asphalt, origin: [-10, -20, 0], u: [60, 0, 0], v: [0, 40, 0], texel_m: 0.03}
@@ -22,9 +23,9 @@ objects:
   - {type: box, name: car_left_2, texture: metal, center: [9, 5.25, 0.75], size: [2, 4.5, 1.5], omit: [-z]}
   - {type: box, name: car_right, texture: metal, center: [7, -4.9, 0.75], size: [2, 4.2, 1.5], omit: [-z]}
   - {type: box, name: barrier, texture: crate, center: [11.15, -2.35, 0.5], size: [0.3, 2.3, 1], omit: [-z]}
-  - {type: box, name: overpass_building, texture: concrete, center: [20.5, 0, 8.8], size: [13, 24, 10.4]}
-  - {type: box, name: tunnel_wall_left, texture: concrete, center: [20.5, 7.75, 1.8], size: [13, 8.5, 3.6], omit: [-z]}
-  - {type: box, name: tunnel_wall_right, texture: concrete, center: [20.5, -7.75, 1.8], size: [13, 8.5, 3.6], omit: [-z]}
+  - {type: box, name: overpass_building, texture: painted, center: [20.5, 0, 8.8], size: [13, 24, 10.4]}
+  - {type: box, name: tunnel_wall_left, texture: painted, center: [20.5, 7.75, 1.8], size: [13, 8.5, 3.6], omit: [-z]}
+  - {type: box, name: tunnel_wall_right, texture: painted, center: [20.5, -7.75, 1.8], size: [13, 8.5, 3.6], omit: [-z]}
   - {type: box, name: pillar, texture: concrete, center: [20.3, -3.1, 1.8], size: [0.6, 0.6, 3.6], omit: [-z]}
   - {type: box, name: crates_inside, texture: crate, center: [23.6, 2.8, 0.6], size: [1.2, 1.2, 1.2], omit: [-z]}
   - {type: box, name: bollards, texture: dark, center: [30.2, -1.8, 0.5], size: [0.4, 0.4, 1], omit: [-z]}

@@ -30,8 +30,11 @@ class Scene:
         self.trajectory = None
         self.extra = {}
 
-    def material(self, name, albedo, contrast, scale_m):
-        self.materials[name] = (albedo, contrast, scale_m)
+    def material(self, name, albedo, contrast, scale_m, realistic_contrast=None):
+        # realistic_contrast: what the surface really has (painted walls, roofs:
+        # weakly textured), used by the realistic camera preset; contrast is
+        # the ideal preset's (every surface richly textured).
+        self.materials[name] = (albedo, contrast, scale_m, realistic_contrast)
 
     def rect(self, name, origin, u, v, texture, **kw):
         fields = ["type: rectangle", "name: %s" % name, "texture: %s" % texture,
@@ -145,8 +148,9 @@ class Scene:
             out.append("%s: %s" % (k, val))
         out.append("")
         out.append("materials:")
-        for name, (a, c, s) in self.materials.items():
-            out.append("  %s: {albedo: %g, contrast: %g, scale_m: %g}" % (name, a, c, s))
+        for name, (a, c, s, rc) in self.materials.items():
+            weak = "" if rc is None else ", realistic_contrast: %g" % rc
+            out.append("  %s: {albedo: %g, contrast: %g%s, scale_m: %g}" % (name, a, c, weak, s))
         out.append("")
         out.append("objects:")
         out += ["  - " + o for o in self.objects]
@@ -163,13 +167,17 @@ class Scene:
 
 
 def outdoor_materials(s):
-    s.material("asphalt", 0.18, 0.5, 0.12)
+    # Weakly textured in reality (realistic preset): worn asphalt seen from a
+    # few metres (its aggregate is finer than a pixel), painted or rendered
+    # walls, roofs (sky-facing sheeting or felt).
+    s.material("asphalt", 0.18, 0.5, 0.12, realistic_contrast=0.1)
     s.material("concrete", 0.45, 0.35, 0.25)
+    s.material("painted", 0.45, 0.35, 0.25, realistic_contrast=0.03)
     s.material("brick", 0.3, 0.5, 0.15)
     s.material("metal", 0.35, 0.4, 0.3)
     s.material("crate", 0.45, 0.6, 0.08)
     s.material("dark", 0.12, 0.6, 0.1)
-    s.material("roof", 0.3, 0.2, 0.5)
+    s.material("roof", 0.3, 0.2, 0.5, realistic_contrast=0.03)
 
 
 def shed_drive():
@@ -215,8 +223,8 @@ behind it. Auto exposure exposes the facade and misses the obstacle.""")
     s.rect("ground", (-10, -25, 0), (60, 0, 0), (0, 50, 0), "asphalt")
     # Carport over the foreground: roof slab on two side walls.
     s.box("carport_roof", (2.0, -4.0, 3.2), (12.0, 4.0, 3.45), "roof")
-    s.box("carport_wall_left", (2.0, 3.8, 0), (12.0, 4.0, 3.2), "concrete")
-    s.box("carport_wall_right", (2.0, -4.0, 0), (12.0, -3.8, 3.2), "concrete")
+    s.box("carport_wall_left", (2.0, 3.8, 0), (12.0, 4.0, 3.2), "painted")
+    s.box("carport_wall_right", (2.0, -4.0, 0), (12.0, -3.8, 3.2), "painted")
     s.box("obstacle", (9.0, -0.7, 0), (9.8, 0.9, 1.1), "crate")
     s.box("bin", (10.5, 1.8, 0), (11.3, 2.6, 1.2), "dark")
     # Sunlit facade behind the carport.
@@ -238,7 +246,7 @@ left, into the bays.""")
     # Warehouse front at y = 4 facing -y, with three bays 4 m deep.
     s.wall_y("front", 4.0, -4.0, 26.0, 6.0, "concrete",
              openings=[(2.0, 5.5, 4.2), (8.0, 11.5, 4.2), (14.0, 17.5, 4.2)], thickness=0.3)
-    s.box("warehouse", (-4.0, 8.2, 0), (26.0, 14.0, 6.0), "concrete")
+    s.box("warehouse", (-4.0, 8.2, 0), (26.0, 14.0, 6.0), "painted")
     s.box("dock_roof", (-4.0, 4.0, 6.0), (26.0, 8.2, 6.3), "roof")
     for i, x in enumerate((2.0, 8.0, 14.0)):
         s.wall_x("bay%d_side_a" % i, x - 0.1, 4.15, 8.2, 6.0, "concrete")
@@ -273,7 +281,7 @@ door into a sunlit courtyard and in through the door of a dark store room.""")
     s.box("van", (10.0, -4.5, 0), (14.5, -2.5, 2.2), "metal")
     s.box("wall_court_left", (4.0, 8.0, 0), (16.0, 8.3, 3.0), "brick")
     s.box("wall_court_right", (4.0, -8.3, 0), (16.0, -8.0, 3.0), "brick")
-    s.building("store", (16, -6, 0), (28, 6, 5.0), "concrete", doors_x0=[(-1.6, 1.6, 3.2)],
+    s.building("store", (16, -6, 0), (28, 6, 5.0), "painted", doors_x0=[(-1.6, 1.6, 3.2)],
                roof_texture="roof")
     s.box("shelf_a", (19.0, 2.5, 0), (24.0, 3.3, 2.2), "crate")
     s.box("shelf_b", (19.0, -3.3, 0), (24.0, -2.5, 2.2), "crate")
@@ -294,8 +302,8 @@ trucks and containers, through a dark covered passage, then a left turn.""")
     s.rect("ground", (-10, -25, 0), (70, 0, 0), (0, 65, 0), "asphalt", texel_m=0.03)
     # Left side (y > 0) and right side (y < 0) buildings.
     s.box("left_a", (-5.0, 6.0, 0), (8.0, 14.0, 10.0), "brick")
-    s.box("left_b", (9.0, 6.0, 0), (17.0, 12.0, 5.0), "concrete")
-    s.box("right_a", (-5.0, -14.0, 0), (12.0, -6.0, 7.0), "concrete")
+    s.box("left_b", (9.0, 6.0, 0), (17.0, 12.0, 5.0), "painted")
+    s.box("right_a", (-5.0, -14.0, 0), (12.0, -6.0, 7.0), "painted")
     s.box("right_b", (13.0, -12.0, 0), (26.0, -6.0, 12.0), "brick")
     # Covered passage through a building across the street, x 19..25.
     s.box("passage_roof", (19.0, -6.0, 4.0), (25.0, 6.0, 9.0), "brick")
@@ -308,7 +316,7 @@ trucks and containers, through a dark covered passage, then a left turn.""")
     s.box("container", (10.0, 2.6, 0), (16.0, 5.0, 2.6), "metal")
     s.box("skip_bin", (27.0, -4.0, 0), (29.0, -2.5, 1.3), "dark")
     # After the turn: a yard towards +y.
-    s.box("street_end", (40.0, -14.0, 0), (46.0, 5.0, 9.0), "concrete")
+    s.box("street_end", (40.0, -14.0, 0), (46.0, 5.0, 9.0), "painted")
     s.box("yard_left", (22.0, 8.0, 0), (27.0, 30.0, 6.0), "concrete")
     s.box("yard_right", (34.0, 6.0, 0), (42.0, 32.0, 8.0), "brick")
     s.box("yard_end", (24.0, 36.0, 0), (42.0, 40.0, 10.0), "brick")
@@ -335,9 +343,9 @@ and barriers.""")
     s.box("car_right", (6.0, -7.0, 0), (8.0, -2.8, 1.5), "metal")
     s.box("barrier", (11.0, -3.5, 0), (11.3, -1.2, 1.0), "crate")
     # Underpass x 14..27 under a building (y -12..12), road opening y -3.5..3.5, 3.6 m high.
-    s.box("overpass_building", (14.0, -12.0, 3.6), (27.0, 12.0, 14.0), "concrete")
-    s.box("tunnel_wall_left", (14.0, 3.5, 0), (27.0, 12.0, 3.6), "concrete")
-    s.box("tunnel_wall_right", (14.0, -12.0, 0), (27.0, -3.5, 3.6), "concrete")
+    s.box("overpass_building", (14.0, -12.0, 3.6), (27.0, 12.0, 14.0), "painted")
+    s.box("tunnel_wall_left", (14.0, 3.5, 0), (27.0, 12.0, 3.6), "painted")
+    s.box("tunnel_wall_right", (14.0, -12.0, 0), (27.0, -3.5, 3.6), "painted")
     for i, x in enumerate((16.0, 20.5, 25.0)):
         s.lamp("tunnel_lamp_%d" % i, (x, 0.0, 3.5), 400, range_m=12)
     s.ambient("tunnel_bounce", 5, (14, -3.5, 0), (27, 3.5, 3.6), bounce=True)
