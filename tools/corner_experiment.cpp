@@ -6,7 +6,8 @@
 //   Fig. 5:  the lamp off, on from 10 s to 20 s, off again: merged five-frame
 //            sets over time for auto, bracketing (cycle with limit probing),
 //            a fixed exposure for low light and one for bright light.
-// usage: corner_experiment [--out DIR] [--scene FILE] [--duration S] [--width W --height H]
+// usage: corner_experiment [--out DIR] [--camera realistic|ideal] [--scene FILE] [--duration S]
+//                          [--width W --height H]
 // Writes DIR/table1.md, DIR/table1_disparity.png, DIR/fig5.csv, DIR/fig5.png.
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -40,6 +41,7 @@ struct Options {
   double duration_s = 30.0;
   double lamp_on_s = 10.0;
   double lamp_off_s = 20.0;
+  std::string camera = "realistic";  // simulated camera preset: realistic or ideal
   int width = 640;
   int height = 480;
   int frames_per_set = 5;  // the paper merges five frames for every technique
@@ -53,6 +55,7 @@ ExperimentRig makeRig(const Options& options, bool lamp_on_always,
                       double fixed_setting = 50.0) {
   hs::experiments::RigOptions rig;
   rig.scene = options.scene;
+  rig.camera = options.camera;
   rig.width = options.width;
   rig.height = options.height;
   if (!lamp_on_always) rig.lamp_schedules["halogen"] = {{options.lamp_on_s, options.lamp_off_s}};
@@ -255,13 +258,15 @@ Options parse(int argc, char** argv) {
       options.scene = value();
     else if (arg == "--duration")
       options.duration_s = std::stod(value());
+    else if (arg == "--camera")
+      options.camera = value();
     else if (arg == "--width")
       options.width = std::stoi(value());
     else if (arg == "--height")
       options.height = std::stoi(value());
     else
       throw std::invalid_argument("unknown argument " + arg +
-                                  " (known: --out --scene --duration --width --height)");
+                                  " (known: --out --camera --scene --duration --width --height)");
   }
   return options;
 }

@@ -6,7 +6,8 @@
 // into a log-odds OctoMap. Reports voxel fill (the paper's metric) and, since
 // the simulator knows the truth, precision and recall of the occupied voxels
 // against the surfaces a perfect sensor would have seen.
-// usage: drive_experiment [--out DIR] [--scenes a,b,...] [--resolution M]
+// usage: drive_experiment [--out DIR] [--camera realistic|ideal] [--scenes a,b,...]
+//                         [--resolution M]
 //                         [--width W --height H] [--frame-step K]
 // Writes DIR/table2.md and DIR/<scene>_top.png (auto left, multi-exposure right).
 #include <opencv2/imgcodecs.hpp>
@@ -40,7 +41,8 @@ struct Options {
   std::vector<std::string> scenes = {"shed_drive",        "shadow_obstacle",
                                      "loading_dock",      "indoor_outdoor_indoor",
                                      "industrial_street", "underpass"};
-  double resolution_m = 0.25;  // the paper's vehicle experiments
+  double resolution_m = 0.25;        // the paper's vehicle experiments
+  std::string camera = "realistic";  // simulated camera preset: realistic or ideal
   int width = 640;
   int height = 480;
   int frame_step = 1;  // integrate every k-th frame (the exposure loop still sees every frame)
@@ -69,6 +71,7 @@ RunResult runDrive(const Options& options, const std::string& scene,
                    hs::exposure::ExposureMode mode, const hs::sim::VoxelSet& reference) {
   hs::experiments::RigOptions rig_options;
   rig_options.scene = scene;
+  rig_options.camera = options.camera;
   rig_options.width = options.width;
   rig_options.height = options.height;
   rig_options.scheduler.mode = mode;
@@ -141,6 +144,8 @@ Options parse(int argc, char** argv) {
       options.scenes = split(value());
     else if (arg == "--resolution")
       options.resolution_m = std::stod(value());
+    else if (arg == "--camera")
+      options.camera = value();
     else if (arg == "--width")
       options.width = std::stoi(value());
     else if (arg == "--height")
@@ -149,7 +154,7 @@ Options parse(int argc, char** argv) {
       options.frame_step = std::max(1, std::stoi(value()));
     else
       throw std::invalid_argument("unknown argument " + arg +
-                                  " (known: --out --scenes --resolution --width --height"
+                                  " (known: --out --camera --scenes --resolution --width --height"
                                   " --frame-step)");
   }
   return options;
@@ -177,6 +182,7 @@ int main(int argc, char** argv) {
       const auto started = std::chrono::steady_clock::now();
       hs::experiments::RigOptions probe;
       probe.scene = scene;
+      probe.camera = "ideal";  // only its geometry is used, the same in every preset
       probe.width = options.width;
       probe.height = options.height;
       hs::experiments::ExperimentRig truth_rig(probe);

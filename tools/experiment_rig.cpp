@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "hdr_stereo/camera/sim_camera_preset.h"
 #include "hdr_stereo/sim/scene_file.h"
 #include "hdr_stereo/stereo/disparity_statistics.h"
 
@@ -13,6 +14,7 @@ namespace hdr_stereo::experiments {
 
 ExperimentRig::ExperimentRig(const RigOptions& options) {
   camera::SimStereoCameraOptions sim;
+  camera::applySimCameraPreset(camera::parseSimCameraPreset(options.camera), &sim);
   sim.width = options.width;
   sim.height = options.height;
   sim.lamp_schedules = options.lamp_schedules;

@@ -20,6 +20,8 @@ namespace hdr_stereo::experiments {
 
 struct RigOptions {
   std::string scene;  // shipped scene name or file
+  // Simulated camera preset (sim_camera_preset.h): "realistic" or "ideal".
+  std::string camera = "realistic";
   int width = 640;
   int height = 480;
   std::map<std::string, std::vector<sim::LampInterval>> lamp_schedules;

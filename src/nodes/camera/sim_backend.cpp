@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "backend.h"
+#include "hdr_stereo/camera/sim_camera_preset.h"
 #include "hdr_stereo/camera/sim_stereo_camera.h"
 #include "hdr_stereo/ros/parameters.h"
 #include "hdr_stereo/sim/scene_file.h"
@@ -42,6 +43,12 @@ std::map<std::string, std::vector<hdr_stereo::sim::LampInterval>> lampSchedules(
 Backend makeSimBackend(const ros::NodeHandle& pnh) {
   using hdr_stereo_ros::boundedParam;
   hdr_stereo::camera::SimStereoCameraOptions options;
+  // ~camera: the simulated camera preset (doc/simulator.md); the launch files
+  // default to realistic, the node to ideal (the simulator its tests were written on).
+  const std::string preset =
+      hdr_stereo_ros::choiceParam(pnh, "camera", "ideal", {"ideal", "realistic"});
+  hdr_stereo::camera::applySimCameraPreset(hdr_stereo::camera::parseSimCameraPreset(preset),
+                                           &options);
   options.seed = static_cast<uint64_t>(boundedParam(pnh, "seed", 1, 0, 1 << 30));
   options.width = boundedParam(pnh, "width", options.width, 16, 4096, "pixels");
   options.height = boundedParam(pnh, "height", options.height, 16, 4096, "pixels");
@@ -57,7 +64,8 @@ Backend makeSimBackend(const ros::NodeHandle& pnh) {
   auto camera = hdr_stereo::camera::SimStereoCamera::create(
       hdr_stereo::sim::resolveScenePath(scene), options, &error);
   if (!camera) throw hdr_stereo_ros::ParameterError("parameter ~scene = '" + scene + "': " + error);
-  backend.hardware_id = "sim " + scene + " seed " + std::to_string(options.seed);
+  backend.hardware_id =
+      "sim " + scene + " (" + preset + " camera) seed " + std::to_string(options.seed);
   backend.simulated = true;
   backend.response_delay_s = options.response_delay_s;
   backend.camera = std::move(camera);
