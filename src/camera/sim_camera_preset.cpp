@@ -25,6 +25,7 @@ void applySimCameraPreset(SimCameraPreset preset, SimStereoCameraOptions* option
   options->rendering = ideal.rendering;
   options->glare = ideal.glare;
   options->motion_blur_step_px = ideal.motion_blur_step_px;
+  options->motion_blur_max_sub_poses = ideal.motion_blur_max_sub_poses;
   options->right_gain_ratio = ideal.right_gain_ratio;
   if (preset == SimCameraPreset::kIdeal) return;
 
@@ -39,9 +40,14 @@ void applySimCameraPreset(SimCameraPreset preset, SimStereoCameraOptions* option
   // Veiling glare: 4 % of each point's light over tens of pixels (glare
   // indices of a few percent are usual for machine-vision lenses).
   options->glare.components = {{0.02, 8.0}, {0.02, 40.0}};
-  // Sub-poses 1 px of image motion apart: a 40 ms shutter at 1.5 m/s blurs
-  // a surface 3 m ahead ~7 px at the image edge.
-  options->motion_blur_step_px = 1.0;
+  // Sub-poses at most 2 px of image motion apart (a 40 ms shutter at 1.5 m/s
+  // blurs a surface 3 m ahead ~6 px at the image edge): 2 px steps keep a
+  // 40 ms frame of a drive within the 25 ms budget (bench_sim); a 15x15
+  // matching window does not tell them from a continuous blur.
+  options->motion_blur_step_px = 2.0;
+  // Beyond 16 px of motion (a wall 3 m to the side at 1.5 m/s and 40 ms is
+  // 27 px) the steps grow: 8 renders per eye at most.
+  options->motion_blur_max_sub_poses = 8;
   // Two cameras of one model differ by a few percent in gain.
   options->right_gain_ratio = 1.02;
   options->rendering.indirect_light = true;

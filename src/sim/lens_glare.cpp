@@ -10,8 +10,20 @@ namespace hdr_stereo {
 namespace sim {
 
 namespace {
-constexpr double kMinSigmaAtReducedScale = 2.0;  // [reduced pixels]: a point moves <= sigma / 4
+// [reduced pixels]: a point's light moves at most to its block's centre,
+// sigma / 4 away; the Gaussian still spans several reduced pixels.
+constexpr double kMinSigmaAtReducedScale = 2.0;
 constexpr int kMaxReduction = 16;
+
+int reductionFor(double sigma_px) {
+  int factor = 1;
+  while (factor < kMaxReduction && sigma_px / (2 * factor) >= kMinSigmaAtReducedScale) factor *= 2;
+  return factor;
+}
+
+cv::Size reducedSize(const cv::Size& size, int factor) {
+  return {(size.width + factor - 1) / factor, (size.height + factor - 1) / factor};
+}
 }  // namespace
 
 std::string GlareParameters::validate() const {
@@ -42,31 +54,49 @@ double GlareParameters::scatteredFraction() const {
 void applyVeilingGlare(const GlareParameters& parameters, cv::Mat1f* luminance) {
   if (!parameters.enabled() || luminance->empty()) return;
   const cv::Size size = luminance->size();
-  cv::Mat1f veil(size, 0.0f);
-  cv::Mat1f reduced, blurred, restored;
-  for (const auto& component : parameters.components) {
-    if (component.fraction <= 0.0) continue;
-    int factor = 1;
-    while (factor < kMaxReduction && component.sigma_px / (2 * factor) >= kMinSigmaAtReducedScale)
-      factor *= 2;
-    const double sigma = component.sigma_px / factor;
-    if (factor > 1) {
-      // INTER_AREA averages whole blocks: the reduced image keeps the mean,
-      // so the total energy survives the round trip.
-      cv::resize(*luminance, reduced,
-                 cv::Size((size.width + factor - 1) / factor, (size.height + factor - 1) / factor),
-                 0, 0, cv::INTER_AREA);
+  // Components from the widest (most reduced) to the narrowest: each level's
+  // veil is carried up to the next level's size and summed there, so the
+  // full-size image is read once for the reductions and written once.
+  std::vector<GlareComponent> components = parameters.components;
+  std::sort(
+      components.begin(), components.end(),
+      [](const GlareComponent& a, const GlareComponent& b) { return a.sigma_px < b.sigma_px; });
+  // Reductions of the image, finest first; INTER_AREA averages whole blocks,
+  // so the reduced images keep the mean and the veil the energy.
+  std::vector<int> factors;
+  for (const auto& c : components) factors.push_back(reductionFor(c.sigma_px));
+  std::vector<cv::Mat1f> reduced(components.size());
+  cv::Mat1f previous = *luminance;
+  int previous_factor = 1;
+  for (size_t i = 0; i < components.size(); ++i) {
+    if (factors[i] == previous_factor) {
+      reduced[i] = previous;
     } else {
-      reduced = *luminance;
+      cv::resize(previous, reduced[i], reducedSize(size, factors[i]), 0, 0, cv::INTER_AREA);
     }
+    previous = reduced[i];
+    previous_factor = factors[i];
+  }
+  cv::Mat1f veil, blurred;
+  for (size_t k = components.size(); k-- > 0;) {
+    if (!veil.empty() && veil.size() != reduced[k].size()) {
+      cv::Mat1f up;
+      cv::resize(veil, up, reduced[k].size(), 0, 0, cv::INTER_LINEAR);
+      veil = up;
+    }
+    const double sigma = components[k].sigma_px / factors[k];
     // Zero outside the image: scattered light that leaves the sensor is lost.
-    cv::GaussianBlur(reduced, blurred, cv::Size(0, 0), sigma, sigma, cv::BORDER_CONSTANT);
-    if (factor > 1) {
-      cv::resize(blurred, restored, size, 0, 0, cv::INTER_LINEAR);
+    cv::GaussianBlur(reduced[k], blurred, cv::Size(0, 0), sigma, sigma, cv::BORDER_CONSTANT);
+    if (veil.empty()) {
+      veil = blurred * components[k].fraction;
     } else {
-      restored = blurred;
+      cv::scaleAdd(blurred, components[k].fraction, veil, veil);
     }
-    cv::scaleAdd(restored, component.fraction, veil, veil);
+  }
+  if (veil.size() != size) {
+    cv::Mat1f up;
+    cv::resize(veil, up, size, 0, 0, cv::INTER_LINEAR);
+    veil = up;
   }
   cv::scaleAdd(*luminance, 1.0 - parameters.scatteredFraction(), veil, *luminance);
 }
