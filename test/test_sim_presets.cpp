@@ -57,7 +57,10 @@ struct Baseline {
 };
 
 // Captured with the simulator of commit 9239d3b (before issue 12), options
-// at their defaults, at 320x240 to keep the test quick.
+// at their defaults, at 320x240 to keep the test quick. Float rounding in
+// OpenCV (resize, RNG) may differ between its versions: the hashes hold for
+// the OpenCV they were captured with.
+constexpr const char* kBaselineOpenCv = "4.6.0";
 const Baseline kBaseline[] = {
     {"corner_lamp", 0x791169bc487ad8d1ull},
     {"shed_drive", 0x1298e201dff27149ull},
@@ -75,6 +78,10 @@ SimStereoCameraOptions small(SimStereoCameraOptions options) {
 }
 
 TEST(SimPresets, IdealIsTheFormerSimulatorBitForBit) {
+  if (std::string(CV_VERSION) != kBaselineOpenCv) {
+    GTEST_SKIP() << "baseline hashes are of OpenCV " << kBaselineOpenCv << ", this is "
+                 << CV_VERSION;
+  }
   for (const auto& baseline : kBaseline) {
     const uint64_t h = framesHash(baseline.scene, small(SimStereoCameraOptions()));
     EXPECT_EQ(h, baseline.hash) << baseline.scene;
@@ -85,7 +92,8 @@ TEST(SimPresets, IdealPresetIsTheDefaultOptions) {
   SimStereoCameraOptions options;
   camera::applySimCameraPreset(camera::SimCameraPreset::kRealistic, &options);
   camera::applySimCameraPreset(camera::SimCameraPreset::kIdeal, &options);
-  EXPECT_EQ(framesHash("corner_lamp", small(options)), kBaseline[0].hash);
+  EXPECT_EQ(framesHash("corner_lamp", small(options)),
+            framesHash("corner_lamp", small(SimStereoCameraOptions())));
 }
 
 TEST(SimPresets, RealisticDiffersAndNamesParse) {
@@ -94,7 +102,8 @@ TEST(SimPresets, RealisticDiffersAndNamesParse) {
   EXPECT_EQ(options.sensor.response, sim::SensorResponse::kCompanded);
   EXPECT_GT(options.glare.scatteredFraction(), 0.0);
   EXPECT_TRUE(options.rendering.indirect_light);
-  EXPECT_NE(framesHash("shed_drive", small(options)), kBaseline[1].hash);
+  EXPECT_NE(framesHash("shed_drive", small(options)),
+            framesHash("shed_drive", small(SimStereoCameraOptions())));
   EXPECT_EQ(camera::parseSimCameraPreset("ideal"), camera::SimCameraPreset::kIdeal);
   try {
     camera::parseSimCameraPreset("perfect");
