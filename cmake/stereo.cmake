@@ -10,7 +10,8 @@ target_sources(hdr_stereo_core PRIVATE
   src/stereo/rectification.cpp
   src/stereo/disparity_quality.cpp)
 # The matcher's inner loops: -O3 lets the compiler unroll and vectorise them
-# (still baseline SSE2 on x86-64, no -march).
+# (still baseline SSE2 on x86-64, no -march; the AVX2 path of sad_kernel.cpp is
+# compiled per function and chosen at run time).
 set_source_files_properties(src/stereo/sad_kernel.cpp src/stereo/prefilter.cpp
   PROPERTIES COMPILE_OPTIONS "-O3")
 
@@ -21,6 +22,7 @@ target_sources(hdr_stereo_ros PRIVATE
 hdr_stereo_add_node(stereo_node src/nodes/stereo_node.cpp)
 
 hdr_stereo_add_gtest(test_stereo_matcher test/test_stereo_matcher.cpp)
+hdr_stereo_add_gtest(test_stereo_sad_kernel test/test_stereo_sad_kernel.cpp)
 hdr_stereo_add_gtest(test_stereo_merge test/test_stereo_merge.cpp)
 hdr_stereo_add_gtest(test_stereo_quality test/test_stereo_quality.cpp)
 hdr_stereo_add_gtest(test_stereo_rectification test/test_stereo_rectification.cpp)

@@ -79,6 +79,7 @@ BlockMatcher::BlockMatcher(const MatcherParams& params) {
 void BlockMatcher::setParams(const MatcherParams& params) {
   const std::string error = params.validate();
   if (!error.empty()) throw std::invalid_argument("block matcher: " + error);
+  kernel_ = resolveSadKernel(params.sad_kernel);
   params_ = params;
 }
 
@@ -138,6 +139,7 @@ void BlockMatcher::compute(const cv::Mat& left, const cv::Mat& right, DisparityI
   result.confidence.rowRange(height - half, height).setTo(0.0f);
 
   SadKernelConfig config;
+  config.kernel = kernel_;
   config.window_size = p.window_size;
   config.min_disparity = p.min_disparity;
   config.num_disparities = p.num_disparities;

@@ -9,10 +9,13 @@
 
 #include <opencv2/core.hpp>
 
+#include "hdr_stereo/stereo/block_matcher.h"
+
 namespace hdr_stereo {
 namespace stereo {
 
 struct SadKernelConfig {
+  SadKernel kernel = SadKernel::kAuto;  // resolved by resolveSadKernel before the bands run
   int window_size = 15;
   int min_disparity = 0;
   int num_disparities = 64;  // multiple of 16

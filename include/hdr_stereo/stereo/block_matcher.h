@@ -23,6 +23,22 @@ enum class Prefilter {
   kNormalizedResponse,  // pixel minus its prefilter_size mean, as StereoBM's other choice
 };
 
+// The SAD kernel's instruction set. Every path gives bit-identical disparities
+// and confidences; they differ only in speed.
+enum class SadKernel {
+  kAuto,      // HDR_STEREO_SAD_KERNEL (auto, portable, sse2, avx2) if set, else the fastest
+  kPortable,  // plain C++, any CPU
+  kSse2,      // x86-64 baseline
+  kAvx2,      // chosen at run time on CPUs that have it; the build stays plain x86-64
+};
+
+// Whether this build and CPU can run the kernel (kAuto: always).
+bool sadKernelAvailable(SadKernel kernel);
+// What kAuto (or a named kernel) runs; throws std::invalid_argument when the
+// kernel, or the one HDR_STEREO_SAD_KERNEL names, is not available or unknown.
+SadKernel resolveSadKernel(SadKernel requested);
+const char* sadKernelName(SadKernel kernel);
+
 struct MatcherParams {
   int window_size = 15;      // correlation window width, odd, 5..21 [pixels]
   int min_disparity = 0;     // first disparity searched, -128..128 [pixels]
@@ -45,6 +61,7 @@ struct MatcherParams {
   int saturation_level = 251;         // pixels >= this are saturated [grey levels]
   double max_clipped_fraction = 0.5;  // confidence 0 if more of the window is clipped [0..1]
   int threads = 0;                    // row bands matched in parallel; 0: cv::getNumThreads()
+  SadKernel sad_kernel = SadKernel::kAuto;
 
   // Empty when usable, else what is wrong, naming the field and its allowed range.
   std::string validate() const;
@@ -62,9 +79,12 @@ class BlockMatcher {
  public:
   explicit BlockMatcher(const MatcherParams& params = MatcherParams());
 
-  // Throws std::invalid_argument when params.validate() fails.
+  // Throws std::invalid_argument when params.validate() fails or the SAD kernel
+  // is not available (resolveSadKernel).
   void setParams(const MatcherParams& params);
   const MatcherParams& params() const { return params_; }
+  // The SAD kernel that runs (params().sad_kernel resolved).
+  SadKernel sadKernel() const { return kernel_; }
 
   // left, right: CV_8UC1 of the same size, rectified. Throws std::invalid_argument
   // on other types, mismatched sizes, or images smaller than the window.
@@ -73,6 +93,7 @@ class BlockMatcher {
 
  private:
   MatcherParams params_;
+  SadKernel kernel_ = SadKernel::kPortable;  // params_.sad_kernel resolved
   cv::Mat left_prefiltered_, right_prefiltered_, right_padded_, left_clipped_;
   cv::Mat disparity16_;  // 16 x disparity, as StereoBM, for cv::filterSpeckles
   cv::Mat speckle_buffer_;

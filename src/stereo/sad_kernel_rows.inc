@@ -1,0 +1,260 @@
+// The block matcher's row loop, written once against a lane type `Lanes` (int16
+// lanes in a register, see sad_kernel.cpp) and compiled once per instruction set:
+// sad_kernel.cpp includes this file inside one namespace per path (portable,
+// SSE2, AVX2 under `#pragma GCC target`), after defining that path's Lanes. All
+// arithmetic is int16 in the same order on every path, so the paths agree bit
+// for bit (test_stereo_matcher checks it). No include guard: included per path.
+
+#define HDR_STEREO_INLINE inline __attribute__((always_inline))
+
+using Reg = Lanes::Reg;
+constexpr int kLanes = Lanes::kLanes;
+
+// Column sums of one more row: hs[k] += |l - r[k]|.
+template <int kRegs>
+HDR_STEREO_INLINE void addRow(int16_t* hs, uint8_t l, const uint8_t* r) {
+  for (int b = 0; b < kRegs; ++b) {
+    Lanes::store(hs + kLanes * b,
+                 Lanes::add(Lanes::load(hs + kLanes * b), Lanes::absDiff(l, r + kLanes * b)));
+  }
+}
+
+// |l - r[k]| for the 2 kLanes costs of registers b and b + 1 (one byte load),
+// or for register b alone when it is the last one.
+template <int kRegs>
+HDR_STEREO_INLINE void absDiffs(int b, uint8_t l, const uint8_t* r, Reg* d0, Reg* d1) {
+  if (b + 1 < kRegs) {
+    Lanes::absDiff2(l, r + kLanes * b, d0, d1);
+  } else {
+    *d0 = Lanes::absDiff(l, r + kLanes * b);
+    *d1 = Lanes::zero();  // unused
+  }
+}
+
+// One column of the sliding window, all disparities in registers: moves the
+// column sums hs down one row (kUpdate: + |lnew - rnew| - |lold - rold|), adds
+// them to the window SAD and, once the window is full (kSubtract), removes the
+// column that left it.
+template <int kRegs, bool kUpdate, bool kSubtract>
+HDR_STEREO_INLINE void slideColumn(Reg (&sad)[kRegs], int16_t* hs, const int16_t* old,
+                                   uint8_t lnew, const uint8_t* rnew, uint8_t lold,
+                                   const uint8_t* rold) {
+  for (int b = 0; b < kRegs; b += 2) {
+    Reg n[2], o[2];
+    if (kUpdate) {
+      absDiffs<kRegs>(b, lnew, rnew, &n[0], &n[1]);
+      absDiffs<kRegs>(b, lold, rold, &o[0], &o[1]);
+    }
+    for (int i = 0; i < 2 && b + i < kRegs; ++i) {
+      Reg h = Lanes::load(hs + kLanes * (b + i));
+      if (kUpdate) {
+        h = Lanes::add(h, Lanes::sub(n[i], o[i]));
+        Lanes::store(hs + kLanes * (b + i), h);
+      }
+      sad[b + i] = Lanes::add(sad[b + i], h);
+      if (kSubtract) sad[b + i] = Lanes::sub(sad[b + i], Lanes::load(old + kLanes * (b + i)));
+    }
+  }
+}
+
+// Smallest cost, then the first lane holding it (the first index on ties).
+template <int kRegs>
+HDR_STEREO_INLINE int bestIndex(const Reg (&sad)[kRegs], int* min_cost) {
+  Reg min_v = sad[0];
+  for (int b = 1; b < kRegs; ++b) min_v = Lanes::min(min_v, sad[b]);
+  const int16_t best = Lanes::horizontalMin(min_v);
+  *min_cost = best;
+  for (int b = 0; b < kRegs; ++b) {
+    const int lane = Lanes::firstEqual(sad[b], best);
+    if (lane >= 0) return kLanes * b + lane;
+  }
+  return 0;  // not reached: some register holds the minimum
+}
+
+// StereoBM's uniqueness test, by counting: the costs within the threshold must
+// all be the best one and its two neighbours (costs holds the same values in memory).
+template <int kRegs>
+HDR_STEREO_INLINE bool isUnique(const Reg (&sad)[kRegs], const int16_t* costs, int count,
+                                int best_k, int threshold) {
+  const Reg limit = Lanes::set1(static_cast<int16_t>(threshold + 1));
+  Reg close = Lanes::zero();
+  for (int b = 0; b < kRegs; ++b) close = Lanes::sub(close, Lanes::greater(limit, sad[b]));
+  const int total = Lanes::horizontalSum(close);
+  int neighbours = 1;  // the best itself
+  if (best_k > 0 && costs[best_k - 1] <= threshold) ++neighbours;
+  if (best_k < count - 1 && costs[best_k + 1] <= threshold) ++neighbours;
+  return total == neighbours;
+}
+
+// Right-image minima for the left-right check: the left pixel's cost at index k
+// belongs to right pixel (base + k), so both are walked contiguously.
+template <int kRegs>
+HDR_STEREO_INLINE void updateRightMin(const Reg (&sad)[kRegs], int16_t* right_min) {
+  for (int b = 0; b < kRegs; ++b) {
+    int16_t* m = right_min + kLanes * b;
+    Lanes::storeu(m, Lanes::min(Lanes::loadu(m), sad[b]));
+  }
+}
+
+template <int kRegs>
+void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat& left,
+               const cv::Mat& right_padded, const cv::Mat& clipped, int row_begin, int row_end,
+               cv::Mat& disparity16, cv::Mat& confidence) {
+  const int width = s.width;
+  const int count = s.count;
+  const int half = s.half;
+  const int window = s.window;
+  const int offset = s.offset;
+  const int cap = s.cap;
+  const bool check_right = config.left_right_check;
+
+  // Running column sums (width x D int16, rows 64-byte aligned by cv::Mat).
+  cv::Mat column_sums(width, count, CV_16SC1, cv::Scalar(0));
+  alignas(64) int16_t scratch[kMaxDisparities];
+  alignas(64) int16_t masked[kMaxDisparities];
+  std::vector<uint32_t> texture_columns(width, 0);
+  std::vector<int> energy(width, 0);
+  std::vector<int16_t> right_min;
+  cv::Mat row_costs;  // width x D costs of the current row, for the left-right check
+  if (check_right) {
+    right_min.resize(right_padded.cols + count);
+    row_costs.create(width, count, CV_16SC1);
+  }
+  std::vector<int16_t> best_ks(width, 0);
+
+  // The band's first row: column sums from scratch.
+  for (int r = row_begin - half; r <= row_begin + half; ++r) {
+    const uint8_t* l = left.ptr<uint8_t>(r);
+    const uint8_t* rp = right_padded.ptr<uint8_t>(r) + offset;
+    const uint8_t* c = clipped.ptr<uint8_t>(r);
+    for (int x = s.sad_begin; x < width; ++x) addRow<kRegs>(column_sums.ptr<int16_t>(x), l[x], rp + x);
+    for (int x = 0; x < width; ++x) texture_columns[x] += packedTexture(l[x], c[x], cap);
+  }
+
+  for (int y = row_begin; y < row_end; ++y) {
+    const bool update = y > row_begin;
+    const int new_row = y + half;
+    const int old_row = update ? y - half - 1 : new_row;
+    const uint8_t* l_new = left.ptr<uint8_t>(new_row);
+    const uint8_t* l_old = left.ptr<uint8_t>(old_row);
+    const uint8_t* r_new = right_padded.ptr<uint8_t>(new_row) + offset;
+    const uint8_t* r_old = right_padded.ptr<uint8_t>(old_row) + offset;
+    int16_t* disparity_row = disparity16.ptr<int16_t>(y);
+    float* confidence_row = confidence.ptr<float>(y);
+    std::fill(disparity_row, disparity_row + width, s.invalid);
+    std::fill(confidence_row, confidence_row + half, 0.0f);
+    std::fill(confidence_row + width - half, confidence_row + width, 0.0f);
+    if (update) {
+      const uint8_t* c_new = clipped.ptr<uint8_t>(new_row);
+      const uint8_t* c_old = clipped.ptr<uint8_t>(old_row);
+      for (int x = 0; x < width; ++x) {
+        texture_columns[x] +=
+            packedTexture(l_new[x], c_new[x], cap) - packedTexture(l_old[x], c_old[x], cap);
+      }
+    }
+    textureRow(s, config.max_clipped_count, texture_columns.data(), confidence_row, energy.data());
+    if (check_right) std::fill(right_min.begin(), right_min.end(), kMaxCost);
+
+    Reg sad[kRegs];
+    for (int b = 0; b < kRegs; ++b) sad[b] = Lanes::zero();
+    for (int x = s.sad_begin; x < width; ++x) {
+      int16_t* hs = column_sums.ptr<int16_t>(x);
+      const bool full = x >= s.sad_begin + window;
+      const int16_t* old = full ? column_sums.ptr<int16_t>(x - window) : nullptr;
+      if (update) {
+        if (full) {
+          slideColumn<kRegs, true, true>(sad, hs, old, l_new[x], r_new + x, l_old[x], r_old + x);
+        } else {
+          slideColumn<kRegs, true, false>(sad, hs, old, l_new[x], r_new + x, l_old[x], r_old + x);
+        }
+      } else if (full) {
+        slideColumn<kRegs, false, true>(sad, hs, old, 0, nullptr, 0, nullptr);
+      } else {
+        slideColumn<kRegs, false, false>(sad, hs, old, 0, nullptr, 0, nullptr);
+      }
+      if (x < s.sad_begin + window - 1) continue;
+      const int xc = x - half;
+      // This column's costs in memory: kept for the whole row when the
+      // left-right check needs its neighbours' costs, else scratch.
+      int16_t* costs = check_right ? row_costs.ptr<int16_t>(xc) : scratch;
+      const bool decide_here =
+          xc >= s.match_begin && xc < s.full_end && energy[xc] >= s.texture_threshold;
+      if (check_right || decide_here) {
+        for (int b = 0; b < kRegs; ++b) Lanes::store(costs + kLanes * b, sad[b]);
+      }
+      if (check_right) updateRightMin<kRegs>(sad, right_min.data() + xc + offset);
+      if (!decide_here) continue;
+
+      int min_cost = 0;
+      int best_k = 0;
+      const int16_t* decision_costs = costs;
+      if (xc < s.full_begin) {
+        // Left border: only the disparities whose window fits in the right image.
+        const int first_k = s.min_disparity + count - 1 - xc + half;
+        Reg masked_sad[kRegs];
+        const Reg first_v = Lanes::set1(static_cast<int16_t>(first_k));
+        const Reg max_v = Lanes::set1(kMaxCost);
+        Reg k_v = Lanes::iota();
+        for (int b = 0; b < kRegs; ++b) {
+          masked_sad[b] = Lanes::select(Lanes::greater(first_v, k_v), max_v, sad[b]);
+          Lanes::store(masked + kLanes * b, masked_sad[b]);
+          k_v = Lanes::add(k_v, Lanes::set1(kLanes));
+        }
+        best_k = bestIndex<kRegs>(masked_sad, &min_cost);
+        // A minimum on the cut-off is no minimum: the match may lie beyond it.
+        if (best_k == first_k) continue;
+        if (s.uniqueness_q16 > 0 && !isUnique<kRegs>(masked_sad, masked, count, best_k,
+                                                     uniquenessThreshold(s, min_cost))) {
+          continue;
+        }
+        decision_costs = masked;
+      } else {
+        best_k = bestIndex<kRegs>(sad, &min_cost);
+        if (s.uniqueness_q16 > 0 &&
+            !isUnique<kRegs>(sad, costs, count, best_k, uniquenessThreshold(s, min_cost))) {
+          continue;
+        }
+      }
+      disparity_row[xc] = decide(s, config.subpixel, decision_costs, best_k, min_cost);
+      best_ks[xc] = static_cast<int16_t>(best_k);
+    }
+
+    if (check_right) leftRightCheck(config, s, row_costs, right_min, best_ks, disparity_row);
+  }
+}
+
+// The band on this path: the register count is a template argument, so that
+// the costs of all disparities stay in registers.
+void matchBand(const SadKernelConfig& config, const BandSetup& s, const cv::Mat& left,
+               const cv::Mat& right_padded, const cv::Mat& clipped, int row_begin, int row_end,
+               cv::Mat& disparity16, cv::Mat& confidence) {
+  // count is a multiple of 16 (validated), so 16 / kLanes registers per 16 disparities.
+  switch (s.count / 16) {
+#define HDR_STEREO_SIXTEENS(n)                                                               \
+  case n:                                                                                    \
+    matchRows<n * 16 / kLanes>(config, s, left, right_padded, clipped, row_begin, row_end, \
+                               disparity16, confidence);                                     \
+    break;
+    HDR_STEREO_SIXTEENS(1)
+    HDR_STEREO_SIXTEENS(2)
+    HDR_STEREO_SIXTEENS(3)
+    HDR_STEREO_SIXTEENS(4)
+    HDR_STEREO_SIXTEENS(5)
+    HDR_STEREO_SIXTEENS(6)
+    HDR_STEREO_SIXTEENS(7)
+    HDR_STEREO_SIXTEENS(8)
+    HDR_STEREO_SIXTEENS(9)
+    HDR_STEREO_SIXTEENS(10)
+    HDR_STEREO_SIXTEENS(11)
+    HDR_STEREO_SIXTEENS(12)
+    HDR_STEREO_SIXTEENS(13)
+    HDR_STEREO_SIXTEENS(14)
+    HDR_STEREO_SIXTEENS(15)
+    HDR_STEREO_SIXTEENS(16)
+#undef HDR_STEREO_SIXTEENS
+    default:
+      CV_Error(cv::Error::StsBadArg, "num_disparities must be a multiple of 16 up to 256");
+  }
+}
+
+#undef HDR_STEREO_INLINE
