@@ -65,6 +65,16 @@ Mapper::Mapper(ros::NodeHandle nh, ros::NodeHandle pnh)
   reconfigure_server_->setCallback([this](hdr_stereo::MapperConfig& config, std::uint32_t level) {
     reconfigure(config, level);
   });
+  integrator_ = std::thread([this] { integrationLoop(); });
+}
+
+Mapper::~Mapper() {
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    stopping_ = true;
+  }
+  queue_ready_.notify_all();
+  integrator_.join();
 }
 
 void Mapper::cloudReceived(const sensor_msgs::PointCloud2ConstPtr& cloud) {
@@ -76,7 +86,7 @@ void Mapper::cloudTransformable(const sensor_msgs::PointCloud2ConstPtr& cloud) {
   const auto it = pending_.find(cloud.get());
   const bool timed_out = it != pending_.end() && it->second.timed_out;
   if (it != pending_.end()) pending_.erase(it);
-  if (!timed_out) integrate(*cloud);
+  if (!timed_out) integrate(cloud);
 }
 
 void Mapper::cloudFailed(const sensor_msgs::PointCloud2ConstPtr& cloud,
@@ -99,31 +109,62 @@ void Mapper::dropTimedOutClouds(const ros::WallTimerEvent&) {
 }
 
 void Mapper::dropCloud(const sensor_msgs::PointCloud2& cloud, const std::string& why) {
-  ++clouds_dropped_;
+  const std::uint64_t dropped = ++clouds_dropped_;
   ROS_WARN_THROTTLE(5.0, "dropping cloud in frame '%s' at %.3f (to '%s'): %s [%llu dropped]",
                     cloud.header.frame_id.c_str(), cloud.header.stamp.toSec(),
                     params_.world_frame.c_str(), why.c_str(),
-                    static_cast<unsigned long long>(clouds_dropped_));
+                    static_cast<unsigned long long>(dropped));
 }
 
-void Mapper::integrate(const sensor_msgs::PointCloud2& cloud) {
+void Mapper::integrate(const sensor_msgs::PointCloud2ConstPtr& cloud) {
+  Integration job{cloud, Eigen::Isometry3d::Identity()};
   try {
-    const Eigen::Isometry3d world_from_sensor = tf2::transformToEigen(
-        tf_buffer_.lookupTransform(params_.world_frame, cloud.header.frame_id, cloud.header.stamp));
-    const auto points =
-        hdr_stereo::mapping::transformCloud(fromPointCloud2(cloud), world_from_sensor);
-    map_.integrate(points, world_from_sensor.translation().cast<float>());
+    job.world_from_sensor = tf2::transformToEigen(tf_buffer_.lookupTransform(
+        params_.world_frame, cloud->header.frame_id, cloud->header.stamp));
   } catch (const tf2::TransformException& error) {
-    dropCloud(cloud, error.what());
-    return;
-  } catch (const std::invalid_argument& error) {  // bad fields or origin outside the map
-    dropCloud(cloud, error.what());
+    dropCloud(*cloud, error.what());
     return;
   }
-  map_changed_ = true;
-  std_msgs::Header header = cloud.header;
-  header.frame_id = params_.world_frame;
-  publishStats(header);
+  sensor_msgs::PointCloud2ConstPtr dropped;
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    if (static_cast<int>(queue_.size()) >= params_.integration_queue) {
+      dropped = queue_.front().cloud;  // the oldest: the map gets the newest view
+      queue_.pop_front();
+    }
+    queue_.push_back(std::move(job));
+  }
+  queue_ready_.notify_one();
+  if (dropped) {
+    dropCloud(*dropped, "integration is behind: ~integration_queue = " +
+                            std::to_string(params_.integration_queue) + " clouds waiting");
+  }
+}
+
+void Mapper::integrationLoop() {
+  for (;;) {
+    Integration job;
+    {
+      std::unique_lock<std::mutex> lock(queue_mutex_);
+      queue_ready_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
+      if (stopping_) return;
+      job = std::move(queue_.front());
+      queue_.pop_front();
+    }
+    const sensor_msgs::PointCloud2& cloud = *job.cloud;
+    try {
+      const auto points =
+          hdr_stereo::mapping::transformCloud(fromPointCloud2(cloud), job.world_from_sensor);
+      std::lock_guard<std::mutex> lock(map_mutex_);
+      map_.integrate(points, job.world_from_sensor.translation().cast<float>());
+      map_changed_ = true;
+      std_msgs::Header header = cloud.header;
+      header.frame_id = params_.world_frame;
+      publishStats(header);
+    } catch (const std::invalid_argument& error) {  // bad fields or origin outside the map
+      dropCloud(cloud, error.what());
+    }
+  }
 }
 
 void Mapper::publishStats(const std_msgs::Header& header) {
@@ -133,9 +174,9 @@ void Mapper::publishStats(const std_msgs::Header& header) {
 }
 
 void Mapper::publishMap(const ros::TimerEvent&) {
-  if (!map_changed_) return;
-  map_changed_ = false;
+  if (!map_changed_.exchange(false)) return;
   const ros::Time now = ros::Time::now();
+  std::lock_guard<std::mutex> lock(map_mutex_);
   if (markers_pub_.getNumSubscribers() > 0 || markers_pub_.isLatched()) {
     markers_pub_.publish(toOccupiedCellsMarkers(map_.tree(), params_.world_frame, now));
   }
@@ -144,6 +185,7 @@ void Mapper::publishMap(const ros::TimerEvent&) {
 
 bool Mapper::saveMap(hdr_stereo::SaveMap::Request& request,
                      hdr_stereo::SaveMap::Response& response) {
+  std::lock_guard<std::mutex> lock(map_mutex_);
   try {
     map_.save(request.path);
     response.success = true;
@@ -159,19 +201,30 @@ bool Mapper::saveMap(hdr_stereo::SaveMap::Request& request,
 }
 
 bool Mapper::reset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
-  map_.reset();
-  clouds_dropped_ = 0;
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    queue_.clear();  // clouds from before the reset
+  }
+  {
+    std::lock_guard<std::mutex> lock(map_mutex_);
+    map_.reset();
+    clouds_dropped_ = 0;
+  }
   map_changed_ = true;
   publishMap(ros::TimerEvent());
   std_msgs::Header header;
   header.stamp = ros::Time::now();
   header.frame_id = params_.world_frame;
-  publishStats(header);
+  {
+    std::lock_guard<std::mutex> lock(map_mutex_);
+    publishStats(header);
+  }
   ROS_INFO("map reset");
   return true;
 }
 
 void Mapper::reconfigure(hdr_stereo::MapperConfig& config, std::uint32_t) {
+  std::lock_guard<std::mutex> lock(map_mutex_);
   hdr_stereo::mapping::IntegrationParams integration = map_.integrationParams();
   integration.min_range = config.min_range;
   integration.max_range = config.max_range;

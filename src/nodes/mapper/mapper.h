@@ -10,8 +10,13 @@
 #include <tf2_ros/message_filter.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <atomic>
+#include <condition_variable>
+#include <deque>
 #include <map>
 #include <memory>
+#include <mutex>
+#include <thread>
 
 #include "hdr_stereo/mapping/occupancy_map.h"
 #include "mapper_node_params.h"
@@ -20,13 +25,17 @@ namespace hdr_stereo_ros {
 
 // mapper_node's ROS side: points2 through a tf2 MessageFilter into the world
 // frame, each cloud integrated into the OccupancyMap; markers and centres at a
-// fixed rate, MapStats per cloud, save_map and reset services. Everything runs
-// on the node's single callback queue (ros::spin), so no state is shared
-// between threads.
+// fixed rate, MapStats per cloud, save_map and reset services. Subscriptions,
+// tf and services run on the node's callback queue (ros::spin); each cloud with
+// its pose then waits in a bounded queue for the integration thread, so a slow
+// ray trace never blocks the subscriber: when ~integration_queue clouds wait,
+// the oldest is dropped whole and counted (MapStats clouds_dropped). map_ is
+// shared between the two threads under map_mutex_.
 class Mapper {
  public:
   // Throws ParameterError (bad parameter) or MapFileError (map_file unreadable).
   Mapper(ros::NodeHandle nh, ros::NodeHandle pnh);
+  ~Mapper();
 
  private:
   void cloudReceived(const sensor_msgs::PointCloud2ConstPtr& cloud);
@@ -35,8 +44,10 @@ class Mapper {
                    tf2_ros::FilterFailureReason reason);
   void dropTimedOutClouds(const ros::WallTimerEvent& event);
   void dropCloud(const sensor_msgs::PointCloud2& cloud, const std::string& why);
-  void integrate(const sensor_msgs::PointCloud2& cloud);
-  void publishStats(const std_msgs::Header& header);
+  // Looks up the cloud's pose and queues it for the integration thread.
+  void integrate(const sensor_msgs::PointCloud2ConstPtr& cloud);
+  void integrationLoop();
+  void publishStats(const std_msgs::Header& header);  // map_mutex_ held
   void publishMap(const ros::TimerEvent& event);
   bool saveMap(hdr_stereo::SaveMap::Request& request, hdr_stereo::SaveMap::Response& response);
   bool reset(std_srvs::Empty::Request& request, std_srvs::Empty::Response& response);
@@ -45,9 +56,21 @@ class Mapper {
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
   MapperNodeParams params_;
+  std::mutex map_mutex_;  // map_ and the statistics published with it
   hdr_stereo::mapping::OccupancyMap map_;
-  std::uint64_t clouds_dropped_ = 0;
-  bool map_changed_ = true;
+  std::atomic<std::uint64_t> clouds_dropped_{0};
+  std::atomic<bool> map_changed_{true};
+
+  // Clouds with their pose, waiting for the integration thread.
+  struct Integration {
+    sensor_msgs::PointCloud2ConstPtr cloud;
+    Eigen::Isometry3d world_from_sensor;
+  };
+  std::mutex queue_mutex_;
+  std::condition_variable queue_ready_;
+  std::deque<Integration> queue_;
+  bool stopping_ = false;
+  std::thread integrator_;
 
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;

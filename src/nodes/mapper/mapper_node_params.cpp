@@ -13,6 +13,7 @@ MapperNodeParams readMapperNodeParams(const ros::NodeHandle& pnh) {
   p.map_file = pnh.param<std::string>("map_file", "");
   p.tf_timeout_s = boundedParam(pnh, "tf_timeout", 1.0, 0.0, 60.0, "s");
   p.queue_size = boundedParam(pnh, "queue_size", 10, 1, 1000, "clouds");
+  p.integration_queue = boundedParam(pnh, "integration_queue", 5, 1, 1000, "clouds");
 
   // Fixed for the map's life; defaults are octomap_server's.
   hdr_stereo::mapping::OccupancyParams& o = p.occupancy;

@@ -15,6 +15,7 @@ struct MapperNodeParams {
   std::string map_file;     // .bt or .ot loaded at start; empty: start empty
   double tf_timeout_s;      // a cloud waits this long for its transform, then is dropped
   int queue_size;           // clouds waiting for their transform
+  int integration_queue;    // clouds waiting for the integration thread; more: oldest dropped
   double publish_rate_hz;
   hdr_stereo::mapping::OccupancyParams occupancy;
   hdr_stereo::mapping::IntegrationParams integration;
