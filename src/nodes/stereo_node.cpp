@@ -105,9 +105,11 @@ class StereoNode {
     sync_check_s_ = hdr_stereo_ros::boundedParam(pnh, "sync_check_period", 10.0, 0.5, 3600.0, "s");
     sync_check_ = nh.createWallTimer(ros::WallDuration(sync_check_s_),
                                      [this](const ros::WallTimerEvent&) { checkSynchronized(); });
-    ROS_INFO("stereo_node: matching %s pairs (%s sync), window %d, disparities %d..%d",
-             image.c_str(), approximate ? "approximate" : "exact", config.correlation_window_size,
-             config.min_disparity, config.min_disparity + config.disparity_range - 1);
+    ROS_INFO(
+        "stereo_node: matching %s pairs (%s sync), window %d, disparities %d..%d, %s SAD kernel",
+        image.c_str(), approximate ? "approximate" : "exact", config.correlation_window_size,
+        config.min_disparity, config.min_disparity + config.disparity_range - 1,
+        hdr_stereo::stereo::sadKernelName(matcher_.sadKernel()));
   }
 
  private:
@@ -214,21 +216,33 @@ class StereoNode {
     stats_pub_.publish(hdr_stereo_ros::toDisparityStatsMsg(
         hdr_stereo::stereo::computeStatistics(result_, seconds), header, exposure.get()));
 
+    // Only what someone listens to is built (disparity_stats always: the
+    // camera's limit prober needs it).
+    const bool want_disparity = disparity_pub_.getNumSubscribers() > 0;
+    const bool want_points = points_pub_.getNumSubscribers() > 0;
     // stereo_image_proc's d = u_l - u_r - (cx_l - cx_r), for verged principal points.
     const double offset = left_info->P[2] - right_info->P[2];
-    const cv::Mat disparity = hdr_stereo_ros::correctedDisparity(result_.disparity, offset);
-    if (disparity_pub_.getNumSubscribers() > 0) {
+    const cv::Mat disparity = want_disparity || want_points
+                                  ? hdr_stereo_ros::correctedDisparity(result_.disparity, offset)
+                                  : cv::Mat();
+    if (want_disparity) {
       disparity_pub_.publish(hdr_stereo_ros::toDisparityImageMsg(disparity, model, params, header));
     }
     if (confidence_pub_.getNumSubscribers() > 0) {
       confidence_pub_.publish(
           hdr_stereo_ros::toConfidenceImage(result_.confidence, confidence_encoding_, header));
     }
-    if (points_pub_.getNumSubscribers() > 0) {
+    if (want_points) {
       const cv::Mat points = hdr_stereo::stereo::reprojectTo3d(disparity, model);
       points_pub_.publish(hdr_stereo_ros::toPointCloud2(points, left, result_.confidence, header));
     }
 
+    // The cycle merge only while someone listens (its topics are latched: a
+    // late subscriber gets the next completed cycle).
+    if (merged_pub_.getNumSubscribers() == 0 && merged_confidence_pub_.getNumSubscribers() == 0 &&
+        merged_stats_pub_.getNumSubscribers() == 0) {
+      return;
+    }
     const bool bracketing = exposure && exposure->mode == hdr_stereo::ExposureInfo::MODE_BRACKET;
     if (exposure && !bracketing) return;  // probe, auto, fixed frames are not part of a cycle
     const int n = bracketing ? static_cast<int>(exposure->n_exposures) : 0;
