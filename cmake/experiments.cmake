@@ -10,5 +10,7 @@ target_compile_definitions(corner_experiment PRIVATE HDR_STEREO_SOURCE_DIR="${PR
 # The main job's end: saves the map, draws it from above, compares it with the
 # simulator's ground truth and stops the run (launch/hdr_stereo_sim.launch).
 hdr_stereo_add_node(sim_run_monitor src/nodes/sim_run_monitor.cpp)
+# scripts/soak's measuring node (launch/soak.launch).
+hdr_stereo_add_node(soak_monitor src/nodes/soak_monitor.cpp)
 
 hdr_stereo_add_tool(drive_experiment tools/drive_experiment.cpp hdr_stereo_experiment_rig)

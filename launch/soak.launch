@@ -1,0 +1,34 @@
+<!-- The simulator pipeline in real time for scripts/soak: camera_node (sim,
+     640x480 at 25 Hz, exposure bracketing with limit probing), stereo_node and
+     mapper_node as in hdr_stereo_sim.launch, on a looping scene, with
+     soak_monitor measuring frames, latency, CPU and memory until `duration`
+     (wall seconds from the first frame) is over; then the run ends.
+       roslaunch hdr_stereo soak.launch scene:=<looping scene file> duration:=600 -->
+<launch>
+  <arg name="scene" doc="scene name or file; scripts/soak writes a looping one" />
+  <arg name="duration" default="600" doc="wall time to soak [s], from the first frame" />
+  <arg name="output_dir" default="$(env PWD)/results/soak" />
+  <arg name="mode" default="bracket" />
+  <arg name="rate_factor" default="1.0" />
+
+  <param name="/use_sim_time" value="true" />
+
+  <node pkg="hdr_stereo" type="camera_node" name="camera" output="screen" required="true">
+    <param name="backend" value="sim" />
+    <param name="scene" value="$(arg scene)" />
+    <param name="mode" value="$(arg mode)" />
+    <param name="publish_clock" value="true" />
+    <param name="rate_factor" value="$(arg rate_factor)" />
+    <param name="wait_for_stereo" value="20" />
+  </node>
+
+  <node pkg="hdr_stereo" type="stereo_node" name="stereo" output="screen" />
+
+  <include file="$(find hdr_stereo)/launch/mapper.launch" />
+
+  <node pkg="hdr_stereo" type="soak_monitor" name="soak_monitor" output="screen" required="true">
+    <param name="duration" value="$(arg duration)" />
+    <param name="output_dir" value="$(arg output_dir)" />
+    <rosparam param="nodes">[camera, stereo, mapper]</rosparam>
+  </node>
+</launch>
