@@ -3,10 +3,12 @@
 #include <ros/ros.h>
 
 #include "camera/camera_driver.h"
+#include "hdr_stereo/ros/frame_memory.h"
 #include "hdr_stereo/ros/parameters.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "camera_node");
+  hdr_stereo_ros::keepFrameBuffersMapped();
   // Outlives the driver: the last NodeHandle's end shuts ROS (and its logging)
   // down, which would swallow the message of a rejected parameter.
   ros::NodeHandle nh;

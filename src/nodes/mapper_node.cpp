@@ -3,11 +3,13 @@
 #include <ros/ros.h>
 
 #include "hdr_stereo/mapping/map_file.h"
+#include "hdr_stereo/ros/frame_memory.h"
 #include "hdr_stereo/ros/parameters.h"
 #include "mapper/mapper.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "mapper_node");
+  hdr_stereo_ros::keepFrameBuffersMapped();
   // Outlive the try block: destroying the last handle shuts ROS (and its
   // logging) down, and the error below must still be printed.
   ros::NodeHandle nh;

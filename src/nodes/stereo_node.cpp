@@ -30,6 +30,7 @@
 #include <mutex>
 
 #include "hdr_stereo/ros/camera_info_conversion.h"
+#include "hdr_stereo/ros/frame_memory.h"
 #include "hdr_stereo/ros/parameters.h"
 #include "hdr_stereo/ros/stereo_config.h"
 #include "hdr_stereo/ros/stereo_conversion.h"
@@ -296,6 +297,7 @@ class StereoNode {
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "stereo_node");
+  hdr_stereo_ros::keepFrameBuffersMapped();
   try {
     StereoNode node{ros::NodeHandle(), ros::NodeHandle("~")};
     ros::spin();
