@@ -118,7 +118,7 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
   cv::Mat row_costs;  // width x D costs of the current row, for the left-right check
   if (check_right) {
     right_min.resize(right_padded.cols + count);
-    row_costs.create(width, count, CV_16SC1);
+    row_costs = cv::Mat(width, count, CV_16SC1, cv::Scalar(0));  // read before written at the borders
   }
   std::vector<int16_t> best_ks(width, 0);
 
