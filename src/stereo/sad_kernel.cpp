@@ -92,26 +92,21 @@ inline int uniquenessThreshold(const BandSetup& s, int min_cost) {
 // Left-right check of one row. Consistent when the right pixel's best cost
 // (over all left pixels that see it) is reached within left_right_max_diff of
 // this disparity: the cost of (xc + j, k - j) belongs to the same right pixel.
-// Branch-free over the pixels (whether a pixel is valid is data, not a branch
-// the CPU can predict); best_ks of invalid pixels may be stale but index inside.
 void leftRightCheck(const SadKernelConfig& config, const BandSetup& s, const cv::Mat& row_costs,
                     const std::vector<int16_t>& right_min, const std::vector<int16_t>& best_ks,
                     int16_t* disparity_row) {
   const int first_x = s.sad_begin + s.half;
   const int last_x = s.width - 1 - s.half;
-  const int max_diff = config.left_right_max_diff;
-  const int16_t* costs = row_costs.ptr<int16_t>(0);
-  const size_t row_step = row_costs.step1();
   for (int xc = s.match_begin; xc < s.full_end; ++xc) {
+    if (disparity_row[xc] == s.invalid) continue;
     const int k = best_ks[xc];
     const int right_best = right_min[xc + s.offset + k];
     bool consistent = false;
-    for (int j = -max_diff; j <= max_diff; ++j) {
+    for (int j = -config.left_right_max_diff; j <= config.left_right_max_diff && !consistent; ++j) {
       const int xj = xc + j;
       const int kj = k - j;
-      const bool inside = xj >= first_x && xj <= last_x && kj >= 0 && kj < s.count;
-      const size_t at = inside ? xj * row_step + kj : 0;  // a harmless read when outside
-      consistent |= inside & (costs[at] <= right_best);
+      if (xj < first_x || xj > last_x || kj < 0 || kj >= s.count) continue;
+      consistent = row_costs.ptr<int16_t>(xj)[kj] <= right_best;
     }
     if (!consistent) disparity_row[xc] = s.invalid;
   }
