@@ -2,6 +2,7 @@
 
 #include <tf2_eigen/tf2_eigen.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "hdr_stereo/mapping/map_file.h"
@@ -74,6 +75,7 @@ Mapper::~Mapper() {
     stopping_ = true;
   }
   queue_ready_.notify_all();
+  queue_idle_.notify_all();
   integrator_.join();
 }
 
@@ -150,11 +152,17 @@ void Mapper::integrationLoop() {
       if (stopping_) return;
       job = std::move(queue_.front());
       queue_.pop_front();
+      integrating_ = true;
     }
     const sensor_msgs::PointCloud2& cloud = *job.cloud;
     try {
-      const auto points =
-          hdr_stereo::mapping::transformCloud(fromPointCloud2(cloud), job.world_from_sensor);
+      // An organised stereo cloud is mostly NaN (no disparity): drop those
+      // before the transform rather than after (the integrator would).
+      auto sensor_points = fromPointCloud2(cloud);
+      sensor_points.erase(std::remove_if(sensor_points.begin(), sensor_points.end(),
+                                         [](const Eigen::Vector3f& p) { return !p.allFinite(); }),
+                          sensor_points.end());
+      const auto points = hdr_stereo::mapping::transformCloud(sensor_points, job.world_from_sensor);
       std::lock_guard<std::mutex> lock(map_mutex_);
       map_.integrate(points, job.world_from_sensor.translation().cast<float>());
       map_changed_ = true;
@@ -164,7 +172,17 @@ void Mapper::integrationLoop() {
     } catch (const std::invalid_argument& error) {  // bad fields or origin outside the map
       dropCloud(cloud, error.what());
     }
+    {
+      std::lock_guard<std::mutex> lock(queue_mutex_);
+      integrating_ = false;
+    }
+    queue_idle_.notify_all();
   }
+}
+
+void Mapper::awaitIntegration() {
+  std::unique_lock<std::mutex> lock(queue_mutex_);
+  queue_idle_.wait(lock, [this] { return stopping_ || (queue_.empty() && !integrating_); });
 }
 
 void Mapper::publishStats(const std_msgs::Header& header) {
@@ -185,6 +203,7 @@ void Mapper::publishMap(const ros::TimerEvent&) {
 
 bool Mapper::saveMap(hdr_stereo::SaveMap::Request& request,
                      hdr_stereo::SaveMap::Response& response) {
+  awaitIntegration();  // the map holds every cloud received before the call
   std::lock_guard<std::mutex> lock(map_mutex_);
   try {
     map_.save(request.path);
@@ -205,6 +224,7 @@ bool Mapper::reset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
     std::lock_guard<std::mutex> lock(queue_mutex_);
     queue_.clear();  // clouds from before the reset
   }
+  awaitIntegration();  // nor the one being integrated
   {
     std::lock_guard<std::mutex> lock(map_mutex_);
     map_.reset();

@@ -47,6 +47,8 @@ class Mapper {
   // Looks up the cloud's pose and queues it for the integration thread.
   void integrate(const sensor_msgs::PointCloud2ConstPtr& cloud);
   void integrationLoop();
+  // Waits until the integration thread has integrated every queued cloud.
+  void awaitIntegration();
   void publishStats(const std_msgs::Header& header);  // map_mutex_ held
   void publishMap(const ros::TimerEvent& event);
   bool saveMap(hdr_stereo::SaveMap::Request& request, hdr_stereo::SaveMap::Response& response);
@@ -67,8 +69,10 @@ class Mapper {
     Eigen::Isometry3d world_from_sensor;
   };
   std::mutex queue_mutex_;
-  std::condition_variable queue_ready_;
+  std::condition_variable queue_ready_;  // a cloud was queued (or stopping)
+  std::condition_variable queue_idle_;   // a cloud was integrated
   std::deque<Integration> queue_;
+  bool integrating_ = false;  // the thread holds a cloud taken from the queue
   bool stopping_ = false;
   std::thread integrator_;
 
