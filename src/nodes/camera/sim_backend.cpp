@@ -57,6 +57,15 @@ Backend makeSimBackend(const ros::NodeHandle& pnh) {
   options.frame_rate_hz =
       boundedParam(pnh, "frame_rate", 0.0, 0.0, 240.0, "Hz (0: the scene's frame rate)");
   options.lamp_schedules = lampSchedules(pnh);
+  // Calibration and pose error, for experiments (off in both presets).
+  options.right_rotation_deg =
+      Eigen::Vector3d(boundedParam(pnh, "rectification_pitch_deg", 0.0, -5.0, 5.0, "deg"),
+                      boundedParam(pnh, "rectification_yaw_deg", 0.0, -5.0, 5.0, "deg"),
+                      boundedParam(pnh, "rectification_roll_deg", 0.0, -5.0, 5.0, "deg"));
+  options.pose_noise.position_m_per_sqrt_m =
+      boundedParam(pnh, "pose_noise_m_per_sqrt_m", 0.0, 0.0, 1.0, "m per sqrt(m) travelled");
+  options.pose_noise.yaw_deg_per_sqrt_m =
+      boundedParam(pnh, "pose_noise_deg_per_sqrt_m", 0.0, 0.0, 10.0, "deg per sqrt(m) travelled");
   const std::string scene = pnh.param<std::string>("scene", "corner_lamp");
 
   Backend backend;
