@@ -96,6 +96,35 @@ TEST(SceneFile, OutOfRangeValueNamesLineAndRange) {
   EXPECT_NE(error.find("elevation_deg"), std::string::npos) << error;
 }
 
+TEST(SceneFile, RealismKeysAreReadAndChecked) {
+  const Scene scene = parseScene(
+      "materials:\n"
+      "  wall: {albedo: 0.4, contrast: 0.4, realistic_contrast: 0.03}\n"
+      "objects:\n"
+      "  - {type: rectangle, texture: wall, origin: [0, 0, 0], u: [1, 0, 0], v: [0, 1, 0]}\n"
+      "  - {type: rectangle, origin: [0, 0, 1], u: [1, 0, 0], v: [0, 1, 0]}\n"
+      "lights:\n"
+      "  - {type: ambient, illuminance_lux: 5, bounce: true}\n"
+      "  - {type: ambient, illuminance_lux: 50}\n"
+      "trajectory: {pose: {position: [0, 0, 1]}}\n",
+      "realism.yaml");
+  EXPECT_DOUBLE_EQ(scene.quads[0].texture.realistic_contrast, 0.03);
+  EXPECT_DOUBLE_EQ(scene.quads[0].texture.contrast, 0.4);
+  EXPECT_LT(scene.quads[1].texture.realistic_contrast, 0.0);  // not given: contrast
+  EXPECT_TRUE(scene.lights[0].stands_in_for_bounce);
+  EXPECT_FALSE(scene.lights[1].stands_in_for_bounce);
+  const std::string range = errorOf(
+      "objects:\n"
+      "  - {type: rectangle, texture: {realistic_contrast: 2}, origin: [0, 0, 0],\n"
+      "     u: [1, 0, 0], v: [0, 1, 0]}\n"
+      "trajectory: {pose: {position: [0, 0, 1]}}\n");
+  EXPECT_NE(range.find("bad.yaml:2:"), std::string::npos) << range;
+  EXPECT_NE(range.find("realistic_contrast"), std::string::npos) << range;
+  const std::string flag = errorOf(
+      std::string(kMinimal) + "lights:\n  - {type: ambient, illuminance_lux: 5, bounce: maybe}\n");
+  EXPECT_NE(flag.find("'bounce' must be true or false"), std::string::npos) << flag;
+}
+
 TEST(SceneFile, BadYamlNamesLine) {
   const std::string error = errorOf("objects:\n  - {type: box\ntrajectory: [\n");
   EXPECT_EQ(error.rfind("bad.yaml:", 0), 0u) << error;
