@@ -4,6 +4,7 @@
 
 #include <opencv2/core.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "hdr_stereo/camera/sim_camera_preset.h"
 #include "hdr_stereo/camera/sim_stereo_camera.h"
 #include "hdr_stereo/sim/scene_file.h"
+#include "hdr_stereo/stereo/block_matcher.h"
 
 #include <fstream>
 
@@ -190,6 +192,37 @@ TEST(SimRectificationError, RightEyeYawShiftsItsImageByFocalLengthTimesAngle) {
   // A positive rotation about y (down) turns the eye to its right: what was
   // at u appears at u - fx tan(a).
   EXPECT_EQ(best_shift, -static_cast<int>(std::lround(expected)));
+}
+
+TEST(SimSensorResponse, MatcherFindsTheTrueDisparityOnEveryResponse) {
+  // corner_lamp with the lamp off (one exposure covers it), 20 ms at 6 dB:
+  // the matcher works on linear, companded and gamma images alike.
+  for (auto response : {sim::SensorResponse::kLinear, sim::SensorResponse::kCompanded,
+                        sim::SensorResponse::kGamma}) {
+    SimStereoCameraOptions options;
+    options.sensor.response = response;
+    options.initial_exposure = {0.02, 6.0};
+    options.lamp_schedules["halogen"] = {{0.0, 0.0}};
+    SimStereoCamera camera(sim::shippedScenesDirectory() + "/corner_lamp.yaml", options);
+    StereoFrame frame;
+    std::string error;
+    ASSERT_TRUE(camera.grab(&frame, &error)) << error;
+    stereo::BlockMatcher matcher;
+    const stereo::DisparityImage result = matcher.compute(frame.left, frame.right);
+    const cv::Mat1f& truth = camera.groundTruthDisparity();
+    int valid = 0, close = 0;
+    for (int v = 0; v < truth.rows; ++v) {
+      for (int u = 0; u < truth.cols; ++u) {
+        const float d = result.disparity.at<float>(v, u);
+        if (std::isnan(d)) continue;
+        ++valid;
+        close += std::abs(d - truth(v, u)) <= 1.0f ? 1 : 0;
+      }
+    }
+    const std::string name = sim::toString(response);
+    EXPECT_GT(valid, static_cast<int>(truth.total() / 2)) << name;
+    EXPECT_GT(close, static_cast<int>(0.95 * valid)) << name << ": " << close << " of " << valid;
+  }
 }
 
 }  // namespace
