@@ -1,10 +1,20 @@
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
 
+#include <dirent.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <fstream>
+#include <random>
+#include <sstream>
 #include <string>
 
+#include "hdr_stereo/common/atomic_file.h"
 #include "hdr_stereo/mapping/ground_truth_comparison.h"
 #include "hdr_stereo/mapping/map_file.h"
 #include "hdr_stereo/mapping/map_statistics.h"
@@ -60,6 +70,141 @@ TEST(MapFile, RejectsOtherExtensionsAndMissingFiles) {
   EXPECT_THROW(saveMap(tree, tempPath(".pcd")), MapFileError);
   EXPECT_THROW(loadMap("/nonexistent/map.bt"), MapFileError);
   EXPECT_THROW(saveMap(tree, "/nonexistent/dir/map.bt"), MapFileError);
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << file.rdbuf();
+  return bytes.str();
+}
+
+void writeFile(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+// Issue 14.3: a truncated .ot loaded as a valid, nearly empty map. Every
+// truncation of a real map, in either format, must be refused, naming the file.
+TEST(MapFile, RefusesEveryTruncation) {
+  const auto map = mappedScene();
+  for (const std::string extension : {".ot", ".bt"}) {
+    const std::string path = tempPath(extension);
+    map->save(path);
+    const std::string whole = readFile(path);
+    ASSERT_GT(whole.size(), 2000u);
+    // Cuts in the header, at the start of the data and all through it.
+    std::vector<std::size_t> cuts = {0, 10, 40, whole.find("data\n") + 5, whole.size() - 1};
+    for (std::size_t cut = 100; cut < whole.size(); cut += whole.size() / 37) cuts.push_back(cut);
+    for (const std::size_t cut : cuts) {
+      writeFile(path, whole.substr(0, cut));
+      try {
+        loadMap(path);
+        ADD_FAILURE() << extension << " cut at " << cut << " of " << whole.size() << " loaded";
+      } catch (const MapFileError& error) {
+        EXPECT_NE(std::string(error.what()).find(path), std::string::npos) << error.what();
+      }
+    }
+    writeFile(path, whole);
+    EXPECT_NO_THROW(loadMap(path));
+    std::remove(path.c_str());
+  }
+}
+
+// Garbage after a valid header (random bytes, all-ones child bits that would
+// recurse past the tree depth, NaN log-odds, bytes after the last node).
+TEST(MapFile, RefusesGarbageData) {
+  const std::string ot_header = "# Octomap OcTree file\nid OcTree\nsize 3\nres 0.25\ndata\n";
+  const std::string bt_header = "# Octomap OcTree binary file\nid OcTree\nsize 3\nres 0.25\ndata\n";
+  std::mt19937 random(14);
+  std::string noise(5000, '\0');
+  for (char& c : noise) c = static_cast<char>(random());
+  const std::string deep_ot = [] {
+    std::string s;
+    for (int i = 0; i < 100; ++i) s += std::string("\0\0\0\0\x01", 5);
+    return s;
+  }();
+  const float nan = std::nanf("");
+  std::string nan_node(reinterpret_cast<const char*>(&nan), 4);
+  nan_node += '\0';
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {".ot", ot_header + noise},
+      {".bt", bt_header + noise},
+      {".ot", ot_header + deep_ot},
+      {".bt", bt_header + std::string(200, '\xff')},
+      {".ot", "# Octomap OcTree file\nid OcTree\nsize 1\nres 0.25\ndata\n" + nan_node},
+      {".ot",
+       "# Octomap OcTree file\nid OcTree\nsize 1\nres 0.25\ndata\n" + std::string(5, '\0') + "x"},
+      {".ot", "# Octomap OcTree file\nid ColorOcTree\nsize 0\nres 0.25\ndata\n"},
+      {".bt", "# Octomap OcTree binary file\nid OcTree\nsize 0\nres abc\ndata\n"},
+      {".bt", "# Octomap OcTree binary file\nid OcTree\nsize 0\nres -1\ndata\n"},
+      {".bt", "PK\x03\x04 not a map at all"},
+  };
+  for (const auto& [extension, bytes] : cases) {
+    const std::string path = tempPath(extension);
+    writeFile(path, bytes);
+    EXPECT_THROW(loadMap(path), MapFileError) << bytes.substr(0, 80);
+    std::remove(path.c_str());
+  }
+}
+
+// Issue 14.4: a save to a full disk answered success. /dev/full is refused
+// (rename would replace the device); a write that fails (here: beyond the
+// file size limit, EFBIG, as ENOSPC would) is an error and leaves the old file.
+TEST(MapFile, FailedWritesAreErrorsAndKeepTheOldFile) {
+  const auto map = mappedScene();
+  octomap::OcTree small(0.25);
+  small.updateNode(octomap::point3d(1, 2, 3), true);
+  const std::string path = tempPath(".bt");
+  saveMap(small, path);
+  const std::string old_bytes = readFile(path);
+
+  const std::string link = tempPath("_full.bt");
+  std::remove(link.c_str());
+  ASSERT_EQ(::symlink("/dev/full", link.c_str()), 0);
+  EXPECT_THROW(saveMap(small, link), MapFileError);
+  std::remove(link.c_str());
+
+  struct rlimit old_limit;
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old_limit), 0);
+  struct rlimit limit = old_limit;
+  limit.rlim_cur = old_bytes.size() + 100;  // the big map does not fit
+  auto* old_handler = std::signal(SIGXFSZ, SIG_IGN);
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &limit), 0);
+  try {
+    map->save(path);
+    ADD_FAILURE() << "a write beyond RLIMIT_FSIZE reported success";
+  } catch (const MapFileError& error) {
+    EXPECT_NE(std::string(error.what()).find("write"), std::string::npos) << error.what();
+  }
+  ::setrlimit(RLIMIT_FSIZE, &old_limit);
+  std::signal(SIGXFSZ, old_handler);
+  EXPECT_EQ(readFile(path), old_bytes);
+  // No temporary file is left behind.
+  const std::string prefix = hdr_stereo::atomicTemporaryPrefix(path);
+  DIR* folder = ::opendir("/tmp");
+  ASSERT_NE(folder, nullptr);
+  while (const dirent* entry = ::readdir(folder)) {
+    EXPECT_NE(std::string(entry->d_name).rfind(prefix, 0), 0u) << entry->d_name;
+  }
+  ::closedir(folder);
+  std::remove(path.c_str());
+}
+
+// A symlink to a map is followed: the file it points to is replaced, the link stays.
+TEST(MapFile, SaveThroughASymlinkReplacesItsTarget) {
+  octomap::OcTree tree(0.25);
+  tree.updateNode(octomap::point3d(1, 2, 3), true);
+  const std::string target = tempPath("_target.ot");
+  const std::string link = tempPath("_link.ot");
+  std::remove(link.c_str());
+  ASSERT_EQ(::symlink(target.c_str(), link.c_str()), 0);
+  saveMap(tree, link);
+  struct stat info;
+  ASSERT_EQ(::lstat(link.c_str(), &info), 0);
+  EXPECT_TRUE(S_ISLNK(info.st_mode));
+  EXPECT_EQ(loadMap(target)->size(), tree.size());
+  std::remove(link.c_str());
+  std::remove(target.c_str());
 }
 
 TEST(OccupancyMap, LoadReplacesTheMapAndResetEmptiesIt) {

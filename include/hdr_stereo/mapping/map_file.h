@@ -13,14 +13,30 @@ class MapFileError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Writes `tree` to `path`; the extension selects the format: .bt (binary,
-// occupancy only: leaves become clamped free/occupied) or .ot (full octree with
-// log-odds). The tree itself is not changed. Throws MapFileError for another
-// extension or a failed write, naming the path.
+enum class MapFormat {
+  kBinary,  // .bt: occupancy only (leaves become clamped free/occupied)
+  kFull,    // .ot: full octree with log-odds
+};
+
+// The format that `path`'s extension names; throws MapFileError otherwise.
+MapFormat mapFormatOf(const std::string& path);
+
+// Writes `tree` to `path`; the extension selects the format (.bt or .ot). The
+// tree itself is not changed. The write is atomic (hdr_stereo::writeFileAtomically):
+// a kill or a full disk during the save leaves the previous file at `path`
+// whole. Throws MapFileError for another extension or any failed write
+// (including a full disk), naming the path and the failed call.
 void saveMap(const octomap::OcTree& tree, const std::string& path);
 
-// Reads a .bt or .ot file written by saveMap (or octomap_server). Throws
-// MapFileError when the file is missing, unreadable or not an OcTree.
+// Reads a .bt or .ot file written by saveMap (or octomap_server). The file is
+// checked completely before OctoMap sees it (header, node structure within the
+// tree depth, node count against the header, exact length, finite log-odds),
+// so a truncated or garbage file is refused. Throws MapFileError naming the
+// path and what is wrong.
 std::unique_ptr<octomap::OcTree> loadMap(const std::string& path);
+
+// loadMap on the bytes of a file; `name` is only for messages.
+std::unique_ptr<octomap::OcTree> parseMap(const std::string& bytes, MapFormat format,
+                                          const std::string& name);
 
 }  // namespace hdr_stereo::mapping
