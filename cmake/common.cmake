@@ -1,6 +1,9 @@
 # common: value types every module shares (the stereo camera model).
 target_sources(hdr_stereo_core PRIVATE
   src/common/stereo_camera_model.cpp
-  src/common/line_plot.cpp)
+  src/common/line_plot.cpp
+  src/common/atomic_file.cpp
+  src/common/drop_log.cpp)
 
 hdr_stereo_add_gtest(test_stereo_camera_model test/test_stereo_camera_model.cpp)
+hdr_stereo_add_gtest(test_common_reliability test/test_common_reliability.cpp)

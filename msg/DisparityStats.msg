@@ -11,3 +11,6 @@ float64 mean_valid_confidence  # mean confidence over valid pixels [confidence u
 bool has_exposure           # true when an ExposureInfo with this stamp was seen
 float64 exposure_setting    # effective exposure setting of the frame [0..100]
 float64 processing_time_s   # wall time of matching and statistics [s]
+uint64 frames_dropped       # stereo pairs stereo_node dropped since start (all reasons) [frames]
+string[] drop_reasons       # each reason seen: image, camera_info, opencv, matcher, unpaired
+uint64[] drop_counts        # pairs dropped for drop_reasons[i] since start [frames]

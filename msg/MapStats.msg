@@ -10,3 +10,5 @@ uint64 points_integrated           # points integrated since start or reset [poi
 uint32 hit_voxels_last_cloud       # hit voxels of the last cloud [voxels]
 float64 insertion_time_s           # wall time to integrate the last cloud [s]
 uint64 clouds_dropped              # clouds dropped (no tf within tf_timeout, bad fields) since start or reset [clouds]
+string[] drop_reasons              # each reason seen since start or reset: tf, cloud
+uint64[] drop_counts               # clouds dropped for drop_reasons[i] [clouds]

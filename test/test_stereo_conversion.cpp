@@ -127,6 +127,28 @@ TEST(ToMono8, AcceptsGreyAndColourRejectsOthers) {
   EXPECT_THROW(hdr_stereo_ros::toMono8(image), hdr_stereo_ros::ImageError);
 }
 
+// Issue 14.1: width x 3 wrapped in 32 bits, so this passed the size check and
+// OpenCV threw (cv::Exception, which stereo_node did not catch).
+TEST(ToMono8, RejectsSizesWhoseProductsOverflow32Bits) {
+  sensor_msgs::Image image;
+  image.encoding = "rgb8";
+  image.width = 1431655766;  // x 3 = 2^32 + 2
+  image.height = 1;
+  image.step = 2;
+  image.data = {0, 0};
+  EXPECT_THROW(hdr_stereo_ros::toMono8(image), hdr_stereo_ros::ImageError);
+  // step x height beyond 2^32, and sides beyond cv::Mat's int.
+  image.encoding = "mono8";
+  image.width = 1;
+  image.step = 65536;
+  image.height = 65537;
+  EXPECT_THROW(hdr_stereo_ros::toMono8(image), hdr_stereo_ros::ImageError);
+  image.width = 3000000000u;
+  image.height = 1;
+  image.step = 3000000000u;
+  EXPECT_THROW(hdr_stereo_ros::toMono8(image), hdr_stereo_ros::ImageError);
+}
+
 TEST(StereoConfig, SanitizesAndMapsOntoMatcherParams) {
   auto config = hdr_stereo::StereoConfig::__getDefault__();
   config.correlation_window_size = 20;

@@ -16,6 +16,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
+#include <map>
 #include <cstring>
 #include <limits>
 
@@ -234,6 +235,19 @@ TEST_F(StereoNodePipeline, DropsBadFramesAndKeepsRunning) {
   })) << "stereo_node stopped after bad frames";
   EXPECT_FALSE(got_.stats.back()->has_exposure);
   EXPECT_GT(got_.stats.back()->valid_fraction, 0.3);
+  // Issue 14: the drops are counted per reason in disparity_stats (mono16: the
+  // image; a right eye of another size and a NaN Tx: the camera_info).
+  const auto& last = *got_.stats.back();
+  ASSERT_EQ(last.drop_reasons.size(), last.drop_counts.size());
+  std::map<std::string, uint64_t> drops;
+  uint64_t sum = 0;
+  for (size_t i = 0; i < last.drop_reasons.size(); ++i) {
+    drops[last.drop_reasons[i]] = last.drop_counts[i];
+    sum += last.drop_counts[i];
+  }
+  EXPECT_GE(drops["image"], 1u);
+  EXPECT_GE(drops["camera_info"], 2u);
+  EXPECT_EQ(last.frames_dropped, sum);
 }
 
 TEST_F(StereoNodePipeline, WarnsWhenCameraInfoIsMissing) {

@@ -11,6 +11,7 @@
 // Parameters  cfg/Stereo.cfg (dynamic_reconfigure) and, at start only: queue_size,
 //             approximate_sync, rectify, confidence_encoding, merge_frames, threads,
 //             sync_check_period (warn after this long without a synchronized pair).
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <dynamic_reconfigure/server.h>
 #include <image_transport/image_transport.h>
 #include <image_transport/subscriber_filter.h>
@@ -29,6 +30,7 @@
 #include <memory>
 #include <mutex>
 
+#include "hdr_stereo/common/drop_log.h"
 #include "hdr_stereo/ros/camera_info_conversion.h"
 #include "hdr_stereo/ros/parameters.h"
 #include "hdr_stereo/ros/stereo_config.h"
@@ -52,11 +54,13 @@ constexpr size_t kExposureMemory = 100;  // ExposureInfos kept for matching stam
 
 class StereoNode {
  public:
-  StereoNode(ros::NodeHandle nh, ros::NodeHandle pnh)
-      : nh_(nh), pnh_(pnh), it_(nh), reconfigure_(reconfigure_mutex_, pnh) {
+  StereoNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), it_(nh) {
+    // Every start parameter is checked before the dynamic_reconfigure server
+    // exists: the server would clamp out-of-range values silently and write
+    // the clamped value over the user's on the parameter server.
     const int queue_size = hdr_stereo_ros::boundedParam(pnh, "queue_size", 5, 1, 1000, "messages");
-    const bool approximate = pnh.param("approximate_sync", false);
-    rectify_ = pnh.param("rectify", false);
+    const bool approximate = hdr_stereo_ros::typedParam(pnh, "approximate_sync", false);
+    rectify_ = hdr_stereo_ros::typedParam(pnh, "rectify", false);
     confidence_encoding_ =
         hdr_stereo_ros::choiceParam(pnh, "confidence_encoding", "32FC1", {"32FC1", "16UC1"});
     const int merge_frames =
@@ -64,7 +68,9 @@ class StereoNode {
     threads_ = hdr_stereo_ros::boundedParam(pnh, "threads", 0, 0, 64, "(0: OpenCV's count)");
     merger_ = hdr_stereo::stereo::CycleMerger(merge_frames);
     hdr_stereo::StereoConfig config = hdr_stereo_ros::startStereoConfig(pnh);
+    sync_check_s_ = hdr_stereo_ros::boundedParam(pnh, "sync_check_period", 10.0, 0.5, 3600.0, "s");
     matcher_.setParams(hdr_stereo_ros::toMatcherParams(config, threads_));
+    last_good_config_ = config;
 
     disparity_pub_ = nh.advertise<stereo_msgs::DisparityImage>("disparity", 1);
     confidence_pub_ = nh.advertise<Image>("confidence", 1);
@@ -74,11 +80,13 @@ class StereoNode {
     merged_confidence_pub_ = nh.advertise<Image>("merged_confidence", 1, true);
     merged_stats_pub_ = nh.advertise<hdr_stereo::DisparityStats>("merged_disparity_stats", 1, true);
 
+    reconfigure_ = std::make_unique<dynamic_reconfigure::Server<hdr_stereo::StereoConfig>>(
+        reconfigure_mutex_, pnh);
     {
       std::lock_guard<boost::recursive_mutex> lock(reconfigure_mutex_);
-      reconfigure_.updateConfig(config);
+      reconfigure_->updateConfig(config);
     }
-    reconfigure_.setCallback([this](hdr_stereo::StereoConfig& c, uint32_t) { reconfigure(c); });
+    reconfigure_->setCallback([this](hdr_stereo::StereoConfig& c, uint32_t) { reconfigure(c); });
 
     exposure_sub_ = nh.subscribe("exposure_info", 50, &StereoNode::exposureCallback, this);
     const std::string image = rectify_ ? "image_raw" : "image_rect";
@@ -95,14 +103,19 @@ class StereoNode {
       exact_.reset(new ExactSync(ExactPolicy(queue_size), left_image_, left_info_, right_image_,
                                  right_info_));
       exact_->registerCallback(boost::bind(&StereoNode::pairCallback, this, _1, _2, _3, _4));
+      exact_->getPolicy()->registerDropCallback(
+          boost::bind(&StereoNode::pairDropped, this, _1, _2, _3, _4));
     }
+    diagnostics_.setHardwareID("none");
+    diagnostics_.add("frame drops", this, &StereoNode::diagnoseDrops);
+    diagnostics_timer_ = nh.createWallTimer(
+        ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { diagnostics_.update(); });
     // Like stereo_image_proc: say which input is missing when no pair forms
     // (e.g. no camera_info, or stamps that never match under exact sync).
     left_image_.registerCallback([this](const ImageConstPtr&) { ++received_[0]; });
     left_info_.registerCallback([this](const CameraInfoConstPtr&) { ++received_[1]; });
     right_image_.registerCallback([this](const ImageConstPtr&) { ++received_[2]; });
     right_info_.registerCallback([this](const CameraInfoConstPtr&) { ++received_[3]; });
-    sync_check_s_ = hdr_stereo_ros::boundedParam(pnh, "sync_check_period", 10.0, 0.5, 3600.0, "s");
     sync_check_ = nh.createWallTimer(ros::WallDuration(sync_check_s_),
                                      [this](const ros::WallTimerEvent&) { checkSynchronized(); });
     ROS_INFO("stereo_node: matching %s pairs (%s sync), window %d, disparities %d..%d",
@@ -120,12 +133,18 @@ class StereoNode {
 
   void reconfigure(hdr_stereo::StereoConfig& config) {
     const std::string changes = hdr_stereo_ros::sanitizeStereoConfig(config);
-    if (!changes.empty()) ROS_WARN("stereo_node: reconfigure: %s", changes.c_str());
+    if (!changes.empty())
+      ROS_WARN("stereo_node: reconfigure adjusted to the nearest accepted values: %s",
+               changes.c_str());
     try {
       std::lock_guard<std::mutex> lock(matcher_mutex_);
       matcher_.setParams(hdr_stereo_ros::toMatcherParams(config, threads_));
+      last_good_config_ = config;
     } catch (const std::invalid_argument& error) {
+      // Reverted, so that the server (and dynparam get) shows what is in use
+      // and the next change starts from a good config, not the rejected one.
       ROS_ERROR("stereo_node: reconfigure rejected, previous parameters kept: %s", error.what());
+      config = last_good_config_;
     }
   }
 
@@ -172,15 +191,56 @@ class StereoNode {
         sync_check_s_, counts[0], counts[1], counts[2], counts[3]);
   }
 
-  // Each distinct reason once per kThrottleS, so that one bad input does not
-  // hide another.
-  void reportDrop(const std::string& reason) {
-    const ros::WallTime now = ros::WallTime::now();
-    auto it = last_reported_.find(reason);
-    if (it != last_reported_.end() && (now - it->second).toSec() < kThrottleS) return;
-    if (last_reported_.size() > 100) last_reported_.clear();  // reasons carry sizes: bound them
-    last_reported_[reason] = now;
-    ROS_ERROR("stereo_node: frame dropped: %s", reason.c_str());
+  // Counted per reason (diagnostics, disparity_stats); logged per reason at
+  // most once per kThrottleS with the count, so one bad input does not hide another.
+  void reportDrop(const std::string& reason, const std::string& what) {
+    std::lock_guard<std::mutex> lock(drop_mutex_);
+    if (!drops_.count(reason, ros::WallTime::now().toSec())) return;
+    ROS_ERROR("stereo_node: frame dropped (%s): %s [%llu dropped for this reason]", reason.c_str(),
+              what.c_str(), static_cast<unsigned long long>(drops_.count(reason)));
+  }
+
+  // A pair the synchronizer gave up on: one eye (or its camera_info) did not
+  // arrive with the same stamp before newer ones filled the queue.
+  void pairDropped(const ImageConstPtr& left, const CameraInfoConstPtr& left_info,
+                   const ImageConstPtr& right, const CameraInfoConstPtr& right_info) {
+    std::string missing;
+    if (!left) missing += " left image";
+    if (!left_info) missing += " left camera_info";
+    if (!right) missing += " right image";
+    if (!right_info) missing += " right camera_info";
+    const ros::Time stamp = left         ? left->header.stamp
+                            : right      ? right->header.stamp
+                            : left_info  ? left_info->header.stamp
+                            : right_info ? right_info->header.stamp
+                                         : ros::Time();
+    reportDrop("unpaired", "no pair formed at stamp " + std::to_string(stamp.toSec()) +
+                               " (missing:" + missing + "), newer messages came first");
+  }
+
+  void diagnoseDrops(diagnostic_updater::DiagnosticStatusWrapper& status) {
+    std::lock_guard<std::mutex> lock(drop_mutex_);
+    const std::uint64_t total = drops_.total();
+    if (total > drops_at_last_diagnosis_) {
+      status.summaryf(diagnostic_msgs::DiagnosticStatus::WARN,
+                      "%llu frames dropped since the last report",
+                      static_cast<unsigned long long>(total - drops_at_last_diagnosis_));
+    } else {
+      status.summary(diagnostic_msgs::DiagnosticStatus::OK,
+                     "no frame dropped since the last report");
+    }
+    drops_at_last_diagnosis_ = total;
+    status.add("frames dropped", total);
+    for (const auto& [reason, count] : drops_.counts()) status.add("dropped: " + reason, count);
+  }
+
+  void fillDrops(hdr_stereo::DisparityStats& stats) {
+    std::lock_guard<std::mutex> lock(drop_mutex_);
+    stats.frames_dropped = drops_.total();
+    for (const auto& [reason, count] : drops_.counts()) {
+      stats.drop_reasons.push_back(reason);
+      stats.drop_counts.push_back(count);
+    }
   }
 
   void pairCallback(const ImageConstPtr& left_msg, const CameraInfoConstPtr& left_info,
@@ -192,8 +252,14 @@ class StereoNode {
       model = hdr_stereo_ros::fromCameraInfo(*left_info, *right_info);
       left = prepare(*left_msg, *left_info, left_rectifier_);
       right = prepare(*right_msg, *right_info, right_rectifier_);
-    } catch (const std::invalid_argument& error) {
-      reportDrop(error.what());
+    } catch (const hdr_stereo_ros::ImageError& error) {
+      reportDrop("image", error.what());
+      return;
+    } catch (const cv::Exception& error) {
+      reportDrop("opencv", error.what());
+      return;
+    } catch (const std::exception& error) {
+      reportDrop("camera_info", error.what());
       return;
     }
     const std_msgs::Header& header = left_info->header;
@@ -203,16 +269,18 @@ class StereoNode {
       std::lock_guard<std::mutex> lock(matcher_mutex_);
       matcher_.compute(left, right, result_);
       params = matcher_.params();
-    } catch (const std::invalid_argument& error) {
-      reportDrop(error.what());
+    } catch (const std::exception& error) {
+      reportDrop("matcher", error.what());
       return;
     }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     const auto exposure = exposureAt(header.stamp);
-    stats_pub_.publish(hdr_stereo_ros::toDisparityStatsMsg(
-        hdr_stereo::stereo::computeStatistics(result_, seconds), header, exposure.get()));
+    hdr_stereo::DisparityStats stats = hdr_stereo_ros::toDisparityStatsMsg(
+        hdr_stereo::stereo::computeStatistics(result_, seconds), header, exposure.get());
+    fillDrops(stats);
+    stats_pub_.publish(stats);
 
     // stereo_image_proc's d = u_l - u_r - (cx_l - cx_r), for verged principal points.
     const double offset = left_info->P[2] - right_info->P[2];
@@ -252,7 +320,8 @@ class StereoNode {
   ros::NodeHandle nh_, pnh_;
   image_transport::ImageTransport it_;
   boost::recursive_mutex reconfigure_mutex_;
-  dynamic_reconfigure::Server<hdr_stereo::StereoConfig> reconfigure_;
+  std::unique_ptr<dynamic_reconfigure::Server<hdr_stereo::StereoConfig>> reconfigure_;
+  hdr_stereo::StereoConfig last_good_config_;
   image_transport::SubscriberFilter left_image_, right_image_;
   message_filters::Subscriber<CameraInfo> left_info_, right_info_;
   std::unique_ptr<ExactSync> exact_;
@@ -271,7 +340,11 @@ class StereoNode {
   hdr_stereo::stereo::CycleMerger merger_;
   std::mutex exposure_mutex_;
   std::deque<hdr_stereo::ExposureInfoConstPtr> exposures_;
-  std::map<std::string, ros::WallTime> last_reported_;
+  std::mutex drop_mutex_;
+  hdr_stereo::DropLog drops_{kThrottleS};
+  std::uint64_t drops_at_last_diagnosis_ = 0;
+  diagnostic_updater::Updater diagnostics_;
+  ros::WallTimer diagnostics_timer_;
   std::atomic<int> received_[4] = {{0}, {0}, {0}, {0}};
   std::atomic<int> pairs_received_{0};
   ros::WallTimer sync_check_;
@@ -282,8 +355,12 @@ class StereoNode {
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "stereo_node");
+  // Outlive the try block: destroying the last handle shuts ROS (and its
+  // logging) down, and the error below must still be printed.
+  ros::NodeHandle nh;
+  ros::NodeHandle pnh("~");
   try {
-    StereoNode node{ros::NodeHandle(), ros::NodeHandle("~")};
+    StereoNode node{nh, pnh};
     ros::spin();
   } catch (const hdr_stereo_ros::ParameterError& error) {
     ROS_FATAL("stereo_node: %s", error.what());

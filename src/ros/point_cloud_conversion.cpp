@@ -45,6 +45,8 @@ hdr_stereo::mapping::PointCloud fromPointCloud2(const sensor_msgs::PointCloud2& 
     throw std::invalid_argument("PointCloud2 data is shorter than width, height and steps say");
   }
   hdr_stereo::mapping::PointCloud cloud;
+  // Nothing to read (and no loop over 2^32 empty rows).
+  if (points == 0) return cloud;
   cloud.reserve(points);
   for (std::uint32_t row = 0; row < msg.height; ++row) {
     const std::uint8_t* p = msg.data.data() + static_cast<std::size_t>(row) * msg.row_step;

@@ -12,28 +12,40 @@ constexpr int kMaxWindowSad = 32767;  // the matcher's int16 costs
 }
 
 std::string sanitizeStereoConfig(hdr_stereo::StereoConfig& config) {
+  const auto lo = hdr_stereo::StereoConfig::__getMin__();
+  const auto hi = hdr_stereo::StereoConfig::__getMax__();
   std::ostringstream changes;
   if (config.correlation_window_size % 2 == 0) {
+    changes << "~correlation_window_size = " << config.correlation_window_size
+            << " must be odd in [" << lo.correlation_window_size << ", "
+            << hi.correlation_window_size << "] pixels";
     config.correlation_window_size |= 1;
-    changes << "correlation_window_size made odd (" << config.correlation_window_size << "); ";
+    changes << "; ";
   }
   if (config.prefilter_size % 2 == 0) {
+    changes << "~prefilter_size = " << config.prefilter_size << " must be odd in ["
+            << lo.prefilter_size << ", " << hi.prefilter_size << "] pixels";
     config.prefilter_size |= 1;
-    changes << "prefilter_size made odd (" << config.prefilter_size << "); ";
+    changes << "; ";
   }
   if (config.disparity_range % 16 != 0) {
+    changes << "~disparity_range = " << config.disparity_range << " must be a multiple of 16 in ["
+            << lo.disparity_range << ", " << hi.disparity_range << "] pixels";
     config.disparity_range = std::max(16, config.disparity_range / 16 * 16);
-    changes << "disparity_range rounded to a multiple of 16 (" << config.disparity_range << "); ";
+    changes << "; ";
   }
   const int window = config.correlation_window_size;
   const int max_cap = kMaxWindowSad / (2 * window * window);
   if (config.prefilter_cap > max_cap) {
+    changes << "~prefilter_cap = " << config.prefilter_cap << " must lie in [" << lo.prefilter_cap
+            << ", " << max_cap << "] grey levels for window " << window << "; ";
     config.prefilter_cap = max_cap;
-    changes << "prefilter_cap limited to " << max_cap << " for window " << window << "; ";
   }
   if (config.saturation_level <= config.black_level) {
+    changes << "~saturation_level = " << config.saturation_level
+            << " must lie above ~black_level = " << config.black_level;
     config.saturation_level = config.black_level + 1;
-    changes << "saturation_level raised above black_level (" << config.saturation_level << "); ";
+    changes << "; ";
   }
   return changes.str();
 }
@@ -87,9 +99,14 @@ hdr_stereo::StereoConfig startStereoConfig(const ros::NodeHandle& nh) {
   HDR_STEREO_BOUNDED(saturation_level, "grey levels");
   HDR_STEREO_BOUNDED(max_clipped_fraction, "");
 #undef HDR_STEREO_BOUNDED
-  nh.param("left_right_check", c.left_right_check, def.left_right_check);
-  nh.param("subpixel", c.subpixel, def.subpixel);
-  nh.param("border_search", c.border_search, def.border_search);
+  c.left_right_check = typedParam(nh, "left_right_check", def.left_right_check);
+  c.subpixel = typedParam(nh, "subpixel", def.subpixel);
+  c.border_search = typedParam(nh, "border_search", def.border_search);
+  // What a reconfigure would adjust (an even window, a range not a multiple
+  // of 16) is refused at start: the user's value is never silently changed.
+  hdr_stereo::StereoConfig adjusted = c;
+  const std::string changes = sanitizeStereoConfig(adjusted);
+  if (!changes.empty()) throw ParameterError("stereo parameters refused: " + changes);
   // Constraints beyond a range: the matcher's own check names the parameter.
   const std::string error = toMatcherParams(c, 0).validate();
   if (!error.empty()) {

@@ -25,8 +25,13 @@ cv::Mat toMono8(const sensor_msgs::Image& image) {
     throw ImageError("unsupported image encoding '" + image.encoding +
                      "' (stereo_node takes mono8, rgb8 or bgr8)");
   }
-  if (image.width == 0 || image.height == 0 || image.step < image.width * channels ||
-      image.data.size() < static_cast<size_t>(image.step) * image.height) {
+  // Every product in 64 bits: width x channels wraps in the message's uint32
+  // (width 1431655766, rgb8), and cv::Mat takes int rows and columns.
+  const uint64_t min_step = static_cast<uint64_t>(image.width) * channels;
+  constexpr uint64_t kMaxSide = std::numeric_limits<int>::max();
+  if (image.width == 0 || image.height == 0 || image.width > kMaxSide || image.height > kMaxSide ||
+      image.step < min_step ||
+      image.data.size() < static_cast<uint64_t>(image.step) * image.height) {
     std::ostringstream error;
     error << "image " << image.width << "x" << image.height << " " << image.encoding
           << " with step " << image.step << " does not fit its " << image.data.size()

@@ -46,6 +46,19 @@ CameraConfig startConfig(const ros::NodeHandle& pnh) {
   return c;
 }
 
+// What is wrong with a reconfigure request, "" if nothing: a number outside
+// its cfg range (NaN passes dynamic_reconfigure's clamp), a mode or pattern
+// that is not one of the cfg's choices (the string edit_method is not enforced).
+std::string reconfigureError(const CameraConfig& c) {
+  if (!hdr_stereo::exposure::parseExposureMode(c.mode)) {
+    return "mode '" + c.mode + "' is not one of: bracket auto fixed sweep";
+  }
+  if (!hdr_stereo::exposure::parseCyclePattern(c.pattern)) {
+    return "pattern '" + c.pattern + "' is not one of: ramp sawtooth sine";
+  }
+  return hdr_stereo_ros::configRangeError(c);
+}
+
 hdr_stereo::exposure::SchedulerConfig schedulerConfig(const CameraConfig& c,
                                                       double response_delay_s) {
   hdr_stereo::exposure::SchedulerConfig s;
@@ -139,6 +152,7 @@ CameraDriver::CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
   stats_sub_ = nh_.subscribe("disparity_stats", 50, &CameraDriver::onDisparityStats, this);
 
   // The server reads the (already checked) start values and calls back once.
+  last_good_config_ = start;
   reconfigure_ = std::make_unique<dynamic_reconfigure::Server<CameraConfig>>(pnh_);
   reconfigure_->setCallback(
       [this](CameraConfig& config, uint32_t level) { onReconfigure(config, level); });
@@ -165,18 +179,23 @@ void CameraDriver::refreshExposureSpace() {
     const std::string error = std::string("camera reports an unusable ") + e.what();
     // At start there is nothing to fall back on; later the last good range stays.
     if (!space_) throw hdr_stereo_ros::ParameterError(error);
-    ROS_ERROR_THROTTLE(10.0, "camera_node: %s; keeping the previous exposure range",
-                       error.c_str());
+    ROS_ERROR_THROTTLE(10.0, "camera_node: %s; keeping the previous exposure range", error.c_str());
   }
 }
 
 void CameraDriver::onReconfigure(CameraConfig& config, uint32_t /*level*/) {
   if (!scheduler_) return;
   try {
+    const std::string error = reconfigureError(config);
+    if (!error.empty()) throw std::invalid_argument(error);
     scheduler_->configure(schedulerConfig(config, backend_.response_delay_s));
     applyMode();
+    last_good_config_ = config;
   } catch (const std::invalid_argument& e) {
-    ROS_ERROR("camera_node: reconfigure rejected: %s", e.what());
+    // Reverted: the server then shows what is in use, and the next change
+    // starts from it instead of carrying the rejected value along.
+    ROS_ERROR("camera_node: reconfigure rejected, previous settings kept: %s", e.what());
+    config = last_good_config_;
   }
 }
 

@@ -85,6 +85,7 @@ class CameraDriver {
   ros::Subscriber stats_sub_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
   std::unique_ptr<dynamic_reconfigure::Server<hdr_stereo::CameraConfig>> reconfigure_;
+  hdr_stereo::CameraConfig last_good_config_;  // what a rejected reconfigure reverts to
   diagnostic_updater::Updater diagnostics_;
   double expected_rate_hz_ = 25.0;
   std::unique_ptr<diagnostic_updater::FrequencyStatus> frame_rate_;

@@ -6,6 +6,7 @@
 
 #include "hdr_stereo/mapping/map_file.h"
 #include "hdr_stereo/ros/map_conversion.h"
+#include "hdr_stereo/ros/parameters.h"
 #include "hdr_stereo/ros/point_cloud_conversion.h"
 
 namespace hdr_stereo_ros {
@@ -59,7 +60,17 @@ Mapper::Mapper(ros::NodeHandle nh, ros::NodeHandle pnh)
 
   publish_timer_ =
       nh_.createTimer(ros::Duration(1.0 / params_.publish_rate_hz), &Mapper::publishMap, this);
+  if (params_.autosave_period_s > 0.0) {
+    autosave_timer_ =
+        nh_.createWallTimer(ros::WallDuration(params_.autosave_period_s), &Mapper::autosave, this);
+  }
   // The server starts from the (validated) parameter server values.
+  last_good_config_ = hdr_stereo::MapperConfig::__getDefault__();
+  last_good_config_.min_range = params_.integration.min_range;
+  last_good_config_.max_range = params_.integration.max_range;
+  last_good_config_.clear_beyond_max_range = params_.integration.clear_beyond_max_range;
+  last_good_config_.hit_threshold = params_.integration.hit_threshold;
+  last_good_config_.publish_rate = params_.publish_rate_hz;
   reconfigure_server_ =
       std::make_unique<dynamic_reconfigure::Server<hdr_stereo::MapperConfig>>(pnh_);
   reconfigure_server_->setCallback([this](hdr_stereo::MapperConfig& config, std::uint32_t level) {
@@ -84,7 +95,7 @@ void Mapper::cloudFailed(const sensor_msgs::PointCloud2ConstPtr& cloud,
   const auto it = pending_.find(cloud.get());
   const bool timed_out = it != pending_.end() && it->second.timed_out;
   if (it != pending_.end()) pending_.erase(it);
-  if (!timed_out) dropCloud(*cloud, reasonText(reason));
+  if (!timed_out) dropCloud(*cloud, "tf", reasonText(reason));
 }
 
 void Mapper::dropTimedOutClouds(const ros::WallTimerEvent&) {
@@ -92,18 +103,21 @@ void Mapper::dropTimedOutClouds(const ros::WallTimerEvent&) {
   for (auto& [cloud, pending] : pending_) {
     if (!pending.timed_out && (now - pending.arrival).toSec() > params_.tf_timeout_s) {
       pending.timed_out = true;
-      dropCloud(*cloud,
+      dropCloud(*cloud, "tf",
                 "no transform within tf_timeout = " + std::to_string(params_.tf_timeout_s) + " s");
     }
   }
 }
 
-void Mapper::dropCloud(const sensor_msgs::PointCloud2& cloud, const std::string& why) {
+void Mapper::dropCloud(const sensor_msgs::PointCloud2& cloud, const std::string& reason,
+                       const std::string& why) {
   ++clouds_dropped_;
-  ROS_WARN_THROTTLE(5.0, "dropping cloud in frame '%s' at %.3f (to '%s'): %s [%llu dropped]",
-                    cloud.header.frame_id.c_str(), cloud.header.stamp.toSec(),
-                    params_.world_frame.c_str(), why.c_str(),
-                    static_cast<unsigned long long>(clouds_dropped_));
+  // One throttle per reason: a bad cloud is not hidden behind missing tf.
+  if (!drops_.count(reason, ros::WallTime::now().toSec())) return;
+  ROS_WARN("dropping cloud in frame '%s' at %.3f (to '%s'): %s [%llu dropped for %s, %llu in all]",
+           cloud.header.frame_id.c_str(), cloud.header.stamp.toSec(), params_.world_frame.c_str(),
+           why.c_str(), static_cast<unsigned long long>(drops_.count(reason)), reason.c_str(),
+           static_cast<unsigned long long>(clouds_dropped_));
 }
 
 void Mapper::integrate(const sensor_msgs::PointCloud2& cloud) {
@@ -114,10 +128,10 @@ void Mapper::integrate(const sensor_msgs::PointCloud2& cloud) {
         hdr_stereo::mapping::transformCloud(fromPointCloud2(cloud), world_from_sensor);
     map_.integrate(points, world_from_sensor.translation().cast<float>());
   } catch (const tf2::TransformException& error) {
-    dropCloud(cloud, error.what());
+    dropCloud(cloud, "tf", error.what());
     return;
   } catch (const std::invalid_argument& error) {  // bad fields or origin outside the map
-    dropCloud(cloud, error.what());
+    dropCloud(cloud, "cloud", error.what());
     return;
   }
   map_changed_ = true;
@@ -129,6 +143,10 @@ void Mapper::integrate(const sensor_msgs::PointCloud2& cloud) {
 void Mapper::publishStats(const std_msgs::Header& header) {
   hdr_stereo::MapStats stats = toMapStats(map_.statistics(), header);
   stats.clouds_dropped = clouds_dropped_;
+  for (const auto& [reason, count] : drops_.counts()) {
+    stats.drop_reasons.push_back(reason);
+    stats.drop_counts.push_back(count);
+  }
   stats_pub_.publish(stats);
 }
 
@@ -158,9 +176,19 @@ bool Mapper::saveMap(hdr_stereo::SaveMap::Request& request,
   return true;
 }
 
+void Mapper::autosave(const ros::WallTimerEvent&) {
+  try {
+    map_.save(params_.autosave_path);  // atomic: a crash now leaves the previous autosave whole
+    ROS_DEBUG("autosaved the map to %s", params_.autosave_path.c_str());
+  } catch (const hdr_stereo::mapping::MapFileError& error) {
+    ROS_ERROR_THROTTLE(60.0, "autosave failed: %s", error.what());
+  }
+}
+
 bool Mapper::reset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
   map_.reset();
   clouds_dropped_ = 0;
+  drops_.reset();
   map_changed_ = true;
   publishMap(ros::TimerEvent());
   std_msgs::Header header;
@@ -172,6 +200,13 @@ bool Mapper::reset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
 }
 
 void Mapper::reconfigure(hdr_stereo::MapperConfig& config, std::uint32_t) {
+  // NaN passes dynamic_reconfigure's clamp: revert the whole request.
+  const std::string range_error = configRangeError(config);
+  if (!range_error.empty()) {
+    ROS_ERROR("reconfigure rejected: %s; keeping the previous settings", range_error.c_str());
+    config = last_good_config_;
+    return;
+  }
   hdr_stereo::mapping::IntegrationParams integration = map_.integrationParams();
   integration.min_range = config.min_range;
   integration.max_range = config.max_range;
@@ -192,6 +227,7 @@ void Mapper::reconfigure(hdr_stereo::MapperConfig& config, std::uint32_t) {
     params_.publish_rate_hz = config.publish_rate;
     publish_timer_.setPeriod(ros::Duration(1.0 / config.publish_rate));
   }
+  last_good_config_ = config;
 }
 
 }  // namespace hdr_stereo_ros

@@ -13,6 +13,7 @@
 #include <map>
 #include <memory>
 
+#include "hdr_stereo/common/drop_log.h"
 #include "hdr_stereo/mapping/occupancy_map.h"
 #include "mapper_node_params.h"
 
@@ -34,12 +35,15 @@ class Mapper {
   void cloudFailed(const sensor_msgs::PointCloud2ConstPtr& cloud,
                    tf2_ros::FilterFailureReason reason);
   void dropTimedOutClouds(const ros::WallTimerEvent& event);
-  void dropCloud(const sensor_msgs::PointCloud2& cloud, const std::string& why);
+  // reason: "tf" (no pose) or "cloud" (unusable fields); why: the details.
+  void dropCloud(const sensor_msgs::PointCloud2& cloud, const std::string& reason,
+                 const std::string& why);
   void integrate(const sensor_msgs::PointCloud2& cloud);
   void publishStats(const std_msgs::Header& header);
   void publishMap(const ros::TimerEvent& event);
   bool saveMap(hdr_stereo::SaveMap::Request& request, hdr_stereo::SaveMap::Response& response);
   bool reset(std_srvs::Empty::Request& request, std_srvs::Empty::Response& response);
+  void autosave(const ros::WallTimerEvent& event);
   void reconfigure(hdr_stereo::MapperConfig& config, std::uint32_t level);
 
   ros::NodeHandle nh_;
@@ -47,6 +51,7 @@ class Mapper {
   MapperNodeParams params_;
   hdr_stereo::mapping::OccupancyMap map_;
   std::uint64_t clouds_dropped_ = 0;
+  hdr_stereo::DropLog drops_{5.0};
   bool map_changed_ = true;
 
   tf2_ros::Buffer tf_buffer_;
@@ -68,7 +73,9 @@ class Mapper {
   ros::ServiceServer save_srv_;
   ros::ServiceServer reset_srv_;
   ros::Timer publish_timer_;
+  ros::WallTimer autosave_timer_;
   std::unique_ptr<dynamic_reconfigure::Server<hdr_stereo::MapperConfig>> reconfigure_server_;
+  hdr_stereo::MapperConfig last_good_config_;  // what a rejected reconfigure reverts to
 };
 
 }  // namespace hdr_stereo_ros

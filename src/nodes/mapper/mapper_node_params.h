@@ -16,6 +16,8 @@ struct MapperNodeParams {
   double tf_timeout_s;      // a cloud waits this long for its transform, then is dropped
   int queue_size;           // clouds waiting for their transform
   double publish_rate_hz;
+  double autosave_period_s;   // save the map to autosave_path this often (wall time); 0: never
+  std::string autosave_path;  // .bt or .ot, written atomically
   hdr_stereo::mapping::OccupancyParams occupancy;
   hdr_stereo::mapping::IntegrationParams integration;
 };
