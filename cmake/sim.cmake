@@ -3,6 +3,7 @@
 target_sources(hdr_stereo_core PRIVATE
   src/sim/trajectory.cpp
   src/sim/scene_file.cpp
+  src/sim/scene_memory.cpp
   src/sim/surface_texture.cpp
   src/sim/rasterizer.cpp
   src/sim/light_maps.cpp

@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "hdr_stereo/sim/scene_file.h"
+#include "hdr_stereo/sim/scene_memory.h"
 
 namespace hdr_stereo {
 namespace sim {
@@ -110,6 +112,69 @@ TEST(SceneFile, MissingTrajectoryAndUnknownTypesAreErrors) {
                     "trajectory: {pose: {position: [0,0,0]}}\n")
                 .find("parallel"),
             std::string::npos);
+}
+
+// Issue 14.8: a duplicate key was accepted (YAML keeps one silently).
+TEST(SceneFile, DuplicateKeysAreErrors) {
+  const std::string top =
+      errorOf(std::string(kMinimal) + "trajectory: {pose: {position: [5, 0, 1]}}\n");
+  EXPECT_NE(top.find("duplicate key 'trajectory'"), std::string::npos) << top;
+  EXPECT_NE(top.find("bad.yaml:5:"), std::string::npos) << top;
+  const std::string inner = errorOf(
+      "objects:\n"
+      "  - {type: rectangle, origin: [0, 0, 0], origin: [1, 0, 0], u: [1, 0, 0], v: [0, 1, 0]}\n"
+      "trajectory: {pose: {position: [0, 0, 1]}}\n");
+  EXPECT_NE(inner.find("duplicate key 'origin'"), std::string::npos) << inner;
+  const std::string material =
+      errorOf("materials: {brick: {albedo: 0.3}, brick: {albedo: 0.5}}\n" + std::string(kMinimal));
+  EXPECT_NE(material.find("duplicate key 'brick'"), std::string::npos) << material;
+}
+
+// A face-count bound that holds before any object is parsed, and a file-size
+// bound before YAML parsing (a 100000-object file took 8 s and 1 GB to refuse).
+TEST(SceneFile, HugeObjectListsAreRefusedBeforeParsingThem) {
+  std::string many = "objects:\n";
+  for (int i = 0; i < 40000; ++i) many += "- {type: box}\n";
+  many += "trajectory: {pose: {position: [0, 0, 1]}}\n";
+  const std::string count = errorOf(many);
+  EXPECT_NE(count.find("40000 objects, more than 32767 faces"), std::string::npos) << count;
+  std::string big = "objects:\n";
+  while (big.size() <= (1u << 20)) {
+    big += "- {type: box, center: [0, 0, 0], size: [1, 1, 1], name: padding_padding}\n";
+  }
+  const std::string size = errorOf(big);
+  EXPECT_NE(size.find("a scene file may have"), std::string::npos) << size;
+}
+
+// Issue 14.7: ten 40 x 40 m faces at texel_m 0.004 took 1.6 GB and 58 s; the
+// estimate refuses them at parse time, naming the estimate and the budget.
+TEST(SceneMemory, HugeTexturesAreRefusedWithTheEstimate) {
+  std::string yaml = "objects:\n";
+  for (int i = 0; i < 10; ++i) {
+    yaml += "  - {type: rectangle, origin: [0, 0, " + std::to_string(i) +
+            "], u: [40, 0, 0], v: [0, 40, 0], texel_m: 0.004}\n";
+  }
+  yaml += "trajectory: {pose: {position: [0, 0, 1]}}\n";
+  const std::string error = errorOf(yaml);
+  EXPECT_NE(error.find("estimated"), std::string::npos) << error;
+  EXPECT_NE(error.find("budget of 1024 MiB"), std::string::npos) << error;
+  // The estimate grows with the texels: 4096^2 floats, x (1 + 4/3) per face at least.
+  const Scene one = parseScene(
+      "objects:\n  - {type: rectangle, origin: [0, 0, 0], u: [40, 0, 0], v: [0, 40, 0],"
+      " texel_m: 0.004}\ntrajectory: {pose: {position: [0, 0, 1]}}\n",
+      "one.yaml");
+  EXPECT_GE(estimateSceneMemoryBytes(one), std::size_t{4096} * 4096 * 4 * 7 / 3);
+}
+
+TEST(SceneMemory, ShippedScenesFitTheBudget) {
+  for (const char* name : {"corner_lamp", "shed_drive", "shadow_obstacle", "loading_dock",
+                           "indoor_outdoor_indoor", "industrial_street", "underpass"}) {
+    const Scene scene = loadSceneFile(shippedScenesDirectory() + "/" + name + ".yaml");
+    const std::size_t bytes = estimateSceneMemoryBytes(scene);
+    std::printf("%s: estimated %zu MiB\n", name, bytes >> 20);
+    EXPECT_LT(bytes, kSceneMemoryBudgetBytes) << name;
+    EXPECT_GT(bytes, 0u) << name;
+  }
 }
 
 TEST(SceneFile, LampScheduleIsRead) {

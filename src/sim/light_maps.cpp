@@ -144,6 +144,13 @@ std::vector<Eigen::Vector3d> skyDirections(int count) {
 
 }  // namespace
 
+cv::Size lightMapSize(const Quad& quad, double lightmap_texel_m) {
+  return {std::clamp(static_cast<int>(std::ceil(quad.edge_u.norm() / lightmap_texel_m)), 2,
+                     kMaxLightMapSide),
+          std::clamp(static_cast<int>(std::ceil(quad.edge_v.norm() / lightmap_texel_m)), 2,
+                     kMaxLightMapSide)};
+}
+
 std::vector<FaceLightMap> computeLightMaps(const Scene& scene) {
   const auto& quads = scene.quads;
   std::vector<FaceLightMap> maps(quads.size());
@@ -176,12 +183,9 @@ std::vector<FaceLightMap> computeLightMaps(const Scene& scene) {
     FaceLightMap& map = maps[index];
     map.lamps.resize(scene.lights.size());
     if (quad.emission_cd_m2 > 0.0) continue;
-    const int nu =
-        std::clamp(static_cast<int>(std::ceil(quad.edge_u.norm() / scene.lightmap_texel_m)), 2,
-                   kMaxLightMapSide);
-    const int nv =
-        std::clamp(static_cast<int>(std::ceil(quad.edge_v.norm() / scene.lightmap_texel_m)), 2,
-                   kMaxLightMapSide);
+    const cv::Size size = lightMapSize(quad, scene.lightmap_texel_m);
+    const int nu = size.width;
+    const int nv = size.height;
     const Eigen::Vector3d normal = quad.normal();
     map.fixed = cv::Mat1f(nv, nu, 0.0f);
     for (size_t l = 0; l < scene.lights.size(); ++l) {

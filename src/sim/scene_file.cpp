@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "hdr_stereo/sim/scene_memory.h"
+
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -15,6 +17,10 @@ namespace sim {
 namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
+constexpr std::size_t kMaxFaces = 32767;  // int16 face ids
+// A scene is a description, not data: the largest shipped one is ~4 KB. The
+// bound is checked before YAML parsing, which costs ~100x the text in memory.
+constexpr std::size_t kMaxSceneFileBytes = std::size_t{1} << 20;
 
 // Reads YAML nodes, turning every problem into "<file>:<line>: <what>".
 class Reader {
@@ -29,10 +35,21 @@ class Reader {
     throw SceneError(message.str());
   }
 
-  // Rejects keys outside `allowed`, so that typos do not pass silently.
+  // Rejects a key given twice (YAML would keep one silently).
+  void checkUnique(const YAML::Node& map, const std::string& context) const {
+    std::set<std::string> seen;
+    for (const auto& entry : map) {
+      const std::string key = entry.first.as<std::string>();
+      if (!seen.insert(key).second) fail(entry.first, "duplicate key '" + key + "' in " + context);
+    }
+  }
+
+  // Rejects keys outside `allowed`, so that typos do not pass silently, and
+  // duplicate keys.
   void checkKeys(const YAML::Node& map, const std::string& context,
                  const std::set<std::string>& allowed) const {
     if (!map.IsMap()) fail(map, context + " must be a map");
+    checkUnique(map, context);
     for (const auto& entry : map) {
       const std::string key = entry.first.as<std::string>();
       if (!allowed.count(key)) {
@@ -116,14 +133,22 @@ class SceneParser {
     scene.max_range_m = r.number(root, "max_range_m", 0.0, 0.0, 1e6);
     if (const YAML::Node materials = root["materials"]) {
       if (!materials.IsMap()) r.fail(materials, "'materials' must be a map of name: texture");
+      r.checkUnique(materials, "'materials'");
       for (const auto& entry : materials) {
         materials_[entry.first.as<std::string>()] = texture(entry.second);
       }
     }
     const YAML::Node objects = r.required(root, "objects", "the scene");
     if (!objects.IsSequence()) r.fail(objects, "'objects' must be a list");
+    // Before any object is read: every object makes at least one face.
+    if (objects.size() > kMaxFaces) {
+      r.fail(objects, std::to_string(objects.size()) + " objects, more than " +
+                          std::to_string(kMaxFaces) + " faces");
+    }
     for (const auto& object : objects) parseObject(object, &scene);
-    if (scene.quads.size() > 32767) r.fail(objects, "more than 32767 faces");  // int16 ids
+    if (scene.quads.size() > kMaxFaces) {
+      r.fail(objects, "more than " + std::to_string(kMaxFaces) + " faces");
+    }
     if (const YAML::Node lights = root["lights"]) {
       if (!lights.IsSequence()) r.fail(lights, "'lights' must be a list");
       for (const auto& light : lights) scene.lights.push_back(parseLight(light));
@@ -399,6 +424,11 @@ int Scene::findLamp(const std::string& lamp_name) const {
 
 Scene parseScene(const std::string& yaml_text, const std::string& source_name,
                  const std::string& base_dir) {
+  if (yaml_text.size() > kMaxSceneFileBytes) {
+    throw SceneError(source_name + ": " + std::to_string(yaml_text.size()) +
+                     " bytes, more than the " + std::to_string(kMaxSceneFileBytes) +
+                     " a scene file may have");
+  }
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
@@ -408,6 +438,7 @@ Scene parseScene(const std::string& yaml_text, const std::string& source_name,
   try {
     Scene scene = SceneParser(source_name, base_dir).parse(root);
     scene.source_path = source_name;
+    checkSceneMemory(scene, source_name);
     return scene;
   } catch (const YAML::Exception& error) {
     throw SceneError(source_name + ":" + std::to_string(error.mark.line + 1) + ": " + error.msg);
@@ -417,11 +448,14 @@ Scene parseScene(const std::string& yaml_text, const std::string& source_name,
 Scene loadSceneFile(const std::string& path) {
   std::ifstream file(path);
   if (!file) throw SceneError(path + ": cannot open scene file");
-  std::stringstream text;
-  text << file.rdbuf();
+  // At most one byte more than a scene may have (a device or a huge file
+  // is not read to its end).
+  std::string text(kMaxSceneFileBytes + 1, '\0');
+  file.read(&text[0], static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(file.gcount()));
   const size_t slash = path.find_last_of('/');
   const std::string base_dir = slash == std::string::npos ? "." : path.substr(0, slash);
-  Scene scene = parseScene(text.str(), path, base_dir);
+  Scene scene = parseScene(text, path, base_dir);
   if (scene.name.empty()) {
     const std::string file_name = slash == std::string::npos ? path : path.substr(slash + 1);
     scene.name = file_name.substr(0, file_name.find_last_of('.'));

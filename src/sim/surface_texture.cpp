@@ -21,15 +21,6 @@ float srgbToLinear(float c) {
   return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
 }
 
-cv::Size textureSize(const Quad& quad) {
-  const double texel = texelSize(quad);
-  const int w =
-      std::clamp(static_cast<int>(std::ceil(quad.edge_u.norm() / texel)), 2, kMaxTextureSide);
-  const int h =
-      std::clamp(static_cast<int>(std::ceil(quad.edge_v.norm() / texel)), 2, kMaxTextureSide);
-  return {w, h};
-}
-
 // Sum of octaves of bicubically interpolated random lattices, normalised to
 // zero mean and unit standard deviation.
 cv::Mat1f fractalNoise(const cv::Size& size, double texels_per_feature, uint32_t seed) {
@@ -60,6 +51,15 @@ cv::Mat1f fractalNoise(const cv::Size& size, double texels_per_feature, uint32_t
 }
 
 }  // namespace
+
+cv::Size textureSize(const Quad& quad) {
+  const double texel = texelSize(quad);
+  const int w =
+      std::clamp(static_cast<int>(std::ceil(quad.edge_u.norm() / texel)), 2, kMaxTextureSide);
+  const int h =
+      std::clamp(static_cast<int>(std::ceil(quad.edge_v.norm() / texel)), 2, kMaxTextureSide);
+  return {w, h};
+}
 
 double texelSize(const Quad& quad) {
   if (quad.texel_m > 0.0) return quad.texel_m;

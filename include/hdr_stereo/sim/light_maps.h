@@ -20,6 +20,9 @@ struct FaceLightMap {
   std::vector<cv::Mat1f> lamps;
 };
 
+// Texels of a face's light map: its size over lightmap_texel_m, each side in [2, 256].
+cv::Size lightMapSize(const Quad& quad, double lightmap_texel_m);
+
 // One entry per scene quad (emitters get empty maps).
 std::vector<FaceLightMap> computeLightMaps(const Scene& scene);
 
