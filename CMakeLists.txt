@@ -10,6 +10,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(HDR_STEREO_WERROR "Treat compiler warnings as errors (the test command turns this on)" OFF)
+option(HDR_STEREO_SANITIZE
+  "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/run_tests --sanitize)" OFF)
+option(HDR_STEREO_FUZZ "Build the libFuzzer targets in test/fuzz (needs clang)" OFF)
+include(cmake/sanitize.cmake)
 
 set(HDR_STEREO_CATKIN_COMPONENTS
   roscpp std_msgs std_srvs geometry_msgs sensor_msgs stereo_msgs visualization_msgs
@@ -53,6 +57,8 @@ include(cmake/ros.cmake)
 include(cmake/experiments.cmake)
 include(cmake/bag.cmake)
 include(cmake/rviz.cmake)
+include(cmake/fuzz.cmake)
+hdr_stereo_add_gtests_target()
 
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config scenes DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -69,7 +69,17 @@ function(hdr_stereo_add_gtest name)
       target_compile_definitions(${name} PRIVATE
         HDR_STEREO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         HDR_STEREO_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+      set_property(GLOBAL APPEND PROPERTY HDR_STEREO_GTESTS ${name})
     endif()
+  endif()
+endfunction()
+
+# `gtests`: every gtest above (those without a ROS master), for the sanitizer
+# run, which builds and runs exactly these (run_tests_hdr_stereo_gtest).
+function(hdr_stereo_add_gtests_target)
+  get_property(gtests GLOBAL PROPERTY HDR_STEREO_GTESTS)
+  if(gtests)
+    add_custom_target(gtests DEPENDS ${gtests})
   endif()
 endfunction()
 

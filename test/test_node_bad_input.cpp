@@ -1,0 +1,325 @@
+// Bad input to the nodes, as a hostile user gives it (issue 14): start
+// parameters of the wrong type or out of range, a map file cut short, a
+// kill -9 in the middle of save_map, reconfigure requests that must be
+// refused and reverted. The nodes are real processes started from here.
+#include <dynamic_reconfigure/client.h>
+#include <gtest/gtest.h>
+#include <hdr_stereo/CameraConfig.h>
+#include <hdr_stereo/ExposureInfo.h>
+#include <hdr_stereo/SaveMap.h>
+#include <octomap/OcTree.h>
+#include <ros/ros.h>
+
+#include <dirent.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "hdr_stereo/common/atomic_file.h"
+#include "hdr_stereo/mapping/map_file.h"
+
+extern char** environ;
+
+namespace {
+
+struct Run {
+  int exit_code = -1;
+  std::string output;
+};
+
+// Runs a node to its end (at most 30 s) with the given arguments; its output.
+Run runNode(const std::string& node, const std::string& arguments) {
+  const std::string command = "timeout 30 " + node + " " + arguments + " 2>&1";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  Run run;
+  if (pipe == nullptr) return run;
+  char buffer[512];
+  while (std::fgets(buffer, sizeof(buffer), pipe) != nullptr) run.output += buffer;
+  const int status = ::pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+struct BadParameter {
+  const char* argument;
+  std::vector<std::string> expected;  // parts of the FATAL message
+};
+
+// Issue 14.5: these made stereo_node exit 1 printing nothing, or were clamped
+// silently (and the clamped value written over the user's).
+TEST(StereoNodeParameters, EveryBadStartValueIsRefusedWithNameValueAndRange) {
+  const std::vector<BadParameter> cases = {
+      {"_correlation_window_size:=6", {"~correlation_window_size = 6", "odd", "[5, 21]"}},
+      {"_correlation_window_size:=4", {"~correlation_window_size = 4", "[5, 21]"}},
+      {"_disparity_range:=17", {"~disparity_range = 17", "multiple of 16", "[16, 256]"}},
+      {"_disparity_range:=0", {"~disparity_range = 0", "[16, 256]"}},
+      {"_confidence_encoding:=8UC1", {"~confidence_encoding = '8UC1'", "32FC1", "16UC1"}},
+      {"_queue_size:=0", {"~queue_size = 0", "[1, 1000]"}},
+      {"_max_clipped_fraction:=nan", {"~max_clipped_fraction = nan", "[0, 1]"}},
+      {"_max_clipped_fraction:=.nan", {"~max_clipped_fraction = '.nan'", "not a number"}},
+      {"_correlation_window_size:=abc", {"~correlation_window_size = 'abc'", "a string", "an int"}},
+      {"_rectify:=maybe", {"~rectify = 'maybe'", "a bool"}},
+  };
+  ros::NodeHandle nh;
+  for (const auto& c : cases) {
+    const std::string name = "bad_stereo";
+    nh.deleteParam("/" + name);
+    const Run run = runNode(HDR_STEREO_STEREO_NODE, "__name:=" + name + " " + c.argument);
+    EXPECT_EQ(run.exit_code, 1) << c.argument << "\n" << run.output;
+    EXPECT_TRUE(contains(run.output, "FATAL")) << c.argument << "\n" << run.output;
+    for (const auto& part : c.expected) {
+      EXPECT_TRUE(contains(run.output, part)) << c.argument << ": no '" << part << "' in\n"
+                                              << run.output;
+    }
+  }
+  // The user's value stays on the parameter server (the node used to write
+  // its clamped value over it).
+  nh.deleteParam("/bad_stereo");
+  runNode(HDR_STEREO_STEREO_NODE, "__name:=bad_stereo _correlation_window_size:=4");
+  int window = 0;
+  EXPECT_TRUE(nh.getParam("/bad_stereo/correlation_window_size", window));
+  EXPECT_EQ(window, 4);
+}
+
+// Issue 14.5: `_resolution:=abc` silently used the default.
+TEST(MapperNodeParameters, AStringWhereANumberBelongsIsRefused) {
+  const Run run = runNode(HDR_STEREO_MAPPER_NODE, "__name:=bad_mapper _resolution:=abc");
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_TRUE(contains(run.output, "~resolution = 'abc' is a string, not a number")) << run.output;
+  const Run flag = runNode(HDR_STEREO_MAPPER_NODE, "__name:=bad_mapper _clear_beyond_max_range:=2");
+  EXPECT_EQ(flag.exit_code, 1) << flag.output;
+  EXPECT_TRUE(contains(flag.output, "~clear_beyond_max_range = 2 is an int, not a bool"))
+      << flag.output;
+}
+
+std::string tempFolder() {
+  char name[] = "/tmp/hdr_stereo_faults_XXXXXX";
+  return ::mkdtemp(name) ? name : "/tmp";
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << file.rdbuf();
+  return bytes.str();
+}
+
+// Issue 14.3: a truncated .ot (as a killed save left it) loaded as a valid,
+// nearly empty map.
+TEST(MapperNodeMapFile, ATruncatedMapFileStopsTheNode) {
+  octomap::OcTree tree(0.25);
+  for (int i = 0; i < 1000; ++i) tree.updateNode(octomap::point3d(i * 0.25f, 0, 0), true);
+  const std::string folder = tempFolder();
+  const std::string path = folder + "/cut.ot";
+  hdr_stereo::mapping::saveMap(tree, path);
+  const std::string whole = readFile(path);
+  std::ofstream(path, std::ios::binary) << whole.substr(0, whole.size() / 2);
+  const Run run = runNode(HDR_STEREO_MAPPER_NODE, "__name:=cut_mapper _map_file:=" + path);
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_TRUE(contains(run.output, "corrupt or truncated")) << run.output;
+  EXPECT_TRUE(contains(run.output, path)) << run.output;
+  std::remove(path.c_str());
+  ::rmdir(folder.c_str());
+}
+
+bool temporaryFileIn(const std::string& folder, const std::string& prefix) {
+  DIR* dir = ::opendir(folder.c_str());
+  if (dir == nullptr) return false;
+  bool found = false;
+  while (const dirent* entry = ::readdir(dir)) {
+    if (std::string(entry->d_name).rfind(prefix, 0) == 0) found = true;
+  }
+  ::closedir(dir);
+  return found;
+}
+
+// Issue 14.2: kill -9 during save_map of a large map left the previous file
+// at that path cut to a fraction. The old file must stay whole.
+TEST(MapperNodeSave, KillDuringSaveKeepsThePreviousFile) {
+  const std::string folder = tempFolder();
+  const std::string path = folder + "/map.ot";
+  // The previous map at the path.
+  octomap::OcTree old_map(0.25);
+  old_map.updateNode(octomap::point3d(1, 2, 3), true);
+  hdr_stereo::mapping::saveMap(old_map, path);
+  const std::string old_bytes = readFile(path);
+  // The map the node holds: large (a dense block of voxels with distinct
+  // log-odds, so nothing prunes), so that its save takes a while.
+  const std::string big = folder + "/big.ot";
+  {
+    octomap::OcTree tree(0.05);
+    std::mt19937 random(2);
+    std::uniform_real_distribution<float> log_odds(-2.0f, 3.5f);
+    for (int x = 0; x < 110; ++x) {
+      for (int y = 0; y < 110; ++y) {
+        for (int z = 0; z < 110; ++z) {
+          tree.setNodeValue(octomap::point3d(x * 0.05f, y * 0.05f, z * 0.05f), log_odds(random),
+                            true);
+        }
+      }
+    }
+    hdr_stereo::mapping::saveMap(tree, big);
+  }
+  const std::string ns = "/kill_test";
+  std::vector<std::string> args = {HDR_STEREO_MAPPER_NODE, "__name:=mapper", "__ns:=" + ns,
+                                   "_map_file:=" + big};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(&a[0]);
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(::posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ), 0);
+  ASSERT_TRUE(ros::service::waitForService(ns + "/save_map", ros::Duration(60.0)));
+
+  std::atomic<bool> returned{false};
+  std::thread caller([&] {
+    hdr_stereo::SaveMap save;
+    save.request.path = path;
+    ros::service::call(ns + "/save_map", save);
+    returned = true;
+  });
+  // Kill as soon as the save is seen on disk: its temporary file, or (as the
+  // old code did) the file at the path changing.
+  const std::string prefix = hdr_stereo::atomicTemporaryPrefix(path);
+  bool seen_temporary = false;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!returned && std::chrono::steady_clock::now() < deadline) {
+    struct stat info;
+    if (temporaryFileIn(folder, prefix)) {
+      seen_temporary = true;
+      break;
+    }
+    if (::stat(path.c_str(), &info) == 0 &&
+        static_cast<std::size_t>(info.st_size) != old_bytes.size()) {
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  const bool returned_before_kill = returned;
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  caller.join();
+  EXPECT_TRUE(seen_temporary) << "the save was never seen in progress";
+  EXPECT_FALSE(returned_before_kill) << "save_map ended before the kill";
+  // The previous file is whole and loads.
+  EXPECT_EQ(readFile(path), old_bytes);
+  EXPECT_NO_THROW(hdr_stereo::mapping::loadMap(path));
+  // Clean up (the killed save's temporary file stays behind, by design).
+  DIR* dir = ::opendir(folder.c_str());
+  while (const dirent* entry = dir ? ::readdir(dir) : nullptr) {
+    const std::string name = entry->d_name;
+    if (name != "." && name != "..") std::remove((folder + "/" + name).c_str());
+  }
+  if (dir) ::closedir(dir);
+  ::rmdir(folder.c_str());
+}
+
+// ~autosave_period: the map is saved atomically, again and again; bad
+// autosave parameters stop the node at start.
+TEST(MapperNodeAutosave, SavesALoadableMapPeriodically) {
+  const Run no_path = runNode(HDR_STEREO_MAPPER_NODE, "__name:=autosave_bad _autosave_period:=5");
+  EXPECT_EQ(no_path.exit_code, 1) << no_path.output;
+  EXPECT_TRUE(contains(no_path.output, "needs ~autosave_path")) << no_path.output;
+  const Run bad_ext =
+      runNode(HDR_STEREO_MAPPER_NODE,
+              "__name:=autosave_bad _autosave_period:=5 _autosave_path:=/tmp/m.pcd");
+  EXPECT_EQ(bad_ext.exit_code, 1) << bad_ext.output;
+  EXPECT_TRUE(contains(bad_ext.output, "must end in .bt or .ot")) << bad_ext.output;
+
+  const std::string folder = tempFolder();
+  const std::string path = folder + "/autosave.bt";
+  std::vector<std::string> args = {HDR_STEREO_MAPPER_NODE, "__name:=autosaver", "__ns:=/autosave",
+                                   "_autosave_period:=0.3", "_autosave_path:=" + path};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(&a[0]);
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(::posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ), 0);
+  // Two saves: the file appears, then is replaced (a new inode each time).
+  std::vector<ino_t> inodes;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (inodes.size() < 2 && std::chrono::steady_clock::now() < deadline) {
+    struct stat info;
+    if (::stat(path.c_str(), &info) == 0 && (inodes.empty() || inodes.back() != info.st_ino)) {
+      inodes.push_back(info.st_ino);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  EXPECT_EQ(inodes.size(), 2u) << "no periodic save seen at " << path;
+  EXPECT_NO_THROW(hdr_stereo::mapping::loadMap(path));
+  std::remove(path.c_str());
+  ::rmdir(folder.c_str());
+}
+
+// Issue 14.6: after `threshold_fraction nan` was rejected (but not reverted)
+// every later change was rejected too; `mode foo` was accepted silently.
+TEST(CameraNodeReconfigure, RejectedChangesAreRevertedAndLaterOnesWork) {
+  using hdr_stereo::CameraConfig;
+  dynamic_reconfigure::Client<CameraConfig> client("/faults/camera");
+  CameraConfig config;
+  ASSERT_TRUE(client.getCurrentConfiguration(config, ros::Duration(30.0)));
+  const double good_threshold = config.threshold_fraction;
+  ASSERT_EQ(config.mode, "bracket");
+
+  config.threshold_fraction = std::nan("");
+  client.setConfiguration(config);
+  CameraConfig now;
+  ASSERT_TRUE(client.getCurrentConfiguration(now, ros::Duration(10.0)));
+  EXPECT_DOUBLE_EQ(now.threshold_fraction, good_threshold) << "a rejected value must be reverted";
+
+  std::atomic<bool> fixed_seen{false};
+  ros::NodeHandle nh;
+  ros::Subscriber exposures = nh.subscribe<hdr_stereo::ExposureInfo>(
+      "/faults/exposure_info", 10, [&](const hdr_stereo::ExposureInfoConstPtr& info) {
+        if (info->mode == hdr_stereo::ExposureInfo::MODE_FIXED) fixed_seen = true;
+      });
+  now.mode = "fixed";
+  client.setConfiguration(now);
+  ASSERT_TRUE(client.getCurrentConfiguration(now, ros::Duration(10.0)));
+  EXPECT_EQ(now.mode, "fixed") << "a good change after a rejected one must work";
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (!fixed_seen && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  EXPECT_TRUE(fixed_seen) << "the camera never ran in fixed mode";
+
+  now.mode = "foo";
+  client.setConfiguration(now);
+  ASSERT_TRUE(client.getCurrentConfiguration(now, ros::Duration(10.0)));
+  EXPECT_EQ(now.mode, "fixed") << "an unknown mode must be refused";
+  now.pattern = "bar";
+  client.setConfiguration(now);
+  ASSERT_TRUE(client.getCurrentConfiguration(now, ros::Duration(10.0)));
+  EXPECT_EQ(now.pattern, "ramp") << "an unknown pattern must be refused";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_node_bad_input");
+  ros::NodeHandle nh;
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  return RUN_ALL_TESTS();
+}
