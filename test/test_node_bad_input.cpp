@@ -35,16 +35,16 @@ extern char** environ;
 
 namespace {
 
-struct Run {
+struct NodeRun {
   int exit_code = -1;
   std::string output;
 };
 
 // Runs a node to its end (at most 30 s) with the given arguments; its output.
-Run runNode(const std::string& node, const std::string& arguments) {
+NodeRun runNode(const std::string& node, const std::string& arguments) {
   const std::string command = "timeout 30 " + node + " " + arguments + " 2>&1";
   FILE* pipe = ::popen(command.c_str(), "r");
-  Run run;
+  NodeRun run;
   if (pipe == nullptr) return run;
   char buffer[512];
   while (std::fgets(buffer, sizeof(buffer), pipe) != nullptr) run.output += buffer;
@@ -81,7 +81,7 @@ TEST(StereoNodeParameters, EveryBadStartValueIsRefusedWithNameValueAndRange) {
   for (const auto& c : cases) {
     const std::string name = "bad_stereo";
     nh.deleteParam("/" + name);
-    const Run run = runNode(HDR_STEREO_STEREO_NODE, "__name:=" + name + " " + c.argument);
+    const NodeRun run = runNode(HDR_STEREO_STEREO_NODE, "__name:=" + name + " " + c.argument);
     EXPECT_EQ(run.exit_code, 1) << c.argument << "\n" << run.output;
     EXPECT_TRUE(contains(run.output, "FATAL")) << c.argument << "\n" << run.output;
     for (const auto& part : c.expected) {
@@ -100,10 +100,11 @@ TEST(StereoNodeParameters, EveryBadStartValueIsRefusedWithNameValueAndRange) {
 
 // Issue 14.5: `_resolution:=abc` silently used the default.
 TEST(MapperNodeParameters, AStringWhereANumberBelongsIsRefused) {
-  const Run run = runNode(HDR_STEREO_MAPPER_NODE, "__name:=bad_mapper _resolution:=abc");
+  const NodeRun run = runNode(HDR_STEREO_MAPPER_NODE, "__name:=bad_mapper _resolution:=abc");
   EXPECT_EQ(run.exit_code, 1) << run.output;
   EXPECT_TRUE(contains(run.output, "~resolution = 'abc' is a string, not a number")) << run.output;
-  const Run flag = runNode(HDR_STEREO_MAPPER_NODE, "__name:=bad_mapper _clear_beyond_max_range:=2");
+  const NodeRun flag =
+      runNode(HDR_STEREO_MAPPER_NODE, "__name:=bad_mapper_flag _clear_beyond_max_range:=2");
   EXPECT_EQ(flag.exit_code, 1) << flag.output;
   EXPECT_TRUE(contains(flag.output, "~clear_beyond_max_range = 2 is an int, not a bool"))
       << flag.output;
@@ -131,7 +132,7 @@ TEST(MapperNodeMapFile, ATruncatedMapFileStopsTheNode) {
   hdr_stereo::mapping::saveMap(tree, path);
   const std::string whole = readFile(path);
   std::ofstream(path, std::ios::binary) << whole.substr(0, whole.size() / 2);
-  const Run run = runNode(HDR_STEREO_MAPPER_NODE, "__name:=cut_mapper _map_file:=" + path);
+  const NodeRun run = runNode(HDR_STEREO_MAPPER_NODE, "__name:=cut_mapper _map_file:=" + path);
   EXPECT_EQ(run.exit_code, 1) << run.output;
   EXPECT_TRUE(contains(run.output, "corrupt or truncated")) << run.output;
   EXPECT_TRUE(contains(run.output, path)) << run.output;
@@ -234,10 +235,11 @@ TEST(MapperNodeSave, KillDuringSaveKeepsThePreviousFile) {
 // ~autosave_period: the map is saved atomically, again and again; bad
 // autosave parameters stop the node at start.
 TEST(MapperNodeAutosave, SavesALoadableMapPeriodically) {
-  const Run no_path = runNode(HDR_STEREO_MAPPER_NODE, "__name:=autosave_bad _autosave_period:=5");
+  const NodeRun no_path =
+      runNode(HDR_STEREO_MAPPER_NODE, "__name:=autosave_bad _autosave_period:=5");
   EXPECT_EQ(no_path.exit_code, 1) << no_path.output;
   EXPECT_TRUE(contains(no_path.output, "needs ~autosave_path")) << no_path.output;
-  const Run bad_ext =
+  const NodeRun bad_ext =
       runNode(HDR_STEREO_MAPPER_NODE,
               "__name:=autosave_bad _autosave_period:=5 _autosave_path:=/tmp/m.pcd");
   EXPECT_EQ(bad_ext.exit_code, 1) << bad_ext.output;
