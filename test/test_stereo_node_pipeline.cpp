@@ -16,9 +16,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
-#include <map>
 #include <cstring>
 #include <limits>
+#include <map>
 
 #include "hdr_stereo/ros/camera_info_conversion.h"
 
@@ -96,7 +96,7 @@ class StereoNodePipeline : public testing::Test {
 
   // One frame; exposure_index < 0: no ExposureInfo.
   void publishFrame(ros::Time stamp, const std::string& encoding = "mono8", int exposure_index = -1,
-                    int right_width = kWidth, bool nan_info = false) {
+                    int right_width = kWidth, bool nan_info = false, bool right_image = true) {
     if (exposure_index >= 0) {
       hdr_stereo::ExposureInfo info;
       info.header.stamp = stamp;
@@ -117,7 +117,7 @@ class StereoNodePipeline : public testing::Test {
     if (right_width != kWidth) right = cv::Mat(kHeight, right_width, CV_8UC1, cv::Scalar(9));
     right_info.width = right.cols;
     left_pub_.publish(toImage(left_, encoding, stamp));
-    right_pub_.publish(toImage(right, encoding, stamp));
+    if (right_image) right_pub_.publish(toImage(right, encoding, stamp));
     left_info_pub_.publish(left_info);
     right_info_pub_.publish(right_info);
   }
@@ -248,6 +248,39 @@ TEST_F(StereoNodePipeline, DropsBadFramesAndKeepsRunning) {
   EXPECT_GE(drops["image"], 1u);
   EXPECT_GE(drops["camera_info"], 2u);
   EXPECT_EQ(last.frames_dropped, sum);
+}
+
+// Issue 14.8: after a gap in one eye, the older incomplete pairs were dropped
+// without a log line. They are counted (`unpaired`) and logged.
+TEST_F(StereoNodePipeline, CountsPairsLostToAGapInOneEye) {
+  std::vector<std::string> errors;
+  ros::Subscriber rosout =
+      nh_.subscribe<rosgraph_msgs::Log>("/rosout", 50, [&](const rosgraph_msgs::LogConstPtr& log) {
+        if (log->level == rosgraph_msgs::Log::ERROR) errors.push_back(log->msg);
+      });
+  for (int i = 0; i < 8; ++i) {  // no right image: no pair can form
+    publishFrame(ros::Time(400.0 + 0.1 * i), "mono8", -1, kWidth, false, false);
+    ros::WallDuration(0.1).sleep();
+  }
+  publishFrame(ros::Time(401.0));
+  ros::WallDuration(0.3).sleep();
+  publishFrame(ros::Time(402.0));
+  ASSERT_TRUE(waitUntil(
+      [&] { return !got_.stats.empty() && got_.stats.back()->header.stamp == ros::Time(402.0); }));
+  const auto& last = *got_.stats.back();
+  uint64_t unpaired = 0;
+  for (size_t i = 0; i < last.drop_reasons.size(); ++i) {
+    if (last.drop_reasons[i] == "unpaired") unpaired = last.drop_counts[i];
+  }
+  EXPECT_GE(unpaired, 1u);
+  EXPECT_TRUE(waitUntil([&] {
+    for (const auto& e : errors) {
+      if (e.find("unpaired") != std::string::npos && e.find("right image") != std::string::npos) {
+        return true;
+      }
+    }
+    return false;
+  })) << "no log line for the pairs lost to the gap";
 }
 
 TEST_F(StereoNodePipeline, WarnsWhenCameraInfoIsMissing) {
