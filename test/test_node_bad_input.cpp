@@ -7,6 +7,7 @@
 #include <hdr_stereo/CameraConfig.h>
 #include <hdr_stereo/ExposureInfo.h>
 #include <hdr_stereo/SaveMap.h>
+#include <hdr_stereo/StereoConfig.h>
 #include <octomap/OcTree.h>
 #include <ros/ros.h>
 
@@ -313,6 +314,25 @@ TEST(CameraNodeReconfigure, RejectedChangesAreRevertedAndLaterOnesWork) {
   client.setConfiguration(now);
   ASSERT_TRUE(client.getCurrentConfiguration(now, ros::Duration(10.0)));
   EXPECT_EQ(now.pattern, "ramp") << "an unknown pattern must be refused";
+}
+
+// stereo_node: a request the matcher refuses (NaN passes dynamic_reconfigure's
+// clamp) is reverted, and the next good change is applied.
+TEST(StereoNodeReconfigure, RejectedChangesAreReverted) {
+  dynamic_reconfigure::Client<hdr_stereo::StereoConfig> client("/faults/stereo");
+  hdr_stereo::StereoConfig config;
+  ASSERT_TRUE(client.getCurrentConfiguration(config, ros::Duration(30.0)));
+  const double good = config.max_clipped_fraction;
+  config.max_clipped_fraction = std::nan("");
+  client.setConfiguration(config);
+  hdr_stereo::StereoConfig now;
+  ASSERT_TRUE(client.getCurrentConfiguration(now, ros::Duration(10.0)));
+  EXPECT_DOUBLE_EQ(now.max_clipped_fraction, good) << "a rejected value must be reverted";
+  now.correlation_window_size = 9;
+  client.setConfiguration(now);
+  ASSERT_TRUE(client.getCurrentConfiguration(now, ros::Duration(10.0)));
+  EXPECT_EQ(now.correlation_window_size, 9) << "a good change after a rejected one must work";
+  EXPECT_DOUBLE_EQ(now.max_clipped_fraction, good);
 }
 
 }  // namespace
