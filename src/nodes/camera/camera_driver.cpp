@@ -179,7 +179,8 @@ void CameraDriver::refreshExposureSpace() {
     const std::string error = std::string("camera reports an unusable ") + e.what();
     // At start there is nothing to fall back on; later the last good range stays.
     if (!space_) throw hdr_stereo_ros::ParameterError(error);
-    ROS_ERROR_THROTTLE(10.0, "camera_node: %s; keeping the previous exposure range", error.c_str());
+    ROS_ERROR_THROTTLE(10.0, "camera_node: %s; keeping the previous exposure range",
+                       error.c_str());
   }
 }
 
