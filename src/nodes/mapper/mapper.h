@@ -18,6 +18,7 @@
 #include <mutex>
 #include <thread>
 
+#include "hdr_stereo/common/drop_log.h"
 #include "hdr_stereo/mapping/occupancy_map.h"
 #include "mapper_node_params.h"
 
@@ -43,7 +44,10 @@ class Mapper {
   void cloudFailed(const sensor_msgs::PointCloud2ConstPtr& cloud,
                    tf2_ros::FilterFailureReason reason);
   void dropTimedOutClouds(const ros::WallTimerEvent& event);
-  void dropCloud(const sensor_msgs::PointCloud2& cloud, const std::string& why);
+  // reason: "tf" (no pose), "cloud" (unusable fields), "queue" (integration
+  // behind); why: the details.
+  void dropCloud(const sensor_msgs::PointCloud2& cloud, const std::string& reason,
+                 const std::string& why);
   // Looks up the cloud's pose and queues it for the integration thread.
   void integrate(const sensor_msgs::PointCloud2ConstPtr& cloud);
   void integrationLoop();
@@ -53,6 +57,7 @@ class Mapper {
   void publishMap(const ros::TimerEvent& event);
   bool saveMap(hdr_stereo::SaveMap::Request& request, hdr_stereo::SaveMap::Response& response);
   bool reset(std_srvs::Empty::Request& request, std_srvs::Empty::Response& response);
+  void autosave(const ros::WallTimerEvent& event);
   void reconfigure(hdr_stereo::MapperConfig& config, std::uint32_t level);
 
   ros::NodeHandle nh_;
@@ -60,7 +65,9 @@ class Mapper {
   MapperNodeParams params_;
   std::mutex map_mutex_;  // map_ and the statistics published with it
   hdr_stereo::mapping::OccupancyMap map_;
-  std::atomic<std::uint64_t> clouds_dropped_{0};
+  std::mutex drops_mutex_;  // clouds_dropped_ and drops_
+  std::uint64_t clouds_dropped_ = 0;
+  hdr_stereo::DropLog drops_{5.0};
   std::atomic<bool> map_changed_{true};
 
   // Clouds with their pose, waiting for the integration thread.
@@ -95,7 +102,9 @@ class Mapper {
   ros::ServiceServer save_srv_;
   ros::ServiceServer reset_srv_;
   ros::Timer publish_timer_;
+  ros::WallTimer autosave_timer_;
   std::unique_ptr<dynamic_reconfigure::Server<hdr_stereo::MapperConfig>> reconfigure_server_;
+  hdr_stereo::MapperConfig last_good_config_;  // what a rejected reconfigure reverts to
 };
 
 }  // namespace hdr_stereo_ros

@@ -17,6 +17,8 @@ struct MapperNodeParams {
   int queue_size;           // clouds waiting for their transform
   int integration_queue;    // clouds waiting for the integration thread; more: oldest dropped
   double publish_rate_hz;
+  double autosave_period_s;   // save the map to autosave_path this often (wall time); 0: never
+  std::string autosave_path;  // .bt or .ot, written atomically
   hdr_stereo::mapping::OccupancyParams occupancy;
   hdr_stereo::mapping::IntegrationParams integration;
 };
