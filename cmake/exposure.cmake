@@ -4,6 +4,7 @@ target_sources(hdr_stereo_core PRIVATE
   src/exposure/exposure_space.cpp
   src/exposure/cycle_pattern.cpp
   src/exposure/limit_prober.cpp
+  src/exposure/coverage_prober.cpp
   src/exposure/grey_world_controller.cpp
   src/exposure/exposure_scheduler.cpp)
 
@@ -12,3 +13,4 @@ hdr_stereo_add_gtest(test_exposure_cycle_pattern test/test_exposure_cycle_patter
 hdr_stereo_add_gtest(test_exposure_limit_prober test/test_exposure_limit_prober.cpp)
 hdr_stereo_add_gtest(test_exposure_scheduler test/test_exposure_scheduler.cpp)
 hdr_stereo_add_gtest(test_exposure_sim_loop test/test_exposure_sim_loop.cpp)
+hdr_stereo_add_gtest(test_exposure_coverage_prober test/test_exposure_coverage_prober.cpp)

@@ -5,6 +5,7 @@ target_sources(hdr_stereo_core PRIVATE
   src/stereo/prefilter.cpp
   src/stereo/sad_kernel.cpp
   src/stereo/disparity_merge.cpp
+  src/stereo/valid_mask.cpp
   src/stereo/disparity_statistics.cpp
   src/stereo/reprojection.cpp
   src/stereo/rectification.cpp

@@ -31,3 +31,28 @@ uint32 cycle_index          # position in the exposure cycle [0..n_exposures-1]
 uint32 n_exposures          # number of settings in the cycle (nE)
 float64 limit_min           # current lower exposure limit Emin [0..100]
 float64 limit_max           # current upper exposure limit Emax [0..100]
+
+# How stereo_node merges this frame with others (stereo::MergeTag, the rule the
+# experiments share). MERGE_BY_MODE (publishers before these fields): MODE_BRACKET
+# frames are set members at cycle_index of n_exposures, MODE_PROBE frames are not
+# merged, others are grouped.
+uint8 MERGE_BY_MODE=0
+uint8 MERGE_SET=1      # one of an exposure set: set_index of set_size (cycle, adaptive probe)
+uint8 MERGE_GROUP=2    # merged with the ~merge_frames frames around it (auto, fixed, sweep)
+uint8 MERGE_NONE=3     # not merged (the paper's probe frames)
+uint8 merge
+uint32 set_index            # position in its set [0..set_size-1]
+uint32 set_size             # frames in its set
+
+# Where the cycle's settings come from (camera_node ~limits).
+uint8 LIMITS_PAPER=0        # the paper's limit probe, settings spaced between the limits
+uint8 LIMITS_ADAPTIVE=1     # settings chosen for coverage, probes on consecutive frames
+uint8 LIMITS_FULL=2         # the full range, never probed
+uint8 limits_mode
+
+# The camera's response delay the frame labels rest on: command to the first
+# frame exposed with it.
+uint8 DELAY_KNOWN=0         # the backend's own (the simulator), or configured (~response_delay)
+uint8 DELAY_ASSUMED=1       # not known: the paper's settle time; adaptive probes settle
+float64 response_delay_s    # [s]
+uint8 response_delay_source

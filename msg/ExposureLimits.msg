@@ -11,3 +11,6 @@ float64 limit_max                 # chosen upper limit Emax [0..100]
 bool limits_updated               # false: samples missing or late, previous limits kept
 bool fell_back_to_full_range      # true: no setting reached the threshold
 string status                     # human-readable outcome of the probe
+string limits_mode                # "paper" or "adaptive"
+float64[] cycle_settings          # adaptive: the nE settings chosen for coverage, ascending [0..100]
+uint32 covered_count              # adaptive: valid pixels their probe frames cover together [pixels]

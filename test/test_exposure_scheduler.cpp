@@ -6,6 +6,8 @@
 #include <map>
 #include <set>
 
+#include <opencv2/core.hpp>
+
 #include "hdr_stereo/exposure/exposure_scheduler.h"
 
 namespace hdr_stereo {
@@ -304,6 +306,196 @@ TEST(ExposureScheduler, RejectsBadConfigNamingTheField) {
        {ExposureMode::kBracket, ExposureMode::kAuto, ExposureMode::kFixed, ExposureMode::kSweep}) {
     EXPECT_EQ(parseExposureMode(exposureModeName(mode)), mode);
   }
+}
+
+// ---- limits: adaptive and full ----
+
+// A 1-D scene of 100 pixels: pixel p is valid at setting e when e lies within
+// 20 of its best setting, 20 for the first half (lit) and 80 for the second
+// (shadowed); `shift` moves the lit half's best setting (the lamp changing).
+stereo::ValidMask sceneMask(double e, double shift = 0.0) {
+  stereo::DisparityImage image;
+  image.disparity = cv::Mat(1, 100, CV_32FC1, cv::Scalar(std::nanf("")));
+  for (int p = 0; p < 100; ++p) {
+    const double best = p < 50 ? 20.0 + shift : 80.0;
+    if (std::abs(e - best) < 20.0) image.disparity.at<float>(0, p) = 1.0f;
+  }
+  return stereo::validMaskOf(image);
+}
+
+SchedulerConfig adaptiveConfig() {
+  SchedulerConfig config;
+  config.limits = LimitsMode::kAdaptive;
+  config.min_valid_count = 10;  // the test scene has 100 pixels
+  return config;
+}
+
+struct AdaptiveRun {
+  std::vector<FramePlan> plans;
+  std::vector<std::optional<double>> truth;  // setting each frame was really exposed at
+  std::vector<ProbeResult> results;
+  std::vector<double> result_stamps;
+};
+
+// Frames through a camera with a 0.2 s delay; each frame's mask (from its true
+// setting, `shift(t)`) goes back at once, as the experiments' rig does.
+AdaptiveRun runAdaptive(ExposureScheduler& scheduler, int frames,
+                        const std::function<double(double)>& shift = {}) {
+  AdaptiveRun out;
+  DelayedCamera camera(0.2);
+  for (int k = 0; k < frames; ++k) {
+    const double t = stampOf(k);
+    const FramePlan plan = scheduler.onFrame(t);
+    const auto truth = camera.effectiveAt(t);
+    if (truth) {
+      const stereo::ValidMask mask = sceneMask(*truth, shift ? shift(t) : 0.0);
+      scheduler.onValidity(t, mask.count(), &mask);
+    }
+    if (plan.command) camera.command(t, *plan.command);
+    if (auto result = scheduler.takeProbeResult()) {
+      out.results.push_back(*result);
+      out.result_stamps.push_back(t);
+    }
+    out.plans.push_back(plan);
+    out.truth.push_back(truth);
+  }
+  return out;
+}
+
+TEST(ExposureSchedulerAdaptive, ProbesOneSettingAFrameLabelledByTheResponseDelay) {
+  ExposureScheduler scheduler(adaptiveConfig(), kFramePeriod, kSpanDb);
+  const AdaptiveRun r = runAdaptive(scheduler, 50);
+  const std::vector<double> probe = probeSettings(8);
+  std::vector<int> sample_frames;
+  for (size_t k = 0; k < r.plans.size(); ++k) {
+    const FrameLabel& label = r.plans[k].frame;
+    if (label.sample_index < 0) continue;
+    sample_frames.push_back(static_cast<int>(k));
+    ASSERT_TRUE(r.truth[k]);
+    EXPECT_DOUBLE_EQ(*r.truth[k], probe[label.sample_index]) << "frame " << k;
+    EXPECT_DOUBLE_EQ(*label.effective_setting, *r.truth[k]);
+    EXPECT_EQ(label.role, FrameRole::kProbe);
+    EXPECT_EQ(label.merge.kind, stereo::MergeTag::Kind::kSet);
+    EXPECT_EQ(label.merge.index, label.sample_index);
+    EXPECT_EQ(label.merge.size, 8);
+  }
+  // Eight consecutive frames, the first a response delay (5 frames) after the first command.
+  ASSERT_EQ(sample_frames.size(), 8u);
+  EXPECT_EQ(sample_frames.front(), 5);
+  EXPECT_EQ(sample_frames.back(), 12);
+  // Every frame the camera took at a commanded setting is merged: no dead frames.
+  for (size_t k = 0; k < r.plans.size(); ++k) {
+    if (r.truth[k]) {
+      EXPECT_NE(r.plans[k].frame.merge.kind, stereo::MergeTag::Kind::kNone) << k;
+    }
+  }
+}
+
+TEST(ExposureSchedulerAdaptive, ChoosesSettingsWhoseUnionCoversBothHalves) {
+  ExposureScheduler scheduler(adaptiveConfig(), kFramePeriod, kSpanDb);
+  const AdaptiveRun r = runAdaptive(scheduler, 60);
+  ASSERT_GE(r.results.size(), 1u);
+  const ProbeResult& first = r.results.front();
+  EXPECT_TRUE(first.limits_updated) << first.status;
+
+  EXPECT_EQ(first.covered_count, 100u);
+  ASSERT_EQ(first.cycle_settings.size(), 5u);
+  EXPECT_EQ(scheduler.cycleSettings(), first.cycle_settings);
+  // The cycle's frames after the choice really are at the chosen settings, a full set each 5.
+  std::set<double> seen;
+  for (size_t k = 40; k < r.plans.size(); ++k) {
+    if (r.plans[k].frame.role != FrameRole::kCycle) continue;
+    EXPECT_EQ(r.plans[k].frame.merge.kind, stereo::MergeTag::Kind::kSet);
+    seen.insert(*r.truth[k]);
+  }
+  EXPECT_EQ(std::vector<double>(seen.begin(), seen.end()), first.cycle_settings);
+  stereo::ValidMask covered = sceneMask(first.cycle_settings[0]);
+  for (double e : first.cycle_settings) stereo::unite(&covered, sceneMask(e));
+  EXPECT_EQ(covered.count(), 100u);
+}
+
+TEST(ExposureSchedulerAdaptive, ProbesAgainWhenACycleSettingsCountDrops) {
+  // The lit half's best setting moves from 20 to 60 at 2.02 s (off any probe grid).
+  auto lamp = [](double t) { return t >= 2.02 ? 40.0 : 0.0; };
+  ExposureScheduler scheduler(adaptiveConfig(), kFramePeriod, kSpanDb);
+  const AdaptiveRun r = runAdaptive(scheduler, 25 * 4, lamp);
+  ASSERT_GE(r.results.size(), 2u);
+  EXPECT_EQ(scheduler.reprobesOnDrop(), 1);
+  // The second probe finished within a second of the change, not at the 5 s period.
+  EXPECT_GT(r.result_stamps[1], 2.02);
+  EXPECT_LT(r.result_stamps[1], 3.02);
+  stereo::ValidMask covered = sceneMask(r.results[1].cycle_settings[0], 40.0);
+  for (double e : r.results[1].cycle_settings) stereo::unite(&covered, sceneMask(e, 40.0));
+  EXPECT_EQ(covered.count(), 100u);
+
+  SchedulerConfig period_only = adaptiveConfig();
+  period_only.reprobe_drop = 0.0;
+  ExposureScheduler patient(period_only, kFramePeriod, kSpanDb);
+  const AdaptiveRun q = runAdaptive(patient, 25 * 4, lamp);
+  EXPECT_EQ(q.results.size(), 1u);
+  EXPECT_EQ(patient.reprobesOnDrop(), 0);
+}
+
+TEST(ExposureSchedulerAdaptive, MissingMasksKeepTheSettings) {
+  ExposureScheduler scheduler(adaptiveConfig(), kFramePeriod, kSpanDb);
+  int results = 0;
+  for (int k = 0; k < 80; ++k) {
+    const FramePlan plan = scheduler.onFrame(stampOf(k));
+    if (plan.frame.sample_index >= 0) scheduler.onValidCount(stampOf(k), 50);  // no mask
+    if (auto result = scheduler.takeProbeResult()) {
+      ++results;
+      EXPECT_FALSE(result->limits_updated);
+      EXPECT_NE(result->status.find("valid mask missing"), std::string::npos) << result->status;
+    }
+  }
+  EXPECT_EQ(results, 1);
+  EXPECT_TRUE(scheduler.cycleSettings().empty());
+}
+
+TEST(ExposureSchedulerAdaptive, WithTheDelayNotKnownTheProbeSettles) {
+  SchedulerConfig config = adaptiveConfig();
+  config.response_delay_known = false;
+  ExposureScheduler scheduler(config, kFramePeriod, kSpanDb);
+  const AdaptiveRun r = runAdaptive(scheduler, 100);
+  int samples = 0;
+  for (const auto& plan : r.plans) {
+    if (plan.frame.sample_index < 0) continue;
+    ++samples;
+    EXPECT_TRUE(plan.frame.settled);
+    EXPECT_EQ(plan.frame.merge.kind, stereo::MergeTag::Kind::kGroup);
+  }
+  EXPECT_EQ(samples, 8);
+  ASSERT_EQ(r.results.size(), 1u);
+  EXPECT_TRUE(r.results[0].limits_updated) << r.results[0].status;
+}
+
+TEST(ExposureSchedulerLimits, FullRangeNeverProbesAndPaperProbeFramesAreNotMerged) {
+  SchedulerConfig full;
+  full.limits = LimitsMode::kFull;
+  ExposureScheduler bracket(full, kFramePeriod, kSpanDb);
+  std::set<double> settings;
+  for (int k = 0; k < 25 * 6; ++k) {
+    const FramePlan plan = bracket.onFrame(stampOf(k));
+    EXPECT_NE(plan.frame.role, FrameRole::kProbe);
+    if (plan.command) settings.insert(*plan.command);
+  }
+  EXPECT_EQ(std::vector<double>(settings.begin(), settings.end()),
+            (std::vector<double>{0, 25, 50, 75, 100}));
+  EXPECT_FALSE(bracket.takeProbeResult());
+
+  ExposureScheduler paper(SchedulerConfig{}, kFramePeriod, kSpanDb);
+  const ScheduledRun r = run(paper, 100, peakCurve);
+  int probe_frames = 0;
+  for (const auto& plan : r.plans) {
+    if (plan.frame.role == FrameRole::kProbe) {
+      ++probe_frames;
+      EXPECT_EQ(plan.frame.merge.kind, stereo::MergeTag::Kind::kNone);
+    } else if (plan.frame.role == FrameRole::kCycle && plan.frame.effective_setting) {
+      EXPECT_EQ(plan.frame.merge.kind, stereo::MergeTag::Kind::kSet);
+      EXPECT_EQ(plan.frame.merge.size, 5);
+    }
+  }
+  EXPECT_GT(probe_frames, 40);  // 8 x (settle + a frame)
 }
 
 }  // namespace

@@ -3,19 +3,26 @@
 // and matcher (no ROS).
 //   Table I: valid disparities and mean confidence of five merged frames for
 //            auto exposure, the best fixed exposure and bracketing.
-//   Fig. 5:  the lamp off, on from 10 s to 20 s, off again: merged five-frame
-//            sets over time for auto, bracketing (cycle with limit probing),
-//            a fixed exposure for low light and one for bright light.
+//   Fig. 5:  the lamp off, on at 11.3 s, off at 21.7 s (off the probe grid):
+//            merged sets over time and recovery after each switch for auto,
+//            the best fixed exposure for the dark and for the lit scene, the
+//            paper's cycle with limit probing, the full-range bracket and the
+//            adaptive cycle.
 // usage: corner_experiment [--out DIR] [--scene FILE] [--duration S] [--width W --height H]
-// Writes DIR/table1.md, DIR/table1_disparity.png, DIR/fig5.csv, DIR/fig5.png.
+//                          [--lamp-on S --lamp-off S] [--techniques a,b,...]
+// Writes DIR/report.md, DIR/table1_disparity.png, DIR/fig5.csv, DIR/fig5.png;
+// prints the report and, as its last line, one JSON object {"fig5": {technique:
+// {lamp_off_before, lamp_on, lamp_off_after, recovery_s: [on, off]}}}.
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -38,11 +45,15 @@ struct Options {
   std::string out = "results/corner";
   std::string scene = std::string(HDR_STEREO_SOURCE_DIR) + "/scenes/corner_lamp.yaml";
   double duration_s = 30.0;
-  double lamp_on_s = 10.0;
-  double lamp_off_s = 20.0;
+  // Off the 5 s probe grid (probes start at 0, 5, 10, ...): each switch falls
+  // inside a paper probe, the worst case for it.
+  double lamp_on_s = 11.3;
+  double lamp_off_s = 21.7;
   int width = 640;
   int height = 480;
   int frames_per_set = 5;  // the paper merges five frames for every technique
+  std::vector<hs::experiments::ExposureTechnique> techniques = hs::experiments::parseTechniques(
+      "auto,fixed_dark,fixed_lit,paper,full_bracket,adaptive");
 };
 
 using hs::experiments::evenSettings;
@@ -156,89 +167,176 @@ void writeDisparityMontage(const std::vector<TechniqueResult>& results, const st
   cv::imwrite(path, montage);
 }
 
+// Fig. 5: one technique over the lamp schedule. Frames are merged by the rule
+// stereo_node uses (CycleMerger by the scheduler's merge tag): the cycle's full
+// sets, an adaptive probe's frames as a set of their own, other frames in
+// groups of five; the paper's probe frames are not merged.
 struct Timeline {
   std::string name;
   cv::Scalar colour;
-  std::vector<double> time_s;
-  std::vector<double> valid_count;
+  std::vector<double> time_s;       // end of each merged set [s]
+  std::vector<double> start_s;      // its first frame [s]
+  std::vector<double> valid_count;  // N of each merged set
+  std::vector<double> frame_time_s;
+  std::vector<double> frame_set_n;  // per frame, N of the merged set it is part of (0: none)
 };
 
-// Fig. 5: one technique over the lamp schedule; a point per merged set: for
-// bracketing each full set of the cycle's nE exposures (as stereo_node merges
-// them), for the others (and probe frames) groups of five consecutive frames.
-Timeline runTimeline(const Options& options, const std::string& name, cv::Scalar colour,
-                     hs::exposure::ExposureMode mode, double fixed_setting) {
-  auto rig = makeRig(options, false, mode, fixed_setting);
-  Timeline timeline{name, colour, {}, {}};
+Timeline runTimeline(const Options& options, hs::experiments::ExposureTechnique technique,
+                     cv::Scalar colour, double fixed_setting) {
+  hs::experiments::RigOptions rig_options;
+  rig_options.scene = options.scene;
+  rig_options.width = options.width;
+  rig_options.height = options.height;
+  rig_options.lamp_schedules["halogen"] = {{options.lamp_on_s, options.lamp_off_s}};
+  rig_options.scheduler = hs::experiments::schedulerFor(technique, fixed_setting);
+  ExperimentRig rig(rig_options);
+  Timeline t{hs::experiments::techniqueName(technique), colour, {}, {}, {}, {}, {}};
   hs::stereo::CycleMerger merger(options.frames_per_set);
+  std::vector<size_t> merged_frames;  // indices of the frames given to the merger
   while (rig.camera().nextFrameTime() < options.duration_s) {
     const auto frame = rig.step();
     const auto disparity = rig.matchAndReport(frame);
     const auto& label = rig.lastLabel();
-    const bool cycling = label.role == hs::exposure::FrameRole::kCycle;
-    if (merger.add(disparity, cycling ? label.cycle_index : 0, cycling ? label.n_exposures : 0)) {
-      timeline.time_s.push_back(frame.stamp_s);
-      timeline.valid_count.push_back(hs::stereo::computeStatistics(merger.merged()).valid_count);
+    t.frame_time_s.push_back(frame.stamp_s);
+    t.frame_set_n.push_back(0.0);
+    if (label.merge.kind == hs::stereo::MergeTag::Kind::kNone) continue;
+    merged_frames.push_back(t.frame_time_s.size() - 1);
+    if (!merger.add(disparity, label.merge)) continue;
+    const double n = hs::stereo::computeStatistics(merger.merged()).valid_count;
+    // A set is the frames given to the merger since the last one it dropped.
+    const size_t k = static_cast<size_t>(merger.mergedFrames());
+    for (size_t i = merged_frames.size() - k; i < merged_frames.size(); ++i) {
+      t.frame_set_n[merged_frames[i]] = n;
     }
+    t.time_s.push_back(frame.stamp_s);
+    t.start_s.push_back(t.frame_time_s[merged_frames[merged_frames.size() - k]]);
+    t.valid_count.push_back(n);
   }
-  return timeline;
+  return t;
 }
 
-void figureFive(const Options& options, std::ostream& report) {
-  double fixed_low = 0.0, fixed_bright = 0.0;
+struct PhaseSummary {
+  double mean[3] = {0, 0, 0};  // lamp off before, on, off after
+  std::vector<double> recovery_s;
+};
+
+// Per phase the mean over its frames of their merged set's N (a frame no set
+// uses counts 0, so a probe's dead time costs what it costs). Recovery after
+// a switch: from the switch to the end of the first set taken wholly after it
+// whose N reaches 90% of the technique's own level at the end of that phase
+// (median of its sets in the phase's last 3 s); the phase length if none does.
+PhaseSummary summarise(const Timeline& t, const Options& options) {
+  const double bounds[4] = {0.0, options.lamp_on_s, options.lamp_off_s, options.duration_s};
+  PhaseSummary summary;
+  for (int p = 0; p < 3; ++p) {
+    double sum = 0.0;
+    int frames = 0;
+    for (size_t i = 0; i < t.frame_time_s.size(); ++i) {
+      if (t.frame_time_s[i] >= bounds[p] && t.frame_time_s[i] < bounds[p + 1]) {
+        sum += t.frame_set_n[i];
+        ++frames;
+      }
+    }
+    summary.mean[p] = frames ? sum / frames : 0.0;
+  }
+  constexpr double kSteadyWindowS = 3.0, kRecovered = 0.9;
+  for (int p = 1; p < 3; ++p) {
+    std::vector<double> steady;
+    for (size_t i = 0; i < t.time_s.size(); ++i) {
+      if (t.time_s[i] >= bounds[p + 1] - kSteadyWindowS && t.time_s[i] < bounds[p + 1])
+        steady.push_back(t.valid_count[i]);
+    }
+    double recovery = bounds[p + 1] - bounds[p];
+    if (!steady.empty()) {
+      std::nth_element(steady.begin(), steady.begin() + steady.size() / 2, steady.end());
+      const double level = steady[steady.size() / 2];
+      for (size_t i = 0; i < t.time_s.size(); ++i) {
+        if (t.start_s[i] >= bounds[p] && t.time_s[i] < bounds[p + 1] &&
+            t.valid_count[i] >= kRecovered * level) {
+          recovery = t.time_s[i] - bounds[p];
+          break;
+        }
+      }
+    }
+    summary.recovery_s.push_back(recovery);
+  }
+  return summary;
+}
+
+std::string figureFive(const Options& options, std::ostream& report) {
+  using hs::experiments::ExposureTechnique;
+  double fixed_dark = 0.0, fixed_lit = 0.0;
   {
     Options off = options;
     off.lamp_on_s = off.lamp_off_s = 1e9;  // lamp never on
     auto rig = makeRig(off, false);
-    fixed_low = bestFixedSetting(rig, evenSettings(21));
+    fixed_dark = bestFixedSetting(rig, evenSettings(21));
     auto lit = makeRig(options, true);
-    fixed_bright = bestFixedSetting(lit, evenSettings(21));
+    fixed_lit = bestFixedSetting(lit, evenSettings(21));
   }
+  const std::map<ExposureTechnique, cv::Scalar> colours = {
+      {ExposureTechnique::kAuto, cv::Scalar(0, 140, 255)},
+      {ExposureTechnique::kFixedDark, cv::Scalar(0, 160, 0)},
+      {ExposureTechnique::kFixedLit, cv::Scalar(160, 0, 160)},
+      {ExposureTechnique::kPaper, cv::Scalar(200, 0, 0)},
+      {ExposureTechnique::kFullBracket, cv::Scalar(120, 120, 120)},
+      {ExposureTechnique::kAdaptive, cv::Scalar(0, 0, 220)}};
   std::vector<Timeline> timelines;
-  timelines.push_back(runTimeline(options, "auto", cv::Scalar(0, 140, 255),
-                                  hs::exposure::ExposureMode::kAuto, 50.0));
-  timelines.push_back(runTimeline(options, "cycle", cv::Scalar(200, 0, 0),
-                                  hs::exposure::ExposureMode::kBracket, 50.0));
-  timelines.push_back(runTimeline(options, "fixed low light", cv::Scalar(0, 160, 0),
-                                  hs::exposure::ExposureMode::kFixed, fixed_low));
-  timelines.push_back(runTimeline(options, "fixed bright light", cv::Scalar(160, 0, 160),
-                                  hs::exposure::ExposureMode::kFixed, fixed_bright));
+  for (const auto technique : options.techniques) {
+    if (!colours.count(technique)) {
+      throw std::invalid_argument("corner_experiment: technique " +
+                                  hs::experiments::techniqueName(technique) +
+                                  " is not one of Fig. 5's");
+    }
+    const double fixed = technique == ExposureTechnique::kFixedLit ? fixed_lit : fixed_dark;
+    std::cerr << "corner_experiment: Fig. 5 " << hs::experiments::techniqueName(technique)
+              << "\n";
+    timelines.push_back(runTimeline(options, technique, colours.at(technique), fixed));
+  }
 
   std::ofstream csv(options.out + "/fig5.csv");
   csv << "technique,time_s,valid_count\n";
   std::vector<hs::PlotSeries> series;
   report << "\n## Fig. 5: lamp off, on " << options.lamp_on_s << "-" << options.lamp_off_s
-         << " s, off; valid disparities of merged five-frame sets\n\n"
-         << "Fixed low light: setting " << fixed_low << "; fixed bright light: setting "
-         << fixed_bright
-         << (fixed_low == fixed_bright ? " (the same setting: their curves coincide)" : "")
-         << ".\n\n"
-         << "| Technique | mean N lamp off (before) | mean N lamp on | mean N lamp off (after) |\n"
-         << "|---|---|---|---|\n";
-  for (const auto& t : timelines) {
-    double sums[3] = {0, 0, 0};
-    int counts[3] = {0, 0, 0};
+         << " s, off; valid disparities of merged sets\n\n"
+         << "fixed_dark: setting " << fixed_dark << " (best with the lamp off); fixed_lit: setting "
+         << fixed_lit << " (best with it on). Mean over each phase's frames of the N of the"
+         << " merged set each frame is part of (0 for frames no set uses); recovery: switch to"
+         << " the first set at 90% of the technique's level at the end of the phase.\n\n"
+         << "| Technique | mean N lamp off (before) | mean N lamp on | mean N lamp off (after) |"
+            " recovery on [s] | recovery off [s] |\n"
+         << "|---|---|---|---|---|---|\n";
+  std::ostringstream json;
+  json << "\"fig5\": {";
+  for (size_t k = 0; k < timelines.size(); ++k) {
+    const auto& t = timelines[k];
     for (size_t i = 0; i < t.time_s.size(); ++i) {
       csv << t.name << "," << t.time_s[i] << "," << t.valid_count[i] << "\n";
-      const int phase = t.time_s[i] < options.lamp_on_s    ? 0
-                        : t.time_s[i] < options.lamp_off_s ? 1
-                                                           : 2;
-      sums[phase] += t.valid_count[i];
-      ++counts[phase];
     }
+    const PhaseSummary s = summarise(t, options);
     report << "| " << t.name;
-    for (int p = 0; p < 3; ++p)
-      report << " | " << std::lround(counts[p] ? sums[p] / counts[p] : 0.0);
-    report << " |\n";
+    for (int p = 0; p < 3; ++p) report << " | " << std::lround(s.mean[p]);
+    for (double r : s.recovery_s) report << " | " << std::fixed << std::setprecision(2) << r;
+    report << std::defaultfloat << " |\n";
+    json << (k ? ", " : "") << "\"" << t.name << "\": {\"lamp_off_before\": " << std::lround(s.mean[0])
+         << ", \"lamp_on\": " << std::lround(s.mean[1])
+         << ", \"lamp_off_after\": " << std::lround(s.mean[2]) << ", \"recovery_s\": [";
+    for (size_t r = 0; r < s.recovery_s.size(); ++r) {
+      json << (r ? ", " : "") << std::fixed << std::setprecision(2) << s.recovery_s[r]
+           << std::defaultfloat;
+    }
+    json << "]}";
     series.push_back({t.name, t.time_s, t.valid_count, t.colour});
   }
+  json << "}";
   hs::PlotOptions plot;
-  plot.title = "corner_lamp: valid disparities of merged 5-frame sets";
+  plot.title = "corner_lamp: valid disparities of merged sets";
   plot.x_label = "time [s]";
   plot.y_label = "valid disparities";
   plot.shaded_x = {{options.lamp_on_s, options.lamp_off_s}};
   plot.shaded_label = "lamp on";
   cv::imwrite(options.out + "/fig5.png", hs::renderLinePlot(series, plot));
+  return json.str();
 }
 
 Options parse(int argc, char** argv) {
@@ -259,9 +357,16 @@ Options parse(int argc, char** argv) {
       options.width = std::stoi(value());
     else if (arg == "--height")
       options.height = std::stoi(value());
+    else if (arg == "--lamp-on")
+      options.lamp_on_s = std::stod(value());
+    else if (arg == "--lamp-off")
+      options.lamp_off_s = std::stod(value());
+    else if (arg == "--techniques")
+      options.techniques = hs::experiments::parseTechniques(value());
     else
-      throw std::invalid_argument("unknown argument " + arg +
-                                  " (known: --out --scene --duration --width --height)");
+      throw std::invalid_argument(
+          "unknown argument " + arg +
+          " (known: --out --scene --duration --width --height --lamp-on --lamp-off --techniques)");
   }
   return options;
 }
@@ -276,9 +381,11 @@ int main(int argc, char** argv) {
     report << "# corner_lamp experiments (paper Sec. V-C)\n\n";
     const auto results = tableOne(options, report);
     writeDisparityMontage(results, options.out + "/table1_disparity.png");
-    figureFive(options, report);
+    const std::string fig5 = figureFive(options, report);
     std::ofstream(options.out + "/report.md") << report.str();
     std::cout << report.str() << "\nWritten to " << options.out << "/\n";
+    // Last line: the numbers as one JSON object, for scripts.
+    std::cout << "{" << fig5 << "}" << std::endl;
   } catch (const std::exception& error) {
     std::cerr << "corner_experiment: " << error.what() << "\n";
     return 1;

@@ -1,18 +1,23 @@
 // drive_experiment: the paper's moving-camera test (Sec. V-D, Table II, Fig. 7)
 // on the six simulated vehicle runs, with the package's own scheduler, matcher
-// and mapper (no ROS). For each run and each exposure technique (auto exposure,
-// multi-exposure = bracketing with limit probing), every frame is matched,
+// and mapper (no ROS). For each run and each exposure technique (auto, the best
+// fixed exposure, the paper's cycle with limit probing, the full-range bracket,
+// the adaptive cycle), every frame is matched,
 // reprojected, moved into the world by the ground-truth pose and integrated
 // into a log-odds OctoMap. Reports voxel fill (the paper's metric) and, since
 // the simulator knows the truth, precision and recall of the occupied voxels
 // against the surfaces a perfect sensor would have seen.
 // usage: drive_experiment [--out DIR] [--scenes a,b,...] [--resolution M]
-//                         [--width W --height H] [--frame-step K]
-// Writes DIR/table2.md and DIR/<scene>_top.png (auto left, multi-exposure right).
+//                         [--width W --height H] [--frame-step K] [--techniques a,b,...]
+// Writes DIR/table2.md and DIR/<scene>_top.png (the techniques left to right);
+// prints the table and, as its last line, one JSON object {scene: {technique:
+// {voxel_fill, precision, recall}}}.
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
@@ -44,6 +49,8 @@ struct Options {
   int width = 640;
   int height = 480;
   int frame_step = 1;  // integrate every k-th frame (the exposure loop still sees every frame)
+  std::vector<hs::experiments::ExposureTechnique> techniques =
+      hs::experiments::parseTechniques("auto,fixed,paper,full_bracket,adaptive");
 };
 
 // The paper's Table II (real runs): distance, voxel fill auto, multi-exposure.
@@ -65,13 +72,41 @@ struct RunResult {
   cv::Mat top_view;
 };
 
-RunResult runDrive(const Options& options, const std::string& scene,
-                   hs::exposure::ExposureMode mode, const hs::sim::VoxelSet& reference) {
+// The best fixed exposure for a run, as one would set it by hand: of 11
+// settings over the full range, the one with the most valid disparities summed
+// over five points of the trajectory.
+double bestFixedSetting(const Options& options, const std::string& scene) {
   hs::experiments::RigOptions rig_options;
   rig_options.scene = scene;
   rig_options.width = options.width;
   rig_options.height = options.height;
-  rig_options.scheduler.mode = mode;
+  hs::experiments::ExperimentRig rig(rig_options);
+  const std::vector<double> candidates = hs::experiments::evenSettings(11);
+  std::vector<double> totals(candidates.size(), 0.0);
+  const double end_s = rig.camera().trajectoryDuration();
+  constexpr int kPoints = 5;
+  for (int p = 0; p < kPoints; ++p) {
+    const double t = end_s * p / kPoints;
+    const double now = rig.camera().nextFrameTime();
+    if (t > now) {
+      rig.camera().skipFrames(static_cast<uint64_t>((t - now) / rig.camera().framePeriod()));
+    }
+    for (size_t i = 0; i < candidates.size(); ++i) {
+      totals[i] += hs::stereo::computeStatistics(rig.match(rig.grabSettled(candidates[i])))
+                       .valid_count;
+    }
+  }
+  return candidates[std::max_element(totals.begin(), totals.end()) - totals.begin()];
+}
+
+RunResult runDrive(const Options& options, const std::string& scene,
+                   hs::experiments::ExposureTechnique technique, double fixed_setting,
+                   const hs::sim::VoxelSet& reference) {
+  hs::experiments::RigOptions rig_options;
+  rig_options.scene = scene;
+  rig_options.width = options.width;
+  rig_options.height = options.height;
+  rig_options.scheduler = hs::experiments::schedulerFor(technique, fixed_setting);
   hs::experiments::ExperimentRig rig(rig_options);
 
   hs::mapping::OccupancyParams occupancy;
@@ -111,7 +146,7 @@ RunResult runDrive(const Options& options, const std::string& scene,
   view.max_z = 2.5;
   view.pixels_per_m = 20.0;
   std::ostringstream title;
-  title << scene << " " << hs::exposure::exposureModeName(mode) << ": " << result.voxel_fill
+  title << scene << " " << hs::experiments::techniqueName(technique) << ": " << result.voxel_fill
         << " voxels";
   view.title = title.str();
   result.top_view = hs::mapping::renderTopView(map.tree(), view);
@@ -147,10 +182,12 @@ Options parse(int argc, char** argv) {
       options.height = std::stoi(value());
     else if (arg == "--frame-step")
       options.frame_step = std::max(1, std::stoi(value()));
+    else if (arg == "--techniques")
+      options.techniques = hs::experiments::parseTechniques(value());
     else
       throw std::invalid_argument("unknown argument " + arg +
                                   " (known: --out --scenes --resolution --width --height"
-                                  " --frame-step)");
+                                  " --frame-step --techniques)");
   }
   return options;
 }
@@ -161,16 +198,19 @@ int main(int argc, char** argv) {
   try {
     const Options options = parse(argc, argv);
     hs::experiments::createOutputDirectory(options.out);
-    std::ostringstream table;
+    std::ostringstream table, json;
     table << std::fixed << std::setprecision(2)
-          << "# Table II on the simulator: auto exposure vs multi-exposure\n\n"
+          << "# Table II on the simulator: every exposure technique\n\n"
           << options.width << "x" << options.height << ", voxels " << options.resolution_m
           << " m, hit threshold 2, every " << options.frame_step
           << ". frame integrated; precision/recall against the surfaces a perfect sensor sees"
-             " within 15 m (tolerance 1 voxel).\n\n"
-          << "| Run | Scene | Distance (m) | Voxel fill auto | Voxel fill multi | Recall auto |"
-             " Recall multi | Precision auto | Precision multi | Paper auto / multi |\n"
-          << "|---|---|---|---|---|---|---|---|---|---|\n";
+             " within 15 m (tolerance 1 voxel). fixed: the best of 11 settings at five points of"
+             " the run; paper: the cycle with limit probing; full_bracket: five settings over"
+             " the full range; adaptive: coverage-chosen settings, probes without dead time.\n\n"
+          << "| Run | Scene | Distance (m) | Technique | Voxel fill | Recall | Precision |"
+             " Paper voxel fill auto / multi |\n"
+          << "|---|---|---|---|---|---|---|---|\n";
+    json << "{";
     int run = 0;
     for (const auto& scene : options.scenes) {
       ++run;
@@ -185,40 +225,59 @@ int main(int argc, char** argv) {
       const auto reference = hs::sim::computeVisibleSurfaceVoxels(
           &truth_rig.camera().renderer(), truth_rig.camera().model(), truth_options);
       const double distance = truth_rig.camera().scene().trajectory.length();
-
-      const auto automatic = runDrive(options, scene, hs::exposure::ExposureMode::kAuto, reference);
-      const auto multi = runDrive(options, scene, hs::exposure::ExposureMode::kBracket, reference);
-      cv::Mat both;
-      cv::Mat left = automatic.top_view, right = multi.top_view;
-      if (left.rows != right.rows) {
-        const int rows = std::max(left.rows, right.rows);
-        cv::copyMakeBorder(left, left, 0, rows - left.rows, 0, 0, cv::BORDER_CONSTANT,
-                           cv::Scalar(255, 255, 255));
-        cv::copyMakeBorder(right, right, 0, rows - right.rows, 0, 0, cv::BORDER_CONSTANT,
-                           cv::Scalar(255, 255, 255));
-      }
-      cv::hconcat(
-          std::vector<cv::Mat>{left, cv::Mat(left.rows, 4, CV_8UC3, cv::Scalar(0, 0, 0)), right},
-          both);
-      cv::imwrite(options.out + "/" + scene + "_top.png", both);
-
       std::string paper = "-";
       for (const auto& p : kPaper) {
         if (scene == p.scene)
           paper = std::to_string(p.auto_fill) + " / " + std::to_string(p.multi_fill);
       }
-      table << "| " << run << " | " << scene << " | " << std::setprecision(1) << distance << " | "
-            << automatic.voxel_fill << " | " << multi.voxel_fill << " | " << std::setprecision(2)
-            << automatic.truth.recall << " | " << multi.truth.recall << " | "
-            << automatic.truth.precision << " | " << multi.truth.precision << " | " << paper
-            << " |\n";
+
+      std::vector<cv::Mat> views;
+      json << (run > 1 ? ", " : "") << "\"" << scene << "\": {";
+      for (size_t k = 0; k < options.techniques.size(); ++k) {
+        const auto technique = options.techniques[k];
+        const double fixed = technique == hs::experiments::ExposureTechnique::kFixed
+                                 ? bestFixedSetting(options, scene)
+                                 : 50.0;
+        const auto r = runDrive(options, scene, technique, fixed, reference);
+        const std::string& name = hs::experiments::techniqueName(technique);
+        table << "| " << run << " | " << scene << " | " << std::setprecision(1) << distance
+              << " | " << name
+              << (technique == hs::experiments::ExposureTechnique::kFixed
+                      ? " (" + std::to_string(static_cast<int>(std::lround(fixed))) + ")"
+                      : std::string())
+              << " | " << r.voxel_fill << " | " << std::setprecision(2) << r.truth.recall << " | "
+              << r.truth.precision << " | " << paper << " |\n";
+        json << (k ? ", " : "") << "\"" << name << "\": {\"voxel_fill\": " << r.voxel_fill
+             << ", \"precision\": " << std::setprecision(4) << r.truth.precision
+             << ", \"recall\": " << r.truth.recall << "}";
+        views.push_back(r.top_view);
+      }
+      json << "}";
+      int rows = 0;
+      for (const auto& v : views) rows = std::max(rows, v.rows);
+      std::vector<cv::Mat> strip;
+      for (auto& v : views) {
+        cv::Mat padded;
+        cv::copyMakeBorder(v, padded, 0, rows - v.rows, 0, 0, cv::BORDER_CONSTANT,
+                           cv::Scalar(255, 255, 255));
+        if (!strip.empty()) strip.push_back(cv::Mat(rows, 4, CV_8UC3, cv::Scalar(0, 0, 0)));
+        strip.push_back(padded);
+      }
+      if (!strip.empty()) {
+        cv::Mat all;
+        cv::hconcat(strip, all);
+        cv::imwrite(options.out + "/" + scene + "_top.png", all);
+      }
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       std::cerr << "drive_experiment: " << scene << " done in " << std::fixed
                 << std::setprecision(0) << seconds << " s\n";
     }
+    json << "}";
     std::ofstream(options.out + "/table2.md") << table.str();
     std::cout << table.str() << "\nWritten to " << options.out << "/\n";
+    // Last line: per scene, per technique, the map's numbers as one JSON object.
+    std::cout << json.str() << std::endl;
   } catch (const std::exception& error) {
     std::cerr << "drive_experiment: " << error.what() << "\n";
     return 1;

@@ -3,11 +3,12 @@
 #include <opencv2/core.hpp>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
 
 #include "hdr_stereo/sim/scene_file.h"
-#include "hdr_stereo/stereo/disparity_statistics.h"
+#include "hdr_stereo/stereo/valid_mask.h"
 
 namespace hdr_stereo::experiments {
 
@@ -64,7 +65,8 @@ stereo::DisparityImage ExperimentRig::match(const camera::StereoFrame& frame) {
 
 stereo::DisparityImage ExperimentRig::matchAndReport(const camera::StereoFrame& frame) {
   auto disparity = match(frame);
-  scheduler_->onValidCount(frame.stamp_s, stereo::computeStatistics(disparity).valid_count);
+  const stereo::ValidMask mask = stereo::validMaskOf(disparity);
+  scheduler_->onValidity(frame.stamp_s, mask.count(), &mask);
   return disparity;
 }
 
@@ -73,6 +75,55 @@ void createOutputDirectory(const std::string& path) {
   if (std::system(("mkdir -p '" + path + "'").c_str()) != 0) {
     throw std::runtime_error("cannot create directory " + path);
   }
+}
+
+std::vector<ExposureTechnique> parseTechniques(const std::string& list) {
+  std::vector<ExposureTechnique> techniques;
+  std::string rest = list;
+  while (!rest.empty()) {
+    const size_t comma = rest.find(',');
+    const std::string name = rest.substr(0, comma);
+    rest = comma == std::string::npos ? "" : rest.substr(comma + 1);
+    if (name.empty()) continue;
+    const auto known = std::find(kTechniqueNames.begin(), kTechniqueNames.end(), name);
+    if (known == kTechniqueNames.end()) {
+      std::string names;
+      for (const auto& n : kTechniqueNames) names += (names.empty() ? "" : ", ") + n;
+      throw std::invalid_argument("unknown exposure technique '" + name + "' (known: " + names +
+                                  ")");
+    }
+    techniques.push_back(static_cast<ExposureTechnique>(known - kTechniqueNames.begin()));
+  }
+  return techniques;
+}
+
+const std::string& techniqueName(ExposureTechnique technique) {
+  return kTechniqueNames[static_cast<size_t>(technique)];
+}
+
+exposure::SchedulerConfig schedulerFor(ExposureTechnique technique, double fixed_setting) {
+  exposure::SchedulerConfig config;
+  config.fixed_setting = fixed_setting;
+  switch (technique) {
+    case ExposureTechnique::kAuto:
+      config.mode = exposure::ExposureMode::kAuto;
+      break;
+    case ExposureTechnique::kFixedDark:
+    case ExposureTechnique::kFixedLit:
+    case ExposureTechnique::kFixed:
+      config.mode = exposure::ExposureMode::kFixed;
+      break;
+    case ExposureTechnique::kPaper:
+      config.limits = exposure::LimitsMode::kPaper;
+      break;
+    case ExposureTechnique::kFullBracket:
+      config.limits = exposure::LimitsMode::kFull;
+      break;
+    case ExposureTechnique::kAdaptive:
+      config.limits = exposure::LimitsMode::kAdaptive;
+      break;
+  }
+  return config;
 }
 
 std::vector<double> evenSettings(int count) {

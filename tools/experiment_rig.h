@@ -57,6 +57,28 @@ class ExperimentRig {
 // Creates `path` and its parents; throws std::runtime_error when it cannot.
 void createOutputDirectory(const std::string& path);
 
+// The exposure techniques the experiments compare, by the names their reports
+// and JSON use: auto, the best fixed exposure (for the dark and the lit scene,
+// or one for a drive), the paper's cycle with limit probing (`limits: paper`),
+// the plain bracket over the full range (`limits: full`) and the cycle with
+// coverage-chosen settings and dead-time-free probes (`limits: adaptive`).
+enum class ExposureTechnique {
+  kAuto,
+  kFixedDark,
+  kFixedLit,
+  kFixed,
+  kPaper,
+  kFullBracket,
+  kAdaptive
+};
+inline const std::vector<std::string> kTechniqueNames = {
+    "auto", "fixed_dark", "fixed_lit", "fixed", "paper", "full_bracket", "adaptive"};
+// Comma-separated names; throws std::invalid_argument naming an unknown one.
+std::vector<ExposureTechnique> parseTechniques(const std::string& list);
+const std::string& techniqueName(ExposureTechnique technique);
+// The scheduler configuration of a technique (fixed ones at `fixed_setting`).
+exposure::SchedulerConfig schedulerFor(ExposureTechnique technique, double fixed_setting);
+
 // `count` settings evenly over the full exposure range [0, 100].
 std::vector<double> evenSettings(int count);
 

@@ -30,7 +30,32 @@ FrameRole roleOf(ExposureMode mode) {
   return FrameRole::kCycle;
 }
 
+// Sets of cycle N that make a setting's "recent level" (their mean): enough
+// to smooth one noisy frame, few enough to follow the scene.
+constexpr size_t kLevelSets = 4;
+// Frames remembered to place an N that arrives late.
+constexpr size_t kFrameMemory = 256;
+
 }  // namespace
+
+std::optional<LimitsMode> parseLimitsMode(const std::string& name) {
+  if (name == "paper") return LimitsMode::kPaper;
+  if (name == "adaptive") return LimitsMode::kAdaptive;
+  if (name == "full") return LimitsMode::kFull;
+  return std::nullopt;
+}
+
+std::string limitsModeName(LimitsMode mode) {
+  switch (mode) {
+    case LimitsMode::kPaper:
+      return "paper";
+    case LimitsMode::kAdaptive:
+      return "adaptive";
+    case LimitsMode::kFull:
+      return "full";
+  }
+  return "unknown";
+}
 
 std::optional<ExposureMode> parseExposureMode(const std::string& name) {
   if (name == "bracket") return ExposureMode::kBracket;
@@ -65,7 +90,8 @@ std::string validate(const SchedulerConfig& c) {
       outside(m, "fixed_setting", c.fixed_setting, kMinSetting, kMaxSetting) ||
       outside(m, "auto_target", c.auto_target, 0.001, 1.0) ||
       outside(m, "sweep_settings", c.sweep_settings, 2, 1001) ||
-      outside(m, "response_delay", c.response_delay_s, 0.0, 10.0)) {
+      outside(m, "response_delay", c.response_delay_s, 0.0, 10.0) ||
+      outside(m, "reprobe_drop", c.reprobe_drop, 0.0, 1.0)) {
     return m.str();
   }
   return "";
@@ -94,9 +120,19 @@ void ExposureScheduler::configure(const SchedulerConfig& config) {
   if (old.pattern != config.pattern || old.n_exposures != config.n_exposures) cycle_step_ = 0;
   const bool probe_changed =
       old.mode != config.mode || old.probe_settings != config.probe_settings ||
-      old.sweep_settings != config.sweep_settings || old.settle_time_s != config.settle_time_s;
+      old.sweep_settings != config.sweep_settings || old.settle_time_s != config.settle_time_s ||
+      old.limits != config.limits || old.response_delay_known != config.response_delay_known;
   if (probe_changed && (probe_.active || probe_.evaluating)) probe_ = Probe{};
-  if (old.mode != config.mode) {
+  if (old.limits != config.limits || old.n_exposures != config.n_exposures) {
+    // Settings chosen for another mode or another nE: spaced between the limits until a probe.
+    cycle_settings_.clear();
+    pending_settings_.reset();
+    levels_.clear();
+    ++generation_;
+  }
+  if (config.limits == LimitsMode::kFull) limits_ = ExposureLimits{};
+  if (old.mode != config.mode || old.limits != config.limits ||
+      (config.limits == LimitsMode::kAdaptive && old.n_exposures != config.n_exposures)) {
     next_probe_s_.reset();
   } else if (old.probe_period_s != config.probe_period_s && next_probe_s_) {
     *next_probe_s_ += config.probe_period_s - old.probe_period_s;
@@ -104,11 +140,12 @@ void ExposureScheduler::configure(const SchedulerConfig& config) {
 }
 
 void ExposureScheduler::command(double setting, FrameRole role, int cycle_index, double stamp_s,
-                                FramePlan* plan) {
+                                FramePlan* plan, stereo::MergeTag merge, int setting_index) {
   commanded_ = setting;
   commanded_role_ = role;
   command_in_force_s_ = stamp_s + frame_period_s_;
-  commands_.push_back({stamp_s, setting, role, cycle_index});
+  commands_.push_back({stamp_s,  setting,   role,       cycle_index,
+                       merge,    probe_.id, generation_, setting_index});
   // Keep what the response delay can still reach, and a margin.
   while (commands_.size() > 2 &&
          commands_[1].issued_after_s + config_.response_delay_s + 4 * frame_period_s_ < stamp_s) {
@@ -130,14 +167,20 @@ void ExposureScheduler::startProbe(const std::vector<double>& settings) {
   probe_.settings = settings;
   probe_.sample_stamps.assign(settings.size(), std::nullopt);
   probe_.counts.assign(settings.size(), std::nullopt);
+  probe_.masks.assign(settings.size(), std::nullopt);
+  probe_.id = next_probe_id_++;
 }
 
 bool ExposureScheduler::advanceProbe(double stamp_s, bool settled, FramePlan* plan,
                                      FrameRole role) {
   const bool at_probe_setting =
       commanded_ && commanded_role_ == role && *commanded_ == probe_.settings[probe_.next];
+  // The paper's probe frames are not merged; sweeps and settling adaptive probes are grouped.
+  const stereo::MergeTag merge =
+      role == FrameRole::kProbe && config_.limits == LimitsMode::kPaper ? stereo::MergeTag::none()
+                                                                        : stereo::MergeTag::group();
   if (!at_probe_setting) {
-    command(probe_.settings[probe_.next], role, 0, stamp_s, plan);
+    command(probe_.settings[probe_.next], role, 0, stamp_s, plan, merge);
     return true;
   }
   if (!settled) return true;
@@ -145,14 +188,142 @@ bool ExposureScheduler::advanceProbe(double stamp_s, bool settled, FramePlan* pl
   probe_.sample_stamps[probe_.next] = stamp_s;
   ++probe_.next;
   if (probe_.next == probe_.settings.size()) return false;
-  command(probe_.settings[probe_.next], role, 0, stamp_s, plan);
+  command(probe_.settings[probe_.next], role, 0, stamp_s, plan, merge);
   return true;
 }
 
 void ExposureScheduler::commandCycle(double stamp_s, FramePlan* plan) {
+  // New adaptive settings start with a set, so that no set mixes two choices.
+  if (pending_settings_ && pattern_.position(cycle_step_) == 0) {
+    cycle_settings_ = std::move(*pending_settings_);
+    pending_settings_.reset();
+    ++generation_;
+    levels_.clear();
+  }
   const uint64_t step = cycle_step_++;
-  command(pattern_.setting(pattern_.index(step), limits_), FrameRole::kCycle,
-          pattern_.position(step), stamp_s, plan);
+  const int index = pattern_.index(step);
+  const bool chosen = config_.limits == LimitsMode::kAdaptive &&
+                      static_cast<int>(cycle_settings_.size()) == config_.n_exposures;
+  const double setting = chosen ? cycle_settings_[index] : pattern_.setting(index, limits_);
+  const int position = pattern_.position(step);
+  command(setting, FrameRole::kCycle, position, stamp_s, plan,
+          stereo::MergeTag::set(position, config_.n_exposures), index);
+}
+
+void ExposureScheduler::adaptiveFrame(double stamp_s, FramePlan* plan) {
+  if (!probe_.active) {
+    const bool due =
+        !next_probe_s_ || stamp_s + tolerance_s_ >= *next_probe_s_ || reprobe_requested_;
+    // A probe starts with a set, so that it cuts no set short.
+    if (!due || probe_.evaluating || pattern_.position(cycle_step_) != 0) {
+      commandCycle(stamp_s, plan);
+      return;
+    }
+    if (reprobe_requested_ && next_probe_s_ && stamp_s + tolerance_s_ < *next_probe_s_) {
+      ++reprobes_on_drop_;
+    }
+    reprobe_requested_ = false;
+    next_probe_s_ = stamp_s + config_.probe_period_s;
+    startProbe(probeSettings(config_.probe_settings));
+    probe_.consecutive = config_.response_delay_known;
+  }
+  if (probe_.consecutive) {
+    // One setting a frame; the response delay tells which frame shows which.
+    const int index = static_cast<int>(probe_.next++);
+    const int size = static_cast<int>(probe_.settings.size());
+    command(probe_.settings[index], FrameRole::kProbe, index, stamp_s, plan,
+            stereo::MergeTag::set(index, size));
+    if (index + 1 == size) {
+      probe_.active = false;
+      probe_.evaluating = true;
+      probe_.finished_s = stamp_s + config_.response_delay_s + frame_period_s_;
+    }
+    return;
+  }
+  if (!advanceProbe(stamp_s, plan->frame.settled, plan, FrameRole::kProbe)) {
+    probe_.active = false;
+    probe_.evaluating = true;
+    probe_.finished_s = stamp_s;
+    finishEvaluation(stamp_s, false);
+    commandCycle(stamp_s, plan);
+  }
+}
+
+void ExposureScheduler::evaluateAdaptive() {
+  ProbeResult result;
+  std::vector<CoverageSample> samples;
+  std::vector<double> missing;
+  for (size_t i = 0; i < probe_.settings.size(); ++i) {
+    result.samples.push_back({probe_.settings[i], probe_.counts[i]});
+    if (probe_.masks[i]) {
+      samples.push_back({probe_.settings[i], &*probe_.masks[i]});
+    } else {
+      missing.push_back(probe_.settings[i]);
+    }
+  }
+  result.threshold_fraction = 0.0;
+  result.threshold_count = config_.min_valid_count;
+  result.limits = limits_;
+  std::ostringstream status;
+  if (!missing.empty()) {
+    status << "valid mask missing or late at " << missing.size() << " of "
+           << probe_.settings.size() << " probe settings (";
+    for (size_t i = 0; i < missing.size(); ++i) status << (i ? ", " : "") << missing[i];
+    status << "); kept the cycle's settings";
+    result.status = status.str();
+    result.cycle_settings = cycle_settings_;
+  } else {
+    try {
+      const CoverageChoice choice =
+          chooseCoverageSettings(samples, config_.n_exposures, config_.min_valid_count);
+      result.limits_updated = true;
+      result.fell_back_to_full_range = choice.fell_back_to_full_range;
+      result.cycle_settings = choice.settings;
+      result.covered_count = choice.covered_count;
+      result.limits = {choice.settings.front(), choice.settings.back()};
+      result.status = choice.status;
+      limits_ = result.limits;
+      pending_settings_ = choice.settings;
+    } catch (const std::invalid_argument& e) {
+      result.status = std::string(e.what()) + "; kept the cycle's settings";
+      result.cycle_settings = cycle_settings_;
+    }
+  }
+  // Levels measured before this probe no longer judge what follows it.
+  levels_.clear();
+  ++generation_;
+  result_ = std::move(result);
+}
+
+void ExposureScheduler::trackCycleCount(double stamp_s, uint32_t valid_count) {
+  if (config_.limits != LimitsMode::kAdaptive || config_.mode != ExposureMode::kBracket ||
+      config_.reprobe_drop <= 0.0 || probe_.active || probe_.evaluating) {
+    return;
+  }
+  const auto frame = std::find_if(recent_frames_.rbegin(), recent_frames_.rend(),
+                                  [&](const FrameRecord& r) {
+                                    return std::abs(r.stamp_s - stamp_s) <= tolerance_s_;
+                                  });
+  if (frame == recent_frames_.rend() || frame->role != FrameRole::kCycle ||
+      frame->generation != generation_ || frame->setting_index < 0 ||
+      frame->setting_index >= config_.n_exposures) {
+    return;
+  }
+  if (levels_.size() != static_cast<size_t>(config_.n_exposures)) {
+    levels_.assign(config_.n_exposures, {});
+  }
+  auto& history = levels_[frame->setting_index];
+  if (!history.empty()) {
+    double level = 0.0;
+    for (uint32_t n : history) level += n;
+    level /= history.size();
+    if (level >= std::max<double>(config_.min_valid_count, 1.0) &&
+        valid_count < (1.0 - config_.reprobe_drop) * level) {
+      reprobe_requested_ = true;
+    }
+  }
+  history.push_back(valid_count);
+  if (history.size() > kLevelSets) history.pop_front();
 }
 
 void ExposureScheduler::finishEvaluation(double stamp_s, bool force) {
@@ -160,6 +331,11 @@ void ExposureScheduler::finishEvaluation(double stamp_s, bool force) {
   const bool complete = std::all_of(probe_.counts.begin(), probe_.counts.end(),
                                     [](const auto& n) { return n.has_value(); });
   if (!complete && !force && stamp_s < probe_.finished_s + config_.sample_timeout_s) return;
+  if (config_.limits == LimitsMode::kAdaptive) {
+    evaluateAdaptive();
+    probe_.evaluating = false;
+    return;
+  }
   std::vector<ProbeSample> samples;
   for (size_t i = 0; i < probe_.settings.size(); ++i) {
     samples.push_back({probe_.settings[i], probe_.counts[i]});
@@ -184,6 +360,19 @@ FramePlan ExposureScheduler::onFrame(double stamp_s, double mean_level) {
     label.role = effective->role;
     label.cycle_index = effective->cycle_index;
     label.effective_setting = effective->setting;
+    label.merge = effective->merge;
+    // A consecutive probe's frame is its sample at the setting it shows.
+    const bool probe_frame = effective->role == FrameRole::kProbe &&
+                             effective->merge.kind == stereo::MergeTag::Kind::kSet &&
+                             (probe_.active || probe_.evaluating) && probe_.consecutive &&
+                             effective->probe_id == probe_.id;
+    if (probe_frame && !probe_.sample_stamps[effective->cycle_index]) {
+      label.sample_index = effective->cycle_index;
+      probe_.sample_stamps[effective->cycle_index] = stamp_s;
+    }
+    recent_frames_.push_back(
+        {stamp_s, effective->role, effective->setting_index, effective->generation});
+    if (recent_frames_.size() > kFrameMemory) recent_frames_.pop_front();
   }
   // Settled: long enough in force, and (by the response delay) what the frame shows.
   label.settled = label.settled && effective == &commands_.back();
@@ -191,7 +380,12 @@ FramePlan ExposureScheduler::onFrame(double stamp_s, double mean_level) {
   finishEvaluation(stamp_s, false);
   switch (config_.mode) {
     case ExposureMode::kBracket:
-      if (probe_.active) {
+      if (config_.limits == LimitsMode::kFull) {
+        limits_ = ExposureLimits{};
+        commandCycle(stamp_s, &plan);
+      } else if (config_.limits == LimitsMode::kAdaptive) {
+        adaptiveFrame(stamp_s, &plan);
+      } else if (probe_.active) {
         if (!advanceProbe(stamp_s, label.settled, &plan, FrameRole::kProbe)) {
           probe_.active = false;
           probe_.evaluating = true;
@@ -235,11 +429,18 @@ FramePlan ExposureScheduler::onFrame(double stamp_s, double mean_level) {
 }
 
 bool ExposureScheduler::onValidCount(double stamp_s, uint32_t valid_count) {
+  return onValidity(stamp_s, valid_count, nullptr);
+}
+
+bool ExposureScheduler::onValidity(double stamp_s, uint32_t valid_count,
+                                   const stereo::ValidMask* mask) {
+  trackCycleCount(stamp_s, valid_count);
   if (!probe_.active && !probe_.evaluating) return false;
   for (size_t i = 0; i < probe_.sample_stamps.size(); ++i) {
     const auto& sample = probe_.sample_stamps[i];
     if (sample && !probe_.counts[i] && std::abs(*sample - stamp_s) <= tolerance_s_) {
       probe_.counts[i] = valid_count;
+      if (mask && !mask->empty()) probe_.masks[i] = *mask;
       if (probe_.evaluating) finishEvaluation(stamp_s, false);
       return true;
     }

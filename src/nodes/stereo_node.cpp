@@ -5,9 +5,10 @@
 //             with ~rectify), left/camera_info, right/camera_info, exposure_info
 // Publishes   disparity (stereo_msgs/DisparityImage), confidence (sensor_msgs/Image,
 //             ~confidence_encoding), points2 (PointCloud2: x y z intensity confidence),
-//             disparity_stats (hdr_stereo/DisparityStats, every frame),
-//             merged_disparity, merged_confidence, merged_disparity_stats (latched;
-//             the static merge of the last completed exposure cycle).
+//             disparity_stats (hdr_stereo/DisparityStats, every frame; with the
+//             valid mask on probe frames), merged_disparity, merged_confidence,
+//             merged_disparity_stats (latched; the static merge of the last
+//             completed exposure set, by the frame's ExposureInfo merge tag).
 // Parameters  cfg/Stereo.cfg (dynamic_reconfigure) and, at start only: queue_size,
 //             approximate_sync, rectify, confidence_encoding, merge_frames, threads,
 //             sync_check_period (warn after this long without a synchronized pair).
@@ -30,6 +31,7 @@
 #include <mutex>
 
 #include "hdr_stereo/ros/camera_info_conversion.h"
+#include "hdr_stereo/ros/exposure_feedback.h"
 #include "hdr_stereo/ros/parameters.h"
 #include "hdr_stereo/ros/stereo_config.h"
 #include "hdr_stereo/ros/stereo_conversion.h"
@@ -37,6 +39,7 @@
 #include "hdr_stereo/stereo/disparity_merge.h"
 #include "hdr_stereo/stereo/disparity_statistics.h"
 #include "hdr_stereo/stereo/reprojection.h"
+#include "hdr_stereo/stereo/valid_mask.h"
 
 namespace {
 
@@ -211,8 +214,13 @@ class StereoNode {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     const auto exposure = exposureAt(header.stamp);
-    stats_pub_.publish(hdr_stereo_ros::toDisparityStatsMsg(
-        hdr_stereo::stereo::computeStatistics(result_, seconds), header, exposure.get()));
+    auto stats = hdr_stereo_ros::toDisparityStatsMsg(
+        hdr_stereo::stereo::computeStatistics(result_, seconds), header, exposure.get());
+    // Probe frames carry their valid mask: the camera chooses settings by coverage.
+    if (exposure && exposure->mode == hdr_stereo::ExposureInfo::MODE_PROBE) {
+      hdr_stereo_ros::attachValidMask(hdr_stereo::stereo::validMaskOf(result_), &stats);
+    }
+    stats_pub_.publish(stats);
 
     // stereo_image_proc's d = u_l - u_r - (cx_l - cx_r), for verged principal points.
     const double offset = left_info->P[2] - right_info->P[2];
@@ -229,11 +237,15 @@ class StereoNode {
       points_pub_.publish(hdr_stereo_ros::toPointCloud2(points, left, result_.confidence, header));
     }
 
-    const bool bracketing = exposure && exposure->mode == hdr_stereo::ExposureInfo::MODE_BRACKET;
-    if (exposure && !bracketing) return;  // probe, auto, fixed frames are not part of a cycle
-    const int n = bracketing ? static_cast<int>(exposure->n_exposures) : 0;
-    const int index = bracketing ? static_cast<int>(exposure->cycle_index) : 0;
-    if (merger_.add(result_, index, n)) publishMerged(model, params, header, offset);
+    // The merge rule is the core's (CycleMerger by the frame's merge tag).
+    hdr_stereo::stereo::MergeTag tag;
+    try {
+      tag = hdr_stereo_ros::mergeTagOf(exposure.get());
+    } catch (const std::invalid_argument& error) {
+      reportDrop(std::string("not merged: ") + error.what());
+      return;
+    }
+    if (merger_.add(result_, tag)) publishMerged(model, params, header, offset);
   }
 
   void publishMerged(const hdr_stereo::StereoCameraModel& model,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace hdr_stereo {
 namespace stereo {
@@ -74,6 +75,24 @@ bool CycleMerger::add(const DisparityImage& frame, int cycle_index, int n_exposu
                            : current_.sourceCount() >= frames_per_merge_;
   if (done) complete();
   return done;
+}
+
+bool CycleMerger::add(const DisparityImage& frame, const MergeTag& tag) {
+  switch (tag.kind) {
+    case MergeTag::Kind::kSet:
+      // A set tag out of range would be merged as a group: refuse it instead.
+      if (tag.size < 1 || tag.size > 64 || tag.index < 0 || tag.index >= tag.size) {
+        throw std::invalid_argument("cycle merge: set index " + std::to_string(tag.index) +
+                                    " of size " + std::to_string(tag.size) +
+                                    " is outside [0, size) with size in [1, 64]");
+      }
+      return add(frame, tag.index, tag.size);
+    case MergeTag::Kind::kGroup:
+      return add(frame, 0, 0);
+    case MergeTag::Kind::kNone:
+      return false;
+  }
+  return false;
 }
 
 void CycleMerger::complete() {

@@ -15,6 +15,19 @@
 // really exposes a frame at the last command issued at least its response
 // delay before it; frames are labelled (role, cycle position) by that command,
 // so that nE consecutive frames labelled 0 .. nE-1 are a full set.
+//
+// Where the cycle's settings come from (`limits`):
+// - paper: the paper's limit probe (above): the probe waits out the settle time
+//   after each setting, its frames are not merged, the nE settings are spaced
+//   as the pattern says between the thresholded limits;
+// - adaptive: with the response delay known, the probe commands its settings on
+//   consecutive frames (a probe of 8 costs 8 frames, each labelled with the
+//   setting it was really exposed at, merged as a set of its own); the cycle's
+//   settings are chosen for coverage from the probe frames' valid masks
+//   (coverage_prober.h); the probe runs every probe period and, sooner, when a
+//   cycle setting's N falls by reprobe_drop from its recent level. With the
+//   delay not known, the probe steps with the settle time as the paper's does;
+// - full: the nE settings over the full range, never probed (the plain bracket).
 
 #include <cstdint>
 #include <deque>
@@ -22,9 +35,12 @@
 #include <string>
 #include <vector>
 
+#include "hdr_stereo/exposure/coverage_prober.h"
 #include "hdr_stereo/exposure/cycle_pattern.h"
 #include "hdr_stereo/exposure/grey_world_controller.h"
 #include "hdr_stereo/exposure/limit_prober.h"
+#include "hdr_stereo/stereo/disparity_merge.h"
+#include "hdr_stereo/stereo/valid_mask.h"
 
 namespace hdr_stereo {
 namespace exposure {
@@ -33,9 +49,15 @@ enum class ExposureMode { kBracket, kAuto, kFixed, kSweep };
 // What a frame was commanded for (ExposureInfo.mode).
 enum class FrameRole { kCycle, kProbe, kAuto, kFixed, kSweep };
 
+// Where the bracket's settings come from (see above).
+enum class LimitsMode { kPaper, kAdaptive, kFull };
+
 // "bracket", "auto", "fixed", "sweep" (cfg/Camera.cfg); empty if unknown.
 std::optional<ExposureMode> parseExposureMode(const std::string& name);
 std::string exposureModeName(ExposureMode mode);
+// "paper", "adaptive", "full" (cfg/Camera.cfg); empty if unknown.
+std::optional<LimitsMode> parseLimitsMode(const std::string& name);
+std::string limitsModeName(LimitsMode mode);
 
 struct SchedulerConfig {
   ExposureMode mode = ExposureMode::kBracket;
@@ -52,6 +74,13 @@ struct SchedulerConfig {
   double auto_target = 0.18;         // grey-world target mean, fraction of full scale
   int sweep_settings = 11;           // settings per sweep over the full range
   double response_delay_s = 0.2;     // the camera's: command to first frame taken with it [s]
+  // True when response_delay_s is the camera's own (the simulator's, or
+  // configured); false when it is only assumed, so adaptive probes settle.
+  bool response_delay_known = true;
+  LimitsMode limits = LimitsMode::kPaper;
+  // Adaptive: probe now when a cycle setting's N falls below (1 - reprobe_drop)
+  // of its recent level; 0 probes on the period only [0..1].
+  double reprobe_drop = 0.3;
 };
 
 // Empty if usable, else the first field out of range, with its range.
@@ -71,6 +100,7 @@ struct FrameLabel {
   int n_exposures = 0;
   int sample_index = -1;  // >= 0: the probe (or sweep) sample of that setting index
   ExposureLimits limits;  // limits in force
+  stereo::MergeTag merge;  // how the frame joins the merge (stereo_node, experiments)
 };
 
 struct FramePlan {
@@ -95,6 +125,9 @@ class ExposureScheduler {
   // N of the frame stamped `stamp_s` (from the stereo node); true if it was a
   // probe sample that was waiting for it.
   bool onValidCount(double stamp_s, uint32_t valid_count);
+  // The same with the frame's valid mask, which the adaptive probe needs (null:
+  // none sent; the sample then counts as missing for the coverage choice).
+  bool onValidity(double stamp_s, uint32_t valid_count, const stereo::ValidMask* mask);
   // True while a probe sample frame has been taken whose N has not arrived.
   bool awaitingValidCount() const;
   // True while the probe sample stamped `stamp_s` waits for its N.
@@ -103,7 +136,11 @@ class ExposureScheduler {
   // The outcome of the latest finished probe, once.
   std::optional<ProbeResult> takeProbeResult();
   const ExposureLimits& limits() const { return limits_; }
+  // The adaptive cycle's settings, ascending (empty: spaced between the limits).
+  const std::vector<double>& cycleSettings() const { return cycle_settings_; }
   bool probing() const { return probe_.active; }
+  // Probes started early because a cycle setting's N dropped (adaptive).
+  int reprobesOnDrop() const { return reprobes_on_drop_; }
 
  private:
   struct Probe {
@@ -113,11 +150,18 @@ class ExposureScheduler {
     size_t next = 0;  // index of the setting being settled
     std::vector<std::optional<double>> sample_stamps;
     std::vector<std::optional<uint32_t>> counts;
-    double finished_s = 0.0;
+    std::vector<std::optional<stereo::ValidMask>> masks;  // adaptive
+    double finished_s = 0.0;  // when the last sample frame was (or is due to be) grabbed
+    bool consecutive = false;  // adaptive with a known delay: one frame per setting
+    int id = 0;
   };
 
-  void command(double setting, FrameRole role, int cycle_index, double stamp_s, FramePlan* plan);
+  void command(double setting, FrameRole role, int cycle_index, double stamp_s, FramePlan* plan,
+               stereo::MergeTag merge = stereo::MergeTag::group(), int setting_index = -1);
   void startProbe(const std::vector<double>& settings);
+  void adaptiveFrame(double stamp_s, FramePlan* plan);
+  void evaluateAdaptive();
+  void trackCycleCount(double stamp_s, uint32_t valid_count);
   // Probe or sweep: records the sample and commands the next setting; returns
   // false once every setting is sampled.
   bool advanceProbe(double stamp_s, bool settled, FramePlan* plan, FrameRole role);
@@ -137,6 +181,10 @@ class ExposureScheduler {
     double setting;
     FrameRole role;
     int cycle_index;
+    stereo::MergeTag merge;
+    int probe_id;         // the probe it belongs to (probe commands)
+    uint64_t generation;  // the adaptive settings it was chosen from (cycle commands)
+    int setting_index;    // which of the nE settings (cycle commands), else -1
   };
   const Command* effectiveAt(double stamp_s) const;
 
@@ -149,6 +197,23 @@ class ExposureScheduler {
   std::optional<double> next_probe_s_;  // empty: probe at the next frame
   Probe probe_;
   std::optional<ProbeResult> result_;
+
+  // Adaptive: the cycle's settings, the ones chosen by the last probe (applied
+  // at the next set boundary), and the recent N at each cycle index.
+  std::vector<double> cycle_settings_;
+  std::optional<std::vector<double>> pending_settings_;
+  uint64_t generation_ = 0;
+  int next_probe_id_ = 1;
+  bool reprobe_requested_ = false;
+  int reprobes_on_drop_ = 0;
+  struct FrameRecord {
+    double stamp_s;
+    FrameRole role;
+    int setting_index;
+    uint64_t generation;
+  };
+  std::deque<FrameRecord> recent_frames_;  // to place a late N
+  std::vector<std::deque<uint32_t>> levels_;  // per setting index, the last kLevelSets N
 };
 
 }  // namespace exposure

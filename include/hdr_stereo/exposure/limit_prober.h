@@ -30,6 +30,11 @@ struct ProbeResult {
   bool limits_updated = false;   // false: samples missing, previous limits kept
   bool fell_back_to_full_range = false;
   std::string status;  // one line for logs and diagnostics
+  // Adaptive probes: the cycle's nE settings chosen for coverage (empty for
+  // the paper's probe: spaced between the limits), and the valid pixels their
+  // union covers in the probe frames.
+  std::vector<double> cycle_settings;
+  uint32_t covered_count = 0;
 };
 
 // `count` settings evenly over the full range [0, 100], ascending (count >= 2).

@@ -29,6 +29,26 @@ class DisparityMerger {
   int sources_ = 0;
 };
 
+// How a frame joins the merge, decided from its exposure label by the one rule
+// that stereo_node and the experiments share (the camera's scheduler sets it,
+// ExposureInfo carries it):
+// - kSet: one of an exposure set, `index` of `size` (a cycle's nE frames, or an
+//   adaptive probe's frames, each at another setting);
+// - kGroup: merged with the frames_per_merge frames around it (auto, fixed,
+//   sweep, or frames without a label);
+// - kNone: not merged (the paper's probe: its settling frames are at settings
+//   in transition and its samples 0.24 s apart).
+struct MergeTag {
+  enum class Kind { kSet, kGroup, kNone };
+  Kind kind = Kind::kGroup;
+  int index = 0;
+  int size = 0;
+
+  static MergeTag set(int index, int size) { return {Kind::kSet, index, size}; }
+  static MergeTag group() { return {Kind::kGroup, 0, 0}; }
+  static MergeTag none() { return {Kind::kNone, 0, 0}; }
+};
+
 // Groups a stream of frames into exposure sets and merges each one as it
 // completes. A frame tagged with its place in the cycle (cycle_index of
 // n_exposures, from ExposureInfo) joins the current set; the set completes when
@@ -42,7 +62,10 @@ class CycleMerger {
   explicit CycleMerger(int frames_per_merge = 5);
   // True when this frame completed a cycle; merged() then holds its merge.
   bool add(const DisparityImage& frame, int cycle_index, int n_exposures);
+  // The same by the frame's merge tag; a kNone frame is not merged (false).
+  bool add(const DisparityImage& frame, const MergeTag& tag);
   const DisparityImage& merged() const { return merged_; }
+  // Frames in the last completed set: the last mergedFrames() frames added.
   int mergedFrames() const { return merged_frames_; }
 
  private:

@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 
 #include "exposure_messages.h"
+#include "hdr_stereo/ros/exposure_feedback.h"
 #include "hdr_stereo/ros/parameters.h"
 
 namespace hdr_stereo_camera {
@@ -25,6 +26,9 @@ CameraConfig startConfig(const ros::NodeHandle& pnh) {
   CameraConfig c = d;
   c.mode = hdr_stereo_ros::choiceParam(pnh, "mode", d.mode, {"bracket", "auto", "fixed", "sweep"});
   c.pattern = hdr_stereo_ros::choiceParam(pnh, "pattern", d.pattern, {"ramp", "sawtooth", "sine"});
+  c.limits = hdr_stereo_ros::choiceParam(pnh, "limits", d.limits, {"paper", "adaptive", "full"});
+  c.reprobe_drop =
+      boundedParam(pnh, "reprobe_drop", d.reprobe_drop, lo.reprobe_drop, hi.reprobe_drop);
   c.n_exposures = boundedParam(pnh, "n_exposures", d.n_exposures, lo.n_exposures, hi.n_exposures);
   c.probe_period =
       boundedParam(pnh, "probe_period", d.probe_period, lo.probe_period, hi.probe_period, "s");
@@ -47,9 +51,14 @@ CameraConfig startConfig(const ros::NodeHandle& pnh) {
 }
 
 hdr_stereo::exposure::SchedulerConfig schedulerConfig(const CameraConfig& c,
-                                                      double response_delay_s) {
+                                                      double response_delay_s,
+                                                      bool response_delay_known) {
   hdr_stereo::exposure::SchedulerConfig s;
   s.response_delay_s = response_delay_s;
+  s.response_delay_known = response_delay_known;
+  s.limits = hdr_stereo::exposure::parseLimitsMode(c.limits).value_or(
+      hdr_stereo::exposure::LimitsMode::kPaper);
+  s.reprobe_drop = c.reprobe_drop;
   s.mode = hdr_stereo::exposure::parseExposureMode(c.mode).value_or(ExposureMode::kBracket);
   s.pattern = hdr_stereo::exposure::parseCyclePattern(c.pattern).value_or(
       hdr_stereo::exposure::CyclePatternType::kRampUpDown);
@@ -104,6 +113,9 @@ CameraDriver::CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
   }
 
   backend_ = simulated ? makeSimBackend(pnh_) : makeDc1394Backend(pnh_);
+  // The simulator knows its delay; a real camera's is known when configured,
+  // else the paper's settle time is assumed (adaptive probes then settle).
+  response_delay_known_ = simulated || pnh_.hasParam("response_delay");
   const auto model = backend_.camera->model();
   if (simulated) {
     camera_info_ = std::make_unique<StereoCameraInfo>(model, frame_id_);
@@ -117,7 +129,7 @@ CameraDriver::CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
   expected_rate_hz_ = 1.0 / backend_.camera->framePeriod();
   try {
     scheduler_ = std::make_unique<hdr_stereo::exposure::ExposureScheduler>(
-        schedulerConfig(start, backend_.response_delay_s), backend_.camera->framePeriod(),
+        schedulerConfig(start, backend_.response_delay_s, response_delay_known_), backend_.camera->framePeriod(),
         space_->spanDb());
   } catch (const std::invalid_argument& e) {
     throw hdr_stereo_ros::ParameterError(e.what());
@@ -173,7 +185,7 @@ void CameraDriver::refreshExposureSpace() {
 void CameraDriver::onReconfigure(CameraConfig& config, uint32_t /*level*/) {
   if (!scheduler_) return;
   try {
-    scheduler_->configure(schedulerConfig(config, backend_.response_delay_s));
+    scheduler_->configure(schedulerConfig(config, backend_.response_delay_s, response_delay_known_));
     applyMode();
   } catch (const std::invalid_argument& e) {
     ROS_ERROR("camera_node: reconfigure rejected: %s", e.what());
@@ -303,6 +315,10 @@ void CameraDriver::publishFrame(const hdr_stereo::camera::StereoFrame& frame,
           ? space_->toSetting(*frame.true_exposure)
           : plan.frame.effective_setting.value_or(plan.frame.commanded_setting.value_or(0.0));
   hdr_stereo::ExposureInfo info = toExposureInfo(plan.frame, effective, *space_);
+  info.limits_mode = toLimitsMode(scheduler_->config().limits);
+  info.response_delay_s = scheduler_->config().response_delay_s;
+  info.response_delay_source = response_delay_known_ ? hdr_stereo::ExposureInfo::DELAY_KNOWN
+                                                     : hdr_stereo::ExposureInfo::DELAY_ASSUMED;
   info.header = header;
   exposure_info_pub_.publish(info);
 
@@ -340,6 +356,7 @@ void CameraDriver::publishProbeResult(const ros::Time& stamp) {
   const auto result = scheduler_->takeProbeResult();
   if (!result) return;
   hdr_stereo::ExposureLimits message = toExposureLimits(*result);
+  message.limits_mode = hdr_stereo::exposure::limitsModeName(scheduler_->config().limits);
   message.header.stamp = stamp;
   message.header.frame_id = frame_id_;
   exposure_limits_pub_.publish(message);
@@ -371,7 +388,11 @@ void CameraDriver::pace(double stamp_s) {
 }
 
 void CameraDriver::onDisparityStats(const hdr_stereo::DisparityStats::ConstPtr& stats) {
-  scheduler_->onValidCount(sceneStamp(stats->header.stamp), stats->valid_count);
+  std::string error;
+  const auto mask = hdr_stereo_ros::validMaskOf(*stats, &error);
+  if (!error.empty()) ROS_ERROR_THROTTLE(5.0, "camera_node: %s; mask not used", error.c_str());
+  scheduler_->onValidity(sceneStamp(stats->header.stamp), stats->valid_count,
+                         mask ? &*mask : nullptr);
 }
 
 void CameraDriver::diagnoseCamera(diagnostic_updater::DiagnosticStatusWrapper& status) {
@@ -392,6 +413,10 @@ void CameraDriver::diagnoseExposure(diagnostic_updater::DiagnosticStatusWrapper&
                          : diagnostic_msgs::DiagnosticStatus::OK;
   status.summary(level, last_probe_status_.empty() ? "no probe finished yet" : last_probe_status_);
   status.add("mode", hdr_stereo::exposure::exposureModeName(scheduler_->config().mode));
+  status.add("limits", hdr_stereo::exposure::limitsModeName(scheduler_->config().limits));
+  status.add("response delay [s]", scheduler_->config().response_delay_s);
+  status.add("response delay", response_delay_known_ ? "known" : "assumed (settle time)");
+  status.add("probes on a drop of N", scheduler_->reprobesOnDrop());
   status.add("limit min", limits.min);
   status.add("limit max", limits.max);
   status.add("probes updated", probes_updated_);

@@ -96,6 +96,7 @@ class CameraDriver {
 
   // State for diagnostics.
   bool camera_auto_ = false;
+  bool response_delay_known_ = true;  // ExposureInfo DELAY_KNOWN, else DELAY_ASSUMED
   std::string last_error_;
   uint64_t frames_ = 0;
   uint64_t grab_failures_ = 0;

@@ -1,5 +1,7 @@
 #include "exposure_messages.h"
 
+#include <algorithm>
+
 namespace hdr_stereo_camera {
 namespace {
 
@@ -21,7 +23,33 @@ uint8_t modeOf(hdr_stereo::exposure::FrameRole role) {
   return ExposureInfo::MODE_BRACKET;
 }
 
+uint8_t mergeOf(const hdr_stereo::stereo::MergeTag& tag) {
+  using hdr_stereo::ExposureInfo;
+  switch (tag.kind) {
+    case hdr_stereo::stereo::MergeTag::Kind::kSet:
+      return ExposureInfo::MERGE_SET;
+    case hdr_stereo::stereo::MergeTag::Kind::kGroup:
+      return ExposureInfo::MERGE_GROUP;
+    case hdr_stereo::stereo::MergeTag::Kind::kNone:
+      return ExposureInfo::MERGE_NONE;
+  }
+  return ExposureInfo::MERGE_GROUP;
+}
+
 }  // namespace
+
+uint8_t toLimitsMode(hdr_stereo::exposure::LimitsMode mode) {
+  using hdr_stereo::ExposureInfo;
+  switch (mode) {
+    case hdr_stereo::exposure::LimitsMode::kPaper:
+      return ExposureInfo::LIMITS_PAPER;
+    case hdr_stereo::exposure::LimitsMode::kAdaptive:
+      return ExposureInfo::LIMITS_ADAPTIVE;
+    case hdr_stereo::exposure::LimitsMode::kFull:
+      return ExposureInfo::LIMITS_FULL;
+  }
+  return ExposureInfo::LIMITS_PAPER;
+}
 
 hdr_stereo::ExposureInfo toExposureInfo(const hdr_stereo::exposure::FrameLabel& label,
                                         double effective_setting,
@@ -41,6 +69,9 @@ hdr_stereo::ExposureInfo toExposureInfo(const hdr_stereo::exposure::FrameLabel& 
   info.n_exposures = static_cast<uint32_t>(label.n_exposures);
   info.limit_min = label.limits.min;
   info.limit_max = label.limits.max;
+  info.merge = mergeOf(label.merge);
+  info.set_index = static_cast<uint32_t>(std::max(label.merge.index, 0));
+  info.set_size = static_cast<uint32_t>(std::max(label.merge.size, 0));
   return info;
 }
 
@@ -58,6 +89,8 @@ hdr_stereo::ExposureLimits toExposureLimits(const hdr_stereo::exposure::ProbeRes
   limits.limits_updated = result.limits_updated;
   limits.fell_back_to_full_range = result.fell_back_to_full_range;
   limits.status = result.status;
+  limits.cycle_settings = result.cycle_settings;
+  limits.covered_count = result.covered_count;
   return limits;
 }
 

@@ -17,6 +17,9 @@ hdr_stereo::ExposureInfo toExposureInfo(const hdr_stereo::exposure::FrameLabel& 
                                         double effective_setting,
                                         const hdr_stereo::exposure::ExposureSpace& space);
 
+// ExposureInfo LIMITS_* of a limits mode.
+uint8_t toLimitsMode(hdr_stereo::exposure::LimitsMode mode);
+
 hdr_stereo::ExposureLimits toExposureLimits(const hdr_stereo::exposure::ProbeResult& result);
 
 }  // namespace hdr_stereo_camera

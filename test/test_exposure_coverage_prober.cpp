@@ -1,0 +1,208 @@
+// The coverage prober: greedy set cover over probe frames' valid masks, its
+// fill rules, and (the acceptance of issue 11) on the six Middlebury scenes
+// relit at 100:1, 1000:1 and 10000:1, the five settings it chooses from an
+// 8-setting probe against the plain bracket of five over the full range and
+// against everything a 41-setting sweep reaches together.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "hdr_stereo/camera/sim_stereo_camera.h"
+#include "hdr_stereo/exposure/coverage_prober.h"
+#include "hdr_stereo/exposure/cycle_pattern.h"
+#include "hdr_stereo/exposure/exposure_scheduler.h"
+#include "hdr_stereo/exposure/exposure_space.h"
+#include "hdr_stereo/exposure/limit_prober.h"
+#include "hdr_stereo/sim/image_scene.h"
+#include "hdr_stereo/stereo/block_matcher.h"
+#include "hdr_stereo/stereo/disparity_merge.h"
+
+namespace hdr_stereo {
+namespace exposure {
+namespace {
+
+// A 10 x 1 mask with pixels [from, to) set.
+stereo::ValidMask band(int from, int to) {
+  stereo::DisparityImage image;
+  image.disparity = cv::Mat(1, 10, CV_32FC1, cv::Scalar(std::nanf("")));
+  for (int x = from; x < to; ++x) image.disparity.at<float>(0, x) = 1.0f;
+  return stereo::validMaskOf(image);
+}
+
+TEST(ValidMask, PacksOneBitPerPixelAndCountsUnions) {
+  const stereo::ValidMask a = band(0, 6), b = band(4, 10);
+  EXPECT_EQ(a.bits.size(), 2u);
+  EXPECT_EQ(a.count(), 6u);
+  EXPECT_TRUE(a.test(5, 0));
+  EXPECT_FALSE(a.test(6, 0));
+  EXPECT_EQ(stereo::countNew(a, b), 4u);
+  stereo::ValidMask u = a;
+  stereo::unite(&u, b);
+  EXPECT_EQ(u.count(), 10u);
+  stereo::ValidMask other = band(0, 6);
+  other.width = 5;
+  other.height = 2;
+  EXPECT_THROW(stereo::unite(&u, other), std::invalid_argument);
+}
+
+TEST(CoverageProber, PicksTheSettingsWhoseUnionIsLargestNotTheLargestCounts) {
+  // Two big overlapping settings and a small one that sees what they miss.
+  const stereo::ValidMask m0 = band(0, 3), m1 = band(2, 9), m2 = band(3, 9), m3 = band(9, 10);
+  const std::vector<CoverageSample> samples = {{0, &m0}, {30, &m1}, {60, &m2}, {90, &m3}};
+  const CoverageChoice choice = chooseCoverageSettings(samples, 3, 1);
+  ASSERT_EQ(choice.covering.size(), 3u);
+  EXPECT_EQ(choice.covering[0], 30.0);  // most pixels first
+  EXPECT_EQ(choice.covered_count, 10u);
+  EXPECT_EQ(choice.settings, (std::vector<double>{0, 30, 90}));  // 60 adds nothing new
+  EXPECT_FALSE(choice.fell_back_to_full_range);
+}
+
+TEST(CoverageProber, FillsSpareSlotsWithUsefulSettingsThenBetweenUsefulNeighbours) {
+  const stereo::ValidMask none = band(0, 0), a = band(0, 8), b = band(0, 9), c = band(5, 10);
+  // Probe grid 0, 25, 50, 75, 100: only 50 .. 100 see anything.
+  const std::vector<CoverageSample> samples = {
+      {0, &none}, {25, &none}, {50, &a}, {75, &b}, {100, &c}};
+  const CoverageChoice cover = chooseCoverageSettings(samples, 3, 1);
+  EXPECT_EQ(cover.covering, (std::vector<double>{75, 100}));
+  EXPECT_EQ(cover.settings, (std::vector<double>{50, 75, 100}));  // 50: redundant but useful
+  const CoverageChoice five = chooseCoverageSettings(samples, 5, 1);
+  EXPECT_EQ(five.settings, (std::vector<double>{50, 62.5, 75, 87.5, 100}));
+  // One useful setting: the rest around it, within half a probe spacing.
+  const std::vector<CoverageSample> one = {{0, &none}, {25, &none}, {50, &a}, {75, &none}};
+  const CoverageChoice around = chooseCoverageSettings(one, 3, 1);
+  EXPECT_EQ(around.settings, (std::vector<double>{43.75, 50, 56.25}));
+}
+
+TEST(CoverageProber, NothingValidFallsBackToTheFullRangeAndMissingMasksAreSkipped) {
+  const stereo::ValidMask none = band(0, 0), some = band(0, 4);
+  const CoverageChoice empty = chooseCoverageSettings({{0, &none}, {50, &none}}, 3, 1);
+  EXPECT_TRUE(empty.fell_back_to_full_range);
+  EXPECT_EQ(empty.settings, (std::vector<double>{0, 50, 100}));
+  const CoverageChoice skip = chooseCoverageSettings({{0, nullptr}, {50, &some}}, 1, 1);
+  EXPECT_EQ(skip.settings, (std::vector<double>{50}));
+  const CoverageChoice floor = chooseCoverageSettings({{0, &some}}, 1, 5);  // 4 < min_gain
+  EXPECT_TRUE(floor.fell_back_to_full_range);
+}
+
+// ---- Middlebury, relit ----
+
+struct Coverage {
+  double adaptive = 0.0, bracket = 0.0, sweep_union = 0.0, sweep_merge = 0.0;
+};
+
+class RelitMiddlebury {
+ public:
+  RelitMiddlebury(const std::string& name, double ratio) {
+    sim::ImageSceneOptions options;
+    options.contrast_ratio = ratio;
+    scene_ = std::make_unique<sim::ImageScene>(
+        sim::ImageScene::load(std::string(HDR_STEREO_DATA_DIR) + "/middlebury/" + name, options));
+    truth_ = scene_->leftDisparity();
+    known_ = cv::countNonZero(truth_ > 0.0f);
+  }
+
+  stereo::DisparityImage frameAt(double setting) {
+    const auto exposure = space_.toExposure(setting);
+    cv::Mat1b left, right;
+    scene_->expose(sensor_, exposure.shutter_s, exposure.gain_db, frame_++, &left, &right);
+    return matcher_.compute(left, right);
+  }
+  // Pixels with known truth whose disparity is valid and within 2 px of it.
+  cv::Mat1b good(const cv::Mat& disparity) const {
+    cv::Mat1b mask(truth_.size(), uint8_t{0});
+    for (int y = 0; y < truth_.rows; ++y) {
+      for (int x = 0; x < truth_.cols; ++x) {
+        const float d = disparity.at<float>(y, x), t = truth_(y, x);
+        mask(y, x) = t > 0.0f && !std::isnan(d) && std::abs(d - t) <= 2.0f ? 255 : 0;
+      }
+    }
+    return mask;
+  }
+  double fraction(const cv::Mat1b& good) const {
+    return static_cast<double>(cv::countNonZero(good)) / known_;
+  }
+  double mergedGood(const std::vector<double>& settings) {
+    std::vector<stereo::DisparityImage> set;
+    for (double s : settings) set.push_back(frameAt(s));
+    return fraction(good(stereo::mergeByConfidence(set).disparity));
+  }
+  int known() const { return known_; }
+
+ private:
+  static camera::ExposureRange simRange() {
+    camera::ExposureRange range = camera::SimStereoCameraOptions().exposure_range;
+    range.shutter_max_s = 0.04;  // the simulator caps the shutter at its 25 Hz frame period
+    return range;
+  }
+  std::unique_ptr<sim::ImageScene> scene_;
+  cv::Mat1f truth_;
+  int known_ = 0;
+  sim::SensorModel sensor_;
+  ExposureSpace space_{simRange(), 0.04};
+  stereo::BlockMatcher matcher_;
+  uint64_t frame_ = 0;
+};
+
+Coverage measure(const std::string& name, double ratio, std::vector<double>* chosen) {
+  RelitMiddlebury scene(name, ratio);
+  Coverage c;
+  // The adaptive probe: 8 settings over the full range, one frame each.
+  std::vector<stereo::ValidMask> masks;
+  const std::vector<double> probe = probeSettings(8);
+  for (double s : probe) masks.push_back(stereo::validMaskOf(scene.frameAt(s)));
+  std::vector<CoverageSample> samples;
+  for (size_t i = 0; i < probe.size(); ++i) samples.push_back({probe[i], &masks[i]});
+  *chosen = chooseCoverageSettings(samples, 5, SchedulerConfig().min_valid_count).settings;
+  c.adaptive = scene.mergedGood(*chosen);
+  c.bracket = scene.mergedGood(CyclePattern(CyclePatternType::kRampUpDown, 5).settings({}));
+  std::vector<stereo::DisparityImage> sweep;
+  cv::Mat1b any_good;
+  for (double s : probeSettings(41)) {
+    sweep.push_back(scene.frameAt(s));
+    const cv::Mat1b g = scene.good(sweep.back().disparity);
+    any_good = any_good.empty() ? g : (any_good | g);
+  }
+  c.sweep_union = scene.fraction(any_good);
+  c.sweep_merge = scene.fraction(scene.good(stereo::mergeByConfidence(sweep).disparity));
+  return c;
+}
+
+class RelitRatio : public testing::TestWithParam<double> {};
+
+TEST_P(RelitRatio, FiveCoverageSettingsBeatTheFullBracketAndNearTheSweep) {
+  const double ratio = GetParam();
+  Coverage sum;
+  int scenes = 0;
+  std::printf("%.0f:1 | scene | adaptive settings | good: adaptive, full bracket, 41-sweep "
+              "union, 41-sweep merge | adaptive / union\n",
+              ratio);
+  for (const char* name : {"Aloe", "Art", "Books", "Cloth1", "Dolls", "Moebius"}) {
+    std::vector<double> chosen;
+    const Coverage c = measure(name, ratio, &chosen);
+    std::string settings;
+    for (double s : chosen) settings += std::to_string(static_cast<int>(std::lround(s))) + " ";
+    std::printf("%.0f:1 | %-7s | %s| %.1f%% %.1f%% %.1f%% %.1f%% | %.3f\n", ratio, name,
+                settings.c_str(), 100 * c.adaptive, 100 * c.bracket, 100 * c.sweep_union,
+                100 * c.sweep_merge, c.adaptive / c.sweep_union);
+    sum.adaptive += c.adaptive;
+    sum.bracket += c.bracket;
+    sum.sweep_union += c.sweep_union;
+    sum.sweep_merge += c.sweep_merge;
+    ++scenes;
+  }
+  std::printf("%.0f:1 | mean    | | %.1f%% %.1f%% %.1f%% %.1f%% | %.3f\n", ratio,
+              100 * sum.adaptive / scenes, 100 * sum.bracket / scenes,
+              100 * sum.sweep_union / scenes, 100 * sum.sweep_merge / scenes,
+              sum.adaptive / sum.sweep_union);
+  EXPECT_GE(sum.adaptive, sum.bracket);
+  EXPECT_GE(sum.adaptive, 0.92 * sum.sweep_union);
+}
+
+INSTANTIATE_TEST_SUITE_P(SixDevScenes, RelitRatio, testing::Values(100.0, 1000.0, 10000.0));
+
+}  // namespace
+}  // namespace exposure
+}  // namespace hdr_stereo
