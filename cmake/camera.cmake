@@ -16,6 +16,8 @@ hdr_stereo_add_rostest_gtest(test_camera_node_sim test/camera_node_sim.test
   test/test_camera_node_sim.cpp)
 hdr_stereo_add_rostest_gtest(test_camera_node_lamp test/camera_node_lamp.test
   test/test_camera_node_lamp.cpp)
+hdr_stereo_add_rostest(test/camera_node_lamp_adaptive.test
+  DEPENDENCIES camera_node stereo_node test_camera_node_lamp)
 
 # camera, dc1394 backend (IIDC cameras through libdc1394). Only
 # src/camera/dc1394_libdc1394.cpp includes <dc1394/dc1394.h>; the rest is tested

@@ -11,7 +11,8 @@ float64 mean_valid_confidence  # mean confidence over valid pixels [confidence u
 bool has_exposure           # true when an ExposureInfo with this stamp was seen
 float64 exposure_setting    # effective exposure setting of the frame [0..100]
 float64 processing_time_s   # wall time of matching and statistics [s]
-# Valid mask, sent for probe frames (ExposureInfo MODE_PROBE), empty otherwise:
+# Valid mask, sent for probe frames (ExposureInfo MODE_PROBE) and frames whose
+# ExposureInfo had not arrived (has_exposure false), empty otherwise:
 # camera_node chooses the settings whose valid pixels together cover most.
 # Pixel i (row-major) is bit (i % 8) of byte i / 8; unused bits 0.
 uint32 mask_width           # [pixels]; 0 when no mask

@@ -1,8 +1,12 @@
 // The closed loop on the simulator (issue 4's acceptance): corner_lamp with the
-// lamp switching on at lamp_on and off at lamp_off (scene time). The probed
-// limits must move to brighter-scene settings (lower E) within two probe
-// periods after the lamp turns on, and back within two after it turns off.
-// Writes the limits and N over time as a PNG plot and a CSV.
+// lamp switching on at lamp_on and off at lamp_off (scene time). With ~limits
+// paper, the probed limits must move to brighter-scene settings (lower E)
+// within two probe periods after the lamp turns on, and back within two after
+// it turns off. With ~limits adaptive (issue 11), the cycle's settings must do
+// the same within ~recovery_bound of each switch (a probe on the drop of N,
+// not the period), and the settings chosen with the lamp on must cover more
+// than any one probe setting sees. Writes the limits and N over time as a PNG
+// plot and a CSV.
 #include <gtest/gtest.h>
 #include <hdr_stereo/DisparityStats.h>
 #include <hdr_stereo/ExposureInfo.h>
@@ -100,6 +104,8 @@ TEST(CameraNodeLamp, LimitsFollowTheLamp) {
   const double wall_timeout = pnh.param("wall_timeout", 200.0);
   const std::string plot_path = pnh.param<std::string>("plot_path", "/tmp/camera_node_lamp.png");
   const std::string csv_path = pnh.param<std::string>("csv_path", "/tmp/camera_node_lamp.csv");
+  const std::string limits_mode = pnh.param<std::string>("limits", "paper");
+  const double recovery_bound = pnh.param("recovery_bound", 1.0);  // adaptive [s]
 
   Record r;
   auto limits_sub = nh.subscribe<hdr_stereo::ExposureLimits>(
@@ -136,6 +142,7 @@ TEST(CameraNodeLamp, LimitsFollowTheLamp) {
     for (auto n : l.limits.valid_counts) std::printf(" %u", n);
     std::printf("  (%s)\n", l.limits.status.c_str());
   }
+  for (const auto& l : r.limits) EXPECT_EQ(l.limits.limits_mode, limits_mode);
   std::printf("plot: %s, table: %s\n", plot_path.c_str(), csv_path.c_str());
 
   // Every probe got all its N (the camera waits for them on simulated time).
@@ -152,6 +159,39 @@ TEST(CameraNodeLamp, LimitsFollowTheLamp) {
   ASSERT_NE(off, nullptr) << "no probe finished before the lamp went on";
   // Half a probe spacing: a move the probe resolves, not noise.
   const double margin = 0.5 * 100.0 / 7.0;
+  if (limits_mode == "adaptive") {
+    // The lowest chosen setting follows the lit partition, which needs short exposures.
+    const LimitsAt* on = nullptr;
+    for (const auto& l : r.limits) {
+      if (!on && l.t > lamp_on && l.t <= lamp_on + recovery_bound &&
+          l.limits.limit_min < off->limits.limit_min - margin) {
+        on = &l;
+      }
+    }
+    ASSERT_NE(on, nullptr) << "adaptive settings did not move to lower settings within "
+                           << recovery_bound << " s of the lamp going on (before: ["
+                           << off->limits.limit_min << ", " << off->limits.limit_max << "])";
+    const auto& counts = on->limits.valid_counts;
+    ASSERT_FALSE(counts.empty());
+    EXPECT_GT(on->limits.covered_count, *std::max_element(counts.begin(), counts.end()))
+        << "with the lamp on, the chosen settings should together see more than any one";
+    EXPECT_EQ(on->limits.cycle_settings.size(), 5u);
+    std::printf("lamp on at %.1f s: settings moved at %.2f s from [%.2f, %.2f] to [%.2f, %.2f]\n",
+                lamp_on, on->t, off->limits.limit_min, off->limits.limit_max,
+                on->limits.limit_min, on->limits.limit_max);
+    const LimitsAt* back = nullptr;
+    for (const auto& l : r.limits) {
+      if (!back && l.t > lamp_off && l.t <= lamp_off + recovery_bound &&
+          std::abs(l.limits.limit_min - off->limits.limit_min) < margin) {
+        back = &l;
+      }
+    }
+    ASSERT_NE(back, nullptr) << "adaptive settings did not return within " << recovery_bound
+                             << " s of the lamp going off";
+    std::printf("lamp off at %.1f s: settings back at %.2f s to [%.2f, %.2f]\n", lamp_off,
+                back->t, back->limits.limit_min, back->limits.limit_max);
+    return;
+  }
   const LimitsAt* on = nullptr;
   for (const auto& l : r.limits) {
     if (l.t > lamp_on && l.t <= lamp_on + 2 * period && !on &&

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "hdr_stereo/ros/exposure_feedback.h"
 #include "hdr_stereo/ros/stereo_config.h"
 #include "hdr_stereo/ros/stereo_conversion.h"
 #include "hdr_stereo/stereo/reprojection.h"
@@ -108,6 +109,62 @@ TEST(DisparityStatsMsg, CarriesTheExposureSettingWhenKnown) {
   EXPECT_EQ(with.valid_count, 5u);
   const auto without = hdr_stereo_ros::toDisparityStatsMsg(stats, std_msgs::Header(), nullptr);
   EXPECT_FALSE(without.has_exposure);
+}
+
+TEST(ExposureFeedback, MergeTagFromExposureInfoKeepsTheOldMeaningByMode) {
+  using hdr_stereo::ExposureInfo;
+  using hdr_stereo::stereo::MergeTag;
+  EXPECT_EQ(hdr_stereo_ros::mergeTagOf(nullptr).kind, MergeTag::Kind::kGroup);
+  ExposureInfo info;  // merge = MERGE_BY_MODE, as from publishers before the field
+  info.mode = ExposureInfo::MODE_BRACKET;
+  info.cycle_index = 2;
+  info.n_exposures = 5;
+  MergeTag tag = hdr_stereo_ros::mergeTagOf(&info);
+  EXPECT_EQ(tag.kind, MergeTag::Kind::kSet);
+  EXPECT_EQ(tag.index, 2);
+  EXPECT_EQ(tag.size, 5);
+  info.mode = ExposureInfo::MODE_PROBE;
+  EXPECT_EQ(hdr_stereo_ros::mergeTagOf(&info).kind, MergeTag::Kind::kNone);
+  info.mode = ExposureInfo::MODE_FIXED;
+  EXPECT_EQ(hdr_stereo_ros::mergeTagOf(&info).kind, MergeTag::Kind::kGroup);
+  // Explicit: an adaptive probe frame, 6 of 8.
+  info.mode = ExposureInfo::MODE_PROBE;
+  info.merge = ExposureInfo::MERGE_SET;
+  info.set_index = 6;
+  info.set_size = 8;
+  tag = hdr_stereo_ros::mergeTagOf(&info);
+  EXPECT_EQ(tag.kind, MergeTag::Kind::kSet);
+  EXPECT_EQ(tag.index, 6);
+  EXPECT_EQ(tag.size, 8);
+  info.set_index = 8;
+  try {
+    hdr_stereo_ros::mergeTagOf(&info);
+    FAIL() << "set_index 8 of 8 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("set_index of set_size = 8 of 8"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(ExposureFeedback, ValidMaskRoundTripsThroughDisparityStats) {
+  hdr_stereo::stereo::DisparityImage image;
+  image.disparity = cv::Mat(3, 5, CV_32FC1, cv::Scalar(std::nanf("")));
+  image.disparity.at<float>(1, 2) = 4.0f;
+  image.disparity.at<float>(2, 4) = 1.0f;
+  const auto mask = hdr_stereo::stereo::validMaskOf(image);
+  hdr_stereo::DisparityStats stats;
+  std::string error;
+  EXPECT_FALSE(hdr_stereo_ros::validMaskOf(stats, &error));
+  EXPECT_TRUE(error.empty());
+  hdr_stereo_ros::attachValidMask(mask, &stats);
+  const auto back = hdr_stereo_ros::validMaskOf(stats, &error);
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->count(), 2u);
+  EXPECT_TRUE(back->test(2, 1));
+  EXPECT_TRUE(back->test(4, 2));
+  stats.valid_mask.pop_back();
+  EXPECT_FALSE(hdr_stereo_ros::validMaskOf(stats, &error));
+  EXPECT_NE(error.find("5x3"), std::string::npos) << error;
 }
 
 TEST(ToMono8, AcceptsGreyAndColourRejectsOthers) {

@@ -86,6 +86,31 @@ TEST(CycleMerger, MergesEachCompletedExposureCycle) {
   EXPECT_EQ(merger.merged().disparity.at<float>(0, 0), 8.0f);
 }
 
+// The one merge rule stereo_node and the experiments share: by the merge tag
+// the camera's scheduler gives each frame.
+TEST(CycleMerger, MergesByTheFramesMergeTag) {
+  CycleMerger merger(2);
+  // An adaptive probe's 3 frames are a set of their own, then the cycle's 2.
+  EXPECT_FALSE(merger.add(source(1, 10), MergeTag::set(0, 3)));
+  EXPECT_FALSE(merger.add(source(2, 30), MergeTag::set(1, 3)));
+  // The paper's probe frames are not merged, and do not break a set.
+  EXPECT_FALSE(merger.add(source(7, 99), MergeTag::none()));
+  EXPECT_TRUE(merger.add(source(3, 20), MergeTag::set(2, 3)));
+  EXPECT_EQ(merger.mergedFrames(), 3);
+  EXPECT_EQ(merger.merged().disparity.at<float>(0, 0), 2.0f);
+  EXPECT_FALSE(merger.add(source(4, 1), MergeTag::set(0, 2)));
+  EXPECT_TRUE(merger.add(source(5, 2), MergeTag::set(1, 2)));
+  EXPECT_EQ(merger.merged().disparity.at<float>(0, 0), 5.0f);
+  // Auto and fixed frames: groups of frames_per_merge.
+  EXPECT_FALSE(merger.add(source(6, 1), MergeTag::group()));
+  EXPECT_TRUE(merger.add(source(8, 3), MergeTag::group()));
+  EXPECT_EQ(merger.mergedFrames(), 2);
+  EXPECT_EQ(merger.merged().disparity.at<float>(0, 0), 8.0f);
+  // A set tag out of range is refused, not merged as a group.
+  EXPECT_THROW(merger.add(source(1, 1), MergeTag::set(3, 3)), std::invalid_argument);
+  EXPECT_THROW(merger.add(source(1, 1), MergeTag::set(0, 65)), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace stereo
 }  // namespace hdr_stereo

@@ -6,7 +6,7 @@
 // Publishes   disparity (stereo_msgs/DisparityImage), confidence (sensor_msgs/Image,
 //             ~confidence_encoding), points2 (PointCloud2: x y z intensity confidence),
 //             disparity_stats (hdr_stereo/DisparityStats, every frame; with the
-//             valid mask on probe frames), merged_disparity, merged_confidence,
+//             valid mask on probe frames and frames of unknown exposure), merged_disparity, merged_confidence,
 //             merged_disparity_stats (latched; the static merge of the last
 //             completed exposure set, by the frame's ExposureInfo merge tag).
 // Parameters  cfg/Stereo.cfg (dynamic_reconfigure) and, at start only: queue_size,
@@ -216,8 +216,9 @@ class StereoNode {
     const auto exposure = exposureAt(header.stamp);
     auto stats = hdr_stereo_ros::toDisparityStatsMsg(
         hdr_stereo::stereo::computeStatistics(result_, seconds), header, exposure.get());
-    // Probe frames carry their valid mask: the camera chooses settings by coverage.
-    if (exposure && exposure->mode == hdr_stereo::ExposureInfo::MODE_PROBE) {
+    // Probe frames carry their valid mask (the camera chooses settings by
+    // coverage), and so do frames whose ExposureInfo has not arrived yet.
+    if (!exposure || exposure->mode == hdr_stereo::ExposureInfo::MODE_PROBE) {
       hdr_stereo_ros::attachValidMask(hdr_stereo::stereo::validMaskOf(result_), &stats);
     }
     stats_pub_.publish(stats);
