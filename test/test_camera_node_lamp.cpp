@@ -177,8 +177,8 @@ TEST(CameraNodeLamp, LimitsFollowTheLamp) {
         << "with the lamp on, the chosen settings should together see more than any one";
     EXPECT_EQ(on->limits.cycle_settings.size(), 5u);
     std::printf("lamp on at %.1f s: settings moved at %.2f s from [%.2f, %.2f] to [%.2f, %.2f]\n",
-                lamp_on, on->t, off->limits.limit_min, off->limits.limit_max,
-                on->limits.limit_min, on->limits.limit_max);
+                lamp_on, on->t, off->limits.limit_min, off->limits.limit_max, on->limits.limit_min,
+                on->limits.limit_max);
     const LimitsAt* back = nullptr;
     for (const auto& l : r.limits) {
       if (!back && l.t > lamp_off && l.t <= lamp_off + recovery_bound &&
@@ -188,8 +188,8 @@ TEST(CameraNodeLamp, LimitsFollowTheLamp) {
     }
     ASSERT_NE(back, nullptr) << "adaptive settings did not return within " << recovery_bound
                              << " s of the lamp going off";
-    std::printf("lamp off at %.1f s: settings back at %.2f s to [%.2f, %.2f]\n", lamp_off,
-                back->t, back->limits.limit_min, back->limits.limit_max);
+    std::printf("lamp off at %.1f s: settings back at %.2f s to [%.2f, %.2f]\n", lamp_off, back->t,
+                back->limits.limit_min, back->limits.limit_max);
     return;
   }
   const LimitsAt* on = nullptr;

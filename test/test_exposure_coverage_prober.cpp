@@ -176,9 +176,10 @@ TEST_P(RelitRatio, FiveCoverageSettingsBeatTheFullBracketAndNearTheSweep) {
   const double ratio = GetParam();
   Coverage sum;
   int scenes = 0;
-  std::printf("%.0f:1 | scene | adaptive settings | good: adaptive, full bracket, 41-sweep "
-              "union, 41-sweep merge | adaptive / union\n",
-              ratio);
+  std::printf(
+      "%.0f:1 | scene | adaptive settings | good: adaptive, full bracket, 41-sweep "
+      "union, 41-sweep merge | adaptive / union\n",
+      ratio);
   for (const char* name : {"Aloe", "Art", "Books", "Cloth1", "Dolls", "Moebius"}) {
     std::vector<double> chosen;
     const Coverage c = measure(name, ratio, &chosen);

@@ -38,6 +38,13 @@ class DelayedCamera {
   std::map<double, double> commands_;
 };
 
+// The paper's limit probe (SchedulerConfig's default is the adaptive one).
+SchedulerConfig paperConfig() {
+  SchedulerConfig config;
+  config.limits = LimitsMode::kPaper;
+  return config;
+}
+
 double stampOf(int k) {
   return k * kFramePeriod;
 }
@@ -69,7 +76,7 @@ double peakCurve(double e) {
 }
 
 TEST(ExposureScheduler, OneProbeTakesAboutEightSettleTimes) {
-  ExposureScheduler scheduler(SchedulerConfig{}, kFramePeriod, kSpanDb);
+  ExposureScheduler scheduler(paperConfig(), kFramePeriod, kSpanDb);
   const ScheduledRun r = run(scheduler, 100, peakCurve);
   std::vector<double> sample_stamps;
   for (size_t k = 0; k < r.plans.size(); ++k) {
@@ -93,7 +100,7 @@ TEST(ExposureScheduler, OneProbeTakesAboutEightSettleTimes) {
 }
 
 TEST(ExposureScheduler, TwentyFiveHzCameraCyclesAFullSetOfFiveAtFiveHz) {
-  ExposureScheduler scheduler(SchedulerConfig{}, kFramePeriod, kSpanDb);
+  ExposureScheduler scheduler(paperConfig(), kFramePeriod, kSpanDb);
   const ScheduledRun r = run(scheduler, 125, peakCurve);  // 5 s: one probe, then cycling
   const auto limits = scheduler.limits();
   const auto settings = CyclePattern(CyclePatternType::kRampUpDown, 5).settings(limits);
@@ -121,7 +128,7 @@ TEST(ExposureScheduler, TwentyFiveHzCameraCyclesAFullSetOfFiveAtFiveHz) {
 }
 
 TEST(ExposureScheduler, ProbesEveryProbePeriodAndFramesAreLabelled) {
-  ExposureScheduler scheduler(SchedulerConfig{}, kFramePeriod, kSpanDb);
+  ExposureScheduler scheduler(paperConfig(), kFramePeriod, kSpanDb);
   const ScheduledRun r = run(scheduler, 25 * 16, peakCurve);
   std::vector<double> probe_starts;
   bool was_probe = false;
@@ -153,7 +160,7 @@ TEST(ExposureScheduler, ProbesEveryProbePeriodAndFramesAreLabelled) {
 }
 
 TEST(ExposureScheduler, FramesLabelledZeroToFourAreAFullSetOnADelayedCamera) {
-  ExposureScheduler scheduler(SchedulerConfig{}, kFramePeriod, kSpanDb);
+  ExposureScheduler scheduler(paperConfig(), kFramePeriod, kSpanDb);
   DelayedCamera camera(0.2);
   std::vector<std::pair<int, double>> cycle;  // (cycle index, true setting) of cycle frames
   std::vector<double> set_completed;          // stamps of completed full sets
@@ -187,7 +194,7 @@ TEST(ExposureScheduler, FramesLabelledZeroToFourAreAFullSetOnADelayedCamera) {
 }
 
 TEST(ExposureScheduler, ProbeSamplesAreExposedAtTheirSettingOnADelayedCamera) {
-  ExposureScheduler scheduler(SchedulerConfig{}, kFramePeriod, kSpanDb);
+  ExposureScheduler scheduler(paperConfig(), kFramePeriod, kSpanDb);
   DelayedCamera camera(0.2);
   int samples = 0;
   for (int k = 0; k < 250; ++k) {
@@ -204,7 +211,7 @@ TEST(ExposureScheduler, ProbeSamplesAreExposedAtTheirSettingOnADelayedCamera) {
 }
 
 TEST(ExposureScheduler, MissingOrLateValidCountsKeepTheLimits) {
-  SchedulerConfig config;
+  SchedulerConfig config = paperConfig();
   config.sample_timeout_s = 0.5;
   ExposureScheduler scheduler(config, kFramePeriod, kSpanDb);
   // First probe answered: limits from the peak.
@@ -223,7 +230,7 @@ TEST(ExposureScheduler, MissingOrLateValidCountsKeepTheLimits) {
 }
 
 TEST(ExposureScheduler, AwaitsValidCountsOfProbeSamples) {
-  ExposureScheduler scheduler(SchedulerConfig{}, kFramePeriod, kSpanDb);
+  ExposureScheduler scheduler(paperConfig(), kFramePeriod, kSpanDb);
   bool awaited = false;
   for (int k = 0; k < 20; ++k) {
     const FramePlan plan = scheduler.onFrame(stampOf(k));
@@ -241,7 +248,7 @@ TEST(ExposureScheduler, AwaitsValidCountsOfProbeSamples) {
 }
 
 TEST(ExposureScheduler, FixedModeCommandsOnceAndSettles) {
-  SchedulerConfig config;
+  SchedulerConfig config = paperConfig();
   config.mode = ExposureMode::kFixed;
   config.fixed_setting = 42.0;
   ExposureScheduler scheduler(config, kFramePeriod, kSpanDb);
@@ -259,7 +266,7 @@ TEST(ExposureScheduler, FixedModeCommandsOnceAndSettles) {
 }
 
 TEST(ExposureScheduler, SweepStepsThroughTheSettingsWithSettling) {
-  SchedulerConfig config;
+  SchedulerConfig config = paperConfig();
   config.mode = ExposureMode::kSweep;
   config.sweep_settings = 6;
   ExposureScheduler scheduler(config, kFramePeriod, kSpanDb);
@@ -278,7 +285,7 @@ TEST(ExposureScheduler, SweepStepsThroughTheSettingsWithSettling) {
 }
 
 TEST(ExposureScheduler, GreyWorldAutoConvergesToEighteenPercent) {
-  SchedulerConfig config;
+  SchedulerConfig config = paperConfig();
   config.mode = ExposureMode::kAuto;
   ExposureScheduler scheduler(config, kFramePeriod, kSpanDb);
   DelayedCamera camera(0.2);
@@ -297,7 +304,7 @@ TEST(ExposureScheduler, GreyWorldAutoConvergesToEighteenPercent) {
 }
 
 TEST(ExposureScheduler, RejectsBadConfigNamingTheField) {
-  SchedulerConfig config;
+  SchedulerConfig config = paperConfig();
   config.threshold_fraction = 1.5;
   EXPECT_NE(validate(config).find("threshold_fraction"), std::string::npos);
   EXPECT_THROW(ExposureScheduler(config, kFramePeriod, kSpanDb), std::invalid_argument);
@@ -483,7 +490,7 @@ TEST(ExposureSchedulerLimits, FullRangeNeverProbesAndPaperProbeFramesAreNotMerge
             (std::vector<double>{0, 25, 50, 75, 100}));
   EXPECT_FALSE(bracket.takeProbeResult());
 
-  ExposureScheduler paper(SchedulerConfig{}, kFramePeriod, kSpanDb);
+  ExposureScheduler paper(paperConfig(), kFramePeriod, kSpanDb);
   const ScheduledRun r = run(paper, 100, peakCurve);
   int probe_frames = 0;
   for (const auto& plan : r.plans) {

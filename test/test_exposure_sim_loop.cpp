@@ -46,7 +46,9 @@ struct Loop {
 };
 
 TEST(ExposureSimLoop, ProbeSamplesAreExposedAtTheirSetting) {
-  Loop loop{SchedulerConfig{}};
+  SchedulerConfig paper;
+  paper.limits = LimitsMode::kPaper;
+  Loop loop{paper};
   int samples = 0;
   for (int k = 0; k < 60; ++k) {
     const auto [plan, effective] = loop.step();
@@ -56,6 +58,25 @@ TEST(ExposureSimLoop, ProbeSamplesAreExposedAtTheirSetting) {
     if (plan.frame.sample_index >= 0) {
       ++samples;
       loop.scheduler.onValidCount(k * loop.camera.framePeriod(), 1000);
+    }
+  }
+  EXPECT_EQ(samples, 8);
+}
+
+// The adaptive probe commands a setting every frame: the simulator's own delay
+// tells which frame shows which, and every frame's label is its true setting.
+TEST(ExposureSimLoop, AdaptiveLabelsAreTheSettingsFramesWereExposedAt) {
+  SchedulerConfig adaptive;
+  adaptive.limits = LimitsMode::kAdaptive;
+  Loop loop{adaptive};
+  int samples = 0;
+  for (int k = 0; k < 60; ++k) {
+    const auto [plan, effective] = loop.step();
+    if (!plan.frame.effective_setting) continue;
+    EXPECT_NEAR(effective, *plan.frame.effective_setting, 1e-6) << "frame " << k;
+    if (plan.frame.sample_index >= 0) {
+      ++samples;
+      EXPECT_NEAR(effective, probeSettings(8)[plan.frame.sample_index], 1e-6);
     }
   }
   EXPECT_EQ(samples, 8);

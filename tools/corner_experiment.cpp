@@ -52,8 +52,8 @@ struct Options {
   int width = 640;
   int height = 480;
   int frames_per_set = 5;  // the paper merges five frames for every technique
-  std::vector<hs::experiments::ExposureTechnique> techniques = hs::experiments::parseTechniques(
-      "auto,fixed_dark,fixed_lit,paper,full_bracket,adaptive");
+  std::vector<hs::experiments::ExposureTechnique> techniques =
+      hs::experiments::parseTechniques("auto,fixed_dark,fixed_lit,paper,full_bracket,adaptive");
 };
 
 using hs::experiments::evenSettings;
@@ -289,8 +289,7 @@ std::string figureFive(const Options& options, std::ostream& report) {
                                   " is not one of Fig. 5's");
     }
     const double fixed = technique == ExposureTechnique::kFixedLit ? fixed_lit : fixed_dark;
-    std::cerr << "corner_experiment: Fig. 5 " << hs::experiments::techniqueName(technique)
-              << "\n";
+    std::cerr << "corner_experiment: Fig. 5 " << hs::experiments::techniqueName(technique) << "\n";
     timelines.push_back(runTimeline(options, technique, colours.at(technique), fixed));
   }
 
@@ -300,7 +299,9 @@ std::string figureFive(const Options& options, std::ostream& report) {
   report << "\n## Fig. 5: lamp off, on " << options.lamp_on_s << "-" << options.lamp_off_s
          << " s, off; valid disparities of merged sets\n\n"
          << "fixed_dark: setting " << fixed_dark << " (best with the lamp off); fixed_lit: setting "
-         << fixed_lit << " (best with it on). Mean over each phase's frames of the N of the"
+         << fixed_lit << " (best with it on"
+         << (fixed_dark == fixed_lit ? "; the same setting, so their curves coincide" : "")
+         << "). Mean over each phase's frames of the N of the"
          << " merged set each frame is part of (0 for frames no set uses); recovery: switch to"
          << " the first set at 90% of the technique's level at the end of the phase.\n\n"
          << "| Technique | mean N lamp off (before) | mean N lamp on | mean N lamp off (after) |"
@@ -318,7 +319,8 @@ std::string figureFive(const Options& options, std::ostream& report) {
     for (int p = 0; p < 3; ++p) report << " | " << std::lround(s.mean[p]);
     for (double r : s.recovery_s) report << " | " << std::fixed << std::setprecision(2) << r;
     report << std::defaultfloat << " |\n";
-    json << (k ? ", " : "") << "\"" << t.name << "\": {\"lamp_off_before\": " << std::lround(s.mean[0])
+    json << (k ? ", " : "") << "\"" << t.name
+         << "\": {\"lamp_off_before\": " << std::lround(s.mean[0])
          << ", \"lamp_on\": " << std::lround(s.mean[1])
          << ", \"lamp_off_after\": " << std::lround(s.mean[2]) << ", \"recovery_s\": [";
     for (size_t r = 0; r < s.recovery_s.size(); ++r) {

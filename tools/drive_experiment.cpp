@@ -92,8 +92,8 @@ double bestFixedSetting(const Options& options, const std::string& scene) {
       rig.camera().skipFrames(static_cast<uint64_t>((t - now) / rig.camera().framePeriod()));
     }
     for (size_t i = 0; i < candidates.size(); ++i) {
-      totals[i] += hs::stereo::computeStatistics(rig.match(rig.grabSettled(candidates[i])))
-                       .valid_count;
+      totals[i] +=
+          hs::stereo::computeStatistics(rig.match(rig.grabSettled(candidates[i]))).valid_count;
     }
   }
   return candidates[std::max_element(totals.begin(), totals.end()) - totals.begin()];
@@ -240,8 +240,8 @@ int main(int argc, char** argv) {
                                  : 50.0;
         const auto r = runDrive(options, scene, technique, fixed, reference);
         const std::string& name = hs::experiments::techniqueName(technique);
-        table << "| " << run << " | " << scene << " | " << std::setprecision(1) << distance
-              << " | " << name
+        table << "| " << run << " | " << scene << " | " << std::setprecision(1) << distance << " | "
+              << name
               << (technique == hs::experiments::ExposureTechnique::kFixed
                       ? " (" + std::to_string(static_cast<int>(std::lround(fixed))) + ")"
                       : std::string())

@@ -2,8 +2,8 @@
 
 #include <opencv2/core.hpp>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 

@@ -41,7 +41,8 @@ CoverageChoice chooseCoverageSettings(const std::vector<CoverageSample>& samples
   for (const auto& sample : samples) {
     if (sample.mask && !sample.mask->empty()) usable.push_back(sample);
   }
-  for (size_t i = 1; i < usable.size(); ++i) stereo::requireSameSize(*usable[0].mask, *usable[i].mask);
+  for (size_t i = 1; i < usable.size(); ++i)
+    stereo::requireSameSize(*usable[0].mask, *usable[i].mask);
   std::sort(usable.begin(), usable.end(),
             [](const CoverageSample& a, const CoverageSample& b) { return a.setting < b.setting; });
   const uint32_t floor = std::max<uint32_t>(min_gain, 1);

@@ -144,8 +144,8 @@ void ExposureScheduler::command(double setting, FrameRole role, int cycle_index,
   commanded_ = setting;
   commanded_role_ = role;
   command_in_force_s_ = stamp_s + frame_period_s_;
-  commands_.push_back({stamp_s,  setting,   role,       cycle_index,
-                       merge,    probe_.id, generation_, setting_index});
+  commands_.push_back(
+      {stamp_s, setting, role, cycle_index, merge, probe_.id, generation_, setting_index});
   // Keep what the response delay can still reach, and a margin.
   while (commands_.size() > 2 &&
          commands_[1].issued_after_s + config_.response_delay_s + 4 * frame_period_s_ < stamp_s) {
@@ -176,9 +176,9 @@ bool ExposureScheduler::advanceProbe(double stamp_s, bool settled, FramePlan* pl
   const bool at_probe_setting =
       commanded_ && commanded_role_ == role && *commanded_ == probe_.settings[probe_.next];
   // The paper's probe frames are not merged; sweeps and settling adaptive probes are grouped.
-  const stereo::MergeTag merge =
-      role == FrameRole::kProbe && config_.limits == LimitsMode::kPaper ? stereo::MergeTag::none()
-                                                                        : stereo::MergeTag::group();
+  const stereo::MergeTag merge = role == FrameRole::kProbe && config_.limits == LimitsMode::kPaper
+                                     ? stereo::MergeTag::none()
+                                     : stereo::MergeTag::group();
   if (!at_probe_setting) {
     command(probe_.settings[probe_.next], role, 0, stamp_s, plan, merge);
     return true;
@@ -231,7 +231,7 @@ void ExposureScheduler::adaptiveFrame(double stamp_s, FramePlan* plan) {
     // One setting a frame; the response delay tells which frame shows which.
     const int index = static_cast<int>(probe_.next++);
     const int size = static_cast<int>(probe_.settings.size());
-    command(probe_.settings[index], FrameRole::kProbe, index, stamp_s, plan,
+    command(probe_.settings[index], FrameRole::kProbe, 0, stamp_s, plan,
             stereo::MergeTag::set(index, size));
     if (index + 1 == size) {
       probe_.active = false;
@@ -266,8 +266,8 @@ void ExposureScheduler::evaluateAdaptive() {
   result.limits = limits_;
   std::ostringstream status;
   if (!missing.empty()) {
-    status << "valid mask missing or late at " << missing.size() << " of "
-           << probe_.settings.size() << " probe settings (";
+    status << "valid mask missing or late at " << missing.size() << " of " << probe_.settings.size()
+           << " probe settings (";
     for (size_t i = 0; i < missing.size(); ++i) status << (i ? ", " : "") << missing[i];
     status << "); kept the cycle's settings";
     result.status = status.str();
@@ -300,10 +300,9 @@ void ExposureScheduler::trackCycleCount(double stamp_s, uint32_t valid_count) {
       config_.reprobe_drop <= 0.0 || probe_.active || probe_.evaluating) {
     return;
   }
-  const auto frame = std::find_if(recent_frames_.rbegin(), recent_frames_.rend(),
-                                  [&](const FrameRecord& r) {
-                                    return std::abs(r.stamp_s - stamp_s) <= tolerance_s_;
-                                  });
+  const auto frame = std::find_if(
+      recent_frames_.rbegin(), recent_frames_.rend(),
+      [&](const FrameRecord& r) { return std::abs(r.stamp_s - stamp_s) <= tolerance_s_; });
   if (frame == recent_frames_.rend() || frame->role != FrameRole::kCycle ||
       frame->generation != generation_ || frame->setting_index < 0 ||
       frame->setting_index >= config_.n_exposures) {
@@ -366,9 +365,11 @@ FramePlan ExposureScheduler::onFrame(double stamp_s, double mean_level) {
                              effective->merge.kind == stereo::MergeTag::Kind::kSet &&
                              (probe_.active || probe_.evaluating) && probe_.consecutive &&
                              effective->probe_id == probe_.id;
-    if (probe_frame && !probe_.sample_stamps[effective->cycle_index]) {
-      label.sample_index = effective->cycle_index;
-      probe_.sample_stamps[effective->cycle_index] = stamp_s;
+    const int index = effective->merge.index;
+    if (probe_frame && index >= 0 && index < static_cast<int>(probe_.sample_stamps.size()) &&
+        !probe_.sample_stamps[index]) {
+      label.sample_index = index;
+      probe_.sample_stamps[index] = stamp_s;
     }
     recent_frames_.push_back(
         {stamp_s, effective->role, effective->setting_index, effective->generation});

@@ -6,8 +6,8 @@
 // Publishes   disparity (stereo_msgs/DisparityImage), confidence (sensor_msgs/Image,
 //             ~confidence_encoding), points2 (PointCloud2: x y z intensity confidence),
 //             disparity_stats (hdr_stereo/DisparityStats, every frame; with the
-//             valid mask on probe frames and frames of unknown exposure), merged_disparity, merged_confidence,
-//             merged_disparity_stats (latched; the static merge of the last
+//             valid mask on probe frames and frames of unknown exposure), merged_disparity,
+//             merged_confidence, merged_disparity_stats (latched; the static merge of the last
 //             completed exposure set, by the frame's ExposureInfo merge tag).
 // Parameters  cfg/Stereo.cfg (dynamic_reconfigure) and, at start only: queue_size,
 //             approximate_sync, rectify, confidence_encoding, merge_frames, threads,

@@ -52,11 +52,10 @@ ValidMask validMaskOf(const DisparityImage& image) {
 void requireSameSize(const ValidMask& a, const ValidMask& b) {
   if (a.width != b.width || a.height != b.height || a.bits.size() != b.bits.size() ||
       a.bits.size() != validMaskBytes(a.width, a.height)) {
-    throw std::invalid_argument("valid masks differ in size: " + std::to_string(a.width) + "x" +
-                                std::to_string(a.height) + " (" + std::to_string(a.bits.size()) +
-                                " bytes) and " + std::to_string(b.width) + "x" +
-                                std::to_string(b.height) + " (" + std::to_string(b.bits.size()) +
-                                " bytes)");
+    throw std::invalid_argument(
+        "valid masks differ in size: " + std::to_string(a.width) + "x" + std::to_string(a.height) +
+        " (" + std::to_string(a.bits.size()) + " bytes) and " + std::to_string(b.width) + "x" +
+        std::to_string(b.height) + " (" + std::to_string(b.bits.size()) + " bytes)");
   }
 }
 

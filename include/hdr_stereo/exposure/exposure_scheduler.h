@@ -77,7 +77,7 @@ struct SchedulerConfig {
   // True when response_delay_s is the camera's own (the simulator's, or
   // configured); false when it is only assumed, so adaptive probes settle.
   bool response_delay_known = true;
-  LimitsMode limits = LimitsMode::kPaper;
+  LimitsMode limits = LimitsMode::kAdaptive;
   // Adaptive: probe now when a cycle setting's N falls below (1 - reprobe_drop)
   // of its recent level; 0 probes on the period only [0..1].
   double reprobe_drop = 0.3;
@@ -91,15 +91,15 @@ struct FrameLabel {
   // Role and cycle position of the command the frame is exposed at (the last
   // one issued a response delay before it).
   FrameRole role = FrameRole::kCycle;
-  int cycle_index = 0;  // position in the set of nE (cycle frames), 0 .. nE-1
+  int cycle_index = 0;                      // position in the set of nE (cycle frames), 0 .. nE-1
   std::optional<double> effective_setting;  // that command's setting; empty before any
   std::optional<double> commanded_setting;  // the last command; empty before any
   // The last command had been in force for the settle time and, by the
   // response delay, is what the frame shows.
   bool settled = false;
   int n_exposures = 0;
-  int sample_index = -1;  // >= 0: the probe (or sweep) sample of that setting index
-  ExposureLimits limits;  // limits in force
+  int sample_index = -1;   // >= 0: the probe (or sweep) sample of that setting index
+  ExposureLimits limits;   // limits in force
   stereo::MergeTag merge;  // how the frame joins the merge (stereo_node, experiments)
 };
 
@@ -151,7 +151,7 @@ class ExposureScheduler {
     std::vector<std::optional<double>> sample_stamps;
     std::vector<std::optional<uint32_t>> counts;
     std::vector<std::optional<stereo::ValidMask>> masks;  // adaptive
-    double finished_s = 0.0;  // when the last sample frame was (or is due to be) grabbed
+    double finished_s = 0.0;   // when the last sample frame was (or is due to be) grabbed
     bool consecutive = false;  // adaptive with a known delay: one frame per setting
     int id = 0;
   };
@@ -212,7 +212,7 @@ class ExposureScheduler {
     int setting_index;
     uint64_t generation;
   };
-  std::deque<FrameRecord> recent_frames_;  // to place a late N
+  std::deque<FrameRecord> recent_frames_;     // to place a late N
   std::vector<std::deque<uint32_t>> levels_;  // per setting index, the last kLevelSets N
 };
 

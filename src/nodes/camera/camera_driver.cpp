@@ -129,8 +129,8 @@ CameraDriver::CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
   expected_rate_hz_ = 1.0 / backend_.camera->framePeriod();
   try {
     scheduler_ = std::make_unique<hdr_stereo::exposure::ExposureScheduler>(
-        schedulerConfig(start, backend_.response_delay_s, response_delay_known_), backend_.camera->framePeriod(),
-        space_->spanDb());
+        schedulerConfig(start, backend_.response_delay_s, response_delay_known_),
+        backend_.camera->framePeriod(), space_->spanDb());
   } catch (const std::invalid_argument& e) {
     throw hdr_stereo_ros::ParameterError(e.what());
   }
@@ -177,15 +177,15 @@ void CameraDriver::refreshExposureSpace() {
     const std::string error = std::string("camera reports an unusable ") + e.what();
     // At start there is nothing to fall back on; later the last good range stays.
     if (!space_) throw hdr_stereo_ros::ParameterError(error);
-    ROS_ERROR_THROTTLE(10.0, "camera_node: %s; keeping the previous exposure range",
-                       error.c_str());
+    ROS_ERROR_THROTTLE(10.0, "camera_node: %s; keeping the previous exposure range", error.c_str());
   }
 }
 
 void CameraDriver::onReconfigure(CameraConfig& config, uint32_t /*level*/) {
   if (!scheduler_) return;
   try {
-    scheduler_->configure(schedulerConfig(config, backend_.response_delay_s, response_delay_known_));
+    scheduler_->configure(
+        schedulerConfig(config, backend_.response_delay_s, response_delay_known_));
     applyMode();
   } catch (const std::invalid_argument& e) {
     ROS_ERROR("camera_node: reconfigure rejected: %s", e.what());
