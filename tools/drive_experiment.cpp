@@ -9,6 +9,7 @@
 // against the surfaces a perfect sensor would have seen.
 // usage: drive_experiment [--out DIR] [--scenes a,b,...] [--resolution M]
 //                         [--width W --height H] [--frame-step K] [--techniques a,b,...]
+//                         [--reprobe-drop F]
 // Writes DIR/table2.md and DIR/<scene>_top.png (the techniques left to right);
 // prints the table and, as its last line, one JSON object {scene: {technique:
 // {voxel_fill, precision, recall}}}.
@@ -51,6 +52,7 @@ struct Options {
   int frame_step = 1;  // integrate every k-th frame (the exposure loop still sees every frame)
   std::vector<hs::experiments::ExposureTechnique> techniques =
       hs::experiments::parseTechniques("auto,fixed,paper,full_bracket,adaptive");
+  double reprobe_drop = -1.0;  // >= 0: the adaptive scheduler's, else its default
 };
 
 // The paper's Table II (real runs): distance, voxel fill auto, multi-exposure.
@@ -107,6 +109,7 @@ RunResult runDrive(const Options& options, const std::string& scene,
   rig_options.width = options.width;
   rig_options.height = options.height;
   rig_options.scheduler = hs::experiments::schedulerFor(technique, fixed_setting);
+  if (options.reprobe_drop >= 0.0) rig_options.scheduler.reprobe_drop = options.reprobe_drop;
   hs::experiments::ExperimentRig rig(rig_options);
 
   hs::mapping::OccupancyParams occupancy;
@@ -134,6 +137,10 @@ RunResult runDrive(const Options& options, const std::string& scene,
     map.integrate(hs::mapping::transformCloud(cloud, pose), pose.translation().cast<float>());
   }
 
+  if (technique == hs::experiments::ExposureTechnique::kAdaptive) {
+    std::cerr << "drive_experiment: " << scene << " adaptive: "
+              << rig.scheduler().reprobesOnDrop() << " probes on a drop of N\n";
+  }
   RunResult result;
   result.voxel_fill = map.statistics().occupied_voxels;
   std::vector<Eigen::Vector3d> centres;
@@ -184,10 +191,12 @@ Options parse(int argc, char** argv) {
       options.frame_step = std::max(1, std::stoi(value()));
     else if (arg == "--techniques")
       options.techniques = hs::experiments::parseTechniques(value());
+    else if (arg == "--reprobe-drop")
+      options.reprobe_drop = std::stod(value());
     else
       throw std::invalid_argument("unknown argument " + arg +
                                   " (known: --out --scenes --resolution --width --height"
-                                  " --frame-step --techniques)");
+                                  " --frame-step --techniques --reprobe-drop)");
   }
   return options;
 }
