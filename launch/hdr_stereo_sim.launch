@@ -3,11 +3,12 @@
      time, until the scene's drive is over; then sim_run_monitor saves the map,
      draws it from above and compares it with the ground truth.
        roslaunch hdr_stereo hdr_stereo_sim.launch scene:=shed_drive mode:=bracket
-     Results: $(arg output_dir)/summary.md, map.bt, map_top.png (and run.bag
-     with record:=true). -->
+     Results: $(arg output_dir)/summary.md, run.yaml, map.bt, map_top.png (and
+     run.bag with record:=true); progress.txt while it runs. -->
 <launch>
   <arg name="scene" default="shed_drive" doc="shipped scene name or a scene file path" />
   <arg name="mode" default="bracket" doc="bracket, auto, fixed or sweep" />
+  <arg name="camera" default="realistic" doc="simulated camera preset: realistic or ideal" />
   <arg name="output_dir" default="$(env PWD)/results/$(arg scene)_$(arg mode)" />
   <arg name="rate_factor" default="1.0" doc="scene time per wall time; 0: as fast as the pipeline" />
   <arg name="duration" default="0" doc="scene time to run [s]; 0: the scene's trajectory" />
@@ -15,6 +16,8 @@
   <arg name="hit_threshold" default="2" />
   <arg name="record" default="false" doc="record the run's topics to output_dir/run.bag" />
   <arg name="rviz" default="false" />
+  <arg name="exit_at_end" default="true"
+       doc="stop the whole launch when the run is over (scripts/run_demo stops it itself)" />
 
   <param name="/use_sim_time" value="true" />
 
@@ -22,6 +25,7 @@
     <param name="backend" value="sim" />
     <param name="scene" value="$(arg scene)" />
     <param name="mode" value="$(arg mode)" />
+    <param name="camera" value="$(arg camera)" />
     <param name="publish_clock" value="true" />
     <param name="rate_factor" value="$(arg rate_factor)" />
     <!-- Start the scene once stereo_node listens, so the first probe gets its N. -->
@@ -35,7 +39,8 @@
     <arg name="hit_threshold" value="$(arg hit_threshold)" />
   </include>
 
-  <node pkg="hdr_stereo" type="sim_run_monitor" name="run_monitor" output="screen" required="true">
+  <node pkg="hdr_stereo" type="sim_run_monitor" name="run_monitor" output="screen"
+        required="$(arg exit_at_end)">
     <param name="scene" value="$(arg scene)" />
     <param name="mode" value="$(arg mode)" />
     <param name="output_dir" value="$(arg output_dir)" />

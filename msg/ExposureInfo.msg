@@ -52,7 +52,8 @@ uint8 limits_mode
 
 # The camera's response delay the frame labels rest on: command to the first
 # frame exposed with it.
-uint8 DELAY_KNOWN=0         # the backend's own (the simulator), or configured (~response_delay)
-uint8 DELAY_ASSUMED=1       # not known: the paper's settle time; adaptive probes settle
+uint8 DELAY_KNOWN=0         # the backend's own (the simulator), or configured (dc1394:
+                            # ~shutter_delay_frames, ~gain_delay_frames)
+uint8 DELAY_ASSUMED=1       # not configured: the backend's default; adaptive probes settle
 float64 response_delay_s    # [s]
 uint8 response_delay_source

@@ -8,8 +8,9 @@
 //            the best fixed exposure for the dark and for the lit scene, the
 //            paper's cycle with limit probing, the full-range bracket and the
 //            adaptive cycle.
-// usage: corner_experiment [--out DIR] [--scene FILE] [--duration S] [--width W --height H]
-//                          [--lamp-on S --lamp-off S] [--techniques a,b,...]
+// usage: corner_experiment [--out DIR] [--camera realistic|ideal] [--scene FILE] [--duration S]
+//                          [--width W --height H] [--lamp-on S --lamp-off S]
+//                          [--techniques a,b,...]
 // Writes DIR/report.md, DIR/table1_disparity.png, DIR/fig5.csv, DIR/fig5.png;
 // prints the report and, as its last line, one JSON object {"fig5": {technique:
 // {lamp_off_before, lamp_on, lamp_off_after, recovery_s: [on, off]}}}.
@@ -49,6 +50,7 @@ struct Options {
   // inside a paper probe, the worst case for it.
   double lamp_on_s = 11.3;
   double lamp_off_s = 21.7;
+  std::string camera = "realistic";  // simulated camera preset: realistic or ideal
   int width = 640;
   int height = 480;
   int frames_per_set = 5;  // the paper merges five frames for every technique
@@ -64,6 +66,7 @@ ExperimentRig makeRig(const Options& options, bool lamp_on_always,
                       double fixed_setting = 50.0) {
   hs::experiments::RigOptions rig;
   rig.scene = options.scene;
+  rig.camera = options.camera;
   rig.width = options.width;
   rig.height = options.height;
   if (!lamp_on_always) rig.lamp_schedules["halogen"] = {{options.lamp_on_s, options.lamp_off_s}};
@@ -185,6 +188,7 @@ Timeline runTimeline(const Options& options, hs::experiments::ExposureTechnique 
                      cv::Scalar colour, double fixed_setting) {
   hs::experiments::RigOptions rig_options;
   rig_options.scene = options.scene;
+  rig_options.camera = options.camera;
   rig_options.width = options.width;
   rig_options.height = options.height;
   rig_options.lamp_schedules["halogen"] = {{options.lamp_on_s, options.lamp_off_s}};
@@ -355,6 +359,8 @@ Options parse(int argc, char** argv) {
       options.scene = value();
     else if (arg == "--duration")
       options.duration_s = std::stod(value());
+    else if (arg == "--camera")
+      options.camera = value();
     else if (arg == "--width")
       options.width = std::stoi(value());
     else if (arg == "--height")
@@ -366,9 +372,9 @@ Options parse(int argc, char** argv) {
     else if (arg == "--techniques")
       options.techniques = hs::experiments::parseTechniques(value());
     else
-      throw std::invalid_argument(
-          "unknown argument " + arg +
-          " (known: --out --scene --duration --width --height --lamp-on --lamp-off --techniques)");
+      throw std::invalid_argument("unknown argument " + arg +
+                                  " (known: --out --camera --scene --duration --width --height"
+                                  " --lamp-on --lamp-off --techniques)");
   }
   return options;
 }

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "hdr_stereo/camera/sim_camera_preset.h"
 #include "hdr_stereo/sim/scene_file.h"
 #include "hdr_stereo/stereo/valid_mask.h"
 
@@ -14,6 +15,7 @@ namespace hdr_stereo::experiments {
 
 ExperimentRig::ExperimentRig(const RigOptions& options) {
   camera::SimStereoCameraOptions sim;
+  camera::applySimCameraPreset(camera::parseSimCameraPreset(options.camera), &sim);
   sim.width = options.width;
   sim.height = options.height;
   sim.lamp_schedules = options.lamp_schedules;

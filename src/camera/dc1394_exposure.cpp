@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
+#include <cstdio>
+#include <limits>
 
 namespace hdr_stereo {
 namespace camera {
@@ -32,6 +33,7 @@ bool setUpFeature(Dc1394Device& device, Dc1394Feature feature, double raw_unit_m
     return false;
   }
   control->feature = feature;
+  control->auto_capable = info.auto_capable;
   control->raw_min = std::min(info.raw_min, info.raw_max);
   control->raw_max = std::max(info.raw_min, info.raw_max);
   control->absolute = info.absolute_capable && info.absolute_max > info.absolute_min;
@@ -61,6 +63,14 @@ const char* dc1394FeatureName(Dc1394Feature feature) {
       return "GAIN";
     case Dc1394Feature::kIris:
       return "IRIS";
+    case Dc1394Feature::kExposure:
+      return "EXPOSURE";
+    case Dc1394Feature::kGamma:
+      return "GAMMA";
+    case Dc1394Feature::kBrightness:
+      return "BRIGHTNESS";
+    case Dc1394Feature::kFrameRate:
+      return "FRAME_RATE";
   }
   return "(unknown feature)";
 }
@@ -81,6 +91,10 @@ double Dc1394FeatureControl::fromRaw(uint32_t raw) const {
   const uint32_t clamped = std::min(std::max(raw, raw_min), raw_max);
   return unit_min + (unit_max - unit_min) * (static_cast<double>(clamped) - raw_min) /
                         (static_cast<double>(raw_max) - raw_min);
+}
+
+double Dc1394FeatureControl::step() const {
+  return (unit_max - unit_min) / std::max<double>(1.0, static_cast<double>(raw_max) - raw_min);
 }
 
 bool setUpDc1394Exposure(Dc1394Device& device, const Dc1394Options& options, double frame_period_s,
@@ -107,26 +121,117 @@ bool setUpDc1394Exposure(Dc1394Device& device, const Dc1394Options& options, dou
   return true;
 }
 
-bool applyDc1394Exposure(Dc1394Device& device, const Dc1394ExposureFeatures& features,
-                         const Exposure& exposure, Exposure* applied, std::string* error) {
-  auto apply = [&](const Dc1394FeatureControl& control, double units, double* result) {
-    Dc1394Result written;
-    if (control.absolute) {
-      *result = control.clamp(units);
-      written = device.setAbsoluteValue(control.feature, *result);
-    } else {
-      const uint32_t raw = control.toRaw(units);
-      *result = control.fromRaw(raw);
-      written = device.setRawValue(control.feature, raw);
-    }
-    if (!written.ok()) *error = failed(control.feature, written);
-    return written.ok();
-  };
-  return apply(features.shutter, exposure.shutter_s, &applied->shutter_s) &&
-         apply(features.gain, exposure.gain_db, &applied->gain_db);
+namespace {
+
+bool readBack(Dc1394Device& device, const Dc1394FeatureControl& control, double* units,
+              uint32_t* raw, std::string* error) {
+  Dc1394Result read;
+  if (control.absolute) {
+    read = device.absoluteValue(control.feature, units);
+  } else {
+    read = device.rawValue(control.feature, raw);
+    if (read.ok()) *units = control.fromRaw(*raw);
+  }
+  if (!read.ok()) *error = failed(control.feature, read);
+  return read.ok();
 }
 
-bool setDc1394AutoExposure(Dc1394Device& device, std::string* error) {
+std::string units(const Dc1394FeatureControl& control, double value) {
+  char text[48];
+  if (control.feature == Dc1394Feature::kShutter) {
+    std::snprintf(text, sizeof(text), "%.6g s", value);
+  } else {
+    std::snprintf(text, sizeof(text), "%.4g dB", value);
+  }
+  return text;
+}
+
+}  // namespace
+
+namespace {
+
+// The register value a feature holds: the one written for raw control, read
+// back for absolute control (unset when the camera cannot say).
+std::optional<uint32_t> heldRaw(Dc1394Device& device, const Dc1394FeatureControl& control,
+                                std::optional<uint32_t> raw) {
+  if (!control.absolute) return raw;
+  uint32_t value = 0;
+  if (!device.rawValue(control.feature, &value).ok()) return std::nullopt;
+  return value;
+}
+
+void setRaw(std::optional<Dc1394RawExposure>* raw, std::optional<uint32_t> shutter,
+            std::optional<uint32_t> gain) {
+  if (raw == nullptr) return;
+  raw->reset();
+  if (shutter && gain) *raw = Dc1394RawExposure{*shutter, *gain};
+}
+
+}  // namespace
+
+bool applyDc1394Exposure(Dc1394Device& device, const Dc1394ExposureFeatures& features,
+                         const Exposure& exposure, Exposure* applied, std::string* mismatch,
+                         std::string* error, std::optional<Dc1394RawExposure>* raw) {
+  mismatch->clear();
+  std::optional<uint32_t> shutter_raw, gain_raw;
+  auto apply = [&](const Dc1394FeatureControl& control, double wanted, double* result,
+                   std::optional<uint32_t>* held) {
+    Dc1394Result written;
+    double value = 0.0;
+    uint32_t raw_written = 0;
+    if (control.absolute) {
+      value = control.clamp(wanted);
+      written = device.setAbsoluteValue(control.feature, value);
+    } else {
+      raw_written = control.toRaw(wanted);
+      value = control.fromRaw(raw_written);
+      written = device.setRawValue(control.feature, raw_written);
+    }
+    if (!written.ok()) {
+      *error = failed(control.feature, written);
+      return false;
+    }
+    uint32_t held_raw = 0;
+    if (!readBack(device, control, result, &held_raw, error)) return false;
+    const bool taken = control.absolute ? std::abs(*result - value) <= 1.5 * control.step() + 1e-12
+                                        : held_raw == raw_written;
+    if (!taken) {
+      *mismatch += std::string(mismatch->empty() ? "" : "; ") + dc1394FeatureName(control.feature) +
+                   ": wrote " + units(control, value) + ", the camera holds " +
+                   units(control, *result) + " (the write was reported as done)";
+    }
+    *held = heldRaw(device, control, held_raw);
+    return true;
+  };
+  const bool ok = apply(features.shutter, exposure.shutter_s, &applied->shutter_s, &shutter_raw) &&
+                  apply(features.gain, exposure.gain_db, &applied->gain_db, &gain_raw);
+  setRaw(raw, shutter_raw, gain_raw);
+  return ok;
+}
+
+bool readDc1394Exposure(Dc1394Device& device, const Dc1394ExposureFeatures& features,
+                        Exposure* exposure, std::string* error,
+                        std::optional<Dc1394RawExposure>* raw) {
+  uint32_t shutter_raw = 0, gain_raw = 0;
+  if (!readBack(device, features.shutter, &exposure->shutter_s, &shutter_raw, error) ||
+      !readBack(device, features.gain, &exposure->gain_db, &gain_raw, error)) {
+    return false;
+  }
+  setRaw(raw, heldRaw(device, features.shutter, shutter_raw),
+         heldRaw(device, features.gain, gain_raw));
+  return true;
+}
+
+bool setDc1394AutoExposure(Dc1394Device& device, const Dc1394ExposureFeatures& features,
+                           std::string* error) {
+  for (const auto* control : {&features.shutter, &features.gain}) {
+    if (!control->auto_capable) {
+      *error = std::string(dc1394FeatureName(control->feature)) +
+               " has no auto mode (dc1394_feature_get): the camera cannot run its own auto "
+               "exposure";
+      return false;
+    }
+  }
   for (const Dc1394Feature feature : {Dc1394Feature::kShutter, Dc1394Feature::kGain}) {
     const Dc1394Result result = device.setFeatureMode(feature, false);
     if (!result.ok()) {
@@ -135,6 +240,43 @@ bool setDc1394AutoExposure(Dc1394Device& device, std::string* error) {
     }
   }
   return true;
+}
+
+void Dc1394ExposureHistory::start(const Exposure& exposure,
+                                  const std::optional<Dc1394RawExposure>& raw) {
+  entries_.clear();
+  entries_.push_back({-std::numeric_limits<double>::infinity(), exposure, raw});
+}
+
+void Dc1394ExposureHistory::command(double after_stamp_s, const Exposure& applied,
+                                    const std::optional<Dc1394RawExposure>& raw) {
+  entries_.push_back({after_stamp_s, applied, raw});
+  while (entries_.size() > kKept) entries_.pop_front();
+}
+
+std::optional<Exposure> Dc1394ExposureHistory::at(
+    double stamp_s, double frame_period_s, const std::optional<Dc1394RawExposure>& embedded) {
+  // Frames since the frame a command followed, counted on the stamps.
+  auto frames = [&](const Entry& entry) {
+    if (std::isinf(entry.after_s)) return std::numeric_limits<long>::max();
+    return std::lround((stamp_s - entry.after_s) / frame_period_s);
+  };
+  auto inForce = [&](const Entry& entry, int delay) { return frames(entry) >= delay; };
+  std::optional<double> shutter, gain;
+  if (embedded) {
+    // The newest command that set the registers the frame carries.
+    for (auto it = entries_.rbegin(); it != entries_.rend(); ++it) {
+      if (!it->raw || frames(*it) < 1) continue;  // not before the frame after
+      if (!shutter && it->raw->shutter == embedded->shutter) shutter = it->exposure.shutter_s;
+      if (!gain && it->raw->gain == embedded->gain) gain = it->exposure.gain_db;
+    }
+  }
+  for (auto it = entries_.rbegin(); it != entries_.rend(); ++it) {
+    if (!shutter && inForce(*it, shutter_delay_)) shutter = it->exposure.shutter_s;
+    if (!gain && inForce(*it, gain_delay_)) gain = it->exposure.gain_db;
+  }
+  if (!shutter || !gain) return std::nullopt;
+  return Exposure{*shutter, *gain};
 }
 
 ExposureRange dc1394ExposureRange(const std::vector<Dc1394ExposureFeatures>& cameras) {
