@@ -14,3 +14,10 @@ float64 processing_time_s   # wall time of matching and statistics [s]
 uint64 frames_dropped       # stereo pairs stereo_node dropped since start (all reasons) [frames]
 string[] drop_reasons       # each reason seen: image, camera_info, opencv, matcher, unpaired
 uint64[] drop_counts        # pairs dropped for drop_reasons[i] since start [frames]
+# Valid mask, sent for probe frames (ExposureInfo MODE_PROBE) and frames whose
+# ExposureInfo had not arrived (has_exposure false), empty otherwise:
+# camera_node chooses the settings whose valid pixels together cover most.
+# Pixel i (row-major) is bit (i % 8) of byte i / 8; unused bits 0.
+uint32 mask_width           # [pixels]; 0 when no mask
+uint32 mask_height          # [pixels]
+uint8[] valid_mask

@@ -5,9 +5,10 @@
 //             with ~rectify), left/camera_info, right/camera_info, exposure_info
 // Publishes   disparity (stereo_msgs/DisparityImage), confidence (sensor_msgs/Image,
 //             ~confidence_encoding), points2 (PointCloud2: x y z intensity confidence),
-//             disparity_stats (hdr_stereo/DisparityStats, every frame),
-//             merged_disparity, merged_confidence, merged_disparity_stats (latched;
-//             the static merge of the last completed exposure cycle).
+//             disparity_stats (hdr_stereo/DisparityStats, every frame; with the
+//             valid mask on probe frames and frames of unknown exposure), merged_disparity,
+//             merged_confidence, merged_disparity_stats (latched; the static merge of the last
+//             completed exposure set, by the frame's ExposureInfo merge tag).
 // Parameters  cfg/Stereo.cfg (dynamic_reconfigure) and, at start only: queue_size,
 //             approximate_sync, rectify, confidence_encoding, merge_frames, threads,
 //             sync_check_period (warn after this long without a synchronized pair).
@@ -33,6 +34,7 @@
 #include "hdr_stereo/common/drop_log.h"
 #include "hdr_stereo/ros/camera_info_conversion.h"
 #include "hdr_stereo/ros/frame_memory.h"
+#include "hdr_stereo/ros/exposure_feedback.h"
 #include "hdr_stereo/ros/parameters.h"
 #include "hdr_stereo/ros/stereo_config.h"
 #include "hdr_stereo/ros/stereo_conversion.h"
@@ -40,6 +42,7 @@
 #include "hdr_stereo/stereo/disparity_merge.h"
 #include "hdr_stereo/stereo/disparity_statistics.h"
 #include "hdr_stereo/stereo/reprojection.h"
+#include "hdr_stereo/stereo/valid_mask.h"
 
 namespace {
 
@@ -283,6 +286,11 @@ class StereoNode {
     hdr_stereo::DisparityStats stats = hdr_stereo_ros::toDisparityStatsMsg(
         hdr_stereo::stereo::computeStatistics(result_, seconds), header, exposure.get());
     fillDrops(stats);
+    // Probe frames carry their valid mask (the camera chooses settings by
+    // coverage), and so do frames whose ExposureInfo has not arrived yet.
+    if (!exposure || exposure->mode == hdr_stereo::ExposureInfo::MODE_PROBE) {
+      hdr_stereo_ros::attachValidMask(hdr_stereo::stereo::validMaskOf(result_), &stats);
+    }
     stats_pub_.publish(stats);
 
     // Only what someone listens to is built (disparity_stats always: the
@@ -312,11 +320,16 @@ class StereoNode {
         merged_stats_pub_.getNumSubscribers() == 0) {
       return;
     }
-    const bool bracketing = exposure && exposure->mode == hdr_stereo::ExposureInfo::MODE_BRACKET;
-    if (exposure && !bracketing) return;  // probe, auto, fixed frames are not part of a cycle
-    const int n = bracketing ? static_cast<int>(exposure->n_exposures) : 0;
-    const int index = bracketing ? static_cast<int>(exposure->cycle_index) : 0;
-    if (merger_.add(result_, index, n)) publishMerged(model, params, header, offset);
+    // The merge rule is the core's (CycleMerger by the frame's merge tag).
+    hdr_stereo::stereo::MergeTag tag;
+    try {
+      tag = hdr_stereo_ros::mergeTagOf(exposure.get());
+    } catch (const std::invalid_argument& error) {
+      // Matched and published all the same: not a dropped frame.
+      ROS_WARN_THROTTLE(5.0, "stereo_node: frame not merged: %s", error.what());
+      return;
+    }
+    if (merger_.add(result_, tag)) publishMerged(model, params, header, offset);
   }
 
   void publishMerged(const hdr_stereo::StereoCameraModel& model,

@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 
 #include "exposure_messages.h"
+#include "hdr_stereo/ros/exposure_feedback.h"
 #include "hdr_stereo/ros/parameters.h"
 
 namespace hdr_stereo_camera {
@@ -25,6 +26,9 @@ CameraConfig startConfig(const ros::NodeHandle& pnh) {
   CameraConfig c = d;
   c.mode = hdr_stereo_ros::choiceParam(pnh, "mode", d.mode, {"bracket", "auto", "fixed", "sweep"});
   c.pattern = hdr_stereo_ros::choiceParam(pnh, "pattern", d.pattern, {"ramp", "sawtooth", "sine"});
+  c.limits = hdr_stereo_ros::choiceParam(pnh, "limits", d.limits, {"paper", "adaptive", "full"});
+  c.reprobe_drop =
+      boundedParam(pnh, "reprobe_drop", d.reprobe_drop, lo.reprobe_drop, hi.reprobe_drop);
   c.n_exposures = boundedParam(pnh, "n_exposures", d.n_exposures, lo.n_exposures, hi.n_exposures);
   c.probe_period =
       boundedParam(pnh, "probe_period", d.probe_period, lo.probe_period, hi.probe_period, "s");
@@ -60,9 +64,14 @@ std::string reconfigureError(const CameraConfig& c) {
 }
 
 hdr_stereo::exposure::SchedulerConfig schedulerConfig(const CameraConfig& c,
-                                                      double response_delay_s) {
+                                                      double response_delay_s,
+                                                      bool response_delay_known) {
   hdr_stereo::exposure::SchedulerConfig s;
   s.response_delay_s = response_delay_s;
+  s.response_delay_known = response_delay_known;
+  s.limits = hdr_stereo::exposure::parseLimitsMode(c.limits).value_or(
+      hdr_stereo::exposure::LimitsMode::kPaper);
+  s.reprobe_drop = c.reprobe_drop;
   s.mode = hdr_stereo::exposure::parseExposureMode(c.mode).value_or(ExposureMode::kBracket);
   s.pattern = hdr_stereo::exposure::parseCyclePattern(c.pattern).value_or(
       hdr_stereo::exposure::CyclePatternType::kRampUpDown);
@@ -120,6 +129,11 @@ CameraDriver::CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
   backend_ = simulated     ? makeSimBackend(pnh_)
              : make_dc1394 ? make_dc1394(pnh_)
                            : makeDc1394Backend(pnh_);
+  // The simulator knows its delay; a real camera's is known when configured,
+  // else assumed (adaptive probes then settle, as the paper's do). The dc1394
+  // backend's own delay measurement is not fed to the scheduler yet.
+  response_delay_known_ = simulated || pnh_.hasParam("shutter_delay_frames") ||
+                          pnh_.hasParam("gain_delay_frames");
   const auto model = backend_.camera->model();
   if (simulated) {
     camera_info_ = std::make_unique<StereoCameraInfo>(model, frame_id_);
@@ -133,8 +147,8 @@ CameraDriver::CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
   expected_rate_hz_ = 1.0 / backend_.camera->framePeriod();
   try {
     scheduler_ = std::make_unique<hdr_stereo::exposure::ExposureScheduler>(
-        schedulerConfig(start, backend_.response_delay_s), backend_.camera->framePeriod(),
-        space_->spanDb());
+        schedulerConfig(start, backend_.response_delay_s, response_delay_known_),
+        backend_.camera->framePeriod(), space_->spanDb());
   } catch (const std::invalid_argument& e) {
     throw hdr_stereo_ros::ParameterError(e.what());
   }
@@ -182,8 +196,7 @@ void CameraDriver::refreshExposureSpace() {
     const std::string error = std::string("camera reports an unusable ") + e.what();
     // At start there is nothing to fall back on; later the last good range stays.
     if (!space_) throw hdr_stereo_ros::ParameterError(error);
-    ROS_ERROR_THROTTLE(10.0, "camera_node: %s; keeping the previous exposure range",
-                       error.c_str());
+    ROS_ERROR_THROTTLE(10.0, "camera_node: %s; keeping the previous exposure range", error.c_str());
   }
 }
 
@@ -192,7 +205,8 @@ void CameraDriver::onReconfigure(CameraConfig& config, uint32_t /*level*/) {
   try {
     const std::string error = reconfigureError(config);
     if (!error.empty()) throw std::invalid_argument(error);
-    scheduler_->configure(schedulerConfig(config, backend_.response_delay_s));
+    scheduler_->configure(
+        schedulerConfig(config, backend_.response_delay_s, response_delay_known_));
     applyMode();
     last_good_config_ = config;
   } catch (const std::invalid_argument& e) {
@@ -330,6 +344,10 @@ void CameraDriver::publishFrame(const hdr_stereo::camera::StereoFrame& frame,
           ? space_->toSetting(*frame.true_exposure)
           : plan.frame.effective_setting.value_or(plan.frame.commanded_setting.value_or(0.0));
   hdr_stereo::ExposureInfo info = toExposureInfo(plan.frame, effective, *space_);
+  info.limits_mode = toLimitsMode(scheduler_->config().limits);
+  info.response_delay_s = scheduler_->config().response_delay_s;
+  info.response_delay_source = response_delay_known_ ? hdr_stereo::ExposureInfo::DELAY_KNOWN
+                                                     : hdr_stereo::ExposureInfo::DELAY_ASSUMED;
   info.header = header;
   exposure_info_pub_.publish(info);
 
@@ -367,6 +385,7 @@ void CameraDriver::publishProbeResult(const ros::Time& stamp) {
   const auto result = scheduler_->takeProbeResult();
   if (!result) return;
   hdr_stereo::ExposureLimits message = toExposureLimits(*result);
+  message.limits_mode = hdr_stereo::exposure::limitsModeName(scheduler_->config().limits);
   message.header.stamp = stamp;
   message.header.frame_id = frame_id_;
   exposure_limits_pub_.publish(message);
@@ -398,7 +417,11 @@ void CameraDriver::pace(double stamp_s) {
 }
 
 void CameraDriver::onDisparityStats(const hdr_stereo::DisparityStats::ConstPtr& stats) {
-  scheduler_->onValidCount(sceneStamp(stats->header.stamp), stats->valid_count);
+  std::string error;
+  const auto mask = hdr_stereo_ros::validMaskOf(*stats, &error);
+  if (!error.empty()) ROS_ERROR_THROTTLE(5.0, "camera_node: %s; mask not used", error.c_str());
+  scheduler_->onValidity(sceneStamp(stats->header.stamp), stats->valid_count,
+                         mask ? &*mask : nullptr);
 }
 
 void CameraDriver::diagnoseCamera(diagnostic_updater::DiagnosticStatusWrapper& status) {
@@ -442,6 +465,10 @@ void CameraDriver::diagnoseExposure(diagnostic_updater::DiagnosticStatusWrapper&
                          : diagnostic_msgs::DiagnosticStatus::OK;
   status.summary(level, last_probe_status_.empty() ? "no probe finished yet" : last_probe_status_);
   status.add("mode", hdr_stereo::exposure::exposureModeName(scheduler_->config().mode));
+  status.add("limits", hdr_stereo::exposure::limitsModeName(scheduler_->config().limits));
+  status.add("response delay [s]", scheduler_->config().response_delay_s);
+  status.add("response delay", response_delay_known_ ? "known" : "assumed (settle time)");
+  status.add("probes on a drop of N", scheduler_->reprobesOnDrop());
   status.add("limit min", limits.min);
   status.add("limit max", limits.max);
   status.add("probes updated", probes_updated_);
