@@ -8,6 +8,7 @@
 <launch>
   <arg name="scene" default="shed_drive" doc="shipped scene name or a scene file path" />
   <arg name="mode" default="bracket" doc="bracket, auto, fixed or sweep" />
+  <arg name="limits" default="adaptive" doc="bracket settings: adaptive, paper or full (cfg/Camera.cfg)" />
   <arg name="camera" default="realistic" doc="simulated camera preset: realistic or ideal" />
   <arg name="output_dir" default="$(env PWD)/results/$(arg scene)_$(arg mode)" />
   <arg name="rate_factor" default="1.0" doc="scene time per wall time; 0: as fast as the pipeline" />
@@ -25,6 +26,7 @@
     <param name="backend" value="sim" />
     <param name="scene" value="$(arg scene)" />
     <param name="mode" value="$(arg mode)" />
+    <param name="limits" value="$(arg limits)" />
     <param name="camera" value="$(arg camera)" />
     <param name="publish_clock" value="true" />
     <param name="rate_factor" value="$(arg rate_factor)" />
