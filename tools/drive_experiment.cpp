@@ -268,20 +268,8 @@ int main(int argc, char** argv) {
         views.push_back(r.top_view);
       }
       json << "}";
-      int rows = 0;
-      for (const auto& v : views) rows = std::max(rows, v.rows);
-      std::vector<cv::Mat> strip;
-      for (auto& v : views) {
-        cv::Mat padded;
-        cv::copyMakeBorder(v, padded, 0, rows - v.rows, 0, 0, cv::BORDER_CONSTANT,
-                           cv::Scalar(255, 255, 255));
-        if (!strip.empty()) strip.push_back(cv::Mat(rows, 4, CV_8UC3, cv::Scalar(0, 0, 0)));
-        strip.push_back(padded);
-      }
-      if (!strip.empty()) {
-        cv::Mat all;
-        cv::hconcat(strip, all);
-        cv::imwrite(options.out + "/" + scene + "_top.png", all);
+      if (!views.empty()) {
+        cv::imwrite(options.out + "/" + scene + "_top.png", hs::mapping::sideBySide(views));
       }
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
