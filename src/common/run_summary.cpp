@@ -1,9 +1,9 @@
 #include "hdr_stereo/common/run_summary.h"
 
+#include "hdr_stereo/common/atomic_file.h"
+
 #include <yaml-cpp/yaml.h>
 
-#include <cstdio>
-#include <fstream>
 #include <stdexcept>
 
 namespace hdr_stereo {
@@ -38,15 +38,7 @@ void writeRunSummary(const RunSummary& s, const std::string& path) {
   }
   out << YAML::EndSeq << YAML::EndMap;
   // Written whole or not at all: a reader polling for the file never sees half.
-  const std::string partial = path + ".partial";
-  {
-    std::ofstream file(partial);
-    file << out.c_str() << "\n";
-    if (!file) throw std::runtime_error("cannot write run summary " + partial);
-  }
-  if (std::rename(partial.c_str(), path.c_str()) != 0) {
-    throw std::runtime_error("cannot rename " + partial + " to " + path);
-  }
+  writeFileAtomically(path, std::string(out.c_str()) + "\n");
 }
 
 RunSummary readRunSummary(const std::string& path) {

@@ -26,6 +26,7 @@
 #include "hdr_stereo/ExposureLimits.h"
 #include "hdr_stereo/MapStats.h"
 #include "hdr_stereo/SaveMap.h"
+#include "hdr_stereo/common/atomic_file.h"
 #include "hdr_stereo/common/frame_accounting.h"
 #include "hdr_stereo/common/run_summary.h"
 #include "hdr_stereo/mapping/ground_truth_comparison.h"
@@ -145,9 +146,11 @@ class SimRunMonitor {
          << " / " << duration_s_ << " s, frames published " << counts.published << ", matched "
          << counts.matched << ", integrated " << counts.integrated << ", dropped "
          << counts.dropped();
-    const std::string path = output_dir_ + "/progress.txt";
-    std::ofstream(path + ".partial") << line.str() << "\n";
-    std::rename((path + ".partial").c_str(), path.c_str());
+    try {
+      hdr_stereo::writeFileAtomically(output_dir_ + "/progress.txt", line.str() + "\n");
+    } catch (const hdr_stereo::AtomicFileError& error) {
+      ROS_WARN_THROTTLE(10.0, "sim_run_monitor: progress not written: %s", error.what());
+    }
   }
 
   void finish() {
