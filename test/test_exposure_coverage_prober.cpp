@@ -5,6 +5,7 @@
 // against everything a 41-setting sweep reaches together.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -67,13 +68,33 @@ TEST(CoverageProber, FillsSpareSlotsWithUsefulSettingsThenBetweenUsefulNeighbour
       {0, &none}, {25, &none}, {50, &a}, {75, &b}, {100, &c}};
   const CoverageChoice cover = chooseCoverageSettings(samples, 3, 1);
   EXPECT_EQ(cover.covering, (std::vector<double>{75, 100}));
-  EXPECT_EQ(cover.settings, (std::vector<double>{50, 75, 100}));  // 50: redundant but useful
-  const CoverageChoice five = chooseCoverageSettings(samples, 5, 1);
-  EXPECT_EQ(five.settings, (std::vector<double>{50, 62.5, 75, 87.5, 100}));
+  // 37.5: the hedge in the middle of the 0 .. 75 nothing chosen is near.
+  EXPECT_EQ(cover.settings, (std::vector<double>{37.5, 75, 100}));
+  const CoverageChoice four = chooseCoverageSettings(samples, 4, 1);
+  EXPECT_EQ(four.settings, (std::vector<double>{37.5, 50, 75, 100}));  // 50: redundant but useful
+  const CoverageChoice six = chooseCoverageSettings(samples, 6, 1);
+  EXPECT_EQ(six.settings, (std::vector<double>{37.5, 50, 62.5, 75, 87.5, 100}));
   // One useful setting: the rest around it, within half a probe spacing.
   const std::vector<CoverageSample> one = {{0, &none}, {25, &none}, {50, &a}, {75, &none}};
   const CoverageChoice around = chooseCoverageSettings(one, 3, 1);
   EXPECT_EQ(around.settings, (std::vector<double>{43.75, 50, 56.25}));
+}
+
+TEST(CoverageProber, SpareSlotsGoBetweenStrongSettingsBeforeAWeakOne) {
+  // A noisy camera: 50 sees a little, all of it seen by 75 as well; 75 and
+  // 100 both see much. A frame between 75 and 100 sees at least what both
+  // ends do (7 pixels), more than the weak probed setting's 3, and is another
+  // draw of the pixels most frames see.
+  const stereo::ValidMask none = band(0, 0), weak = band(0, 3), strong = band(0, 9),
+                          top = band(2, 10);
+  const std::vector<CoverageSample> samples = {
+      {0, &none}, {25, &none}, {50, &weak}, {75, &strong}, {100, &top}};
+  const CoverageChoice choice = chooseCoverageSettings(samples, 4, 1);
+  EXPECT_EQ(choice.covering, (std::vector<double>{75, 100}));              // 50 adds nothing new
+  EXPECT_EQ(choice.settings, (std::vector<double>{37.5, 75, 87.5, 100}));  // 37.5: the hedge
+  // Closer frames are worth less (half a spacing: half of the 7), still more than 50's 3.
+  const CoverageChoice six = chooseCoverageSettings(samples, 6, 1);
+  EXPECT_EQ(six.settings, (std::vector<double>{37.5, 75, 81.25, 87.5, 93.75, 100}));
 }
 
 TEST(CoverageProber, NothingValidFallsBackToTheFullRangeAndMissingMasksAreSkipped) {

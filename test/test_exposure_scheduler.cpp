@@ -434,6 +434,18 @@ TEST(ExposureSchedulerAdaptive, ProbesAgainWhenACycleSettingsCountDrops) {
   stereo::ValidMask covered = sceneMask(r.results[1].cycle_settings[0], 40.0);
   for (double e : r.results[1].cycle_settings) stereo::unite(&covered, sceneMask(e, 40.0));
   EXPECT_EQ(covered.count(), 100u);
+  // The set in flight while the probe's last frames arrive (a response delay)
+  // was commanded over the full range, not at the settings that lost the scene.
+  size_t k_done = 0;
+  while (k_done < r.plans.size() && std::abs(stampOf(k_done) - r.result_stamps[1]) > 1e-9) ++k_done;
+  ASSERT_LE(k_done + 6, r.truth.size());
+  std::set<double> in_flight;
+  for (size_t k = k_done + 1; k <= k_done + 5; ++k) {
+    EXPECT_EQ(r.plans[k].frame.role, FrameRole::kCycle) << k;
+    in_flight.insert(*r.truth[k]);
+  }
+  EXPECT_EQ(std::vector<double>(in_flight.begin(), in_flight.end()),
+            (std::vector<double>{0, 25, 50, 75, 100}));
 
   SchedulerConfig period_only = adaptiveConfig();
   period_only.reprobe_drop = 0.0;

@@ -126,6 +126,10 @@ RunResult runDrive(const Options& options, const std::string& scene,
   for (uint64_t k = 0; rig.camera().nextFrameTime() <= end_s + 1e-9; ++k) {
     const auto frame = rig.step();
     const auto disparity = rig.matchAndReport(frame);
+    if (const auto probe = rig.scheduler().takeProbeResult()) {
+      std::cerr << "drive_experiment: " << scene << " " << hs::experiments::techniqueName(technique)
+                << " probe at " << frame.stamp_s << " s: " << probe->status << "\n";
+    }
     valid_sum += hs::stereo::computeStatistics(disparity).valid_fraction;
     ++frames;
     const Eigen::Isometry3d& pose = *frame.world_from_camera;
@@ -141,8 +145,8 @@ RunResult runDrive(const Options& options, const std::string& scene,
   }
 
   if (technique == hs::experiments::ExposureTechnique::kAdaptive) {
-    std::cerr << "drive_experiment: " << scene << " adaptive: "
-              << rig.scheduler().reprobesOnDrop() << " probes on a drop of N\n";
+    std::cerr << "drive_experiment: " << scene << " adaptive: " << rig.scheduler().reprobesOnDrop()
+              << " probes on a drop of N\n";
   }
   RunResult result;
   result.voxel_fill = map.statistics().occupied_voxels;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -85,38 +86,106 @@ CoverageChoice chooseCoverageSettings(const std::vector<CoverageSample>& samples
   }
 
   std::vector<double> settings = choice.covering;
-  // 1. Redundant but useful probed settings, most valid pixels first.
-  std::vector<std::pair<uint32_t, double>> useful;
-  for (size_t i = 0; i < usable.size(); ++i) {
-    const uint32_t count = usable[i].mask->count();
-    if (!taken[i] && count >= floor) useful.push_back({count, usable[i].setting});
-  }
-  std::sort(useful.begin(), useful.end(), [](const auto& a, const auto& b) { return a > b; });
-  for (const auto& [count, setting] : useful) {
-    if (static_cast<int>(settings.size()) >= n_settings) break;
-    settings.push_back(setting);
-  }
   // Spacing of the probe grid (the closest two probed settings).
   double spacing = kMaxSetting - kMinSetting;
   for (size_t i = 1; i < usable.size(); ++i) {
     spacing = std::min(spacing, std::max(usable[i].setting - usable[i - 1].setting, kSameSetting));
   }
-  // 2. Between useful neighbours; 3. around them.
-  for (int pass = 0; pass < 2; ++pass) {
-    // Pass 3's bounds: half a spacing beyond the settings chosen so far.
+  // 0. A hedge against change: the cycle's sets are what the merge and the map
+  // get during the response delay after the light changes, before a probe can
+  // follow it; one frame in the middle of the widest part of the range that
+  // no chosen setting is near (wider than two probe spacings, the ends
+  // counting) sees some of a scene that got brighter or darker.
+  if (static_cast<int>(settings.size()) < n_settings) {
+    std::vector<double> points = settings;
+    points.push_back(kMinSetting);
+    points.push_back(kMaxSetting);
+    std::sort(points.begin(), points.end());
+    double widest = 0.0, middle = 0.0;
+    for (size_t i = 1; i < points.size(); ++i) {
+      if (points[i] - points[i - 1] > widest) {
+        widest = points[i] - points[i - 1];
+        middle = 0.5 * (points[i] + points[i - 1]);
+      }
+    }
+    if (widest > 2 * spacing + kSameSetting) settings.push_back(middle);
+  }
+  // 1.+2. Spare slots, one at a time, to the candidate expected to see the
+  // most: an unchosen probed setting sees its own valid pixels; a setting
+  // between two neighbours no more than a probe spacing apart sees (the
+  // response being monotone in exposure) at least the pixels both ends see,
+  // worth the less the closer they are (two close frames are nearly one).
+  // A weak probed setting is thereby not preferred to a frame between two
+  // strong ones: on a noisy camera a frame's valid pixels are a random draw
+  // of those it can match, and another draw where most are seen adds more.
+  struct Known {
+    double setting;
+    const stereo::ValidMask* mask;  // a probed setting's, or the one both ends of a gap share
+    std::shared_ptr<stereo::ValidMask> owned;
+  };
+  std::vector<Known> known;
+  for (size_t i = 0; i < usable.size(); ++i) {
+    if (taken[i]) known.push_back({usable[i].setting, usable[i].mask, nullptr});
+  }
+  auto seen = [](const stereo::ValidMask& a, const stereo::ValidMask& b) {
+    return b.count() - stereo::countNew(a, b);  // pixels both masks have
+  };
+  while (static_cast<int>(settings.size()) < n_settings) {
+    double best_value = 0.0, best_setting = 0.0, best_gap = 0.0;
+    int best_probe = -1;
+    const stereo::ValidMask* best_a = nullptr;
+    const stereo::ValidMask* best_b = nullptr;
+    for (size_t i = 0; i < usable.size(); ++i) {
+      const double count = usable[i].mask->count();
+      if (!taken[i] && count >= floor && count > best_value) {
+        best_value = count;
+        best_probe = static_cast<int>(i);
+      }
+    }
+    std::sort(known.begin(), known.end(),
+              [](const Known& a, const Known& b) { return a.setting < b.setting; });
+    for (size_t i = 1; i < known.size(); ++i) {
+      const double gap = known[i].setting - known[i - 1].setting;
+      if (gap > spacing + kSameSetting || gap < 2 * kSameSetting) continue;
+      const double value = seen(*known[i - 1].mask, *known[i].mask) * gap / spacing;
+      // Ties go to the wider gap (the frame further from both ends).
+      const bool better =
+          value > best_value || (value == best_value && best_probe < 0 && gap > best_gap);
+      if (value >= floor && better) {
+        best_value = value;
+        best_gap = gap;
+        best_probe = -1;
+        best_setting = 0.5 * (known[i].setting + known[i - 1].setting);
+        best_a = known[i - 1].mask;
+        best_b = known[i].mask;
+      }
+    }
+    if (best_probe >= 0) {
+      taken[best_probe] = true;
+      settings.push_back(usable[best_probe].setting);
+      known.push_back({usable[best_probe].setting, usable[best_probe].mask, nullptr});
+    } else if (best_a) {
+      auto both = std::make_shared<stereo::ValidMask>(*best_a);
+      for (size_t k = 0; k < both->bits.size(); ++k) both->bits[k] &= best_b->bits[k];
+      settings.push_back(best_setting);
+      known.push_back({best_setting, both.get(), both});
+    } else {
+      break;
+    }
+  }
+  // 3. Around them: midpoints of the widest gaps within half a probe spacing
+  // beyond the settings chosen so far.
+  {
     const auto [lowest, highest] = std::minmax_element(settings.begin(), settings.end());
     const double below = std::max(kMinSetting, *lowest - 0.5 * spacing);
     const double above = std::min(kMaxSetting, *highest + 0.5 * spacing);
     while (static_cast<int>(settings.size()) < n_settings) {
       std::vector<double> points = settings;
-      if (pass == 1) {
-        points.push_back(below);
-        points.push_back(above);
-      }
+      points.push_back(below);
+      points.push_back(above);
       std::sort(points.begin(), points.end());
       double midpoint = 0.0;
-      if (!widestGapMidpoint(points, pass == 0 ? spacing : kMaxSetting, &midpoint) ||
-          contains(settings, midpoint)) {
+      if (!widestGapMidpoint(points, kMaxSetting, &midpoint) || contains(settings, midpoint)) {
         break;
       }
       settings.push_back(midpoint);

@@ -127,6 +127,7 @@ void ExposureScheduler::configure(const SchedulerConfig& config) {
     // Settings chosen for another mode or another nE: spaced between the limits until a probe.
     cycle_settings_.clear();
     pending_settings_.reset();
+    stale_settings_ = false;
     levels_.clear();
     ++generation_;
   }
@@ -197,14 +198,19 @@ void ExposureScheduler::commandCycle(double stamp_s, FramePlan* plan) {
   if (pending_settings_ && pattern_.position(cycle_step_) == 0) {
     cycle_settings_ = std::move(*pending_settings_);
     pending_settings_.reset();
+    stale_settings_ = false;
     ++generation_;
     levels_.clear();
   }
   const uint64_t step = cycle_step_++;
   const int index = pattern_.index(step);
-  const bool chosen = config_.limits == LimitsMode::kAdaptive &&
+  const bool chosen = config_.limits == LimitsMode::kAdaptive && !stale_settings_ &&
                       static_cast<int>(cycle_settings_.size()) == config_.n_exposures;
-  const double setting = chosen ? cycle_settings_[index] : pattern_.setting(index, limits_);
+  // Settings known to have gone stale wait for the probe's choice on the full
+  // range (the prior of a scene not yet seen), not on the settings that lost it.
+  const double setting = chosen            ? cycle_settings_[index]
+                         : stale_settings_ ? pattern_.setting(index, ExposureLimits{})
+                                           : pattern_.setting(index, limits_);
   const int position = pattern_.position(step);
   command(setting, FrameRole::kCycle, position, stamp_s, plan,
           stereo::MergeTag::set(position, config_.n_exposures), index);
@@ -222,6 +228,10 @@ void ExposureScheduler::adaptiveFrame(double stamp_s, FramePlan* plan) {
     if (reprobe_requested_ && next_probe_s_ && stamp_s + tolerance_s_ < *next_probe_s_) {
       ++reprobes_on_drop_;
     }
+    // A probe started on a drop: the cycle's settings no longer see what
+    // they did, so the frames until its choice arrives (the response delay)
+    // use the full range instead.
+    stale_settings_ = reprobe_requested_;
     reprobe_requested_ = false;
     next_probe_s_ = stamp_s + config_.probe_period_s;
     startProbe(probeSettings(config_.probe_settings));
@@ -272,6 +282,7 @@ void ExposureScheduler::evaluateAdaptive() {
     status << "); kept the cycle's settings";
     result.status = status.str();
     result.cycle_settings = cycle_settings_;
+    stale_settings_ = false;
   } else {
     try {
       const CoverageChoice choice =
@@ -287,6 +298,7 @@ void ExposureScheduler::evaluateAdaptive() {
     } catch (const std::invalid_argument& e) {
       result.status = std::string(e.what()) + "; kept the cycle's settings";
       result.cycle_settings = cycle_settings_;
+      stale_settings_ = false;
     }
   }
   // Levels measured before this probe no longer judge what follows it.

@@ -6,14 +6,22 @@
 // whose valid pixels together cover most of the image, by greedy set cover: each
 // next setting is the probed one that adds the most pixels no chosen setting
 // has yet. A setting that adds fewer than `min_gain` pixels is not worth a
-// frame of the cycle for coverage; the remaining slots then go where they are
-// most likely to help:
-//   1. probed settings that see at least `min_gain` valid pixels (redundant
-//      exposures raise the merged confidence and survive small changes),
-//   2. midpoints of the widest gaps between chosen settings one probe spacing
-//      apart (both ends useful, so the setting between them is too),
-//   3. midpoints of the widest gaps within half a probe spacing around the
-//      chosen settings.
+// frame of the cycle for coverage; the remaining slots then go, one at a
+// time: first, if the range has a part wider than two probe spacings that no
+// chosen setting is near (the ends count), one frame at its middle, as a
+// hedge: a change of light (either way) is then partly seen by the cycle's
+// sets in the response delay before a probe can follow it; the others to the
+// candidate expected to see the most valid pixels:
+//   1. an unchosen probed setting: its own valid pixels;
+//   2. the midpoint between two neighbouring chosen settings no more than a
+//      probe spacing apart: the pixels both ends see (the response is monotone
+//      in exposure, so the setting between sees them too), times its gap over
+//      the probe spacing (close frames are nearly one frame);
+//   ties to the wider gap; then 3. midpoints of the widest gaps within half a
+//   probe spacing around the chosen settings.
+// On a noisy camera a frame's valid pixels are a random draw of those it can
+// match, so another frame where most are seen adds more to the merged set
+// than one at a setting that sees little (issue 11, realistic camera).
 // No probed setting reaching `min_gain` falls back to the full range, evenly.
 
 #include <cstdint>

@@ -205,6 +205,9 @@ class ExposureScheduler {
   uint64_t generation_ = 0;
   int next_probe_id_ = 1;
   bool reprobe_requested_ = false;
+  // The running probe was started on a drop: until its choice applies, the
+  // cycle runs over the full range.
+  bool stale_settings_ = false;
   int reprobes_on_drop_ = 0;
   struct FrameRecord {
     double stamp_s;
