@@ -9,8 +9,10 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <tuple>
 #include <vector>
 
+#include "hdr_stereo/camera/sim_camera_preset.h"
 #include "hdr_stereo/camera/sim_stereo_camera.h"
 #include "hdr_stereo/exposure/coverage_prober.h"
 #include "hdr_stereo/exposure/cycle_pattern.h"
@@ -68,12 +70,10 @@ TEST(CoverageProber, FillsSpareSlotsWithUsefulSettingsThenBetweenUsefulNeighbour
       {0, &none}, {25, &none}, {50, &a}, {75, &b}, {100, &c}};
   const CoverageChoice cover = chooseCoverageSettings(samples, 3, 1);
   EXPECT_EQ(cover.covering, (std::vector<double>{75, 100}));
-  // 37.5: the hedge in the middle of the 0 .. 75 nothing chosen is near.
-  EXPECT_EQ(cover.settings, (std::vector<double>{37.5, 75, 100}));
-  const CoverageChoice four = chooseCoverageSettings(samples, 4, 1);
-  EXPECT_EQ(four.settings, (std::vector<double>{37.5, 50, 75, 100}));  // 50: redundant but useful
-  const CoverageChoice six = chooseCoverageSettings(samples, 6, 1);
-  EXPECT_EQ(six.settings, (std::vector<double>{37.5, 50, 62.5, 75, 87.5, 100}));
+  EXPECT_EQ(cover.settings, (std::vector<double>{50, 75, 100}));  // 50: redundant but useful
+  // Then between useful neighbours; where two gaps' ends see as much, the wider first.
+  const CoverageChoice five = chooseCoverageSettings(samples, 5, 1);
+  EXPECT_EQ(five.settings, (std::vector<double>{50, 62.5, 75, 87.5, 100}));
   // One useful setting: the rest around it, within half a probe spacing.
   const std::vector<CoverageSample> one = {{0, &none}, {25, &none}, {50, &a}, {75, &none}};
   const CoverageChoice around = chooseCoverageSettings(one, 3, 1);
@@ -89,12 +89,12 @@ TEST(CoverageProber, SpareSlotsGoBetweenStrongSettingsBeforeAWeakOne) {
                           top = band(2, 10);
   const std::vector<CoverageSample> samples = {
       {0, &none}, {25, &none}, {50, &weak}, {75, &strong}, {100, &top}};
-  const CoverageChoice choice = chooseCoverageSettings(samples, 4, 1);
-  EXPECT_EQ(choice.covering, (std::vector<double>{75, 100}));              // 50 adds nothing new
-  EXPECT_EQ(choice.settings, (std::vector<double>{37.5, 75, 87.5, 100}));  // 37.5: the hedge
+  const CoverageChoice choice = chooseCoverageSettings(samples, 3, 1);
+  EXPECT_EQ(choice.covering, (std::vector<double>{75, 100}));  // 50 adds nothing new
+  EXPECT_EQ(choice.settings, (std::vector<double>{75, 87.5, 100}));
   // Closer frames are worth less (half a spacing: half of the 7), still more than 50's 3.
-  const CoverageChoice six = chooseCoverageSettings(samples, 6, 1);
-  EXPECT_EQ(six.settings, (std::vector<double>{37.5, 75, 81.25, 87.5, 93.75, 100}));
+  const CoverageChoice five = chooseCoverageSettings(samples, 5, 1);
+  EXPECT_EQ(five.settings, (std::vector<double>{75, 81.25, 87.5, 93.75, 100}));
 }
 
 TEST(CoverageProber, NothingValidFallsBackToTheFullRangeAndMissingMasksAreSkipped) {
@@ -116,7 +116,8 @@ struct Coverage {
 
 class RelitMiddlebury {
  public:
-  RelitMiddlebury(const std::string& name, double ratio) {
+  RelitMiddlebury(const std::string& name, double ratio, camera::SimCameraPreset preset)
+      : sensor_(sensorOf(preset)) {
     sim::ImageSceneOptions options;
     options.contrast_ratio = ratio;
     scene_ = std::make_unique<sim::ImageScene>(
@@ -153,6 +154,13 @@ class RelitMiddlebury {
   int known() const { return known_; }
 
  private:
+  // The preset's sensor (response, PRNU, DSNU, dark current); an image scene
+  // has no lens or motion, so glare and blur do not apply.
+  static sim::SensorParameters sensorOf(camera::SimCameraPreset preset) {
+    camera::SimStereoCameraOptions options;
+    camera::applySimCameraPreset(preset, &options);
+    return options.sensor;
+  }
   static camera::ExposureRange simRange() {
     camera::ExposureRange range = camera::SimStereoCameraOptions().exposure_range;
     range.shutter_max_s = 0.04;  // the simulator caps the shutter at its 25 Hz frame period
@@ -167,8 +175,9 @@ class RelitMiddlebury {
   uint64_t frame_ = 0;
 };
 
-Coverage measure(const std::string& name, double ratio, std::vector<double>* chosen) {
-  RelitMiddlebury scene(name, ratio);
+Coverage measure(const std::string& name, double ratio, camera::SimCameraPreset preset,
+                 std::vector<double>* chosen) {
+  RelitMiddlebury scene(name, ratio, preset);
   Coverage c;
   // The adaptive probe: 8 settings over the full range, one frame each.
   std::vector<stereo::ValidMask> masks;
@@ -191,39 +200,43 @@ Coverage measure(const std::string& name, double ratio, std::vector<double>* cho
   return c;
 }
 
-class RelitRatio : public testing::TestWithParam<double> {};
+class RelitRatio : public testing::TestWithParam<std::tuple<camera::SimCameraPreset, double>> {};
 
 TEST_P(RelitRatio, FiveCoverageSettingsBeatTheFullBracketAndNearTheSweep) {
-  const double ratio = GetParam();
+  const auto [preset, ratio] = GetParam();
   Coverage sum;
   int scenes = 0;
   std::printf(
-      "%.0f:1 | scene | adaptive settings | good: adaptive, full bracket, 41-sweep "
+      "%s %.0f:1 | scene | adaptive settings | good: adaptive, full bracket, 41-sweep "
       "union, 41-sweep merge | adaptive / union\n",
-      ratio);
+      camera::toString(preset).c_str(), ratio);
   for (const char* name : {"Aloe", "Art", "Books", "Cloth1", "Dolls", "Moebius"}) {
     std::vector<double> chosen;
-    const Coverage c = measure(name, ratio, &chosen);
+    const Coverage c = measure(name, ratio, preset, &chosen);
     std::string settings;
     for (double s : chosen) settings += std::to_string(static_cast<int>(std::lround(s))) + " ";
-    std::printf("%.0f:1 | %-7s | %s| %.1f%% %.1f%% %.1f%% %.1f%% | %.3f\n", ratio, name,
-                settings.c_str(), 100 * c.adaptive, 100 * c.bracket, 100 * c.sweep_union,
-                100 * c.sweep_merge, c.adaptive / c.sweep_union);
+    std::printf("%s %.0f:1 | %-7s | %s| %.1f%% %.1f%% %.1f%% %.1f%% | %.3f\n",
+                camera::toString(preset).c_str(), ratio, name, settings.c_str(), 100 * c.adaptive,
+                100 * c.bracket, 100 * c.sweep_union, 100 * c.sweep_merge,
+                c.adaptive / c.sweep_union);
     sum.adaptive += c.adaptive;
     sum.bracket += c.bracket;
     sum.sweep_union += c.sweep_union;
     sum.sweep_merge += c.sweep_merge;
     ++scenes;
   }
-  std::printf("%.0f:1 | mean    | | %.1f%% %.1f%% %.1f%% %.1f%% | %.3f\n", ratio,
-              100 * sum.adaptive / scenes, 100 * sum.bracket / scenes,
-              100 * sum.sweep_union / scenes, 100 * sum.sweep_merge / scenes,
-              sum.adaptive / sum.sweep_union);
+  std::printf("%s %.0f:1 | mean    | | %.1f%% %.1f%% %.1f%% %.1f%% | %.3f\n",
+              camera::toString(preset).c_str(), ratio, 100 * sum.adaptive / scenes,
+              100 * sum.bracket / scenes, 100 * sum.sweep_union / scenes,
+              100 * sum.sweep_merge / scenes, sum.adaptive / sum.sweep_union);
   EXPECT_GE(sum.adaptive, sum.bracket);
   EXPECT_GE(sum.adaptive, 0.92 * sum.sweep_union);
 }
 
-INSTANTIATE_TEST_SUITE_P(SixDevScenes, RelitRatio, testing::Values(100.0, 1000.0, 10000.0));
+INSTANTIATE_TEST_SUITE_P(SixDevScenes, RelitRatio,
+                         testing::Combine(testing::Values(camera::SimCameraPreset::kIdeal,
+                                                          camera::SimCameraPreset::kRealistic),
+                                          testing::Values(100.0, 1000.0, 10000.0)));
 
 }  // namespace
 }  // namespace exposure

@@ -91,25 +91,6 @@ CoverageChoice chooseCoverageSettings(const std::vector<CoverageSample>& samples
   for (size_t i = 1; i < usable.size(); ++i) {
     spacing = std::min(spacing, std::max(usable[i].setting - usable[i - 1].setting, kSameSetting));
   }
-  // 0. A hedge against change: the cycle's sets are what the merge and the map
-  // get during the response delay after the light changes, before a probe can
-  // follow it; one frame in the middle of the widest part of the range that
-  // no chosen setting is near (wider than two probe spacings, the ends
-  // counting) sees some of a scene that got brighter or darker.
-  if (static_cast<int>(settings.size()) < n_settings) {
-    std::vector<double> points = settings;
-    points.push_back(kMinSetting);
-    points.push_back(kMaxSetting);
-    std::sort(points.begin(), points.end());
-    double widest = 0.0, middle = 0.0;
-    for (size_t i = 1; i < points.size(); ++i) {
-      if (points[i] - points[i - 1] > widest) {
-        widest = points[i] - points[i - 1];
-        middle = 0.5 * (points[i] + points[i - 1]);
-      }
-    }
-    if (widest > 2 * spacing + kSameSetting) settings.push_back(middle);
-  }
   // 1.+2. Spare slots, one at a time, to the candidate expected to see the
   // most: an unchosen probed setting sees its own valid pixels; a setting
   // between two neighbours no more than a probe spacing apart sees (the

@@ -7,11 +7,7 @@
 // next setting is the probed one that adds the most pixels no chosen setting
 // has yet. A setting that adds fewer than `min_gain` pixels is not worth a
 // frame of the cycle for coverage; the remaining slots then go, one at a
-// time: first, if the range has a part wider than two probe spacings that no
-// chosen setting is near (the ends count), one frame at its middle, as a
-// hedge: a change of light (either way) is then partly seen by the cycle's
-// sets in the response delay before a probe can follow it; the others to the
-// candidate expected to see the most valid pixels:
+// time, to the candidate expected to see the most valid pixels:
 //   1. an unchosen probed setting: its own valid pixels;
 //   2. the midpoint between two neighbouring chosen settings no more than a
 //      probe spacing apart: the pixels both ends see (the response is monotone
