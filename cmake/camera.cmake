@@ -23,6 +23,8 @@ hdr_stereo_add_rostest(test/camera_node_lamp_adaptive.test
 # src/camera/dc1394_libdc1394.cpp includes <dc1394/dc1394.h>; the rest is tested
 # against a fake bus.
 target_sources(hdr_stereo_core PRIVATE
+  src/camera/capture_recovery.cpp
+  src/camera/sim_camera_faults.cpp
   src/camera/dc1394_options.cpp
   src/camera/dc1394_open.cpp
   src/camera/dc1394_camera_state.cpp
@@ -57,3 +59,15 @@ hdr_stereo_add_rostest_gtest(test_camera_node_dc1394_stall test/camera_node_dc13
 if(TARGET test_camera_node_dc1394_stall)
   add_dependencies(test_camera_node_dc1394_stall fake_dc1394_camera_node)
 endif()
+# camera_node on the simulator with injected camera faults (~fault_*): dropped
+# frames, a stall, a disconnect and reconnect, exposure commands not taken;
+# one launch file per fault, one test executable.
+hdr_stereo_add_rostest_gtest(test_camera_node_faults test/camera_node_fault_drop.test
+  test/test_camera_node_faults.cpp)
+if(TARGET test_camera_node_faults)
+  add_dependencies(test_camera_node_faults camera_node)
+endif()
+foreach(fault stall disconnect exposure)
+  hdr_stereo_add_rostest(test/camera_node_fault_${fault}.test
+    DEPENDENCIES camera_node test_camera_node_faults)
+endforeach()

@@ -14,3 +14,5 @@ hdr_stereo_add_gtest(test_exposure_limit_prober test/test_exposure_limit_prober.
 hdr_stereo_add_gtest(test_exposure_scheduler test/test_exposure_scheduler.cpp)
 hdr_stereo_add_gtest(test_exposure_sim_loop test/test_exposure_sim_loop.cpp)
 hdr_stereo_add_gtest(test_exposure_coverage_prober test/test_exposure_coverage_prober.cpp)
+# The probe across camera faults (frames missing, commands not taken).
+hdr_stereo_add_gtest(test_exposure_probe_gaps test/test_exposure_probe_gaps.cpp)

@@ -23,12 +23,6 @@ void nominalSize(const Dc1394Options& options, int* width, int* height) {
   }
 }
 
-std::string seconds(double s) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%g s", s);
-  return text;
-}
-
 std::string sizeOf(const cv::Mat& image) {
   return std::to_string(image.cols) + "x" + std::to_string(image.rows);
 }
@@ -52,6 +46,7 @@ Dc1394StereoCamera::Dc1394StereoCamera(const Dc1394Options& options, std::unique
   range_ = configuredDc1394ExposureRange(options_, frame_period_s_);
   status_.shutter_delay_frames = options_.shutter_delay_frames;
   status_.gain_delay_frames = options_.gain_delay_frames;
+  recovery_.emplace(options_.max_consecutive_failures, options_.retry_period_s, clock_, sleep_);
 }
 
 Dc1394StereoCamera::~Dc1394StereoCamera() {
@@ -134,20 +129,9 @@ bool Dc1394StereoCamera::switchToCameraAuto(std::string* error) {
 
 bool Dc1394StereoCamera::grab(StereoFrame* frame, std::string* error) {
   if (!isOpen()) {
-    const double now = clock_();
-    const std::string retrying = "; retrying every " + seconds(options_.retry_period_s);
-    if (attempted_open_ && now - last_open_attempt_s_ < options_.retry_period_s) {
-      // Not due yet: wait as a camera without a frame would, at most one period.
-      sleep_(std::min(options_.retry_period_s - (now - last_open_attempt_s_), framePeriod()));
-      *error = open_error_ + retrying;
-      return false;
-    }
-    attempted_open_ = true;
-    last_open_attempt_s_ = now;
-    if (!tryOpen(&open_error_)) {
-      *error = open_error_ + retrying;
-      return false;
-    }
+    if (!recovery_->openDue(framePeriod(), error)) return false;
+    std::string failure;
+    if (!recovery_->opened(tryOpen(&failure), failure, error)) return false;
   }
   return captureFrame(frame, error);
 }
@@ -208,7 +192,6 @@ bool Dc1394StereoCamera::tryOpen(std::string* error) {
   status_.little_endian = cameras_[0].format.little_endian;
   status_.embedded_exposure = cameras_[0].format.embedded_shutter_quadlet >= 0;
   status_.bayer = cameras_[0].format.bayer;
-  consecutive_failures_ = 0;
   command_error_.clear();
   last_stamp_s_.reset();
   history_.clear();
@@ -342,17 +325,11 @@ bool Dc1394StereoCamera::decode(const std::vector<Dc1394Image>& images, cv::Mat*
 
 bool Dc1394StereoCamera::captureFrame(StereoFrame* frame, std::string* error) {
   auto fail = [&](const std::string& what) {
-    ++consecutive_failures_;
-    *error = what + " (" + std::to_string(consecutive_failures_) + " of " +
-             std::to_string(options_.max_consecutive_failures) + " consecutive failures)";
-    if (consecutive_failures_ >= options_.max_consecutive_failures) {
+    if (recovery_->captureFailed(what, error)) {
       closeCameras();
       bus_->close();
-      open_error_ = what;
-      ++status_.reopens;
-      status_.last_reopen_cause = what;
-      attempted_open_ = false;  // reopen at the next grab, then at the retry rate
-      *error += "; closing the camera to reopen it";
+      status_.reopens = recovery_->reopens();
+      status_.last_reopen_cause = recovery_->lastReopenCause();
     }
     return false;
   };
@@ -372,7 +349,7 @@ bool Dc1394StereoCamera::captureFrame(StereoFrame* frame, std::string* error) {
   status_.frames_dropped += static_cast<uint64_t>(frames.dropped);
   cv::Mat left, right;
   if (!decode(frames.images, &left, &right, &failure)) return fail(failure);
-  consecutive_failures_ = 0;
+  recovery_->captureSucceeded();
   width_ = left.cols;
   height_ = left.rows;
   frame->left = left;

@@ -35,6 +35,9 @@ FrameRole roleOf(ExposureMode mode) {
 constexpr size_t kLevelSets = 4;
 // Frames remembered to place an N that arrives late.
 constexpr size_t kFrameMemory = 256;
+// Restarts of one probe after missing frames before it stops restarting: a
+// camera losing frames that often would otherwise never finish a probe.
+constexpr int kMaxProbeRestarts = 3;
 
 }  // namespace
 
@@ -332,6 +335,7 @@ void ExposureScheduler::finishEvaluation(double stamp_s, bool force) {
   if (!complete && !force && stamp_s < probe_.finished_s + config_.sample_timeout_s) return;
   if (config_.limits == LimitsMode::kAdaptive) {
     evaluateAdaptive();
+    noteRestarts();
     probe_.evaluating = false;
     return;
   }
@@ -343,10 +347,118 @@ void ExposureScheduler::finishEvaluation(double stamp_s, bool force) {
       evaluateProbe(samples, config_.threshold_fraction, config_.min_valid_count, limits_);
   limits_ = result.limits;
   result_ = std::move(result);
+  noteRestarts();
   probe_.evaluating = false;
 }
 
+void ExposureScheduler::noteRestarts() {
+  if (!result_ || probe_.restarts == 0) return;
+  result_->restarts = probe_.restarts;
+  result_->status += " (probe restarted " + std::to_string(probe_.restarts) +
+                     " time(s): frames missing)";
+}
+
+int ExposureScheduler::missedFrames(double stamp_s) {
+  int missed = 0;
+  if (last_frame_s_ && stamp_s - *last_frame_s_ > 1.5 * frame_period_s_) {
+    const double periods = std::min((stamp_s - *last_frame_s_) / frame_period_s_, 1e9);
+    missed = static_cast<int>(std::lround(periods)) - 1;
+  }
+  last_frame_s_ = stamp_s;
+  return missed;
+}
+
+// A gap (frames that never came: dropped, a stall, a reconnect) in a running
+// probe. The consecutive (adaptive) probe samples every frame, so a lost frame
+// leaves a setting without its mask: it starts again. The settling probe
+// samples the first settled frame of each setting, whichever arrives, so a
+// short gap only delays it; a gap longer than sample_timeout (an N that late
+// counts as missing) would join samples of different moments: it starts
+// again. After kMaxProbeRestarts a settling probe completes across the gaps
+// and a consecutive one is evaluated with what it has, which keeps the
+// previous settings and says which masks are missing: never limits from
+// partial data without saying so.
+void ExposureScheduler::onGap(double stamp_s, int missed) {
+  if (config_.mode != ExposureMode::kBracket || (!probe_.active && !probe_.evaluating)) return;
+  if (probe_.consecutive) {
+    const bool lost = std::any_of(probe_.sample_stamps.begin(), probe_.sample_stamps.end(),
+                                  [](const auto& stamp) { return !stamp.has_value(); });
+    if (!lost) return;
+  } else if (!probe_.active || missed * frame_period_s_ <= config_.sample_timeout_s) {
+    return;
+  }
+  if (probe_.restarts < kMaxProbeRestarts) {
+    restartProbe();
+  } else if (probe_.consecutive) {
+    probe_.active = false;
+    probe_.evaluating = true;
+    finishEvaluation(stamp_s, true);
+  }
+}
+
+void ExposureScheduler::restartProbe() {
+  const std::vector<double> settings = probe_.settings;
+  const int restarts = probe_.restarts + 1;
+  const bool consecutive = probe_.consecutive;
+  startProbe(settings);
+  probe_.restarts = restarts;
+  probe_.consecutive = consecutive;
+  ++probe_restarts_;
+}
+
+void ExposureScheduler::onExposureNotTaken(double stamp_s, double shown_setting,
+                                           FramePlan* plan) {
+  // The command the frame should show: the last one issued a response delay
+  // before it (not one issued after this frame, in this plan).
+  const Command* expected = nullptr;
+  for (auto it = commands_.rbegin(); it != commands_.rend() && !expected; ++it) {
+    if (it->issued_after_s < stamp_s - tolerance_s_ &&
+        it->issued_after_s + config_.response_delay_s <= stamp_s + tolerance_s_) {
+      expected = &*it;
+    }
+  }
+  FrameLabel& label = plan->frame;
+  const int sample = label.sample_index;
+  label.effective_setting = shown_setting;
+  label.settled = false;
+  label.sample_index = -1;
+  label.merge = stereo::MergeTag::none();  // not the exposure its set or probe asked for
+  if (expected && (!last_not_taken_s_ || *last_not_taken_s_ != expected->issued_after_s)) {
+    ++commands_not_taken_;
+    last_not_taken_s_ = expected->issued_after_s;
+  }
+  // A sample of the running probe (not of a sweep that has started over).
+  const bool sampled = (probe_.active || probe_.evaluating) && sample >= 0 &&
+                       sample < static_cast<int>(probe_.sample_stamps.size()) &&
+                       probe_.sample_stamps[sample] &&
+                       std::abs(*probe_.sample_stamps[sample] - stamp_s) <= tolerance_s_;
+  if (sampled) {
+    probe_.sample_stamps[sample].reset();
+    if (probe_.consecutive) {
+      onGap(stamp_s, 0);  // that setting's frame is lost
+      return;
+    }
+    // The settling probe moved on: back to that setting, commanded again.
+    probe_.next = static_cast<size_t>(sample);
+    probe_.active = true;
+    probe_.evaluating = false;
+    const stereo::MergeTag merge =
+        config_.limits == LimitsMode::kPaper ? stereo::MergeTag::none() : stereo::MergeTag::group();
+    command(probe_.settings[probe_.next], commanded_role_ == FrameRole::kSweep ? FrameRole::kSweep
+                                                                                : FrameRole::kProbe,
+            0, stamp_s, plan, merge);
+    return;
+  }
+  // Sent again, unless a newer command (in this plan or still in flight) supersedes it.
+  if (expected && !plan->command && expected == &commands_.back()) {
+    command(expected->setting, expected->role, expected->cycle_index, stamp_s, plan,
+            expected->merge, expected->setting_index);
+  }
+}
+
 FramePlan ExposureScheduler::onFrame(double stamp_s, double mean_level) {
+  const int missed = missedFrames(stamp_s);
+  if (missed > 0) onGap(stamp_s, missed);
   FramePlan plan;
   FrameLabel& label = plan.frame;
   label.commanded_setting = commanded_;

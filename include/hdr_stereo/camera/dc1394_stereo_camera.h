@@ -11,7 +11,8 @@
 // retry_period_s and returns false with an error naming the bus, the GUIDs looked
 // for and the libdc1394 call. No wait is unbounded: a frame not there within
 // dc1394CaptureTimeout() is a failed capture, and after max_consecutive_failures
-// failed captures the device is closed and reopened the same way.
+// failed captures the device is closed and reopened the same way (the policy
+// is CaptureRecovery's, shared with the simulator's injected faults).
 //
 // Not thread-safe: call grab() and commandExposure() from one thread (the node's
 // capture loop), as the StereoCamera interface's users do.
@@ -22,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "hdr_stereo/camera/capture_recovery.h"
 #include "hdr_stereo/camera/dc1394_bus.h"
 #include "hdr_stereo/camera/dc1394_capture.h"
 #include "hdr_stereo/camera/dc1394_delay_measurement.h"
@@ -76,6 +78,7 @@ class Dc1394StereoCamera : public StereoCamera {
   // (false again once a camera refused it).
   bool cameraAutoExposure() const { return camera_auto_; }
   const Status& status() const { return status_; }
+  const CaptureRecovery* recovery() const override { return &*recovery_; }
   // The timeout of one frame's capture [s].
   double captureTimeout() const;
 
@@ -116,10 +119,7 @@ class Dc1394StereoCamera : public StereoCamera {
   std::optional<Dc1394DelayMeasurement> measurement_;  // running on the first opening
   bool delay_measured_ = false;
   std::optional<double> last_stamp_s_;  // of the last frame delivered
-  bool attempted_open_ = false;
-  double last_open_attempt_s_ = 0.0;
-  std::string open_error_;
-  int consecutive_failures_ = 0;
+  std::optional<CaptureRecovery> recovery_;  // made once the options are checked
   uint64_t sequence_ = 0;
   int width_ = 0;
   int height_ = 0;

@@ -16,6 +16,12 @@
 
 namespace hdr_stereo {
 namespace camera {
+class CaptureRecovery;
+}  // namespace camera
+}  // namespace hdr_stereo
+
+namespace hdr_stereo {
+namespace camera {
 
 // An exposure in the camera's absolute units.
 struct Exposure {
@@ -61,6 +67,9 @@ class StereoCamera {
   // The next frame. Hardware blocks until it arrives; the simulator renders it
   // and advances its clock by one frame period. False with `error` set on failure.
   virtual bool grab(StereoFrame* frame, std::string* error) = 0;
+  // How the camera is reopened after failed captures (capture_recovery.h),
+  // for diagnostics; null when it has no such thing (a fault-free simulator).
+  virtual const CaptureRecovery* recovery() const { return nullptr; }
 };
 
 }  // namespace camera

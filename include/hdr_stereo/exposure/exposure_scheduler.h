@@ -133,6 +133,13 @@ class ExposureScheduler {
   // True while the probe sample stamped `stamp_s` waits for its N.
   bool awaitingValidCount(double stamp_s) const;
 
+  // The frame just planned (stamped `stamp_s`) was exposed at `shown_setting`,
+  // not at the setting the plan labels it with: the camera did not take a
+  // command. The label is corrected (the setting it really had, not merged),
+  // a probe sample on it is undone, and the command is sent again when no
+  // newer one supersedes it (plan->command).
+  void onExposureNotTaken(double stamp_s, double shown_setting, FramePlan* plan);
+
   // The outcome of the latest finished probe, once.
   std::optional<ProbeResult> takeProbeResult();
   const ExposureLimits& limits() const { return limits_; }
@@ -141,6 +148,11 @@ class ExposureScheduler {
   bool probing() const { return probe_.active; }
   // Probes started early because a cycle setting's N dropped (adaptive).
   int reprobesOnDrop() const { return reprobes_on_drop_; }
+  // Probes restarted because frames were missing (a gap in the stamps, or a
+  // frame not at its probe setting): see onFrame's gap handling in the .cpp.
+  int probeRestarts() const { return probe_restarts_; }
+  // Commands the camera did not take (onExposureNotTaken), each counted once.
+  int commandsNotTaken() const { return commands_not_taken_; }
 
  private:
   struct Probe {
@@ -154,7 +166,15 @@ class ExposureScheduler {
     double finished_s = 0.0;   // when the last sample frame was (or is due to be) grabbed
     bool consecutive = false;  // adaptive with a known delay: one frame per setting
     int id = 0;
+    int restarts = 0;  // times this probe started again after missing frames
   };
+
+  // Frames missing between the last frame and the one stamped `stamp_s`.
+  int missedFrames(double stamp_s);
+  // A probe that lost frames to a gap: restarted, or finished saying so.
+  void onGap(double stamp_s, int missed);
+  void restartProbe();
+  void noteRestarts();  // the finished probe's restarts, in its result
 
   void command(double setting, FrameRole role, int cycle_index, double stamp_s, FramePlan* plan,
                stereo::MergeTag merge = stereo::MergeTag::group(), int setting_index = -1);
@@ -206,6 +226,10 @@ class ExposureScheduler {
   int next_probe_id_ = 1;
   bool reprobe_requested_ = false;
   int reprobes_on_drop_ = 0;
+  std::optional<double> last_frame_s_;  // stamp of the last frame, to see gaps
+  int probe_restarts_ = 0;
+  int commands_not_taken_ = 0;
+  std::optional<double> last_not_taken_s_;  // issue stamp of the last command not taken
   struct FrameRecord {
     double stamp_s;
     FrameRole role;

@@ -35,6 +35,8 @@ struct ProbeResult {
   // union covers in the probe frames.
   std::vector<double> cycle_settings;
   uint32_t covered_count = 0;
+  // Times the probe started again because frames were missing (the status says so).
+  int restarts = 0;
 };
 
 // `count` settings evenly over the full range [0, 100], ascending (count >= 2).

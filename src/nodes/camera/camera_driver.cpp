@@ -6,6 +6,8 @@
 
 #include <opencv2/core.hpp>
 
+#include <cmath>
+
 #include "exposure_messages.h"
 #include "hdr_stereo/ros/exposure_feedback.h"
 #include "hdr_stereo/ros/parameters.h"
@@ -96,6 +98,9 @@ bool sameRange(const hdr_stereo::camera::ExposureRange& a,
          a.gain_raw_min == b.gain_raw_min && a.gain_raw_max == b.gain_raw_max;
 }
 
+// Exposure settings closer than this are the same (the simulator's are exact).
+constexpr double kSameSetting = 1e-3;
+
 sensor_msgs::ImagePtr toImage(const cv::Mat& image, const std_msgs::Header& header) {
   return cv_bridge::CvImage(header, "mono8", image).toImageMsg();
 }
@@ -126,7 +131,7 @@ CameraDriver::CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
     throw hdr_stereo_ros::ParameterError("parameter ~publish_clock needs ~backend sim");
   }
 
-  backend_ = simulated     ? makeSimBackend(pnh_)
+  backend_ = simulated     ? makeSimBackend(pnh_, rate_factor_)
              : make_dc1394 ? make_dc1394(pnh_)
                            : makeDc1394Backend(pnh_);
   // The simulator knows its delay; a real camera's is known when configured,
@@ -290,10 +295,11 @@ void CameraDriver::step() {
     last_error_ = error;
     ROS_ERROR_THROTTLE(5.0, "camera_node (%s): %s", backend_name_.c_str(), error.c_str());
     ros::spinOnce();
-    diagnostics_.update();
+    onGrabFailed();
     return;
   }
   last_error_.clear();
+  onGrabbed(frame);
   ++frames_;
   refreshExposureSpace();
   expected_rate_hz_ = 1.0 / backend_.camera->framePeriod();  // hardware: the rate read back
@@ -303,7 +309,8 @@ void CameraDriver::step() {
   const double mean_level = scheduler_->config().mode == ExposureMode::kAuto && !frame.left.empty()
                                 ? cv::mean(frame.left)[0] / 255.0
                                 : 0.0;
-  const auto plan = scheduler_->onFrame(frame.stamp_s, mean_level);
+  auto plan = scheduler_->onFrame(frame.stamp_s, mean_level);
+  checkExposureTaken(frame, &plan);
   const ros::Time stamp = rosStamp(frame.stamp_s);
   if (publish_clock_) {
     rosgraph_msgs::Clock clock;
@@ -320,6 +327,54 @@ void CameraDriver::step() {
   publishProbeResult(stamp);
   diagnostics_.update();
   pace(frame.stamp_s);
+}
+
+void CameraDriver::onGrabFailed() {
+  if (!outage_) {
+    // A stall or a lost camera begins: said at once, not at the next period.
+    outage_ = true;
+    ++outages_;
+    outage_start_ = ros::WallTime::now();
+    outage_failures_ = 0;
+    diagnostics_.force_update();
+  }
+  ++outage_failures_;
+  diagnostics_.update();
+}
+
+void CameraDriver::onGrabbed(const hdr_stereo::camera::StereoFrame& frame) {
+  // Frames that never came (dropped, lost in a stall) show as a gap in the
+  // backend's frame numbers.
+  if (last_sequence_ && frame.sequence > *last_sequence_ + 1) {
+    frames_missing_ += frame.sequence - *last_sequence_ - 1;
+  }
+  last_sequence_ = frame.sequence;
+  if (!outage_) return;
+  outage_ = false;
+  const auto* recovery = backend_.camera->recovery();
+  ROS_WARN("camera_node (%s): frames again after %llu failed grab(s) over %.2f s (wall)%s",
+           backend_name_.c_str(), static_cast<unsigned long long>(outage_failures_),
+           (ros::WallTime::now() - outage_start_).toSec(),
+           recovery && recovery->reopens() > 0
+               ? ("; reopened " + std::to_string(recovery->reopens()) + " time(s) so far").c_str()
+               : "");
+  diagnostics_.force_update();
+}
+
+void CameraDriver::checkExposureTaken(const hdr_stereo::camera::StereoFrame& frame,
+                                      hdr_stereo::exposure::FramePlan* plan) {
+  // Only where the backend knows the exposure exactly (the simulator): a
+  // camera's read-back is rounded to its registers' steps.
+  if (!backend_.simulated || !frame.true_exposure || !plan->frame.effective_setting) return;
+  const double shown = space_->toSetting(*frame.true_exposure);
+  if (std::abs(shown - *plan->frame.effective_setting) <= kSameSetting) return;
+  ++frames_not_at_command_;
+  ROS_WARN_THROTTLE(5.0,
+                    "camera_node (%s): frame %.3f exposed at setting %.2f, not the %.2f commanded "
+                    "(the camera did not take a command); labelled with %.2f, command sent again",
+                    backend_name_.c_str(), frame.stamp_s, shown, *plan->frame.effective_setting,
+                    shown);
+  scheduler_->onExposureNotTaken(frame.stamp_s, shown, plan);
 }
 
 void CameraDriver::publishFrame(const hdr_stereo::camera::StereoFrame& frame,
@@ -425,23 +480,52 @@ void CameraDriver::onDisparityStats(const hdr_stereo::DisparityStats::ConstPtr& 
 }
 
 void CameraDriver::diagnoseCamera(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  // One wording for every backend's faults (capture_recovery.h): what failed,
+  // that the camera is being reopened, and after recovery how often it was.
+  const auto* recovery = backend_.camera->recovery();
+  const int reopens = recovery ? recovery->reopens() : 0;
+  const uint64_t not_taken = static_cast<uint64_t>(scheduler_->commandsNotTaken());
   if (!last_error_.empty()) {
-    status.summary(diagnostic_msgs::DiagnosticStatus::ERROR, last_error_);
+    const bool reopening = recovery && recovery->reopening();
+    status.summary(diagnostic_msgs::DiagnosticStatus::ERROR,
+                   (reopening ? "camera lost, reconnecting: " : "no frame: ") + last_error_);
+  } else if (frames_missing_ > frames_missing_reported_ || not_taken > not_taken_reported_) {
+    status.summaryf(diagnostic_msgs::DiagnosticStatus::WARN,
+                    "capturing; since the last report %llu frame(s) missing, %llu exposure "
+                    "command(s) not taken (sent again)",
+                    static_cast<unsigned long long>(frames_missing_ - frames_missing_reported_),
+                    static_cast<unsigned long long>(not_taken - not_taken_reported_));
   } else {
-    const int reopens = backend_.dc1394 ? backend_.dc1394->status().reopens : 0;
     status.summary(diagnostic_msgs::DiagnosticStatus::OK,
                    reopens == 0 ? std::string("capturing")
                                 : "capturing; recovered after " + std::to_string(reopens) +
-                                      " reopen(s), last because: " +
-                                      backend_.dc1394->status().last_reopen_cause);
+                                      " reopen(s), last because: " + recovery->lastReopenCause());
   }
+  frames_missing_reported_ = frames_missing_;
+  not_taken_reported_ = not_taken;
   status.add("backend", backend_name_);
   status.add("frames", frames_);
   status.add("failed grabs", grab_failures_);
+  status.add("frames missing (gaps in the frame numbers)", frames_missing_);
+  status.add("stalls (runs of failed grabs)", outages_);
+  status.add("exposure commands not taken (sent again)", not_taken);
+  status.add("frames not at their commanded exposure (relabelled)", frames_not_at_command_);
+  if (recovery) {
+    status.add("reopens", reopens);
+    status.add("last reopen cause", recovery->lastReopenCause());
+    status.add("max consecutive failures", recovery->maxConsecutiveFailures());
+    status.add("retry period [s]", recovery->retryPeriod());
+  }
+  if (backend_.sim_faults) {
+    const auto& injected = backend_.sim_faults->injected();
+    status.add("injected: dropped frames", injected.dropped_frames);
+    status.add("injected: stalled grabs", injected.stalled_grabs);
+    status.add("injected: disconnected grabs", injected.disconnected_grabs);
+    status.add("injected: failed exposure commands", injected.failed_exposure_commands);
+    status.add("capture timeout [s]", backend_.sim_faults->captureTimeout());
+  }
   if (backend_.dc1394) {
     const auto& dc1394 = backend_.dc1394->status();
-    status.add("reopens", dc1394.reopens);
-    status.add("last reopen cause", dc1394.last_reopen_cause);
     status.add("frames dropped to keep the eyes in step", dc1394.frames_dropped);
     status.add("frame rate read back [Hz]", dc1394.frame_rate_hz);
     if (!dc1394.frame_rate_note.empty()) status.add("frame rate", dc1394.frame_rate_note);
@@ -469,6 +553,7 @@ void CameraDriver::diagnoseExposure(diagnostic_updater::DiagnosticStatusWrapper&
   status.add("response delay [s]", scheduler_->config().response_delay_s);
   status.add("response delay", response_delay_known_ ? "known" : "assumed (settle time)");
   status.add("probes on a drop of N", scheduler_->reprobesOnDrop());
+  status.add("probes restarted (frames missing)", scheduler_->probeRestarts());
   status.add("limit min", limits.min);
   status.add("limit max", limits.max);
   status.add("probes updated", probes_updated_);

@@ -46,6 +46,12 @@ class CameraDriver {
 
  private:
   void step();
+  // Camera faults (any backend): a run of failed grabs, frames after it,
+  // gaps in the frame numbers, a frame not at the exposure commanded.
+  void onGrabFailed();
+  void onGrabbed(const hdr_stereo::camera::StereoFrame& frame);
+  void checkExposureTaken(const hdr_stereo::camera::StereoFrame& frame,
+                          hdr_stereo::exposure::FramePlan* plan);
   void publishFrame(const hdr_stereo::camera::StereoFrame& frame,
                     const hdr_stereo::exposure::FramePlan& plan, const ros::Time& stamp);
   void publishProbeResult(const ros::Time& stamp);
@@ -111,6 +117,16 @@ class CameraDriver {
   uint64_t probes_full_range_ = 0;
   uint64_t stats_waits_timed_out_ = 0;
   std::string last_probe_status_;
+  // Camera faults, for diagnostics.
+  bool outage_ = false;  // grabs failing since outage_start_
+  ros::WallTime outage_start_;
+  uint64_t outage_failures_ = 0;
+  uint64_t outages_ = 0;
+  std::optional<uint64_t> last_sequence_;
+  uint64_t frames_missing_ = 0;
+  uint64_t frames_missing_reported_ = 0;  // at the last diagnostics report
+  uint64_t not_taken_reported_ = 0;
+  uint64_t frames_not_at_command_ = 0;
 };
 
 }  // namespace hdr_stereo_camera

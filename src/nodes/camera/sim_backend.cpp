@@ -38,9 +38,57 @@ std::map<std::string, std::vector<hdr_stereo::sim::LampInterval>> lampSchedules(
   return schedules;
 }
 
+// ~fault_drop_frames: a list of frame numbers (0 at scene time 0).
+std::vector<uint64_t> dropFrames(const ros::NodeHandle& pnh) {
+  std::vector<uint64_t> frames;
+  XmlRpc::XmlRpcValue value;
+  if (!pnh.getParam("fault_drop_frames", value)) return frames;
+  const std::string form =
+      "parameter ~fault_drop_frames must be a list of frame numbers in [0, 1e9] (0 at scene "
+      "time 0), e.g. [30, 31, 75]";
+  if (value.getType() != XmlRpc::XmlRpcValue::TypeArray) throw hdr_stereo_ros::ParameterError(form);
+  for (int i = 0; i < value.size(); ++i) {
+    if (value[i].getType() != XmlRpc::XmlRpcValue::TypeInt || static_cast<int>(value[i]) < 0 ||
+        static_cast<int>(value[i]) > 1000000000) {
+      throw hdr_stereo_ros::ParameterError(form + "; element " + std::to_string(i) + " is " +
+                                           value[i].toXml());
+    }
+    frames.push_back(static_cast<uint64_t>(static_cast<int>(value[i])));
+  }
+  return frames;
+}
+
+// Camera faults to inject (doc/reliability.md, "Camera faults"); false when
+// no ~fault_* parameter is set (the camera is then the plain simulator).
+bool simCameraFaults(const ros::NodeHandle& pnh, hdr_stereo::camera::SimCameraFaults* faults) {
+  using hdr_stereo_ros::boundedParam;
+  auto& f = *faults;
+  f.drop_frames = dropFrames(pnh);
+  f.drop_probability =
+      boundedParam(pnh, "fault_drop_probability", 0.0, 0.0, 0.9, "(of each frame)");
+  f.seed = static_cast<uint64_t>(boundedParam(pnh, "fault_seed", 1, 0, 1 << 30));
+  f.stall_at_s = boundedParam(pnh, "fault_stall_at", -1.0, -1.0, 1e6, "s of scene time (-1: none)");
+  f.stall_duration_s = boundedParam(pnh, "fault_stall_duration", 0.0, 0.0, 600.0, "s");
+  f.disconnect_at_s =
+      boundedParam(pnh, "fault_disconnect_at", -1.0, -1.0, 1e6, "s of scene time (-1: none)");
+  f.disconnect_duration_s = boundedParam(pnh, "fault_disconnect_duration", 0.0, 0.0, 600.0, "s");
+  f.fail_exposure_command = static_cast<uint64_t>(boundedParam(
+      pnh, "fault_fail_exposure_command", 0, 0, 1000000000, "(the N-th command; 0: none)"));
+  f.fail_exposure_fraction =
+      boundedParam(pnh, "fault_fail_exposure_fraction", 0.0, 0.0, 0.9, "(of each command)");
+  f.max_consecutive_failures = boundedParam(pnh, "max_consecutive_failures",
+                                            f.max_consecutive_failures, 1, 1000, "frames");
+  f.retry_period_s = boundedParam(pnh, "retry_period", f.retry_period_s, 0.1, 60.0, "s");
+  const std::string error = f.validate();
+  if (!error.empty()) throw hdr_stereo_ros::ParameterError("parameter ~" + error);
+  return !f.drop_frames.empty() || f.drop_probability > 0.0 || f.stall_at_s >= 0.0 ||
+         f.disconnect_at_s >= 0.0 || f.fail_exposure_command > 0 ||
+         f.fail_exposure_fraction > 0.0;
+}
+
 }  // namespace
 
-Backend makeSimBackend(const ros::NodeHandle& pnh) {
+Backend makeSimBackend(const ros::NodeHandle& pnh, double rate_factor) {
   using hdr_stereo_ros::boundedParam;
   hdr_stereo::camera::SimStereoCameraOptions options;
   // ~camera: the simulated camera preset (doc/simulator.md); the launch files
@@ -67,6 +115,8 @@ Backend makeSimBackend(const ros::NodeHandle& pnh) {
   options.pose_noise.yaw_deg_per_sqrt_m =
       boundedParam(pnh, "pose_noise_deg_per_sqrt_m", 0.0, 0.0, 10.0, "deg per sqrt(m) travelled");
   const std::string scene = pnh.param<std::string>("scene", "corner_lamp");
+  hdr_stereo::camera::SimCameraFaults faults;
+  const bool faulty = simCameraFaults(pnh, &faults);
 
   Backend backend;
   std::string error;
@@ -77,7 +127,17 @@ Backend makeSimBackend(const ros::NodeHandle& pnh) {
       "sim " + scene + " (" + preset + " camera) seed " + std::to_string(options.seed);
   backend.simulated = true;
   backend.response_delay_s = options.response_delay_s;
-  backend.camera = std::move(camera);
+  if (faulty) {
+    auto faulty_camera = std::make_unique<hdr_stereo::camera::FaultySimStereoCamera>(
+        std::move(camera), faults, [rate_factor](double s) {
+          if (rate_factor > 0.0 && s > 0.0) ros::WallDuration(s / rate_factor).sleep();
+        });
+    backend.sim_faults = faulty_camera.get();
+    backend.hardware_id += " with injected faults";
+    backend.camera = std::move(faulty_camera);
+  } else {
+    backend.camera = std::move(camera);
+  }
   return backend;
 }
 
