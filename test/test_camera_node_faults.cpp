@@ -34,7 +34,6 @@ long count(const diagnostic_msgs::DiagnosticStatus& status, const std::string& k
 }
 
 struct Frame {
-  uint32_t seq;
   double stamp;
   double mean;
 };
@@ -53,8 +52,8 @@ class CameraNodeFaults : public testing::Test {
         "left/image_raw", 1000, [this](const sensor_msgs::Image::ConstPtr& m) {
           double sum = 0.0;
           for (uint8_t v : m->data) sum += v;
-          seen_.frames.push_back({m->header.seq, m->header.stamp.toSec(),
-                                  m->data.empty() ? 0.0 : sum / m->data.size()});
+          seen_.frames.push_back(
+              {m->header.stamp.toSec(), m->data.empty() ? 0.0 : sum / m->data.size()});
         });
     exposure_ = nh_.subscribe<hdr_stereo::ExposureInfo>(
         "exposure_info", 1000, [this](const hdr_stereo::ExposureInfo::ConstPtr& m) {
@@ -158,21 +157,28 @@ TEST_F(CameraNodeFaults, DroppedFramesAreCountedAndPublishingGoesOn) {
   std::vector<int> dropped;
   pnh_.getParam("dropped", dropped);
   ASSERT_FALSE(dropped.empty());
-  const uint32_t last = static_cast<uint32_t>(*std::max_element(dropped.begin(), dropped.end()));
-  spinUntil([&] { return !seen_.frames.empty() && seen_.frames.back().seq > last + 30; });
-  ASSERT_FALSE(seen_.frames.empty());
-  ASSERT_LT(seen_.frames.front().seq, static_cast<uint32_t>(dropped.front()))
-      << "listening started after the first drop";
-  std::set<uint32_t> seqs;
-  for (const auto& f : seen_.frames) seqs.insert(f.seq);
-  for (int k : dropped) EXPECT_EQ(seqs.count(static_cast<uint32_t>(k)), 0u) << "frame " << k;
-  // Stamps follow the frame numbers: a dropped frame is a gap of its period.
+  // On /clock (scene time from clock_start): a frame's number is its stamp's.
   const double period = 1.0 / pnh_.param("frame_rate", 25.0);
-  for (size_t i = 1; i < seen_.frames.size(); ++i) {
-    const auto& a = seen_.frames[i - 1];
-    const auto& b = seen_.frames[i];
-    EXPECT_NEAR(b.stamp - a.stamp, (b.seq - a.seq) * period, 1e-3) << a.seq << " -> " << b.seq;
+  const double clock_start = pnh_.param("clock_start", 1.0);
+  auto number = [&](const Frame& f) { return std::lround((f.stamp - clock_start) / period); };
+  const long last = *std::max_element(dropped.begin(), dropped.end());
+  spinUntil([&] { return !seen_.frames.empty() && number(seen_.frames.back()) > last + 30; });
+  ASSERT_FALSE(seen_.frames.empty());
+  ASSERT_LT(number(seen_.frames.front()), dropped.front())
+      << "listening started after the first drop";
+  std::set<long> numbers;
+  for (const auto& f : seen_.frames) {
+    // Stamps are whole frame periods apart: a lost frame is a gap, not a shift.
+    EXPECT_NEAR(f.stamp - clock_start, number(f) * period, 1e-3);
+    numbers.insert(number(f));
   }
+  for (int k : dropped) EXPECT_EQ(numbers.count(k), 0u) << "frame " << k << " was published";
+  long missing = 0;
+  for (long k = number(seen_.frames.front()); k <= number(seen_.frames.back()); ++k) {
+    missing += numbers.count(k) ? 0 : 1;
+  }
+  const long span = number(seen_.frames.back()) - number(seen_.frames.front()) + 1;
+  std::cout << missing << " of " << span << " frames missing in what was received\n";
   // Diagnostics: WARN while frames go missing, with the count, no failed grab.
   spinUntil([&] {
     return findStatus(0, [](const auto& s) {
@@ -238,9 +244,12 @@ TEST_F(CameraNodeFaults, FramesAreLabelledWithTheExposureTheyReallyHad) {
   // The scene and the camera are still: frames labelled with one setting have
   // one brightness (the sensor's noise aside), whichever command they followed.
   std::map<long, std::vector<double>> by_label;  // setting x 100 -> frame means
+  ASSERT_FALSE(seen_.exposure.empty());
+  const double first_info = seen_.exposure.begin()->first;
   for (const auto& f : seen_.frames) {
+    if (f.stamp < first_info) continue;  // before exposure_info was connected
     const auto it = seen_.exposure.find(f.stamp);
-    ASSERT_NE(it, seen_.exposure.end()) << "no exposure_info for frame " << f.seq;
+    ASSERT_NE(it, seen_.exposure.end()) << "no exposure_info for frame at " << f.stamp;
     by_label[std::lround(it->second.effective_setting * 100.0)].push_back(f.mean);
   }
   int groups = 0;
