@@ -37,6 +37,8 @@ target_sources(hdr_stereo_core PRIVATE
 hdr_stereo_add_gtest(test_camera_dc1394_libdc1394 test/test_camera_dc1394_libdc1394.cpp)
 hdr_stereo_add_gtest(test_camera_dc1394_options test/test_camera_dc1394_options.cpp)
 hdr_stereo_add_gtest(test_camera_dc1394 test/test_camera_dc1394.cpp)
+# The simulator's injected camera faults through CaptureRecovery, on scene time.
+hdr_stereo_add_gtest(test_sim_camera_faults test/test_sim_camera_faults.cpp)
 # camera_node with backend:=dc1394 and no such cameras: no images, a clear error
 # naming the GUIDs, and still up retrying.
 hdr_stereo_add_rostest_gtest(test_camera_dc1394_no_device test/camera_node_no_device.test
@@ -66,6 +68,8 @@ hdr_stereo_add_rostest_gtest(test_camera_node_faults test/camera_node_fault_drop
   test/test_camera_node_faults.cpp)
 if(TARGET test_camera_node_faults)
   add_dependencies(test_camera_node_faults camera_node)
+  target_compile_definitions(test_camera_node_faults PRIVATE
+    HDR_STEREO_CAMERA_NODE="$<TARGET_FILE:camera_node>")
 endif()
 foreach(fault stall disconnect exposure)
   hdr_stereo_add_rostest(test/camera_node_fault_${fault}.test

@@ -10,8 +10,11 @@
 #include <ros/ros.h>
 #include <sensor_msgs/Image.h>
 
+#include <sys/wait.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <iostream>
 #include <map>
@@ -279,6 +282,47 @@ TEST_F(CameraNodeFaults, FramesAreLabelledWithTheExposureTheyReallyHad) {
             count(status, "injected: failed exposure commands"));
   EXPECT_GE(count(status, "frames not at their commanded exposure (relabelled)"), 1);
   EXPECT_EQ(count(status, "failed grabs"), 0);
+}
+
+// Runs camera_node to its end (at most 30 s) with the given arguments; its
+// exit code and output.
+int runCameraNode(const std::string& arguments, std::string* output) {
+  const std::string command = "timeout 30 " HDR_STEREO_CAMERA_NODE " " + arguments + " 2>&1";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return -1;
+  char buffer[512];
+  while (std::fgets(buffer, sizeof(buffer), pipe) != nullptr) *output += buffer;
+  const int status = ::pclose(pipe);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(CameraNodeFaultParameters, BadValuesAreRefusedWithNameValueAndRange) {
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {"_fault_drop_probability:=2.0", {"~fault_drop_probability = 2", "[0, 0.9]"}},
+      {"_fault_drop_probability:=abc", {"~fault_drop_probability = 'abc'", "a string"}},
+      {"_fault_stall_at:=3.0", {"~fault_stall_at = 3", "needs fault_stall_duration > 0"}},
+      {"_fault_disconnect_at:=1.0 _fault_disconnect_duration:=700",
+       {"~fault_disconnect_duration = 700", "[0, 600] s"}},
+      {"_fault_drop_frames:=abc", {"~fault_drop_frames must be a list of frame numbers"}},
+      {"_fault_drop_frames:=[3,-1]", {"~fault_drop_frames must be a list of frame numbers"}},
+      {"_fault_fail_exposure_fraction:=0.95", {"~fault_fail_exposure_fraction = 0.95", "[0, 0.9]"}},
+      {"_fault_stall_at:=1.0 _fault_stall_duration:=1.0 _max_consecutive_failures:=0",
+       {"~max_consecutive_failures = 0", "[1, 1000]"}},
+      {"_fault_stall_at:=1.0 _fault_stall_duration:=1.0 _retry_period:=0.01",
+       {"~retry_period = 0.01", "[0.1, 60] s"}},
+  };
+  ros::NodeHandle nh;
+  for (const auto& [arguments, expected] : cases) {
+    nh.deleteParam("/bad_camera");
+    std::string output;
+    EXPECT_EQ(runCameraNode("__name:=bad_camera " + arguments, &output), 1) << arguments << "\n"
+                                                                            << output;
+    EXPECT_NE(output.find("FATAL"), std::string::npos) << arguments << "\n" << output;
+    for (const auto& part : expected) {
+      EXPECT_NE(output.find(part), std::string::npos) << arguments << ": no '" << part << "' in\n"
+                                                      << output;
+    }
+  }
 }
 
 }  // namespace
