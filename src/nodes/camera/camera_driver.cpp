@@ -339,6 +339,14 @@ void CameraDriver::onGrabFailed() {
     diagnostics_.force_update();
   }
   ++outage_failures_;
+  // Scene time passes while the simulated camera fails (a stall, a
+  // disconnect): /clock goes on with it, so sim-time nodes do not freeze.
+  if (publish_clock_ && backend_.sim_faults && stamp_offset_s_) {
+    const auto& simulator = backend_.sim_faults->simulator();
+    rosgraph_msgs::Clock clock;
+    clock.clock = rosStamp(simulator.nextFrameTime() - simulator.framePeriod());
+    clock_pub_.publish(clock);
+  }
   diagnostics_.update();
 }
 
@@ -352,12 +360,13 @@ void CameraDriver::onGrabbed(const hdr_stereo::camera::StereoFrame& frame) {
   if (!outage_) return;
   outage_ = false;
   const auto* recovery = backend_.camera->recovery();
+  const std::string reopened =
+      recovery && recovery->reopens() > 0
+          ? "; reopened " + std::to_string(recovery->reopens()) + " time(s) so far"
+          : "";
   ROS_WARN("camera_node (%s): frames again after %llu failed grab(s) over %.2f s (wall)%s",
            backend_name_.c_str(), static_cast<unsigned long long>(outage_failures_),
-           (ros::WallTime::now() - outage_start_).toSec(),
-           recovery && recovery->reopens() > 0
-               ? ("; reopened " + std::to_string(recovery->reopens()) + " time(s) so far").c_str()
-               : "");
+           (ros::WallTime::now() - outage_start_).toSec(), reopened.c_str());
   diagnostics_.force_update();
 }
 
