@@ -213,6 +213,15 @@ TEST_F(CameraNodeFaults, AStalledStreamTimesOutIsReopenedAndSaysSo) {
   // the first a timeout step reaches.
   expectOutageAndRecovery("no frame within", "injected stall", duration,
                           duration + timeout + 2 * period);
+  // Said when the camera is closed after max_consecutive_failures timeouts.
+  const auto* closing = findStatus(0, [](const auto& s) {
+    return s.level == diagnostic_msgs::DiagnosticStatus::ERROR &&
+           s.message.find("camera lost, reconnecting: sim camera: no frame within") !=
+               std::string::npos &&
+           s.message.find("closing the camera to reopen it") != std::string::npos;
+  });
+  ASSERT_TRUE(closing) << "no ERROR saying the camera is closed to be reopened";
+  std::cout << "closing: " << closing->message << "\n";
 }
 
 TEST_F(CameraNodeFaults, ADisconnectedCameraIsReconnectedWhenItComesBack) {

@@ -339,6 +339,11 @@ void CameraDriver::onGrabFailed() {
     diagnostics_.force_update();
   }
   ++outage_failures_;
+  // The camera closed to be reopened: said at once too.
+  const auto* recovery = backend_.camera->recovery();
+  const bool reopening = recovery && recovery->reopening();
+  if (reopening && !was_reopening_) diagnostics_.force_update();
+  was_reopening_ = reopening;
   // Scene time passes while the simulated camera fails (a stall, a
   // disconnect): /clock goes on with it, so sim-time nodes do not freeze.
   if (publish_clock_ && backend_.sim_faults && stamp_offset_s_) {
@@ -357,6 +362,7 @@ void CameraDriver::onGrabbed(const hdr_stereo::camera::StereoFrame& frame) {
     frames_missing_ += frame.sequence - *last_sequence_ - 1;
   }
   last_sequence_ = frame.sequence;
+  was_reopening_ = false;
   if (!outage_) return;
   outage_ = false;
   const auto* recovery = backend_.camera->recovery();

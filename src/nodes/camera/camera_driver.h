@@ -121,6 +121,7 @@ class CameraDriver {
   bool outage_ = false;  // grabs failing since outage_start_
   ros::WallTime outage_start_;
   uint64_t outage_failures_ = 0;
+  bool was_reopening_ = false;  // the recovery had closed the camera at the last failure
   uint64_t outages_ = 0;
   std::optional<uint64_t> last_sequence_;
   uint64_t frames_missing_ = 0;
