@@ -35,6 +35,12 @@ std::string interval(const char* what, double at, double duration) {
 
 }  // namespace
 
+SimCameraFaults FaultySimStereoCamera::checked(const SimCameraFaults& faults) {
+  const std::string error = faults.validate();
+  if (!error.empty()) throw std::invalid_argument("sim camera faults: " + error);
+  return faults;
+}
+
 std::string SimCameraFaults::validate() const {
   std::ostringstream m;
   auto range = [&m](const char* name, double value, double lo, double hi, const char* unit) {
@@ -67,13 +73,11 @@ std::string SimCameraFaults::validate() const {
 FaultySimStereoCamera::FaultySimStereoCamera(std::unique_ptr<SimStereoCamera> camera,
                                              const SimCameraFaults& faults, Sleep wall_sleep)
     : camera_(std::move(camera)),
-      faults_(faults),
+      faults_(checked(faults)),
       wall_sleep_(std::move(wall_sleep)),
-      recovery_((faults.validate().empty() ? faults.max_consecutive_failures : 1),
-                (faults.validate().empty() ? faults.retry_period_s : 1.0), [this] { return now(); },
-                [this](double s) { pass(s); }) {
-  const std::string error = faults_.validate();
-  if (!error.empty()) throw std::invalid_argument("sim camera faults: " + error);
+      recovery_(
+          faults_.max_consecutive_failures, faults_.retry_period_s, [this] { return now(); },
+          [this](double s) { pass(s); }) {
   if (!camera_ || !wall_sleep_) {
     throw std::invalid_argument("sim camera faults: needs a camera and a sleep function");
   }

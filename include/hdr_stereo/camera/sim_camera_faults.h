@@ -84,6 +84,8 @@ class FaultySimStereoCamera : public StereoCamera {
   double captureTimeout() const;
 
  private:
+  // `faults`, or std::invalid_argument with validate()'s text.
+  static SimCameraFaults checked(const SimCameraFaults& faults);
   double now() const { return camera_->nextFrameTime(); }
   // Lets `seconds` of scene time pass without a frame.
   void pass(double seconds);
