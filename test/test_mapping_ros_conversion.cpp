@@ -45,6 +45,47 @@ TEST(PointCloudConversion, ReadsDoubleFieldsAndOrganisedRowPadding) {
   EXPECT_EQ(cloud[3], Eigen::Vector3f(3, 13, 23));
 }
 
+// The layouts a mapper meets: stereo_image_proc's point_cloud2 (x y z, rgb at
+// 16, point_step 32, made here as stereo_image_proc makes it, with the
+// Modifier), ours with the confidence field, pcl::PointXYZI's.
+TEST(PointCloudConversion, ReadsStereoImageProcAndOtherLayouts) {
+  sensor_msgs::PointCloud2 sip;
+  sensor_msgs::PointCloud2Modifier modifier(sip);
+  modifier.setPointCloud2FieldsByString(2, "xyz", "rgb");
+  modifier.resize(6);
+  sip.height = 2;
+  sip.width = 3;
+  sip.row_step = 3 * sip.point_step;
+  ASSERT_EQ(sip.point_step, 32u);
+  sensor_msgs::PointCloud2Iterator<float> x(sip, "x");
+  sensor_msgs::PointCloud2Iterator<uint8_t> r(sip, "r");
+  for (int i = 0; i < 6; ++i, ++x, ++r) {
+    x[0] = i;
+    x[1] = -i;
+    x[2] = i == 4 ? std::numeric_limits<float>::quiet_NaN() : 2.0f * i;
+    *r = 200;
+  }
+  auto cloud = fromPointCloud2(sip);
+  ASSERT_EQ(cloud.size(), 6u);
+  EXPECT_EQ(cloud[5], Eigen::Vector3f(5, -5, 10));
+  EXPECT_TRUE(std::isnan(cloud[4].z()));
+
+  sensor_msgs::PointCloud2 xyzi;
+  sensor_msgs::PointCloud2Modifier xyzi_modifier(xyzi);
+  xyzi_modifier.setPointCloud2Fields(
+      4, "x", 1, sensor_msgs::PointField::FLOAT32, "y", 1, sensor_msgs::PointField::FLOAT32, "z", 1,
+      sensor_msgs::PointField::FLOAT32, "intensity", 1, sensor_msgs::PointField::FLOAT32);
+  xyzi_modifier.resize(2);
+  sensor_msgs::PointCloud2Iterator<float> p(xyzi, "x");
+  p[0] = 1;
+  p[1] = 2;
+  p[2] = 3;
+  p[3] = 99;
+  cloud = fromPointCloud2(xyzi);
+  ASSERT_EQ(cloud.size(), 2u);
+  EXPECT_EQ(cloud[0], Eigen::Vector3f(1, 2, 3));
+}
+
 TEST(PointCloudConversion, RejectsMissingFieldsAndShortData) {
   sensor_msgs::PointCloud2 msg;
   sensor_msgs::PointCloud2Modifier modifier(msg);

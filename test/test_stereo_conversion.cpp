@@ -8,8 +8,10 @@
 #include <cstring>
 
 #include "hdr_stereo/ros/exposure_feedback.h"
+#include "hdr_stereo/ros/point_cloud_conversion.h"
 #include "hdr_stereo/ros/stereo_config.h"
 #include "hdr_stereo/ros/stereo_conversion.h"
+#include "hdr_stereo/stereo/block_matcher.h"
 #include "hdr_stereo/stereo/reprojection.h"
 
 namespace {
@@ -41,12 +43,14 @@ TEST(DisparityImageMsg, FollowsStereoImageProcConventions) {
   EXPECT_FLOAT_EQ(msg.min_disparity, 2.0f);
   EXPECT_FLOAT_EQ(msg.max_disparity, 33.0f);
   EXPECT_FLOAT_EQ(msg.delta_d, 1.0f / 16.0f);
-  // stereo_image_proc's window: left = range + min + border - 1, right = width - 1 - (border +
-  // min).
-  EXPECT_EQ(msg.valid_window.x_offset, 32u + 2u + 4u - 1u);
+  // The window our matcher covers: rows half .. 48 - half; columns from the
+  // border search's first (min + half - 1 + min_border_disparities = 2 + 4 - 1
+  // + 16) to the last whose window fits (64 - half = 60, exclusive; a positive
+  // min_disparity leaves the right border alone).
+  EXPECT_EQ(msg.valid_window.x_offset, 21u);
   EXPECT_EQ(msg.valid_window.y_offset, 4u);
-  EXPECT_EQ(msg.valid_window.width, (64u - 1u - (4u + 2u)) - 37u);
-  EXPECT_EQ(msg.valid_window.height, (48u - 1u - 4u) - 4u);
+  EXPECT_EQ(msg.valid_window.width, 60u - 21u);
+  EXPECT_EQ(msg.valid_window.height, 48u - 2u * 4u);
   EXPECT_FLOAT_EQ(floatAt(msg.image.data, 10 * msg.image.step + 40 * 4), 12.5f);
   // Invalid pixels lie below min_disparity.
   EXPECT_FLOAT_EQ(floatAt(msg.image.data, 0), 1.0f);
@@ -76,24 +80,98 @@ TEST(ConfidenceImage, EncodesAs32FOr16U) {
                std::invalid_argument);
 }
 
-TEST(PointCloud2, IsOrganisedWithIntensityAndConfidence) {
+// Every pixel the matcher makes valid lies in matchedWindow, and its first and
+// last columns and rows are reached (a window one pixel too small or too large
+// fails): a random texture shifted by 6 pixels, so that the border search finds
+// the match from the window's first column.
+TEST(MatchedWindow, HoldsEveryValidPixelAndReachesItsEdges) {
+  cv::Mat right(60, 120, CV_8UC1);
+  cv::RNG rng(7);
+  rng.fill(right, cv::RNG::UNIFORM, 0, 256);
+  constexpr int kShift = 6;
+  cv::Mat left(right.size(), CV_8UC1, cv::Scalar(0));
+  right.colRange(0, right.cols - kShift).copyTo(left.colRange(kShift, left.cols));
+  rng.fill(left.colRange(0, kShift), cv::RNG::UNIFORM, 0, 256);
+  for (const bool border_search : {true, false}) {
+    hdr_stereo::stereo::MatcherParams params;
+    params.window_size = 9;
+    params.num_disparities = 48;
+    params.min_border_disparities = 16;
+    params.border_search = border_search;
+    params.speckle_size = 0;
+    hdr_stereo::stereo::BlockMatcher matcher(params);
+    const auto result = matcher.compute(left, right);
+    const cv::Rect window = hdr_stereo_ros::matchedWindow(params, left.size());
+    SCOPED_TRACE(border_search ? "border search" : "no border search");
+    EXPECT_EQ(window.x, border_search ? 4 + 16 - 1 : 47 + 4);
+    int outside = 0;
+    int first_column = 0, last_column = 0, first_row = 0, last_row = 0;
+    for (int y = 0; y < left.rows; ++y) {
+      for (int x = 0; x < left.cols; ++x) {
+        if (std::isnan(result.disparity.at<float>(y, x))) continue;
+        if (!window.contains(cv::Point(x, y))) ++outside;
+        first_column += x == window.x;
+        last_column += x == window.x + window.width - 1;
+        first_row += y == window.y;
+        last_row += y == window.y + window.height - 1;
+      }
+    }
+    EXPECT_EQ(outside, 0);
+    EXPECT_GT(first_column, 0);
+    EXPECT_GT(last_column, 0);
+    EXPECT_GT(first_row, 0);
+    EXPECT_GT(last_row, 0);
+  }
+}
+
+// stereo_image_proc's point_cloud2 layout, byte for byte (offsets 0 4 8 16,
+// point_step 32, rgb packed 0x00gggggg), confidence only when asked, at 20.
+TEST(PointCloud2, HasStereoImageProcLayoutAndConfidenceOnlyWhenAsked) {
   const auto model = hdr_stereo::StereoCameraModel::reference(8, 4);
   cv::Mat disparity(4, 8, CV_32FC1, cv::Scalar(std::nanf("")));
   disparity.at<float>(2, 5) = 4.0f;
   const cv::Mat points = hdr_stereo::stereo::reprojectTo3d(disparity, model);
-  const cv::Mat intensity(4, 8, CV_8UC1, cv::Scalar(77));
+  cv::Mat intensity(4, 8, CV_8UC1, cv::Scalar(77));
+  intensity.at<uint8_t>(2, 5) = 0xA5;
   const cv::Mat confidence(4, 8, CV_32FC1, cv::Scalar(500.0f));
   const auto cloud =
-      hdr_stereo_ros::toPointCloud2(points, intensity, confidence, std_msgs::Header());
+      hdr_stereo_ros::toStereoPointCloud2(points, intensity, nullptr, std_msgs::Header());
+  ASSERT_EQ(cloud.fields.size(), 4u);
+  const char* names[] = {"x", "y", "z", "rgb"};
+  const uint32_t offsets[] = {0, 4, 8, 16};
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(cloud.fields[i].name, names[i]);
+    EXPECT_EQ(cloud.fields[i].offset, offsets[i]);
+    EXPECT_EQ(cloud.fields[i].datatype, sensor_msgs::PointField::FLOAT32);
+    EXPECT_EQ(cloud.fields[i].count, 1u);
+  }
   EXPECT_EQ(cloud.width, 8u);
   EXPECT_EQ(cloud.height, 4u);
-  EXPECT_EQ(cloud.point_step, 20u);
+  EXPECT_EQ(cloud.point_step, 32u);
+  EXPECT_EQ(cloud.row_step, 8u * 32u);
   EXPECT_FALSE(cloud.is_dense);
+  EXPECT_FALSE(cloud.is_bigendian);
   const size_t at = 2 * cloud.row_step + 5 * cloud.point_step;
   EXPECT_NEAR(floatAt(cloud.data, at + 8), model.depthFromDisparity(4.0), 1e-4);
-  EXPECT_FLOAT_EQ(floatAt(cloud.data, at + 12), 77.0f);
-  EXPECT_FLOAT_EQ(floatAt(cloud.data, at + 16), 500.0f);
+  uint32_t rgb;
+  std::memcpy(&rgb, &cloud.data[at + 16], sizeof(rgb));
+  EXPECT_EQ(rgb, 0xA5A5A5u);
+  // pcl::PointXYZRGB's byte order: b g r a.
+  EXPECT_EQ(cloud.data[at + 16], 0xA5);
+  EXPECT_EQ(cloud.data[at + 19], 0);
   EXPECT_TRUE(std::isnan(floatAt(cloud.data, 0)));
+
+  const auto with =
+      hdr_stereo_ros::toStereoPointCloud2(points, intensity, &confidence, std_msgs::Header());
+  ASSERT_EQ(with.fields.size(), 5u);
+  EXPECT_EQ(with.fields[4].name, "confidence");
+  EXPECT_EQ(with.fields[4].offset, 20u);
+  EXPECT_EQ(with.point_step, 32u);
+  EXPECT_FLOAT_EQ(floatAt(with.data, at + 20), 500.0f);
+  // The rest of the cloud is the same bytes.
+  for (size_t i = 0; i < with.data.size(); i += with.point_step) {
+    ASSERT_EQ(0, std::memcmp(&with.data[i], &cloud.data[i], 20));
+  }
 }
 
 TEST(DisparityStatsMsg, CarriesTheExposureSettingWhenKnown) {

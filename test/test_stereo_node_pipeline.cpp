@@ -164,7 +164,9 @@ TEST_F(StereoNodePipeline, ImagesInDisparityPointsAndStatsOut) {
   EXPECT_FLOAT_EQ(d.min_disparity, 0.0f);
   EXPECT_FLOAT_EQ(d.max_disparity, 47.0f);
   EXPECT_FLOAT_EQ(d.delta_d, 1.0f / 16.0f);
-  EXPECT_EQ(d.valid_window.x_offset, 48u + 5u - 1u);
+  // The border search's first column (half - 1 + min_border_disparities 16),
+  // not stereo_image_proc's 48 + 5 - 1: valid pixels start there.
+  EXPECT_EQ(d.valid_window.x_offset, 5u - 1u + 16u);
   EXPECT_EQ(d.valid_window.y_offset, 5u);
   int valid = 0, wrong = 0;
   for (uint32_t y = 0; y < d.image.height; ++y) {
@@ -180,19 +182,19 @@ TEST_F(StereoNodePipeline, ImagesInDisparityPointsAndStatsOut) {
   // The invalid top rows carry min_disparity - 1.
   EXPECT_FLOAT_EQ(floatAt(d.image.data, 0), -1.0f);
 
-  // points2: organised, x y z intensity confidence, depth fx B / d.
+  // points2: organised, stereo_image_proc's x y z rgb (no confidence by
+  // default), depth fx B / d.
   const auto points = got_.points;
   const auto& p = *points;
-  ASSERT_EQ(p.fields.size(), 5u);
-  EXPECT_EQ(p.fields[3].name, "intensity");
-  EXPECT_EQ(p.fields[4].name, "confidence");
+  ASSERT_EQ(p.fields.size(), 4u);
+  EXPECT_EQ(p.fields[3].name, "rgb");
+  EXPECT_EQ(p.point_step, 32u);
   EXPECT_EQ(p.width, static_cast<uint32_t>(kWidth));
   EXPECT_EQ(p.height, static_cast<uint32_t>(kHeight));
   EXPECT_FALSE(p.is_dense);
   const size_t centre = (kHeight / 2) * p.row_step + (kWidth * 3 / 4) * p.point_step;
   const double depth = model_.depthFromDisparity(kShift);
   EXPECT_NEAR(floatAt(p.data, centre + 8), depth, 0.03 * depth);
-  EXPECT_GT(floatAt(p.data, centre + 16), 0.0f);
   EXPECT_TRUE(std::isnan(floatAt(p.data, 0)));
 
   // Confidence image.

@@ -4,7 +4,8 @@
 // Subscribes  left/image_rect, right/image_rect (left/image_raw, right/image_raw
 //             with ~rectify), left/camera_info, right/camera_info, exposure_info
 // Publishes   disparity (stereo_msgs/DisparityImage), confidence (sensor_msgs/Image,
-//             ~confidence_encoding), points2 (PointCloud2: x y z intensity confidence),
+//             ~confidence_encoding), points2 (PointCloud2: stereo_image_proc's x y z rgb;
+//             + confidence with ~cloud_confidence),
 //             disparity_stats (hdr_stereo/DisparityStats, every frame; with the
 //             valid mask on probe frames and frames of unknown exposure), merged_disparity,
 //             merged_confidence, merged_disparity_stats (latched; the static merge of the last
@@ -36,6 +37,7 @@
 #include "hdr_stereo/ros/frame_memory.h"
 #include "hdr_stereo/ros/exposure_feedback.h"
 #include "hdr_stereo/ros/parameters.h"
+#include "hdr_stereo/ros/point_cloud_conversion.h"
 #include "hdr_stereo/ros/stereo_config.h"
 #include "hdr_stereo/ros/stereo_conversion.h"
 #include "hdr_stereo/stereo/block_matcher.h"
@@ -65,6 +67,7 @@ class StereoNode {
     const int queue_size = hdr_stereo_ros::boundedParam(pnh, "queue_size", 5, 1, 1000, "messages");
     const bool approximate = hdr_stereo_ros::typedParam(pnh, "approximate_sync", false);
     rectify_ = hdr_stereo_ros::typedParam(pnh, "rectify", false);
+    cloud_confidence_ = hdr_stereo_ros::typedParam(pnh, "cloud_confidence", false);
     confidence_encoding_ =
         hdr_stereo_ros::choiceParam(pnh, "confidence_encoding", "32FC1", {"32FC1", "16UC1"});
     const int merge_frames =
@@ -311,7 +314,8 @@ class StereoNode {
     }
     if (want_points) {
       const cv::Mat points = hdr_stereo::stereo::reprojectTo3d(disparity, model);
-      points_pub_.publish(hdr_stereo_ros::toPointCloud2(points, left, result_.confidence, header));
+      points_pub_.publish(hdr_stereo_ros::toStereoPointCloud2(
+          points, left, cloud_confidence_ ? &result_.confidence : nullptr, header));
     }
 
     // The cycle merge only while someone listens (its topics are latched: a
@@ -360,6 +364,7 @@ class StereoNode {
 
   bool rectify_ = false;
   std::string confidence_encoding_;
+  bool cloud_confidence_ = false;  // points2 carries a confidence field
   int threads_ = 0;
   std::mutex matcher_mutex_;  // reconfigure vs. matching, should spinners be added
   hdr_stereo::stereo::BlockMatcher matcher_;

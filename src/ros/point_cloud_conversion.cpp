@@ -89,4 +89,52 @@ sensor_msgs::PointCloud2 toPointCloud2(const std::vector<Eigen::Vector3f>& point
   return msg;
 }
 
+sensor_msgs::PointCloud2 toStereoPointCloud2(const cv::Mat& points, const cv::Mat& intensity,
+                                             const cv::Mat* confidence,
+                                             const std_msgs::Header& header) {
+  CV_Assert(points.type() == CV_32FC3 && intensity.type() == CV_8UC1 &&
+            points.size() == intensity.size());
+  CV_Assert(!confidence || (confidence->type() == CV_32FC1 && confidence->size() == points.size()));
+  sensor_msgs::PointCloud2 cloud;
+  cloud.header = header;
+  // The layout PointCloud2Modifier gives stereo_image_proc for "xyz", "rgb".
+  constexpr std::uint32_t kRgbOffset = 16;
+  constexpr std::uint32_t kConfidenceOffset = 20;
+  constexpr std::uint32_t kPointStep = 32;
+  const auto add = [&cloud](const char* name, std::uint32_t offset) {
+    sensor_msgs::PointField field;
+    field.name = name;
+    field.offset = offset;
+    field.datatype = sensor_msgs::PointField::FLOAT32;
+    field.count = 1;
+    cloud.fields.push_back(field);
+  };
+  add("x", 0);
+  add("y", 4);
+  add("z", 8);
+  add("rgb", kRgbOffset);
+  if (confidence) add("confidence", kConfidenceOffset);
+  cloud.height = static_cast<std::uint32_t>(points.rows);
+  cloud.width = static_cast<std::uint32_t>(points.cols);
+  cloud.is_bigendian = false;
+  cloud.point_step = kPointStep;
+  cloud.row_step = cloud.point_step * cloud.width;
+  cloud.is_dense = false;
+  cloud.data.assign(static_cast<std::size_t>(cloud.row_step) * cloud.height, 0);
+  for (int y = 0; y < points.rows; ++y) {
+    const cv::Vec3f* p = points.ptr<cv::Vec3f>(y);
+    const std::uint8_t* grey = intensity.ptr<std::uint8_t>(y);
+    const float* c = confidence ? confidence->ptr<float>(y) : nullptr;
+    std::uint8_t* out = &cloud.data[static_cast<std::size_t>(y) * cloud.row_step];
+    for (int x = 0; x < points.cols; ++x, out += kPointStep) {
+      std::memcpy(out, &p[x][0], 3 * sizeof(float));
+      const std::uint32_t g = grey[x];
+      const std::uint32_t rgb = (g << 16) | (g << 8) | g;
+      std::memcpy(out + kRgbOffset, &rgb, sizeof(rgb));
+      if (c) std::memcpy(out + kConfidenceOffset, &c[x], sizeof(float));
+    }
+  }
+  return cloud;
+}
+
 }  // namespace hdr_stereo_ros

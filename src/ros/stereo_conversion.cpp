@@ -71,6 +71,23 @@ cv::Mat correctedDisparity(const cv::Mat& disparity, double principal_point_offs
   return corrected;
 }
 
+cv::Rect matchedWindow(const hdr_stereo::stereo::MatcherParams& params, cv::Size size) {
+  // The columns and rows the SAD kernel matches (src/stereo/sad_kernel.cpp,
+  // matchRowBand: match_begin .. full_end, half .. rows - half); the test
+  // MatchedWindow.HoldsEveryValidPixel holds the two together.
+  const int half = params.window_size / 2;
+  const int count = params.num_disparities;
+  const int full_begin = std::max(half, params.min_disparity + count - 1 + half);
+  const int full_end = std::min(size.width - half, size.width - half + params.min_disparity);
+  const int begin = params.border_search
+                        ? std::min(full_begin, std::max(half, params.min_disparity + half - 1 +
+                                                                  params.min_border_disparities))
+                        : full_begin;
+  const int x = std::min(begin, size.width);
+  const int y = std::min(half, size.height);
+  return cv::Rect(x, y, std::max(full_end - x, 0), std::max(size.height - 2 * half, 0));
+}
+
 stereo_msgs::DisparityImage toDisparityImageMsg(const cv::Mat& disparity,
                                                 const hdr_stereo::StereoCameraModel& model,
                                                 const hdr_stereo::stereo::MatcherParams& params,
@@ -93,18 +110,11 @@ stereo_msgs::DisparityImage toDisparityImageMsg(const cv::Mat& disparity,
   }
   msg.f = static_cast<float>(model.fx);
   msg.T = static_cast<float>(model.baseline_m);
-  // stereo_image_proc's disparity nodelet: the window where the search fits.
-  const int border = params.window_size / 2;
-  const int left = params.num_disparities + params.min_disparity + border - 1;
-  const int wtf = params.min_disparity >= 0 ? border + params.min_disparity
-                                            : std::max(border, -params.min_disparity);
-  const int right = disparity.cols - 1 - wtf;
-  const int top = border;
-  const int bottom = disparity.rows - 1 - border;
-  msg.valid_window.x_offset = static_cast<uint32_t>(std::max(left, 0));
-  msg.valid_window.y_offset = static_cast<uint32_t>(top);
-  msg.valid_window.width = static_cast<uint32_t>(std::max(right - left, 0));
-  msg.valid_window.height = static_cast<uint32_t>(std::max(bottom - top, 0));
+  const cv::Rect window = matchedWindow(params, disparity.size());
+  msg.valid_window.x_offset = static_cast<uint32_t>(window.x);
+  msg.valid_window.y_offset = static_cast<uint32_t>(window.y);
+  msg.valid_window.width = static_cast<uint32_t>(window.width);
+  msg.valid_window.height = static_cast<uint32_t>(window.height);
   msg.min_disparity = static_cast<float>(params.min_disparity);
   msg.max_disparity = static_cast<float>(params.maxDisparity());
   msg.delta_d = params.subpixel ? 1.0f / 16.0f : 1.0f;
@@ -134,42 +144,6 @@ sensor_msgs::Image toConfidenceImage(const cv::Mat& confidence, const std::strin
     std::memcpy(&msg.data[static_cast<size_t>(y) * msg.step], converted.ptr(y), msg.step);
   }
   return msg;
-}
-
-sensor_msgs::PointCloud2 toPointCloud2(const cv::Mat& points, const cv::Mat& intensity,
-                                       const cv::Mat& confidence, const std_msgs::Header& header) {
-  CV_Assert(points.type() == CV_32FC3 && intensity.type() == CV_8UC1 &&
-            confidence.type() == CV_32FC1 && points.size() == intensity.size() &&
-            points.size() == confidence.size());
-  sensor_msgs::PointCloud2 cloud;
-  cloud.header = header;
-  cloud.height = points.rows;
-  cloud.width = points.cols;
-  const char* names[] = {"x", "y", "z", "intensity", "confidence"};
-  for (int i = 0; i < 5; ++i) {
-    sensor_msgs::PointField field;
-    field.name = names[i];
-    field.offset = 4 * i;
-    field.datatype = sensor_msgs::PointField::FLOAT32;
-    field.count = 1;
-    cloud.fields.push_back(field);
-  }
-  cloud.is_bigendian = false;
-  cloud.point_step = 20;
-  cloud.row_step = cloud.point_step * cloud.width;
-  cloud.is_dense = false;
-  cloud.data.resize(static_cast<size_t>(cloud.row_step) * cloud.height);
-  for (int y = 0; y < points.rows; ++y) {
-    const cv::Vec3f* p = points.ptr<cv::Vec3f>(y);
-    const uint8_t* i = intensity.ptr<uint8_t>(y);
-    const float* c = confidence.ptr<float>(y);
-    uint8_t* out = &cloud.data[static_cast<size_t>(y) * cloud.row_step];
-    for (int x = 0; x < points.cols; ++x, out += cloud.point_step) {
-      const float values[5] = {p[x][0], p[x][1], p[x][2], static_cast<float>(i[x]), c[x]};
-      std::memcpy(out, values, sizeof(values));
-    }
-  }
-  return cloud;
 }
 
 hdr_stereo::DisparityStats toDisparityStatsMsg(const hdr_stereo::stereo::DisparityStatistics& stats,

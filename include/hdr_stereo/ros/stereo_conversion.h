@@ -38,14 +38,21 @@ hdr_stereo::stereo::EyeCalibration toEyeCalibration(const sensor_msgs::CameraInf
 // stereo_msgs/DisparityImage as stereo_image_proc fills it: 32FC1 disparities
 // d = u_l - u_r - (cx_l - cx_r) [pixels], invalid pixels = min_disparity - 1
 // (anything below min_disparity is invalid), f = fx of the right eye [pixels],
-// T = baseline [m], valid_window as stereo_image_proc's disparity nodelet
-// computes it, min/max_disparity = searched range, delta_d = 1/16 with
+// T = baseline [m], valid_window = matchedWindow (where our matcher can give a
+// valid disparity, border search included), min/max_disparity = searched range, delta_d = 1/16 with
 // subpixel refinement (else 1). disparity: the core's, NaN invalid, already
 // offset-corrected (see correctedDisparity).
 stereo_msgs::DisparityImage toDisparityImageMsg(const cv::Mat& disparity,
                                                 const hdr_stereo::StereoCameraModel& model,
                                                 const hdr_stereo::stereo::MatcherParams& params,
                                                 const std_msgs::Header& header);
+
+// The pixels of a size image where the matcher with params can find a valid
+// disparity: the rows whose window fits, the columns from the first one the
+// search covers (its left border columns with border_search, where StereoBM
+// and stereo_image_proc give up) to the last whose window fits in the right
+// image. Every valid pixel lies inside; DisparityImage.valid_window.
+cv::Rect matchedWindow(const hdr_stereo::stereo::MatcherParams& params, cv::Size size);
 
 // The matcher's disparity (u_l - u_r) minus the principal point offset
 // cx_l - cx_r, as stereo_image_proc publishes it; NaN stays NaN.
@@ -55,12 +62,6 @@ cv::Mat correctedDisparity(const cv::Mat& disparity, double principal_point_offs
 // "16UC1" (the same, rounded; it never exceeds 21^2 x 63 < 2^16).
 sensor_msgs::Image toConfidenceImage(const cv::Mat& confidence, const std::string& encoding,
                                      const std_msgs::Header& header);
-
-// Organised cloud (height x width) with float32 fields x y z [m] (left optical
-// frame), intensity (left rectified grey level) and confidence [confidence
-// units]; x y z are NaN where there is no valid disparity; is_dense = false.
-sensor_msgs::PointCloud2 toPointCloud2(const cv::Mat& points, const cv::Mat& intensity,
-                                       const cv::Mat& confidence, const std_msgs::Header& header);
 
 // exposure: nullptr when no ExposureInfo of this frame's stamp was seen.
 hdr_stereo::DisparityStats toDisparityStatsMsg(const hdr_stereo::stereo::DisparityStatistics& stats,
