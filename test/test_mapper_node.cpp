@@ -1,6 +1,7 @@
 // mapper_node through ROS: a static tf pose world <- camera published here (the
 // tf2_ros static_transform_publisher binary is not installed on every
 // machine), a wall of points 5 m ahead of the camera in, and the map out.
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <gtest/gtest.h>
 #include <hdr_stereo/MapStats.h>
@@ -18,6 +19,7 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
+#include <map>
 
 #include "hdr_stereo/ros/point_cloud_conversion.h"
 
@@ -69,6 +71,10 @@ class MapperNodeTest : public ::testing::Test {
             warnings_.push_back(log->msg);
           }
         });
+    diagnostics_sub_ = nh_.subscribe<diagnostic_msgs::DiagnosticArray>(
+        "/diagnostics", 20, [this](const diagnostic_msgs::DiagnosticArrayConstPtr& array) {
+          for (const auto& status : array->status) diagnostics_[status.name] = status;
+        });
     cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("points2", 10);
     broadcaster_.sendTransform(cameraPose());
   }
@@ -89,7 +95,22 @@ class MapperNodeTest : public ::testing::Test {
 
   ros::NodeHandle nh_;
   tf2_ros::StaticTransformBroadcaster broadcaster_;
-  ros::Subscriber stats_sub_, markers_sub_, centres_sub_, rosout_sub_;
+  // The value of `key` in the last status `name` on /diagnostics ("" if none yet).
+  std::string diagnostic(const std::string& name, const std::string& key) const {
+    const auto it = diagnostics_.find(name);
+    if (it == diagnostics_.end()) return "";
+    for (const auto& kv : it->second.values) {
+      if (kv.key == key) return kv.value;
+    }
+    return "";
+  }
+  double diagnosticNumber(const std::string& name, const std::string& key) const {
+    const std::string value = diagnostic(name, key);
+    return value.empty() ? -1.0 : std::stod(value);
+  }
+
+  ros::Subscriber stats_sub_, markers_sub_, centres_sub_, rosout_sub_, diagnostics_sub_;
+  std::map<std::string, diagnostic_msgs::DiagnosticStatus> diagnostics_;
   ros::Publisher cloud_pub_;
   hdr_stereo::MapStatsConstPtr stats_;
   visualization_msgs::MarkerArrayConstPtr markers_;
@@ -154,6 +175,34 @@ TEST_F(MapperNodeTest, MapsCloudsThroughTfAndDropsCloudsWithoutTf) {
                         [&] { cloud_pub_.publish(wallCloud("camera")); }));
   EXPECT_EQ(stats_->clouds_dropped, 1u);
   EXPECT_GT(stats_->clouds_integrated, integrated);
+
+  // /diagnostics (once a second, as camera_node): the cloud without tf counted
+  // as a tf timeout and a "tf" drop; clouds in and integrated with a rate and
+  // a time per cloud. (The second node, /loaded/mapper, reports as "loaded/mapper: ...".)
+  const std::uint64_t integrated_now = stats_->clouds_integrated;
+  ASSERT_TRUE(spinUntil(
+      [&] {
+        return diagnosticNumber("mapper: clouds in", "tf timeouts") == 1.0 &&
+               diagnosticNumber("mapper: integration", "clouds integrated") >=
+                   static_cast<double>(integrated_now);
+      },
+      10.0))
+      << "no mapper diagnostics with the tf timeout and the integrated clouds";
+  EXPECT_EQ(diagnosticNumber("mapper: clouds in", "dropped: tf"), 1.0);
+  EXPECT_EQ(diagnosticNumber("mapper: clouds in", "dropped: queue"), 0.0);
+  EXPECT_GE(diagnosticNumber("mapper: clouds in", "clouds received"),
+            static_cast<double>(integrated_now + 1));
+  EXPECT_GT(diagnosticNumber("mapper: integration", "integration time, max [ms]"), 0.0);
+  EXPECT_GE(diagnosticNumber("mapper: integration", "integration time, max [ms]"),
+            diagnosticNumber("mapper: integration", "integration time, mean [ms]"));
+  EXPECT_EQ(diagnosticNumber("mapper: integration", "queue capacity"), 5.0);
+  EXPECT_GE(diagnosticNumber("mapper: integration", "queue depth, max"), 1.0);
+  // Clouds at 10 Hz: the input rate says so (within what a loaded machine allows).
+  ASSERT_TRUE(
+      spinUntil([&] { return diagnosticNumber("mapper: clouds in", "input rate [Hz]") > 2.0; },
+                10.0, [&] { cloud_pub_.publish(wallCloud("camera")); }))
+      << "input rate " << diagnostic("mapper: clouds in", "input rate [Hz]");
+  EXPECT_GT(diagnosticNumber("mapper: integration", "integration rate [Hz]"), 0.0);
 
   // save_map: .bt and .ot written, another extension refused.
   hdr_stereo::SaveMap save;

@@ -32,7 +32,8 @@ Mapper::Mapper(ros::NodeHandle nh, ros::NodeHandle pnh)
       pnh_(pnh),
       params_(readMapperNodeParams(pnh)),
       map_(params_.occupancy, params_.integration),
-      tf_listener_(tf_buffer_) {
+      tf_listener_(tf_buffer_),
+      diagnostics_(nh, pnh) {
   if (!params_.map_file.empty()) {
     map_.load(params_.map_file);
     ROS_INFO("loaded map %s: %zu occupied voxels at %.3f m", params_.map_file.c_str(),
@@ -77,6 +78,12 @@ Mapper::Mapper(ros::NodeHandle nh, ros::NodeHandle pnh)
   reconfigure_server_->setCallback([this](hdr_stereo::MapperConfig& config, std::uint32_t level) {
     reconfigure(config, level);
   });
+  diagnostics_.setHardwareID("none");
+  input_mark_.time = integration_mark_.time = ros::WallTime::now();
+  diagnostics_.add("clouds in", this, &Mapper::diagnoseInput);
+  diagnostics_.add("integration", this, &Mapper::diagnoseIntegration);
+  diagnostics_timer_ = nh_.createWallTimer(
+      ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { diagnostics_.update(); });
   integrator_ = std::thread([this] { integrationLoop(); });
 }
 
@@ -91,6 +98,10 @@ Mapper::~Mapper() {
 }
 
 void Mapper::cloudReceived(const sensor_msgs::PointCloud2ConstPtr& cloud) {
+  {
+    std::lock_guard<std::mutex> lock(activity_mutex_);
+    ++activity_.received;
+  }
   pending_[cloud.get()] = Pending{ros::WallTime::now(), false};
   tf_filter_->add(cloud);  // may call cloudTransformable or cloudFailed right away
 }
@@ -115,6 +126,10 @@ void Mapper::dropTimedOutClouds(const ros::WallTimerEvent&) {
   for (auto& [cloud, pending] : pending_) {
     if (!pending.timed_out && (now - pending.arrival).toSec() > params_.tf_timeout_s) {
       pending.timed_out = true;
+      {
+        std::lock_guard<std::mutex> lock(activity_mutex_);
+        ++activity_.tf_timeouts;
+      }
       dropCloud(*cloud, "tf",
                 "no transform within tf_timeout = " + std::to_string(params_.tf_timeout_s) + " s");
     }
@@ -151,11 +166,14 @@ void Mapper::integrate(const sensor_msgs::PointCloud2ConstPtr& cloud) {
       queue_.pop_front();
     }
     queue_.push_back(std::move(job));
+    std::lock_guard<std::mutex> activity_lock(activity_mutex_);
+    activity_.max_queue = std::max(activity_.max_queue, queue_.size());
   }
   queue_ready_.notify_one();
   if (dropped) {
-    dropCloud(*dropped, "queue", "integration is behind: ~integration_queue = " +
-                            std::to_string(params_.integration_queue) + " clouds waiting");
+    dropCloud(*dropped, "queue",
+              "integration is behind: ~integration_queue = " +
+                  std::to_string(params_.integration_queue) + " clouds waiting");
   }
 }
 
@@ -180,7 +198,16 @@ void Mapper::integrationLoop() {
                           sensor_points.end());
       const auto points = hdr_stereo::mapping::transformCloud(sensor_points, job.world_from_sensor);
       std::lock_guard<std::mutex> lock(map_mutex_);
+      const auto start = ros::WallTime::now();
       map_.integrate(points, job.world_from_sensor.translation().cast<float>());
+      const double seconds = (ros::WallTime::now() - start).toSec();
+      {
+        std::lock_guard<std::mutex> activity_lock(activity_mutex_);
+        ++activity_.integrated;
+        activity_.last_integration_s = seconds;
+        activity_.total_integration_s += seconds;
+        activity_.max_integration_s = std::max(activity_.max_integration_s, seconds);
+      }
       map_changed_ = true;
       std_msgs::Header header = cloud.header;
       header.frame_id = params_.world_frame;
@@ -306,6 +333,77 @@ void Mapper::reconfigure(hdr_stereo::MapperConfig& config, std::uint32_t) {
     publish_timer_.setPeriod(ros::Duration(1.0 / config.publish_rate));
   }
   last_good_config_ = config;
+}
+
+void Mapper::diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  Activity activity;
+  {
+    std::lock_guard<std::mutex> lock(activity_mutex_);
+    activity = activity_;
+  }
+  std::map<std::string, std::uint64_t> drops;
+  std::uint64_t dropped = 0;
+  {
+    std::lock_guard<std::mutex> lock(drops_mutex_);
+    drops = drops_.counts();
+    dropped = drops_.total();
+  }
+  const ros::WallTime now = ros::WallTime::now();
+  const double period = std::max(1e-3, (now - input_mark_.time).toSec());
+  const std::uint64_t new_drops = dropped - std::min(dropped, input_mark_.drops);
+  if (new_drops > 0) {
+    status.summaryf(diagnostic_msgs::DiagnosticStatus::WARN,
+                    "%llu clouds dropped since the last report",
+                    static_cast<unsigned long long>(new_drops));
+  } else if (activity.received == input_mark_.count) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "no cloud since the last report");
+  } else {
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "clouds coming in");
+  }
+  status.add("input rate [Hz]",
+             static_cast<double>(activity.received - input_mark_.count) / period);
+  status.add("clouds received", activity.received);
+  status.add("tf timeouts", activity.tf_timeouts);
+  status.add("clouds dropped", dropped);
+  // Every reason mapper_node drops for, 0 when none yet, so the keys are stable.
+  for (const char* reason : {"tf", "cloud", "queue"}) {
+    const auto it = drops.find(reason);
+    status.add(std::string("dropped: ") + reason, it == drops.end() ? 0 : it->second);
+  }
+  status.add("tf timeout [s]", params_.tf_timeout_s);
+  input_mark_ = Mark{now, activity.received, dropped};
+}
+
+void Mapper::diagnoseIntegration(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  Activity activity;
+  {
+    std::lock_guard<std::mutex> lock(activity_mutex_);
+    activity = activity_;
+  }
+  std::size_t depth = 0;
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    depth = queue_.size();
+  }
+  const ros::WallTime now = ros::WallTime::now();
+  const double period = std::max(1e-3, (now - integration_mark_.time).toSec());
+  if (static_cast<int>(depth) >= params_.integration_queue) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                   "integration queue full: integration is behind the clouds");
+  } else {
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "keeping up");
+  }
+  status.add("integration rate [Hz]",
+             static_cast<double>(activity.integrated - integration_mark_.count) / period);
+  status.add("clouds integrated", activity.integrated);
+  status.add("integration time, last [ms]", 1e3 * activity.last_integration_s);
+  status.add("integration time, mean [ms]",
+             activity.integrated ? 1e3 * activity.total_integration_s / activity.integrated : 0.0);
+  status.add("integration time, max [ms]", 1e3 * activity.max_integration_s);
+  status.add("queue depth", depth);
+  status.add("queue depth, max", activity.max_queue);
+  status.add("queue capacity", params_.integration_queue);
+  integration_mark_ = Mark{now, activity.integrated, 0};
 }
 
 }  // namespace hdr_stereo_ros

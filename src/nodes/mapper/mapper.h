@@ -1,5 +1,6 @@
 #pragma once
 
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <dynamic_reconfigure/server.h>
 #include <hdr_stereo/MapperConfig.h>
 #include <hdr_stereo/SaveMap.h>
@@ -59,6 +60,10 @@ class Mapper {
   bool reset(std_srvs::Empty::Request& request, std_srvs::Empty::Response& response);
   void autosave(const ros::WallTimerEvent& event);
   void reconfigure(hdr_stereo::MapperConfig& config, std::uint32_t level);
+  // /diagnostics, once a second: clouds in (rate, tf timeouts, drops per
+  // reason) and integration (rate, time per cloud, queue depth).
+  void diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& status);
+  void diagnoseIntegration(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
@@ -104,6 +109,27 @@ class Mapper {
   ros::Timer publish_timer_;
   ros::WallTimer autosave_timer_;
   std::unique_ptr<dynamic_reconfigure::Server<hdr_stereo::MapperConfig>> reconfigure_server_;
+
+  // What the diagnostics report. Counters since start (reset does not clear
+  // them: they describe the node, not the map); rates over the last report.
+  struct Activity {
+    std::uint64_t received = 0;     // clouds in
+    std::uint64_t integrated = 0;   // clouds integrated
+    std::uint64_t tf_timeouts = 0;  // clouds whose transform did not come within tf_timeout
+    double last_integration_s = 0.0, total_integration_s = 0.0, max_integration_s = 0.0;
+    std::size_t max_queue = 0;  // deepest integration queue seen
+  };
+  std::mutex activity_mutex_;
+  Activity activity_;
+  // At the previous report of each task: counts and wall time.
+  struct Mark {
+    ros::WallTime time;
+    std::uint64_t count = 0;
+    std::uint64_t drops = 0;
+  };
+  Mark input_mark_, integration_mark_;
+  diagnostic_updater::Updater diagnostics_;
+  ros::WallTimer diagnostics_timer_;
   hdr_stereo::MapperConfig last_good_config_;  // what a rejected reconfigure reverts to
 };
 
