@@ -16,7 +16,7 @@ option(HDR_STEREO_FUZZ "Build the libFuzzer targets in test/fuzz (needs clang)" 
 include(cmake/sanitize.cmake)
 
 set(HDR_STEREO_CATKIN_COMPONENTS
-  roscpp std_msgs std_srvs geometry_msgs sensor_msgs stereo_msgs visualization_msgs
+  roscpp std_msgs std_srvs geometry_msgs sensor_msgs stereo_msgs visualization_msgs nav_msgs
   rosgraph_msgs tf2 tf2_ros tf2_eigen image_transport cv_bridge message_filters
   camera_info_manager dynamic_reconfigure diagnostic_updater message_generation)
 find_package(catkin REQUIRED COMPONENTS ${HDR_STEREO_CATKIN_COMPONENTS})

@@ -22,6 +22,7 @@
   <depend>sensor_msgs</depend>
   <depend>stereo_msgs</depend>
   <depend>visualization_msgs</depend>
+  <depend>nav_msgs</depend>
   <depend>rosgraph_msgs</depend>
   <depend>tf2</depend>
   <depend>tf2_ros</depend>

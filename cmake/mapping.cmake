@@ -8,6 +8,7 @@ target_sources(hdr_stereo_core PRIVATE
   src/mapping/cloud_integrator.cpp
   src/mapping/tree_update.cpp
   src/mapping/occupied_voxels.cpp
+  src/mapping/projected_map.cpp
   src/mapping/map_statistics.cpp
   src/mapping/map_file.cpp
   src/mapping/occupancy_map.cpp

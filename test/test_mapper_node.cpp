@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <hdr_stereo/MapStats.h>
 #include <hdr_stereo/SaveMap.h>
+#include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Log.h>
 #include <sensor_msgs/PointCloud2.h>
@@ -239,6 +240,69 @@ TEST_F(MapperNodeTest, LoadsMapFileAtStart) {
   for (const auto& marker : loaded->markers) {
     for (const auto& p : marker.points) EXPECT_NEAR(p.x, 3.125, 1e-6);
   }
+}
+
+// A node configured with octomap_server's names, fed on cloud_in: the names
+// take effect, free cells and the projected map come out, the wall where it is.
+TEST_F(MapperNodeTest, TakesOctomapServerNamesAndPublishesFreeCellsAndProjectedMap) {
+  ros::Publisher cloud_in = nh_.advertise<sensor_msgs::PointCloud2>("octomap_names/cloud_in", 10);
+  hdr_stereo::MapStatsConstPtr stats;
+  visualization_msgs::MarkerArrayConstPtr free;
+  nav_msgs::OccupancyGridConstPtr grid;
+  ros::Subscriber stats_sub = nh_.subscribe<hdr_stereo::MapStats>(
+      "octomap_names/map_stats", 10, [&](const hdr_stereo::MapStatsConstPtr& m) { stats = m; });
+  ros::Subscriber free_sub = nh_.subscribe<visualization_msgs::MarkerArray>(
+      "octomap_names/free_cells_vis_array", 1,
+      [&](const visualization_msgs::MarkerArrayConstPtr& m) { free = m; });
+  ros::Subscriber grid_sub = nh_.subscribe<nav_msgs::OccupancyGrid>(
+      "octomap_names/projected_map", 1,
+      [&](const nav_msgs::OccupancyGridConstPtr& m) { grid = m; });
+  ASSERT_TRUE(spinUntil([&] { return stats && stats->clouds_integrated >= 1; }, 20.0,
+                        [&] { cloud_in.publish(wallCloud("camera")); }))
+      << "no map_stats for clouds on cloud_in";
+  EXPECT_EQ(stats->header.frame_id, "world");  // frame_id
+  EXPECT_DOUBLE_EQ(stats->resolution_m, 0.5);
+  // sensor_model/max_range reached dynamic_reconfigure's ~max_range (not its default).
+  double max_range = 0.0;
+  EXPECT_TRUE(ros::param::get("octomap_names/mapper/max_range", max_range));
+  EXPECT_DOUBLE_EQ(max_range, 20.0);
+  ASSERT_TRUE(
+      spinUntil([&] { return free && cubes(*free) > 0 && grid && !grid->data.empty(); }, 10.0))
+      << "no free_cells_vis_array / projected_map";
+  for (const auto& m : free->markers) EXPECT_EQ(m.ns, "free");
+  EXPECT_EQ(grid->header.frame_id, "world");
+  EXPECT_FLOAT_EQ(grid->info.resolution, 0.5f);
+  std::size_t occupied = 0, free_cells = 0;
+  for (std::uint32_t y = 0; y < grid->info.height; ++y) {
+    for (std::uint32_t x = 0; x < grid->info.width; ++x) {
+      const std::int8_t v = grid->data[y * grid->info.width + x];
+      if (v == 100) {
+        ++occupied;
+        // The wall: world x 6 m, y 2 +- 1 m; a cell is 0.5 m.
+        EXPECT_NEAR(grid->info.origin.position.x + (x + 0.5) * 0.5, 6.0, 0.5);
+        EXPECT_NEAR(grid->info.origin.position.y + (y + 0.5) * 0.5, 2.0, 1.5);
+      }
+      free_cells += v == 0;
+    }
+  }
+  EXPECT_GE(occupied, 3u);
+  EXPECT_GT(free_cells, occupied);
+}
+
+// Ours and octomap_server's name for one parameter both set: refused, naming both.
+TEST(MapperNodeParameters, OursAndOctomapServersNameBothSetIsRefused) {
+  FILE* node = ::popen("timeout 30 " HDR_STEREO_MAPPER_NODE
+                       " __name:=both_names _world_frame:=a _frame_id:=b 2>&1",
+                       "r");
+  ASSERT_NE(node, nullptr);
+  std::string output;
+  char buffer[512];
+  while (std::fgets(buffer, sizeof(buffer), node) != nullptr) output += buffer;
+  const int status = ::pclose(node);
+  ASSERT_TRUE(WIFEXITED(status)) << output;
+  EXPECT_EQ(WEXITSTATUS(status), 1) << output;
+  EXPECT_NE(output.find("~world_frame"), std::string::npos) << output;
+  EXPECT_NE(output.find("~frame_id"), std::string::npos) << output;
 }
 
 // A bad parameter stops the node at start, naming the parameter and its range.

@@ -20,6 +20,7 @@
 #include "hdr_stereo/mapping/map_statistics.h"
 #include "hdr_stereo/mapping/occupancy_map.h"
 #include "hdr_stereo/mapping/occupied_voxels.h"
+#include "hdr_stereo/mapping/projected_map.h"
 #include "mapping_test_util.h"
 #include "middlebury_cloud.h"
 
@@ -63,6 +64,37 @@ TEST(MapFile, BtReloadsOccupancyIdentically) {
   ASSERT_EQ(ours.size(), theirs.size());
   EXPECT_EQ(test::voxelsWhere(ours, map->tree(), true), test::voxelsWhere(theirs, *loaded, true));
   EXPECT_EQ(test::voxelsWhere(ours, map->tree(), false), test::voxelsWhere(theirs, *loaded, false));
+}
+
+// .bt is what OctoMap's own writeBinary (max likelihood, pruned) writes, byte
+// for byte, as octomap_server saves it; fewer nodes than the live tree.
+TEST(MapFile, BtIsPrunedAsOctoMapsWriteBinaryWritesIt) {
+  // Two clouds, so that voxels hold different log-odds (one cloud's tree is
+  // already as pruned as it gets).
+  const auto map = mappedScene();
+  Eigen::Isometry3d pose = test::worldFromCamera();
+  pose.translation() += Eigen::Vector3d(0.3, 0.2, 0.0);
+  map->integrate(transformCloud(test::middleburyCloud(HDR_STEREO_DATA_DIR, "Books"), pose),
+                 pose.translation().cast<float>());
+  const std::string path = tempPath(".bt");
+  map->save(path);
+  std::ifstream file(path, std::ios::binary);
+  const std::string ours((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  const auto loaded = loadMap(path);
+  std::remove(path.c_str());
+  octomap::OcTree copy(map->tree());
+  std::ostringstream theirs(std::ios::out | std::ios::binary);
+  ASSERT_TRUE(copy.writeBinary(theirs));  // non-const: collapses and prunes the copy
+  EXPECT_EQ(ours, theirs.str());
+  EXPECT_EQ(loaded->calcNumNodes(), copy.calcNumNodes());
+  EXPECT_LT(loaded->calcNumNodes(), map->tree().calcNumNodes());
+  // Pruned: no inner node with eight leaf children of one state is left.
+  std::size_t prunable = 0;
+  for (auto it = loaded->begin_tree(), end = loaded->end_tree(); it != end; ++it) {
+    if (it.isLeaf() || !loaded->isNodeCollapsible(&*it)) continue;
+    ++prunable;
+  }
+  EXPECT_EQ(prunable, 0u);
 }
 
 TEST(MapFile, RejectsOtherExtensionsAndMissingFiles) {
@@ -205,6 +237,58 @@ TEST(MapFile, SaveThroughASymlinkReplacesItsTarget) {
   EXPECT_EQ(loadMap(target)->size(), tree.size());
   std::remove(link.c_str());
   std::remove(target.c_str());
+}
+
+// projectMap against the obvious oracle: every voxel of the key box looked up
+// with search(), the cell occupied if an occupied voxel in the band lies above
+// it, else free if a free one does, else unknown. On a real (pruned) map and
+// on a band that cuts through it.
+TEST(ProjectedMap, IsTheVoxelwiseProjectionOfTheBand) {
+  const auto map = mappedScene();
+  octomap::OcTree tree(map->tree());
+  tree.toMaxLikelihood();
+  tree.prune();  // big leaves too
+  double x0, y0, z0, x1, y1, z1;
+  tree.getMetricMin(x0, y0, z0);
+  tree.getMetricMax(x1, y1, z1);
+  const double res = tree.getResolution();
+  for (const auto& band : {std::pair<double, double>(-1e9, 1e9),
+                           std::pair<double, double>(z0 + 0.4 * (z1 - z0), z0 + 0.6 * (z1 - z0))}) {
+    const ProjectedMap grid = projectMap(tree, band.first, band.second);
+    const octomap::OcTreeKey min = tree.coordToKey(x0 + res / 2, y0 + res / 2, z0 + res / 2);
+    const octomap::OcTreeKey max = tree.coordToKey(x1 - res / 2, y1 - res / 2, z1 - res / 2);
+    ASSERT_EQ(grid.width, max[0] - min[0] + 1);
+    ASSERT_EQ(grid.height, max[1] - min[1] + 1);
+    EXPECT_NEAR(grid.origin_x, x0, 1e-9);
+    EXPECT_NEAR(grid.origin_y, y0, 1e-9);
+    EXPECT_EQ(grid.resolution, res);
+    std::size_t occupied = 0, free = 0, mismatches = 0;
+    for (int gy = 0; gy < grid.height; ++gy) {
+      for (int gx = 0; gx < grid.width; ++gx) {
+        std::int8_t expected = ProjectedMap::kUnknown;
+        for (unsigned kz = min[2]; kz <= max[2]; ++kz) {
+          const double z = tree.keyToCoord(static_cast<octomap::key_type>(kz));
+          if (!(z > band.first && z < band.second)) continue;
+          const octomap::OcTreeNode* node = tree.search(octomap::OcTreeKey(
+              static_cast<octomap::key_type>(min[0] + gx),
+              static_cast<octomap::key_type>(min[1] + gy), static_cast<octomap::key_type>(kz)));
+          if (!node) continue;
+          if (tree.isNodeOccupied(node)) {
+            expected = ProjectedMap::kOccupied;
+            break;
+          }
+          expected = ProjectedMap::kFree;
+        }
+        mismatches += grid.at(gx, gy) != expected;
+        occupied += expected == ProjectedMap::kOccupied;
+        free += expected == ProjectedMap::kFree;
+      }
+    }
+    EXPECT_EQ(mismatches, 0u);
+    EXPECT_GT(occupied, 50u);
+    EXPECT_GT(free, 50u);
+  }
+  EXPECT_EQ(projectMap(octomap::OcTree(0.25), -1.0, 1.0).cells.size(), 0u);
 }
 
 TEST(OccupancyMap, LoadReplacesTheMapAndResetEmptiesIt) {

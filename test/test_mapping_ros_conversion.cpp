@@ -2,6 +2,7 @@
 #include <octomap/OcTree.h>
 #include <sensor_msgs/point_cloud2_iterator.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -114,6 +115,39 @@ TEST(MapConversion, MarkersHoldOneCubePerOccupiedLeafColouredByHeight) {
   EXPECT_EQ(markers.markers.front().action, visualization_msgs::Marker::DELETE);
   const auto centres = toOccupiedCentres(tree, "world", ros::Time(3));
   EXPECT_EQ(centres.width, 2u);
+}
+
+// free_cells_vis_array: every free leaf once, green, namespace "free"; the
+// occupancy grid message carries the projection as is.
+TEST(MapConversion, FreeCellsAndProjectedMap) {
+  octomap::OcTree tree(0.25);
+  tree.insertRay(octomap::point3d(0, 0, 0), octomap::point3d(3, 0.1, 0.2));
+  std::size_t free_leaves = 0;
+  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it)
+    free_leaves += !tree.isNodeOccupied(*it);
+  ASSERT_GT(free_leaves, 5u);
+  const auto markers = toFreeCellsMarkers(tree, "world", ros::Time(5));
+  std::size_t points = 0;
+  for (const auto& m : markers.markers) {
+    EXPECT_EQ(m.ns, "free");
+    for (const auto& c : m.colors) {
+      EXPECT_EQ(c.g, 1.0f);
+      EXPECT_EQ(c.r, 0.0f);
+    }
+    points += m.points.size();
+  }
+  EXPECT_EQ(points, free_leaves);
+
+  const auto projected = hdr_stereo::mapping::projectMap(tree, -1.0, 1.0);
+  const auto grid = toOccupancyGrid(projected, "world", ros::Time(5));
+  EXPECT_EQ(grid.header.frame_id, "world");
+  EXPECT_EQ(grid.info.width, static_cast<std::uint32_t>(projected.width));
+  EXPECT_EQ(grid.info.height, static_cast<std::uint32_t>(projected.height));
+  EXPECT_FLOAT_EQ(grid.info.resolution, 0.25f);
+  EXPECT_DOUBLE_EQ(grid.info.origin.position.x, projected.origin_x);
+  EXPECT_EQ(grid.data, projected.cells);
+  EXPECT_NE(std::find(grid.data.begin(), grid.data.end(), 100), grid.data.end());
+  EXPECT_NE(std::find(grid.data.begin(), grid.data.end(), 0), grid.data.end());
 }
 
 }  // namespace

@@ -174,8 +174,19 @@ MapFormat mapFormatOf(const std::string& path) {
 void saveMap(const octomap::OcTree& tree, const std::string& path) {
   const MapFormat format = mapFormatOf(path);
   std::ostringstream buffer(std::ios::out | std::ios::binary);
-  // writeBinaryConst: writeBinary would first collapse the live map to max likelihood.
-  const bool ok = format == MapFormat::kBinary ? tree.writeBinaryConst(buffer) : tree.write(buffer);
+  bool ok = false;
+  if (format == MapFormat::kBinary) {
+    // .bt holds one bit of occupancy per node: written as octomap's own
+    // writeBinary writes it (max likelihood, then pruned, so that eight
+    // children of one state are one node, as convert_octree would leave it),
+    // but on a copy: writeBinary would collapse the live map's log-odds.
+    octomap::OcTree binary(tree);
+    binary.toMaxLikelihood();
+    binary.prune();
+    ok = binary.writeBinaryConst(buffer);
+  } else {
+    ok = tree.write(buffer);
+  }
   if (!ok || !buffer) throw MapFileError("could not serialize the map for '" + path + "'");
   try {
     writeFileAtomically(path, buffer.str());

@@ -26,14 +26,26 @@ std::vector<PackedKey> occupiedVoxelKeys(const octomap::OcTree& tree) {
   return keys;
 }
 
-std::vector<OccupiedCell> occupiedCells(const octomap::OcTree& tree) {
+namespace {
+
+std::vector<OccupiedCell> leafCells(const octomap::OcTree& tree, bool occupied) {
   std::vector<OccupiedCell> cells;
   for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
-    if (!tree.isNodeOccupied(*it)) continue;
+    if (tree.isNodeOccupied(*it) != occupied) continue;
     const octomap::point3d c = it.getCoordinate();
     cells.push_back({Eigen::Vector3d(c.x(), c.y(), c.z()), it.getSize(), it.getDepth()});
   }
   return cells;
+}
+
+}  // namespace
+
+std::vector<OccupiedCell> occupiedCells(const octomap::OcTree& tree) {
+  return leafCells(tree, true);
+}
+
+std::vector<OccupiedCell> freeCells(const octomap::OcTree& tree) {
+  return leafCells(tree, false);
 }
 
 Eigen::Vector3f heightColour(double z, double min_z, double max_z) {

@@ -21,11 +21,14 @@ enum class MapFormat {
 // The format that `path`'s extension names; throws MapFileError otherwise.
 MapFormat mapFormatOf(const std::string& path);
 
-// Writes `tree` to `path`; the extension selects the format (.bt or .ot). The
-// tree itself is not changed. The write is atomic (hdr_stereo::writeFileAtomically):
-// a kill or a full disk during the save leaves the previous file at `path`
-// whole. Throws MapFileError for another extension or any failed write
-// (including a full disk), naming the path and the failed call.
+// Writes `tree` to `path`; the extension selects the format (.bt or .ot). A
+// .bt is written at maximum likelihood and pruned, as OctoMap's writeBinary
+// and octomap_server's saves write it (a copy of the tree is made for this:
+// the map's memory twice during the save); .ot keeps the log-odds and the
+// tree's nodes as they are. The tree itself is not changed. The write is atomic
+// (hdr_stereo::writeFileAtomically): a kill or a full disk during the save leaves the previous file
+// at `path` whole. Throws MapFileError for another extension or any failed write (including a full
+// disk), naming the path and the failed call.
 void saveMap(const octomap::OcTree& tree, const std::string& path);
 
 // Reads a .bt or .ot file written by saveMap (or octomap_server). The file is

@@ -21,6 +21,8 @@ struct OccupiedCell {
   unsigned depth;  // tree depth of the leaf (tree depth = map resolution)
 };
 std::vector<OccupiedCell> occupiedCells(const octomap::OcTree& tree);
+// The free leaves, drawn the same way (octomap_server's free_cells_vis_array).
+std::vector<OccupiedCell> freeCells(const octomap::OcTree& tree);
 
 // RGB in [0, 1] of a height: octomap_server's heightMapColor, a hue wheel from
 // red (low) through the rainbow, h in [0, 1] mapped from [min_z, max_z].

@@ -42,6 +42,9 @@ Mapper::Mapper(ros::NodeHandle nh, ros::NodeHandle pnh)
   }
   markers_pub_ =
       nh_.advertise<visualization_msgs::MarkerArray>("occupied_cells_vis_array", 1, true);
+  free_markers_pub_ =
+      nh_.advertise<visualization_msgs::MarkerArray>("free_cells_vis_array", 1, true);
+  projected_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("projected_map", 1, true);
   centres_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("octomap_point_cloud_centers", 1, true);
   stats_pub_ = nh_.advertise<hdr_stereo::MapStats>("map_stats", 10);
   save_srv_ = nh_.advertiseService("save_map", &Mapper::saveMap, this);
@@ -56,6 +59,12 @@ Mapper::Mapper(ros::NodeHandle nh, ros::NodeHandle pnh)
       });
   cloud_sub_ = nh_.subscribe("points2", static_cast<std::uint32_t>(params_.queue_size),
                              &Mapper::cloudReceived, this);
+  // octomap_server's input name as well (a launch file remapping cloud_in
+  // works unchanged); once only when both name the same topic.
+  if (nh_.resolveName("cloud_in") != nh_.resolveName("points2")) {
+    cloud_in_sub_ = nh_.subscribe("cloud_in", static_cast<std::uint32_t>(params_.queue_size),
+                                  &Mapper::cloudReceived, this);
+  }
   const double check_period = std::max(0.01, std::min(0.1, params_.tf_timeout_s / 4));
   timeout_timer_ =
       nh_.createWallTimer(ros::WallDuration(check_period), &Mapper::dropTimedOutClouds, this);
@@ -75,6 +84,10 @@ Mapper::Mapper(ros::NodeHandle nh, ros::NodeHandle pnh)
   last_good_config_.publish_rate = params_.publish_rate_hz;
   reconfigure_server_ =
       std::make_unique<dynamic_reconfigure::Server<hdr_stereo::MapperConfig>>(pnh_);
+  // The server read ~max_range etc. itself: give it the values in force (an
+  // octomap_server alias such as sensor_model/max_range included), or its
+  // first callback would set the defaults back.
+  reconfigure_server_->updateConfig(last_good_config_);
   reconfigure_server_->setCallback([this](hdr_stereo::MapperConfig& config, std::uint32_t level) {
     reconfigure(config, level);
   });
@@ -247,6 +260,14 @@ void Mapper::publishMap(const ros::TimerEvent&) {
     markers_pub_.publish(toOccupiedCellsMarkers(map_.tree(), params_.world_frame, now));
   }
   centres_pub_.publish(toOccupiedCentres(map_.tree(), params_.world_frame, now));
+  // As octomap_server: free cells only with ~publish_free_space (an empty array otherwise).
+  free_markers_pub_.publish(params_.publish_free_space
+                                ? toFreeCellsMarkers(map_.tree(), params_.world_frame, now)
+                                : visualization_msgs::MarkerArray());
+  projected_pub_.publish(
+      toOccupancyGrid(hdr_stereo::mapping::projectMap(map_.tree(), params_.occupancy_min_z,
+                                                      params_.occupancy_max_z),
+                      params_.world_frame, now));
 }
 
 bool Mapper::saveMap(hdr_stereo::SaveMap::Request& request,

@@ -4,6 +4,7 @@
 #include <dynamic_reconfigure/server.h>
 #include <hdr_stereo/MapperConfig.h>
 #include <hdr_stereo/SaveMap.h>
+#include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <std_srvs/Empty.h>
@@ -90,7 +91,7 @@ class Mapper {
 
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
-  ros::Subscriber cloud_sub_;
+  ros::Subscriber cloud_sub_, cloud_in_sub_;  // points2, and octomap_server's cloud_in
   std::unique_ptr<tf2_ros::MessageFilter<sensor_msgs::PointCloud2>> tf_filter_;
   // Clouds inside the filter: when they arrived, and whether they timed out
   // (then the filter's later verdict on them is ignored).
@@ -103,6 +104,8 @@ class Mapper {
 
   ros::Publisher markers_pub_;
   ros::Publisher centres_pub_;
+  ros::Publisher free_markers_pub_;  // free_cells_vis_array
+  ros::Publisher projected_pub_;     // projected_map (nav_msgs/OccupancyGrid)
   ros::Publisher stats_pub_;
   ros::ServiceServer save_srv_;
   ros::ServiceServer reset_srv_;

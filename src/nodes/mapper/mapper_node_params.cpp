@@ -5,11 +5,31 @@
 #include "hdr_stereo/mapping/map_file.h"
 #include "hdr_stereo/ros/parameters.h"
 
+#include <cmath>
+#include <limits>
+
 namespace hdr_stereo_ros {
+
+namespace {
+
+// The parameter to read: ours, or octomap_server's name for the same thing
+// when only that one is set (a launch file written for octomap_server works);
+// both set is refused, naming both.
+std::string aliased(const ros::NodeHandle& pnh, const std::string& ours,
+                    const std::string& octomap_server) {
+  if (!pnh.hasParam(octomap_server)) return ours;
+  if (pnh.hasParam(ours)) {
+    throw ParameterError("parameters ~" + ours + " and ~" + octomap_server +
+                         " (octomap_server's name for it) are both set: set one");
+  }
+  return octomap_server;
+}
+
+}  // namespace
 
 MapperNodeParams readMapperNodeParams(const ros::NodeHandle& pnh) {
   MapperNodeParams p;
-  p.world_frame = typedParam(pnh, "world_frame", "world");
+  p.world_frame = typedParam(pnh, aliased(pnh, "world_frame", "frame_id"), "world");
   if (p.world_frame.empty()) throw ParameterError("parameter ~world_frame must not be empty");
   p.map_file = typedParam(pnh, "map_file", "");
   p.tf_timeout_s = boundedParam(pnh, "tf_timeout", 1.0, 0.0, 60.0, "s");
@@ -19,10 +39,13 @@ MapperNodeParams readMapperNodeParams(const ros::NodeHandle& pnh) {
   // Fixed for the map's life; defaults are octomap_server's.
   hdr_stereo::mapping::OccupancyParams& o = p.occupancy;
   o.resolution = boundedParam(pnh, "resolution", 0.25, 0.01, 10.0, "m");
-  o.prob_hit = boundedParam(pnh, "prob_hit", 0.7, 0.5, 0.999, "");
-  o.prob_miss = boundedParam(pnh, "prob_miss", 0.4, 0.001, 0.5, "");
-  o.clamp_min = boundedParam(pnh, "clamp_min", 0.12, 0.001, 0.5, "");
-  o.clamp_max = boundedParam(pnh, "clamp_max", 0.97, 0.5, 0.999, "");
+  o.prob_hit = boundedParam(pnh, aliased(pnh, "prob_hit", "sensor_model/hit"), 0.7, 0.5, 0.999, "");
+  o.prob_miss =
+      boundedParam(pnh, aliased(pnh, "prob_miss", "sensor_model/miss"), 0.4, 0.001, 0.5, "");
+  o.clamp_min =
+      boundedParam(pnh, aliased(pnh, "clamp_min", "sensor_model/min"), 0.12, 0.001, 0.5, "");
+  o.clamp_max =
+      boundedParam(pnh, aliased(pnh, "clamp_max", "sensor_model/max"), 0.97, 0.5, 0.999, "");
 
   // Runtime parameters: ranges and defaults from cfg/Mapper.cfg, declared there once.
   const auto& def = hdr_stereo::MapperConfig::__getDefault__();
@@ -30,7 +53,16 @@ MapperNodeParams readMapperNodeParams(const ros::NodeHandle& pnh) {
   const auto& max = hdr_stereo::MapperConfig::__getMax__();
   hdr_stereo::mapping::IntegrationParams& i = p.integration;
   i.min_range = boundedParam(pnh, "min_range", def.min_range, min.min_range, max.min_range, "m");
-  i.max_range = boundedParam(pnh, "max_range", def.max_range, min.max_range, max.max_range, "m");
+  const std::string max_range = aliased(pnh, "max_range", "sensor_model/max_range");
+  if (max_range == "max_range") {
+    i.max_range = boundedParam(pnh, "max_range", def.max_range, min.max_range, max.max_range, "m");
+  } else {
+    // octomap_server's: <= 0 (its default -1) means no limit, here the largest allowed.
+    const double value = typedParam(pnh, max_range, -1.0);
+    i.max_range = value <= 0.0 ? max.max_range
+                               : boundedParam(pnh, max_range, def.max_range, min.max_range,
+                                              max.max_range, "m (<= 0: no limit)");
+  }
   i.clear_beyond_max_range = typedParam(pnh, "clear_beyond_max_range", def.clear_beyond_max_range);
   i.hit_threshold = boundedParam(pnh, "hit_threshold", def.hit_threshold, min.hit_threshold,
                                  max.hit_threshold, "points");
@@ -50,6 +82,16 @@ MapperNodeParams readMapperNodeParams(const ros::NodeHandle& pnh) {
       throw ParameterError("parameter ~autosave_path: " + std::string(error.what()));
     }
   }
+  // projected_map's height band, octomap_server's names and defaults (no band).
+  p.occupancy_min_z = typedParam(pnh, "occupancy_min_z", -std::numeric_limits<double>::infinity());
+  p.occupancy_max_z = typedParam(pnh, "occupancy_max_z", std::numeric_limits<double>::infinity());
+  if (std::isnan(p.occupancy_min_z) || std::isnan(p.occupancy_max_z) ||
+      !(p.occupancy_max_z > p.occupancy_min_z)) {
+    throw ParameterError("parameters ~occupancy_min_z = " + std::to_string(p.occupancy_min_z) +
+                         " and ~occupancy_max_z = " + std::to_string(p.occupancy_max_z) +
+                         " m: the band needs min_z < max_z");
+  }
+  p.publish_free_space = typedParam(pnh, "publish_free_space", false);
   if (!(i.max_range > i.min_range)) {
     throw ParameterError("parameter ~max_range must be greater than ~min_range");
   }

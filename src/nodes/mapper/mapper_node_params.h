@@ -10,6 +10,10 @@ namespace hdr_stereo_ros {
 
 // mapper_node's private parameters, each validated against its range at start
 // (hdr_stereo_ros::ParameterError names the parameter and the range).
+// octomap_server's names are aliases: frame_id (world_frame), sensor_model/hit,
+// /miss, /min, /max (prob_hit, prob_miss, clamp_min, clamp_max),
+// sensor_model/max_range (max_range; <= 0: no limit); resolution,
+// occupancy_min_z, occupancy_max_z and publish_free_space are the same names.
 struct MapperNodeParams {
   std::string world_frame;  // frame of the map; clouds are transformed into it
   std::string map_file;     // .bt or .ot loaded at start; empty: start empty
@@ -19,6 +23,9 @@ struct MapperNodeParams {
   double publish_rate_hz;
   double autosave_period_s;   // save the map to autosave_path this often (wall time); 0: never
   std::string autosave_path;  // .bt or .ot, written atomically
+  double occupancy_min_z;     // projected_map counts voxels with centre z in (min_z, max_z) [m]
+  double occupancy_max_z;
+  bool publish_free_space;  // free_cells_vis_array filled (octomap_server's switch; off: empty)
   hdr_stereo::mapping::OccupancyParams occupancy;
   hdr_stereo::mapping::IntegrationParams integration;
 };

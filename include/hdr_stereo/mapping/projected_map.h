@@ -1,0 +1,38 @@
+#pragma once
+
+// The map projected onto the ground plane, as octomap_server's projected_map
+// (a nav_msgs/OccupancyGrid for 2-D planners): a cell of the grid is occupied
+// when an occupied voxel above it lies within the height band, else free when
+// a free voxel does, else unknown. Occupied wins over free.
+
+#include <octomap/OcTree.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace hdr_stereo::mapping {
+
+struct ProjectedMap {
+  static constexpr std::int8_t kUnknown = -1;  // OccupancyGrid's values
+  static constexpr std::int8_t kFree = 0;
+  static constexpr std::int8_t kOccupied = 100;
+
+  double resolution = 0.0;  // cell edge = the tree's resolution [m]
+  double origin_x = 0.0;    // world x, y of cell (0, 0)'s corner [m]
+  double origin_y = 0.0;
+  int width = 0;                   // cells along x
+  int height = 0;                  // cells along y
+  std::vector<std::int8_t> cells;  // row-major: cells[y * width + x]
+
+  std::int8_t at(int x, int y) const { return cells[static_cast<std::size_t>(y) * width + x]; }
+};
+
+// The grid spans the x-y extent of every leaf of the tree (as octomap_server's,
+// so that its size does not depend on the band); a voxel counts when its centre
+// z lies strictly between min_z and max_z [m] (octomap_server's
+// occupancy_min_z / occupancy_max_z). Pruned leaves count voxel by voxel: a
+// big free leaf that reaches into the band marks every cell below it. An empty
+// tree gives an empty grid.
+ProjectedMap projectMap(const octomap::OcTree& tree, double min_z, double max_z);
+
+}  // namespace hdr_stereo::mapping
