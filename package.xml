@@ -49,4 +49,8 @@
   <test_depend>rosbag</test_depend>
   <test_depend>xvfb</test_depend>
   <test_depend>imagemagick</test_depend>
+  <!-- interop tests on the packages users combine with ours -->
+  <test_depend>stereo_image_proc</test_depend>
+  <test_depend>image_proc</test_depend>
+  <test_depend>nodelet</test_depend>
 </package>

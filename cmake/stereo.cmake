@@ -50,3 +50,11 @@ set_target_properties(stereo_quality PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 hdr_stereo_add_rostest(test/stereo_node_rectify.test
   DEPENDENCIES stereo_node test_stereo_node_pipeline)
+
+# Interop with Debian's stereo_image_proc (issue 15): it rectifies our camera's
+# raw images for our stereo_node, and both match the same frames.
+hdr_stereo_add_rostest_gtest(test_interop_stereo_image_proc test/interop_stereo_image_proc.test
+  test/test_interop_stereo_image_proc.cpp)
+if(TARGET test_interop_stereo_image_proc)
+  add_dependencies(test_interop_stereo_image_proc stereo_node camera_node)
+endif()
