@@ -18,10 +18,15 @@
 #include <unistd.h>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <functional>
 #include <limits>
 #include <map>
+#include <tuple>
+#include <utility>
 
+#include "hdr_stereo/mapping/map_file.h"
+#include "hdr_stereo/mapping/occupied_voxels.h"
 #include "hdr_stereo/ros/point_cloud_conversion.h"
 
 namespace {
@@ -214,6 +219,43 @@ TEST_F(MapperNodeTest, MapsCloudsThroughTfAndDropsCloudsWithoutTf) {
   save.request.path = path + ".ot";
   ASSERT_TRUE(ros::service::call("save_map", save));
   EXPECT_TRUE(save.response.success) << save.response.message;
+  // octomap-tools (Debian's octomap-tools; on Noetic, ros-noetic-octomap) read
+  // both files. convert_octree's rewrite of our .bt has exactly its nodes (the
+  // .bt is already pruned: issue 15 found 7130 nodes before, 5906 after), and
+  // bt2vrml writes one box per occupied leaf.
+  const auto run = [](const std::string& command) {
+    FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+    std::string output;
+    char buffer[512];
+    while (pipe && std::fgets(buffer, sizeof(buffer), pipe) != nullptr) output += buffer;
+    const int status = pipe ? ::pclose(pipe) : -1;
+    return std::make_pair(WIFEXITED(status) ? WEXITSTATUS(status) : -1, output);
+  };
+  const auto ours_bt = hdr_stereo::mapping::loadMap(path + ".bt");
+  const auto ours_ot = hdr_stereo::mapping::loadMap(path + ".ot");
+  auto [status, output] = run("convert_octree " + path + ".bt " + path + "_bt.ot");
+  ASSERT_EQ(status, 0) << output;
+  const auto converted_bt = hdr_stereo::mapping::loadMap(path + "_bt.ot");
+  EXPECT_EQ(converted_bt->calcNumNodes(), ours_bt->calcNumNodes());
+  EXPECT_EQ(hdr_stereo::mapping::occupiedVoxelKeys(*converted_bt),
+            hdr_stereo::mapping::occupiedVoxelKeys(*ours_ot));
+  std::tie(status, output) = run("convert_octree " + path + ".ot " + path + "_ot.ot");
+  ASSERT_EQ(status, 0) << output;
+  const auto converted_ot = hdr_stereo::mapping::loadMap(path + "_ot.ot");
+  EXPECT_EQ(converted_ot->calcNumNodes(), ours_ot->calcNumNodes());
+  EXPECT_EQ(hdr_stereo::mapping::occupiedVoxelKeys(*converted_ot),
+            hdr_stereo::mapping::occupiedVoxelKeys(*ours_ot));
+  std::tie(status, output) = run("bt2vrml " + path + ".bt");
+  ASSERT_EQ(status, 0) << output;
+  std::ifstream vrml(path + ".bt.wrl");
+  ASSERT_TRUE(vrml.good()) << output;
+  std::size_t boxes = 0;
+  for (std::string line; std::getline(vrml, line);)
+    boxes += line.find("Box {") != std::string::npos;
+  EXPECT_EQ(boxes, hdr_stereo::mapping::occupiedCells(*ours_bt).size());
+  EXPECT_GT(boxes, 10u);
+  for (const char* suffix : {"_bt.ot", "_ot.ot", ".bt.wrl"}) std::remove((path + suffix).c_str());
+
   save.request.path = path + ".pcd";
   ASSERT_TRUE(ros::service::call("save_map", save));
   EXPECT_FALSE(save.response.success);
