@@ -31,6 +31,16 @@ hdr_stereo_add_node(mapper_node
   src/nodes/mapper_node.cpp
   src/nodes/mapper/mapper.cpp
   src/nodes/mapper/mapper_node_params.cpp)
+# octomap_msgs (octomap_binary / octomap_full topics and services, as
+# octomap_server): optional. Noetic has it; Debian 12 does not package it.
+find_package(octomap_msgs QUIET)
+if(octomap_msgs_FOUND)
+  message(STATUS "hdr_stereo: octomap_msgs found: mapper_node serves octomap_binary / octomap_full")
+  target_compile_definitions(mapper_node PRIVATE HDR_STEREO_HAVE_OCTOMAP_MSGS)
+  target_include_directories(mapper_node SYSTEM PRIVATE ${octomap_msgs_INCLUDE_DIRS})
+else()
+  message(STATUS "hdr_stereo: octomap_msgs not found: mapper_node without octomap_binary / octomap_full")
+endif()
 hdr_stereo_add_rostest_gtest(test_mapper_node test/mapper_node_tf.test test/test_mapper_node.cpp)
 if(TARGET test_mapper_node)
   add_dependencies(test_mapper_node mapper_node)

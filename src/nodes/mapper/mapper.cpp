@@ -1,6 +1,9 @@
 #include "mapper.h"
 
 #include <tf2_eigen/tf2_eigen.h>
+#ifdef HDR_STEREO_HAVE_OCTOMAP_MSGS
+#include <octomap_msgs/conversions.h>
+#endif
 
 #include <algorithm>
 #include <stdexcept>
@@ -45,6 +48,24 @@ Mapper::Mapper(ros::NodeHandle nh, ros::NodeHandle pnh)
   free_markers_pub_ =
       nh_.advertise<visualization_msgs::MarkerArray>("free_cells_vis_array", 1, true);
   projected_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("projected_map", 1, true);
+#ifdef HDR_STEREO_HAVE_OCTOMAP_MSGS
+  octomap_binary_pub_ = nh_.advertise<octomap_msgs::Octomap>("octomap_binary", 1, true);
+  octomap_full_pub_ = nh_.advertise<octomap_msgs::Octomap>("octomap_full", 1, true);
+  const auto serve = [this](bool binary) {
+    return [this, binary](octomap_msgs::GetOctomap::Request&,
+                          octomap_msgs::GetOctomap::Response& response) {
+      awaitIntegration();
+      std::lock_guard<std::mutex> lock(map_mutex_);
+      return octomapMsg(binary, response.map);
+    };
+  };
+  octomap_binary_srv_ =
+      nh_.advertiseService<octomap_msgs::GetOctomap::Request, octomap_msgs::GetOctomap::Response>(
+          "octomap_binary", serve(true));
+  octomap_full_srv_ =
+      nh_.advertiseService<octomap_msgs::GetOctomap::Request, octomap_msgs::GetOctomap::Response>(
+          "octomap_full", serve(false));
+#endif
   centres_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("octomap_point_cloud_centers", 1, true);
   stats_pub_ = nh_.advertise<hdr_stereo::MapStats>("map_stats", 10);
   save_srv_ = nh_.advertiseService("save_map", &Mapper::saveMap, this);
@@ -355,6 +376,20 @@ void Mapper::reconfigure(hdr_stereo::MapperConfig& config, std::uint32_t) {
   }
   last_good_config_ = config;
 }
+
+#ifdef HDR_STEREO_HAVE_OCTOMAP_MSGS
+bool Mapper::octomapMsg(bool binary, octomap_msgs::Octomap& msg) {
+  msg.header.frame_id = params_.world_frame;
+  msg.header.stamp = ros::Time::now();
+  // binaryMapToMsg serialises with writeBinaryConst: the live log-odds stay.
+  const bool ok = binary ? octomap_msgs::binaryMapToMsg(map_.tree(), msg)
+                         : octomap_msgs::fullMapToMsg(map_.tree(), msg);
+  if (!ok)
+    ROS_ERROR_THROTTLE(5.0, "could not serialise the map for octomap_%s",
+                       binary ? "binary" : "full");
+  return ok;
+}
+#endif
 
 void Mapper::diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& status) {
   Activity activity;

@@ -5,6 +5,9 @@
 #include <hdr_stereo/MapperConfig.h>
 #include <hdr_stereo/SaveMap.h>
 #include <nav_msgs/OccupancyGrid.h>
+#ifdef HDR_STEREO_HAVE_OCTOMAP_MSGS
+#include <octomap_msgs/GetOctomap.h>
+#endif
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <std_srvs/Empty.h>
@@ -61,6 +64,12 @@ class Mapper {
   bool reset(std_srvs::Empty::Request& request, std_srvs::Empty::Response& response);
   void autosave(const ros::WallTimerEvent& event);
   void reconfigure(hdr_stereo::MapperConfig& config, std::uint32_t level);
+#ifdef HDR_STEREO_HAVE_OCTOMAP_MSGS
+  // octomap_server's octomap_binary / octomap_full (topics and services).
+  bool octomapMsg(bool binary, octomap_msgs::Octomap& msg);  // map_mutex_ held
+  ros::Publisher octomap_binary_pub_, octomap_full_pub_;
+  ros::ServiceServer octomap_binary_srv_, octomap_full_srv_;
+#endif
   // /diagnostics, once a second: clouds in (rate, tf timeouts, drops per
   // reason) and integration (rate, time per cloud, queue depth).
   void diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& status);
