@@ -289,6 +289,13 @@ void Mapper::publishMap(const ros::TimerEvent&) {
       toOccupancyGrid(hdr_stereo::mapping::projectMap(map_.tree(), params_.occupancy_min_z,
                                                       params_.occupancy_max_z),
                       params_.world_frame, now));
+#ifdef HDR_STEREO_HAVE_OCTOMAP_MSGS
+  // Latched, as octomap_server with latch: a late subscriber gets the last map.
+  for (const bool binary : {true, false}) {
+    octomap_msgs::Octomap msg;
+    if (octomapMsg(binary, msg)) (binary ? octomap_binary_pub_ : octomap_full_pub_).publish(msg);
+  }
+#endif
 }
 
 bool Mapper::saveMap(hdr_stereo::SaveMap::Request& request,
