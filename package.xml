@@ -22,6 +22,7 @@
   <depend>sensor_msgs</depend>
   <depend>stereo_msgs</depend>
   <depend>visualization_msgs</depend>
+  <depend>nav_msgs</depend>
   <depend>rosgraph_msgs</depend>
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
@@ -48,4 +49,8 @@
   <test_depend>rosbag</test_depend>
   <test_depend>xvfb</test_depend>
   <test_depend>imagemagick</test_depend>
+  <!-- interop tests on the packages users combine with ours -->
+  <test_depend>stereo_image_proc</test_depend>
+  <test_depend>image_proc</test_depend>
+  <test_depend>nodelet</test_depend>
 </package>

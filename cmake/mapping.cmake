@@ -8,6 +8,7 @@ target_sources(hdr_stereo_core PRIVATE
   src/mapping/cloud_integrator.cpp
   src/mapping/tree_update.cpp
   src/mapping/occupied_voxels.cpp
+  src/mapping/projected_map.cpp
   src/mapping/map_statistics.cpp
   src/mapping/map_file.cpp
   src/mapping/occupancy_map.cpp
@@ -30,6 +31,16 @@ hdr_stereo_add_node(mapper_node
   src/nodes/mapper_node.cpp
   src/nodes/mapper/mapper.cpp
   src/nodes/mapper/mapper_node_params.cpp)
+# octomap_msgs (octomap_binary / octomap_full topics and services, as
+# octomap_server): optional. Noetic has it; Debian 12 does not package it.
+find_package(octomap_msgs QUIET)
+if(octomap_msgs_FOUND)
+  message(STATUS "hdr_stereo: octomap_msgs found: mapper_node serves octomap_binary / octomap_full")
+  target_compile_definitions(mapper_node PRIVATE HDR_STEREO_HAVE_OCTOMAP_MSGS)
+  target_include_directories(mapper_node SYSTEM PRIVATE ${octomap_msgs_INCLUDE_DIRS})
+else()
+  message(STATUS "hdr_stereo: octomap_msgs not found: mapper_node without octomap_binary / octomap_full")
+endif()
 hdr_stereo_add_rostest_gtest(test_mapper_node test/mapper_node_tf.test test/test_mapper_node.cpp)
 if(TARGET test_mapper_node)
   add_dependencies(test_mapper_node mapper_node)

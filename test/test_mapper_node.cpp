@@ -1,10 +1,12 @@
 // mapper_node through ROS: a static tf pose world <- camera published here (the
 // tf2_ros static_transform_publisher binary is not installed on every
 // machine), a wall of points 5 m ahead of the camera in, and the map out.
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <gtest/gtest.h>
 #include <hdr_stereo/MapStats.h>
 #include <hdr_stereo/SaveMap.h>
+#include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Log.h>
 #include <sensor_msgs/PointCloud2.h>
@@ -16,9 +18,15 @@
 #include <unistd.h>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <functional>
 #include <limits>
+#include <map>
+#include <tuple>
+#include <utility>
 
+#include "hdr_stereo/mapping/map_file.h"
+#include "hdr_stereo/mapping/occupied_voxels.h"
 #include "hdr_stereo/ros/point_cloud_conversion.h"
 
 namespace {
@@ -69,6 +77,10 @@ class MapperNodeTest : public ::testing::Test {
             warnings_.push_back(log->msg);
           }
         });
+    diagnostics_sub_ = nh_.subscribe<diagnostic_msgs::DiagnosticArray>(
+        "/diagnostics", 20, [this](const diagnostic_msgs::DiagnosticArrayConstPtr& array) {
+          for (const auto& status : array->status) diagnostics_[status.name] = status;
+        });
     cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("points2", 10);
     broadcaster_.sendTransform(cameraPose());
   }
@@ -89,7 +101,22 @@ class MapperNodeTest : public ::testing::Test {
 
   ros::NodeHandle nh_;
   tf2_ros::StaticTransformBroadcaster broadcaster_;
-  ros::Subscriber stats_sub_, markers_sub_, centres_sub_, rosout_sub_;
+  // The value of `key` in the last status `name` on /diagnostics ("" if none yet).
+  std::string diagnostic(const std::string& name, const std::string& key) const {
+    const auto it = diagnostics_.find(name);
+    if (it == diagnostics_.end()) return "";
+    for (const auto& kv : it->second.values) {
+      if (kv.key == key) return kv.value;
+    }
+    return "";
+  }
+  double diagnosticNumber(const std::string& name, const std::string& key) const {
+    const std::string value = diagnostic(name, key);
+    return value.empty() ? -1.0 : std::stod(value);
+  }
+
+  ros::Subscriber stats_sub_, markers_sub_, centres_sub_, rosout_sub_, diagnostics_sub_;
+  std::map<std::string, diagnostic_msgs::DiagnosticStatus> diagnostics_;
   ros::Publisher cloud_pub_;
   hdr_stereo::MapStatsConstPtr stats_;
   visualization_msgs::MarkerArrayConstPtr markers_;
@@ -155,6 +182,34 @@ TEST_F(MapperNodeTest, MapsCloudsThroughTfAndDropsCloudsWithoutTf) {
   EXPECT_EQ(stats_->clouds_dropped, 1u);
   EXPECT_GT(stats_->clouds_integrated, integrated);
 
+  // /diagnostics (once a second, as camera_node): the cloud without tf counted
+  // as a tf timeout and a "tf" drop; clouds in and integrated with a rate and
+  // a time per cloud. (The second node, /loaded/mapper, reports as "loaded/mapper: ...".)
+  const std::uint64_t integrated_now = stats_->clouds_integrated;
+  ASSERT_TRUE(spinUntil(
+      [&] {
+        return diagnosticNumber("mapper: clouds in", "tf timeouts") == 1.0 &&
+               diagnosticNumber("mapper: integration", "clouds integrated") >=
+                   static_cast<double>(integrated_now);
+      },
+      10.0))
+      << "no mapper diagnostics with the tf timeout and the integrated clouds";
+  EXPECT_EQ(diagnosticNumber("mapper: clouds in", "dropped: tf"), 1.0);
+  EXPECT_EQ(diagnosticNumber("mapper: clouds in", "dropped: queue"), 0.0);
+  EXPECT_GE(diagnosticNumber("mapper: clouds in", "clouds received"),
+            static_cast<double>(integrated_now + 1));
+  EXPECT_GT(diagnosticNumber("mapper: integration", "integration time, max [ms]"), 0.0);
+  EXPECT_GE(diagnosticNumber("mapper: integration", "integration time, max [ms]"),
+            diagnosticNumber("mapper: integration", "integration time, mean [ms]"));
+  EXPECT_EQ(diagnosticNumber("mapper: integration", "queue capacity"), 5.0);
+  EXPECT_GE(diagnosticNumber("mapper: integration", "queue depth, max"), 1.0);
+  // Clouds at 10 Hz: the input rate says so (within what a loaded machine allows).
+  ASSERT_TRUE(
+      spinUntil([&] { return diagnosticNumber("mapper: clouds in", "input rate [Hz]") > 2.0; },
+                10.0, [&] { cloud_pub_.publish(wallCloud("camera")); }))
+      << "input rate " << diagnostic("mapper: clouds in", "input rate [Hz]");
+  EXPECT_GT(diagnosticNumber("mapper: integration", "integration rate [Hz]"), 0.0);
+
   // save_map: .bt and .ot written, another extension refused.
   hdr_stereo::SaveMap save;
   const std::string path = "/tmp/hdr_stereo_mapper_node_" + std::to_string(::getpid());
@@ -164,6 +219,43 @@ TEST_F(MapperNodeTest, MapsCloudsThroughTfAndDropsCloudsWithoutTf) {
   save.request.path = path + ".ot";
   ASSERT_TRUE(ros::service::call("save_map", save));
   EXPECT_TRUE(save.response.success) << save.response.message;
+  // octomap-tools (Debian's octomap-tools; on Noetic, ros-noetic-octomap) read
+  // both files. convert_octree's rewrite of our .bt has exactly its nodes (the
+  // .bt is already pruned: issue 15 found 7130 nodes before, 5906 after), and
+  // bt2vrml writes one box per occupied leaf.
+  const auto run = [](const std::string& command) {
+    FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+    std::string output;
+    char buffer[512];
+    while (pipe && std::fgets(buffer, sizeof(buffer), pipe) != nullptr) output += buffer;
+    const int status = pipe ? ::pclose(pipe) : -1;
+    return std::make_pair(WIFEXITED(status) ? WEXITSTATUS(status) : -1, output);
+  };
+  const auto ours_bt = hdr_stereo::mapping::loadMap(path + ".bt");
+  const auto ours_ot = hdr_stereo::mapping::loadMap(path + ".ot");
+  auto [status, output] = run("convert_octree " + path + ".bt " + path + "_bt.ot");
+  ASSERT_EQ(status, 0) << output;
+  const auto converted_bt = hdr_stereo::mapping::loadMap(path + "_bt.ot");
+  EXPECT_EQ(converted_bt->calcNumNodes(), ours_bt->calcNumNodes());
+  EXPECT_EQ(hdr_stereo::mapping::occupiedVoxelKeys(*converted_bt),
+            hdr_stereo::mapping::occupiedVoxelKeys(*ours_ot));
+  std::tie(status, output) = run("convert_octree " + path + ".ot " + path + "_ot.ot");
+  ASSERT_EQ(status, 0) << output;
+  const auto converted_ot = hdr_stereo::mapping::loadMap(path + "_ot.ot");
+  EXPECT_EQ(converted_ot->calcNumNodes(), ours_ot->calcNumNodes());
+  EXPECT_EQ(hdr_stereo::mapping::occupiedVoxelKeys(*converted_ot),
+            hdr_stereo::mapping::occupiedVoxelKeys(*ours_ot));
+  std::tie(status, output) = run("bt2vrml " + path + ".bt");
+  ASSERT_EQ(status, 0) << output;
+  std::ifstream vrml(path + ".bt.wrl");
+  ASSERT_TRUE(vrml.good()) << output;
+  std::size_t boxes = 0;
+  for (std::string line; std::getline(vrml, line);)
+    boxes += line.find("Box {") != std::string::npos;
+  EXPECT_EQ(boxes, hdr_stereo::mapping::occupiedCells(*ours_bt).size());
+  EXPECT_GT(boxes, 10u);
+  for (const char* suffix : {"_bt.ot", "_ot.ot", ".bt.wrl"}) std::remove((path + suffix).c_str());
+
   save.request.path = path + ".pcd";
   ASSERT_TRUE(ros::service::call("save_map", save));
   EXPECT_FALSE(save.response.success);
@@ -190,6 +282,69 @@ TEST_F(MapperNodeTest, LoadsMapFileAtStart) {
   for (const auto& marker : loaded->markers) {
     for (const auto& p : marker.points) EXPECT_NEAR(p.x, 3.125, 1e-6);
   }
+}
+
+// A node configured with octomap_server's names, fed on cloud_in: the names
+// take effect, free cells and the projected map come out, the wall where it is.
+TEST_F(MapperNodeTest, TakesOctomapServerNamesAndPublishesFreeCellsAndProjectedMap) {
+  ros::Publisher cloud_in = nh_.advertise<sensor_msgs::PointCloud2>("octomap_names/cloud_in", 10);
+  hdr_stereo::MapStatsConstPtr stats;
+  visualization_msgs::MarkerArrayConstPtr free;
+  nav_msgs::OccupancyGridConstPtr grid;
+  ros::Subscriber stats_sub = nh_.subscribe<hdr_stereo::MapStats>(
+      "octomap_names/map_stats", 10, [&](const hdr_stereo::MapStatsConstPtr& m) { stats = m; });
+  ros::Subscriber free_sub = nh_.subscribe<visualization_msgs::MarkerArray>(
+      "octomap_names/free_cells_vis_array", 1,
+      [&](const visualization_msgs::MarkerArrayConstPtr& m) { free = m; });
+  ros::Subscriber grid_sub = nh_.subscribe<nav_msgs::OccupancyGrid>(
+      "octomap_names/projected_map", 1,
+      [&](const nav_msgs::OccupancyGridConstPtr& m) { grid = m; });
+  ASSERT_TRUE(spinUntil([&] { return stats && stats->clouds_integrated >= 1; }, 20.0,
+                        [&] { cloud_in.publish(wallCloud("camera")); }))
+      << "no map_stats for clouds on cloud_in";
+  EXPECT_EQ(stats->header.frame_id, "world");  // frame_id
+  EXPECT_DOUBLE_EQ(stats->resolution_m, 0.5);
+  // sensor_model/max_range reached dynamic_reconfigure's ~max_range (not its default).
+  double max_range = 0.0;
+  EXPECT_TRUE(ros::param::get("octomap_names/mapper/max_range", max_range));
+  EXPECT_DOUBLE_EQ(max_range, 20.0);
+  ASSERT_TRUE(
+      spinUntil([&] { return free && cubes(*free) > 0 && grid && !grid->data.empty(); }, 10.0))
+      << "no free_cells_vis_array / projected_map";
+  for (const auto& m : free->markers) EXPECT_EQ(m.ns, "free");
+  EXPECT_EQ(grid->header.frame_id, "world");
+  EXPECT_FLOAT_EQ(grid->info.resolution, 0.5f);
+  std::size_t occupied = 0, free_cells = 0;
+  for (std::uint32_t y = 0; y < grid->info.height; ++y) {
+    for (std::uint32_t x = 0; x < grid->info.width; ++x) {
+      const std::int8_t v = grid->data[y * grid->info.width + x];
+      if (v == 100) {
+        ++occupied;
+        // The wall: world x 6 m, y 2 +- 1 m; a cell is 0.5 m.
+        EXPECT_NEAR(grid->info.origin.position.x + (x + 0.5) * 0.5, 6.0, 0.5);
+        EXPECT_NEAR(grid->info.origin.position.y + (y + 0.5) * 0.5, 2.0, 1.5);
+      }
+      free_cells += v == 0;
+    }
+  }
+  EXPECT_GE(occupied, 3u);
+  EXPECT_GT(free_cells, occupied);
+}
+
+// Ours and octomap_server's name for one parameter both set: refused, naming both.
+TEST(MapperNodeParameters, OursAndOctomapServersNameBothSetIsRefused) {
+  FILE* node = ::popen("timeout 30 " HDR_STEREO_MAPPER_NODE
+                       " __name:=both_names _world_frame:=a _frame_id:=b 2>&1",
+                       "r");
+  ASSERT_NE(node, nullptr);
+  std::string output;
+  char buffer[512];
+  while (std::fgets(buffer, sizeof(buffer), node) != nullptr) output += buffer;
+  const int status = ::pclose(node);
+  ASSERT_TRUE(WIFEXITED(status)) << output;
+  EXPECT_EQ(WEXITSTATUS(status), 1) << output;
+  EXPECT_NE(output.find("~world_frame"), std::string::npos) << output;
+  EXPECT_NE(output.find("~frame_id"), std::string::npos) << output;
 }
 
 // A bad parameter stops the node at start, naming the parameter and its range.

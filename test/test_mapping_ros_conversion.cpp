@@ -2,6 +2,7 @@
 #include <octomap/OcTree.h>
 #include <sensor_msgs/point_cloud2_iterator.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -45,6 +46,47 @@ TEST(PointCloudConversion, ReadsDoubleFieldsAndOrganisedRowPadding) {
   EXPECT_EQ(cloud[3], Eigen::Vector3f(3, 13, 23));
 }
 
+// The layouts a mapper meets: stereo_image_proc's point_cloud2 (x y z, rgb at
+// 16, point_step 32, made here as stereo_image_proc makes it, with the
+// Modifier), ours with the confidence field, pcl::PointXYZI's.
+TEST(PointCloudConversion, ReadsStereoImageProcAndOtherLayouts) {
+  sensor_msgs::PointCloud2 sip;
+  sensor_msgs::PointCloud2Modifier modifier(sip);
+  modifier.setPointCloud2FieldsByString(2, "xyz", "rgb");
+  modifier.resize(6);
+  sip.height = 2;
+  sip.width = 3;
+  sip.row_step = 3 * sip.point_step;
+  ASSERT_EQ(sip.point_step, 32u);
+  sensor_msgs::PointCloud2Iterator<float> x(sip, "x");
+  sensor_msgs::PointCloud2Iterator<uint8_t> r(sip, "r");
+  for (int i = 0; i < 6; ++i, ++x, ++r) {
+    x[0] = i;
+    x[1] = -i;
+    x[2] = i == 4 ? std::numeric_limits<float>::quiet_NaN() : 2.0f * i;
+    *r = 200;
+  }
+  auto cloud = fromPointCloud2(sip);
+  ASSERT_EQ(cloud.size(), 6u);
+  EXPECT_EQ(cloud[5], Eigen::Vector3f(5, -5, 10));
+  EXPECT_TRUE(std::isnan(cloud[4].z()));
+
+  sensor_msgs::PointCloud2 xyzi;
+  sensor_msgs::PointCloud2Modifier xyzi_modifier(xyzi);
+  xyzi_modifier.setPointCloud2Fields(
+      4, "x", 1, sensor_msgs::PointField::FLOAT32, "y", 1, sensor_msgs::PointField::FLOAT32, "z", 1,
+      sensor_msgs::PointField::FLOAT32, "intensity", 1, sensor_msgs::PointField::FLOAT32);
+  xyzi_modifier.resize(2);
+  sensor_msgs::PointCloud2Iterator<float> p(xyzi, "x");
+  p[0] = 1;
+  p[1] = 2;
+  p[2] = 3;
+  p[3] = 99;
+  cloud = fromPointCloud2(xyzi);
+  ASSERT_EQ(cloud.size(), 2u);
+  EXPECT_EQ(cloud[0], Eigen::Vector3f(1, 2, 3));
+}
+
 TEST(PointCloudConversion, RejectsMissingFieldsAndShortData) {
   sensor_msgs::PointCloud2 msg;
   sensor_msgs::PointCloud2Modifier modifier(msg);
@@ -73,6 +115,39 @@ TEST(MapConversion, MarkersHoldOneCubePerOccupiedLeafColouredByHeight) {
   EXPECT_EQ(markers.markers.front().action, visualization_msgs::Marker::DELETE);
   const auto centres = toOccupiedCentres(tree, "world", ros::Time(3));
   EXPECT_EQ(centres.width, 2u);
+}
+
+// free_cells_vis_array: every free leaf once, green, namespace "free"; the
+// occupancy grid message carries the projection as is.
+TEST(MapConversion, FreeCellsAndProjectedMap) {
+  octomap::OcTree tree(0.25);
+  tree.insertRay(octomap::point3d(0, 0, 0), octomap::point3d(3, 0.1, 0.2));
+  std::size_t free_leaves = 0;
+  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it)
+    free_leaves += !tree.isNodeOccupied(*it);
+  ASSERT_GT(free_leaves, 5u);
+  const auto markers = toFreeCellsMarkers(tree, "world", ros::Time(5));
+  std::size_t points = 0;
+  for (const auto& m : markers.markers) {
+    EXPECT_EQ(m.ns, "free");
+    for (const auto& c : m.colors) {
+      EXPECT_EQ(c.g, 1.0f);
+      EXPECT_EQ(c.r, 0.0f);
+    }
+    points += m.points.size();
+  }
+  EXPECT_EQ(points, free_leaves);
+
+  const auto projected = hdr_stereo::mapping::projectMap(tree, -1.0, 1.0);
+  const auto grid = toOccupancyGrid(projected, "world", ros::Time(5));
+  EXPECT_EQ(grid.header.frame_id, "world");
+  EXPECT_EQ(grid.info.width, static_cast<std::uint32_t>(projected.width));
+  EXPECT_EQ(grid.info.height, static_cast<std::uint32_t>(projected.height));
+  EXPECT_FLOAT_EQ(grid.info.resolution, 0.25f);
+  EXPECT_DOUBLE_EQ(grid.info.origin.position.x, projected.origin_x);
+  EXPECT_EQ(grid.data, projected.cells);
+  EXPECT_NE(std::find(grid.data.begin(), grid.data.end(), 100), grid.data.end());
+  EXPECT_NE(std::find(grid.data.begin(), grid.data.end(), 0), grid.data.end());
 }
 
 }  // namespace

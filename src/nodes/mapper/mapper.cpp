@@ -1,6 +1,9 @@
 #include "mapper.h"
 
 #include <tf2_eigen/tf2_eigen.h>
+#ifdef HDR_STEREO_HAVE_OCTOMAP_MSGS
+#include <octomap_msgs/conversions.h>
+#endif
 
 #include <algorithm>
 #include <stdexcept>
@@ -32,7 +35,8 @@ Mapper::Mapper(ros::NodeHandle nh, ros::NodeHandle pnh)
       pnh_(pnh),
       params_(readMapperNodeParams(pnh)),
       map_(params_.occupancy, params_.integration),
-      tf_listener_(tf_buffer_) {
+      tf_listener_(tf_buffer_),
+      diagnostics_(nh, pnh) {
   if (!params_.map_file.empty()) {
     map_.load(params_.map_file);
     ROS_INFO("loaded map %s: %zu occupied voxels at %.3f m", params_.map_file.c_str(),
@@ -41,6 +45,27 @@ Mapper::Mapper(ros::NodeHandle nh, ros::NodeHandle pnh)
   }
   markers_pub_ =
       nh_.advertise<visualization_msgs::MarkerArray>("occupied_cells_vis_array", 1, true);
+  free_markers_pub_ =
+      nh_.advertise<visualization_msgs::MarkerArray>("free_cells_vis_array", 1, true);
+  projected_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("projected_map", 1, true);
+#ifdef HDR_STEREO_HAVE_OCTOMAP_MSGS
+  octomap_binary_pub_ = nh_.advertise<octomap_msgs::Octomap>("octomap_binary", 1, true);
+  octomap_full_pub_ = nh_.advertise<octomap_msgs::Octomap>("octomap_full", 1, true);
+  const auto serve = [this](bool binary) {
+    return [this, binary](octomap_msgs::GetOctomap::Request&,
+                          octomap_msgs::GetOctomap::Response& response) {
+      awaitIntegration();
+      std::lock_guard<std::mutex> lock(map_mutex_);
+      return octomapMsg(binary, response.map);
+    };
+  };
+  octomap_binary_srv_ =
+      nh_.advertiseService<octomap_msgs::GetOctomap::Request, octomap_msgs::GetOctomap::Response>(
+          "octomap_binary", serve(true));
+  octomap_full_srv_ =
+      nh_.advertiseService<octomap_msgs::GetOctomap::Request, octomap_msgs::GetOctomap::Response>(
+          "octomap_full", serve(false));
+#endif
   centres_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("octomap_point_cloud_centers", 1, true);
   stats_pub_ = nh_.advertise<hdr_stereo::MapStats>("map_stats", 10);
   save_srv_ = nh_.advertiseService("save_map", &Mapper::saveMap, this);
@@ -55,6 +80,12 @@ Mapper::Mapper(ros::NodeHandle nh, ros::NodeHandle pnh)
       });
   cloud_sub_ = nh_.subscribe("points2", static_cast<std::uint32_t>(params_.queue_size),
                              &Mapper::cloudReceived, this);
+  // octomap_server's input name as well (a launch file remapping cloud_in
+  // works unchanged); once only when both name the same topic.
+  if (nh_.resolveName("cloud_in") != nh_.resolveName("points2")) {
+    cloud_in_sub_ = nh_.subscribe("cloud_in", static_cast<std::uint32_t>(params_.queue_size),
+                                  &Mapper::cloudReceived, this);
+  }
   const double check_period = std::max(0.01, std::min(0.1, params_.tf_timeout_s / 4));
   timeout_timer_ =
       nh_.createWallTimer(ros::WallDuration(check_period), &Mapper::dropTimedOutClouds, this);
@@ -74,9 +105,19 @@ Mapper::Mapper(ros::NodeHandle nh, ros::NodeHandle pnh)
   last_good_config_.publish_rate = params_.publish_rate_hz;
   reconfigure_server_ =
       std::make_unique<dynamic_reconfigure::Server<hdr_stereo::MapperConfig>>(pnh_);
+  // The server read ~max_range etc. itself: give it the values in force (an
+  // octomap_server alias such as sensor_model/max_range included), or its
+  // first callback would set the defaults back.
+  reconfigure_server_->updateConfig(last_good_config_);
   reconfigure_server_->setCallback([this](hdr_stereo::MapperConfig& config, std::uint32_t level) {
     reconfigure(config, level);
   });
+  diagnostics_.setHardwareID("none");
+  input_mark_.time = integration_mark_.time = ros::WallTime::now();
+  diagnostics_.add("clouds in", this, &Mapper::diagnoseInput);
+  diagnostics_.add("integration", this, &Mapper::diagnoseIntegration);
+  diagnostics_timer_ = nh_.createWallTimer(
+      ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { diagnostics_.update(); });
   integrator_ = std::thread([this] { integrationLoop(); });
 }
 
@@ -91,6 +132,10 @@ Mapper::~Mapper() {
 }
 
 void Mapper::cloudReceived(const sensor_msgs::PointCloud2ConstPtr& cloud) {
+  {
+    std::lock_guard<std::mutex> lock(activity_mutex_);
+    ++activity_.received;
+  }
   pending_[cloud.get()] = Pending{ros::WallTime::now(), false};
   tf_filter_->add(cloud);  // may call cloudTransformable or cloudFailed right away
 }
@@ -115,6 +160,10 @@ void Mapper::dropTimedOutClouds(const ros::WallTimerEvent&) {
   for (auto& [cloud, pending] : pending_) {
     if (!pending.timed_out && (now - pending.arrival).toSec() > params_.tf_timeout_s) {
       pending.timed_out = true;
+      {
+        std::lock_guard<std::mutex> lock(activity_mutex_);
+        ++activity_.tf_timeouts;
+      }
       dropCloud(*cloud, "tf",
                 "no transform within tf_timeout = " + std::to_string(params_.tf_timeout_s) + " s");
     }
@@ -151,11 +200,14 @@ void Mapper::integrate(const sensor_msgs::PointCloud2ConstPtr& cloud) {
       queue_.pop_front();
     }
     queue_.push_back(std::move(job));
+    std::lock_guard<std::mutex> activity_lock(activity_mutex_);
+    activity_.max_queue = std::max(activity_.max_queue, queue_.size());
   }
   queue_ready_.notify_one();
   if (dropped) {
-    dropCloud(*dropped, "queue", "integration is behind: ~integration_queue = " +
-                            std::to_string(params_.integration_queue) + " clouds waiting");
+    dropCloud(*dropped, "queue",
+              "integration is behind: ~integration_queue = " +
+                  std::to_string(params_.integration_queue) + " clouds waiting");
   }
 }
 
@@ -180,7 +232,16 @@ void Mapper::integrationLoop() {
                           sensor_points.end());
       const auto points = hdr_stereo::mapping::transformCloud(sensor_points, job.world_from_sensor);
       std::lock_guard<std::mutex> lock(map_mutex_);
+      const auto start = ros::WallTime::now();
       map_.integrate(points, job.world_from_sensor.translation().cast<float>());
+      const double seconds = (ros::WallTime::now() - start).toSec();
+      {
+        std::lock_guard<std::mutex> activity_lock(activity_mutex_);
+        ++activity_.integrated;
+        activity_.last_integration_s = seconds;
+        activity_.total_integration_s += seconds;
+        activity_.max_integration_s = std::max(activity_.max_integration_s, seconds);
+      }
       map_changed_ = true;
       std_msgs::Header header = cloud.header;
       header.frame_id = params_.world_frame;
@@ -220,6 +281,21 @@ void Mapper::publishMap(const ros::TimerEvent&) {
     markers_pub_.publish(toOccupiedCellsMarkers(map_.tree(), params_.world_frame, now));
   }
   centres_pub_.publish(toOccupiedCentres(map_.tree(), params_.world_frame, now));
+  // As octomap_server: free cells only with ~publish_free_space (an empty array otherwise).
+  free_markers_pub_.publish(params_.publish_free_space
+                                ? toFreeCellsMarkers(map_.tree(), params_.world_frame, now)
+                                : visualization_msgs::MarkerArray());
+  projected_pub_.publish(
+      toOccupancyGrid(hdr_stereo::mapping::projectMap(map_.tree(), params_.occupancy_min_z,
+                                                      params_.occupancy_max_z),
+                      params_.world_frame, now));
+#ifdef HDR_STEREO_HAVE_OCTOMAP_MSGS
+  // Latched, as octomap_server with latch: a late subscriber gets the last map.
+  for (const bool binary : {true, false}) {
+    octomap_msgs::Octomap msg;
+    if (octomapMsg(binary, msg)) (binary ? octomap_binary_pub_ : octomap_full_pub_).publish(msg);
+  }
+#endif
 }
 
 bool Mapper::saveMap(hdr_stereo::SaveMap::Request& request,
@@ -306,6 +382,91 @@ void Mapper::reconfigure(hdr_stereo::MapperConfig& config, std::uint32_t) {
     publish_timer_.setPeriod(ros::Duration(1.0 / config.publish_rate));
   }
   last_good_config_ = config;
+}
+
+#ifdef HDR_STEREO_HAVE_OCTOMAP_MSGS
+bool Mapper::octomapMsg(bool binary, octomap_msgs::Octomap& msg) {
+  msg.header.frame_id = params_.world_frame;
+  msg.header.stamp = ros::Time::now();
+  // binaryMapToMsg serialises with writeBinaryConst: the live log-odds stay.
+  const bool ok = binary ? octomap_msgs::binaryMapToMsg(map_.tree(), msg)
+                         : octomap_msgs::fullMapToMsg(map_.tree(), msg);
+  if (!ok)
+    ROS_ERROR_THROTTLE(5.0, "could not serialise the map for octomap_%s",
+                       binary ? "binary" : "full");
+  return ok;
+}
+#endif
+
+void Mapper::diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  Activity activity;
+  {
+    std::lock_guard<std::mutex> lock(activity_mutex_);
+    activity = activity_;
+  }
+  std::map<std::string, std::uint64_t> drops;
+  std::uint64_t dropped = 0;
+  {
+    std::lock_guard<std::mutex> lock(drops_mutex_);
+    drops = drops_.counts();
+    dropped = drops_.total();
+  }
+  const ros::WallTime now = ros::WallTime::now();
+  const double period = std::max(1e-3, (now - input_mark_.time).toSec());
+  const std::uint64_t new_drops = dropped - std::min(dropped, input_mark_.drops);
+  if (new_drops > 0) {
+    status.summaryf(diagnostic_msgs::DiagnosticStatus::WARN,
+                    "%llu clouds dropped since the last report",
+                    static_cast<unsigned long long>(new_drops));
+  } else if (activity.received == input_mark_.count) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "no cloud since the last report");
+  } else {
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "clouds coming in");
+  }
+  status.add("input rate [Hz]",
+             static_cast<double>(activity.received - input_mark_.count) / period);
+  status.add("clouds received", activity.received);
+  status.add("tf timeouts", activity.tf_timeouts);
+  status.add("clouds dropped", dropped);
+  // Every reason mapper_node drops for, 0 when none yet, so the keys are stable.
+  for (const char* reason : {"tf", "cloud", "queue"}) {
+    const auto it = drops.find(reason);
+    status.add(std::string("dropped: ") + reason, it == drops.end() ? 0 : it->second);
+  }
+  status.add("tf timeout [s]", params_.tf_timeout_s);
+  input_mark_ = Mark{now, activity.received, dropped};
+}
+
+void Mapper::diagnoseIntegration(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  Activity activity;
+  {
+    std::lock_guard<std::mutex> lock(activity_mutex_);
+    activity = activity_;
+  }
+  std::size_t depth = 0;
+  {
+    std::lock_guard<std::mutex> lock(queue_mutex_);
+    depth = queue_.size();
+  }
+  const ros::WallTime now = ros::WallTime::now();
+  const double period = std::max(1e-3, (now - integration_mark_.time).toSec());
+  if (static_cast<int>(depth) >= params_.integration_queue) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN,
+                   "integration queue full: integration is behind the clouds");
+  } else {
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "keeping up");
+  }
+  status.add("integration rate [Hz]",
+             static_cast<double>(activity.integrated - integration_mark_.count) / period);
+  status.add("clouds integrated", activity.integrated);
+  status.add("integration time, last [ms]", 1e3 * activity.last_integration_s);
+  status.add("integration time, mean [ms]",
+             activity.integrated ? 1e3 * activity.total_integration_s / activity.integrated : 0.0);
+  status.add("integration time, max [ms]", 1e3 * activity.max_integration_s);
+  status.add("queue depth", depth);
+  status.add("queue depth, max", activity.max_queue);
+  status.add("queue capacity", params_.integration_queue);
+  integration_mark_ = Mark{now, activity.integrated, 0};
 }
 
 }  // namespace hdr_stereo_ros

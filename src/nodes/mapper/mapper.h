@@ -1,8 +1,13 @@
 #pragma once
 
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <dynamic_reconfigure/server.h>
 #include <hdr_stereo/MapperConfig.h>
 #include <hdr_stereo/SaveMap.h>
+#include <nav_msgs/OccupancyGrid.h>
+#ifdef HDR_STEREO_HAVE_OCTOMAP_MSGS
+#include <octomap_msgs/GetOctomap.h>
+#endif
 #include <ros/ros.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <std_srvs/Empty.h>
@@ -59,6 +64,16 @@ class Mapper {
   bool reset(std_srvs::Empty::Request& request, std_srvs::Empty::Response& response);
   void autosave(const ros::WallTimerEvent& event);
   void reconfigure(hdr_stereo::MapperConfig& config, std::uint32_t level);
+#ifdef HDR_STEREO_HAVE_OCTOMAP_MSGS
+  // octomap_server's octomap_binary / octomap_full (topics and services).
+  bool octomapMsg(bool binary, octomap_msgs::Octomap& msg);  // map_mutex_ held
+  ros::Publisher octomap_binary_pub_, octomap_full_pub_;
+  ros::ServiceServer octomap_binary_srv_, octomap_full_srv_;
+#endif
+  // /diagnostics, once a second: clouds in (rate, tf timeouts, drops per
+  // reason) and integration (rate, time per cloud, queue depth).
+  void diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& status);
+  void diagnoseIntegration(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
@@ -85,7 +100,7 @@ class Mapper {
 
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
-  ros::Subscriber cloud_sub_;
+  ros::Subscriber cloud_sub_, cloud_in_sub_;  // points2, and octomap_server's cloud_in
   std::unique_ptr<tf2_ros::MessageFilter<sensor_msgs::PointCloud2>> tf_filter_;
   // Clouds inside the filter: when they arrived, and whether they timed out
   // (then the filter's later verdict on them is ignored).
@@ -98,12 +113,35 @@ class Mapper {
 
   ros::Publisher markers_pub_;
   ros::Publisher centres_pub_;
+  ros::Publisher free_markers_pub_;  // free_cells_vis_array
+  ros::Publisher projected_pub_;     // projected_map (nav_msgs/OccupancyGrid)
   ros::Publisher stats_pub_;
   ros::ServiceServer save_srv_;
   ros::ServiceServer reset_srv_;
   ros::Timer publish_timer_;
   ros::WallTimer autosave_timer_;
   std::unique_ptr<dynamic_reconfigure::Server<hdr_stereo::MapperConfig>> reconfigure_server_;
+
+  // What the diagnostics report. Counters since start (reset does not clear
+  // them: they describe the node, not the map); rates over the last report.
+  struct Activity {
+    std::uint64_t received = 0;     // clouds in
+    std::uint64_t integrated = 0;   // clouds integrated
+    std::uint64_t tf_timeouts = 0;  // clouds whose transform did not come within tf_timeout
+    double last_integration_s = 0.0, total_integration_s = 0.0, max_integration_s = 0.0;
+    std::size_t max_queue = 0;  // deepest integration queue seen
+  };
+  std::mutex activity_mutex_;
+  Activity activity_;
+  // At the previous report of each task: counts and wall time.
+  struct Mark {
+    ros::WallTime time;
+    std::uint64_t count = 0;
+    std::uint64_t drops = 0;
+  };
+  Mark input_mark_, integration_mark_;
+  diagnostic_updater::Updater diagnostics_;
+  ros::WallTimer diagnostics_timer_;
   hdr_stereo::MapperConfig last_good_config_;  // what a rejected reconfigure reverts to
 };
 
