@@ -4,6 +4,7 @@ target_sources(hdr_stereo_core PRIVATE
   src/stereo/block_matcher.cpp
   src/stereo/prefilter.cpp
   src/stereo/sad_kernel.cpp
+  src/stereo/speckle_filter.cpp
   src/stereo/disparity_merge.cpp
   src/stereo/valid_mask.cpp
   src/stereo/disparity_statistics.cpp
@@ -14,6 +15,7 @@ target_sources(hdr_stereo_core PRIVATE
 # (still baseline SSE2 on x86-64, no -march; the AVX2 path of sad_kernel.cpp is
 # compiled per function and chosen at run time).
 set_source_files_properties(src/stereo/sad_kernel.cpp src/stereo/prefilter.cpp
+  src/stereo/speckle_filter.cpp
   PROPERTIES COMPILE_OPTIONS "-O3")
 
 target_sources(hdr_stereo_ros PRIVATE
@@ -24,6 +26,7 @@ hdr_stereo_add_node(stereo_node src/nodes/stereo_node.cpp)
 
 hdr_stereo_add_gtest(test_stereo_matcher test/test_stereo_matcher.cpp)
 hdr_stereo_add_gtest(test_stereo_sad_kernel test/test_stereo_sad_kernel.cpp)
+hdr_stereo_add_gtest(test_stereo_speckle_filter test/test_stereo_speckle_filter.cpp)
 hdr_stereo_add_gtest(test_stereo_merge test/test_stereo_merge.cpp)
 hdr_stereo_add_gtest(test_stereo_quality test/test_stereo_quality.cpp)
 hdr_stereo_add_gtest(test_stereo_rectification test/test_stereo_rectification.cpp)

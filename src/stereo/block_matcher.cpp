@@ -1,6 +1,5 @@
 #include "hdr_stereo/stereo/block_matcher.h"
 
-#include <opencv2/calib3d.hpp>
 #include <opencv2/core/utility.hpp>
 
 #include <algorithm>
@@ -171,8 +170,8 @@ void BlockMatcher::compute(const cv::Mat& left, const cv::Mat& right, DisparityI
       bands);
 
   if (p.speckle_size > 0) {
-    cv::filterSpeckles(disparity16_, invalid, p.speckle_size, std::lround(16.0 * p.speckle_range),
-                       speckle_buffer_);
+    speckle_filter_.apply(disparity16_, invalid, p.speckle_size,
+                          static_cast<int>(std::lround(16.0 * p.speckle_range)));
   }
 
   result.disparity.create(height, width, CV_32FC1);

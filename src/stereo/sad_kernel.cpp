@@ -31,6 +31,8 @@ namespace {
 
 constexpr int16_t kMaxCost = 0x7fff;
 constexpr int kMaxDisparities = 256;
+// right_first before any column: left of every window, so the costs are read.
+constexpr int16_t kNoColumn = -0x7fff;
 
 // Texture energy and clipped count of one pixel, packed so that one running sum
 // carries both: |prefiltered - cap| (< 2^16 over any window) + clipped << 16.
@@ -75,9 +77,13 @@ inline int16_t decide(const BandSetup& s, bool subpixel, const int16_t* sad, int
     const int denominator = 2 * (std::max(towards_larger, towards_smaller) - min_cost);
     if (denominator > 0) {
       const int numerator = 16 * (towards_smaller - towards_larger);
-      // Rounded integer division, either sign.
-      value += (numerator >= 0 ? numerator + denominator / 2 : numerator - denominator / 2) /
-               denominator;
+      // Rounded integer division, either sign, in float (faster than idiv and
+      // exact: both operands are integers below 2^20, and a quotient that is no
+      // integer lies at least 1/denominator > 2^-17 from one, far more than
+      // the float rounding error of a quotient of at most 9, < 2^-20).
+      const int rounded =
+          numerator >= 0 ? numerator + denominator / 2 : numerator - denominator / 2;
+      value += static_cast<int>(static_cast<float>(rounded) / static_cast<float>(denominator));
     }
   }
   return static_cast<int16_t>(value);
@@ -92,17 +98,29 @@ inline int uniquenessThreshold(const BandSetup& s, int min_cost) {
 // Left-right check of one row. Consistent when the right pixel's best cost
 // (over all left pixels that see it) is reached within left_right_max_diff of
 // this disparity: the cost of (xc + j, k - j) belongs to the same right pixel.
+// right_first holds the first left column reaching that best cost, which
+// decides most pixels without reading the costs: beyond the window on the
+// right, no column in the window reaches it; inside the window, one does. Only
+// when it lies left of the window can a later tie fall inside, so the window's
+// costs are read.
 void leftRightCheck(const SadKernelConfig& config, const BandSetup& s, const cv::Mat& row_costs,
-                    const std::vector<int16_t>& right_min, const std::vector<int16_t>& best_ks,
-                    int16_t* disparity_row) {
+                    const std::vector<int16_t>& right_min, const std::vector<int16_t>& right_first,
+                    const std::vector<int16_t>& best_ks, int16_t* disparity_row) {
   const int first_x = s.sad_begin + s.half;
   const int last_x = s.width - 1 - s.half;
+  const int max_diff = config.left_right_max_diff;
   for (int xc = s.match_begin; xc < s.full_end; ++xc) {
     if (disparity_row[xc] == s.invalid) continue;
     const int k = best_ks[xc];
+    const int first_left = right_first[xc + s.offset + k];
+    if (first_left > xc + max_diff) {
+      disparity_row[xc] = s.invalid;
+      continue;
+    }
+    if (first_left >= xc - max_diff) continue;
     const int right_best = right_min[xc + s.offset + k];
     bool consistent = false;
-    for (int j = -config.left_right_max_diff; j <= config.left_right_max_diff && !consistent; ++j) {
+    for (int j = -max_diff; j <= max_diff && !consistent; ++j) {
       const int xj = xc + j;
       const int kj = k - j;
       if (xj < first_x || xj > last_x || kj < 0 || kj >= s.count) continue;
@@ -175,17 +193,14 @@ struct Lanes {
     *d1 = absDiff(l, r + kLanes);
   }
   static int16_t horizontalMin(const Reg& a) { return *std::min_element(a.v, a.v + kLanes); }
-  static int horizontalSum(const Reg& a) {
-    int sum = 0;
-    for (int i = 0; i < kLanes; ++i) sum += a.v[i];
-    return sum;
-  }
-  // First lane equal to value, or -1.
-  static int firstEqual(const Reg& a, int16_t value) {
+  // Bit i of the result: lane i of the masks a then b (all ones or zero).
+  static uint32_t maskBits2(const Reg& a, const Reg& b) {
+    uint32_t bits = 0;
     for (int i = 0; i < kLanes; ++i) {
-      if (a.v[i] == value) return i;
+      bits |= static_cast<uint32_t>(a.v[i] != 0) << i;
+      bits |= static_cast<uint32_t>(b.v[i] != 0) << (kLanes + i);
     }
-    return -1;
+    return bits;
   }
 };
 #include "sad_kernel_rows.inc"
@@ -197,13 +212,6 @@ inline int16_t horizontalMin128(__m128i v) {
   v = _mm_min_epi16(v, _mm_shuffle_epi32(v, _MM_SHUFFLE(2, 3, 0, 1)));
   v = _mm_min_epi16(v, _mm_shufflelo_epi16(v, _MM_SHUFFLE(2, 3, 0, 1)));
   return static_cast<int16_t>(_mm_cvtsi128_si32(v));
-}
-
-inline int horizontalSum128(__m128i v) {
-  __m128i sum = _mm_madd_epi16(v, _mm_set1_epi16(1));
-  sum = _mm_add_epi32(sum, _mm_shuffle_epi32(sum, _MM_SHUFFLE(1, 0, 3, 2)));
-  sum = _mm_add_epi32(sum, _mm_shuffle_epi32(sum, _MM_SHUFFLE(2, 3, 0, 1)));
-  return _mm_cvtsi128_si32(sum);
 }
 
 inline __m128i absDiffBytes128(__m128i a, __m128i b) {
@@ -240,10 +248,9 @@ struct Lanes {
     *d1 = _mm_unpackhi_epi8(d, _mm_setzero_si128());
   }
   static int16_t horizontalMin(Reg a) { return horizontalMin128(a); }
-  static int horizontalSum(Reg a) { return horizontalSum128(a); }
-  static int firstEqual(Reg a, int16_t value) {
-    const int mask = _mm_movemask_epi8(_mm_cmpeq_epi16(a, _mm_set1_epi16(value)));
-    return mask ? __builtin_ctz(static_cast<unsigned>(mask)) / 2 : -1;
+  // Signed saturation keeps all-ones lanes all ones: one byte per lane, a then b.
+  static uint32_t maskBits2(Reg a, Reg b) {
+    return static_cast<uint32_t>(_mm_movemask_epi8(_mm_packs_epi16(a, b)));
   }
 };
 #include "sad_kernel_rows.inc"
@@ -288,14 +295,11 @@ struct Lanes {
     return horizontalMin128(
         _mm_min_epi16(_mm256_castsi256_si128(a), _mm256_extracti128_si256(a, 1)));
   }
-  static int horizontalSum(Reg a) {
-    return horizontalSum128(
-        _mm_add_epi16(_mm256_castsi256_si128(a), _mm256_extracti128_si256(a, 1)));
-  }
-  static int firstEqual(Reg a, int16_t value) {
-    const unsigned mask = static_cast<unsigned>(
-        _mm256_movemask_epi8(_mm256_cmpeq_epi16(a, _mm256_set1_epi16(value))));
-    return mask ? __builtin_ctz(mask) / 2 : -1;
+  // packs interleaves the 128-bit halves (a lo, b lo, a hi, b hi); the permute
+  // puts a's lanes before b's.
+  static uint32_t maskBits2(Reg a, Reg b) {
+    const __m256i packed = _mm256_permute4x64_epi64(_mm256_packs_epi16(a, b), 0xd8);
+    return static_cast<uint32_t>(_mm256_movemask_epi8(packed));
   }
 };
 #include "sad_kernel_rows.inc"
@@ -386,6 +390,7 @@ void matchRowBand(const SadKernelConfig& config, const cv::Mat& left, const cv::
   s.half = config.window_size / 2;
   s.window = config.window_size;
   CV_Assert(s.count % 16 == 0 && s.count <= kMaxDisparities);
+  CV_Assert(s.width < 0x7fff);  // columns are int16 lanes in the left-right check
   CV_Assert(row_begin >= s.half && row_end <= left.rows - s.half);
   if (row_begin >= row_end) return;
   // Padded right column of left column x at k = 0.

@@ -36,9 +36,8 @@ HDR_STEREO_INLINE void absDiffs(int b, uint8_t l, const uint8_t* r, Reg* d0, Reg
 // them to the window SAD and, once the window is full (kSubtract), removes the
 // column that left it.
 template <int kRegs, bool kUpdate, bool kSubtract>
-HDR_STEREO_INLINE void slideColumn(Reg (&sad)[kRegs], int16_t* hs, const int16_t* old,
-                                   uint8_t lnew, const uint8_t* rnew, uint8_t lold,
-                                   const uint8_t* rold) {
+HDR_STEREO_INLINE void slideColumn(Reg (&sad)[kRegs], int16_t* hs, const int16_t* old, uint8_t lnew,
+                                   const uint8_t* rnew, uint8_t lold, const uint8_t* rold) {
   for (int b = 0; b < kRegs; b += 2) {
     Reg n[2], o[2];
     if (kUpdate) {
@@ -57,42 +56,71 @@ HDR_STEREO_INLINE void slideColumn(Reg (&sad)[kRegs], int16_t* hs, const int16_t
   }
 }
 
-// Smallest cost, then the first lane holding it (the first index on ties).
+// One bit per cost index k (bit k % 64 of word k / 64): set where the lane of
+// mask (all ones or zero) is set. Two registers' bits never straddle a word.
+constexpr int kMaskWords = (kMaxDisparities + 63) / 64;
+template <int kRegs>
+HDR_STEREO_INLINE void maskBits(const Reg (&mask)[kRegs], uint64_t (&bits)[kMaskWords]) {
+  for (uint64_t& word : bits) word = 0;
+  for (int b = 0; b < kRegs; b += 2) {
+    const uint32_t pair = Lanes::maskBits2(mask[b], b + 1 < kRegs ? mask[b + 1] : Lanes::zero());
+    const int first = kLanes * b;
+    bits[first / 64] |= static_cast<uint64_t>(pair) << (first % 64);
+  }
+}
+
+// Smallest cost, then the first index holding it (the first on ties), from the
+// bits of the costs not above it: no branch depends on where the minimum lies.
 template <int kRegs>
 HDR_STEREO_INLINE int bestIndex(const Reg (&sad)[kRegs], int* min_cost) {
   Reg min_v = sad[0];
   for (int b = 1; b < kRegs; ++b) min_v = Lanes::min(min_v, sad[b]);
   const int16_t best = Lanes::horizontalMin(min_v);
   *min_cost = best;
-  for (int b = 0; b < kRegs; ++b) {
-    const int lane = Lanes::firstEqual(sad[b], best);
-    if (lane >= 0) return kLanes * b + lane;
+  const Reg above_best = Lanes::set1(static_cast<int16_t>(best + 1));  // best < kMaxCost
+  Reg at_best[kRegs];
+  for (int b = 0; b < kRegs; ++b) at_best[b] = Lanes::greater(above_best, sad[b]);
+  uint64_t bits[kMaskWords];
+  maskBits<kRegs>(at_best, bits);
+  for (int w = 0; w < kMaskWords; ++w) {
+    if (bits[w] != 0) return 64 * w + __builtin_ctzll(bits[w]);
   }
-  return 0;  // not reached: some register holds the minimum
+  return 0;  // not reached: some lane holds the minimum
 }
 
-// StereoBM's uniqueness test, by counting: the costs within the threshold must
-// all be the best one and its two neighbours (costs holds the same values in memory).
+// StereoBM's uniqueness test: no cost within the threshold but the best one and
+// its two neighbours.
 template <int kRegs>
-HDR_STEREO_INLINE bool isUnique(const Reg (&sad)[kRegs], const int16_t* costs, int count,
-                                int best_k, int threshold) {
+HDR_STEREO_INLINE bool isUnique(const Reg (&sad)[kRegs], int best_k, int threshold) {
   const Reg limit = Lanes::set1(static_cast<int16_t>(threshold + 1));
-  Reg close = Lanes::zero();
-  for (int b = 0; b < kRegs; ++b) close = Lanes::sub(close, Lanes::greater(limit, sad[b]));
-  const int total = Lanes::horizontalSum(close);
-  int neighbours = 1;  // the best itself
-  if (best_k > 0 && costs[best_k - 1] <= threshold) ++neighbours;
-  if (best_k < count - 1 && costs[best_k + 1] <= threshold) ++neighbours;
-  return total == neighbours;
+  Reg close[kRegs];
+  for (int b = 0; b < kRegs; ++b) close[b] = Lanes::greater(limit, sad[b]);
+  uint64_t bits[kMaskWords];
+  maskBits<kRegs>(close, bits);
+  uint64_t others = 0;
+  for (int w = 0; w < kMaskWords; ++w) {
+    // Bits best_k - 1 .. best_k + 1 of this word cleared.
+    const int low = best_k - 1 - 64 * w;
+    const uint64_t neighbours =
+        low >= 64 || low < -2 ? 0 : (low >= 0 ? uint64_t{7} << low : uint64_t{7} >> -low);
+    others |= bits[w] & ~neighbours;
+  }
+  return others == 0;
 }
 
 // Right-image minima for the left-right check: the left pixel's cost at index k
-// belongs to right pixel (base + k), so both are walked contiguously.
+// belongs to right pixel (base + k), so both are walked contiguously. With each
+// minimum, the first left column that reaches it: columns come in increasing
+// order, so only a strictly smaller cost moves it.
 template <int kRegs>
-HDR_STEREO_INLINE void updateRightMin(const Reg (&sad)[kRegs], int16_t* right_min) {
+HDR_STEREO_INLINE void updateRightMin(const Reg (&sad)[kRegs], Reg column, int16_t* right_min,
+                                      int16_t* right_first) {
   for (int b = 0; b < kRegs; ++b) {
     int16_t* m = right_min + kLanes * b;
-    Lanes::storeu(m, Lanes::min(Lanes::loadu(m), sad[b]));
+    int16_t* f = right_first + kLanes * b;
+    const Reg current = Lanes::loadu(m);
+    Lanes::storeu(f, Lanes::select(Lanes::greater(current, sad[b]), column, Lanes::loadu(f)));
+    Lanes::storeu(m, Lanes::min(current, sad[b]));
   }
 }
 
@@ -114,11 +142,13 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
   alignas(64) int16_t masked[kMaxDisparities];
   std::vector<uint32_t> texture_columns(width, 0);
   std::vector<int> energy(width, 0);
-  std::vector<int16_t> right_min;
+  std::vector<int16_t> right_min, right_first;
   cv::Mat row_costs;  // width x D costs of the current row, for the left-right check
   if (check_right) {
     right_min.resize(right_padded.cols + count);
-    row_costs = cv::Mat(width, count, CV_16SC1, cv::Scalar(0));  // read before written at the borders
+    right_first.resize(right_padded.cols + count);
+    row_costs =
+        cv::Mat(width, count, CV_16SC1, cv::Scalar(0));  // read before written at the borders
   }
   std::vector<int16_t> best_ks(width, 0);
 
@@ -127,7 +157,8 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
     const uint8_t* l = left.ptr<uint8_t>(r);
     const uint8_t* rp = right_padded.ptr<uint8_t>(r) + offset;
     const uint8_t* c = clipped.ptr<uint8_t>(r);
-    for (int x = s.sad_begin; x < width; ++x) addRow<kRegs>(column_sums.ptr<int16_t>(x), l[x], rp + x);
+    for (int x = s.sad_begin; x < width; ++x)
+      addRow<kRegs>(column_sums.ptr<int16_t>(x), l[x], rp + x);
     for (int x = 0; x < width; ++x) texture_columns[x] += packedTexture(l[x], c[x], cap);
   }
 
@@ -153,7 +184,10 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
       }
     }
     textureRow(s, config.max_clipped_count, texture_columns.data(), confidence_row, energy.data());
-    if (check_right) std::fill(right_min.begin(), right_min.end(), kMaxCost);
+    if (check_right) {
+      std::fill(right_min.begin(), right_min.end(), kMaxCost);
+      std::fill(right_first.begin(), right_first.end(), kNoColumn);
+    }
 
     Reg sad[kRegs];
     for (int b = 0; b < kRegs; ++b) sad[b] = Lanes::zero();
@@ -182,7 +216,10 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
       if (check_right || decide_here) {
         for (int b = 0; b < kRegs; ++b) Lanes::store(costs + kLanes * b, sad[b]);
       }
-      if (check_right) updateRightMin<kRegs>(sad, right_min.data() + xc + offset);
+      if (check_right) {
+        updateRightMin<kRegs>(sad, Lanes::set1(static_cast<int16_t>(xc)),
+                              right_min.data() + xc + offset, right_first.data() + xc + offset);
+      }
       if (!decide_here) continue;
 
       int min_cost = 0;
@@ -203,15 +240,15 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
         best_k = bestIndex<kRegs>(masked_sad, &min_cost);
         // A minimum on the cut-off is no minimum: the match may lie beyond it.
         if (best_k == first_k) continue;
-        if (s.uniqueness_q16 > 0 && !isUnique<kRegs>(masked_sad, masked, count, best_k,
-                                                     uniquenessThreshold(s, min_cost))) {
+        if (s.uniqueness_q16 > 0 &&
+            !isUnique<kRegs>(masked_sad, best_k, uniquenessThreshold(s, min_cost))) {
           continue;
         }
         decision_costs = masked;
       } else {
         best_k = bestIndex<kRegs>(sad, &min_cost);
         if (s.uniqueness_q16 > 0 &&
-            !isUnique<kRegs>(sad, costs, count, best_k, uniquenessThreshold(s, min_cost))) {
+            !isUnique<kRegs>(sad, best_k, uniquenessThreshold(s, min_cost))) {
           continue;
         }
       }
@@ -219,7 +256,9 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
       best_ks[xc] = static_cast<int16_t>(best_k);
     }
 
-    if (check_right) leftRightCheck(config, s, row_costs, right_min, best_ks, disparity_row);
+    if (check_right) {
+      leftRightCheck(config, s, row_costs, right_min, right_first, best_ks, disparity_row);
+    }
   }
 }
 
@@ -230,10 +269,10 @@ void matchBand(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
                cv::Mat& disparity16, cv::Mat& confidence) {
   // count is a multiple of 16 (validated), so 16 / kLanes registers per 16 disparities.
   switch (s.count / 16) {
-#define HDR_STEREO_SIXTEENS(n)                                                               \
-  case n:                                                                                    \
+#define HDR_STEREO_SIXTEENS(n)                                                             \
+  case n:                                                                                  \
     matchRows<n * 16 / kLanes>(config, s, left, right_padded, clipped, row_begin, row_end, \
-                               disparity16, confidence);                                     \
+                               disparity16, confidence);                                   \
     break;
     HDR_STEREO_SIXTEENS(1)
     HDR_STEREO_SIXTEENS(2)

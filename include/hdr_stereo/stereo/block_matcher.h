@@ -15,6 +15,8 @@
 
 #include <string>
 
+#include "hdr_stereo/stereo/speckle_filter.h"
+
 namespace hdr_stereo {
 namespace stereo {
 
@@ -95,8 +97,8 @@ class BlockMatcher {
   MatcherParams params_;
   SadKernel kernel_ = SadKernel::kPortable;  // params_.sad_kernel resolved
   cv::Mat left_prefiltered_, right_prefiltered_, right_padded_, left_clipped_;
-  cv::Mat disparity16_;  // 16 x disparity, as StereoBM, for cv::filterSpeckles
-  cv::Mat speckle_buffer_;
+  cv::Mat disparity16_;  // 16 x disparity, as StereoBM
+  SpeckleFilter speckle_filter_;
 };
 
 }  // namespace stereo
