@@ -214,6 +214,22 @@ inline int16_t horizontalMin128(__m128i v) {
   return static_cast<int16_t>(_mm_cvtsi128_si32(v));
 }
 
+// The int16 lane operations that SSE2 and AVX2 spell alike, but for the
+// intrinsics' prefix (_mm, _mm256) and whole-register suffix (si128, si256).
+// clang-format off
+#define HDR_STEREO_INT16_LANE_OPS(P, SI)                                                         \
+  static Reg zero() { return P##_setzero_##SI(); }                                               \
+  static Reg set1(int16_t value) { return P##_set1_epi16(value); }                               \
+  static Reg load(const int16_t* p) { return P##_load_##SI(reinterpret_cast<const Reg*>(p)); }   \
+  static Reg loadu(const int16_t* p) { return P##_loadu_##SI(reinterpret_cast<const Reg*>(p)); } \
+  static void store(int16_t* p, Reg r) { P##_store_##SI(reinterpret_cast<Reg*>(p), r); }         \
+  static void storeu(int16_t* p, Reg r) { P##_storeu_##SI(reinterpret_cast<Reg*>(p), r); }       \
+  static Reg add(Reg a, Reg b) { return P##_add_epi16(a, b); }                                   \
+  static Reg sub(Reg a, Reg b) { return P##_sub_epi16(a, b); }                                   \
+  static Reg min(Reg a, Reg b) { return P##_min_epi16(a, b); }                                   \
+  static Reg greater(Reg a, Reg b) { return P##_cmpgt_epi16(a, b); }
+// clang-format on
+
 inline __m128i absDiffBytes128(__m128i a, __m128i b) {
   return _mm_or_si128(_mm_subs_epu8(a, b), _mm_subs_epu8(b, a));
 }
@@ -222,17 +238,8 @@ namespace sse2 {
 struct Lanes {
   static constexpr int kLanes = 8;
   using Reg = __m128i;
-  static Reg zero() { return _mm_setzero_si128(); }
-  static Reg set1(int16_t value) { return _mm_set1_epi16(value); }
+  HDR_STEREO_INT16_LANE_OPS(_mm, si128)
   static Reg iota() { return _mm_setr_epi16(0, 1, 2, 3, 4, 5, 6, 7); }
-  static Reg load(const int16_t* p) { return _mm_load_si128(reinterpret_cast<const Reg*>(p)); }
-  static Reg loadu(const int16_t* p) { return _mm_loadu_si128(reinterpret_cast<const Reg*>(p)); }
-  static void store(int16_t* p, Reg r) { _mm_store_si128(reinterpret_cast<Reg*>(p), r); }
-  static void storeu(int16_t* p, Reg r) { _mm_storeu_si128(reinterpret_cast<Reg*>(p), r); }
-  static Reg add(Reg a, Reg b) { return _mm_add_epi16(a, b); }
-  static Reg sub(Reg a, Reg b) { return _mm_sub_epi16(a, b); }
-  static Reg min(Reg a, Reg b) { return _mm_min_epi16(a, b); }
-  static Reg greater(Reg a, Reg b) { return _mm_cmpgt_epi16(a, b); }
   static Reg select(Reg mask, Reg a, Reg b) {
     return _mm_or_si128(_mm_and_si128(mask, a), _mm_andnot_si128(mask, b));
   }
@@ -266,19 +273,10 @@ namespace avx2 {
 struct Lanes {
   static constexpr int kLanes = 16;
   using Reg = __m256i;
-  static Reg zero() { return _mm256_setzero_si256(); }
-  static Reg set1(int16_t value) { return _mm256_set1_epi16(value); }
+  HDR_STEREO_INT16_LANE_OPS(_mm256, si256)
   static Reg iota() {
     return _mm256_setr_epi16(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   }
-  static Reg load(const int16_t* p) { return _mm256_load_si256(reinterpret_cast<const Reg*>(p)); }
-  static Reg loadu(const int16_t* p) { return _mm256_loadu_si256(reinterpret_cast<const Reg*>(p)); }
-  static void store(int16_t* p, Reg r) { _mm256_store_si256(reinterpret_cast<Reg*>(p), r); }
-  static void storeu(int16_t* p, Reg r) { _mm256_storeu_si256(reinterpret_cast<Reg*>(p), r); }
-  static Reg add(Reg a, Reg b) { return _mm256_add_epi16(a, b); }
-  static Reg sub(Reg a, Reg b) { return _mm256_sub_epi16(a, b); }
-  static Reg min(Reg a, Reg b) { return _mm256_min_epi16(a, b); }
-  static Reg greater(Reg a, Reg b) { return _mm256_cmpgt_epi16(a, b); }
   static Reg select(Reg mask, Reg a, Reg b) { return _mm256_blendv_epi8(b, a, mask); }
   static Reg absDiff(uint8_t l, const uint8_t* r) {
     const __m128i rv = _mm_loadu_si128(reinterpret_cast<const __m128i*>(r));
@@ -417,23 +415,24 @@ void matchRowBand(const SadKernelConfig& config, const cv::Mat& left, const cv::
   s.texture_threshold = std::max(1, static_cast<int>(std::ceil(config.texture_threshold)));
   s.uniqueness_q16 = static_cast<int>(std::lround(config.uniqueness_ratio / 100.0 * 65536.0));
 
+  // The path's band function, then one call.
+  void (*match_band)(const SadKernelConfig&, const BandSetup&, const cv::Mat&, const cv::Mat&,
+                     const cv::Mat&, int, int, cv::Mat&, cv::Mat&) = portable::matchBand;
   switch (resolveSadKernel(config.kernel)) {
 #ifdef HDR_STEREO_HAVE_AVX2
     case SadKernel::kAvx2:
-      avx2::matchBand(config, s, left, right_padded, clipped, row_begin, row_end, disparity16,
-                      confidence);
+      match_band = avx2::matchBand;
       break;
 #endif
 #ifdef HDR_STEREO_HAVE_SSE2
     case SadKernel::kSse2:
-      sse2::matchBand(config, s, left, right_padded, clipped, row_begin, row_end, disparity16,
-                      confidence);
+      match_band = sse2::matchBand;
       break;
 #endif
     default:
-      portable::matchBand(config, s, left, right_padded, clipped, row_begin, row_end, disparity16,
-                          confidence);
+      break;
   }
+  match_band(config, s, left, right_padded, clipped, row_begin, row_end, disparity16, confidence);
 }
 
 }  // namespace stereo
