@@ -80,20 +80,24 @@ void SpeckleFilter::apply(cv::Mat& disparity, int16_t invalid, int max_speckle_s
   }
 
   // Pass 2: every label to its root (parents are smaller, so already resolved),
-  // sizes summed into the roots.
+  // sizes summed into the roots; then per label whether its region goes.
   const int32_t count = static_cast<int32_t>(parent_.size());
   for (int32_t label = 1; label < count; ++label) {
     const int32_t r = parent_[parent_[label]];
     parent_[label] = r;
     if (r != label) size_[r] += size_[label];
   }
+  removed_.assign(count, 0);
+  for (int32_t label = 1; label < count; ++label) {
+    removed_[label] = size_[parent_[label]] <= max_speckle_size ? 1 : 0;
+  }
 
-  // Pass 3: small regions invalid.
+  // Pass 3: small regions invalid (label 0, the invalid pixels, is never removed).
   for (int y = 0; y < height; ++y) {
     int16_t* row = disparity.ptr<int16_t>(y);
     const int32_t* labels = labels_.data() + static_cast<size_t>(width) * y;
     for (int x = 0; x < width; ++x) {
-      if (labels[x] != 0 && size_[parent_[labels[x]]] <= max_speckle_size) row[x] = invalid;
+      if (removed_[labels[x]]) row[x] = invalid;
     }
   }
 }

@@ -28,9 +28,10 @@ class SpeckleFilter {
   int32_t root(int32_t label);
   void merge(int32_t a, int32_t b);
 
-  std::vector<int32_t> labels_;  // per pixel: provisional region label, 0 = invalid
-  std::vector<int32_t> parent_;  // per label: union-find parent (smaller label), root = self
-  std::vector<int32_t> size_;    // per label: pixels labelled with it, then per root: region size
+  std::vector<int32_t> labels_;   // per pixel: provisional region label, 0 = invalid
+  std::vector<int32_t> parent_;   // per label: union-find parent (smaller label), root = self
+  std::vector<int32_t> size_;     // per label: pixels labelled with it, then per root: region size
+  std::vector<uint8_t> removed_;  // per label: 1 when its region is a speckle
 };
 
 }  // namespace stereo
