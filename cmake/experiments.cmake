@@ -17,3 +17,13 @@ hdr_stereo_add_tool(drive_experiment tools/drive_experiment.cpp hdr_stereo_exper
 
 # scripts/run_demo's last step: the runs side by side (table and top views).
 hdr_stereo_add_tool(demo_report tools/demo_report.cpp)
+
+# The HDR routes (best single, auto, Mertens fusion, bracket, adaptive) on a
+# relit Middlebury-layout folder, against its ground truth.
+hdr_stereo_add_tool(bracket_eval tools/bracket_eval.cpp)
+hdr_stereo_add_gtest(test_bracket_eval test/test_bracket_eval.cpp)
+if(TARGET test_bracket_eval)
+  add_dependencies(test_bracket_eval bracket_eval)
+  target_compile_definitions(test_bracket_eval PRIVATE
+    HDR_STEREO_BRACKET_EVAL="$<TARGET_FILE:bracket_eval>")
+endif()

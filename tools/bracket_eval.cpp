@@ -1,0 +1,405 @@
+// bracket_eval: the HDR routes compared on real texture and geometry. A
+// Middlebury-layout folder (view1, view5, disp1, disp5) is relit by the
+// image-based scene (sim/image_scene.h) at a lamp-lit : shadowed contrast and
+// exposed through the simulated camera preset's sensor and lens; then
+//   single:   the best single exposure, an oracle over a sweep of settings
+//             (best good coverage, which only ground truth can tell);
+//   auto:     the grey-world controller (the package's auto exposure) run to
+//             convergence, one frame at its setting;
+//   mertens:  Mertens exposure fusion (cv::createMergeMertens) of each eye's
+//             full-range bracket, then one match;
+//   bracket:  the full-range bracket, each exposure matched, merged by
+//             confidence (stereo::mergeByConfidence, the merge of stereo_node);
+//   adaptive: the coverage prober's nE settings (exposure/coverage_prober.h)
+//             from one probe over the full range, matched and merged alike.
+// Each gives the valid fraction, the bad-2 rate (valid pixels with known truth
+// more than 2 px off) and the good coverage (known pixels within 2 px).
+// usage: bracket_eval FOLDER... [--contrast R] [--camera realistic|ideal] [--json]
+//                     [--sweep N] [--n-exposures N] [--window W]
+// Prints the settings it used and a table per folder; its last line is one
+// JSON object {single, auto, mertens, bracket, adaptive: {valid, bad2,
+// coverage, settings}} (with several folders, these hold the geometric mean
+// over the folders and "scenes" holds each one). --json prints that line only.
+#include <opencv2/imgproc.hpp>
+#include <opencv2/photo.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "hdr_stereo/camera/sim_camera_preset.h"
+#include "hdr_stereo/camera/sim_stereo_camera.h"
+#include "hdr_stereo/exposure/coverage_prober.h"
+#include "hdr_stereo/exposure/cycle_pattern.h"
+#include "hdr_stereo/exposure/exposure_scheduler.h"
+#include "hdr_stereo/exposure/exposure_space.h"
+#include "hdr_stereo/exposure/grey_world_controller.h"
+#include "hdr_stereo/exposure/limit_prober.h"
+#include "hdr_stereo/sim/image_scene.h"
+#include "hdr_stereo/sim/lens_glare.h"
+#include "hdr_stereo/sim/sensor_model.h"
+#include "hdr_stereo/stereo/block_matcher.h"
+#include "hdr_stereo/stereo/disparity_merge.h"
+#include "hdr_stereo/stereo/disparity_quality.h"
+#include "hdr_stereo/stereo/valid_mask.h"
+
+namespace hs = hdr_stereo;
+
+namespace {
+
+struct Options {
+  std::vector<std::string> folders;
+  double contrast = 1000.0;
+  std::string camera = "realistic";
+  bool json_only = false;
+  int sweep = 21;        // settings of the single-exposure oracle's sweep
+  int n_exposures = 5;   // nE of the bracket, Mertens and adaptive
+  int window = 15;       // matcher window (stereo_image_proc's default)
+  int auto_frames = 60;  // the grey-world loop's limit; it converges well before
+};
+
+const std::vector<std::string> kMethods = {"single", "auto", "mertens", "bracket", "adaptive"};
+
+struct Quality {
+  double valid = 0.0, bad2 = 0.0, coverage = 0.0;
+  std::vector<double> settings;  // the exposure settings the method used
+};
+
+// The relit scene through one camera: its sensor (response, fixed pattern,
+// noise) and its lens glare, as SimStereoCamera applies them to rendered scenes.
+class RelitPair {
+ public:
+  RelitPair(const std::string& folder, const Options& options)
+      : scene_(hs::sim::ImageScene::load(folder, sceneOptions(options))),
+        camera_(cameraOptions(options)),
+        sensor_(camera_.sensor, camera_.seed),
+        space_(simRange(camera_), 1.0 / kFrameRateHz) {
+    truth_ = scene_.leftDisparity();
+    known_ = cv::countNonZero(truth_ > 0.0f);
+    if (known_ == 0) throw std::runtime_error(folder + "/disp1.png: no known disparity");
+    left_ = scene_.leftLuminance().clone();
+    right_ = scene_.rightLuminance().clone();
+    // Glare is linear in the light, so the static scene needs it once.
+    hs::sim::applyVeilingGlare(camera_.glare, &left_);
+    hs::sim::applyVeilingGlare(camera_.glare, &right_);
+    left_pattern_ = sensor_.makeFixedPattern(left_.size(), 0, 1.0);
+    right_pattern_ = sensor_.makeFixedPattern(right_.size(), 1, camera_.right_gain_ratio);
+    // Disparity range wide enough for the scene: its largest true disparity,
+    // rounded up to the matcher's multiple of 16.
+    double max_disparity = 0.0;
+    cv::minMaxLoc(truth_, nullptr, &max_disparity);
+    params_.window_size = options.window;
+    params_.num_disparities =
+        std::clamp(16 * static_cast<int>(std::ceil((max_disparity + 1.0) / 16.0)), 16, 256);
+    matcher_ = std::make_unique<hs::stereo::BlockMatcher>(params_);
+  }
+
+  const hs::exposure::ExposureSpace& space() const { return space_; }
+  const hs::stereo::MatcherParams& params() const { return params_; }
+  const hs::sim::SensorParameters& sensor() const { return camera_.sensor; }
+  int known() const { return known_; }
+  cv::Size size() const { return left_.size(); }
+
+  // One frame of both eyes at `setting`, each with its own noise.
+  void expose(double setting, cv::Mat1b* left, cv::Mat1b* right) {
+    const auto exposure = space_.toExposure(setting);
+    sensor_.expose(left_, exposure.shutter_s, exposure.gain_db, 2 * frame_, left,
+                   left_pattern_.gain.empty() ? nullptr : &left_pattern_);
+    sensor_.expose(right_, exposure.shutter_s, exposure.gain_db, 2 * frame_ + 1, right,
+                   right_pattern_.gain.empty() ? nullptr : &right_pattern_);
+    ++frame_;
+  }
+  hs::stereo::DisparityImage match(const cv::Mat& left, const cv::Mat& right) {
+    return matcher_->compute(left, right);
+  }
+  hs::stereo::DisparityImage frameAt(double setting) {
+    cv::Mat1b left, right;
+    expose(setting, &left, &right);
+    return match(left, right);
+  }
+  Quality quality(const cv::Mat& disparity, std::vector<double> settings) const {
+    const hs::stereo::DisparityQuality q = hs::stereo::evaluateDisparity(disparity, truth_, 2.0);
+    Quality result;
+    result.valid = q.valid_fraction();
+    result.bad2 = q.bad_rate();
+    result.coverage = static_cast<double>(q.valid_known - q.bad) / known_;
+    result.settings = std::move(settings);
+    return result;
+  }
+
+ private:
+  static constexpr double kFrameRateHz = 25.0;  // the reference camera's
+
+  static hs::sim::ImageSceneOptions sceneOptions(const Options& options) {
+    hs::sim::ImageSceneOptions scene;
+    scene.contrast_ratio = options.contrast;
+    return scene;
+  }
+  static hs::camera::SimStereoCameraOptions cameraOptions(const Options& options) {
+    hs::camera::SimStereoCameraOptions camera;
+    hs::camera::applySimCameraPreset(hs::camera::parseSimCameraPreset(options.camera), &camera);
+    return camera;
+  }
+  static hs::camera::ExposureRange simRange(const hs::camera::SimStereoCameraOptions& camera) {
+    hs::camera::ExposureRange range = camera.exposure_range;
+    // As SimStereoCamera: an unset maximum shutter is one frame period.
+    if (range.shutter_max_s <= 0.0) range.shutter_max_s = 1.0 / kFrameRateHz;
+    return range;
+  }
+
+  hs::sim::ImageScene scene_;
+  hs::camera::SimStereoCameraOptions camera_;
+  hs::sim::SensorModel sensor_;
+  hs::exposure::ExposureSpace space_;
+  hs::stereo::MatcherParams params_;
+  std::unique_ptr<hs::stereo::BlockMatcher> matcher_;
+  cv::Mat1f truth_, left_, right_;
+  hs::sim::FixedPattern left_pattern_, right_pattern_;
+  int known_ = 0;
+  uint64_t frame_ = 0;
+};
+
+hs::stereo::DisparityImage mergeAt(RelitPair& pair, const std::vector<double>& settings) {
+  std::vector<hs::stereo::DisparityImage> set;
+  for (double s : settings) set.push_back(pair.frameAt(s));
+  return hs::stereo::mergeByConfidence(set);
+}
+
+// Mertens fusion of one eye's exposures to an 8-bit image.
+cv::Mat1b fuse(const std::vector<cv::Mat>& exposures) {
+  cv::Mat fused;
+  cv::createMergeMertens()->process(exposures, fused);
+  cv::Mat1b image;
+  fused.convertTo(image, CV_8U, 255.0);  // saturating: fusion may overshoot [0, 1]
+  return image;
+}
+
+std::map<std::string, Quality> evaluate(const std::string& folder, const Options& options,
+                                        std::string* settings_text) {
+  RelitPair pair(folder, options);
+  std::map<std::string, Quality> results;
+  const auto log = [&](const std::string& what) {
+    std::cerr << "bracket_eval: " << folder << ": " << what << std::endl;
+  };
+
+  log("sweep of " + std::to_string(options.sweep) + " single exposures");
+  Quality best;
+  best.coverage = -1.0;
+  for (double s : hs::exposure::probeSettings(options.sweep)) {
+    const Quality q = pair.quality(pair.frameAt(s).disparity, {s});
+    if (q.coverage > best.coverage) best = q;
+  }
+  results["single"] = best;
+
+  log("auto exposure");
+  const hs::exposure::SchedulerConfig scheduler;  // the package's defaults
+  const hs::exposure::GreyWorldController grey_world(scheduler.auto_target, pair.space().spanDb());
+  double setting = scheduler.fixed_setting;  // start mid-range
+  cv::Mat1b left, right;
+  int auto_frames = 0;
+  for (; auto_frames < options.auto_frames; ++auto_frames) {
+    pair.expose(setting, &left, &right);
+    const double next = grey_world.next(setting, cv::mean(left)[0] / 255.0);
+    if (std::abs(next - setting) < 0.05) break;  // converged: less than a twentieth of a step
+    setting = next;
+  }
+  results["auto"] = pair.quality(pair.match(left, right).disparity, {setting});
+
+  const std::vector<double> bracket =
+      hs::exposure::CyclePattern(hs::exposure::CyclePatternType::kRampUpDown, options.n_exposures)
+          .settings({});
+  log("Mertens fusion");
+  {
+    std::vector<cv::Mat> lefts, rights;
+    for (double s : bracket) {
+      pair.expose(s, &left, &right);
+      lefts.push_back(left.clone());
+      rights.push_back(right.clone());
+    }
+    results["mertens"] = pair.quality(pair.match(fuse(lefts), fuse(rights)).disparity, bracket);
+  }
+
+  log("full-range bracket");
+  results["bracket"] = pair.quality(mergeAt(pair, bracket).disparity, bracket);
+
+  log("adaptive selection");
+  {
+    const std::vector<double> probe = hs::exposure::probeSettings(scheduler.probe_settings);
+    std::vector<hs::stereo::ValidMask> masks;
+    for (double s : probe) masks.push_back(hs::stereo::validMaskOf(pair.frameAt(s)));
+    std::vector<hs::exposure::CoverageSample> samples;
+    for (size_t i = 0; i < probe.size(); ++i) samples.push_back({probe[i], &masks[i]});
+    const auto choice = hs::exposure::chooseCoverageSettings(samples, options.n_exposures,
+                                                             scheduler.min_valid_count);
+    results["adaptive"] = pair.quality(mergeAt(pair, choice.settings).disparity, choice.settings);
+  }
+
+  std::ostringstream text;
+  text << "scene " << folder << ": " << pair.size().width << "x" << pair.size().height << ", "
+       << pair.known() << " pixels of known disparity; matcher window " << pair.params().window_size
+       << ", disparities " << pair.params().min_disparity << ".." << pair.params().maxDisparity()
+       << "; auto converged in " << auto_frames << " frames\n";
+  *settings_text = text.str();
+  return results;
+}
+
+std::string settingsList(const std::vector<double>& settings) {
+  std::ostringstream text;
+  for (size_t i = 0; i < settings.size(); ++i) {
+    text << (i ? " " : "") << std::lround(settings[i] * 10.0) / 10.0;
+  }
+  return text.str();
+}
+
+std::string jsonOf(const std::map<std::string, Quality>& results, bool with_settings) {
+  std::ostringstream json;
+  json.precision(5);
+  json << "{";
+  for (size_t m = 0; m < kMethods.size(); ++m) {
+    const Quality& q = results.at(kMethods[m]);
+    json << (m ? ", " : "") << "\"" << kMethods[m] << "\": {\"valid\": " << q.valid
+         << ", \"bad2\": " << q.bad2 << ", \"coverage\": " << q.coverage;
+    if (with_settings) {
+      json << ", \"settings\": [";
+      for (size_t i = 0; i < q.settings.size(); ++i) json << (i ? ", " : "") << q.settings[i];
+      json << "]";
+    }
+    json << "}";
+  }
+  json << "}";
+  return json.str();
+}
+
+void printTable(const std::map<std::string, Quality>& results) {
+  const double single = results.at("single").coverage;
+  std::printf("| method | valid | bad-2 | good coverage | x single | settings |\n");
+  std::printf("|---|---|---|---|---|---|\n");
+  for (const auto& m : kMethods) {
+    const Quality& q = results.at(m);
+    std::printf("| %s | %.1f%% | %.2f%% | %.1f%% | %.2f | %s |\n", m.c_str(), 100 * q.valid,
+                100 * q.bad2, 100 * q.coverage, single > 0 ? q.coverage / single : 0.0,
+                settingsList(q.settings).c_str());
+  }
+}
+
+Options parse(int argc, char** argv) {
+  Options options;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "--contrast")
+      options.contrast = std::stod(value());
+    else if (arg == "--camera")
+      options.camera = value();
+    else if (arg == "--json")
+      options.json_only = true;
+    else if (arg == "--sweep")
+      options.sweep = std::stoi(value());
+    else if (arg == "--n-exposures")
+      options.n_exposures = std::stoi(value());
+    else if (arg == "--window")
+      options.window = std::stoi(value());
+    else if (!arg.empty() && arg[0] == '-')
+      throw std::invalid_argument("unknown argument " + arg +
+                                  " (known: --contrast --camera --json --sweep --n-exposures"
+                                  " --window)");
+    else
+      options.folders.push_back(arg);
+  }
+  if (options.folders.empty()) {
+    throw std::invalid_argument(
+        "usage: bracket_eval FOLDER... [--contrast R] [--camera "
+        "realistic|ideal] [--json] [--sweep N] [--n-exposures N]");
+  }
+  if (!(options.contrast >= 1.0 && options.contrast <= 1e6)) {
+    throw std::invalid_argument("--contrast " + std::to_string(options.contrast) +
+                                " is outside [1, 1e6]");
+  }
+  hs::camera::parseSimCameraPreset(options.camera);  // throws naming the presets
+  if (options.sweep < 21 || options.sweep > 101) {
+    throw std::invalid_argument("--sweep " + std::to_string(options.sweep) +
+                                " is outside [21, 101]");
+  }
+  if (options.n_exposures < 2 || options.n_exposures > 16) {
+    throw std::invalid_argument("--n-exposures " + std::to_string(options.n_exposures) +
+                                " is outside [2, 16]");
+  }
+  return options;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const Options options = parse(argc, argv);
+    std::vector<std::map<std::string, Quality>> all;
+    std::vector<std::string> texts;
+    for (const auto& folder : options.folders) {
+      std::string text;
+      all.push_back(evaluate(folder, options, &text));
+      texts.push_back(text);
+    }
+    if (!options.json_only) {
+      const hs::camera::SimStereoCameraOptions ideal;
+      hs::camera::SimStereoCameraOptions camera;
+      hs::camera::applySimCameraPreset(hs::camera::parseSimCameraPreset(options.camera), &camera);
+      std::printf(
+          "bracket_eval: contrast %g:1, camera %s (sensor response %s, glare %.0f%%), "
+          "single = oracle over %d settings, nE = %d, adaptive probe %d settings, "
+          "bad-2 threshold 2 px, one frame per setting\n",
+          options.contrast, options.camera.c_str(),
+          hs::sim::toString(camera.sensor.response).c_str(), 100 * camera.glare.scatteredFraction(),
+          options.sweep, options.n_exposures, hs::exposure::SchedulerConfig().probe_settings);
+      for (size_t i = 0; i < all.size(); ++i) {
+        std::printf("\n%s", texts[i].c_str());
+        printTable(all[i]);
+      }
+    }
+    if (all.size() == 1) {
+      std::cout << jsonOf(all.front(), true) << std::endl;
+      return 0;
+    }
+    // Several folders: the geometric mean over them, and each one.
+    std::map<std::string, Quality> mean;
+    for (const auto& m : kMethods) {
+      Quality q;
+      for (const auto& r : all) {
+        q.valid += std::log(std::max(r.at(m).valid, 1e-6));
+        q.bad2 += std::log(std::max(r.at(m).bad2, 1e-6));
+        q.coverage += std::log(std::max(r.at(m).coverage, 1e-6));
+      }
+      const double n = static_cast<double>(all.size());
+      q.valid = std::exp(q.valid / n);
+      q.bad2 = std::exp(q.bad2 / n);
+      q.coverage = std::exp(q.coverage / n);
+      mean[m] = q;
+    }
+    if (!options.json_only) {
+      std::printf("\ngeometric mean over %zu scenes\n", all.size());
+      printTable(mean);
+    }
+    std::string json = jsonOf(mean, false);
+    json.pop_back();
+    json += ", \"scenes\": {";
+    for (size_t i = 0; i < all.size(); ++i) {
+      std::string name = options.folders[i];
+      while (!name.empty() && name.back() == '/') name.pop_back();
+      name = name.substr(name.find_last_of('/') + 1);
+      json += (i ? ", \"" : "\"") + name + "\": " + jsonOf(all[i], true);
+    }
+    std::cout << json << "}}" << std::endl;
+  } catch (const std::exception& error) {
+    std::cerr << "bracket_eval: " << error.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
