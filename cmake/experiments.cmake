@@ -27,3 +27,7 @@ if(TARGET test_bracket_eval)
   target_compile_definitions(test_bracket_eval PRIVATE
     HDR_STEREO_BRACKET_EVAL="$<TARGET_FILE:bracket_eval>")
 endif()
+
+# Data of the paper's Fig. 2, 3 and 4 (scripts/plot_figures draws them).
+hdr_stereo_add_tool(paper_figures tools/paper_figures.cpp hdr_stereo_experiment_rig)
+target_compile_definitions(paper_figures PRIVATE HDR_STEREO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -10,10 +10,12 @@
 //            adaptive cycle.
 // usage: corner_experiment [--out DIR] [--camera realistic|ideal] [--scene FILE] [--duration S]
 //                          [--width W --height H] [--lamp-on S --lamp-off S]
-//                          [--techniques a,b,...]
+//                          [--techniques a,b,...] [--fixed-sweep N] [--table1-only]
 // Writes DIR/report.md, DIR/table1_disparity.png, DIR/fig5.csv, DIR/fig5.png;
-// prints the report and, as its last line, one JSON object {"fig5": {technique:
-// {lamp_off_before, lamp_on, lamp_off_after, recovery_s: [on, off]}}}.
+// prints the report and, as its last line, one JSON object {"table1": {auto,
+// best_fixed, bracketed: {valid, mean_confidence, bad2}, best_fixed_setting},
+// "fig5": {technique: {lamp_off_before, lamp_on, lamp_off_after, recovery_s:
+// [on, off]}}} ("fig5" left out with --table1-only).
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -36,6 +38,7 @@
 #include "hdr_stereo/exposure/exposure_space.h"
 #include "hdr_stereo/stereo/block_matcher.h"
 #include "hdr_stereo/stereo/disparity_merge.h"
+#include "hdr_stereo/stereo/disparity_quality.h"
 #include "hdr_stereo/stereo/disparity_statistics.h"
 
 namespace hs = hdr_stereo;
@@ -54,6 +57,8 @@ struct Options {
   int width = 640;
   int height = 480;
   int frames_per_set = 5;  // the paper merges five frames for every technique
+  int fixed_sweep = 21;    // settings over the full range Table I's best fixed is chosen from
+  bool table1_only = false;
   std::vector<hs::experiments::ExposureTechnique> techniques =
       hs::experiments::parseTechniques("auto,fixed_dark,fixed_lit,paper,full_bracket,adaptive");
 };
@@ -77,9 +82,21 @@ ExperimentRig makeRig(const Options& options, bool lamp_on_always,
 
 struct TechniqueResult {
   std::string name;
+  std::string key;  // its name in the JSON
   hs::stereo::DisparityStatistics stats;
   hs::stereo::DisparityImage merged;
+  hs::stereo::DisparityQuality quality;  // against the simulator's ground truth
 };
+
+// The merged set's statistics and its quality against the rig's ground truth
+// (the static scene's, from the last frame grabbed).
+TechniqueResult resultOf(const std::string& name, const std::string& key, ExperimentRig& rig,
+                         const std::vector<hs::stereo::DisparityImage>& set) {
+  auto merged = hs::stereo::mergeByConfidence(set);
+  const auto quality =
+      hs::stereo::evaluateDisparity(merged.disparity, rig.camera().groundTruthDisparity());
+  return {name, key, hs::stereo::computeStatistics(merged), merged, quality};
+}
 
 // The setting (of `candidates`) whose single settled frame has the most valid disparities.
 double bestFixedSetting(ExperimentRig& rig, const std::vector<double>& candidates) {
@@ -95,53 +112,77 @@ double bestFixedSetting(ExperimentRig& rig, const std::vector<double>& candidate
   return best;
 }
 
-std::vector<TechniqueResult> tableOne(const Options& options, std::ostream& report) {
+std::vector<TechniqueResult> tableOne(const Options& options, std::ostream& report,
+                                      double* best_fixed_setting) {
   const std::vector<double> bracket = evenSettings(options.frames_per_set);
   std::vector<TechniqueResult> results;
 
   {  // Auto: let the grey-world loop settle for 4 s, then take five frames.
+    std::cerr << "corner_experiment: Table I, auto\n";
     auto rig = makeRig(options, true, hs::exposure::ExposureMode::kAuto);
     for (int i = 0; i < 100; ++i) rig.step();
     std::vector<hs::stereo::DisparityImage> set;
     for (int i = 0; i < options.frames_per_set; ++i) set.push_back(rig.match(rig.step()));
-    auto merged = hs::stereo::mergeByConfidence(set);
-    results.push_back({"Auto", hs::stereo::computeStatistics(merged), merged});
+    results.push_back(resultOf("Auto", "auto", rig, set));
   }
   double best_fixed = 0.0;
-  {  // Best fixed: the best of the bracketed settings, five frames at it.
+  {  // Best fixed: the best of a sweep over the full range, five frames at it.
     auto rig = makeRig(options, true);
-    best_fixed = bestFixedSetting(rig, bracket);
+    std::cerr << "corner_experiment: Table I, best fixed of " << options.fixed_sweep
+              << " settings\n";
+    best_fixed = bestFixedSetting(rig, evenSettings(options.fixed_sweep));
     std::vector<hs::stereo::DisparityImage> set;
     set.push_back(rig.match(rig.grabSettled(best_fixed)));
     while (static_cast<int>(set.size()) < options.frames_per_set)
       set.push_back(rig.match(rig.grab()));
-    auto merged = hs::stereo::mergeByConfidence(set);
-    results.push_back({"Best fixed manual", hs::stereo::computeStatistics(merged), merged});
+    results.push_back(resultOf("Best fixed manual", "best_fixed", rig, set));
   }
   {  // Bracketed: five exposures over the full shutter and gain range.
+    std::cerr << "corner_experiment: Table I, bracketed\n";
     auto rig = makeRig(options, true);
     std::vector<hs::stereo::DisparityImage> set;
     for (double setting : bracket) set.push_back(rig.match(rig.grabSettled(setting)));
-    auto merged = hs::stereo::mergeByConfidence(set);
-    results.push_back({"Bracketed", hs::stereo::computeStatistics(merged), merged});
+    results.push_back(resultOf("Bracketed", "bracketed", rig, set));
   }
 
-  report << "## Table I: static corner, lamp on, five frames merged per technique\n\n"
-         << "Simulated corner_lamp, " << options.width << "x" << options.height
-         << ", matcher defaults (window 15, 64 disparities). Bracket settings:";
+  const hs::stereo::MatcherParams matcher;  // the rig's matcher runs at the defaults
+  report << "## Table I: static corner, lamp on, " << options.frames_per_set
+         << " frames merged per technique\n\n"
+         << "Scene " << options.scene << ", camera preset " << options.camera << ", "
+         << options.width << "x" << options.height << ", matcher window " << matcher.window_size
+         << ", disparities " << matcher.min_disparity << ".." << matcher.maxDisparity()
+         << ". Bracket settings:";
   for (double s : bracket) report << " " << s;
-  report << "; best fixed setting " << best_fixed << ".\n\n"
-         << "| Exposure method | Mean confidence | Valid disparities | Valid fraction |\n"
-         << "|---|---|---|---|\n";
+  report << "; best fixed setting " << best_fixed << " (most valid disparities of "
+         << options.fixed_sweep << " settings over the full range). Bad-2: valid pixels more "
+         << "than 2 px from the simulator's true disparity.\n\n"
+         << "| Exposure method | Mean confidence | Valid disparities | Valid fraction | Bad-2 |\n"
+         << "|---|---|---|---|---|\n";
   for (const auto& r : results) {
     report << "| " << r.name << " | " << std::fixed << std::setprecision(0)
            << r.stats.mean_confidence << " | " << r.stats.valid_count << " | "
-           << std::setprecision(3) << r.stats.valid_fraction << " |\n";
+           << std::setprecision(3) << r.stats.valid_fraction << " | " << std::setprecision(2)
+           << 100.0 * r.quality.bad_rate() << "% |\n";
   }
   report << "\nPaper (real camera): Auto 530 / 22104, Best fixed 795 / 48916, "
             "Bracketed 1248 / 97993 (mean confidence / valid disparities).\n";
   report << std::defaultfloat;
+  *best_fixed_setting = best_fixed;
   return results;
+}
+
+// Table I as JSON: {"table1": {auto, best_fixed, bracketed: {valid,
+// mean_confidence, bad2}}, with the best fixed setting.
+std::string tableOneJson(const std::vector<TechniqueResult>& results, double best_fixed) {
+  std::ostringstream json;
+  json << "\"table1\": {";
+  for (const auto& r : results) {
+    json << "\"" << r.key << "\": {\"valid\": " << r.stats.valid_count
+         << ", \"mean_confidence\": " << std::lround(r.stats.mean_confidence)
+         << ", \"bad2\": " << std::setprecision(5) << r.quality.bad_rate() << "}, ";
+  }
+  json << "\"best_fixed_setting\": " << best_fixed << "}";
+  return json.str();
 }
 
 cv::Mat colourDisparity(const cv::Mat& disparity, double max_disparity) {
@@ -371,10 +412,19 @@ Options parse(int argc, char** argv) {
       options.lamp_off_s = std::stod(value());
     else if (arg == "--techniques")
       options.techniques = hs::experiments::parseTechniques(value());
+    else if (arg == "--fixed-sweep")
+      options.fixed_sweep = std::stoi(value());
+    else if (arg == "--table1-only")
+      options.table1_only = true;
     else
-      throw std::invalid_argument("unknown argument " + arg +
-                                  " (known: --out --camera --scene --duration --width --height"
-                                  " --lamp-on --lamp-off --techniques)");
+      throw std::invalid_argument(
+          "unknown argument " + arg +
+          " (known: --out --camera --scene --duration --width --height"
+          " --lamp-on --lamp-off --techniques --fixed-sweep --table1-only)");
+  }
+  if (options.fixed_sweep < 21 || options.fixed_sweep > 101) {
+    throw std::invalid_argument("--fixed-sweep " + std::to_string(options.fixed_sweep) +
+                                " is outside [21, 101]");
   }
   return options;
 }
@@ -387,13 +437,15 @@ int main(int argc, char** argv) {
     hs::experiments::createOutputDirectory(options.out);
     std::ostringstream report;
     report << "# corner_lamp experiments (paper Sec. V-C)\n\n";
-    const auto results = tableOne(options, report);
+    double best_fixed = 0.0;
+    const auto results = tableOne(options, report, &best_fixed);
     writeDisparityMontage(results, options.out + "/table1_disparity.png");
-    const std::string fig5 = figureFive(options, report);
+    const std::string table1 = tableOneJson(results, best_fixed);
+    const std::string fig5 = options.table1_only ? "" : ", " + figureFive(options, report);
     std::ofstream(options.out + "/report.md") << report.str();
     std::cout << report.str() << "\nWritten to " << options.out << "/\n";
     // Last line: the numbers as one JSON object, for scripts.
-    std::cout << "{" << fig5 << "}" << std::endl;
+    std::cout << "{" << table1 << fig5 << "}" << std::endl;
   } catch (const std::exception& error) {
     std::cerr << "corner_experiment: " << error.what() << "\n";
     return 1;
