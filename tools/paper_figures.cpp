@@ -10,11 +10,20 @@
 //         indoor-outdoor-indoor drive, for the paper's cycle and the adaptive
 //         one (fig3.csv: per frame);
 //   fig4: one bracket of the static corner: each exposure's disparity image
-//         and their merge by confidence (fig4_disparity.png, fig4.csv).
-// usage: paper_figures [--out DIR] [--camera realistic|ideal] [--figures fig2,fig3,fig4]
-//                      [--corner FILE] [--drive SCENE]
+//         and their merge by confidence (fig4_disparity.png, fig4.csv);
+//   fig6: run 2's finding: is the shadowed obstacle mapped? Occupied voxels
+//         inside its true box (the scene object's), auto against the
+//         multi-exposure techniques, mapped out to --fig6-range (the facade
+//         behind the carport stands 20-24 m away, beyond the default 15 m);
+//         fig6.csv, fig6_top.png;
+//   patterns: cycle pattern (ramp, saw-tooth, sine) x nE (3, 5, 7, 9) on one
+//         drive: valid disparities per second and map recall (patterns.csv).
+// usage: paper_figures [--out DIR] [--camera realistic|ideal]
+//                      [--figures fig2,fig3,fig4,fig6,patterns] [--corner FILE]
+//                      [--drive SCENE] [--fig6-range M] [--pattern-drive SCENE]
 // Prints the settings it used and, as its last line, one JSON object of the
 // figures' numbers. scripts/plot_figures draws the CSVs.
+#include <Eigen/Geometry>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -23,6 +32,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -32,9 +42,15 @@
 #include "hdr_stereo/exposure/coverage_prober.h"
 #include "hdr_stereo/exposure/cycle_pattern.h"
 #include "hdr_stereo/exposure/limit_prober.h"
+#include "hdr_stereo/mapping/ground_truth_comparison.h"
+#include "hdr_stereo/mapping/occupancy_map.h"
+#include "hdr_stereo/mapping/point_cloud.h"
+#include "hdr_stereo/mapping/top_view.h"
+#include "hdr_stereo/sim/visible_surfaces.h"
 #include "hdr_stereo/stereo/disparity_merge.h"
 #include "hdr_stereo/stereo/disparity_quality.h"
 #include "hdr_stereo/stereo/disparity_statistics.h"
+#include "hdr_stereo/stereo/reprojection.h"
 #include "hdr_stereo/stereo/valid_mask.h"
 
 namespace hs = hdr_stereo;
@@ -49,7 +65,70 @@ struct Options {
   std::string corner = std::string(HDR_STEREO_SOURCE_DIR) + "/scenes/corner_lamp.yaml";
   std::string drive = "indoor_outdoor_indoor";
   int sweep = 41;  // fig2's fine sweep over the full range
+  std::string obstacle_scene = "shadow_obstacle";
+  std::string obstacle = "obstacle";  // the scene object whose box fig6 looks into
+  double fig6_range_m = 30.0;
+  std::string pattern_drive = "shed_drive";
+  double resolution_m = 0.25;  // the paper's vehicle experiments
 };
+
+const std::vector<std::string> kFigures = {"fig2", "fig3", "fig4", "fig6", "patterns"};
+
+struct DriveResult {
+  std::unique_ptr<hs::mapping::OccupancyMap> map;
+  std::vector<Eigen::Vector3d> path;
+  double valid_per_s = 0.0;  // valid disparities of all frames per second of the drive
+  hs::mapping::MapComparison truth;
+};
+
+// One drive mapped as drive_experiment maps it (every frame matched,
+// reprojected, moved by the true pose and integrated), out to `range_m`.
+DriveResult mapDrive(const Options& options, const std::string& scene,
+                     const hs::exposure::SchedulerConfig& scheduler, double range_m) {
+  hs::experiments::RigOptions rig_options;
+  rig_options.scene = scene;
+  rig_options.camera = options.camera;
+  rig_options.scheduler = scheduler;
+  ExperimentRig rig(rig_options);
+  hs::mapping::OccupancyParams occupancy;
+  occupancy.resolution = options.resolution_m;
+  hs::mapping::IntegrationParams integration;
+  integration.max_range = range_m;
+  DriveResult result;
+  result.map = std::make_unique<hs::mapping::OccupancyMap>(occupancy, integration);
+  const auto model = rig.camera().model();
+  const double end_s = rig.camera().trajectoryDuration();
+  double valid_sum = 0.0;
+  while (rig.camera().nextFrameTime() <= end_s + 1e-9) {
+    const auto frame = rig.step();
+    const auto disparity = rig.matchAndReport(frame);
+    valid_sum += hs::stereo::validMaskOf(disparity).count();
+    const Eigen::Isometry3d& pose = *frame.world_from_camera;
+    result.path.push_back(pose.translation());
+    const cv::Mat points = hs::stereo::reprojectTo3d(disparity.disparity, model);
+    hs::mapping::PointCloud cloud;
+    cloud.reserve(points.total());
+    for (auto it = points.begin<cv::Vec3f>(); it != points.end<cv::Vec3f>(); ++it) {
+      cloud.emplace_back((*it)[0], (*it)[1], (*it)[2]);
+    }
+    result.map->integrate(hs::mapping::transformCloud(cloud, pose),
+                          pose.translation().cast<float>());
+  }
+  result.valid_per_s = end_s > 0.0 ? valid_sum / end_s : 0.0;
+  // Recall against what a perfect sensor sees within the same range.
+  hs::experiments::RigOptions probe = rig_options;
+  probe.camera = "ideal";  // only its geometry is used, the same in every preset
+  ExperimentRig truth_rig(probe);
+  hs::sim::VisibleSurfaceOptions truth_options;
+  truth_options.resolution_m = options.resolution_m;
+  truth_options.max_range_m = range_m;
+  const auto reference = hs::sim::computeVisibleSurfaceVoxels(
+      &truth_rig.camera().renderer(), truth_rig.camera().model(), truth_options);
+  std::vector<Eigen::Vector3d> centres;
+  for (const auto& key : reference.keys) centres.push_back(reference.centre(key));
+  result.truth = hs::mapping::compareWithReference(result.map->tree(), centres, 1);
+  return result;
+}
 
 ExperimentRig cornerRig(const Options& options, const hs::exposure::SchedulerConfig& scheduler) {
   hs::experiments::RigOptions rig;
@@ -210,6 +289,105 @@ std::string figureFour(const Options& options) {
   return json.str();
 }
 
+// The axis-aligned box of a scene object's faces (a quad or a box).
+Eigen::AlignedBox3d objectBox(const hs::sim::Scene& scene, const std::string& name) {
+  Eigen::AlignedBox3d box;
+  for (const auto& q : scene.quads) {
+    // A box's faces are named after it and the face: "obstacle+x", ...
+    const bool face = q.name.size() == name.size() + 2 && q.name.compare(0, name.size(), name) == 0;
+    if (q.name != name && !face) continue;
+    for (const Eigen::Vector3d& corner :
+         {q.origin, Eigen::Vector3d(q.origin + q.edge_u), Eigen::Vector3d(q.origin + q.edge_v),
+          Eigen::Vector3d(q.origin + q.edge_u + q.edge_v)}) {
+      box.extend(corner);
+    }
+  }
+  if (box.isEmpty()) throw std::invalid_argument("scene " + scene.name + " has no object " + name);
+  return box;
+}
+
+// Occupied voxels whose centre lies in the box, above the ground's voxel layer.
+int occupiedInBox(const octomap::OcTree& tree, const Eigen::AlignedBox3d& box, double resolution) {
+  int count = 0;
+  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
+    if (!tree.isNodeOccupied(*it)) continue;
+    const Eigen::Vector3d c(it.getX(), it.getY(), it.getZ());
+    if (box.contains(c) && c.z() >= box.min().z() + resolution) ++count;
+  }
+  return count;
+}
+
+std::string figureSix(const Options& options) {
+  using hs::experiments::ExposureTechnique;
+  hs::experiments::RigOptions scene_rig;
+  scene_rig.scene = options.obstacle_scene;
+  scene_rig.camera = "ideal";
+  const Eigen::AlignedBox3d box =
+      objectBox(ExperimentRig(scene_rig).camera().scene(), options.obstacle);
+  std::ofstream csv(options.out + "/fig6.csv");
+  csv << "technique,obstacle_voxels,voxel_fill,recall,precision\n";
+  std::ostringstream json;
+  json << "\"fig6\": {\"range_m\": " << options.fig6_range_m << ", \"box\": [" << box.min().x()
+       << ", " << box.min().y() << ", " << box.min().z() << ", " << box.max().x() << ", "
+       << box.max().y() << ", " << box.max().z() << "]";
+  std::vector<cv::Mat> views;
+  for (const auto technique : {ExposureTechnique::kAuto, ExposureTechnique::kPaper,
+                               ExposureTechnique::kFullBracket, ExposureTechnique::kAdaptive}) {
+    const std::string& name = hs::experiments::techniqueName(technique);
+    std::cerr << "paper_figures: fig6, " << options.obstacle_scene << " " << name << "\n";
+    const auto r = mapDrive(options, options.obstacle_scene,
+                            hs::experiments::schedulerFor(technique, 50.0), options.fig6_range_m);
+    const int inside = occupiedInBox(r.map->tree(), box, options.resolution_m);
+    const auto fill = r.map->statistics().occupied_voxels;
+    csv << name << "," << inside << "," << fill << "," << r.truth.recall << "," << r.truth.precision
+        << "\n";
+    json << ", \"" << name << "\": {\"obstacle_voxels\": " << inside << ", \"voxel_fill\": " << fill
+         << ", \"recall\": " << std::setprecision(4) << r.truth.recall << std::setprecision(6)
+         << "}";
+    hs::mapping::TopViewOptions view;
+    view.path = r.path;
+    view.min_z = 0.25;
+    view.max_z = 2.5;
+    view.pixels_per_m = 20.0;
+    view.title = name + ": " + std::to_string(inside) + " obstacle voxels";
+    views.push_back(hs::mapping::renderTopView(r.map->tree(), view));
+  }
+  json << "}";
+  cv::imwrite(options.out + "/fig6_top.png", hs::mapping::sideBySide(views));
+  return json.str();
+}
+
+std::string patternTable(const Options& options) {
+  std::ofstream csv(options.out + "/patterns.csv");
+  csv << "pattern,n_exposures,valid_per_s,recall,precision,voxel_fill\n";
+  std::ostringstream json;
+  json << "\"patterns\": {\"drive\": \"" << options.pattern_drive << "\"";
+  for (const auto type :
+       {hs::exposure::CyclePatternType::kRampUpDown, hs::exposure::CyclePatternType::kSawTooth,
+        hs::exposure::CyclePatternType::kSine}) {
+    const std::string name = hs::exposure::cyclePatternName(type);
+    json << ", \"" << name << "\": {";
+    for (int n : {3, 5, 7, 9}) {
+      std::cerr << "paper_figures: patterns, " << options.pattern_drive << " " << name << " nE "
+                << n << "\n";
+      hs::exposure::SchedulerConfig config;  // the default limits mode
+      config.pattern = type;
+      config.n_exposures = n;
+      const auto r = mapDrive(options, options.pattern_drive, config,
+                              hs::mapping::IntegrationParams().max_range);
+      csv << name << "," << n << "," << std::lround(r.valid_per_s) << "," << r.truth.recall << ","
+          << r.truth.precision << "," << r.map->statistics().occupied_voxels << "\n";
+      json << (n == 3 ? "" : ", ") << "\"" << n
+           << "\": {\"valid_per_s\": " << std::lround(r.valid_per_s)
+           << ", \"recall\": " << std::setprecision(4) << r.truth.recall << std::setprecision(6)
+           << "}";
+    }
+    json << "}";
+  }
+  json << "}";
+  return json.str();
+}
+
 std::vector<std::string> split(const std::string& text) {
   std::vector<std::string> parts;
   std::stringstream stream(text);
@@ -237,14 +415,23 @@ Options parse(int argc, char** argv) {
       options.corner = value();
     else if (arg == "--drive")
       options.drive = value();
+    else if (arg == "--fig6-range")
+      options.fig6_range_m = std::stod(value());
+    else if (arg == "--pattern-drive")
+      options.pattern_drive = value();
     else
       throw std::invalid_argument("unknown argument " + arg +
-                                  " (known: --out --camera --figures --corner --drive)");
+                                  " (known: --out --camera --figures --corner --drive"
+                                  " --fig6-range --pattern-drive)");
   }
   for (const auto& f : options.figures) {
-    if (f != "fig2" && f != "fig3" && f != "fig4")
+    if (std::find(kFigures.begin(), kFigures.end(), f) == kFigures.end())
       throw std::invalid_argument("--figures: unknown figure '" + f +
-                                  "' (known: fig2, fig3, fig4)");
+                                  "' (known: fig2, fig3, fig4, fig6, patterns)");
+  }
+  if (!(options.fig6_range_m >= 1.0 && options.fig6_range_m <= 100.0)) {
+    throw std::invalid_argument("--fig6-range " + std::to_string(options.fig6_range_m) +
+                                " is outside [1, 100] m");
   }
   return options;
 }
@@ -262,7 +449,9 @@ int main(int argc, char** argv) {
     for (const auto& f : options.figures) {
       const std::string part = f == "fig2"   ? figureTwo(options)
                                : f == "fig3" ? figureThree(options)
-                                             : figureFour(options);
+                               : f == "fig4" ? figureFour(options)
+                               : f == "fig6" ? figureSix(options)
+                                             : patternTable(options);
       json += (json.empty() ? "" : ", ") + part;
     }
     std::cout << "{" << json << "}" << std::endl;
