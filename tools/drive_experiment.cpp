@@ -30,6 +30,7 @@
 
 #include "experiment_rig.h"
 #include "hdr_stereo/mapping/ground_truth_comparison.h"
+#include "hdr_stereo/mapping/mapper_params.h"
 #include "hdr_stereo/mapping/occupancy_map.h"
 #include "hdr_stereo/mapping/point_cloud.h"
 #include "hdr_stereo/mapping/top_view.h"
@@ -141,8 +142,8 @@ RunResult runDrive(const Options& options, const std::string& scene,
   }
 
   if (technique == hs::experiments::ExposureTechnique::kAdaptive) {
-    std::cerr << "drive_experiment: " << scene << " adaptive: "
-              << rig.scheduler().reprobesOnDrop() << " probes on a drop of N\n";
+    std::cerr << "drive_experiment: " << scene << " adaptive: " << rig.scheduler().reprobesOnDrop()
+              << " probes on a drop of N\n";
   }
   RunResult result;
   result.voxel_fill = map.statistics().occupied_voxels;
@@ -213,14 +214,24 @@ int main(int argc, char** argv) {
     const Options options = parse(argc, argv);
     hs::experiments::createOutputDirectory(options.out);
     std::ostringstream table, json;
+    // The settings as the runs use them (runDrive's mapper, the truth's range).
+    const hs::mapping::IntegrationParams integration;
+    const hs::sim::VisibleSurfaceOptions truth_range;
+    const hs::exposure::SchedulerConfig scheduler;
     table << std::fixed << std::setprecision(2)
           << "# Table II on the simulator: every exposure technique\n\n"
-          << options.width << "x" << options.height << ", voxels " << options.resolution_m
-          << " m, hit threshold 2, every " << options.frame_step
+          << "Camera preset " << options.camera << ", " << options.width << "x" << options.height
+          << ", voxels " << options.resolution_m << " m, hit threshold "
+          << integration.hit_threshold << ", map range " << integration.max_range << " m, every "
+          << options.frame_step
           << ". frame integrated; precision/recall against the surfaces a perfect sensor sees"
-             " within 15 m (tolerance 1 voxel). fixed: the best of 11 settings at five points of"
-             " the run; paper: the cycle with limit probing; full_bracket: five settings over"
-             " the full range; adaptive: coverage-chosen settings, probes without dead time.\n\n"
+             " within "
+          << truth_range.max_range_m
+          << " m (tolerance 1 voxel). fixed: the best of 11 settings at five points of"
+             " the run; paper: the cycle with limit probing; full_bracket: "
+          << scheduler.n_exposures
+          << " settings over the full range; adaptive: coverage-chosen settings, probes without"
+             " dead time.\n\n"
           << "| Run | Scene | Distance (m) | Technique | Voxel fill | Recall | Precision |"
              " Paper voxel fill auto / multi |\n"
           << "|---|---|---|---|---|---|---|---|\n";
@@ -253,8 +264,10 @@ int main(int argc, char** argv) {
         const double fixed = technique == hs::experiments::ExposureTechnique::kFixed
                                  ? bestFixedSetting(options, scene)
                                  : 50.0;
-        const auto r = runDrive(options, scene, technique, fixed, reference);
         const std::string& name = hs::experiments::techniqueName(technique);
+        std::cerr << "drive_experiment: run " << run << "/" << options.scenes.size() << " " << scene
+                  << ", " << name << " (" << k + 1 << "/" << options.techniques.size() << ")\n";
+        const auto r = runDrive(options, scene, technique, fixed, reference);
         table << "| " << run << " | " << scene << " | " << std::setprecision(1) << distance << " | "
               << name
               << (technique == hs::experiments::ExposureTechnique::kFixed

@@ -3,12 +3,14 @@
 // range (stereo_image_proc's defaults: 15 and 64) and StereoBM otherwise at
 // stereo_image_proc's defaults. Prints valid fraction and bad-2 rate per scene.
 //   build/devel/lib/hdr_stereo/stereo_quality [data_dir] [window] [disparities]
-// Exit status 0 when ours reaches StereoBM's valid fraction at no higher bad-2
-// on every scene, 1 otherwise, 2 on missing data.
+// Its last line is one JSON object {scene: {ours: {valid, bad2}, stereo_bm:
+// {valid, bad2}}, all: ...}. Exit status 0 when ours reaches StereoBM's valid
+// fraction at no higher bad-2 on every scene, 1 otherwise, 2 on missing data.
 #include <opencv2/imgcodecs.hpp>
 
 #include <cstdio>
 #include <cstdlib>
+#include <sstream>
 #include <string>
 
 #include "hdr_stereo/stereo/block_matcher.h"
@@ -25,6 +27,16 @@ void accumulate(hdr_stereo::stereo::DisparityQuality& sum,
   sum.valid += scene.valid;
   sum.valid_known += scene.valid_known;
   sum.bad += scene.bad;
+}
+
+std::string json(const hdr_stereo::stereo::DisparityQuality& ours,
+                 const hdr_stereo::stereo::DisparityQuality& bm) {
+  std::ostringstream text;
+  text.precision(5);
+  text << "{\"ours\": {\"valid\": " << ours.valid_fraction() << ", \"bad2\": " << ours.bad_rate()
+       << "}, \"stereo_bm\": {\"valid\": " << bm.valid_fraction() << ", \"bad2\": " << bm.bad_rate()
+       << "}}";
+  return text.str();
 }
 }  // namespace
 
@@ -54,6 +66,7 @@ int main(int argc, char** argv) {
               "bm bad2", "ours >= bm valid, <= bm bad-2");
   bool all_pass = true;
   DisparityQuality sum_ours, sum_bm;
+  std::string scenes_json;
   for (const char* scene : {"Aloe", "Art", "Books", "Cloth1", "Dolls", "Moebius"}) {
     const std::string dir = data + "/middlebury/" + scene + "/";
     const cv::Mat left = cv::imread(dir + "view1.png", cv::IMREAD_GRAYSCALE);
@@ -72,6 +85,7 @@ int main(int argc, char** argv) {
     std::printf("%-8s | %11.2f%% %9.2f%% | %11.2f%% %9.2f%% | %s\n", scene,
                 100 * q_ours.valid_fraction(), 100 * q_ours.bad_rate(), 100 * q_bm.valid_fraction(),
                 100 * q_bm.bad_rate(), pass ? "yes" : "NO");
+    scenes_json += "\"" + std::string(scene) + "\": " + json(q_ours, q_bm) + ", ";
     accumulate(sum_ours, q_ours);
     accumulate(sum_bm, q_bm);
   }
@@ -79,5 +93,6 @@ int main(int argc, char** argv) {
               100 * sum_ours.valid_fraction(), 100 * sum_ours.bad_rate(),
               100 * sum_bm.valid_fraction(), 100 * sum_bm.bad_rate(),
               all_pass ? "yes on every scene" : "NOT on every scene");
+  std::printf("{%s\"all\": %s}\n", scenes_json.c_str(), json(sum_ours, sum_bm).c_str());
   return all_pass ? 0 : 1;
 }
