@@ -166,7 +166,7 @@ std::vector<TechniqueResult> tableOne(const Options& options, std::ostream& repo
   }
   report << "\nPaper (real camera): Auto 530 / 22104, Best fixed 795 / 48916, "
             "Bracketed 1248 / 97993 (mean confidence / valid disparities).\n";
-  report << std::defaultfloat;
+  report << std::defaultfloat << std::setprecision(6);  // the stream's defaults for what follows
   *best_fixed_setting = best_fixed;
   return results;
 }
