@@ -17,3 +17,17 @@ hdr_stereo_add_tool(drive_experiment tools/drive_experiment.cpp hdr_stereo_exper
 
 # scripts/run_demo's last step: the runs side by side (table and top views).
 hdr_stereo_add_tool(demo_report tools/demo_report.cpp)
+
+# The HDR routes (best single, auto, Mertens fusion, bracket, adaptive) on a
+# relit Middlebury-layout folder, against its ground truth.
+hdr_stereo_add_tool(bracket_eval tools/bracket_eval.cpp)
+hdr_stereo_add_gtest(test_bracket_eval test/test_bracket_eval.cpp)
+if(TARGET test_bracket_eval)
+  add_dependencies(test_bracket_eval bracket_eval)
+  target_compile_definitions(test_bracket_eval PRIVATE
+    HDR_STEREO_BRACKET_EVAL="$<TARGET_FILE:bracket_eval>")
+endif()
+
+# Data of the paper's Fig. 2, 3 and 4 (scripts/plot_figures draws them).
+hdr_stereo_add_tool(paper_figures tools/paper_figures.cpp hdr_stereo_experiment_rig)
+target_compile_definitions(paper_figures PRIVATE HDR_STEREO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
