@@ -18,7 +18,7 @@ include(cmake/sanitize.cmake)
 set(HDR_STEREO_CATKIN_COMPONENTS
   roscpp std_msgs std_srvs geometry_msgs sensor_msgs stereo_msgs visualization_msgs
   rosgraph_msgs tf2 tf2_ros tf2_eigen image_transport cv_bridge message_filters
-  camera_info_manager dynamic_reconfigure diagnostic_updater message_generation)
+  camera_info_manager dynamic_reconfigure diagnostic_updater nodelet pluginlib message_generation)
 find_package(catkin REQUIRED COMPONENTS ${HDR_STEREO_CATKIN_COMPONENTS})
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d photo)
 find_package(Eigen3 REQUIRED)
@@ -43,10 +43,13 @@ include(cmake/hdr_stereo_targets.cmake)
 
 # hdr_stereo_core: the ROS-free library (no ROS include, no ROS link) that holds
 # all of the method. hdr_stereo_ros: message conversions shared by the nodes.
+# hdr_stereo_nodes: the node classes; hdr_stereo_nodelets: them as nodelets.
 # Each module file adds its sources to these, and declares its node, tests and
 # benchmarks, so that a module's build lives in one place.
 hdr_stereo_add_core_library()
 hdr_stereo_add_ros_library()
+hdr_stereo_add_node_library()
+hdr_stereo_add_nodelet_library()
 include(cmake/common.cmake)
 include(cmake/exposure.cmake)
 include(cmake/camera.cmake)

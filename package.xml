@@ -32,6 +32,8 @@
   <depend>camera_info_manager</depend>
   <depend>dynamic_reconfigure</depend>
   <depend>diagnostic_updater</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
   <depend>octomap</depend>
   <depend>libopencv-dev</depend>
   <depend>eigen</depend>
@@ -48,4 +50,12 @@
   <test_depend>rosbag</test_depend>
   <test_depend>xvfb</test_depend>
   <test_depend>imagemagick</test_depend>
+  <!-- test/stereo_nodelet_manager.test: stereo_image_proc's rectification
+       (image_proc/rectify) in the manager of our stereo nodelet -->
+  <test_depend>stereo_image_proc</test_depend>
+  <test_depend>image_proc</test_depend>
+
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml" />
+  </export>
 </package>

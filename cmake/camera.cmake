@@ -1,10 +1,13 @@
 # camera: the stereo camera interface, its backends (sim, dc1394) and camera_node.
-hdr_stereo_add_node(camera_node src/nodes/camera_node.cpp
+target_sources(hdr_stereo_nodes PRIVATE
   src/nodes/camera/camera_driver.cpp
   src/nodes/camera/exposure_messages.cpp
   src/nodes/camera/stereo_camera_info.cpp
   src/nodes/camera/sim_backend.cpp
   src/nodes/camera/dc1394_backend.cpp)
+target_sources(hdr_stereo_nodelets PRIVATE src/nodes/camera/camera_nodelet.cpp)
+hdr_stereo_add_node(camera_node src/nodes/camera_node.cpp)
+target_link_libraries(camera_node hdr_stereo_nodes)
 
 hdr_stereo_add_rostest_gtest(test_camera_info_contents test/camera_node_camera_info.test
   test/test_camera_info_contents.cpp)

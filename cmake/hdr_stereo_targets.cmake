@@ -21,7 +21,7 @@ function(hdr_stereo_add_core_library)
   add_library(hdr_stereo_core SHARED "")
   hdr_stereo_configure(hdr_stereo_core)
   target_link_libraries(hdr_stereo_core PUBLIC ${OpenCV_LIBRARIES} ${OCTOMAP_LIBRARIES}
-    ${YAML_CPP_LIBRARIES} ${DC1394_LIBRARIES})
+    ${YAML_CPP_LIBRARIES} ${DC1394_LIBRARIES} ${CMAKE_DL_LIBS})
   install(TARGETS hdr_stereo_core
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
@@ -39,6 +39,30 @@ function(hdr_stereo_add_ros_library)
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 endfunction()
 
+# The nodes' classes (camera driver, stereo, mapper), shared by the node
+# executables and the nodelets; modules add sources with target_sources.
+function(hdr_stereo_add_node_library)
+  add_library(hdr_stereo_nodes SHARED "")
+  hdr_stereo_configure(hdr_stereo_nodes)
+  target_link_libraries(hdr_stereo_nodes PUBLIC hdr_stereo_ros)
+  install(TARGETS hdr_stereo_nodes
+    ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+    LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+endfunction()
+
+# The nodelets of nodelet_plugins.xml, one thin wrapper per node class. Kept
+# apart from hdr_stereo_nodes so that the node executables do not carry
+# pluginlib registrations.
+function(hdr_stereo_add_nodelet_library)
+  add_library(hdr_stereo_nodelets SHARED "")
+  hdr_stereo_configure(hdr_stereo_nodelets)
+  target_link_libraries(hdr_stereo_nodelets hdr_stereo_nodes)
+  install(TARGETS hdr_stereo_nodelets
+    ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+    LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+  install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+endfunction()
+
 # A ROS node: the only kind of target that sees catkin's (ROS) include paths.
 function(hdr_stereo_add_node name)
   add_executable(${name} ${ARGN})
@@ -48,10 +72,11 @@ function(hdr_stereo_add_node name)
 endfunction()
 
 # A command-line tool on the core (experiments, quality tables, doc images),
-# built by `all`; it links hdr_stereo_core unless other libraries are named.
+# built by `all` and installed (rosrun hdr_stereo <tool> in an install space); it links hdr_stereo_core unless other libraries are named.
 function(hdr_stereo_add_tool name source)
   add_executable(${name} ${source})
   hdr_stereo_configure(${name})
+  install(TARGETS ${name} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
   if(ARGN)
     target_link_libraries(${name} ${ARGN})
   else()

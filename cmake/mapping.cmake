@@ -26,10 +26,12 @@ endif()
 target_sources(hdr_stereo_ros PRIVATE
   src/ros/point_cloud_conversion.cpp
   src/ros/map_conversion.cpp)
-hdr_stereo_add_node(mapper_node
-  src/nodes/mapper_node.cpp
+target_sources(hdr_stereo_nodes PRIVATE
   src/nodes/mapper/mapper.cpp
   src/nodes/mapper/mapper_node_params.cpp)
+target_sources(hdr_stereo_nodelets PRIVATE src/nodes/mapper/mapper_nodelet.cpp)
+hdr_stereo_add_node(mapper_node src/nodes/mapper_node.cpp)
+target_link_libraries(mapper_node hdr_stereo_nodes)
 hdr_stereo_add_rostest_gtest(test_mapper_node test/mapper_node_tf.test test/test_mapper_node.cpp)
 if(TARGET test_mapper_node)
   add_dependencies(test_mapper_node mapper_node)

@@ -20,7 +20,17 @@ target_sources(hdr_stereo_ros PRIVATE
   src/ros/stereo_conversion.cpp
   src/ros/stereo_config.cpp)
 
+target_sources(hdr_stereo_nodes PRIVATE
+  src/nodes/stereo/stereo.cpp
+  src/nodes/stereo/stereo_node_params.cpp
+  src/nodes/stereo/stereo_pair_input.cpp
+  src/nodes/stereo/stereo_output.cpp
+  src/nodes/stereo/stereo_diagnostics.cpp
+  src/nodes/stereo/frame_drops.cpp
+  src/nodes/stereo/exposure_memory.cpp)
+target_sources(hdr_stereo_nodelets PRIVATE src/nodes/stereo/stereo_nodelet.cpp)
 hdr_stereo_add_node(stereo_node src/nodes/stereo_node.cpp)
+target_link_libraries(stereo_node hdr_stereo_nodes)
 
 hdr_stereo_add_gtest(test_stereo_matcher test/test_stereo_matcher.cpp)
 hdr_stereo_add_gtest(test_stereo_sad_kernel test/test_stereo_sad_kernel.cpp)
@@ -50,3 +60,7 @@ set_target_properties(stereo_quality PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 hdr_stereo_add_rostest(test/stereo_node_rectify.test
   DEPENDENCIES stereo_node test_stereo_node_pipeline)
+# The stereo nodelet in one manager with image_proc's rectify nodelets (as
+# stereo_image_proc.launch loads them) on camera_node's raw images.
+hdr_stereo_add_rostest(test/stereo_nodelet_manager.test
+  DEPENDENCIES camera_node hdr_stereo_nodelets)

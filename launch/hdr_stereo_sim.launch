@@ -1,7 +1,9 @@
 <!-- The main job on the simulated camera: camera_node (sim backend, exposure
      bracketing with limit probing), stereo_node and mapper_node on simulated
      time, until the scene's drive is over; then sim_run_monitor saves the map,
-     draws it from above and compares it with the ground truth.
+     draws it from above and compares it with the ground truth. By default the
+     three run as nodelets in one manager (pipeline_manager), so images and
+     clouds pass between them as pointers; nodelets:=false runs three nodes.
        roslaunch hdr_stereo hdr_stereo_sim.launch scene:=shed_drive mode:=bracket
      Results: $(arg output_dir)/summary.md, run.yaml, map.bt, map_top.png (and
      run.bag with record:=true); progress.txt while it runs. -->
@@ -20,9 +22,16 @@
   <arg name="exit_at_end" default="true"
        doc="stop the whole launch when the run is over (scripts/run_demo stops it itself)" />
 
+  <arg name="nodelets" default="true"
+       doc="camera, stereo and mapper as nodelets in one manager; false: as three nodes" />
+
   <param name="/use_sim_time" value="true" />
 
-  <node pkg="hdr_stereo" type="camera_node" name="camera" output="screen" required="true">
+  <node if="$(arg nodelets)" pkg="nodelet" type="nodelet" name="pipeline_manager" args="manager"
+        output="screen" required="true" />
+
+  <!-- The camera's private parameters, the same for the node and the nodelet. -->
+  <group ns="camera">
     <param name="backend" value="sim" />
     <param name="scene" value="$(arg scene)" />
     <param name="mode" value="$(arg mode)" />
@@ -32,13 +41,31 @@
     <param name="rate_factor" value="$(arg rate_factor)" />
     <!-- Start the scene once stereo_node listens, so the first probe gets its N. -->
     <param name="wait_for_stereo" value="20" />
-  </node>
+  </group>
+  <node unless="$(arg nodelets)" pkg="hdr_stereo" type="camera_node" name="camera"
+        output="screen" required="true" />
+  <node if="$(arg nodelets)" pkg="nodelet" type="nodelet" name="camera"
+        args="load hdr_stereo/camera pipeline_manager" output="screen" required="true" />
 
-  <node pkg="hdr_stereo" type="stereo_node" name="stereo" output="screen" />
+  <!-- Named stereo_node, not stereo: /stereo is the camera namespace of
+       camera.launch and stereo.launch, where its private parameters would land.
+       The simulator's raw images are rectified already (its camera_info has
+       R = I, D = 0), so the matcher takes image_raw as its image_rect. -->
+  <node unless="$(arg nodelets)" pkg="hdr_stereo" type="stereo_node" name="stereo_node"
+        output="screen">
+    <remap from="left/image_rect" to="left/image_raw" />
+    <remap from="right/image_rect" to="right/image_raw" />
+  </node>
+  <node if="$(arg nodelets)" pkg="nodelet" type="nodelet" name="stereo_node"
+        args="load hdr_stereo/stereo pipeline_manager" output="screen" required="true">
+    <remap from="left/image_rect" to="left/image_raw" />
+    <remap from="right/image_rect" to="right/image_raw" />
+  </node>
 
   <include file="$(find hdr_stereo)/launch/mapper.launch">
     <arg name="resolution" value="$(arg resolution)" />
     <arg name="hit_threshold" value="$(arg hit_threshold)" />
+    <arg name="manager" value="pipeline_manager" if="$(arg nodelets)" />
   </include>
 
   <node pkg="hdr_stereo" type="sim_run_monitor" name="run_monitor" output="screen"
@@ -51,7 +78,7 @@
   </node>
 
   <node if="$(arg record)" pkg="rosbag" type="record" name="record"
-        args="-O $(arg output_dir)/run.bag /clock /tf /left/image_rect /right/image_rect
+        args="-O $(arg output_dir)/run.bag /clock /tf /left/image_raw /right/image_raw
               /left/camera_info /right/camera_info /exposure_info /exposure_limits
               /disparity_stats /map_stats" />
 

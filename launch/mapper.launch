@@ -1,5 +1,7 @@
 <!-- mapper_node alone: fuses points2 (e.g. from stereo_node) into a log-odds
-     OctoMap in world_frame. Parameters and their ranges: README, cfg/Mapper.cfg. -->
+     OctoMap in world_frame. Parameters and their ranges: README, cfg/Mapper.cfg.
+       roslaunch hdr_stereo mapper.launch                          mapper_node
+       roslaunch hdr_stereo mapper.launch manager:=/pipeline_manager   hdr_stereo/mapper nodelet -->
 <launch>
   <arg name="points" default="points2" />
   <arg name="world_frame" default="world" />
@@ -7,12 +9,24 @@
   <arg name="hit_threshold" default="2" />
   <arg name="max_range" default="15.0" />
   <arg name="map_file" default="" />
-  <node pkg="hdr_stereo" type="mapper_node" name="mapper" output="screen">
-    <remap from="points2" to="$(arg points)" />
+  <arg name="manager" default=""
+       doc="nodelet manager to load hdr_stereo/mapper into; empty: run mapper_node" />
+  <arg name="name" default="mapper" doc="node (or nodelet) name; its private parameters" />
+
+  <!-- The private parameters, the same for the node and the nodelet. -->
+  <group ns="$(arg name)">
     <param name="world_frame" value="$(arg world_frame)" />
     <param name="resolution" value="$(arg resolution)" />
     <param name="hit_threshold" value="$(arg hit_threshold)" />
     <param name="max_range" value="$(arg max_range)" />
     <param name="map_file" value="$(arg map_file)" />
+  </group>
+  <node if="$(eval arg('manager') == '')" pkg="hdr_stereo" type="mapper_node" name="$(arg name)"
+        output="screen">
+    <remap from="points2" to="$(arg points)" />
+  </node>
+  <node unless="$(eval arg('manager') == '')" pkg="nodelet" type="nodelet" name="$(arg name)"
+        args="load hdr_stereo/mapper $(arg manager)" output="screen">
+    <remap from="points2" to="$(arg points)" />
   </node>
 </launch>

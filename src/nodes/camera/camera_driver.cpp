@@ -1,6 +1,7 @@
 #include "camera_driver.h"
 
 #include <cv_bridge/cv_bridge.h>
+#include <ros/callback_queue.h>
 #include <rosgraph_msgs/Clock.h>
 #include <tf2_eigen/tf2_eigen.h>
 
@@ -263,23 +264,30 @@ void CameraDriver::awaitStereoNode() {
            images(right_raw_pub_, right_rect_pub_) && left_info_pub_.getNumSubscribers() > 0 &&
            right_info_pub_.getNumSubscribers() > 0;
   };
-  while (ros::ok() && !connected()) {
+  while (running() && !connected()) {
     if (ros::WallTime::now() > deadline) {
       ROS_WARN("camera_node: no stereo node connected within %.1f s (~wait_for_stereo); starting",
                wait_for_stereo_s_);
       return;
     }
     ros::WallDuration(0.01).sleep();
-    ros::spinOnce();
+    spinCallbacks();
   }
   // Connections complete one topic at a time; give the last ones a moment.
   ros::WallDuration(0.5).sleep();
-  ros::spinOnce();
+  spinCallbacks();
+}
+
+void CameraDriver::spinCallbacks() {
+  // ros::spinOnce() for the node; the nodelet gives nh and pnh its own queue,
+  // which only this thread serves (the driver is single-threaded).
+  auto* queue = dynamic_cast<ros::CallbackQueue*>(nh_.getCallbackQueue());
+  if (queue) queue->callAvailable(ros::WallDuration());
 }
 
 void CameraDriver::spin() {
   awaitStereoNode();
-  while (ros::ok()) step();
+  while (running()) step();
 }
 
 void CameraDriver::step() {
@@ -289,7 +297,7 @@ void CameraDriver::step() {
     ++grab_failures_;
     last_error_ = error;
     ROS_ERROR_THROTTLE(5.0, "camera_node (%s): %s", backend_name_.c_str(), error.c_str());
-    ros::spinOnce();
+    spinCallbacks();
     diagnostics_.update();
     return;
   }
@@ -315,7 +323,7 @@ void CameraDriver::step() {
     backend_.camera->commandExposure(space_->toExposure(*plan.command));
   }
   frame_rate_->tick();
-  ros::spinOnce();
+  spinCallbacks();
   if (plan.frame.sample_index >= 0) awaitProbeStats(frame.stamp_s);
   publishProbeResult(stamp);
   diagnostics_.update();
@@ -367,7 +375,7 @@ void CameraDriver::awaitProbeStats(double stamp_s) {
   // Only a simulated camera can wait; and only for a stereo node that is there.
   if (!backend_.simulated || !wait_for_probe_stats_ || stats_sub_.getNumPublishers() == 0) return;
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(stats_wait_timeout_s_);
-  while (ros::ok() && scheduler_->awaitingValidCount(stamp_s)) {
+  while (running() && scheduler_->awaitingValidCount(stamp_s)) {
     if (ros::WallTime::now() > deadline) {
       ++stats_waits_timed_out_;
       ROS_WARN("camera_node: no disparity_stats for probe frame %.3f within %.1f s (wall)", stamp_s,
@@ -375,7 +383,7 @@ void CameraDriver::awaitProbeStats(double stamp_s) {
       break;
     }
     ros::WallDuration(0.001).sleep();
-    ros::spinOnce();
+    spinCallbacks();
   }
   // The pause is not the camera's: do not catch up on it.
   pace_scene_s_.reset();

@@ -20,6 +20,7 @@
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
 
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -41,11 +42,16 @@ class CameraDriver {
   CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh,
                Dc1394BackendMaker make_dc1394 = nullptr);
 
-  // Grabs and publishes until shutdown.
+  // Grabs and publishes until shutdown or stop(), serving the callbacks of
+  // nh's queue in between (the global queue, or a nodelet's own).
   void spin();
+  // Makes spin() return after the current frame (any thread; nodelet unload).
+  void stop() { stop_ = true; }
 
  private:
   void step();
+  bool running() const { return !stop_ && ros::ok(); }
+  void spinCallbacks();
   void publishFrame(const hdr_stereo::camera::StereoFrame& frame,
                     const hdr_stereo::exposure::FramePlan& plan, const ros::Time& stamp);
   void publishProbeResult(const ros::Time& stamp);
@@ -65,6 +71,7 @@ class CameraDriver {
 
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
+  std::atomic<bool> stop_{false};
   std::string backend_name_;
   Backend backend_;
   std::unique_ptr<hdr_stereo::exposure::ExposureSpace> space_;

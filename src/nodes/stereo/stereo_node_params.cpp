@@ -1,0 +1,20 @@
+#include "stereo_node_params.h"
+
+#include "hdr_stereo/ros/parameters.h"
+
+namespace hdr_stereo_ros {
+
+StereoNodeParams readStereoNodeParams(const ros::NodeHandle& pnh) {
+  StereoNodeParams params;
+  params.queue_size = boundedParam(pnh, "queue_size", 5, 1, 1000, "messages");
+  params.approximate_sync = typedParam(pnh, "approximate_sync", false);
+  params.rectify = typedParam(pnh, "rectify", false);
+  params.confidence_encoding = choiceParam(pnh, "confidence_encoding", "32FC1", {"32FC1", "16UC1"});
+  params.merge_frames = boundedParam(pnh, "merge_frames", 5, 1, 1000, "frames");
+  params.threads = boundedParam(pnh, "threads", 0, 0, 64, "(0: OpenCV's count)");
+  // As stereo_image_proc's sync warning (10 s by default).
+  params.sync_check_period_s = boundedParam(pnh, "sync_check_period", 10.0, 0.5, 3600.0, "s");
+  return params;
+}
+
+}  // namespace hdr_stereo_ros

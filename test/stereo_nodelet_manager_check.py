@@ -1,0 +1,62 @@
+#!/usr/bin/env python3
+# Check of test/stereo_nodelet_manager.test: disparities from our stereo
+# nodelet on images rectified by image_proc/rectify, all in one manager.
+import array
+import sys
+import threading
+import unittest
+
+import rosgraph
+import rospy
+import rostest
+from stereo_msgs.msg import DisparityImage
+
+
+class StereoNodeletManagerTest(unittest.TestCase):
+    def setUp(self):
+        self.manager = rospy.get_param("~manager")
+        self.ns = rospy.get_param("~namespace")
+        self.frames = []
+        self.lock = threading.Lock()
+
+    def on_disparity(self, msg):
+        with self.lock:
+            self.frames.append(msg)
+
+    def publishers(self, topic):
+        state = rosgraph.Master("/stereo_nodelet_manager_check").getSystemState()
+        for name, nodes in state[0]:
+            if name == topic:
+                return sorted(nodes)
+        return []
+
+    def test_disparity_from_rectified_images_in_one_manager(self):
+        rospy.Subscriber(self.ns + "/disparity", DisparityImage, self.on_disparity)
+        deadline = rospy.Time.now() + rospy.Duration(90.0)
+        while not rospy.is_shutdown() and rospy.Time.now() < deadline:
+            with self.lock:
+                if len(self.frames) >= 3:
+                    break
+            rospy.sleep(0.1)
+        with self.lock:
+            frames = list(self.frames)
+        self.assertGreaterEqual(len(frames), 3, "fewer than 3 disparity images in 90 s")
+        for msg in frames:
+            self.assertEqual(msg.image.encoding, "32FC1")
+            d = array.array("f", bytes(msg.image.data))
+            if sys.byteorder != "little":
+                d.byteswap()
+            self.assertEqual(len(d), msg.image.width * msg.image.height)
+            valid = sum(1 for v in d if v >= msg.min_disparity)
+            # A textured scene: well over a few percent of the pixels match.
+            self.assertGreater(valid, 0.05 * len(d),
+                               "only %d valid disparities of %d" % (valid, len(d)))
+        # image_proc's rectify nodelets publish image_rect (the camera does
+        # not), and our nodelet the disparity, both from inside the manager.
+        for topic in ("/left/image_rect", "/right/image_rect", "/disparity"):
+            self.assertEqual(self.publishers(self.ns + topic), [self.manager], topic)
+
+
+if __name__ == "__main__":
+    rospy.init_node("stereo_nodelet_manager_check")
+    rostest.rosrun("hdr_stereo", "stereo_nodelet_manager", StereoNodeletManagerTest)
