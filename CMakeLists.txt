@@ -60,6 +60,7 @@ include(cmake/ros.cmake)
 include(cmake/experiments.cmake)
 include(cmake/bag.cmake)
 include(cmake/rviz.cmake)
+include(cmake/launch.cmake)
 include(cmake/fuzz.cmake)
 hdr_stereo_add_gtests_target()
 

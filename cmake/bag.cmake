@@ -10,4 +10,7 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(test_pipeline_bag_replay ${rosbag_LIBRARIES})
     add_dependencies(test_pipeline_bag_replay stereo_node mapper_node)
   endif()
+  # The same bag through launch/replay.launch (stereo and mapper nodelets).
+  hdr_stereo_add_rostest(test/replay_launch.test
+    DEPENDENCIES test_pipeline_bag_replay hdr_stereo_nodelets)
 endif()

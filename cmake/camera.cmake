@@ -60,3 +60,5 @@ hdr_stereo_add_rostest_gtest(test_camera_node_dc1394_stall test/camera_node_dc13
 if(TARGET test_camera_node_dc1394_stall)
   add_dependencies(test_camera_node_dc1394_stall fake_dc1394_camera_node)
 endif()
+# A connected stereo node that sends no disparity_stats does not stall the sim camera.
+hdr_stereo_add_rostest(test/camera_node_silent_stereo.test DEPENDENCIES camera_node stereo_node)

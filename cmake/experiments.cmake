@@ -5,7 +5,6 @@ hdr_stereo_configure(hdr_stereo_experiment_rig)
 target_link_libraries(hdr_stereo_experiment_rig hdr_stereo_core)
 
 hdr_stereo_add_tool(corner_experiment tools/corner_experiment.cpp hdr_stereo_experiment_rig)
-target_compile_definitions(corner_experiment PRIVATE HDR_STEREO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The main job's end: saves the map, draws it from above, compares it with the
 # simulator's ground truth and stops the run (launch/hdr_stereo_sim.launch).

@@ -22,7 +22,11 @@
     <param name="wait_for_stereo" value="20" />
   </node>
 
-  <node pkg="hdr_stereo" type="stereo_node" name="stereo" output="screen" />
+  <!-- The simulator's raw images are rectified already. -->
+  <node pkg="hdr_stereo" type="stereo_node" name="stereo" output="screen">
+    <remap from="left/image_rect" to="left/image_raw" />
+    <remap from="right/image_rect" to="right/image_raw" />
+  </node>
 
   <include file="$(find hdr_stereo)/launch/mapper.launch" />
 

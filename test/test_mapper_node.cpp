@@ -155,7 +155,7 @@ TEST_F(MapperNodeTest, MapsCloudsThroughTfAndDropsCloudsWithoutTf) {
   EXPECT_EQ(stats_->clouds_dropped, 1u);
   EXPECT_GT(stats_->clouds_integrated, integrated);
 
-  // save_map: .bt and .ot written, another extension refused.
+  // save_map: .bt and .ot written, another extension and a relative path refused.
   hdr_stereo::SaveMap save;
   const std::string path = "/tmp/hdr_stereo_mapper_node_" + std::to_string(::getpid());
   save.request.path = path + ".bt";
@@ -168,6 +168,10 @@ TEST_F(MapperNodeTest, MapsCloudsThroughTfAndDropsCloudsWithoutTf) {
   ASSERT_TRUE(ros::service::call("save_map", save));
   EXPECT_FALSE(save.response.success);
   EXPECT_NE(save.response.message.find(".bt"), std::string::npos) << save.response.message;
+  save.request.path = "relative_map.bt";
+  ASSERT_TRUE(ros::service::call("save_map", save));
+  EXPECT_FALSE(save.response.success);
+  EXPECT_NE(save.response.message.find("not absolute"), std::string::npos) << save.response.message;
   std::remove((path + ".bt").c_str());
   std::remove((path + ".ot").c_str());
 

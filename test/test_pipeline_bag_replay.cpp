@@ -17,6 +17,7 @@
 #include <tf2_msgs/TFMessage.h>
 
 #include <cv_bridge/cv_bridge.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -54,12 +55,16 @@ struct Params {
   double min_valid_fraction = 0.0;
   double min_precision = 0.0;
   double min_frames_fraction = 0.0;
+  // Play the bag through launch/replay.launch (which also starts stereo and
+  // mapper) instead of rosbag play beside the .test file's nodes.
+  bool replay_launch = false;
 };
 
 Params readParams() {
   ros::NodeHandle pnh("~");
   Params p;
   pnh.param("scene", p.scene, p.scene);
+  pnh.param("replay_launch", p.replay_launch, p.replay_launch);
   pnh.param("frames", p.frames, p.frames);
   pnh.param("width", p.width, p.width);
   pnh.param("height", p.height, p.height);
@@ -141,6 +146,34 @@ pid_t startPlayback(const std::string& bag, double rate) {
   return pid;
 }
 
+// `roslaunch hdr_stereo replay.launch` on this master, as README.md documents
+// it; it keeps running after the bag (its mapper serves save_map).
+pid_t startReplayLaunch(const std::string& bag, double rate) {
+  std::vector<std::string> args = {"roslaunch",         "hdr_stereo",
+                                   "replay.launch",     "bag:=" + bag,
+                                   "image:=image_rect", "rate:=" + std::to_string(rate)};
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(&a[0]);
+    argv.push_back(nullptr);
+    execvp(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// Stops a roslaunch started here (SIGINT, as Ctrl-C) when the test ends.
+struct LaunchGuard {
+  pid_t pid = -1;
+  ~LaunchGuard() {
+    if (pid <= 0) return;
+    kill(pid, SIGINT);
+    int status = 0;
+    waitpid(pid, &status, 0);
+  }
+};
+
 class PipelineBagReplayTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -195,22 +228,31 @@ TEST_F(PipelineBagReplayTest, ReplayedBagGivesDisparityAndAMapOfTheScene) {
   const std::vector<ros::Time> stamps = writeBag(&camera, params_.frames, bag);
   ASSERT_EQ(stamps.size(), static_cast<size_t>(params_.frames));
 
-  const pid_t player = startPlayback(bag, params_.rate);
-  ASSERT_GT(player, 0);
-  int status = 0;
-  const double bag_s = (stamps.back() - stamps.front()).toSec();
-  // --wait-for-subscribers waits for the nodes to connect, then bag_s / rate.
-  ASSERT_TRUE(waitFor([&] { return waitpid(player, &status, WNOHANG) == player; },
-                      30.0 + bag_s / params_.rate))
-      << "rosbag play did not finish";
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
-      << "rosbag play failed, status " << status;
-
-  // The last frame's disparity, and then its cloud in the map, may still be on the way.
   auto last_seen = [&] {
     std::lock_guard<std::mutex> lock(mutex_);
     return disparity_.count(stamps.back()) > 0;
   };
+  const double bag_s = (stamps.back() - stamps.front()).toSec();
+  LaunchGuard launch;
+  if (params_.replay_launch) {
+    launch.pid = startReplayLaunch(bag, params_.rate);
+    ASSERT_GT(launch.pid, 0);
+    // The manager, the nodes, then bag_s / rate of playback.
+    ASSERT_TRUE(waitFor(last_seen, 60.0 + bag_s / params_.rate))
+        << "replay.launch: no disparity_stats of the bag's last frame";
+  } else {
+    const pid_t player = startPlayback(bag, params_.rate);
+    ASSERT_GT(player, 0);
+    int status = 0;
+    // --wait-for-subscribers waits for the nodes to connect, then bag_s / rate.
+    ASSERT_TRUE(waitFor([&] { return waitpid(player, &status, WNOHANG) == player; },
+                        30.0 + bag_s / params_.rate))
+        << "rosbag play did not finish";
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+        << "rosbag play failed, status " << status;
+  }
+
+  // The last frame's disparity, and then its cloud in the map, may still be on the way.
   waitFor(last_seen, 5.0);
   ros::Time last_stats;
   {

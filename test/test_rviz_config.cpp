@@ -19,10 +19,11 @@
 
 namespace {
 
-const std::string kRviz = "/rviz";
-// The topics config/hdr_stereo.rviz displays.
-const std::set<std::string> kDisplayedTopics = {"/occupied_cells_vis_array", "/points2",
-                                                "/left/image_rect"};
+const std::string kRviz = "/stereo/rviz";
+// The topics config/hdr_stereo.rviz displays (relative there), in the
+// namespace of test/rviz_config.test.
+const std::set<std::string> kDisplayedTopics = {"/stereo/occupied_cells_vis_array",
+                                                "/stereo/points2", "/stereo/left/image_raw"};
 
 // The topics the master lists node `node` as subscribed to.
 std::set<std::string> subscriptionsOf(const std::string& node) {
@@ -73,7 +74,7 @@ TEST(RvizConfig, RvizSubscribesStaysAliveAndRenders) {
         if (!m->markers.empty()) ++markers;
       });
   ros::Subscriber images_sub = nh.subscribe<sensor_msgs::Image>(
-      "left/image_rect", 5, [&](const sensor_msgs::ImageConstPtr&) { ++images; });
+      "left/image_raw", 5, [&](const sensor_msgs::ImageConstPtr&) { ++images; });
 
   // rviz subscribes to all displayed topics once it has loaded the config.
   const ros::WallTime subscribe_deadline = ros::WallTime::now() + ros::WallDuration(30.0);
@@ -96,7 +97,7 @@ TEST(RvizConfig, RvizSubscribesStaysAliveAndRenders) {
     ros::spinOnce();
     ros::WallDuration(0.05).sleep();
   }
-  ASSERT_GT(images, 0) << "no /left/image_rect from the pipeline";
+  ASSERT_GT(images, 0) << "no left/image_raw from the pipeline";
   ASSERT_GT(points, 0) << "no /points2 from the pipeline";
   ASSERT_GT(markers, 0) << "no occupied voxels on /occupied_cells_vis_array";
 

@@ -44,7 +44,7 @@ namespace {
 
 struct Options {
   std::string out = "results/corner";
-  std::string scene = std::string(HDR_STEREO_SOURCE_DIR) + "/scenes/corner_lamp.yaml";
+  std::string scene = "corner_lamp";  // a shipped scene (resolveScenePath) or a file
   double duration_s = 30.0;
   // Off the 5 s probe grid (probes start at 0, 5, 10, ...): each switch falls
   // inside a paper probe, the worst case for it.

@@ -4,6 +4,9 @@
 
 #include "hdr_stereo/sim/scene_memory.h"
 
+#include <dlfcn.h>
+#include <sys/stat.h>
+
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -497,8 +500,37 @@ std::vector<LampInterval> parseLampSchedule(const std::string& text) {
   return intervals;
 }
 
+namespace {
+
+bool isDirectory(const std::string& path) {
+  struct stat info;
+  return stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode);
+}
+
+// The directory of the shared library holding this code (libhdr_stereo_core),
+// empty if the loader does not say.
+std::string libraryDirectory() {
+  Dl_info info;
+  if (dladdr(reinterpret_cast<void*>(&shippedScenesDirectory), &info) == 0 || !info.dli_fname) {
+    return "";
+  }
+  const std::string file = info.dli_fname;
+  const auto slash = file.rfind('/');
+  return slash == std::string::npos ? "." : file.substr(0, slash);
+}
+
+}  // namespace
+
 std::string shippedScenesDirectory() {
-  return HDR_STEREO_SCENES_DIR;
+  // An install space (catkin_make install): <prefix>/lib/libhdr_stereo_core.so
+  // beside <prefix>/share/hdr_stereo/scenes, wherever the prefix was moved.
+  // A build or devel space has no such directory: the source tree's scenes.
+  static const std::string directory = [] {
+    const std::string lib = libraryDirectory();
+    const std::string installed = lib + "/../share/hdr_stereo/scenes";
+    return !lib.empty() && isDirectory(installed) ? installed : std::string(HDR_STEREO_SCENES_DIR);
+  }();
+  return directory;
 }
 
 std::string resolveScenePath(const std::string& name_or_path) {

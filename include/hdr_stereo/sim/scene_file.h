@@ -31,7 +31,9 @@ Scene parseScene(const std::string& yaml_text, const std::string& source_name,
 // Throws SceneError naming the bad part.
 std::vector<LampInterval> parseLampSchedule(const std::string& text);
 
-// The shipped scenes' directory (<package>/scenes) as built into the library.
+// The shipped scenes' directory: share/hdr_stereo/scenes of the install space
+// the library was loaded from, else the source tree's scenes/ (a build or
+// devel space).
 std::string shippedScenesDirectory();
 
 // A shipped scene's name ("shed_drive") or a file path (anything with a '/' or

@@ -7,6 +7,8 @@
 
 #include <opencv2/core.hpp>
 
+#include <algorithm>
+
 #include "exposure_messages.h"
 #include "hdr_stereo/ros/exposure_feedback.h"
 #include "hdr_stereo/ros/parameters.h"
@@ -111,7 +113,9 @@ CameraDriver::CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
   pnh_.param<std::string>("frame_id", frame_id_, "stereo_optical");
   pnh_.param<std::string>("world_frame", world_frame_, "world");
   const bool simulated = backend_name_ == "sim";
-  pnh_.param("publish_rect", publish_rect_, simulated);
+  // image_raw only by default, as camera1394: image_rect is the rectifier's
+  // (stereo_image_proc's, in the same namespace) to publish.
+  pnh_.param("publish_rect", publish_rect_, false);
   pnh_.param("publish_tf", publish_tf_, true);
   pnh_.param("publish_clock", publish_clock_, false);
   rate_factor_ = hdr_stereo_ros::boundedParam(pnh_, "rate_factor", 1.0, 0.0, 1000.0,
@@ -133,8 +137,8 @@ CameraDriver::CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
   // The simulator knows its delay; a real camera's is known when configured,
   // else assumed (adaptive probes then settle, as the paper's do). The dc1394
   // backend's own delay measurement is not fed to the scheduler yet.
-  response_delay_known_ = simulated || pnh_.hasParam("shutter_delay_frames") ||
-                          pnh_.hasParam("gain_delay_frames");
+  response_delay_known_ =
+      simulated || pnh_.hasParam("shutter_delay_frames") || pnh_.hasParam("gain_delay_frames");
   const auto model = backend_.camera->model();
   if (simulated) {
     camera_info_ = std::make_unique<StereoCameraInfo>(model, frame_id_);
@@ -374,12 +378,23 @@ void CameraDriver::publishFrame(const hdr_stereo::camera::StereoFrame& frame,
 void CameraDriver::awaitProbeStats(double stamp_s) {
   // Only a simulated camera can wait; and only for a stereo node that is there.
   if (!backend_.simulated || !wait_for_probe_stats_ || stats_sub_.getNumPublishers() == 0) return;
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(stats_wait_timeout_s_);
+  // Once a wait has timed out, the stereo node is connected but silent (it
+  // drops every pair, or pairs none): one frame period per probe frame then,
+  // until its disparity_stats come again, not ~stats_wait_timeout each time.
+  const double timeout_s = stats_silent_
+                               ? std::min(stats_wait_timeout_s_, backend_.camera->framePeriod())
+                               : stats_wait_timeout_s_;
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
   while (running() && scheduler_->awaitingValidCount(stamp_s)) {
     if (ros::WallTime::now() > deadline) {
       ++stats_waits_timed_out_;
-      ROS_WARN("camera_node: no disparity_stats for probe frame %.3f within %.1f s (wall)", stamp_s,
-               stats_wait_timeout_s_);
+      if (!stats_silent_) {
+        ROS_WARN(
+            "camera_node: no disparity_stats for probe frame %.3f within %.1f s (wall); "
+            "waiting at most a frame period per probe frame until they come again",
+            stamp_s, stats_wait_timeout_s_);
+      }
+      stats_silent_ = true;
       break;
     }
     ros::WallDuration(0.001).sleep();
@@ -425,6 +440,7 @@ void CameraDriver::pace(double stamp_s) {
 }
 
 void CameraDriver::onDisparityStats(const hdr_stereo::DisparityStats::ConstPtr& stats) {
+  stats_silent_ = false;
   std::string error;
   const auto mask = hdr_stereo_ros::validMaskOf(*stats, &error);
   if (!error.empty()) ROS_ERROR_THROTTLE(5.0, "camera_node: %s; mask not used", error.c_str());

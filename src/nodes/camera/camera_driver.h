@@ -117,6 +117,7 @@ class CameraDriver {
   uint64_t probes_kept_ = 0;
   uint64_t probes_full_range_ = 0;
   uint64_t stats_waits_timed_out_ = 0;
+  bool stats_silent_ = false;  // a probe wait timed out, no disparity_stats since
   std::string last_probe_status_;
 };
 

@@ -154,8 +154,9 @@ void Mapper::integrate(const sensor_msgs::PointCloud2ConstPtr& cloud) {
   }
   queue_ready_.notify_one();
   if (dropped) {
-    dropCloud(*dropped, "queue", "integration is behind: ~integration_queue = " +
-                            std::to_string(params_.integration_queue) + " clouds waiting");
+    dropCloud(*dropped, "queue",
+              "integration is behind: ~integration_queue = " +
+                  std::to_string(params_.integration_queue) + " clouds waiting");
   }
 }
 
@@ -224,6 +225,16 @@ void Mapper::publishMap(const ros::TimerEvent&) {
 
 bool Mapper::saveMap(hdr_stereo::SaveMap::Request& request,
                      hdr_stereo::SaveMap::Response& response) {
+  // Refused rather than resolved: relative to the mapper's working directory
+  // ($ROS_HOME under roslaunch), the file would land where the caller does not look.
+  if (request.path.empty() || request.path.front() != '/') {
+    response.success = false;
+    response.message = "path '" + request.path +
+                       "' is not absolute; give the full path (a relative one would be "
+                       "written under the mapper's working directory, $ROS_HOME)";
+    ROS_ERROR("save_map: %s", response.message.c_str());
+    return true;
+  }
   awaitIntegration();  // the map holds every cloud received before the call
   std::lock_guard<std::mutex> lock(map_mutex_);
   try {
