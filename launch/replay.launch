@@ -1,4 +1,4 @@
-<!-- A recorded run through stereo and mapper again: rosbag play with --clock
+<!-- A recorded run through stereo and mapper again: rosbag play publishing the clock
      (the bag's time) into the stereo matcher and the mapper on use_sim_time,
      as nodelets in one manager (nodelets:=false: two nodes).
        roslaunch hdr_stereo replay.launch bag:=$PWD/results/shed_drive_bracket/run.bag rate:=0.5
