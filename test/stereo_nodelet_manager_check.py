@@ -9,6 +9,7 @@ import unittest
 import rosgraph
 import rospy
 import rostest
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from stereo_msgs.msg import DisparityImage
 
 
@@ -17,7 +18,13 @@ class StereoNodeletManagerTest(unittest.TestCase):
         self.manager = rospy.get_param("~manager")
         self.ns = rospy.get_param("~namespace")
         self.frames = []
+        self.statuses = {}
         self.lock = threading.Lock()
+
+    def on_diagnostics(self, msg):
+        with self.lock:
+            for status in msg.status:
+                self.statuses[status.name] = status
 
     def on_disparity(self, msg):
         with self.lock:
@@ -32,6 +39,7 @@ class StereoNodeletManagerTest(unittest.TestCase):
 
     def test_disparity_from_rectified_images_in_one_manager(self):
         rospy.Subscriber(self.ns + "/disparity", DisparityImage, self.on_disparity)
+        rospy.Subscriber("/diagnostics", DiagnosticArray, self.on_diagnostics)
         deadline = rospy.Time.now() + rospy.Duration(90.0)
         while not rospy.is_shutdown() and rospy.Time.now() < deadline:
             with self.lock:
@@ -55,6 +63,25 @@ class StereoNodeletManagerTest(unittest.TestCase):
         # not), and our nodelet the disparity, both from inside the manager.
         for topic in ("/left/image_rect", "/right/image_rect", "/disparity"):
             self.assertEqual(self.publishers(self.ns + topic), [self.manager], topic)
+
+        # The nodelet's /diagnostics, under its own name (not the manager's):
+        # pairs come in and disparities go out.
+        name = self.ns.strip("/") + "/stereo_node: stereo pairs"
+        deadline = rospy.Time.now() + rospy.Duration(10.0)
+        while rospy.Time.now() < deadline:
+            with self.lock:
+                status = self.statuses.get(name)
+            if status is not None and status.level == DiagnosticStatus.OK:
+                break
+            rospy.sleep(0.2)
+        with self.lock:
+            names = sorted(self.statuses)
+        self.assertIsNotNone(status, "no status %r in /diagnostics, only %s" % (name, names))
+        self.assertEqual(status.level, DiagnosticStatus.OK, status.message)
+        values = {v.key: v.value for v in status.values}
+        self.assertGreater(float(values["input pair rate [Hz]"]), 0.0, values)
+        self.assertGreater(float(values["disparity output rate [Hz]"]), 0.0, values)
+        self.assertIn(self.ns.strip("/") + "/stereo_node: frame drops", names)
 
 
 if __name__ == "__main__":

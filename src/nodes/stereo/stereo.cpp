@@ -135,15 +135,19 @@ void Stereo::match(const sensor_msgs::ImageConstPtr& left_msg,
   diagnostics_->matched(seconds);
 
   const auto exposure = exposures_.at(header.stamp);
-  hdr_stereo::DisparityStats stats = toDisparityStatsMsg(
-      hdr_stereo::stereo::computeStatistics(result_, seconds), header, exposure.get());
-  drops_.fill(stats);
-  // Probe frames carry their valid mask (the camera chooses settings by
-  // coverage), and so do frames whose ExposureInfo has not arrived yet.
-  if (!exposure || exposure->mode == hdr_stereo::ExposureInfo::MODE_PROBE) {
-    attachValidMask(hdr_stereo::stereo::validMaskOf(result_), &stats);
+  // The statistics pass and the valid mask cost ~7% of a frame (perf): only
+  // for a listener (the camera, sim_run_monitor), not for nobody.
+  if (output_.wantsStats()) {
+    hdr_stereo::DisparityStats stats = toDisparityStatsMsg(
+        hdr_stereo::stereo::computeStatistics(result_, seconds), header, exposure.get());
+    drops_.fill(stats);
+    // Probe frames carry their valid mask (the camera chooses settings by
+    // coverage), and so do frames whose ExposureInfo has not arrived yet.
+    if (!exposure || exposure->mode == hdr_stereo::ExposureInfo::MODE_PROBE) {
+      attachValidMask(hdr_stereo::stereo::validMaskOf(result_), &stats);
+    }
+    output_.publishStats(std::move(stats));
   }
-  output_.publishStats(std::move(stats));
 
   // stereo_image_proc's d = u_l - u_r - (cx_l - cx_r), for verged principal points.
   const double offset = left_info->P[2] - right_info->P[2];

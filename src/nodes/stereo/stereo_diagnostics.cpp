@@ -6,7 +6,9 @@ namespace hdr_stereo_ros {
 
 StereoDiagnostics::StereoDiagnostics(ros::NodeHandle nh, ros::NodeHandle pnh, FrameDrops& drops,
                                      std::function<Counts()> counts)
-    : nh_(nh), drops_(drops), counts_(std::move(counts)), updater_(nh, pnh) {
+    // Named by the private namespace, not the process: in a nodelet manager
+    // every nodelet's statuses would otherwise carry the manager's name.
+    : nh_(nh), drops_(drops), counts_(std::move(counts)), updater_(nh, pnh, pnh.getNamespace()) {
   updater_.setHardwareID("none");
   updater_.add("stereo pairs", this, &StereoDiagnostics::diagnoseRates);
   updater_.add("frame drops", &drops_, &FrameDrops::diagnose);

@@ -15,9 +15,9 @@
 namespace hdr_stereo_ros {
 
 // stereo_node's publishers, with stereo_image_proc's topic names and
-// conventions: disparity, points2 (and our confidence) per frame, each built
-// only while someone listens; disparity_stats always (the camera's limit
-// prober needs it); the latched merged_* of the last completed cycle.
+// conventions: disparity, points2 (and our confidence) per frame, and
+// disparity_stats (the camera's limit prober needs it), each built only while
+// someone listens; the latched merged_* of the last completed cycle.
 // Every message goes out as a shared pointer, so that a subscriber in the same
 // nodelet manager gets it without a copy or serialisation.
 class StereoOutput {
@@ -29,6 +29,9 @@ class StereoOutput {
                     const hdr_stereo::StereoCameraModel& model,
                     const hdr_stereo::stereo::MatcherParams& params, const std_msgs::Header& header,
                     double offset);
+  // Whether anyone listens to disparity_stats (the camera does; a drop-in for
+  // stereo_image_proc may have no one, and then the statistics are skipped).
+  bool wantsStats() const { return stats_pub_.getNumSubscribers() > 0; }
   void publishStats(hdr_stereo::DisparityStats stats);
   // Whether anyone listens to the merged topics (the merge runs only then).
   bool wantsMerge() const;
