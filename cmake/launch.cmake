@@ -5,8 +5,9 @@ if(CATKIN_ENABLE_TESTING)
   file(GLOB HDR_STEREO_LAUNCH_FILES RELATIVE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/launch/*.launch)
   foreach(file ${HDR_STEREO_LAUNCH_FILES})
     set(options "")
-    # replay.launch's bag:= has no default: the user names the bag.
-    if(file STREQUAL "launch/replay.launch")
+    # Arguments without a default, which the user (or scripts/soak) gives:
+    # replay.launch's bag, soak.launch's scene.
+    if(file STREQUAL "launch/replay.launch" OR file STREQUAL "launch/soak.launch")
       set(options IGNORE_UNSET_ARGS)
     endif()
     roslaunch_add_file_check(${file} ${options}
