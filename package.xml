@@ -33,6 +33,8 @@
   <depend>camera_info_manager</depend>
   <depend>dynamic_reconfigure</depend>
   <depend>diagnostic_updater</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
   <depend>octomap</depend>
   <depend>libopencv-dev</depend>
   <depend>eigen</depend>
@@ -54,5 +56,7 @@
   <!-- interop tests on the packages users combine with ours -->
   <test_depend>stereo_image_proc</test_depend>
   <test_depend>image_proc</test_depend>
-  <test_depend>nodelet</test_depend>
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml" />
+  </export>
 </package>

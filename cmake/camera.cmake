@@ -1,10 +1,13 @@
 # camera: the stereo camera interface, its backends (sim, dc1394) and camera_node.
-hdr_stereo_add_node(camera_node src/nodes/camera_node.cpp
+target_sources(hdr_stereo_nodes PRIVATE
   src/nodes/camera/camera_driver.cpp
   src/nodes/camera/exposure_messages.cpp
   src/nodes/camera/stereo_camera_info.cpp
   src/nodes/camera/sim_backend.cpp
   src/nodes/camera/dc1394_backend.cpp)
+target_sources(hdr_stereo_nodelets PRIVATE src/nodes/camera/camera_nodelet.cpp)
+hdr_stereo_add_node(camera_node src/nodes/camera_node.cpp)
+target_link_libraries(camera_node hdr_stereo_nodes)
 
 hdr_stereo_add_rostest_gtest(test_camera_info_contents test/camera_node_camera_info.test
   test/test_camera_info_contents.cpp)
@@ -75,3 +78,5 @@ foreach(fault stall disconnect exposure)
   hdr_stereo_add_rostest(test/camera_node_fault_${fault}.test
     DEPENDENCIES camera_node test_camera_node_faults)
 endforeach()
+# A connected stereo node that sends no disparity_stats does not stall the sim camera.
+hdr_stereo_add_rostest(test/camera_node_silent_stereo.test DEPENDENCIES camera_node stereo_node)

@@ -27,17 +27,21 @@ endif()
 target_sources(hdr_stereo_ros PRIVATE
   src/ros/point_cloud_conversion.cpp
   src/ros/map_conversion.cpp)
-hdr_stereo_add_node(mapper_node
-  src/nodes/mapper_node.cpp
+target_sources(hdr_stereo_nodes PRIVATE
   src/nodes/mapper/mapper.cpp
   src/nodes/mapper/mapper_node_params.cpp)
+target_sources(hdr_stereo_nodelets PRIVATE src/nodes/mapper/mapper_nodelet.cpp)
+hdr_stereo_add_node(mapper_node src/nodes/mapper_node.cpp)
+target_link_libraries(mapper_node hdr_stereo_nodes)
 # octomap_msgs (octomap_binary / octomap_full topics and services, as
 # octomap_server): optional. Noetic has it; Debian 12 does not package it.
 find_package(octomap_msgs QUIET)
 if(octomap_msgs_FOUND)
   message(STATUS "hdr_stereo: octomap_msgs found: mapper_node serves octomap_binary / octomap_full")
-  target_compile_definitions(mapper_node PRIVATE HDR_STEREO_HAVE_OCTOMAP_MSGS)
-  target_include_directories(mapper_node SYSTEM PRIVATE ${octomap_msgs_INCLUDE_DIRS})
+  # PUBLIC: mapper.h declares the octomap_msgs members, so every user of it
+  # (node, nodelet, tests) must see the same definition.
+  target_compile_definitions(hdr_stereo_nodes PUBLIC HDR_STEREO_HAVE_OCTOMAP_MSGS)
+  target_include_directories(hdr_stereo_nodes SYSTEM PUBLIC ${octomap_msgs_INCLUDE_DIRS})
 else()
   message(STATUS "hdr_stereo: octomap_msgs not found: mapper_node without octomap_binary / octomap_full")
 endif()

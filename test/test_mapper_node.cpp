@@ -210,7 +210,7 @@ TEST_F(MapperNodeTest, MapsCloudsThroughTfAndDropsCloudsWithoutTf) {
       << "input rate " << diagnostic("mapper: clouds in", "input rate [Hz]");
   EXPECT_GT(diagnosticNumber("mapper: integration", "integration rate [Hz]"), 0.0);
 
-  // save_map: .bt and .ot written, another extension refused.
+  // save_map: .bt and .ot written, another extension and a relative path refused.
   hdr_stereo::SaveMap save;
   const std::string path = "/tmp/hdr_stereo_mapper_node_" + std::to_string(::getpid());
   save.request.path = path + ".bt";
@@ -260,6 +260,10 @@ TEST_F(MapperNodeTest, MapsCloudsThroughTfAndDropsCloudsWithoutTf) {
   ASSERT_TRUE(ros::service::call("save_map", save));
   EXPECT_FALSE(save.response.success);
   EXPECT_NE(save.response.message.find(".bt"), std::string::npos) << save.response.message;
+  save.request.path = "relative_map.bt";
+  ASSERT_TRUE(ros::service::call("save_map", save));
+  EXPECT_FALSE(save.response.success);
+  EXPECT_NE(save.response.message.find("not absolute"), std::string::npos) << save.response.message;
   std::remove((path + ".bt").c_str());
   std::remove((path + ".ot").c_str());
 

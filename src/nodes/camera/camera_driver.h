@@ -20,6 +20,7 @@
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
 
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -41,11 +42,16 @@ class CameraDriver {
   CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh,
                Dc1394BackendMaker make_dc1394 = nullptr);
 
-  // Grabs and publishes until shutdown.
+  // Grabs and publishes until shutdown or stop(), serving the callbacks of
+  // nh's queue in between (the global queue, or a nodelet's own).
   void spin();
+  // Makes spin() return after the current frame (any thread; nodelet unload).
+  void stop() { stop_ = true; }
 
  private:
   void step();
+  bool running() const { return !stop_ && ros::ok(); }
+  void spinCallbacks();
   // Camera faults (any backend): a run of failed grabs, frames after it,
   // gaps in the frame numbers, a frame not at the exposure commanded.
   void onGrabFailed();
@@ -71,6 +77,7 @@ class CameraDriver {
 
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
+  std::atomic<bool> stop_{false};
   std::string backend_name_;
   Backend backend_;
   std::unique_ptr<hdr_stereo::exposure::ExposureSpace> space_;
@@ -116,6 +123,7 @@ class CameraDriver {
   uint64_t probes_kept_ = 0;
   uint64_t probes_full_range_ = 0;
   uint64_t stats_waits_timed_out_ = 0;
+  bool stats_silent_ = false;  // a probe wait timed out, no disparity_stats since
   std::string last_probe_status_;
   // Camera faults, for diagnostics.
   bool outage_ = false;  // grabs failing since outage_start_

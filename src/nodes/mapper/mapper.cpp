@@ -300,6 +300,16 @@ void Mapper::publishMap(const ros::TimerEvent&) {
 
 bool Mapper::saveMap(hdr_stereo::SaveMap::Request& request,
                      hdr_stereo::SaveMap::Response& response) {
+  // Refused rather than resolved: relative to the mapper's working directory
+  // ($ROS_HOME under roslaunch), the file would land where the caller does not look.
+  if (request.path.empty() || request.path.front() != '/') {
+    response.success = false;
+    response.message = "path '" + request.path +
+                       "' is not absolute; give the full path (a relative one would be "
+                       "written under the mapper's working directory, $ROS_HOME)";
+    ROS_ERROR("save_map: %s", response.message.c_str());
+    return true;
+  }
   awaitIntegration();  // the map holds every cloud received before the call
   std::lock_guard<std::mutex> lock(map_mutex_);
   try {
