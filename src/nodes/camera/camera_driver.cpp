@@ -111,7 +111,9 @@ sensor_msgs::ImagePtr toImage(const cv::Mat& image, const std_msgs::Header& head
 
 CameraDriver::CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh,
                            Dc1394BackendMaker make_dc1394)
-    : nh_(nh), pnh_(pnh), image_transport_(nh), diagnostics_(nh, pnh) {
+    : nh_(nh), pnh_(pnh), image_transport_(nh), diagnostics_(nh, pnh, pnh.getNamespace()) {
+  // Statuses named by the private namespace, not the process: as a nodelet the
+  // process is the manager, shared with the other nodelets.
   backend_name_ = hdr_stereo_ros::choiceParam(pnh_, "backend", "sim", {"sim", "dc1394"});
   const CameraConfig start = startConfig(pnh_);
   pnh_.param<std::string>("frame_id", frame_id_, "stereo_optical");

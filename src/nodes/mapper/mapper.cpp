@@ -36,7 +36,9 @@ Mapper::Mapper(ros::NodeHandle nh, ros::NodeHandle pnh)
       params_(readMapperNodeParams(pnh)),
       map_(params_.occupancy, params_.integration),
       tf_listener_(tf_buffer_),
-      diagnostics_(nh, pnh) {
+      diagnostics_(nh, pnh, pnh.getNamespace()) {
+  // Statuses named by the private namespace, not the process: as a nodelet the
+  // process is the manager, shared with the other nodelets.
   if (!params_.map_file.empty()) {
     map_.load(params_.map_file);
     ROS_INFO("loaded map %s: %zu occupied voxels at %.3f m", params_.map_file.c_str(),
