@@ -43,13 +43,16 @@ class StereoNodeletManagerTest(unittest.TestCase):
         deadline = rospy.Time.now() + rospy.Duration(90.0)
         while not rospy.is_shutdown() and rospy.Time.now() < deadline:
             with self.lock:
-                if len(self.frames) >= 3:
+                if len(self.frames) >= 15:
                     break
             rospy.sleep(0.1)
         with self.lock:
             frames = list(self.frames)
-        self.assertGreaterEqual(len(frames), 3, "fewer than 3 disparity images in 90 s")
-        for msg in frames:
+        self.assertGreaterEqual(len(frames), 15, "fewer than 15 disparity images in 90 s")
+        # The camera runs auto exposure: its first frames, before the controller
+        # has settled, may be badly exposed whatever the stereo chain does, so the
+        # last three of the first fifteen are the ones judged.
+        for msg in frames[-3:]:
             self.assertEqual(msg.image.encoding, "32FC1")
             d = array.array("f", bytes(msg.image.data))
             if sys.byteorder != "little":
