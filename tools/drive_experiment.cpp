@@ -168,15 +168,6 @@ RunResult runDrive(const Options& options, const std::string& scene,
   return result;
 }
 
-std::vector<std::string> split(const std::string& text) {
-  std::vector<std::string> parts;
-  std::stringstream stream(text);
-  for (std::string part; std::getline(stream, part, ',');) {
-    if (!part.empty()) parts.push_back(part);
-  }
-  return parts;
-}
-
 Options parse(int argc, char** argv) {
   Options options;
   for (int i = 1; i < argc; ++i) {
@@ -188,7 +179,7 @@ Options parse(int argc, char** argv) {
     if (arg == "--out")
       options.out = value();
     else if (arg == "--scenes")
-      options.scenes = split(value());
+      options.scenes = hs::experiments::splitList(value());
     else if (arg == "--resolution")
       options.resolution_m = std::stod(value());
     else if (arg == "--camera")

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <sstream>
 #include <stdexcept>
 
 #include "hdr_stereo/camera/sim_camera_preset.h"
@@ -79,14 +80,18 @@ void createOutputDirectory(const std::string& path) {
   }
 }
 
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> parts;
+  std::stringstream stream(text);
+  for (std::string part; std::getline(stream, part, ',');) {
+    if (!part.empty()) parts.push_back(part);
+  }
+  return parts;
+}
+
 std::vector<ExposureTechnique> parseTechniques(const std::string& list) {
   std::vector<ExposureTechnique> techniques;
-  std::string rest = list;
-  while (!rest.empty()) {
-    const size_t comma = rest.find(',');
-    const std::string name = rest.substr(0, comma);
-    rest = comma == std::string::npos ? "" : rest.substr(comma + 1);
-    if (name.empty()) continue;
+  for (const std::string& name : splitList(list)) {
     const auto known = std::find(kTechniqueNames.begin(), kTechniqueNames.end(), name);
     if (known == kTechniqueNames.end()) {
       std::string names;

@@ -59,6 +59,9 @@ class ExperimentRig {
 // Creates `path` and its parents; throws std::runtime_error when it cannot.
 void createOutputDirectory(const std::string& path);
 
+// A comma-separated command-line list ("a,b,,c"), empty entries skipped.
+std::vector<std::string> splitList(const std::string& text);
+
 // The exposure techniques the experiments compare, by the names their reports
 // and JSON use: auto, the best fixed exposure (for the dark and the lit scene,
 // or one for a drive), the paper's cycle with limit probing (`limits: paper`),

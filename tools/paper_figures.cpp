@@ -388,15 +388,6 @@ std::string patternTable(const Options& options) {
   return json.str();
 }
 
-std::vector<std::string> split(const std::string& text) {
-  std::vector<std::string> parts;
-  std::stringstream stream(text);
-  for (std::string part; std::getline(stream, part, ',');) {
-    if (!part.empty()) parts.push_back(part);
-  }
-  return parts;
-}
-
 Options parse(int argc, char** argv) {
   Options options;
   for (int i = 1; i < argc; ++i) {
@@ -410,7 +401,7 @@ Options parse(int argc, char** argv) {
     else if (arg == "--camera")
       options.camera = value();
     else if (arg == "--figures")
-      options.figures = split(value());
+      options.figures = hs::experiments::splitList(value());
     else if (arg == "--corner")
       options.corner = value();
     else if (arg == "--drive")
