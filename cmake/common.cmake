@@ -2,7 +2,6 @@
 # frame accounting and summary).
 target_sources(hdr_stereo_core PRIVATE
   src/common/stereo_camera_model.cpp
-  src/common/line_plot.cpp
   src/common/frame_accounting.cpp
   src/common/run_summary.cpp
   src/common/atomic_file.cpp

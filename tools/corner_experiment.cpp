@@ -11,11 +11,13 @@
 // usage: corner_experiment [--out DIR] [--camera realistic|ideal] [--scene FILE] [--duration S]
 //                          [--width W --height H] [--lamp-on S --lamp-off S]
 //                          [--techniques a,b,...] [--fixed-sweep N] [--table1-only]
-// Writes DIR/report.md, DIR/table1_disparity.png, DIR/fig5.csv, DIR/fig5.png;
-// prints the report and, as its last line, one JSON object {"table1": {auto,
-// best_fixed, bracketed: {valid, mean_confidence, bad2}, best_fixed_setting},
-// "fig5": {technique: {lamp_off_before, lamp_on, lamp_off_after, recovery_s:
-// [on, off]}}} ("fig5" left out with --table1-only).
+// Writes DIR/report.md, DIR/table1_disparity.png and DIR/fig5.csv (per merged
+// set: technique, time_s, valid_count, bad2; scripts/plot_figures DIR draws
+// fig5.png from it); prints the report and, as its last line, one JSON object
+// {"table1": {auto, best_fixed, bracketed: {valid, mean_confidence, bad2},
+// best_fixed_setting}, "fig5": {technique: {lamp_off_before, lamp_on,
+// lamp_off_after, recovery_s: [on, off], bad2: [off before, on, off after]}}}
+// ("fig5" left out with --table1-only).
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -33,7 +35,6 @@
 #include <vector>
 
 #include "experiment_rig.h"
-#include "hdr_stereo/common/line_plot.h"
 #include "hdr_stereo/exposure/exposure_scheduler.h"
 #include "hdr_stereo/exposure/exposure_space.h"
 #include "hdr_stereo/stereo/block_matcher.h"
@@ -217,16 +218,17 @@ void writeDisparityMontage(const std::vector<TechniqueResult>& results, const st
 // groups of five; the paper's probe frames are not merged.
 struct Timeline {
   std::string name;
-  cv::Scalar colour;
   std::vector<double> time_s;       // end of each merged set [s]
   std::vector<double> start_s;      // its first frame [s]
   std::vector<double> valid_count;  // N of each merged set
+  // Each merged set against the simulator's ground truth (the static scene's).
+  std::vector<hs::stereo::DisparityQuality> quality;
   std::vector<double> frame_time_s;
   std::vector<double> frame_set_n;  // per frame, N of the merged set it is part of (0: none)
 };
 
 Timeline runTimeline(const Options& options, hs::experiments::ExposureTechnique technique,
-                     cv::Scalar colour, double fixed_setting) {
+                     double fixed_setting) {
   hs::experiments::RigOptions rig_options;
   rig_options.scene = options.scene;
   rig_options.camera = options.camera;
@@ -235,7 +237,7 @@ Timeline runTimeline(const Options& options, hs::experiments::ExposureTechnique 
   rig_options.lamp_schedules["halogen"] = {{options.lamp_on_s, options.lamp_off_s}};
   rig_options.scheduler = hs::experiments::schedulerFor(technique, fixed_setting);
   ExperimentRig rig(rig_options);
-  Timeline t{hs::experiments::techniqueName(technique), colour, {}, {}, {}, {}, {}};
+  Timeline t{hs::experiments::techniqueName(technique), {}, {}, {}, {}, {}, {}};
   hs::stereo::CycleMerger merger(options.frames_per_set);
   std::vector<size_t> merged_frames;  // indices of the frames given to the merger
   while (rig.camera().nextFrameTime() < options.duration_s) {
@@ -256,12 +258,15 @@ Timeline runTimeline(const Options& options, hs::experiments::ExposureTechnique 
     t.time_s.push_back(frame.stamp_s);
     t.start_s.push_back(t.frame_time_s[merged_frames[merged_frames.size() - k]]);
     t.valid_count.push_back(n);
+    t.quality.push_back(hs::stereo::evaluateDisparity(merger.merged().disparity,
+                                                      rig.camera().groundTruthDisparity()));
   }
   return t;
 }
 
 struct PhaseSummary {
   double mean[3] = {0, 0, 0};  // lamp off before, on, off after
+  double bad2[3] = {0, 0, 0};  // bad-2 rate of the sets ending in each phase, pooled
   std::vector<double> recovery_s;
 };
 
@@ -283,6 +288,14 @@ PhaseSummary summarise(const Timeline& t, const Options& options) {
       }
     }
     summary.mean[p] = frames ? sum / frames : 0.0;
+    long bad = 0, known = 0;
+    for (size_t i = 0; i < t.time_s.size(); ++i) {
+      if (t.time_s[i] >= bounds[p] && t.time_s[i] < bounds[p + 1]) {
+        bad += t.quality[i].bad;
+        known += t.quality[i].valid_known;
+      }
+    }
+    summary.bad2[p] = known ? static_cast<double>(bad) / known : 0.0;
   }
   constexpr double kSteadyWindowS = 3.0, kRecovered = 0.9;
   for (int p = 1; p < 3; ++p) {
@@ -315,53 +328,56 @@ std::string figureFive(const Options& options, std::ostream& report) {
     Options off = options;
     off.lamp_on_s = off.lamp_off_s = 1e9;  // lamp never on
     auto rig = makeRig(off, false);
-    fixed_dark = bestFixedSetting(rig, evenSettings(21));
+    fixed_dark = bestFixedSetting(rig, evenSettings(options.fixed_sweep));
     auto lit = makeRig(options, true);
-    fixed_lit = bestFixedSetting(lit, evenSettings(21));
+    fixed_lit = bestFixedSetting(lit, evenSettings(options.fixed_sweep));
   }
-  const std::map<ExposureTechnique, cv::Scalar> colours = {
-      {ExposureTechnique::kAuto, cv::Scalar(0, 140, 255)},
-      {ExposureTechnique::kFixedDark, cv::Scalar(0, 160, 0)},
-      {ExposureTechnique::kFixedLit, cv::Scalar(160, 0, 160)},
-      {ExposureTechnique::kPaper, cv::Scalar(200, 0, 0)},
-      {ExposureTechnique::kFullBracket, cv::Scalar(120, 120, 120)},
-      {ExposureTechnique::kAdaptive, cv::Scalar(0, 0, 220)}};
+  const std::vector<ExposureTechnique> fig5_techniques = {
+      ExposureTechnique::kAuto,  ExposureTechnique::kFixedDark,   ExposureTechnique::kFixedLit,
+      ExposureTechnique::kPaper, ExposureTechnique::kFullBracket, ExposureTechnique::kAdaptive};
   std::vector<Timeline> timelines;
   for (const auto technique : options.techniques) {
-    if (!colours.count(technique)) {
+    if (std::find(fig5_techniques.begin(), fig5_techniques.end(), technique) ==
+        fig5_techniques.end()) {
       throw std::invalid_argument("corner_experiment: technique " +
                                   hs::experiments::techniqueName(technique) +
                                   " is not one of Fig. 5's");
     }
     const double fixed = technique == ExposureTechnique::kFixedLit ? fixed_lit : fixed_dark;
     std::cerr << "corner_experiment: Fig. 5 " << hs::experiments::techniqueName(technique) << "\n";
-    timelines.push_back(runTimeline(options, technique, colours.at(technique), fixed));
+    timelines.push_back(runTimeline(options, technique, fixed));
   }
 
   std::ofstream csv(options.out + "/fig5.csv");
-  csv << "technique,time_s,valid_count\n";
-  std::vector<hs::PlotSeries> series;
+  csv << "technique,time_s,valid_count,bad2\n";
   report << "\n## Fig. 5: lamp off, on " << options.lamp_on_s << "-" << options.lamp_off_s
          << " s, off; valid disparities of merged sets\n\n"
-         << "fixed_dark: setting " << fixed_dark << " (best with the lamp off); fixed_lit: setting "
+         << "fixed_dark: setting " << fixed_dark << " (best with the lamp off of "
+         << options.fixed_sweep << " settings over the full range); fixed_lit: setting "
          << fixed_lit << " (best with it on"
          << (fixed_dark == fixed_lit ? "; the same setting, so their curves coincide" : "")
          << "). Mean over each phase's frames of the N of the"
          << " merged set each frame is part of (0 for frames no set uses); recovery: switch to"
-         << " the first set at 90% of the technique's level at the end of the phase.\n\n"
-         << "| Technique | mean N lamp off (before) | mean N lamp on | mean N lamp off (after) |"
-            " recovery on [s] | recovery off [s] |\n"
-         << "|---|---|---|---|---|---|\n";
+         << " the first set at 90% of the technique's level at the end of the phase. Bad-2:"
+         << " of the valid pixels of the sets that end in the phase, those more than 2 px from"
+         << " the simulator's true disparity.\n\n"
+         << "| Technique | mean N lamp off (before) | bad-2 | mean N lamp on | bad-2 |"
+            " mean N lamp off (after) | bad-2 | recovery on [s] | recovery off [s] |\n"
+         << "|---|---|---|---|---|---|---|---|---|\n";
   std::ostringstream json;
   json << "\"fig5\": {";
   for (size_t k = 0; k < timelines.size(); ++k) {
     const auto& t = timelines[k];
     for (size_t i = 0; i < t.time_s.size(); ++i) {
-      csv << t.name << "," << t.time_s[i] << "," << t.valid_count[i] << "\n";
+      csv << t.name << "," << t.time_s[i] << "," << t.valid_count[i] << ","
+          << t.quality[i].bad_rate() << "\n";
     }
     const PhaseSummary s = summarise(t, options);
     report << "| " << t.name;
-    for (int p = 0; p < 3; ++p) report << " | " << std::lround(s.mean[p]);
+    for (int p = 0; p < 3; ++p) {
+      report << " | " << std::lround(s.mean[p]) << " | " << std::fixed << std::setprecision(2)
+             << 100.0 * s.bad2[p] << "%" << std::defaultfloat;
+    }
     for (double r : s.recovery_s) report << " | " << std::fixed << std::setprecision(2) << r;
     report << std::defaultfloat << " |\n";
     json << (k ? ", " : "") << "\"" << t.name
@@ -372,17 +388,11 @@ std::string figureFive(const Options& options, std::ostream& report) {
       json << (r ? ", " : "") << std::fixed << std::setprecision(2) << s.recovery_s[r]
            << std::defaultfloat;
     }
-    json << "]}";
-    series.push_back({t.name, t.time_s, t.valid_count, t.colour});
+    json << "], \"bad2\": [";
+    for (int p = 0; p < 3; ++p) json << (p ? ", " : "") << std::setprecision(5) << s.bad2[p];
+    json << std::setprecision(6) << "]}";
   }
   json << "}";
-  hs::PlotOptions plot;
-  plot.title = "corner_lamp: valid disparities of merged sets";
-  plot.x_label = "time [s]";
-  plot.y_label = "valid disparities";
-  plot.shaded_x = {{options.lamp_on_s, options.lamp_off_s}};
-  plot.shaded_label = "lamp on";
-  cv::imwrite(options.out + "/fig5.png", hs::renderLinePlot(series, plot));
   return json.str();
 }
 

@@ -5,12 +5,11 @@
 // (integrated). Every second it samples each node's CPU time and resident
 // memory from /proc. After ~duration s of wall time from the first frame (plus
 // ~grace s for the frames still in flight) it writes soak.csv (per second),
-// frames.csv (per frame), soak.png (memory and latency over time) and
-// summary.json to ~output_dir, prints the summary as one JSON line on stdout
-// and exits (the launch file marks it required, so the run ends with it).
+// frames.csv (per frame) and summary.json to ~output_dir, prints the summary
+// as one JSON line on stdout and exits (the launch file marks it required, so
+// the run ends with it). scripts/soak draws soak.png from the CSVs
+// (scripts/plot_figures, matplotlib).
 #include <ros/ros.h>
-
-#include <opencv2/imgcodecs.hpp>
 
 #include <dirent.h>
 #include <unistd.h>
@@ -28,7 +27,6 @@
 #include "hdr_stereo/DisparityStats.h"
 #include "hdr_stereo/ExposureInfo.h"
 #include "hdr_stereo/MapStats.h"
-#include "hdr_stereo/common/line_plot.h"
 #include "hdr_stereo/ros/parameters.h"
 
 // A subscription to any message that starts with a std_msgs/Header, reading only
@@ -242,7 +240,7 @@ class SoakMonitor {
       ROS_ERROR("soak_monitor: cannot create %s", output_dir_.c_str());
     }
     long published = 0, matched = 0, points = 0, integrated = 0;
-    std::vector<double> latency_points, latency_map, t_points, t_map;
+    std::vector<double> latency_points, latency_map;
     std::ofstream frames_csv(output_dir_ + "/frames.csv");
     frames_csv << "stamp_s,published_s,latency_matched_ms,latency_points_ms,latency_map_ms\n";
     auto ms = [](double from, double to) {
@@ -255,12 +253,10 @@ class SoakMonitor {
       if (f.points >= 0.0) {
         ++points;
         latency_points.push_back(ms(f.published, f.points));
-        t_points.push_back(f.published);
       }
       if (f.mapped >= 0.0) {
         ++integrated;
         latency_map.push_back(ms(f.published, f.mapped));
-        t_map.push_back(f.published);
       }
       frames_csv << std::fixed << std::setprecision(3) << stamp.toSec() << ',' << f.published << ','
                  << ms(f.published, f.matched) << ',' << ms(f.published, f.points) << ','
@@ -323,36 +319,8 @@ class SoakMonitor {
          << "}, \"load_average\": [" << loads[0] << ", " << loads[1] << ", " << loads[2] << "]}";
     std::ofstream(output_dir_ + "/summary.json") << json.str() << '\n';
 
-    try {
-      writePlot(t_points, latency_points, t_map, latency_map);
-    } catch (const std::exception& error) {
-      ROS_ERROR("soak_monitor: no plot: %s", error.what());
-    }
     std::cout << json.str() << std::endl;
     ros::shutdown();
-  }
-
-  void writePlot(const std::vector<double>& t_points, const std::vector<double>& latency_points,
-                 const std::vector<double>& t_map, const std::vector<double>& latency_map) {
-    const cv::Scalar colors[] = {{200, 80, 0}, {0, 140, 0}, {0, 0, 220}, {120, 0, 160}};
-    std::vector<hdr_stereo::PlotSeries> memory;
-    for (size_t i = 0; i < nodes_.size(); ++i) {
-      memory.push_back({nodes_[i].name + " RSS", nodes_[i].t, nodes_[i].rss_mb, colors[i % 4]});
-    }
-    hdr_stereo::PlotOptions options;
-    options.title = "soak: resident memory per node";
-    options.x_label = "wall time since the first frame [s]";
-    options.y_label = "MB";
-    const cv::Mat top = hdr_stereo::renderLinePlot(memory, options);
-    options.title = "latency from the camera's publication, per frame";
-    options.y_label = "ms";
-    const cv::Mat bottom =
-        hdr_stereo::renderLinePlot({{"points2", t_points, latency_points, colors[0]},
-                                    {"map update", t_map, latency_map, colors[2]}},
-                                   options);
-    cv::Mat plot;
-    cv::vconcat(top, bottom, plot);
-    cv::imwrite(output_dir_ + "/soak.png", plot);
   }
 
   ros::NodeHandle nh_, pnh_;
