@@ -1,6 +1,6 @@
 # experiments: tools that reproduce the paper's experiments on the simulator
 # with the core library alone (no ROS master), writing tables and PNG figures.
-add_library(hdr_stereo_experiment_rig STATIC tools/experiment_rig.cpp)
+add_library(hdr_stereo_experiment_rig STATIC tools/experiment_rig.cpp tools/experiment_cli.cpp)
 hdr_stereo_configure(hdr_stereo_experiment_rig)
 target_link_libraries(hdr_stereo_experiment_rig hdr_stereo_core)
 
@@ -19,7 +19,7 @@ hdr_stereo_add_tool(demo_report tools/demo_report.cpp)
 
 # The HDR routes (best single, auto, Mertens fusion, bracket, adaptive) on a
 # relit Middlebury-layout folder, against its ground truth.
-hdr_stereo_add_tool(bracket_eval tools/bracket_eval.cpp)
+hdr_stereo_add_tool(bracket_eval tools/bracket_eval.cpp hdr_stereo_experiment_rig)
 hdr_stereo_add_gtest(test_bracket_eval test/test_bracket_eval.cpp)
 if(TARGET test_bracket_eval)
   add_dependencies(test_bracket_eval bracket_eval)

@@ -14,8 +14,7 @@
 //             from one probe over the full range, matched and merged alike.
 // Each gives the valid fraction, the bad-2 rate (valid pixels with known truth
 // more than 2 px off) and the good coverage (known pixels within 2 px).
-// usage: bracket_eval FOLDER... [--contrast R] [--camera realistic|ideal] [--json]
-//                     [--sweep N] [--n-exposures N] [--window W]
+// usage: kUsage below (bracket_eval --help).
 // Prints the settings it used and a table per folder; its last line is one
 // JSON object {single, auto, mertens, bracket, adaptive: {valid, bad2,
 // coverage, settings}} (with several folders, these hold the geometric mean
@@ -33,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "experiment_cli.h"
 #include "hdr_stereo/camera/sim_camera_preset.h"
 #include "hdr_stereo/camera/sim_stereo_camera.h"
 #include "hdr_stereo/exposure/coverage_prober.h"
@@ -53,6 +53,12 @@ namespace hs = hdr_stereo;
 
 namespace {
 
+const char kUsage[] =
+    "usage: bracket_eval FOLDER... [--contrast R] [--camera realistic|ideal] [--json]\n"
+    "                    [--sweep N] [--n-exposures N] [--window W]";
+
+using hs::experiments::JsonObject;
+
 struct Options {
   std::vector<std::string> folders;
   double contrast = 1000.0;
@@ -65,6 +71,7 @@ struct Options {
 };
 
 const std::vector<std::string> kMethods = {"single", "auto", "mertens", "bracket", "adaptive"};
+constexpr double kBadThresholdPx = 2.0;  // bad-2: further than this from the truth
 
 struct Quality {
   double valid = 0.0, bad2 = 0.0, coverage = 0.0;
@@ -124,7 +131,8 @@ class RelitPair {
     return match(left, right);
   }
   Quality quality(const cv::Mat& disparity, std::vector<double> settings) const {
-    const hs::stereo::DisparityQuality q = hs::stereo::evaluateDisparity(disparity, truth_, 2.0);
+    const hs::stereo::DisparityQuality q =
+        hs::stereo::evaluateDisparity(disparity, truth_, kBadThresholdPx);
     Quality result;
     result.valid = q.valid_fraction();
     result.bad2 = q.bad_rate();
@@ -181,12 +189,11 @@ cv::Mat1b fuse(const std::vector<cv::Mat>& exposures) {
 }
 
 std::map<std::string, Quality> evaluate(const std::string& folder, const Options& options,
+                                        hs::experiments::Progress& progress,
                                         std::string* settings_text) {
   RelitPair pair(folder, options);
   std::map<std::string, Quality> results;
-  const auto log = [&](const std::string& what) {
-    std::cerr << "bracket_eval: " << folder << ": " << what << std::endl;
-  };
+  const auto log = [&](const std::string& what) { progress.step(folder + ": " + what); };
 
   log("sweep of " + std::to_string(options.sweep) + " single exposures");
   Quality best;
@@ -257,23 +264,16 @@ std::string settingsList(const std::vector<double>& settings) {
   return text.str();
 }
 
-std::string jsonOf(const std::map<std::string, Quality>& results, bool with_settings) {
-  std::ostringstream json;
-  json.precision(5);
-  json << "{";
-  for (size_t m = 0; m < kMethods.size(); ++m) {
-    const Quality& q = results.at(kMethods[m]);
-    json << (m ? ", " : "") << "\"" << kMethods[m] << "\": {\"valid\": " << q.valid
-         << ", \"bad2\": " << q.bad2 << ", \"coverage\": " << q.coverage;
-    if (with_settings) {
-      json << ", \"settings\": [";
-      for (size_t i = 0; i < q.settings.size(); ++i) json << (i ? ", " : "") << q.settings[i];
-      json << "]";
-    }
-    json << "}";
+JsonObject jsonOf(const std::map<std::string, Quality>& results, bool with_settings) {
+  JsonObject json;
+  for (const auto& m : kMethods) {
+    const Quality& q = results.at(m);
+    JsonObject method;
+    method.add("valid", q.valid, 5).add("bad2", q.bad2, 5).add("coverage", q.coverage, 5);
+    if (with_settings) method.add("settings", q.settings, 5);
+    json.add(m, method);
   }
-  json << "}";
-  return json.str();
+  return json;
 }
 
 void printTable(const std::map<std::string, Quality>& results) {
@@ -288,37 +288,22 @@ void printTable(const std::map<std::string, Quality>& results) {
   }
 }
 
-Options parse(int argc, char** argv) {
-  Options options;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
-      return argv[++i];
-    };
-    if (arg == "--contrast")
-      options.contrast = std::stod(value());
-    else if (arg == "--camera")
-      options.camera = value();
-    else if (arg == "--json")
-      options.json_only = true;
-    else if (arg == "--sweep")
-      options.sweep = std::stoi(value());
-    else if (arg == "--n-exposures")
-      options.n_exposures = std::stoi(value());
-    else if (arg == "--window")
-      options.window = std::stoi(value());
-    else if (!arg.empty() && arg[0] == '-')
-      throw std::invalid_argument("unknown argument " + arg +
-                                  " (known: --contrast --camera --json --sweep --n-exposures"
-                                  " --window)");
-    else
-      options.folders.push_back(arg);
-  }
+// The command line, every flag declared once with the option it sets.
+hs::experiments::CommandLine commandLine(Options* o) {
+  hs::experiments::CommandLine line("bracket_eval", kUsage);
+  line.option("--contrast", &o->contrast)
+      .option("--camera", &o->camera)
+      .flag("--json", &o->json_only)
+      .option("--sweep", &o->sweep)
+      .option("--n-exposures", &o->n_exposures)
+      .option("--window", &o->window)
+      .positional(&o->folders);
+  return line;
+}
+
+void validate(const Options& options) {
   if (options.folders.empty()) {
-    throw std::invalid_argument(
-        "usage: bracket_eval FOLDER... [--contrast R] [--camera "
-        "realistic|ideal] [--json] [--sweep N] [--n-exposures N]");
+    throw std::invalid_argument(std::string("no FOLDER given; ") + kUsage);
   }
   if (!(options.contrast >= 1.0 && options.contrast <= 1e6)) {
     throw std::invalid_argument("--contrast " + std::to_string(options.contrast) +
@@ -333,39 +318,45 @@ Options parse(int argc, char** argv) {
     throw std::invalid_argument("--n-exposures " + std::to_string(options.n_exposures) +
                                 " is outside [2, 16]");
   }
-  return options;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
-    const Options options = parse(argc, argv);
-    std::vector<std::map<std::string, Quality>> all;
-    std::vector<std::string> texts;
-    for (const auto& folder : options.folders) {
-      std::string text;
-      all.push_back(evaluate(folder, options, &text));
-      texts.push_back(text);
-    }
+    Options options;
+    const auto line = commandLine(&options);
+    if (!line.parse(argc, argv)) return 0;
+    validate(options);
     if (!options.json_only) {
-      const hs::camera::SimStereoCameraOptions ideal;
       hs::camera::SimStereoCameraOptions camera;
       hs::camera::applySimCameraPreset(hs::camera::parseSimCameraPreset(options.camera), &camera);
       std::printf(
           "bracket_eval: contrast %g:1, camera %s (sensor response %s, glare %.0f%%), "
           "single = oracle over %d settings, nE = %d, adaptive probe %d settings, "
-          "bad-2 threshold 2 px, one frame per setting\n",
+          "bad-2 threshold %g px, one frame per setting, matcher window %d\n",
           options.contrast, options.camera.c_str(),
           hs::sim::toString(camera.sensor.response).c_str(), 100 * camera.glare.scatteredFraction(),
-          options.sweep, options.n_exposures, hs::exposure::SchedulerConfig().probe_settings);
+          options.sweep, options.n_exposures, hs::exposure::SchedulerConfig().probe_settings,
+          kBadThresholdPx, options.window);
+      std::fflush(stdout);
+    }
+    hs::experiments::Progress progress("bracket_eval", options.folders.size() * kMethods.size());
+    std::vector<std::map<std::string, Quality>> all;
+    std::vector<std::string> texts;
+    for (const auto& folder : options.folders) {
+      std::string text;
+      all.push_back(evaluate(folder, options, progress, &text));
+      texts.push_back(text);
+    }
+    if (!options.json_only) {
       for (size_t i = 0; i < all.size(); ++i) {
         std::printf("\n%s", texts[i].c_str());
         printTable(all[i]);
       }
     }
     if (all.size() == 1) {
-      std::cout << jsonOf(all.front(), true) << std::endl;
+      std::cout << jsonOf(all.front(), true).str() << std::endl;
       return 0;
     }
     // Several folders: the geometric mean over them, and each one.
@@ -387,16 +378,14 @@ int main(int argc, char** argv) {
       std::printf("\ngeometric mean over %zu scenes\n", all.size());
       printTable(mean);
     }
-    std::string json = jsonOf(mean, false);
-    json.pop_back();
-    json += ", \"scenes\": {";
+    JsonObject json = jsonOf(mean, false);
+    JsonObject scenes;
     for (size_t i = 0; i < all.size(); ++i) {
       std::string name = options.folders[i];
       while (!name.empty() && name.back() == '/') name.pop_back();
-      name = name.substr(name.find_last_of('/') + 1);
-      json += (i ? ", \"" : "\"") + name + "\": " + jsonOf(all[i], true);
+      scenes.add(name.substr(name.find_last_of('/') + 1), jsonOf(all[i], true));
     }
-    std::cout << json << "}}" << std::endl;
+    std::cout << json.add("scenes", scenes).str() << std::endl;
   } catch (const std::exception& error) {
     std::cerr << "bracket_eval: " << error.what() << "\n";
     return 1;

@@ -8,9 +8,7 @@
 //            the best fixed exposure for the dark and for the lit scene, the
 //            paper's cycle with limit probing, the full-range bracket and the
 //            adaptive cycle.
-// usage: corner_experiment [--out DIR] [--camera realistic|ideal] [--scene FILE] [--duration S]
-//                          [--width W --height H] [--lamp-on S --lamp-off S]
-//                          [--techniques a,b,...] [--fixed-sweep N] [--table1-only]
+// usage: kUsage below (corner_experiment --help).
 // Writes DIR/report.md, DIR/table1_disparity.png and DIR/fig5.csv (per merged
 // set: technique, time_s, valid_count, bad2; scripts/plot_figures DIR draws
 // fig5.png from it); prints the report and, as its last line, one JSON object
@@ -34,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "experiment_cli.h"
 #include "experiment_rig.h"
 #include "hdr_stereo/exposure/exposure_scheduler.h"
 #include "hdr_stereo/exposure/exposure_space.h"
@@ -45,6 +44,12 @@
 namespace hs = hdr_stereo;
 
 namespace {
+
+const char kUsage[] =
+    "usage: corner_experiment [--out DIR] [--camera realistic|ideal] [--scene FILE] [--duration "
+    "S]\n"
+    "                         [--width W --height H] [--lamp-on S --lamp-off S]\n"
+    "                         [--techniques a,b,...] [--fixed-sweep N] [--table1-only]";
 
 struct Options {
   std::string out = "results/corner";
@@ -114,12 +119,13 @@ double bestFixedSetting(ExperimentRig& rig, const std::vector<double>& candidate
 }
 
 std::vector<TechniqueResult> tableOne(const Options& options, std::ostream& report,
+                                      hs::experiments::Progress& progress,
                                       double* best_fixed_setting) {
   const std::vector<double> bracket = evenSettings(options.frames_per_set);
   std::vector<TechniqueResult> results;
 
   {  // Auto: let the grey-world loop settle for 4 s, then take five frames.
-    std::cerr << "corner_experiment: Table I, auto\n";
+    progress.step("Table I, auto");
     auto rig = makeRig(options, true, hs::exposure::ExposureMode::kAuto);
     for (int i = 0; i < 100; ++i) rig.step();
     std::vector<hs::stereo::DisparityImage> set;
@@ -129,8 +135,7 @@ std::vector<TechniqueResult> tableOne(const Options& options, std::ostream& repo
   double best_fixed = 0.0;
   {  // Best fixed: the best of a sweep over the full range, five frames at it.
     auto rig = makeRig(options, true);
-    std::cerr << "corner_experiment: Table I, best fixed of " << options.fixed_sweep
-              << " settings\n";
+    progress.step("Table I, best fixed of " + std::to_string(options.fixed_sweep) + " settings");
     best_fixed = bestFixedSetting(rig, evenSettings(options.fixed_sweep));
     std::vector<hs::stereo::DisparityImage> set;
     set.push_back(rig.match(rig.grabSettled(best_fixed)));
@@ -139,7 +144,7 @@ std::vector<TechniqueResult> tableOne(const Options& options, std::ostream& repo
     results.push_back(resultOf("Best fixed manual", "best_fixed", rig, set));
   }
   {  // Bracketed: five exposures over the full shutter and gain range.
-    std::cerr << "corner_experiment: Table I, bracketed\n";
+    progress.step("Table I, bracketed");
     auto rig = makeRig(options, true);
     std::vector<hs::stereo::DisparityImage> set;
     for (double setting : bracket) set.push_back(rig.match(rig.grabSettled(setting)));
@@ -172,18 +177,18 @@ std::vector<TechniqueResult> tableOne(const Options& options, std::ostream& repo
   return results;
 }
 
-// Table I as JSON: {"table1": {auto, best_fixed, bracketed: {valid,
-// mean_confidence, bad2}}, with the best fixed setting.
-std::string tableOneJson(const std::vector<TechniqueResult>& results, double best_fixed) {
-  std::ostringstream json;
-  json << "\"table1\": {";
+// Table I as JSON: {auto, best_fixed, bracketed: {valid, mean_confidence,
+// bad2}, best_fixed_setting}.
+hs::experiments::JsonObject tableOneJson(const std::vector<TechniqueResult>& results,
+                                         double best_fixed) {
+  hs::experiments::JsonObject json;
   for (const auto& r : results) {
-    json << "\"" << r.key << "\": {\"valid\": " << r.stats.valid_count
-         << ", \"mean_confidence\": " << std::lround(r.stats.mean_confidence)
-         << ", \"bad2\": " << std::setprecision(5) << r.quality.bad_rate() << "}, ";
+    json.add(r.key, hs::experiments::JsonObject()
+                        .add("valid", r.stats.valid_count)
+                        .add("mean_confidence", std::lround(r.stats.mean_confidence))
+                        .add("bad2", r.quality.bad_rate(), 5));
   }
-  json << "\"best_fixed_setting\": " << best_fixed << "}";
-  return json.str();
+  return json.add("best_fixed_setting", best_fixed);
 }
 
 cv::Mat colourDisparity(const cv::Mat& disparity, double max_disparity) {
@@ -321,13 +326,15 @@ PhaseSummary summarise(const Timeline& t, const Options& options) {
   return summary;
 }
 
-std::string figureFive(const Options& options, std::ostream& report) {
+hs::experiments::JsonObject figureFive(const Options& options, std::ostream& report,
+                                       hs::experiments::Progress& progress) {
   using hs::experiments::ExposureTechnique;
   double fixed_dark = 0.0, fixed_lit = 0.0;
   {
     Options off = options;
     off.lamp_on_s = off.lamp_off_s = 1e9;  // lamp never on
     auto rig = makeRig(off, false);
+    progress.step("Fig. 5, best fixed settings for the lamp off and on");
     fixed_dark = bestFixedSetting(rig, evenSettings(options.fixed_sweep));
     auto lit = makeRig(options, true);
     fixed_lit = bestFixedSetting(lit, evenSettings(options.fixed_sweep));
@@ -344,7 +351,7 @@ std::string figureFive(const Options& options, std::ostream& report) {
                                   " is not one of Fig. 5's");
     }
     const double fixed = technique == ExposureTechnique::kFixedLit ? fixed_lit : fixed_dark;
-    std::cerr << "corner_experiment: Fig. 5 " << hs::experiments::techniqueName(technique) << "\n";
+    progress.step("Fig. 5, " + hs::experiments::techniqueName(technique));
     timelines.push_back(runTimeline(options, technique, fixed));
   }
 
@@ -364,10 +371,8 @@ std::string figureFive(const Options& options, std::ostream& report) {
          << "| Technique | mean N lamp off (before) | bad-2 | mean N lamp on | bad-2 |"
             " mean N lamp off (after) | bad-2 | recovery on [s] | recovery off [s] |\n"
          << "|---|---|---|---|---|---|---|---|---|\n";
-  std::ostringstream json;
-  json << "\"fig5\": {";
-  for (size_t k = 0; k < timelines.size(); ++k) {
-    const auto& t = timelines[k];
+  hs::experiments::JsonObject json;
+  for (const auto& t : timelines) {
     for (size_t i = 0; i < t.time_s.size(); ++i) {
       csv << t.name << "," << t.time_s[i] << "," << t.valid_count[i] << ","
           << t.quality[i].bad_rate() << "\n";
@@ -380,82 +385,69 @@ std::string figureFive(const Options& options, std::ostream& report) {
     }
     for (double r : s.recovery_s) report << " | " << std::fixed << std::setprecision(2) << r;
     report << std::defaultfloat << " |\n";
-    json << (k ? ", " : "") << "\"" << t.name
-         << "\": {\"lamp_off_before\": " << std::lround(s.mean[0])
-         << ", \"lamp_on\": " << std::lround(s.mean[1])
-         << ", \"lamp_off_after\": " << std::lround(s.mean[2]) << ", \"recovery_s\": [";
-    for (size_t r = 0; r < s.recovery_s.size(); ++r) {
-      json << (r ? ", " : "") << std::fixed << std::setprecision(2) << s.recovery_s[r]
-           << std::defaultfloat;
-    }
-    json << "], \"bad2\": [";
-    for (int p = 0; p < 3; ++p) json << (p ? ", " : "") << std::setprecision(5) << s.bad2[p];
-    json << std::setprecision(6) << "]}";
+    std::vector<double> recovery;  // to the 10 ms the report shows
+    for (double r : s.recovery_s) recovery.push_back(std::round(100.0 * r) / 100.0);
+    json.add(t.name, hs::experiments::JsonObject()
+                         .add("lamp_off_before", std::lround(s.mean[0]))
+                         .add("lamp_on", std::lround(s.mean[1]))
+                         .add("lamp_off_after", std::lround(s.mean[2]))
+                         .add("recovery_s", recovery)
+                         .add("bad2", std::vector<double>(s.bad2, s.bad2 + 3), 5));
   }
-  json << "}";
-  return json.str();
+  return json;
 }
 
-Options parse(int argc, char** argv) {
-  Options options;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
-      return argv[++i];
-    };
-    if (arg == "--out")
-      options.out = value();
-    else if (arg == "--scene")
-      options.scene = value();
-    else if (arg == "--duration")
-      options.duration_s = std::stod(value());
-    else if (arg == "--camera")
-      options.camera = value();
-    else if (arg == "--width")
-      options.width = std::stoi(value());
-    else if (arg == "--height")
-      options.height = std::stoi(value());
-    else if (arg == "--lamp-on")
-      options.lamp_on_s = std::stod(value());
-    else if (arg == "--lamp-off")
-      options.lamp_off_s = std::stod(value());
-    else if (arg == "--techniques")
-      options.techniques = hs::experiments::parseTechniques(value());
-    else if (arg == "--fixed-sweep")
-      options.fixed_sweep = std::stoi(value());
-    else if (arg == "--table1-only")
-      options.table1_only = true;
-    else
-      throw std::invalid_argument(
-          "unknown argument " + arg +
-          " (known: --out --camera --scene --duration --width --height"
-          " --lamp-on --lamp-off --techniques --fixed-sweep --table1-only)");
-  }
+// The command line, every flag declared once with the option it sets.
+hs::experiments::CommandLine commandLine(Options* o) {
+  hs::experiments::CommandLine line("corner_experiment", kUsage);
+  line.option("--out", &o->out)
+      .option("--camera", &o->camera)
+      .option("--scene", &o->scene)
+      .option("--duration", &o->duration_s)
+      .option("--width", &o->width)
+      .option("--height", &o->height)
+      .option("--lamp-on", &o->lamp_on_s)
+      .option("--lamp-off", &o->lamp_off_s)
+      .option(
+          "--techniques",
+          [o](const std::string& v) { o->techniques = hs::experiments::parseTechniques(v); },
+          [o] { return hs::experiments::techniqueNames(o->techniques); })
+      .option("--fixed-sweep", &o->fixed_sweep)
+      .flag("--table1-only", &o->table1_only);
+  return line;
+}
+
+void validate(const Options& options) {
   if (options.fixed_sweep < 21 || options.fixed_sweep > 101) {
     throw std::invalid_argument("--fixed-sweep " + std::to_string(options.fixed_sweep) +
                                 " is outside [21, 101]");
   }
-  return options;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
-    const Options options = parse(argc, argv);
+    Options options;
+    const auto line = commandLine(&options);
+    if (!line.parse(argc, argv)) return 0;
+    validate(options);
+    std::cout << "corner_experiment: " << line.settings() << std::endl;
     hs::experiments::createOutputDirectory(options.out);
+    hs::experiments::Progress progress(
+        "corner_experiment", 3 + (options.table1_only ? 0 : 1 + options.techniques.size()));
     std::ostringstream report;
     report << "# corner_lamp experiments (paper Sec. V-C)\n\n";
     double best_fixed = 0.0;
-    const auto results = tableOne(options, report, &best_fixed);
+    const auto results = tableOne(options, report, progress, &best_fixed);
     writeDisparityMontage(results, options.out + "/table1_disparity.png");
-    const std::string table1 = tableOneJson(results, best_fixed);
-    const std::string fig5 = options.table1_only ? "" : ", " + figureFive(options, report);
+    hs::experiments::JsonObject json;
+    json.add("table1", tableOneJson(results, best_fixed));
+    if (!options.table1_only) json.add("fig5", figureFive(options, report, progress));
     std::ofstream(options.out + "/report.md") << report.str();
     std::cout << report.str() << "\nWritten to " << options.out << "/\n";
     // Last line: the numbers as one JSON object, for scripts.
-    std::cout << "{" << table1 << fig5 << "}" << std::endl;
+    std::cout << json.str() << std::endl;
   } catch (const std::exception& error) {
     std::cerr << "corner_experiment: " << error.what() << "\n";
     return 1;

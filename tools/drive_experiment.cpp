@@ -7,9 +7,7 @@
 // into a log-odds OctoMap. Reports voxel fill (the paper's metric) and, since
 // the simulator knows the truth, precision and recall of the occupied voxels
 // against the surfaces a perfect sensor would have seen.
-// usage: drive_experiment [--out DIR] [--camera realistic|ideal] [--scenes a,b,...]
-//                         [--resolution M] [--width W --height H] [--frame-step K]
-//                         [--techniques a,b,...] [--reprobe-drop F]
+// usage: kUsage below (drive_experiment --help).
 // Writes DIR/table2.md and DIR/<scene>_top.png (the techniques left to right);
 // prints the table and, as its last line, one JSON object {scene: {technique:
 // {voxel_fill, precision, recall}}}.
@@ -17,7 +15,6 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -28,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "experiment_cli.h"
 #include "experiment_rig.h"
 #include "hdr_stereo/mapping/ground_truth_comparison.h"
 #include "hdr_stereo/mapping/mapper_params.h"
@@ -41,6 +39,11 @@
 namespace hs = hdr_stereo;
 
 namespace {
+
+const char kUsage[] =
+    "usage: drive_experiment [--out DIR] [--camera realistic|ideal] [--scenes a,b,...]\n"
+    "                        [--resolution M] [--width W --height H] [--frame-step K]\n"
+    "                        [--techniques a,b,...] [--reprobe-drop F]";
 
 struct Options {
   std::string out = "results/drives";
@@ -76,9 +79,11 @@ struct RunResult {
   cv::Mat top_view;
 };
 
-// The best fixed exposure for a run, as one would set it by hand: of 11
-// settings over the full range, the one with the most valid disparities summed
-// over five points of the trajectory.
+// The best fixed exposure for a run, as one would set it by hand: of
+// kFixedCandidates settings over the full range, the one with the most valid
+// disparities summed over kFixedPoints points of the trajectory.
+constexpr int kFixedCandidates = 11;
+constexpr int kFixedPoints = 5;
 double bestFixedSetting(const Options& options, const std::string& scene) {
   hs::experiments::RigOptions rig_options;
   rig_options.scene = scene;
@@ -86,12 +91,11 @@ double bestFixedSetting(const Options& options, const std::string& scene) {
   rig_options.width = options.width;
   rig_options.height = options.height;
   hs::experiments::ExperimentRig rig(rig_options);
-  const std::vector<double> candidates = hs::experiments::evenSettings(11);
+  const std::vector<double> candidates = hs::experiments::evenSettings(kFixedCandidates);
   std::vector<double> totals(candidates.size(), 0.0);
   const double end_s = rig.camera().trajectoryDuration();
-  constexpr int kPoints = 5;
-  for (int p = 0; p < kPoints; ++p) {
-    const double t = end_s * p / kPoints;
+  for (int p = 0; p < kFixedPoints; ++p) {
+    const double t = end_s * p / kFixedPoints;
     const double now = rig.camera().nextFrameTime();
     if (t > now) {
       rig.camera().skipFrames(static_cast<uint64_t>((t - now) / rig.camera().framePeriod()));
@@ -168,47 +172,40 @@ RunResult runDrive(const Options& options, const std::string& scene,
   return result;
 }
 
-Options parse(int argc, char** argv) {
-  Options options;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
-      return argv[++i];
-    };
-    if (arg == "--out")
-      options.out = value();
-    else if (arg == "--scenes")
-      options.scenes = hs::experiments::splitList(value());
-    else if (arg == "--resolution")
-      options.resolution_m = std::stod(value());
-    else if (arg == "--camera")
-      options.camera = value();
-    else if (arg == "--width")
-      options.width = std::stoi(value());
-    else if (arg == "--height")
-      options.height = std::stoi(value());
-    else if (arg == "--frame-step")
-      options.frame_step = std::max(1, std::stoi(value()));
-    else if (arg == "--techniques")
-      options.techniques = hs::experiments::parseTechniques(value());
-    else if (arg == "--reprobe-drop")
-      options.reprobe_drop = std::stod(value());
-    else
-      throw std::invalid_argument("unknown argument " + arg +
-                                  " (known: --out --camera --scenes --resolution --width --height"
-                                  " --frame-step --techniques --reprobe-drop)");
-  }
-  return options;
+// The command line, every flag declared once with the option it sets.
+hs::experiments::CommandLine commandLine(Options* o) {
+  hs::experiments::CommandLine line("drive_experiment", kUsage);
+  line.option("--out", &o->out)
+      .option("--camera", &o->camera)
+      .option(
+          "--scenes", [o](const std::string& v) { o->scenes = hs::experiments::splitList(v); },
+          [o] { return hs::experiments::joinList(o->scenes); })
+      .option("--resolution", &o->resolution_m)
+      .option("--width", &o->width)
+      .option("--height", &o->height)
+      .option("--frame-step", &o->frame_step)
+      .option(
+          "--techniques",
+          [o](const std::string& v) { o->techniques = hs::experiments::parseTechniques(v); },
+          [o] { return hs::experiments::techniqueNames(o->techniques); })
+      .option("--reprobe-drop", &o->reprobe_drop);
+  return line;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
-    const Options options = parse(argc, argv);
+    Options options;
+    const auto line = commandLine(&options);
+    if (!line.parse(argc, argv)) return 0;
+    options.frame_step = std::max(1, options.frame_step);
+    std::cout << "drive_experiment: " << line.settings() << std::endl;
     hs::experiments::createOutputDirectory(options.out);
-    std::ostringstream table, json;
+    hs::experiments::Progress progress("drive_experiment",
+                                       options.scenes.size() * options.techniques.size());
+    std::ostringstream table;
+    hs::experiments::JsonObject json;
     // The settings as the runs use them (runDrive's mapper, the truth's range).
     const hs::mapping::IntegrationParams integration;
     const hs::sim::VisibleSurfaceOptions truth_range;
@@ -221,20 +218,18 @@ int main(int argc, char** argv) {
           << options.frame_step
           << ". frame integrated; precision/recall against the surfaces a perfect sensor sees"
              " within "
-          << truth_range.max_range_m
-          << " m (tolerance 1 voxel). fixed: the best of 11 settings at five points of"
-             " the run; paper: the cycle with limit probing; full_bracket: "
+          << truth_range.max_range_m << " m (tolerance 1 voxel). fixed: the best of "
+          << kFixedCandidates << " settings at " << kFixedPoints
+          << " points of the run; paper: the cycle with limit probing; full_bracket: "
           << scheduler.n_exposures
           << " settings over the full range; adaptive: coverage-chosen settings, probes without"
              " dead time.\n\n"
           << "| Run | Scene | Distance (m) | Technique | Voxel fill | Recall | Precision |"
              " Paper voxel fill auto / multi |\n"
           << "|---|---|---|---|---|---|---|---|\n";
-    json << "{";
     int run = 0;
     for (const auto& scene : options.scenes) {
       ++run;
-      const auto started = std::chrono::steady_clock::now();
       hs::experiments::RigOptions probe;
       probe.scene = scene;
       probe.camera = "ideal";  // only its geometry is used, the same in every preset
@@ -253,15 +248,14 @@ int main(int argc, char** argv) {
       }
 
       std::vector<cv::Mat> views;
-      json << (run > 1 ? ", " : "") << "\"" << scene << "\": {";
+      hs::experiments::JsonObject scene_json;
       for (size_t k = 0; k < options.techniques.size(); ++k) {
         const auto technique = options.techniques[k];
         const double fixed = technique == hs::experiments::ExposureTechnique::kFixed
                                  ? bestFixedSetting(options, scene)
                                  : 50.0;
         const std::string& name = hs::experiments::techniqueName(technique);
-        std::cerr << "drive_experiment: run " << run << "/" << options.scenes.size() << " " << scene
-                  << ", " << name << " (" << k + 1 << "/" << options.techniques.size() << ")\n";
+        progress.step("run " + std::to_string(run) + " " + scene + ", " + name);
         const auto r = runDrive(options, scene, technique, fixed, reference);
         table << "| " << run << " | " << scene << " | " << std::setprecision(1) << distance << " | "
               << name
@@ -270,21 +264,17 @@ int main(int argc, char** argv) {
                       : std::string())
               << " | " << r.voxel_fill << " | " << std::setprecision(2) << r.truth.recall << " | "
               << r.truth.precision << " | " << paper << " |\n";
-        json << (k ? ", " : "") << "\"" << name << "\": {\"voxel_fill\": " << r.voxel_fill
-             << ", \"precision\": " << std::setprecision(4) << r.truth.precision
-             << ", \"recall\": " << r.truth.recall << "}";
+        scene_json.add(name, hs::experiments::JsonObject()
+                                 .add("voxel_fill", r.voxel_fill)
+                                 .add("precision", r.truth.precision, 4)
+                                 .add("recall", r.truth.recall, 4));
         views.push_back(r.top_view);
       }
-      json << "}";
+      json.add(scene, scene_json);
       if (!views.empty()) {
         cv::imwrite(options.out + "/" + scene + "_top.png", hs::mapping::sideBySide(views));
       }
-      const double seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      std::cerr << "drive_experiment: " << scene << " done in " << std::fixed
-                << std::setprecision(0) << seconds << " s\n";
     }
-    json << "}";
     std::ofstream(options.out + "/table2.md") << table.str();
     std::cout << table.str() << "\nWritten to " << options.out << "/\n";
     // Last line: per scene, per technique, the map's numbers as one JSON object.

@@ -89,6 +89,12 @@ std::vector<std::string> splitList(const std::string& text) {
   return parts;
 }
 
+std::string joinList(const std::vector<std::string>& parts) {
+  std::string text;
+  for (const auto& part : parts) text += (text.empty() ? "" : ",") + part;
+  return text;
+}
+
 std::vector<ExposureTechnique> parseTechniques(const std::string& list) {
   std::vector<ExposureTechnique> techniques;
   for (const std::string& name : splitList(list)) {
@@ -106,6 +112,12 @@ std::vector<ExposureTechnique> parseTechniques(const std::string& list) {
 
 const std::string& techniqueName(ExposureTechnique technique) {
   return kTechniqueNames[static_cast<size_t>(technique)];
+}
+
+std::string techniqueNames(const std::vector<ExposureTechnique>& techniques) {
+  std::vector<std::string> names;
+  for (const auto technique : techniques) names.push_back(techniqueName(technique));
+  return joinList(names);
 }
 
 exposure::SchedulerConfig schedulerFor(ExposureTechnique technique, double fixed_setting) {

@@ -61,6 +61,8 @@ void createOutputDirectory(const std::string& path);
 
 // A comma-separated command-line list ("a,b,,c"), empty entries skipped.
 std::vector<std::string> splitList(const std::string& text);
+// The other way: "a,b,c".
+std::string joinList(const std::vector<std::string>& parts);
 
 // The exposure techniques the experiments compare, by the names their reports
 // and JSON use: auto, the best fixed exposure (for the dark and the lit scene,
@@ -81,6 +83,8 @@ inline const std::vector<std::string> kTechniqueNames = {
 // Comma-separated names; throws std::invalid_argument naming an unknown one.
 std::vector<ExposureTechnique> parseTechniques(const std::string& list);
 const std::string& techniqueName(ExposureTechnique technique);
+// The names, comma-separated (what parseTechniques reads).
+std::string techniqueNames(const std::vector<ExposureTechnique>& techniques);
 // The scheduler configuration of a technique (fixed ones at `fixed_setting`).
 exposure::SchedulerConfig schedulerFor(ExposureTechnique technique, double fixed_setting);
 

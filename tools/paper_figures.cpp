@@ -18,9 +18,7 @@
 //         fig6.csv, fig6_top.png;
 //   patterns: cycle pattern (ramp, saw-tooth, sine) x nE (3, 5, 7, 9) on one
 //         drive: valid disparities per second and map recall (patterns.csv).
-// usage: paper_figures [--out DIR] [--camera realistic|ideal]
-//                      [--figures fig2,fig3,fig4,fig6,patterns] [--corner FILE]
-//                      [--drive SCENE] [--fig6-range M] [--pattern-drive SCENE]
+// usage: kUsage below (paper_figures --help).
 // Prints the settings it used and, as its last line, one JSON object of the
 // figures' numbers. scripts/plot_figures draws the CSVs.
 #include <Eigen/Geometry>
@@ -38,6 +36,7 @@
 #include <string>
 #include <vector>
 
+#include "experiment_cli.h"
 #include "experiment_rig.h"
 #include "hdr_stereo/exposure/coverage_prober.h"
 #include "hdr_stereo/exposure/cycle_pattern.h"
@@ -58,6 +57,13 @@ using hs::experiments::ExperimentRig;
 
 namespace {
 
+const char kUsage[] =
+    "usage: paper_figures [--out DIR] [--camera realistic|ideal]\n"
+    "                     [--figures fig2,fig3,fig4,fig6,patterns] [--corner FILE]\n"
+    "                     [--drive SCENE] [--fig6-range M] [--pattern-drive SCENE]";
+
+using hs::experiments::JsonObject;
+
 struct Options {
   std::string out = "results/figures";
   std::string camera = "realistic";
@@ -73,6 +79,22 @@ struct Options {
 };
 
 const std::vector<std::string> kFigures = {"fig2", "fig3", "fig4", "fig6", "patterns"};
+using Technique = hs::experiments::ExposureTechnique;
+const std::vector<Technique> kFig3Techniques = {Technique::kPaper, Technique::kAdaptive};
+const std::vector<Technique> kFig6Techniques = {Technique::kAuto, Technique::kPaper,
+                                                Technique::kFullBracket, Technique::kAdaptive};
+const std::vector<hs::exposure::CyclePatternType> kPatterns = {
+    hs::exposure::CyclePatternType::kRampUpDown, hs::exposure::CyclePatternType::kSawTooth,
+    hs::exposure::CyclePatternType::kSine};
+const std::vector<int> kPatternExposures = {3, 5, 7, 9};  // the paper's nE
+
+// How many progress steps (runs) a figure takes.
+int stepsOf(const std::string& figure) {
+  if (figure == "fig3") return kFig3Techniques.size();
+  if (figure == "fig6") return kFig6Techniques.size();
+  if (figure == "patterns") return kPatterns.size() * kPatternExposures.size();
+  return 1;
+}
 
 struct DriveResult {
   std::unique_ptr<hs::mapping::OccupancyMap> map;
@@ -144,10 +166,10 @@ hs::exposure::SchedulerConfig fixedScheduler() {
   return config;
 }
 
-std::string figureTwo(const Options& options) {
+JsonObject figureTwo(const Options& options, hs::experiments::Progress& progress) {
   const hs::exposure::SchedulerConfig defaults;
   auto rig = cornerRig(options, fixedScheduler());
-  std::cerr << "paper_figures: fig2, sweep of " << options.sweep << " settings\n";
+  progress.step("fig2, sweep of " + std::to_string(options.sweep) + " settings");
   std::ofstream sweep(options.out + "/fig2_sweep.csv");
   sweep << "setting,valid_count\n";
   for (double s : hs::exposure::probeSettings(options.sweep)) {
@@ -179,25 +201,22 @@ std::string figureTwo(const Options& options) {
   limits << "probe_setting,valid_count\n";
   for (const auto& sample : result.samples)
     limits << sample.setting << "," << sample.valid_count.value_or(0) << "\n";
-  std::ostringstream json;
-  json << "\"fig2\": {\"threshold\": " << result.threshold_count << ", \"limits\": ["
-       << result.limits.min << ", " << result.limits.max << "], \"adaptive_settings\": [";
-  for (size_t i = 0; i < choice.settings.size(); ++i) json << (i ? ", " : "") << choice.settings[i];
-  json << "]}";
+  JsonObject json;
+  json.add("threshold", result.threshold_count)
+      .add("limits", std::vector<double>{result.limits.min, result.limits.max})
+      .add("adaptive_settings", choice.settings);
   // The decision beside the samples, for the plot.
-  std::ofstream(options.out + "/fig2_decision.json") << "{" << json.str() << "}\n";
-  return json.str();
+  std::ofstream(options.out + "/fig2_decision.json")
+      << JsonObject().add("fig2", json).str() << "\n";
+  return json;
 }
 
-std::string figureThree(const Options& options) {
+JsonObject figureThree(const Options& options, hs::experiments::Progress& progress) {
   std::ofstream csv(options.out + "/fig3.csv");
   csv << "technique,time_s,commanded_setting,effective_setting,limit_min,limit_max,role,"
          "valid_count\n";
-  std::ostringstream json;
-  json << "\"fig3\": {";
-  int k = 0;
-  for (const auto technique : {hs::experiments::ExposureTechnique::kPaper,
-                               hs::experiments::ExposureTechnique::kAdaptive}) {
+  JsonObject json;
+  for (const auto technique : kFig3Techniques) {
     const std::string& name = hs::experiments::techniqueName(technique);
     hs::experiments::RigOptions rig_options;
     rig_options.scene = options.drive;
@@ -205,8 +224,9 @@ std::string figureThree(const Options& options) {
     rig_options.scheduler = hs::experiments::schedulerFor(technique, 50.0);
     ExperimentRig rig(rig_options);
     const double end_s = rig.camera().trajectoryDuration();
-    std::cerr << "paper_figures: fig3, " << options.drive << " (" << end_s << " s), " << name
-              << "\n";
+    std::ostringstream what;
+    what << "fig3, " << options.drive << " (" << end_s << " s), " << name;
+    progress.step(what.str());
     double valid_sum = 0.0;
     int frames = 0;
     while (rig.camera().nextFrameTime() <= end_s + 1e-9) {
@@ -221,11 +241,11 @@ std::string figureThree(const Options& options) {
       valid_sum += n;
       ++frames;
     }
-    json << (k++ ? ", " : "") << "\"" << name << "\": {\"frames\": " << frames
-         << ", \"mean_valid\": " << std::lround(frames ? valid_sum / frames : 0.0) << "}";
+    json.add(name, JsonObject()
+                       .add("frames", frames)
+                       .add("mean_valid", std::lround(frames ? valid_sum / frames : 0.0)));
   }
-  json << "}";
-  return json.str();
+  return json;
 }
 
 cv::Mat colourDisparity(const cv::Mat& disparity, double max_disparity) {
@@ -237,12 +257,12 @@ cv::Mat colourDisparity(const cv::Mat& disparity, double max_disparity) {
   return coloured;
 }
 
-std::string figureFour(const Options& options) {
+JsonObject figureFour(const Options& options, hs::experiments::Progress& progress) {
   const hs::exposure::SchedulerConfig defaults;
   const std::vector<double> bracket =
       hs::exposure::CyclePattern(defaults.pattern, defaults.n_exposures).settings({});
   auto rig = cornerRig(options, fixedScheduler());
-  std::cerr << "paper_figures: fig4, one bracket of " << bracket.size() << "\n";
+  progress.step("fig4, one bracket of " + std::to_string(bracket.size()));
   const hs::stereo::MatcherParams matcher;
   std::vector<hs::stereo::DisparityImage> set;
   std::vector<cv::Mat> images, tiles;
@@ -256,8 +276,7 @@ std::string figureFour(const Options& options) {
     images.push_back(frame.left);
   }
   set.push_back(hs::stereo::mergeByConfidence(set));
-  std::ostringstream json;
-  json << "\"fig4\": {";
+  JsonObject json;
   for (size_t i = 0; i < set.size(); ++i) {
     const bool merged = i == bracket.size();
     const auto quality = hs::stereo::evaluateDisparity(set[i].disparity, truth);
@@ -265,8 +284,7 @@ std::string figureFour(const Options& options) {
         merged ? "merged" : "setting " + std::to_string(std::lround(bracket[i]));
     csv << (merged ? "merged" : "exposure") << "," << (merged ? -1.0 : bracket[i]) << ","
         << quality.valid << "," << quality.bad_rate() << "\n";
-    json << (i ? ", " : "") << "\"" << (merged ? std::string("merged") : label)
-         << "\": " << quality.valid;
+    json.add(label, quality.valid);
     cv::Mat tile = colourDisparity(set[i].disparity, matcher.maxDisparity());
     if (!merged) {
       cv::Mat grey;
@@ -282,11 +300,10 @@ std::string figureFour(const Options& options) {
     cv::resize(tile, tile, cv::Size(), 0.5, 0.5, cv::INTER_AREA);
     tiles.push_back(tile);
   }
-  json << "}";
   cv::Mat montage;
   cv::hconcat(tiles, montage);
   cv::imwrite(options.out + "/fig4_disparity.png", montage);
-  return json.str();
+  return json;
 }
 
 // The axis-aligned box of a scene object's faces (a quad or a box).
@@ -317,8 +334,7 @@ int occupiedInBox(const octomap::OcTree& tree, const Eigen::AlignedBox3d& box, d
   return count;
 }
 
-std::string figureSix(const Options& options) {
-  using hs::experiments::ExposureTechnique;
+JsonObject figureSix(const Options& options, hs::experiments::Progress& progress) {
   hs::experiments::RigOptions scene_rig;
   scene_rig.scene = options.obstacle_scene;
   scene_rig.camera = "ideal";
@@ -326,24 +342,24 @@ std::string figureSix(const Options& options) {
       objectBox(ExperimentRig(scene_rig).camera().scene(), options.obstacle);
   std::ofstream csv(options.out + "/fig6.csv");
   csv << "technique,obstacle_voxels,voxel_fill,recall,precision\n";
-  std::ostringstream json;
-  json << "\"fig6\": {\"range_m\": " << options.fig6_range_m << ", \"box\": [" << box.min().x()
-       << ", " << box.min().y() << ", " << box.min().z() << ", " << box.max().x() << ", "
-       << box.max().y() << ", " << box.max().z() << "]";
+  JsonObject json;
+  json.add("range_m", options.fig6_range_m)
+      .add("box", std::vector<double>{box.min().x(), box.min().y(), box.min().z(), box.max().x(),
+                                      box.max().y(), box.max().z()});
   std::vector<cv::Mat> views;
-  for (const auto technique : {ExposureTechnique::kAuto, ExposureTechnique::kPaper,
-                               ExposureTechnique::kFullBracket, ExposureTechnique::kAdaptive}) {
+  for (const auto technique : kFig6Techniques) {
     const std::string& name = hs::experiments::techniqueName(technique);
-    std::cerr << "paper_figures: fig6, " << options.obstacle_scene << " " << name << "\n";
+    progress.step("fig6, " + options.obstacle_scene + " " + name);
     const auto r = mapDrive(options, options.obstacle_scene,
                             hs::experiments::schedulerFor(technique, 50.0), options.fig6_range_m);
     const int inside = occupiedInBox(r.map->tree(), box, options.resolution_m);
     const auto fill = r.map->statistics().occupied_voxels;
     csv << name << "," << inside << "," << fill << "," << r.truth.recall << "," << r.truth.precision
         << "\n";
-    json << ", \"" << name << "\": {\"obstacle_voxels\": " << inside << ", \"voxel_fill\": " << fill
-         << ", \"recall\": " << std::setprecision(4) << r.truth.recall << std::setprecision(6)
-         << "}";
+    json.add(name, JsonObject()
+                       .add("obstacle_voxels", inside)
+                       .add("voxel_fill", fill)
+                       .add("recall", r.truth.recall, 4));
     hs::mapping::TopViewOptions view;
     view.path = r.path;
     view.min_z = 0.25;
@@ -352,24 +368,20 @@ std::string figureSix(const Options& options) {
     view.title = name + ": " + std::to_string(inside) + " obstacle voxels";
     views.push_back(hs::mapping::renderTopView(r.map->tree(), view));
   }
-  json << "}";
   cv::imwrite(options.out + "/fig6_top.png", hs::mapping::sideBySide(views));
-  return json.str();
+  return json;
 }
 
-std::string patternTable(const Options& options) {
+JsonObject patternTable(const Options& options, hs::experiments::Progress& progress) {
   std::ofstream csv(options.out + "/patterns.csv");
   csv << "pattern,n_exposures,valid_per_s,recall,precision,voxel_fill\n";
-  std::ostringstream json;
-  json << "\"patterns\": {\"drive\": \"" << options.pattern_drive << "\"";
-  for (const auto type :
-       {hs::exposure::CyclePatternType::kRampUpDown, hs::exposure::CyclePatternType::kSawTooth,
-        hs::exposure::CyclePatternType::kSine}) {
+  JsonObject json;
+  json.addText("drive", options.pattern_drive);
+  for (const auto type : kPatterns) {
     const std::string name = hs::exposure::cyclePatternName(type);
-    json << ", \"" << name << "\": {";
-    for (int n : {3, 5, 7, 9}) {
-      std::cerr << "paper_figures: patterns, " << options.pattern_drive << " " << name << " nE "
-                << n << "\n";
+    JsonObject pattern;
+    for (int n : kPatternExposures) {
+      progress.step("patterns, " + options.pattern_drive + " " + name + " nE " + std::to_string(n));
       hs::exposure::SchedulerConfig config;  // the default limits mode
       config.pattern = type;
       config.n_exposures = n;
@@ -377,44 +389,31 @@ std::string patternTable(const Options& options) {
                               hs::mapping::IntegrationParams().max_range);
       csv << name << "," << n << "," << std::lround(r.valid_per_s) << "," << r.truth.recall << ","
           << r.truth.precision << "," << r.map->statistics().occupied_voxels << "\n";
-      json << (n == 3 ? "" : ", ") << "\"" << n
-           << "\": {\"valid_per_s\": " << std::lround(r.valid_per_s)
-           << ", \"recall\": " << std::setprecision(4) << r.truth.recall << std::setprecision(6)
-           << "}";
+      pattern.add(std::to_string(n), JsonObject()
+                                         .add("valid_per_s", std::lround(r.valid_per_s))
+                                         .add("recall", r.truth.recall, 4));
     }
-    json << "}";
+    json.add(name, pattern);
   }
-  json << "}";
-  return json.str();
+  return json;
 }
 
-Options parse(int argc, char** argv) {
-  Options options;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
-      return argv[++i];
-    };
-    if (arg == "--out")
-      options.out = value();
-    else if (arg == "--camera")
-      options.camera = value();
-    else if (arg == "--figures")
-      options.figures = hs::experiments::splitList(value());
-    else if (arg == "--corner")
-      options.corner = value();
-    else if (arg == "--drive")
-      options.drive = value();
-    else if (arg == "--fig6-range")
-      options.fig6_range_m = std::stod(value());
-    else if (arg == "--pattern-drive")
-      options.pattern_drive = value();
-    else
-      throw std::invalid_argument("unknown argument " + arg +
-                                  " (known: --out --camera --figures --corner --drive"
-                                  " --fig6-range --pattern-drive)");
-  }
+// The command line, every flag declared once with the option it sets.
+hs::experiments::CommandLine commandLine(Options* o) {
+  hs::experiments::CommandLine line("paper_figures", kUsage);
+  line.option("--out", &o->out)
+      .option("--camera", &o->camera)
+      .option(
+          "--figures", [o](const std::string& v) { o->figures = hs::experiments::splitList(v); },
+          [o] { return hs::experiments::joinList(o->figures); })
+      .option("--corner", &o->corner)
+      .option("--drive", &o->drive)
+      .option("--fig6-range", &o->fig6_range_m)
+      .option("--pattern-drive", &o->pattern_drive);
+  return line;
+}
+
+void validate(const Options& options) {
   for (const auto& f : options.figures) {
     if (std::find(kFigures.begin(), kFigures.end(), f) == kFigures.end())
       throw std::invalid_argument("--figures: unknown figure '" + f +
@@ -424,28 +423,33 @@ Options parse(int argc, char** argv) {
     throw std::invalid_argument("--fig6-range " + std::to_string(options.fig6_range_m) +
                                 " is outside [1, 100] m");
   }
-  return options;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
-    const Options options = parse(argc, argv);
+    Options options;
+    const auto line = commandLine(&options);
+    if (!line.parse(argc, argv)) return 0;
+    validate(options);
+    std::cout << "paper_figures: " << line.settings() << " (fig2 sweep " << options.sweep
+              << " settings, fig6 obstacle '" << options.obstacle << "' of "
+              << options.obstacle_scene << ", voxels " << options.resolution_m << " m)"
+              << std::endl;
     hs::experiments::createOutputDirectory(options.out);
-    std::cout << "paper_figures: camera preset " << options.camera << ", corner scene "
-              << options.corner << ", drive " << options.drive << ", fig2 sweep " << options.sweep
-              << " settings, out " << options.out << "\n";
-    std::string json;
+    int steps = 0;
+    for (const auto& f : options.figures) steps += stepsOf(f);
+    hs::experiments::Progress progress("paper_figures", steps);
+    JsonObject json;
     for (const auto& f : options.figures) {
-      const std::string part = f == "fig2"   ? figureTwo(options)
-                               : f == "fig3" ? figureThree(options)
-                               : f == "fig4" ? figureFour(options)
-                               : f == "fig6" ? figureSix(options)
-                                             : patternTable(options);
-      json += (json.empty() ? "" : ", ") + part;
+      json.add(f, f == "fig2"   ? figureTwo(options, progress)
+                  : f == "fig3" ? figureThree(options, progress)
+                  : f == "fig4" ? figureFour(options, progress)
+                  : f == "fig6" ? figureSix(options, progress)
+                                : patternTable(options, progress));
     }
-    std::cout << "{" << json << "}" << std::endl;
+    std::cout << json.str() << std::endl;
   } catch (const std::exception& error) {
     std::cerr << "paper_figures: " << error.what() << "\n";
     return 1;

@@ -1,0 +1,95 @@
+#pragma once
+
+// The experiment tools' command line and output conventions, in one place:
+// `--flag value` options declared once with the variable they set (so the
+// settings a run used can be printed from those variables), --help, an unknown
+// flag refused by name; progress lines on stderr; and the one JSON object every
+// tool prints as its last line.
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace hdr_stereo::experiments {
+
+class CommandLine {
+ public:
+  // `usage`: the text --help prints (the tool's usage lines).
+  CommandLine(std::string tool, std::string usage);
+
+  // `--flag value` into `*target` (a number must parse whole, or the flag is named).
+  CommandLine& option(const std::string& flag, std::string* target);
+  CommandLine& option(const std::string& flag, double* target);
+  CommandLine& option(const std::string& flag, int* target);
+  // `--flag value` handed to `set`; `show` gives the value in use, for settings().
+  CommandLine& option(const std::string& flag, std::function<void(const std::string&)> set,
+                      std::function<std::string()> show);
+  // `--flag` alone sets `*target`.
+  CommandLine& flag(const std::string& flag, bool* target);
+  // Arguments that do not start with '-' (without this they are refused).
+  CommandLine& positional(std::vector<std::string>* targets);
+
+  // Parses argv[1..]. Returns false after printing the usage for -h/--help (the
+  // tool then exits 0). Throws std::invalid_argument for an unknown flag (naming
+  // it and the known ones), a missing value or a value that is not a number.
+  bool parse(int argc, char** argv) const;
+
+  // Every option with the value it holds now ("--out results/corner --camera
+  // realistic ..."): after parse(), the settings the run uses.
+  std::string settings() const;
+
+ private:
+  struct Flag {
+    std::string name;
+    bool takes_value = true;
+    std::function<void(const std::string&)> set;
+    std::function<std::string()> show;
+  };
+  std::string tool_;
+  std::string usage_;
+  std::vector<Flag> flags_;
+  std::vector<std::string>* positional_ = nullptr;
+};
+
+// Progress of a long run on stderr: "<tool>: [k/n] <what> (<s> s)", the time
+// since the Progress was made.
+class Progress {
+ public:
+  Progress(std::string tool, int total);
+  void step(const std::string& what);
+
+ private:
+  std::string tool_;
+  int total_;
+  int done_ = 0;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// One JSON object, key by key, in the order added. Numbers with `digits`
+// significant digits; non-finite ones as null.
+class JsonObject {
+ public:
+  JsonObject& add(const std::string& key, double value, int digits = 6);
+  template <typename Integer, std::enable_if_t<std::is_integral_v<Integer>, int> = 0>
+  JsonObject& add(const std::string& key, Integer value) {
+    return addRaw(key, std::to_string(value));
+  }
+  JsonObject& add(const std::string& key, const std::vector<double>& values, int digits = 6);
+  JsonObject& add(const std::string& key, const JsonObject& object);
+  JsonObject& addText(const std::string& key, const std::string& text);
+  // `json` is already JSON (an object, an array, a number).
+  JsonObject& addRaw(const std::string& key, const std::string& json);
+  bool empty() const { return members_.empty(); }
+  std::string str() const;
+
+ private:
+  std::vector<std::pair<std::string, std::string>> members_;
+};
+
+// A JSON number with `digits` significant digits; null when not finite.
+std::string jsonNumber(double value, int digits = 6);
+
+}  // namespace hdr_stereo::experiments
