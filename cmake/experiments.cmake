@@ -15,7 +15,7 @@ hdr_stereo_add_node(soak_monitor src/nodes/soak_monitor.cpp)
 hdr_stereo_add_tool(drive_experiment tools/drive_experiment.cpp hdr_stereo_experiment_rig)
 
 # scripts/run_demo's last step: the runs side by side (table and top views).
-hdr_stereo_add_tool(demo_report tools/demo_report.cpp)
+hdr_stereo_add_tool(demo_report tools/demo_report.cpp hdr_stereo_experiment_rig)
 
 # The HDR routes (best single, auto, Mertens fusion, bracket, adaptive) on a
 # relit Middlebury-layout folder, against its ground truth.

@@ -56,7 +56,7 @@ hdr_stereo_add_rostest_gtest(test_stereo_node_pipeline test/stereo_node_pipeline
   test/test_stereo_node_pipeline.cpp)
 
 # The quality table against StereoBM on the Middlebury scenes (built by `all`).
-hdr_stereo_add_tool(stereo_quality tools/stereo_quality.cpp)
+hdr_stereo_add_tool(stereo_quality tools/stereo_quality.cpp hdr_stereo_experiment_rig)
 target_compile_definitions(stereo_quality PRIVATE
   HDR_STEREO_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 set_target_properties(stereo_quality PROPERTIES

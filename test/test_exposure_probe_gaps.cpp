@@ -14,46 +14,19 @@
 
 #include <opencv2/core.hpp>
 
+#include "exposure_test_camera.h"
 #include "hdr_stereo/exposure/exposure_scheduler.h"
 
 namespace hdr_stereo {
 namespace exposure {
 namespace {
 
-constexpr double kFramePeriod = 0.04;  // 25 Hz
-constexpr double kSpanDb = 78.0;
-constexpr double kDelay = 0.2;
+using test::kFramePeriod;
+using test::kSpanDb;
+using test::sceneMask;
+using test::stampOf;
 
-double stampOf(int k) {
-  return k * kFramePeriod;
-}
-
-// A camera with the simulator's response delay that ignores the commands
-// numbered in `ignored` (1: the first), keeping what it had.
-class FaultyCamera {
- public:
-  // `initial`: the setting it exposes at before any command (none: unknown).
-  explicit FaultyCamera(std::set<int> ignored, std::optional<double> initial = std::nullopt)
-      : ignored_(std::move(ignored)) {
-    if (initial) commands_[-1e9] = *initial;
-  }
-  void command(double issued_after_stamp, double setting) {
-    if (ignored_.count(++sent_)) return;
-    commands_[issued_after_stamp + kDelay] = setting;
-  }
-  std::optional<double> effectiveAt(double stamp) const {
-    std::optional<double> value;
-    for (const auto& [from, setting] : commands_) {
-      if (from <= stamp + 1e-9) value = setting;
-    }
-    return value;
-  }
-
- private:
-  std::set<int> ignored_;
-  int sent_ = 0;
-  std::map<double, double> commands_;
-};
+constexpr double kDelay = 0.2;  // the simulator's response delay [s]
 
 // N at setting e at time t: a peak at 40 before `change_s`, at 70 after.
 struct Scene {
@@ -63,17 +36,6 @@ struct Scene {
     return 50000.0 * std::exp(-(e - best) * (e - best) / 450.0);
   }
 };
-
-// The adaptive test scene of test_exposure_scheduler: 100 pixels, the first
-// half valid within 20 of setting 20, the second within 20 of 80.
-stereo::ValidMask sceneMask(double e) {
-  stereo::DisparityImage image;
-  image.disparity = cv::Mat(1, 100, CV_32FC1, cv::Scalar(std::nanf("")));
-  for (int p = 0; p < 100; ++p) {
-    if (std::abs(e - (p < 50 ? 20.0 : 80.0)) < 20.0) image.disparity.at<float>(0, p) = 1.0f;
-  }
-  return stereo::validMaskOf(image);
-}
 
 struct Sample {
   int frame;
@@ -95,7 +57,7 @@ struct FaultyRun {
 FaultyRun runFaulty(ExposureScheduler& scheduler, int frames, const std::set<int>& lost,
                     const std::set<int>& ignored_commands = {}, const Scene& scene = {}) {
   FaultyRun out;
-  FaultyCamera camera(ignored_commands);
+  test::DelayedCamera camera(kDelay, ignored_commands);
   const bool adaptive = scheduler.config().limits == LimitsMode::kAdaptive;
   for (int k = 0; k < frames; ++k) {
     if (lost.count(k)) continue;
@@ -232,7 +194,7 @@ TEST(ProbeGapsPaper, AFixedSettingNotTakenIsSentAgain) {
   config.mode = ExposureMode::kFixed;
   config.fixed_setting = 60.0;
   ExposureScheduler scheduler(config, kFramePeriod, kSpanDb);
-  FaultyCamera camera({1}, 10.0);  // the one command fixed mode sends is lost
+  test::DelayedCamera camera(kDelay, {1}, 10.0);  // the one command fixed mode sends is lost
   std::optional<double> last_truth;
   for (int k = 0; k < 40; ++k) {
     FramePlan plan = scheduler.onFrame(stampOf(k));

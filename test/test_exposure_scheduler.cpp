@@ -8,45 +8,24 @@
 
 #include <opencv2/core.hpp>
 
+#include "exposure_test_camera.h"
 #include "hdr_stereo/exposure/exposure_scheduler.h"
 
 namespace hdr_stereo {
 namespace exposure {
 namespace {
 
-constexpr double kFramePeriod = 0.04;  // 25 Hz
-constexpr double kSpanDb = 78.0;
-
-// A camera that applies a command from the first frame at least its response
-// delay after the frame it was issued after, as SimStereoCamera does.
-class DelayedCamera {
- public:
-  explicit DelayedCamera(double delay_s) : delay_s_(delay_s) {}
-  void command(double issued_after_stamp, double setting) {
-    commands_[issued_after_stamp + delay_s_] = setting;
-  }
-  std::optional<double> effectiveAt(double stamp) const {
-    std::optional<double> value;
-    for (const auto& [from, setting] : commands_) {
-      if (from <= stamp + 1e-9) value = setting;
-    }
-    return value;
-  }
-
- private:
-  double delay_s_;
-  std::map<double, double> commands_;
-};
+using test::DelayedCamera;
+using test::kFramePeriod;
+using test::kSpanDb;
+using test::sceneMask;
+using test::stampOf;
 
 // The paper's limit probe (SchedulerConfig's default is the adaptive one).
 SchedulerConfig paperConfig() {
   SchedulerConfig config;
   config.limits = LimitsMode::kPaper;
   return config;
-}
-
-double stampOf(int k) {
-  return k * kFramePeriod;
 }
 
 struct ScheduledRun {
@@ -316,19 +295,6 @@ TEST(ExposureScheduler, RejectsBadConfigNamingTheField) {
 }
 
 // ---- limits: adaptive and full ----
-
-// A 1-D scene of 100 pixels: pixel p is valid at setting e when e lies within
-// 20 of its best setting, 20 for the first half (lit) and 80 for the second
-// (shadowed); `shift` moves the lit half's best setting (the lamp changing).
-stereo::ValidMask sceneMask(double e, double shift = 0.0) {
-  stereo::DisparityImage image;
-  image.disparity = cv::Mat(1, 100, CV_32FC1, cv::Scalar(std::nanf("")));
-  for (int p = 0; p < 100; ++p) {
-    const double best = p < 50 ? 20.0 + shift : 80.0;
-    if (std::abs(e - best) < 20.0) image.disparity.at<float>(0, p) = 1.0f;
-  }
-  return stereo::validMaskOf(image);
-}
 
 SchedulerConfig adaptiveConfig() {
   SchedulerConfig config;

@@ -25,6 +25,7 @@
 #include <tuple>
 #include <utility>
 
+#include "child_process.h"
 #include "hdr_stereo/mapping/map_file.h"
 #include "hdr_stereo/mapping/occupied_voxels.h"
 #include "hdr_stereo/ros/point_cloud_conversion.h"
@@ -223,14 +224,7 @@ TEST_F(MapperNodeTest, MapsCloudsThroughTfAndDropsCloudsWithoutTf) {
   // both files. convert_octree's rewrite of our .bt has exactly its nodes (the
   // .bt is already pruned: issue 15 found 7130 nodes before, 5906 after), and
   // bt2vrml writes one box per occupied leaf.
-  const auto run = [](const std::string& command) {
-    FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-    std::string output;
-    char buffer[512];
-    while (pipe && std::fgets(buffer, sizeof(buffer), pipe) != nullptr) output += buffer;
-    const int status = pipe ? ::pclose(pipe) : -1;
-    return std::make_pair(WIFEXITED(status) ? WEXITSTATUS(status) : -1, output);
-  };
+  const auto run = hdr_stereo::test::runCaptured;
   const auto ours_bt = hdr_stereo::mapping::loadMap(path + ".bt");
   const auto ours_ot = hdr_stereo::mapping::loadMap(path + ".ot");
   auto [status, output] = run("convert_octree " + path + ".bt " + path + "_bt.ot");
@@ -337,31 +331,18 @@ TEST_F(MapperNodeTest, TakesOctomapServerNamesAndPublishesFreeCellsAndProjectedM
 
 // Ours and octomap_server's name for one parameter both set: refused, naming both.
 TEST(MapperNodeParameters, OursAndOctomapServersNameBothSetIsRefused) {
-  FILE* node = ::popen("timeout 30 " HDR_STEREO_MAPPER_NODE
-                       " __name:=both_names _world_frame:=a _frame_id:=b 2>&1",
-                       "r");
-  ASSERT_NE(node, nullptr);
-  std::string output;
-  char buffer[512];
-  while (std::fgets(buffer, sizeof(buffer), node) != nullptr) output += buffer;
-  const int status = ::pclose(node);
-  ASSERT_TRUE(WIFEXITED(status)) << output;
-  EXPECT_EQ(WEXITSTATUS(status), 1) << output;
+  const auto [status, output] = hdr_stereo::test::runCaptured(
+      "timeout 30 " HDR_STEREO_MAPPER_NODE " __name:=both_names _world_frame:=a _frame_id:=b");
+  EXPECT_EQ(status, 1) << output;
   EXPECT_NE(output.find("~world_frame"), std::string::npos) << output;
   EXPECT_NE(output.find("~frame_id"), std::string::npos) << output;
 }
 
 // A bad parameter stops the node at start, naming the parameter and its range.
 TEST(MapperNodeParameters, BadParameterStopsTheNodeWithNameAndRange) {
-  FILE* node = ::popen(
-      "timeout 30 " HDR_STEREO_MAPPER_NODE " __name:=bad_params _resolution:=-1.0 2>&1", "r");
-  ASSERT_NE(node, nullptr);
-  std::string output;
-  char buffer[512];
-  while (std::fgets(buffer, sizeof(buffer), node) != nullptr) output += buffer;
-  const int status = ::pclose(node);
-  ASSERT_TRUE(WIFEXITED(status)) << output;
-  EXPECT_EQ(WEXITSTATUS(status), 1) << output;
+  const auto [status, output] = hdr_stereo::test::runCaptured(
+      "timeout 30 " HDR_STEREO_MAPPER_NODE " __name:=bad_params _resolution:=-1.0");
+  EXPECT_EQ(status, 1) << output;
   EXPECT_NE(output.find("~resolution"), std::string::npos) << output;
   EXPECT_NE(output.find("[0.01, 10]"), std::string::npos) << output;
 }

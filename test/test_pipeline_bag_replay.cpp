@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "child_process.h"
 #include "hdr_stereo/camera/sim_stereo_camera.h"
 #include "hdr_stereo/mapping/ground_truth_comparison.h"
 #include "hdr_stereo/mapping/map_file.h"
@@ -135,15 +136,7 @@ pid_t startPlayback(const std::string& bag, double rate) {
                                    "--wait-for-subscribers", rate_arg, bag, "--topics", "/tf",
                                    "/left/image_rect", "/right/image_rect", "/left/camera_info",
                                    "/right/camera_info", "/exposure_info"};
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(&a[0]);
-    argv.push_back(nullptr);
-    execvp(argv[0], argv.data());
-    _exit(127);
-  }
-  return pid;
+  return hdr_stereo::test::startProcess(args);
 }
 
 // `roslaunch hdr_stereo replay.launch` on this master, as README.md documents
@@ -152,15 +145,7 @@ pid_t startReplayLaunch(const std::string& bag, double rate) {
   std::vector<std::string> args = {"roslaunch",         "hdr_stereo",
                                    "replay.launch",     "bag:=" + bag,
                                    "image:=image_rect", "rate:=" + std::to_string(rate)};
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(&a[0]);
-    argv.push_back(nullptr);
-    execvp(argv[0], argv.data());
-    _exit(127);
-  }
-  return pid;
+  return hdr_stereo::test::startProcess(args);
 }
 
 // Stops a roslaunch started here (SIGINT, as Ctrl-C) when the test ends.

@@ -3,10 +3,14 @@
 // sim_run_monitor) and writes, in --out:
 //   summary.md   one table, a column per run
 //   map_top.png  the runs' maps from above, left to right, at one scale
-// and prints the table.
+// and prints the table and, as its last line, one JSON object {mode:
+// {voxel_fill, precision, recall, frames_published, frames_matched,
+// clouds_integrated, frames_dropped, mean_valid_fraction}} (precision and
+// recall null for a run not compared with the truth).
 //   demo_report --out results/demo results/demo/auto results/demo/bracket
 #include <opencv2/imgcodecs.hpp>
 
+#include <cmath>
 #include <fstream>
 #include <functional>
 #include <iomanip>
@@ -17,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "experiment_cli.h"
 #include "hdr_stereo/common/run_summary.h"
 #include "hdr_stereo/mapping/map_file.h"
 #include "hdr_stereo/mapping/top_view.h"
@@ -73,27 +78,45 @@ std::string table(const std::vector<Run>& runs) {
   return out.str();
 }
 
-int usage() {
-  std::cerr << "usage: demo_report --out DIR RUN_FOLDER [RUN_FOLDER ...]\n";
-  return 2;
+const char kUsage[] = "usage: demo_report --out DIR RUN_FOLDER [RUN_FOLDER ...]";
+
+hs::experiments::JsonObject jsonOf(const std::vector<Run>& runs) {
+  hs::experiments::JsonObject json;
+  for (const auto& run : runs) {
+    const auto& s = run.summary;
+    const double nan = std::nan("");
+    json.add(s.mode, hs::experiments::JsonObject()
+                         .add("voxel_fill", s.occupied_voxels)
+                         .add("precision", s.compared_with_truth ? s.precision : nan, 4)
+                         .add("recall", s.compared_with_truth ? s.recall : nan, 4)
+                         .add("frames_published", s.frames.published)
+                         .add("frames_matched", s.frames.matched)
+                         .add("clouds_integrated", s.frames.integrated)
+                         .add("frames_dropped", s.frames.dropped())
+                         .add("mean_valid_fraction", s.mean_valid_fraction, 4));
+  }
+  return json;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string out;
-  std::vector<Run> runs;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--out" && i + 1 < argc) {
-      out = argv[++i];
-    } else if (!arg.empty() && arg[0] == '-') {
-      return usage();
-    } else {
-      runs.push_back({arg, {}, nullptr});
-    }
+  std::vector<std::string> folders;
+  hs::experiments::CommandLine line("demo_report", kUsage);
+  line.option("--out", &out).positional(&folders);
+  try {
+    if (!line.parse(argc, argv)) return 0;
+  } catch (const std::exception& error) {
+    std::cerr << "demo_report: " << error.what() << "\n" << kUsage << "\n";
+    return 2;
   }
-  if (out.empty() || runs.empty()) return usage();
+  if (out.empty() || folders.empty()) {
+    std::cerr << kUsage << "\n";
+    return 2;
+  }
+  std::vector<Run> runs;
+  for (const auto& folder : folders) runs.push_back({folder, {}, nullptr});
   try {
     for (auto& run : runs) {
       run.summary = hs::readRunSummary(run.folder + "/run.yaml");
@@ -146,6 +169,8 @@ int main(int argc, char** argv) {
     }
     std::ofstream(out + "/summary.md") << md.str();
     std::cout << md.str();
+    // Last line: the runs' numbers as one JSON object, for scripts.
+    std::cout << jsonOf(runs).str() << std::endl;
     for (const auto& run : runs) {
       if (!run.summary.error.empty()) return 1;
     }

@@ -4,11 +4,14 @@
 // and untextured faces included), and the share that is sky (or background).
 // Samples 40 poses evenly over the trajectory (one for a static scene).
 //   sim_texture_stats [--camera realistic|ideal] [scene ...]
+// Prints its settings, a markdown table and, as its last line, one JSON object
+// {scene: {weak, sky, rich}} (fractions of the view).
 #include <cstdio>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include "experiment_cli.h"
 #include "hdr_stereo/camera/sim_camera_preset.h"
 #include "hdr_stereo/common/stereo_camera_model.h"
 #include "hdr_stereo/sim/rasterizer.h"
@@ -21,17 +24,16 @@ int main(int argc, char** argv) {
   constexpr int kSamples = 40;
   hs::camera::SimCameraPreset preset = hs::camera::SimCameraPreset::kRealistic;
   std::vector<std::string> scenes;
+  hs::experiments::CommandLine line(
+      "sim_texture_stats", "usage: sim_texture_stats [--camera realistic|ideal] [scene ...]");
+  line.option(
+          "--camera", [&](const std::string& v) { preset = hs::camera::parseSimCameraPreset(v); },
+          [&] { return hs::camera::toString(preset); })
+      .positional(&scenes);
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string arg = argv[i];
-      if (arg == "--camera" && i + 1 < argc) {
-        preset = hs::camera::parseSimCameraPreset(argv[++i]);
-      } else {
-        scenes.push_back(arg);
-      }
-    }
+    if (!line.parse(argc, argv)) return 0;
   } catch (const std::exception& e) {
-    std::cerr << e.what() << "\n";
+    std::cerr << "sim_texture_stats: " << e.what() << "\n";
     return 2;
   }
   if (scenes.empty()) {
@@ -41,6 +43,10 @@ int main(int argc, char** argv) {
   hs::camera::SimStereoCameraOptions options;
   hs::camera::applySimCameraPreset(preset, &options);
   const auto model = hs::StereoCameraModel::reference(options.width, options.height);
+  std::cout << "sim_texture_stats: " << line.settings() << ", " << model.width << "x"
+            << model.height << ", weak: texture contrast <= " << kWeakContrast << ", " << kSamples
+            << " poses along a trajectory\n";
+  hs::experiments::JsonObject json;
   std::cout << "| scene (" << hs::camera::toString(preset)
             << ") | weakly textured | sky or background | richly textured |\n|---|---|---|---|\n";
   for (const auto& name : scenes) {
@@ -84,10 +90,16 @@ int main(int argc, char** argv) {
       }
       std::printf("| %s | %.0f %% | %.0f %% | %.0f %% |\n", name.c_str(), 100 * weak_pixels / total,
                   100 * sky_pixels / total, 100 * (total - weak_pixels - sky_pixels) / total);
+      std::fflush(stdout);
+      json.add(name, hs::experiments::JsonObject()
+                         .add("weak", weak_pixels / total, 4)
+                         .add("sky", sky_pixels / total, 4)
+                         .add("rich", (total - weak_pixels - sky_pixels) / total, 4));
     } catch (const std::exception& e) {
       std::cerr << name << ": " << e.what() << "\n";
       return 1;
     }
   }
+  std::cout << json.str() << std::endl;
   return 0;
 }

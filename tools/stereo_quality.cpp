@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "experiment_cli.h"
 #include "hdr_stereo/stereo/block_matcher.h"
 #include "hdr_stereo/stereo/disparity_quality.h"
 
@@ -29,14 +30,14 @@ void accumulate(hdr_stereo::stereo::DisparityQuality& sum,
   sum.bad += scene.bad;
 }
 
-std::string json(const hdr_stereo::stereo::DisparityQuality& ours,
-                 const hdr_stereo::stereo::DisparityQuality& bm) {
-  std::ostringstream text;
-  text.precision(5);
-  text << "{\"ours\": {\"valid\": " << ours.valid_fraction() << ", \"bad2\": " << ours.bad_rate()
-       << "}, \"stereo_bm\": {\"valid\": " << bm.valid_fraction() << ", \"bad2\": " << bm.bad_rate()
-       << "}}";
-  return text.str();
+hdr_stereo::experiments::JsonObject json(const hdr_stereo::stereo::DisparityQuality& ours,
+                                         const hdr_stereo::stereo::DisparityQuality& bm) {
+  using hdr_stereo::experiments::JsonObject;
+  return JsonObject()
+      .add("ours",
+           JsonObject().add("valid", ours.valid_fraction(), 5).add("bad2", ours.bad_rate(), 5))
+      .add("stereo_bm",
+           JsonObject().add("valid", bm.valid_fraction(), 5).add("bad2", bm.bad_rate(), 5));
 }
 }  // namespace
 
@@ -66,7 +67,7 @@ int main(int argc, char** argv) {
               "bm bad2", "ours >= bm valid, <= bm bad-2");
   bool all_pass = true;
   DisparityQuality sum_ours, sum_bm;
-  std::string scenes_json;
+  hdr_stereo::experiments::JsonObject scenes_json;
   for (const char* scene : {"Aloe", "Art", "Books", "Cloth1", "Dolls", "Moebius"}) {
     const std::string dir = data + "/middlebury/" + scene + "/";
     const cv::Mat left = cv::imread(dir + "view1.png", cv::IMREAD_GRAYSCALE);
@@ -85,7 +86,7 @@ int main(int argc, char** argv) {
     std::printf("%-8s | %11.2f%% %9.2f%% | %11.2f%% %9.2f%% | %s\n", scene,
                 100 * q_ours.valid_fraction(), 100 * q_ours.bad_rate(), 100 * q_bm.valid_fraction(),
                 100 * q_bm.bad_rate(), pass ? "yes" : "NO");
-    scenes_json += "\"" + std::string(scene) + "\": " + json(q_ours, q_bm) + ", ";
+    scenes_json.add(scene, json(q_ours, q_bm));
     accumulate(sum_ours, q_ours);
     accumulate(sum_bm, q_bm);
   }
@@ -93,6 +94,6 @@ int main(int argc, char** argv) {
               100 * sum_ours.valid_fraction(), 100 * sum_ours.bad_rate(),
               100 * sum_bm.valid_fraction(), 100 * sum_bm.bad_rate(),
               all_pass ? "yes on every scene" : "NOT on every scene");
-  std::printf("{%s\"all\": %s}\n", scenes_json.c_str(), json(sum_ours, sum_bm).c_str());
+  std::printf("%s\n", scenes_json.add("all", json(sum_ours, sum_bm)).str().c_str());
   return all_pass ? 0 : 1;
 }

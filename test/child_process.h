@@ -1,0 +1,41 @@
+#pragma once
+
+// Child processes for the tests that run a node or a ROS tool: one command run
+// to its end with its output kept, or one program started in the background.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hdr_stereo::test {
+
+// Runs `command` through the shell, stdout and stderr together; returns the
+// exit status (-1 when it did not exit normally or could not start) and output.
+inline std::pair<int, std::string> runCaptured(const std::string& command) {
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  std::string output;
+  char buffer[512];
+  while (pipe && std::fgets(buffer, sizeof(buffer), pipe) != nullptr) output += buffer;
+  const int status = pipe ? ::pclose(pipe) : -1;
+  return {status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+// Starts `args` (args[0] looked up on PATH) in the background; its pid (the
+// child exits 127 when the program cannot be run).
+inline pid_t startProcess(std::vector<std::string> args) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(&a[0]);
+    argv.push_back(nullptr);
+    execvp(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+}  // namespace hdr_stereo::test
