@@ -380,7 +380,8 @@ hs::experiments::JsonObject figureFive(const Options& options, std::ostream& rep
     const PhaseSummary s = summarise(t, options);
     report << "| " << t.name;
     for (int p = 0; p < 3; ++p) {
-      report << " | " << std::lround(s.mean[p]) << " | " << std::fixed << std::setprecision(2)
+      // Bad-2 here is a few pixels in 10^5: four decimals of a percent show it.
+      report << " | " << std::lround(s.mean[p]) << " | " << std::fixed << std::setprecision(4)
              << 100.0 * s.bad2[p] << "%" << std::defaultfloat;
     }
     for (double r : s.recovery_s) report << " | " << std::fixed << std::setprecision(2) << r;
