@@ -409,10 +409,8 @@ hs::experiments::CommandLine commandLine(Options* o) {
       .option("--height", &o->height)
       .option("--lamp-on", &o->lamp_on_s)
       .option("--lamp-off", &o->lamp_off_s)
-      .option(
-          "--techniques",
-          [o](const std::string& v) { o->techniques = hs::experiments::parseTechniques(v); },
-          [o] { return hs::experiments::techniqueNames(o->techniques); })
+      .option("--techniques", &o->techniques, hs::experiments::parseTechniques,
+              hs::experiments::techniqueNames)
       .option("--fixed-sweep", &o->fixed_sweep)
       .flag("--table1-only", &o->table1_only);
   return line;

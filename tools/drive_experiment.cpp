@@ -177,17 +177,13 @@ hs::experiments::CommandLine commandLine(Options* o) {
   hs::experiments::CommandLine line("drive_experiment", kUsage);
   line.option("--out", &o->out)
       .option("--camera", &o->camera)
-      .option(
-          "--scenes", [o](const std::string& v) { o->scenes = hs::experiments::splitList(v); },
-          [o] { return hs::experiments::joinList(o->scenes); })
+      .option("--scenes", &o->scenes, hs::experiments::splitList, hs::experiments::joinList)
       .option("--resolution", &o->resolution_m)
       .option("--width", &o->width)
       .option("--height", &o->height)
       .option("--frame-step", &o->frame_step)
-      .option(
-          "--techniques",
-          [o](const std::string& v) { o->techniques = hs::experiments::parseTechniques(v); },
-          [o] { return hs::experiments::techniqueNames(o->techniques); })
+      .option("--techniques", &o->techniques, hs::experiments::parseTechniques,
+              hs::experiments::techniqueNames)
       .option("--reprobe-drop", &o->reprobe_drop);
   return line;
 }

@@ -27,6 +27,15 @@ class CommandLine {
   // `--flag value` handed to `set`; `show` gives the value in use, for settings().
   CommandLine& option(const std::string& flag, std::function<void(const std::string&)> set,
                       std::function<std::string()> show);
+  // `--flag value` into `*target` through `parse` (it throws on a bad value);
+  // `show` writes it back, for settings(). E.g. a comma list: splitList, joinList.
+  template <typename T>
+  CommandLine& option(const std::string& flag, T* target, T (*parse)(const std::string&),
+                      std::string (*show)(const T&)) {
+    return option(
+        flag, [target, parse](const std::string& v) { *target = parse(v); },
+        [target, show] { return show(*target); });
+  }
   // `--flag` alone sets `*target`.
   CommandLine& flag(const std::string& flag, bool* target);
   // Arguments that do not start with '-' (without this they are refused).

@@ -403,9 +403,7 @@ hs::experiments::CommandLine commandLine(Options* o) {
   hs::experiments::CommandLine line("paper_figures", kUsage);
   line.option("--out", &o->out)
       .option("--camera", &o->camera)
-      .option(
-          "--figures", [o](const std::string& v) { o->figures = hs::experiments::splitList(v); },
-          [o] { return hs::experiments::joinList(o->figures); })
+      .option("--figures", &o->figures, hs::experiments::splitList, hs::experiments::joinList)
       .option("--corner", &o->corner)
       .option("--drive", &o->drive)
       .option("--fig6-range", &o->fig6_range_m)
