@@ -45,6 +45,8 @@ namespace hs = hdr_stereo;
 
 namespace {
 
+constexpr int kAutoSettleFrames = 100;  // 4 s at 25 Hz: the grey-world loop converges well before
+
 const char kUsage[] =
     "usage: corner_experiment [--out DIR] [--camera realistic|ideal] [--scene FILE] [--duration "
     "S]\n"
@@ -124,10 +126,10 @@ std::vector<TechniqueResult> tableOne(const Options& options, std::ostream& repo
   const std::vector<double> bracket = evenSettings(options.frames_per_set);
   std::vector<TechniqueResult> results;
 
-  {  // Auto: let the grey-world loop settle for 4 s, then take five frames.
+  {  // Auto: let the grey-world loop settle (kAutoSettleFrames), then take five frames.
     progress.step("Table I, auto");
     auto rig = makeRig(options, true, hs::exposure::ExposureMode::kAuto);
-    for (int i = 0; i < 100; ++i) rig.step();
+    for (int i = 0; i < kAutoSettleFrames; ++i) rig.step();
     std::vector<hs::stereo::DisparityImage> set;
     for (int i = 0; i < options.frames_per_set; ++i) set.push_back(rig.match(rig.step()));
     results.push_back(resultOf("Auto", "auto", rig, set));
@@ -160,7 +162,8 @@ std::vector<TechniqueResult> tableOne(const Options& options, std::ostream& repo
          << ". Bracket settings:";
   for (double s : bracket) report << " " << s;
   report << "; best fixed setting " << best_fixed << " (most valid disparities of "
-         << options.fixed_sweep << " settings over the full range). Bad-2: valid pixels more "
+         << options.fixed_sweep << " settings over the full range); auto after "
+         << kAutoSettleFrames << " frames of the grey-world loop. Bad-2: valid pixels more "
          << "than 2 px from the simulator's true disparity.\n\n"
          << "| Exposure method | Mean confidence | Valid disparities | Valid fraction | Bad-2 |\n"
          << "|---|---|---|---|---|\n";
@@ -269,6 +272,9 @@ Timeline runTimeline(const Options& options, hs::experiments::ExposureTechnique 
   return t;
 }
 
+constexpr double kSteadyWindowS = 3.0;  // a phase's end: its level is the median N here
+constexpr double kRecovered = 0.9;      // recovered: a set at this fraction of that level
+
 struct PhaseSummary {
   double mean[3] = {0, 0, 0};  // lamp off before, on, off after
   double bad2[3] = {0, 0, 0};  // bad-2 rate of the sets ending in each phase, pooled
@@ -302,7 +308,6 @@ PhaseSummary summarise(const Timeline& t, const Options& options) {
     }
     summary.bad2[p] = known ? static_cast<double>(bad) / known : 0.0;
   }
-  constexpr double kSteadyWindowS = 3.0, kRecovered = 0.9;
   for (int p = 1; p < 3; ++p) {
     std::vector<double> steady;
     for (size_t i = 0; i < t.time_s.size(); ++i) {
@@ -365,7 +370,8 @@ hs::experiments::JsonObject figureFive(const Options& options, std::ostream& rep
          << (fixed_dark == fixed_lit ? "; the same setting, so their curves coincide" : "")
          << "). Mean over each phase's frames of the N of the"
          << " merged set each frame is part of (0 for frames no set uses); recovery: switch to"
-         << " the first set at 90% of the technique's level at the end of the phase. Bad-2:"
+         << " the first set at " << 100.0 * kRecovered << "% of the technique's level in the"
+         << " phase's last " << kSteadyWindowS << " s. Bad-2:"
          << " of the valid pixels of the sets that end in the phase, those more than 2 px from"
          << " the simulator's true disparity.\n\n"
          << "| Technique | mean N lamp off (before) | bad-2 | mean N lamp on | bad-2 |"

@@ -83,6 +83,8 @@ struct RunResult {
 // kFixedCandidates settings over the full range, the one with the most valid
 // disparities summed over kFixedPoints points of the trajectory.
 constexpr int kFixedCandidates = 11;
+// A mapped voxel this many voxels from a true one counts as right (and a true one as found).
+constexpr int kToleranceVoxels = 1;
 constexpr int kFixedPoints = 5;
 double bestFixedSetting(const Options& options, const std::string& scene) {
   hs::experiments::RigOptions rig_options;
@@ -157,7 +159,7 @@ RunResult runDrive(const Options& options, const std::string& scene,
   result.voxel_fill = map.statistics().occupied_voxels;
   std::vector<Eigen::Vector3d> centres;
   for (const auto& key : reference.keys) centres.push_back(reference.centre(key));
-  result.truth = hs::mapping::compareWithReference(map.tree(), centres, 1);
+  result.truth = hs::mapping::compareWithReference(map.tree(), centres, kToleranceVoxels);
   result.mean_valid_fraction = frames ? valid_sum / frames : 0.0;
   hs::mapping::TopViewOptions view;
   view.path = path;
@@ -214,8 +216,8 @@ int main(int argc, char** argv) {
           << options.frame_step
           << ". frame integrated; precision/recall against the surfaces a perfect sensor sees"
              " within "
-          << truth_range.max_range_m << " m (tolerance 1 voxel). fixed: the best of "
-          << kFixedCandidates << " settings at " << kFixedPoints
+          << truth_range.max_range_m << " m (tolerance " << kToleranceVoxels
+          << " voxel). fixed: the best of " << kFixedCandidates << " settings at " << kFixedPoints
           << " points of the run; paper: the cycle with limit probing; full_bracket: "
           << scheduler.n_exposures
           << " settings over the full range; adaptive: coverage-chosen settings, probes without"
