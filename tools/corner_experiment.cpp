@@ -8,14 +8,14 @@
 //            the best fixed exposure for the dark and for the lit scene, the
 //            paper's cycle with limit probing, the full-range bracket and the
 //            adaptive cycle.
-// usage: corner_experiment [--out DIR] [--camera realistic|ideal] [--scene FILE] [--duration S]
-//                          [--width W --height H] [--lamp-on S --lamp-off S]
-//                          [--techniques a,b,...] [--fixed-sweep N] [--table1-only]
-// Writes DIR/report.md, DIR/table1_disparity.png, DIR/fig5.csv, DIR/fig5.png;
-// prints the report and, as its last line, one JSON object {"table1": {auto,
-// best_fixed, bracketed: {valid, mean_confidence, bad2}, best_fixed_setting},
-// "fig5": {technique: {lamp_off_before, lamp_on, lamp_off_after, recovery_s:
-// [on, off]}}} ("fig5" left out with --table1-only).
+// usage: kUsage below (corner_experiment --help).
+// Writes DIR/report.md, DIR/table1_disparity.png and DIR/fig5.csv (per merged
+// set: technique, time_s, valid_count, bad2; scripts/plot_figures DIR draws
+// fig5.png from it); prints the report and, as its last line, one JSON object
+// {"table1": {auto, best_fixed, bracketed: {valid, mean_confidence, bad2},
+// best_fixed_setting}, "fig5": {technique: {lamp_off_before, lamp_on,
+// lamp_off_after, recovery_s: [on, off], bad2: [off before, on, off after]}}}
+// ("fig5" left out with --table1-only).
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -32,8 +32,8 @@
 #include <string>
 #include <vector>
 
+#include "experiment_cli.h"
 #include "experiment_rig.h"
-#include "hdr_stereo/common/line_plot.h"
 #include "hdr_stereo/exposure/exposure_scheduler.h"
 #include "hdr_stereo/exposure/exposure_space.h"
 #include "hdr_stereo/stereo/block_matcher.h"
@@ -44,6 +44,14 @@
 namespace hs = hdr_stereo;
 
 namespace {
+
+constexpr int kAutoSettleFrames = 100;  // 4 s at 25 Hz: the grey-world loop converges well before
+
+const char kUsage[] =
+    "usage: corner_experiment [--out DIR] [--camera realistic|ideal] [--scene FILE] [--duration "
+    "S]\n"
+    "                         [--width W --height H] [--lamp-on S --lamp-off S]\n"
+    "                         [--techniques a,b,...] [--fixed-sweep N] [--table1-only]";
 
 struct Options {
   std::string out = "results/corner";
@@ -113,14 +121,15 @@ double bestFixedSetting(ExperimentRig& rig, const std::vector<double>& candidate
 }
 
 std::vector<TechniqueResult> tableOne(const Options& options, std::ostream& report,
+                                      hs::experiments::Progress& progress,
                                       double* best_fixed_setting) {
   const std::vector<double> bracket = evenSettings(options.frames_per_set);
   std::vector<TechniqueResult> results;
 
-  {  // Auto: let the grey-world loop settle for 4 s, then take five frames.
-    std::cerr << "corner_experiment: Table I, auto\n";
+  {  // Auto: let the grey-world loop settle (kAutoSettleFrames), then take five frames.
+    progress.step("Table I, auto");
     auto rig = makeRig(options, true, hs::exposure::ExposureMode::kAuto);
-    for (int i = 0; i < 100; ++i) rig.step();
+    for (int i = 0; i < kAutoSettleFrames; ++i) rig.step();
     std::vector<hs::stereo::DisparityImage> set;
     for (int i = 0; i < options.frames_per_set; ++i) set.push_back(rig.match(rig.step()));
     results.push_back(resultOf("Auto", "auto", rig, set));
@@ -128,8 +137,7 @@ std::vector<TechniqueResult> tableOne(const Options& options, std::ostream& repo
   double best_fixed = 0.0;
   {  // Best fixed: the best of a sweep over the full range, five frames at it.
     auto rig = makeRig(options, true);
-    std::cerr << "corner_experiment: Table I, best fixed of " << options.fixed_sweep
-              << " settings\n";
+    progress.step("Table I, best fixed of " + std::to_string(options.fixed_sweep) + " settings");
     best_fixed = bestFixedSetting(rig, evenSettings(options.fixed_sweep));
     std::vector<hs::stereo::DisparityImage> set;
     set.push_back(rig.match(rig.grabSettled(best_fixed)));
@@ -138,7 +146,7 @@ std::vector<TechniqueResult> tableOne(const Options& options, std::ostream& repo
     results.push_back(resultOf("Best fixed manual", "best_fixed", rig, set));
   }
   {  // Bracketed: five exposures over the full shutter and gain range.
-    std::cerr << "corner_experiment: Table I, bracketed\n";
+    progress.step("Table I, bracketed");
     auto rig = makeRig(options, true);
     std::vector<hs::stereo::DisparityImage> set;
     for (double setting : bracket) set.push_back(rig.match(rig.grabSettled(setting)));
@@ -154,7 +162,8 @@ std::vector<TechniqueResult> tableOne(const Options& options, std::ostream& repo
          << ". Bracket settings:";
   for (double s : bracket) report << " " << s;
   report << "; best fixed setting " << best_fixed << " (most valid disparities of "
-         << options.fixed_sweep << " settings over the full range). Bad-2: valid pixels more "
+         << options.fixed_sweep << " settings over the full range); auto after "
+         << kAutoSettleFrames << " frames of the grey-world loop. Bad-2: valid pixels more "
          << "than 2 px from the simulator's true disparity.\n\n"
          << "| Exposure method | Mean confidence | Valid disparities | Valid fraction | Bad-2 |\n"
          << "|---|---|---|---|---|\n";
@@ -171,18 +180,18 @@ std::vector<TechniqueResult> tableOne(const Options& options, std::ostream& repo
   return results;
 }
 
-// Table I as JSON: {"table1": {auto, best_fixed, bracketed: {valid,
-// mean_confidence, bad2}}, with the best fixed setting.
-std::string tableOneJson(const std::vector<TechniqueResult>& results, double best_fixed) {
-  std::ostringstream json;
-  json << "\"table1\": {";
+// Table I as JSON: {auto, best_fixed, bracketed: {valid, mean_confidence,
+// bad2}, best_fixed_setting}.
+hs::experiments::JsonObject tableOneJson(const std::vector<TechniqueResult>& results,
+                                         double best_fixed) {
+  hs::experiments::JsonObject json;
   for (const auto& r : results) {
-    json << "\"" << r.key << "\": {\"valid\": " << r.stats.valid_count
-         << ", \"mean_confidence\": " << std::lround(r.stats.mean_confidence)
-         << ", \"bad2\": " << std::setprecision(5) << r.quality.bad_rate() << "}, ";
+    json.add(r.key, hs::experiments::JsonObject()
+                        .add("valid", r.stats.valid_count)
+                        .add("mean_confidence", std::lround(r.stats.mean_confidence))
+                        .add("bad2", r.quality.bad_rate(), 5));
   }
-  json << "\"best_fixed_setting\": " << best_fixed << "}";
-  return json.str();
+  return json.add("best_fixed_setting", best_fixed);
 }
 
 cv::Mat colourDisparity(const cv::Mat& disparity, double max_disparity) {
@@ -217,16 +226,17 @@ void writeDisparityMontage(const std::vector<TechniqueResult>& results, const st
 // groups of five; the paper's probe frames are not merged.
 struct Timeline {
   std::string name;
-  cv::Scalar colour;
   std::vector<double> time_s;       // end of each merged set [s]
   std::vector<double> start_s;      // its first frame [s]
   std::vector<double> valid_count;  // N of each merged set
+  // Each merged set against the simulator's ground truth (the static scene's).
+  std::vector<hs::stereo::DisparityQuality> quality;
   std::vector<double> frame_time_s;
   std::vector<double> frame_set_n;  // per frame, N of the merged set it is part of (0: none)
 };
 
 Timeline runTimeline(const Options& options, hs::experiments::ExposureTechnique technique,
-                     cv::Scalar colour, double fixed_setting) {
+                     double fixed_setting) {
   hs::experiments::RigOptions rig_options;
   rig_options.scene = options.scene;
   rig_options.camera = options.camera;
@@ -235,7 +245,7 @@ Timeline runTimeline(const Options& options, hs::experiments::ExposureTechnique 
   rig_options.lamp_schedules["halogen"] = {{options.lamp_on_s, options.lamp_off_s}};
   rig_options.scheduler = hs::experiments::schedulerFor(technique, fixed_setting);
   ExperimentRig rig(rig_options);
-  Timeline t{hs::experiments::techniqueName(technique), colour, {}, {}, {}, {}, {}};
+  Timeline t{hs::experiments::techniqueName(technique), {}, {}, {}, {}, {}, {}};
   hs::stereo::CycleMerger merger(options.frames_per_set);
   std::vector<size_t> merged_frames;  // indices of the frames given to the merger
   while (rig.camera().nextFrameTime() < options.duration_s) {
@@ -256,12 +266,18 @@ Timeline runTimeline(const Options& options, hs::experiments::ExposureTechnique 
     t.time_s.push_back(frame.stamp_s);
     t.start_s.push_back(t.frame_time_s[merged_frames[merged_frames.size() - k]]);
     t.valid_count.push_back(n);
+    t.quality.push_back(hs::stereo::evaluateDisparity(merger.merged().disparity,
+                                                      rig.camera().groundTruthDisparity()));
   }
   return t;
 }
 
+constexpr double kSteadyWindowS = 3.0;  // a phase's end: its level is the median N here
+constexpr double kRecovered = 0.9;      // recovered: a set at this fraction of that level
+
 struct PhaseSummary {
   double mean[3] = {0, 0, 0};  // lamp off before, on, off after
+  double bad2[3] = {0, 0, 0};  // bad-2 rate of the sets ending in each phase, pooled
   std::vector<double> recovery_s;
 };
 
@@ -283,8 +299,15 @@ PhaseSummary summarise(const Timeline& t, const Options& options) {
       }
     }
     summary.mean[p] = frames ? sum / frames : 0.0;
+    long bad = 0, known = 0;
+    for (size_t i = 0; i < t.time_s.size(); ++i) {
+      if (t.time_s[i] >= bounds[p] && t.time_s[i] < bounds[p + 1]) {
+        bad += t.quality[i].bad;
+        known += t.quality[i].valid_known;
+      }
+    }
+    summary.bad2[p] = known ? static_cast<double>(bad) / known : 0.0;
   }
-  constexpr double kSteadyWindowS = 3.0, kRecovered = 0.9;
   for (int p = 1; p < 3; ++p) {
     std::vector<double> steady;
     for (size_t i = 0; i < t.time_s.size(); ++i) {
@@ -308,144 +331,128 @@ PhaseSummary summarise(const Timeline& t, const Options& options) {
   return summary;
 }
 
-std::string figureFive(const Options& options, std::ostream& report) {
+hs::experiments::JsonObject figureFive(const Options& options, std::ostream& report,
+                                       hs::experiments::Progress& progress) {
   using hs::experiments::ExposureTechnique;
   double fixed_dark = 0.0, fixed_lit = 0.0;
   {
     Options off = options;
     off.lamp_on_s = off.lamp_off_s = 1e9;  // lamp never on
     auto rig = makeRig(off, false);
-    fixed_dark = bestFixedSetting(rig, evenSettings(21));
+    progress.step("Fig. 5, best fixed settings for the lamp off and on");
+    fixed_dark = bestFixedSetting(rig, evenSettings(options.fixed_sweep));
     auto lit = makeRig(options, true);
-    fixed_lit = bestFixedSetting(lit, evenSettings(21));
+    fixed_lit = bestFixedSetting(lit, evenSettings(options.fixed_sweep));
   }
-  const std::map<ExposureTechnique, cv::Scalar> colours = {
-      {ExposureTechnique::kAuto, cv::Scalar(0, 140, 255)},
-      {ExposureTechnique::kFixedDark, cv::Scalar(0, 160, 0)},
-      {ExposureTechnique::kFixedLit, cv::Scalar(160, 0, 160)},
-      {ExposureTechnique::kPaper, cv::Scalar(200, 0, 0)},
-      {ExposureTechnique::kFullBracket, cv::Scalar(120, 120, 120)},
-      {ExposureTechnique::kAdaptive, cv::Scalar(0, 0, 220)}};
+  const std::vector<ExposureTechnique> fig5_techniques = {
+      ExposureTechnique::kAuto,  ExposureTechnique::kFixedDark,   ExposureTechnique::kFixedLit,
+      ExposureTechnique::kPaper, ExposureTechnique::kFullBracket, ExposureTechnique::kAdaptive};
   std::vector<Timeline> timelines;
   for (const auto technique : options.techniques) {
-    if (!colours.count(technique)) {
+    if (std::find(fig5_techniques.begin(), fig5_techniques.end(), technique) ==
+        fig5_techniques.end()) {
       throw std::invalid_argument("corner_experiment: technique " +
                                   hs::experiments::techniqueName(technique) +
                                   " is not one of Fig. 5's");
     }
     const double fixed = technique == ExposureTechnique::kFixedLit ? fixed_lit : fixed_dark;
-    std::cerr << "corner_experiment: Fig. 5 " << hs::experiments::techniqueName(technique) << "\n";
-    timelines.push_back(runTimeline(options, technique, colours.at(technique), fixed));
+    progress.step("Fig. 5, " + hs::experiments::techniqueName(technique));
+    timelines.push_back(runTimeline(options, technique, fixed));
   }
 
   std::ofstream csv(options.out + "/fig5.csv");
-  csv << "technique,time_s,valid_count\n";
-  std::vector<hs::PlotSeries> series;
+  csv << "technique,time_s,valid_count,bad2\n";
   report << "\n## Fig. 5: lamp off, on " << options.lamp_on_s << "-" << options.lamp_off_s
          << " s, off; valid disparities of merged sets\n\n"
-         << "fixed_dark: setting " << fixed_dark << " (best with the lamp off); fixed_lit: setting "
+         << "fixed_dark: setting " << fixed_dark << " (best with the lamp off of "
+         << options.fixed_sweep << " settings over the full range); fixed_lit: setting "
          << fixed_lit << " (best with it on"
          << (fixed_dark == fixed_lit ? "; the same setting, so their curves coincide" : "")
          << "). Mean over each phase's frames of the N of the"
          << " merged set each frame is part of (0 for frames no set uses); recovery: switch to"
-         << " the first set at 90% of the technique's level at the end of the phase.\n\n"
-         << "| Technique | mean N lamp off (before) | mean N lamp on | mean N lamp off (after) |"
-            " recovery on [s] | recovery off [s] |\n"
-         << "|---|---|---|---|---|---|\n";
-  std::ostringstream json;
-  json << "\"fig5\": {";
-  for (size_t k = 0; k < timelines.size(); ++k) {
-    const auto& t = timelines[k];
+         << " the first set at " << 100.0 * kRecovered << "% of the technique's level in the"
+         << " phase's last " << kSteadyWindowS << " s. Bad-2:"
+         << " of the valid pixels of the sets that end in the phase, those more than 2 px from"
+         << " the simulator's true disparity.\n\n"
+         << "| Technique | mean N lamp off (before) | bad-2 | mean N lamp on | bad-2 |"
+            " mean N lamp off (after) | bad-2 | recovery on [s] | recovery off [s] |\n"
+         << "|---|---|---|---|---|---|---|---|---|\n";
+  hs::experiments::JsonObject json;
+  for (const auto& t : timelines) {
     for (size_t i = 0; i < t.time_s.size(); ++i) {
-      csv << t.name << "," << t.time_s[i] << "," << t.valid_count[i] << "\n";
+      csv << t.name << "," << t.time_s[i] << "," << t.valid_count[i] << ","
+          << t.quality[i].bad_rate() << "\n";
     }
     const PhaseSummary s = summarise(t, options);
     report << "| " << t.name;
-    for (int p = 0; p < 3; ++p) report << " | " << std::lround(s.mean[p]);
+    for (int p = 0; p < 3; ++p) {
+      // Bad-2 here is a few pixels in 10^5: four decimals of a percent show it.
+      report << " | " << std::lround(s.mean[p]) << " | " << std::fixed << std::setprecision(4)
+             << 100.0 * s.bad2[p] << "%" << std::defaultfloat;
+    }
     for (double r : s.recovery_s) report << " | " << std::fixed << std::setprecision(2) << r;
     report << std::defaultfloat << " |\n";
-    json << (k ? ", " : "") << "\"" << t.name
-         << "\": {\"lamp_off_before\": " << std::lround(s.mean[0])
-         << ", \"lamp_on\": " << std::lround(s.mean[1])
-         << ", \"lamp_off_after\": " << std::lround(s.mean[2]) << ", \"recovery_s\": [";
-    for (size_t r = 0; r < s.recovery_s.size(); ++r) {
-      json << (r ? ", " : "") << std::fixed << std::setprecision(2) << s.recovery_s[r]
-           << std::defaultfloat;
-    }
-    json << "]}";
-    series.push_back({t.name, t.time_s, t.valid_count, t.colour});
+    std::vector<double> recovery;  // to the 10 ms the report shows
+    for (double r : s.recovery_s) recovery.push_back(std::round(100.0 * r) / 100.0);
+    json.add(t.name, hs::experiments::JsonObject()
+                         .add("lamp_off_before", std::lround(s.mean[0]))
+                         .add("lamp_on", std::lround(s.mean[1]))
+                         .add("lamp_off_after", std::lround(s.mean[2]))
+                         .add("recovery_s", recovery)
+                         .add("bad2", std::vector<double>(s.bad2, s.bad2 + 3), 5));
   }
-  json << "}";
-  hs::PlotOptions plot;
-  plot.title = "corner_lamp: valid disparities of merged sets";
-  plot.x_label = "time [s]";
-  plot.y_label = "valid disparities";
-  plot.shaded_x = {{options.lamp_on_s, options.lamp_off_s}};
-  plot.shaded_label = "lamp on";
-  cv::imwrite(options.out + "/fig5.png", hs::renderLinePlot(series, plot));
-  return json.str();
+  return json;
 }
 
-Options parse(int argc, char** argv) {
-  Options options;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
-      return argv[++i];
-    };
-    if (arg == "--out")
-      options.out = value();
-    else if (arg == "--scene")
-      options.scene = value();
-    else if (arg == "--duration")
-      options.duration_s = std::stod(value());
-    else if (arg == "--camera")
-      options.camera = value();
-    else if (arg == "--width")
-      options.width = std::stoi(value());
-    else if (arg == "--height")
-      options.height = std::stoi(value());
-    else if (arg == "--lamp-on")
-      options.lamp_on_s = std::stod(value());
-    else if (arg == "--lamp-off")
-      options.lamp_off_s = std::stod(value());
-    else if (arg == "--techniques")
-      options.techniques = hs::experiments::parseTechniques(value());
-    else if (arg == "--fixed-sweep")
-      options.fixed_sweep = std::stoi(value());
-    else if (arg == "--table1-only")
-      options.table1_only = true;
-    else
-      throw std::invalid_argument(
-          "unknown argument " + arg +
-          " (known: --out --camera --scene --duration --width --height"
-          " --lamp-on --lamp-off --techniques --fixed-sweep --table1-only)");
-  }
+// The command line, every flag declared once with the option it sets.
+hs::experiments::CommandLine commandLine(Options* o) {
+  hs::experiments::CommandLine line("corner_experiment", kUsage);
+  line.option("--out", &o->out)
+      .option("--camera", &o->camera)
+      .option("--scene", &o->scene)
+      .option("--duration", &o->duration_s)
+      .option("--width", &o->width)
+      .option("--height", &o->height)
+      .option("--lamp-on", &o->lamp_on_s)
+      .option("--lamp-off", &o->lamp_off_s)
+      .option("--techniques", &o->techniques, hs::experiments::parseTechniques,
+              hs::experiments::techniqueNames)
+      .option("--fixed-sweep", &o->fixed_sweep)
+      .flag("--table1-only", &o->table1_only);
+  return line;
+}
+
+void validate(const Options& options) {
   if (options.fixed_sweep < 21 || options.fixed_sweep > 101) {
     throw std::invalid_argument("--fixed-sweep " + std::to_string(options.fixed_sweep) +
                                 " is outside [21, 101]");
   }
-  return options;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
-    const Options options = parse(argc, argv);
+    Options options;
+    const auto line = commandLine(&options);
+    if (!line.parse(argc, argv)) return 0;
+    validate(options);
+    std::cout << "corner_experiment: " << line.settings() << std::endl;
     hs::experiments::createOutputDirectory(options.out);
+    hs::experiments::Progress progress(
+        "corner_experiment", 3 + (options.table1_only ? 0 : 1 + options.techniques.size()));
     std::ostringstream report;
     report << "# corner_lamp experiments (paper Sec. V-C)\n\n";
     double best_fixed = 0.0;
-    const auto results = tableOne(options, report, &best_fixed);
+    const auto results = tableOne(options, report, progress, &best_fixed);
     writeDisparityMontage(results, options.out + "/table1_disparity.png");
-    const std::string table1 = tableOneJson(results, best_fixed);
-    const std::string fig5 = options.table1_only ? "" : ", " + figureFive(options, report);
+    hs::experiments::JsonObject json;
+    json.add("table1", tableOneJson(results, best_fixed));
+    if (!options.table1_only) json.add("fig5", figureFive(options, report, progress));
     std::ofstream(options.out + "/report.md") << report.str();
     std::cout << report.str() << "\nWritten to " << options.out << "/\n";
     // Last line: the numbers as one JSON object, for scripts.
-    std::cout << "{" << table1 << fig5 << "}" << std::endl;
+    std::cout << json.str() << std::endl;
   } catch (const std::exception& error) {
     std::cerr << "corner_experiment: " << error.what() << "\n";
     return 1;
