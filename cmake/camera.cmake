@@ -64,6 +64,13 @@ hdr_stereo_add_rostest_gtest(test_camera_node_dc1394_stall test/camera_node_dc13
 if(TARGET test_camera_node_dc1394_stall)
   add_dependencies(test_camera_node_dc1394_stall fake_dc1394_camera_node)
 endif()
+# The same fake bus, no delays configured: the delays the backend measures on
+# opening reach the scheduler (ExposureInfo DELAY_MEASURED, consecutive probes).
+hdr_stereo_add_rostest_gtest(test_camera_node_dc1394_delay test/camera_node_dc1394_delay.test
+  test/test_camera_node_dc1394_delay.cpp)
+if(TARGET test_camera_node_dc1394_delay)
+  add_dependencies(test_camera_node_dc1394_delay fake_dc1394_camera_node)
+endif()
 # camera_node on the simulator with injected camera faults (~fault_*): dropped
 # frames, a stall, a disconnect and reconnect, exposure commands not taken;
 # one launch file per fault, one test executable.

@@ -55,5 +55,8 @@ uint8 limits_mode
 uint8 DELAY_KNOWN=0         # the backend's own (the simulator), or configured (dc1394:
                             # ~shutter_delay_frames, ~gain_delay_frames)
 uint8 DELAY_ASSUMED=1       # not configured: the backend's default; adaptive probes settle
+uint8 DELAY_MEASURED=2      # measured by the backend at start (dc1394: ~measure_response_delay,
+                            # both SHUTTER's and GAIN's delay found); until it is done, the
+                            # frames say KNOWN or ASSUMED as above
 float64 response_delay_s    # [s]
 uint8 response_delay_source

@@ -2,7 +2,8 @@
 // time, for rostests of what the node does when real cameras misbehave: two
 // cameras, and ~stall_after seconds after start another program switches the
 // right camera's transmission off (a stall the node can only get out of by
-// reopening, which resets transmission).
+// reopening, which resets transmission). ~fake_* parameters set the cameras'
+// scene level and response delays.
 #include <ros/ros.h>
 
 #include <chrono>
@@ -25,6 +26,11 @@ int main(int argc, char** argv) {
   auto state = std::make_shared<fake::FakeBus::State>();
   state->clock = &clock;
   const double stall_after = pnh.param("stall_after", 3.0);
+  // A scene whose level follows the exposure, and the cameras' own response
+  // delays, for the delay measurement's test (0: a constant grey level).
+  const double level_per_exposure = pnh.param("fake_level_per_exposure", 0.0);
+  const int shutter_delay = pnh.param("fake_shutter_delay_frames", 1);
+  const int gain_delay = pnh.param("fake_gain_delay_frames", 1);
   for (const std::string name : {"left_guid", "right_guid"}) {
     const auto guid = parseDc1394Guid(pnh.param<std::string>(name, ""));
     if (!guid) {
@@ -35,6 +41,9 @@ int main(int argc, char** argv) {
     camera->clock = &clock;
     camera->width = 160;
     camera->height = 120;
+    camera->level_per_exposure = level_per_exposure;
+    camera->shutter_delay_frames = shutter_delay;
+    camera->gain_delay_frames = gain_delay;
     if (name == "right_guid") camera->transmission_off_at_s = clock.now() + stall_after;
     state->cameras.push_back(camera);
   }

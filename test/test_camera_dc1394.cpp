@@ -650,6 +650,7 @@ TEST_F(Dc1394StereoCameraTest, ResponseDelaysAreMeasuredOnOpening) {
   EXPECT_EQ(camera->status().shutter_delay_frames, 3);
   EXPECT_EQ(camera->status().gain_delay_frames, 1);
   EXPECT_EQ(camera->status().delay_measurement, "SHUTTER 3 frames; GAIN 1 frames");
+  EXPECT_TRUE(camera->status().delays_measured);
   // From then on, the frames' exposures are right with the measured delays.
   for (int i = 0; i < 10; ++i) {
     ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
@@ -670,6 +671,7 @@ TEST_F(Dc1394StereoCameraTest, ADarkSceneKeepsTheConfiguredDelays) {
   for (int i = 0; i < 60; ++i) ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
   EXPECT_EQ(camera->status().shutter_delay_frames, 4);
   EXPECT_EQ(camera->status().gain_delay_frames, 2);
+  EXPECT_FALSE(camera->status().delays_measured);
   EXPECT_NE(camera->status().delay_measurement.find(
                 "SHUTTER: the level moved only 0 grey levels (scene too dark or too bright)"),
             std::string::npos)
@@ -782,7 +784,7 @@ TEST_F(Dc1394StereoCameraTest, CameraWithoutAutoModeStaysOpenAndManual) {
   add(absoluteCamera(kRight, 20));
   left->features[Dc1394Feature::kShutter].auto_capable = false;
   auto camera = make();
-  ASSERT_TRUE(camera->setCameraAutoExposure(&error_));    // not open yet: asked for
+  ASSERT_TRUE(camera->setCameraAutoExposure(&error_));  // not open yet: asked for
   EXPECT_TRUE(camera->cameraAutoExposure());
   ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;  // opens, though auto is refused
   EXPECT_TRUE(camera->isOpen());

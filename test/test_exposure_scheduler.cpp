@@ -488,6 +488,30 @@ TEST(ExposureSchedulerAdaptive, WithTheDelayNotKnownTheProbeSettles) {
   EXPECT_TRUE(r.results[0].limits_updated) << r.results[0].status;
 }
 
+// A delay measured while a probe settles (dc1394: measured on opening) cuts
+// that probe short; the next frame starts it again on consecutive frames, not
+// a probe period later.
+TEST(ExposureSchedulerAdaptive, AProbeCutShortByAMeasuredDelayRunsAgainAtOnce) {
+  SchedulerConfig config = adaptiveConfig();
+  config.response_delay_known = false;
+  ExposureScheduler scheduler(config, kFramePeriod, kSpanDb);
+  int k = 0;
+  for (; k < 20; ++k) scheduler.onFrame(stampOf(k));
+  ASSERT_TRUE(scheduler.probing());
+  config.response_delay_known = true;
+  config.response_delay_s = 3 * kFramePeriod;
+  scheduler.configure(config);
+  EXPECT_FALSE(scheduler.probing());
+  const std::vector<double> probe = probeSettings(8);
+  std::vector<double> commands;
+  for (int i = 0; i < 8; ++i, ++k) {
+    const FramePlan plan = scheduler.onFrame(stampOf(k));
+    ASSERT_TRUE(plan.command) << "frame " << k;
+    commands.push_back(*plan.command);
+  }
+  EXPECT_EQ(commands, probe);  // one setting a frame, from the first
+}
+
 TEST(ExposureSchedulerLimits, FullRangeNeverProbesAndPaperProbeFramesAreNotMerged) {
   SchedulerConfig full;
   full.limits = LimitsMode::kFull;

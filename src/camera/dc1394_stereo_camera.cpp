@@ -234,6 +234,8 @@ bool Dc1394StereoCamera::measureDelay(const cv::Mat& left, std::string* error) {
   status_.shutter_delay_frames =
       measurement_->shutterDelayFrames().value_or(options_.shutter_delay_frames);
   status_.gain_delay_frames = measurement_->gainDelayFrames().value_or(options_.gain_delay_frames);
+  status_.delays_measured =
+      measurement_->shutterDelayFrames().has_value() && measurement_->gainDelayFrames().has_value();
   history_.setDelays(status_.shutter_delay_frames, status_.gain_delay_frames);
   measurement_.reset();
   return !wanted_ || applyCommand(error);  // what was commanded meanwhile

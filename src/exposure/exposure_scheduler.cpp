@@ -124,8 +124,11 @@ void ExposureScheduler::configure(const SchedulerConfig& config) {
   const bool probe_changed =
       old.mode != config.mode || old.probe_settings != config.probe_settings ||
       old.sweep_settings != config.sweep_settings || old.settle_time_s != config.settle_time_s ||
-      old.limits != config.limits || old.response_delay_known != config.response_delay_known;
-  if (probe_changed && (probe_.active || probe_.evaluating)) probe_ = Probe{};
+      old.limits != config.limits || old.response_delay_known != config.response_delay_known ||
+      old.response_delay_s != config.response_delay_s;
+  // A probe cut short by new parameters runs again at once, not a period later.
+  const bool probe_cut = probe_changed && (probe_.active || probe_.evaluating);
+  if (probe_cut) probe_ = Probe{};
   if (old.limits != config.limits || old.n_exposures != config.n_exposures) {
     // Settings chosen for another mode or another nE: spaced between the limits until a probe.
     cycle_settings_.clear();
@@ -135,7 +138,7 @@ void ExposureScheduler::configure(const SchedulerConfig& config) {
     ++generation_;
   }
   if (config.limits == LimitsMode::kFull) limits_ = ExposureLimits{};
-  if (old.mode != config.mode || old.limits != config.limits ||
+  if (probe_cut || old.mode != config.mode || old.limits != config.limits ||
       (config.limits == LimitsMode::kAdaptive && old.n_exposures != config.n_exposures)) {
     next_probe_s_.reset();
   } else if (old.probe_period_s != config.probe_period_s && next_probe_s_) {
@@ -366,8 +369,8 @@ void ExposureScheduler::finishEvaluation(double stamp_s, bool force) {
 void ExposureScheduler::noteRestarts() {
   if (!result_ || probe_.restarts == 0) return;
   result_->restarts = probe_.restarts;
-  result_->status += " (probe restarted " + std::to_string(probe_.restarts) +
-                     " time(s): frames missing)";
+  result_->status +=
+      " (probe restarted " + std::to_string(probe_.restarts) + " time(s): frames missing)";
 }
 
 int ExposureScheduler::missedFrames(double stamp_s) {
@@ -418,8 +421,7 @@ void ExposureScheduler::restartProbe() {
   ++probe_restarts_;
 }
 
-void ExposureScheduler::onExposureNotTaken(double stamp_s, double shown_setting,
-                                           FramePlan* plan) {
+void ExposureScheduler::onExposureNotTaken(double stamp_s, double shown_setting, FramePlan* plan) {
   // The command the frame should show: the last one issued a response delay
   // before it (not one issued after this frame, in this plan).
   const Command* expected = nullptr;
@@ -456,9 +458,9 @@ void ExposureScheduler::onExposureNotTaken(double stamp_s, double shown_setting,
     probe_.evaluating = false;
     const stereo::MergeTag merge =
         config_.limits == LimitsMode::kPaper ? stereo::MergeTag::none() : stereo::MergeTag::group();
-    command(probe_.settings[probe_.next], commanded_role_ == FrameRole::kSweep ? FrameRole::kSweep
-                                                                                : FrameRole::kProbe,
-            0, stamp_s, plan, merge);
+    command(probe_.settings[probe_.next],
+            commanded_role_ == FrameRole::kSweep ? FrameRole::kSweep : FrameRole::kProbe, 0,
+            stamp_s, plan, merge);
     return;
   }
   // Sent again, unless a newer command (in this plan or still in flight) supersedes it.

@@ -58,6 +58,7 @@ class Dc1394StereoCamera : public StereoCamera {
     int shutter_delay_frames = 0;     // in use: measured, else configured
     int gain_delay_frames = 0;
     std::string delay_measurement;   // what the measurement found, or why not
+    bool delays_measured = false;    // both delays in use are the measurement's
     bool embedded_exposure = false;  // frames carry SHUTTER and GAIN (Point Grey)
     bool little_endian = false;      // 16-bit pixels arrive low byte first
     std::string bayer;               // colour filter demosaiced ("" grey)
@@ -118,7 +119,7 @@ class Dc1394StereoCamera : public StereoCamera {
   Dc1394ExposureHistory history_;
   std::optional<Dc1394DelayMeasurement> measurement_;  // running on the first opening
   bool delay_measured_ = false;
-  std::optional<double> last_stamp_s_;  // of the last frame delivered
+  std::optional<double> last_stamp_s_;       // of the last frame delivered
   std::optional<CaptureRecovery> recovery_;  // made once the options are checked
   uint64_t sequence_ = 0;
   int width_ = 0;

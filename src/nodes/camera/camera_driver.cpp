@@ -141,10 +141,13 @@ CameraDriver::CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
              : make_dc1394 ? make_dc1394(pnh_)
                            : makeDc1394Backend(pnh_);
   // The simulator knows its delay; a real camera's is known when configured,
-  // else assumed (adaptive probes then settle, as the paper's do). The dc1394
-  // backend's own delay measurement is not fed to the scheduler yet.
-  response_delay_known_ =
-      simulated || pnh_.hasParam("shutter_delay_frames") || pnh_.hasParam("gain_delay_frames");
+  // else assumed (adaptive probes then settle, as the paper's do) until the
+  // backend has measured it (adoptMeasuredDelay).
+  response_delay_s_ = backend_.response_delay_s;
+  response_delay_source_ =
+      simulated || pnh_.hasParam("shutter_delay_frames") || pnh_.hasParam("gain_delay_frames")
+          ? hdr_stereo::ExposureInfo::DELAY_KNOWN
+          : hdr_stereo::ExposureInfo::DELAY_ASSUMED;
   const auto model = backend_.camera->model();
   if (simulated) {
     camera_info_ = std::make_unique<StereoCameraInfo>(model, frame_id_);
@@ -158,7 +161,7 @@ CameraDriver::CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
   expected_rate_hz_ = 1.0 / backend_.camera->framePeriod();
   try {
     scheduler_ = std::make_unique<hdr_stereo::exposure::ExposureScheduler>(
-        schedulerConfig(start, backend_.response_delay_s, response_delay_known_),
+        schedulerConfig(start, response_delay_s_, responseDelayKnown()),
         backend_.camera->framePeriod(), space_->spanDb());
   } catch (const std::invalid_argument& e) {
     throw hdr_stereo_ros::ParameterError(e.what());
@@ -216,8 +219,7 @@ void CameraDriver::onReconfigure(CameraConfig& config, uint32_t /*level*/) {
   try {
     const std::string error = reconfigureError(config);
     if (!error.empty()) throw std::invalid_argument(error);
-    scheduler_->configure(
-        schedulerConfig(config, backend_.response_delay_s, response_delay_known_));
+    scheduler_->configure(schedulerConfig(config, response_delay_s_, responseDelayKnown()));
     applyMode();
     last_good_config_ = config;
   } catch (const std::invalid_argument& e) {
@@ -313,6 +315,7 @@ void CameraDriver::step() {
   }
   last_error_.clear();
   onGrabbed(frame);
+  adoptMeasuredDelay();
   ++frames_;
   refreshExposureSpace();
   expected_rate_hz_ = 1.0 / backend_.camera->framePeriod();  // hardware: the rate read back
@@ -340,6 +343,29 @@ void CameraDriver::step() {
   publishProbeResult(stamp);
   diagnostics_.update();
   pace(frame.stamp_s);
+}
+
+bool CameraDriver::responseDelayKnown() const {
+  return response_delay_source_ != hdr_stereo::ExposureInfo::DELAY_ASSUMED;
+}
+
+void CameraDriver::adoptMeasuredDelay() {
+  // The dc1394 backend measures SHUTTER's and GAIN's delays on its first
+  // opening; once both are found, the scheduler labels frames (and steps
+  // adaptive probes) by them. The scheduler counts the delay from the stamp
+  // of the frame a command followed, as the backend does: the later
+  // feature's delay, in frame periods (the rate read back).
+  if (!backend_.dc1394 || response_delay_source_ == hdr_stereo::ExposureInfo::DELAY_MEASURED) {
+    return;
+  }
+  const auto& status = backend_.dc1394->status();
+  if (!status.delays_measured) return;
+  response_delay_s_ = std::max(status.shutter_delay_frames, status.gain_delay_frames) *
+                      backend_.camera->framePeriod();
+  response_delay_source_ = hdr_stereo::ExposureInfo::DELAY_MEASURED;
+  scheduler_->configure(schedulerConfig(last_good_config_, response_delay_s_, true));
+  ROS_INFO("camera_node: response delay measured (%s): %.3f s, exposure labels and probes use it",
+           status.delay_measurement.c_str(), response_delay_s_);
 }
 
 void CameraDriver::onGrabFailed() {
@@ -429,8 +455,7 @@ void CameraDriver::publishFrame(const hdr_stereo::camera::StereoFrame& frame,
   hdr_stereo::ExposureInfo info = toExposureInfo(plan.frame, effective, *space_);
   info.limits_mode = toLimitsMode(scheduler_->config().limits);
   info.response_delay_s = scheduler_->config().response_delay_s;
-  info.response_delay_source = response_delay_known_ ? hdr_stereo::ExposureInfo::DELAY_KNOWN
-                                                     : hdr_stereo::ExposureInfo::DELAY_ASSUMED;
+  info.response_delay_source = response_delay_source_;
   info.header = header;
   exposure_info_pub_.publish(info);
 
@@ -591,7 +616,10 @@ void CameraDriver::diagnoseExposure(diagnostic_updater::DiagnosticStatusWrapper&
   status.add("mode", hdr_stereo::exposure::exposureModeName(scheduler_->config().mode));
   status.add("limits", hdr_stereo::exposure::limitsModeName(scheduler_->config().limits));
   status.add("response delay [s]", scheduler_->config().response_delay_s);
-  status.add("response delay", response_delay_known_ ? "known" : "assumed (settle time)");
+  status.add("response delay", response_delay_source_ == hdr_stereo::ExposureInfo::DELAY_MEASURED
+                                   ? "measured"
+                               : responseDelayKnown() ? "known"
+                                                      : "assumed (settle time)");
   status.add("probes on a drop of N", scheduler_->reprobesOnDrop());
   status.add("probes restarted (frames missing)", scheduler_->probeRestarts());
   status.add("limit min", limits.min);

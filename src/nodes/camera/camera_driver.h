@@ -55,6 +55,9 @@ class CameraDriver {
   // Camera faults (any backend): a run of failed grabs, frames after it,
   // gaps in the frame numbers, a frame not at the exposure commanded.
   void onGrabFailed();
+  // A response delay the backend measured replaces the configured or assumed one.
+  void adoptMeasuredDelay();
+  bool responseDelayKnown() const;
   void onGrabbed(const hdr_stereo::camera::StereoFrame& frame);
   void checkExposureTaken(const hdr_stereo::camera::StereoFrame& frame,
                           hdr_stereo::exposure::FramePlan* plan);
@@ -115,7 +118,10 @@ class CameraDriver {
 
   // State for diagnostics.
   bool camera_auto_ = false;
-  bool response_delay_known_ = true;  // ExposureInfo DELAY_KNOWN, else DELAY_ASSUMED
+  // The response delay the scheduler labels frames with, and where it comes
+  // from (ExposureInfo DELAY_KNOWN, DELAY_ASSUMED or DELAY_MEASURED).
+  double response_delay_s_ = 0.2;
+  uint8_t response_delay_source_ = 0;
   std::string last_error_;
   uint64_t frames_ = 0;
   uint64_t grab_failures_ = 0;
