@@ -97,6 +97,60 @@ TEST(CoverageProber, SpareSlotsGoBetweenStrongSettingsBeforeAWeakOne) {
   EXPECT_EQ(five.settings, (std::vector<double>{75, 81.25, 87.5, 93.75, 100}));
 }
 
+// A 100 x 10 mask with pixel x set where keep(x).
+template <typename Keep>
+stereo::ValidMask maskWhere(Keep keep) {
+  stereo::DisparityImage image;
+  image.disparity = cv::Mat(10, 100, CV_32FC1, cv::Scalar(std::nanf("")));
+  for (int x = 0; x < 1000; ++x) {
+    if (keep(x)) image.disparity.at<float>(x / 100, x % 100) = 1.0f;
+  }
+  return stereo::validMaskOf(image);
+}
+
+TEST(CoverageProber, OnANoisyCameraAnotherFrameOfTheSceneBeatsAWeakSetting) {
+  // 50, 75 and 100 can all match pixels 0 .. 899; each frame misses a tenth
+  // of them (its noise: a different tenth each). 25 alone sees 20 more. The
+  // probe took two frames at 75.
+  const stereo::ValidMask none = maskWhere([](int) { return false; });
+  const stereo::ValidMask weak = maskWhere([](int x) { return x >= 900 && x < 920; });
+  const stereo::ValidMask m50 = maskWhere([](int x) { return x < 900 && x % 10 != 3; });
+  const stereo::ValidMask m75 = maskWhere([](int x) { return x < 900 && x % 10 != 5; });
+  const stereo::ValidMask again = maskWhere([](int x) { return x < 900 && x % 10 != 1; });
+  const stereo::ValidMask m100 = maskWhere([](int x) { return x < 900 && x % 10 != 7; });
+  const std::vector<CoverageSample> samples = {{0, &none}, {25, &weak},  {50, &m50},
+                                               {75, &m75}, {75, &again}, {100, &m100}};
+  // The two frames at 75 share 720 of their 810 pixels each: another frame
+  // finds a pixel one frame found with a chance of 8/9.
+  const auto rate = redrawRate(samples, 1);
+  ASSERT_TRUE(rate);
+  EXPECT_DOUBLE_EQ(*rate, 720.0 / 810.0);
+  EXPECT_FALSE(redrawRate({{50, &m50}, {75, &m75}, {100, &m100}}, 1));  // no pair
+  // The set cover would spend the third frame on 25's 20 new pixels; a third
+  // frame of the scene is expected to find about 25 of its pixels no frame has.
+  const CoverageChoice choice = chooseCoverageSettings(samples, 3, 1);
+  EXPECT_DOUBLE_EQ(choice.redraw_rate, *rate);
+  EXPECT_EQ(choice.settings, (std::vector<double>{50, 75, 100}));
+  EXPECT_EQ(choice.covered_count, 900u);
+  // With five frames the weak one's 20 pixels (17.8 expected) come before a
+  // fourth draw of the scene (about 2.7); then a setting comes twice.
+  const CoverageChoice five = chooseCoverageSettings(samples, 5, 1);
+  EXPECT_EQ(five.settings, (std::vector<double>{25, 50, 50, 75, 100}));
+  // Without the noise (the two frames at 75 alike), the set cover chooses:
+  // the weak setting's 20 pixels are the only new ones.
+  const stereo::ValidMask all = maskWhere([](int x) { return x < 900; });
+  const std::vector<CoverageSample> exact = {{0, &none}, {25, &weak}, {50, &all},
+                                             {75, &all}, {75, &all},  {100, &all}};
+  ASSERT_TRUE(redrawRate(exact, 1));
+  EXPECT_DOUBLE_EQ(*redrawRate(exact, 1), 1.0);
+  const CoverageChoice cover = chooseCoverageSettings(exact, 3, 1);
+  EXPECT_DOUBLE_EQ(cover.redraw_rate, 1.0);
+  EXPECT_EQ(cover.covering, (std::vector<double>{50, 25}));
+  // Too few pixels in the pair to measure the rate: the set cover.
+  EXPECT_FALSE(redrawRate(samples, 811));
+  EXPECT_DOUBLE_EQ(chooseCoverageSettings(samples, 3, 811).redraw_rate, 1.0);
+}
+
 TEST(CoverageProber, NothingValidFallsBackToTheFullRangeAndMissingMasksAreSkipped) {
   const stereo::ValidMask none = band(0, 0), some = band(0, 4);
   const CoverageChoice empty = chooseCoverageSettings({{0, &none}, {50, &none}}, 3, 1);

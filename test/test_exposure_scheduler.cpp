@@ -455,6 +455,39 @@ TEST(ExposureSchedulerAdaptive, ProbesAgainWhenACycleSettingsCountDrops) {
   EXPECT_EQ(patient.reprobesOnDrop(), 0);
 }
 
+// From the second probe on, a consecutive probe takes one frame more, at the
+// setting that matched most at the probe before, for the re-draw rate.
+TEST(ExposureSchedulerAdaptive, ProbesTakeASecondFrameWhereTheLastProbeMatchedMost) {
+  ExposureScheduler scheduler(adaptiveConfig(), kFramePeriod, kSpanDb);
+  const AdaptiveRun r = runAdaptive(scheduler, 25 * 6);  // probes at 0 s and 5 s
+  ASSERT_GE(r.results.size(), 2u);
+  ASSERT_EQ(r.results[0].samples.size(), 8u);
+  ASSERT_EQ(r.results[1].samples.size(), 9u);
+  // The first probe's most (14.3, 28.6, 71.4 and 85.7 each see one half,
+  // 50 pixels): the first of equals, 14.3.
+  uint32_t most = 0;
+  double most_setting = -1.0;
+  for (const auto& sample : r.results[0].samples) {
+    ASSERT_TRUE(sample.valid_count);
+    if (*sample.valid_count > most) {
+      most = *sample.valid_count;
+      most_setting = sample.setting;
+    }
+  }
+  EXPECT_DOUBLE_EQ(most_setting, probeSettings(8)[1]);
+  EXPECT_DOUBLE_EQ(r.results[1].samples[8].setting, most_setting);
+  // Its frame is a probe frame exposed there, merged with the probe's set of 9.
+  int nine = 0;
+  for (size_t k = 0; k < r.plans.size(); ++k) {
+    const FrameLabel& label = r.plans[k].frame;
+    if (label.sample_index != 8) continue;
+    ++nine;
+    EXPECT_DOUBLE_EQ(*r.truth[k], most_setting);
+    EXPECT_EQ(label.merge.size, 9);
+  }
+  EXPECT_EQ(nine, 1);
+}
+
 TEST(ExposureSchedulerAdaptive, MissingMasksKeepTheSettings) {
   ExposureScheduler scheduler(adaptiveConfig(), kFramePeriod, kSpanDb);
   int results = 0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -35,6 +36,101 @@ bool widestGapMidpoint(const std::vector<double>& points, double max_gap, double
 
 }  // namespace
 
+namespace {
+
+// Greedy on the expected number of pixels the merged set finds, each of the
+// nE frames finding a pixel it can match with probability `redraw`:
+// sum over pixels of 1 - (1 - redraw)^(frames that can match it). A frame
+// at a setting adds, per pixel it matches, redraw x (1 - redraw)^(frames
+// chosen so far that match it): a pixel no chosen frame matches counts
+// `redraw` (the set cover's new pixel), one already matched counts less with
+// every frame that matches it. A setting can be chosen more than once: on a
+// noisy camera another frame where most of the scene is matched adds more
+// than one at a setting that matches a few pixels more. With redraw 1 this
+// is the set cover. Greedy on this coverage function (monotone, submodular)
+// is within 1 - 1/e of the best choice of nE frames among the probed settings.
+CoverageChoice chooseExpectedCoverage(const std::vector<CoverageSample>& usable, int n_settings,
+                                      uint32_t floor, double redraw) {
+  CoverageChoice choice;
+  const stereo::ValidMask& first = *usable[0].mask;
+  const size_t pixels = static_cast<size_t>(first.width) * static_cast<size_t>(first.height);
+  std::vector<uint8_t> matched(pixels, 0);  // chosen frames that match each pixel
+  std::vector<double> unfound(static_cast<size_t>(n_settings) + 1, 1.0);  // (1 - redraw)^k
+  for (size_t k = 1; k < unfound.size(); ++k) unfound[k] = unfound[k - 1] * (1.0 - redraw);
+  auto gainOf = [&](const stereo::ValidMask& mask) {
+    double gain = 0.0;
+    for (size_t byte = 0; byte < mask.bits.size(); ++byte) {
+      for (unsigned bits = mask.bits[byte]; bits; bits &= bits - 1) {
+        gain += unfound[matched[byte * 8 + static_cast<size_t>(__builtin_ctz(bits))]];
+      }
+    }
+    return redraw * gain;
+  };
+  stereo::ValidMask covered = first;
+  std::fill(covered.bits.begin(), covered.bits.end(), 0);
+  double expected = 0.0;
+  while (static_cast<int>(choice.settings.size()) < n_settings) {
+    int best = -1;
+    double best_gain = 0.0;
+    for (size_t i = 0; i < usable.size(); ++i) {
+      if (usable[i].mask->count() < floor) continue;  // too few pixels to judge a setting by
+      // A setting's second frame (the re-draw rate's) is no other candidate.
+      if (i > 0 && std::abs(usable[i].setting - usable[i - 1].setting) < kSameSetting) continue;
+      const double gain = gainOf(*usable[i].mask);
+      if (gain > best_gain) {
+        best_gain = gain;
+        best = static_cast<int>(i);
+      }
+    }
+    // Fewer than the floor's pixels expected: not worth a frame; the set
+    // cover and its spare-slot rules (chooseCoverageSettings) choose instead.
+    if (best < 0 || best_gain < floor) break;
+    const stereo::ValidMask& mask = *usable[best].mask;
+    for (size_t byte = 0; byte < mask.bits.size(); ++byte) {
+      for (unsigned bits = mask.bits[byte]; bits; bits &= bits - 1) {
+        ++matched[byte * 8 + static_cast<size_t>(__builtin_ctz(bits))];
+      }
+    }
+    expected += best_gain;
+    choice.settings.push_back(usable[best].setting);
+    if (!contains(choice.covering, usable[best].setting)) {
+      choice.covering.push_back(usable[best].setting);
+      stereo::unite(&covered, mask);
+    }
+  }
+  if (static_cast<int>(choice.settings.size()) < n_settings) return CoverageChoice{};
+  std::sort(choice.settings.begin(), choice.settings.end());
+  choice.covered_count = covered.count();
+  choice.redraw_rate = redraw;
+  std::ostringstream status;
+  status << "settings";
+  for (double s : choice.settings) status << " " << std::round(s * 10.0) / 10.0;
+  status << " (expected coverage at a re-draw rate of " << std::round(redraw * 1000.0) / 1000.0
+         << ": " << std::lround(expected) << " pixels; " << choice.covering.size()
+         << " probed settings cover " << choice.covered_count << " valid pixels)";
+  choice.status = status.str();
+  return choice;
+}
+
+}  // namespace
+
+std::optional<double> redrawRate(const std::vector<CoverageSample>& samples, uint32_t min_pixels) {
+  // Two frames at one setting: the pixels both have over the mean of their
+  // counts is the chance that another frame there finds a pixel one frame
+  // found (its noise draws the rest).
+  uint64_t both = 0, each = 0;
+  for (size_t i = 0; i < samples.size(); ++i) {
+    for (size_t j = i + 1; j < samples.size(); ++j) {
+      if (std::abs(samples[i].setting - samples[j].setting) >= kSameSetting) continue;
+      const uint32_t a = samples[i].mask->count(), b = samples[j].mask->count();
+      both += b - stereo::countNew(*samples[i].mask, *samples[j].mask);
+      each += a + b;
+    }
+  }
+  if (each < 2ull * std::max<uint32_t>(min_pixels, 1)) return std::nullopt;
+  return 2.0 * static_cast<double>(both) / static_cast<double>(each);
+}
+
 CoverageChoice chooseCoverageSettings(const std::vector<CoverageSample>& samples, int n_settings,
                                       uint32_t min_gain) {
   if (n_settings < 1) throw std::invalid_argument("coverage prober: n_settings must be >= 1");
@@ -49,6 +145,19 @@ CoverageChoice chooseCoverageSettings(const std::vector<CoverageSample>& samples
   const uint32_t floor = std::max<uint32_t>(min_gain, 1);
   CoverageChoice choice;
   std::ostringstream status;
+  const std::optional<double> redraw = redrawRate(usable, floor);
+  if (redraw && *redraw < 1.0 && *redraw > 0.0) {
+    choice = chooseExpectedCoverage(usable, n_settings, floor, *redraw);
+    if (!choice.settings.empty()) return choice;
+    choice = CoverageChoice{};
+  }
+  // The set cover and its rules take one frame per setting (a second one is
+  // the re-draw rate's, and its own noise is no coverage).
+  usable.erase(std::unique(usable.begin(), usable.end(),
+                           [](const CoverageSample& a, const CoverageSample& b) {
+                             return std::abs(a.setting - b.setting) < kSameSetting;
+                           }),
+               usable.end());
 
   // Greedy set cover over the probed settings.
   std::vector<bool> taken(usable.size(), false);

@@ -240,7 +240,12 @@ void ExposureScheduler::adaptiveFrame(double stamp_s, FramePlan* plan) {
     stale_settings_ = reprobe_requested_;
     reprobe_requested_ = false;
     next_probe_s_ = stamp_s + config_.probe_period_s;
-    startProbe(probeSettings(config_.probe_settings));
+    std::vector<double> settings = probeSettings(config_.probe_settings);
+    // One frame more, at the setting that matched most at the last probe: two
+    // frames at one setting measure how often a frame finds a pixel it can
+    // match (the re-draw rate the coverage choice weighs repeated frames by).
+    if (config_.response_delay_known && redraw_setting_) settings.push_back(*redraw_setting_);
+    startProbe(settings);
     probe_.consecutive = config_.response_delay_known;
   }
   if (probe_.consecutive) {
@@ -293,6 +298,16 @@ void ExposureScheduler::evaluateAdaptive() {
     try {
       const CoverageChoice choice =
           chooseCoverageSettings(samples, config_.n_exposures, config_.min_valid_count);
+      // The next probe's second frame: where this one matched most (the
+      // first of equals), if that is enough to measure by.
+      redraw_setting_.reset();
+      uint32_t most = 0;
+      for (const auto& sample : samples) {
+        if (sample.mask->count() >= config_.min_valid_count && sample.mask->count() > most) {
+          most = sample.mask->count();
+          redraw_setting_ = sample.setting;
+        }
+      }
       result.limits_updated = true;
       result.fell_back_to_full_range = choice.fell_back_to_full_range;
       result.cycle_settings = choice.settings;

@@ -19,8 +19,16 @@
 // match, so another frame where most are seen adds more to the merged set
 // than one at a setting that sees little (issue 11, realistic camera).
 // No probed setting reaching `min_gain` falls back to the full range, evenly.
+//
+// With a re-draw rate below 1 (measured on the probe, which takes a second
+// frame at one setting: redrawRate), the choice is instead greedy on the expected number of pixels
+// the nE frames find, a pixel being found by each frame that can match it with
+// the re-draw rate's chance; a setting may be chosen more than once. Where
+// that cannot fill the nE slots with expected gains of `min_gain` each, the
+// set cover and the rules above choose.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,8 +47,17 @@ struct CoverageChoice {
   std::vector<double> covering;  // the probed settings the set cover picked, in pick order
   uint32_t covered_count = 0;    // valid pixels in the union of the covering settings' masks
   bool fell_back_to_full_range = false;
+  // The chance that a frame finds a pixel it can match (redrawRate); 1: the
+  // set cover and the spare-slot rules chose.
+  double redraw_rate = 1.0;
   std::string status;  // one line for logs and diagnostics
 };
+
+// From probe samples with two (or more) frames at one setting: the share
+// of the pixels one frame has that the other has too, the chance that a frame
+// finds a pixel it can match (its noise draws the rest). Empty without such a
+// pair, or when its frames have fewer than `min_pixels` valid pixels.
+std::optional<double> redrawRate(const std::vector<CoverageSample>& samples, uint32_t min_pixels);
 
 // `samples` need masks of one size (std::invalid_argument otherwise) and
 // n_settings >= 1; a sample without a mask is not considered.

@@ -225,6 +225,9 @@ class ExposureScheduler {
   uint64_t generation_ = 0;
   int next_probe_id_ = 1;
   bool reprobe_requested_ = false;
+  // The probed setting that matched most pixels at the last adaptive probe:
+  // the next consecutive probe takes a second frame there (re-draw rate).
+  std::optional<double> redraw_setting_;
   // The running probe was started on a drop: until its choice applies, the
   // cycle runs over the full range.
   bool stale_settings_ = false;

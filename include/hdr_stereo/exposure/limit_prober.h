@@ -23,7 +23,8 @@ struct ProbeSample {
 };
 
 struct ProbeResult {
-  std::vector<ProbeSample> samples;  // ascending settings
+  std::vector<ProbeSample> samples;  // ascending settings (an adaptive probe's second
+                                     // frame at one setting last)
   double threshold_fraction = 0.0;
   uint32_t threshold_count = 0;  // the threshold applied [pixels]
   ExposureLimits limits;         // the limits in force after this probe
