@@ -230,16 +230,27 @@ class RelitMiddlebury {
 };
 
 Coverage measure(const std::string& name, double ratio, camera::SimCameraPreset preset,
-                 std::vector<double>* chosen) {
+                 std::vector<double>* chosen, double* redraw) {
   RelitMiddlebury scene(name, ratio, preset);
   Coverage c;
-  // The adaptive probe: 8 settings over the full range, one frame each.
+  // The adaptive probe: 8 settings over the full range, one frame each, and
+  // (as from the scheduler's second probe on) a second frame at the setting
+  // that matched most, for the re-draw rate.
   std::vector<stereo::ValidMask> masks;
-  const std::vector<double> probe = probeSettings(8);
+  std::vector<double> probe = probeSettings(8);
   for (double s : probe) masks.push_back(stereo::validMaskOf(scene.frameAt(s)));
+  size_t most = 0;
+  for (size_t i = 1; i < masks.size(); ++i) {
+    if (masks[i].count() > masks[most].count()) most = i;
+  }
+  probe.push_back(probe[most]);
+  masks.push_back(stereo::validMaskOf(scene.frameAt(probe[most])));
   std::vector<CoverageSample> samples;
   for (size_t i = 0; i < probe.size(); ++i) samples.push_back({probe[i], &masks[i]});
-  *chosen = chooseCoverageSettings(samples, 5, SchedulerConfig().min_valid_count).settings;
+  const CoverageChoice choice =
+      chooseCoverageSettings(samples, 5, SchedulerConfig().min_valid_count);
+  *chosen = choice.settings;
+  *redraw = choice.redraw_rate;
   c.adaptive = scene.mergedGood(*chosen);
   c.bracket = scene.mergedGood(CyclePattern(CyclePatternType::kRampUpDown, 5).settings({}));
   std::vector<stereo::DisparityImage> sweep;
@@ -261,17 +272,18 @@ TEST_P(RelitRatio, FiveCoverageSettingsBeatTheFullBracketAndNearTheSweep) {
   Coverage sum;
   int scenes = 0;
   std::printf(
-      "%s %.0f:1 | scene | adaptive settings | good: adaptive, full bracket, 41-sweep "
-      "union, 41-sweep merge | adaptive / union\n",
+      "%s %.0f:1 | scene | adaptive settings | re-draw rate | good: adaptive, full bracket, "
+      "41-sweep union, 41-sweep merge | adaptive / union\n",
       camera::toString(preset).c_str(), ratio);
   for (const char* name : {"Aloe", "Art", "Books", "Cloth1", "Dolls", "Moebius"}) {
     std::vector<double> chosen;
-    const Coverage c = measure(name, ratio, preset, &chosen);
+    double redraw = 1.0;
+    const Coverage c = measure(name, ratio, preset, &chosen, &redraw);
     std::string settings;
     for (double s : chosen) settings += std::to_string(static_cast<int>(std::lround(s))) + " ";
-    std::printf("%s %.0f:1 | %-7s | %s| %.1f%% %.1f%% %.1f%% %.1f%% | %.3f\n",
-                camera::toString(preset).c_str(), ratio, name, settings.c_str(), 100 * c.adaptive,
-                100 * c.bracket, 100 * c.sweep_union, 100 * c.sweep_merge,
+    std::printf("%s %.0f:1 | %-7s | %s| %.3f | %.1f%% %.1f%% %.1f%% %.1f%% | %.3f\n",
+                camera::toString(preset).c_str(), ratio, name, settings.c_str(), redraw,
+                100 * c.adaptive, 100 * c.bracket, 100 * c.sweep_union, 100 * c.sweep_merge,
                 c.adaptive / c.sweep_union);
     sum.adaptive += c.adaptive;
     sum.bracket += c.bracket;
