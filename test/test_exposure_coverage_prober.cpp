@@ -97,6 +97,60 @@ TEST(CoverageProber, SpareSlotsGoBetweenStrongSettingsBeforeAWeakOne) {
   EXPECT_EQ(five.settings, (std::vector<double>{75, 81.25, 87.5, 93.75, 100}));
 }
 
+// A 100 x 10 mask with pixel x set where keep(x).
+template <typename Keep>
+stereo::ValidMask maskWhere(Keep keep) {
+  stereo::DisparityImage image;
+  image.disparity = cv::Mat(10, 100, CV_32FC1, cv::Scalar(std::nanf("")));
+  for (int x = 0; x < 1000; ++x) {
+    if (keep(x)) image.disparity.at<float>(x / 100, x % 100) = 1.0f;
+  }
+  return stereo::validMaskOf(image);
+}
+
+TEST(CoverageProber, OnANoisyCameraAnotherFrameOfTheSceneBeatsAWeakSetting) {
+  // 50, 75 and 100 can all match pixels 0 .. 899; each frame misses a tenth
+  // of them (its noise: a different tenth each). 25 alone sees 20 more. The
+  // probe took two frames at 75.
+  const stereo::ValidMask none = maskWhere([](int) { return false; });
+  const stereo::ValidMask weak = maskWhere([](int x) { return x >= 900 && x < 920; });
+  const stereo::ValidMask m50 = maskWhere([](int x) { return x < 900 && x % 10 != 3; });
+  const stereo::ValidMask m75 = maskWhere([](int x) { return x < 900 && x % 10 != 5; });
+  const stereo::ValidMask again = maskWhere([](int x) { return x < 900 && x % 10 != 1; });
+  const stereo::ValidMask m100 = maskWhere([](int x) { return x < 900 && x % 10 != 7; });
+  const std::vector<CoverageSample> samples = {{0, &none}, {25, &weak},  {50, &m50},
+                                               {75, &m75}, {75, &again}, {100, &m100}};
+  // The two frames at 75 share 720 of their 810 pixels each: another frame
+  // finds a pixel one frame found with a chance of 8/9.
+  const auto rate = redrawRate(samples, 1);
+  ASSERT_TRUE(rate);
+  EXPECT_DOUBLE_EQ(*rate, 720.0 / 810.0);
+  EXPECT_FALSE(redrawRate({{50, &m50}, {75, &m75}, {100, &m100}}, 1));  // no pair
+  // The set cover would spend the third frame on 25's 20 new pixels; a third
+  // frame of the scene is expected to find about 25 of its pixels no frame has.
+  const CoverageChoice choice = chooseCoverageSettings(samples, 3, 1);
+  EXPECT_DOUBLE_EQ(choice.redraw_rate, *rate);
+  EXPECT_EQ(choice.settings, (std::vector<double>{50, 75, 100}));
+  EXPECT_EQ(choice.covered_count, 900u);
+  // With five frames the weak one's 20 pixels (17.8 expected) come before a
+  // fourth draw of the scene (about 2.7); then a setting comes twice.
+  const CoverageChoice five = chooseCoverageSettings(samples, 5, 1);
+  EXPECT_EQ(five.settings, (std::vector<double>{25, 50, 50, 75, 100}));
+  // Without the noise (the two frames at 75 alike), the set cover chooses:
+  // the weak setting's 20 pixels are the only new ones.
+  const stereo::ValidMask all = maskWhere([](int x) { return x < 900; });
+  const std::vector<CoverageSample> exact = {{0, &none}, {25, &weak}, {50, &all},
+                                             {75, &all}, {75, &all},  {100, &all}};
+  ASSERT_TRUE(redrawRate(exact, 1));
+  EXPECT_DOUBLE_EQ(*redrawRate(exact, 1), 1.0);
+  const CoverageChoice cover = chooseCoverageSettings(exact, 3, 1);
+  EXPECT_DOUBLE_EQ(cover.redraw_rate, 1.0);
+  EXPECT_EQ(cover.covering, (std::vector<double>{50, 25}));
+  // Too few pixels in the pair to measure the rate: the set cover.
+  EXPECT_FALSE(redrawRate(samples, 811));
+  EXPECT_DOUBLE_EQ(chooseCoverageSettings(samples, 3, 811).redraw_rate, 1.0);
+}
+
 TEST(CoverageProber, NothingValidFallsBackToTheFullRangeAndMissingMasksAreSkipped) {
   const stereo::ValidMask none = band(0, 0), some = band(0, 4);
   const CoverageChoice empty = chooseCoverageSettings({{0, &none}, {50, &none}}, 3, 1);
@@ -176,16 +230,27 @@ class RelitMiddlebury {
 };
 
 Coverage measure(const std::string& name, double ratio, camera::SimCameraPreset preset,
-                 std::vector<double>* chosen) {
+                 std::vector<double>* chosen, double* redraw) {
   RelitMiddlebury scene(name, ratio, preset);
   Coverage c;
-  // The adaptive probe: 8 settings over the full range, one frame each.
+  // The adaptive probe: 8 settings over the full range, one frame each, and
+  // (as from the scheduler's second probe on) a second frame at the setting
+  // that matched most, for the re-draw rate.
   std::vector<stereo::ValidMask> masks;
-  const std::vector<double> probe = probeSettings(8);
+  std::vector<double> probe = probeSettings(8);
   for (double s : probe) masks.push_back(stereo::validMaskOf(scene.frameAt(s)));
+  size_t most = 0;
+  for (size_t i = 1; i < masks.size(); ++i) {
+    if (masks[i].count() > masks[most].count()) most = i;
+  }
+  probe.push_back(probe[most]);
+  masks.push_back(stereo::validMaskOf(scene.frameAt(probe[most])));
   std::vector<CoverageSample> samples;
   for (size_t i = 0; i < probe.size(); ++i) samples.push_back({probe[i], &masks[i]});
-  *chosen = chooseCoverageSettings(samples, 5, SchedulerConfig().min_valid_count).settings;
+  const CoverageChoice choice =
+      chooseCoverageSettings(samples, 5, SchedulerConfig().min_valid_count);
+  *chosen = choice.settings;
+  *redraw = choice.redraw_rate;
   c.adaptive = scene.mergedGood(*chosen);
   c.bracket = scene.mergedGood(CyclePattern(CyclePatternType::kRampUpDown, 5).settings({}));
   std::vector<stereo::DisparityImage> sweep;
@@ -207,17 +272,18 @@ TEST_P(RelitRatio, FiveCoverageSettingsBeatTheFullBracketAndNearTheSweep) {
   Coverage sum;
   int scenes = 0;
   std::printf(
-      "%s %.0f:1 | scene | adaptive settings | good: adaptive, full bracket, 41-sweep "
-      "union, 41-sweep merge | adaptive / union\n",
+      "%s %.0f:1 | scene | adaptive settings | re-draw rate | good: adaptive, full bracket, "
+      "41-sweep union, 41-sweep merge | adaptive / union\n",
       camera::toString(preset).c_str(), ratio);
   for (const char* name : {"Aloe", "Art", "Books", "Cloth1", "Dolls", "Moebius"}) {
     std::vector<double> chosen;
-    const Coverage c = measure(name, ratio, preset, &chosen);
+    double redraw = 1.0;
+    const Coverage c = measure(name, ratio, preset, &chosen, &redraw);
     std::string settings;
     for (double s : chosen) settings += std::to_string(static_cast<int>(std::lround(s))) + " ";
-    std::printf("%s %.0f:1 | %-7s | %s| %.1f%% %.1f%% %.1f%% %.1f%% | %.3f\n",
-                camera::toString(preset).c_str(), ratio, name, settings.c_str(), 100 * c.adaptive,
-                100 * c.bracket, 100 * c.sweep_union, 100 * c.sweep_merge,
+    std::printf("%s %.0f:1 | %-7s | %s| %.3f | %.1f%% %.1f%% %.1f%% %.1f%% | %.3f\n",
+                camera::toString(preset).c_str(), ratio, name, settings.c_str(), redraw,
+                100 * c.adaptive, 100 * c.bracket, 100 * c.sweep_union, 100 * c.sweep_merge,
                 c.adaptive / c.sweep_union);
     sum.adaptive += c.adaptive;
     sum.bracket += c.bracket;
