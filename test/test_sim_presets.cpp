@@ -164,6 +164,35 @@ TEST(SimMotionBlur, EdgeBlursByFocalLengthTimesSpeedTimesShutterOverDepth) {
   }
 }
 
+TEST(SimMotionBlur, SubPoseSumIsTheSumOfSeparateRendersBitForBit) {
+  // renderSum shades the sub-poses row by row together (for the cache); its
+  // sum must be the renders' one by one, in order, exactly. Five poses over
+  // a 40 ms shutter of loading_dock with the realistic renderer (walls beside
+  // the path move most), the middle one given, as the camera does.
+  SimStereoCameraOptions options;
+  camera::applySimCameraPreset(camera::SimCameraPreset::kRealistic, &options);
+  SimStereoCamera camera(sim::shippedScenesDirectory() + "/loading_dock.yaml", options);
+  sim::SceneRenderer& renderer = camera.renderer();
+  const double time = camera.trajectoryDuration() / 2, shutter = 0.04;
+  std::vector<Eigen::Isometry3d> poses;
+  for (int k = 0; k < 5; ++k) {
+    poses.push_back(camera.scene().trajectory.worldFromCamera(time + shutter * (k / 4.0 - 0.5)));
+  }
+  cv::Mat1f centre, one;
+  renderer.render(poses[2], camera.model(), &centre);
+  cv::Mat1f expected(centre.size(), 0.0f);
+  for (int k = 0; k < 5; ++k) {
+    renderer.render(poses[k], camera.model(), &one);
+    expected += one;
+  }
+  cv::Mat1f sum;
+  renderer.renderSum(poses, {nullptr, nullptr, &centre, nullptr, nullptr}, camera.model(), &sum);
+  EXPECT_EQ(hashBytes(sum), hashBytes(expected));
+  EXPECT_GT(cv::norm(sum, centre * 5.0, cv::NORM_INF), 0.0);  // the poses differ
+  renderer.renderSum(poses, {}, camera.model(), &sum);
+  EXPECT_EQ(hashBytes(sum), hashBytes(expected));
+}
+
 TEST(SimRectificationError, RightEyeYawShiftsItsImageByFocalLengthTimesAngle) {
   // A rotation of the right eye about its y axis by a moves the image of
   // far points by fx tan(a) pixels: a disparity error all over the image.

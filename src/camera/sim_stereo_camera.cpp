@@ -152,18 +152,19 @@ void SimStereoCamera::renderBlurred(double time_s, double shutter_s, int sub_pos
                                     const cv::Mat1f* centre, cv::Mat1f* luminance) {
   const sim::Trajectory& trajectory = renderer_->scene().trajectory;
   const Eigen::Isometry3d right_from_left = rightFromLeft();
-  cv::Mat1f sum(model_.height, model_.width, 0.0f), one;
+  std::vector<Eigen::Isometry3d> poses(sub_poses);
+  std::vector<const cv::Mat1f*> rendered(sub_poses, nullptr);
   for (int k = 0; k < sub_poses; ++k) {
     if (centre && sub_poses % 2 == 1 && k == sub_poses / 2) {
-      sum += *centre;  // the mid-shutter pose: already rendered
+      rendered[k] = centre;  // the mid-shutter pose: already rendered
       continue;
     }
     const double t = time_s + shutter_s * ((k + 0.5) / sub_poses - 0.5);
-    Eigen::Isometry3d pose = trajectory.worldFromCamera(t);
-    if (right) pose = pose * right_from_left;
-    renderer_->render(pose, model_, &one);
-    sum += one;
+    poses[k] = trajectory.worldFromCamera(t);
+    if (right) poses[k] = poses[k] * right_from_left;
   }
+  cv::Mat1f sum;
+  renderer_->renderSum(poses, rendered, model_, &sum);
   *luminance = sum * (1.0 / sub_poses);
 }
 

@@ -125,8 +125,8 @@ void SceneRenderer::combine(size_t index) {
   }
 }
 
-void SceneRenderer::render(const Eigen::Isometry3d& world_from_camera,
-                           const StereoCameraModel& model, cv::Mat1f* luminance, cv::Mat1f* depth) {
+SceneRenderer::Eye SceneRenderer::prepareEye(const Eigen::Isometry3d& world_from_camera,
+                                             const StereoCameraModel& model, Raster* raster) const {
   View view;
   view.width = model.width;
   view.height = model.height;
@@ -136,71 +136,105 @@ void SceneRenderer::render(const Eigen::Isometry3d& world_from_camera,
   view.cy = model.cy;
   view.world_from_view = world_from_camera;
   view.far_m = scene_.max_range_m;
-  rasterize(scene_.quads, view, &raster_);
+  rasterize(scene_.quads, view, raster);
 
-  // Per visible face: the homography in float and the mip scale (texels per pixel per metre).
-  struct FaceView {
-    float h[9];
-    float mip_per_z;
-    int max_level;
-  };
-  std::vector<FaceView> faces(scene_.quads.size());
-  for (size_t i = 0; i < faces.size(); ++i) {
-    const Eigen::Matrix3d& h = raster_.pixel_to_plane[i];
+  Eye eye;
+  eye.raster = raster;
+  eye.faces.resize(scene_.quads.size());
+  for (size_t i = 0; i < eye.faces.size(); ++i) {
+    const Eigen::Matrix3d& h = raster->pixel_to_plane[i];
     for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) faces[i].h[3 * r + c] = static_cast<float>(h(r, c));
+      for (int c = 0; c < 3; ++c) eye.faces[i].h[3 * r + c] = static_cast<float>(h(r, c));
     }
-    faces[i].mip_per_z = static_cast<float>(1.0 / (model.fx * surfaces_[i].texel_m));
-    faces[i].max_level = static_cast<int>(surfaces_[i].mips.size()) - 1;
+    eye.faces[i].mip_per_z = static_cast<float>(1.0 / (model.fx * surfaces_[i].texel_m));
+    eye.faces[i].max_level = static_cast<int>(surfaces_[i].mips.size()) - 1;
   }
-
   // Sky luminance depends on the ray's elevation: world z of (x/z, y/z, 1).
   const Eigen::Matrix3d& rotation = world_from_camera.linear();
-  const Light* sky = sky_ >= 0 ? &scene_.lights[sky_] : nullptr;
+  eye.up = rotation.row(2);
+  return eye;
+}
 
-  luminance->create(model.height, model.width);
-  if (depth) depth->create(model.height, model.width);
+void SceneRenderer::shadeRow(const Eye& eye, const StereoCameraModel& model, int v, float* out,
+                             float* z_out) const {
+  const Light* sky = sky_ >= 0 ? &scene_.lights[sky_] : nullptr;
   const float infinity = std::numeric_limits<float>::infinity();
   const float horizon = sky ? static_cast<float>(sky->horizon_cd_m2) : 0.0f;
   const float zenith_minus_horizon =
       sky ? static_cast<float>(sky->zenith_cd_m2 - sky->horizon_cd_m2) : 0.0f;
   const float background = static_cast<float>(scene_.background_cd_m2);
   const float inv_fx = static_cast<float>(1.0 / model.fx);
-  for (int v = 0; v < model.height; ++v) {
-    const short* ids = raster_.quad.ptr<short>(v);
-    const float* keys = raster_.key.ptr<float>(v);
-    float* out = luminance->ptr<float>(v);
-    float* z_out = depth ? depth->ptr<float>(v) : nullptr;
-    const float fv = static_cast<float>(v);
-    // Ray (x, y, 1) of pixel u: x = (u - cx) / fx; its world z is affine in x.
-    const float y = static_cast<float>((v - model.cy) / model.fy);
-    const float up_x = static_cast<float>(rotation(2, 0));
-    const float up_rest = static_cast<float>(rotation(2, 1) * y + rotation(2, 2));
-    const float y2_plus_1 = y * y + 1.0f;
-    for (int u = 0; u < model.width; ++u) {
-      const int id = ids[u];
-      if (id < 0 || !(keys[u] > 0.0f)) {
-        float value = background;
-        if (sky) {
-          const float x = (u - static_cast<float>(model.cx)) * inv_fx;
-          const float elevation =
-              std::max(0.0f, (up_x * x + up_rest) / std::sqrt(x * x + y2_plus_1));
-          value = horizon + zenith_minus_horizon * elevation;
-        }
-        out[u] = value;
-        if (z_out) z_out[u] = infinity;
-        continue;
+  const short* ids = eye.raster->quad.ptr<short>(v);
+  const float* keys = eye.raster->key.ptr<float>(v);
+  const float fv = static_cast<float>(v);
+  // Ray (x, y, 1) of pixel u: x = (u - cx) / fx; its world z is affine in x.
+  const float y = static_cast<float>((v - model.cy) / model.fy);
+  const float up_x = static_cast<float>(eye.up(0));
+  const float up_rest = static_cast<float>(eye.up(1) * y + eye.up(2));
+  const float y2_plus_1 = y * y + 1.0f;
+  for (int u = 0; u < model.width; ++u) {
+    const int id = ids[u];
+    if (id < 0 || !(keys[u] > 0.0f)) {
+      float value = background;
+      if (sky) {
+        const float x = (u - static_cast<float>(model.cx)) * inv_fx;
+        const float elevation = std::max(0.0f, (up_x * x + up_rest) / std::sqrt(x * x + y2_plus_1));
+        value = horizon + zenith_minus_horizon * elevation;
       }
-      const FaceView& face = faces[id];
-      const float fu = static_cast<float>(u);
-      const float w = keys[u];
-      const float inv_w = 1.0f / w;
-      const float s = (face.h[0] * fu + face.h[1] * fv + face.h[2]) * inv_w;
-      const float t = (face.h[3] * fu + face.h[4] * fv + face.h[5]) * inv_w;
-      const float footprint = inv_w * face.mip_per_z;
-      const int level = footprint < 2.0f ? 0 : std::min(std::ilogb(footprint), face.max_level);
-      out[u] = sampleBilinear(surfaces_[id].mips[level], s, t);
-      if (z_out) z_out[u] = inv_w;
+      out[u] = value;
+      if (z_out) z_out[u] = infinity;
+      continue;
+    }
+    const FaceView& face = eye.faces[id];
+    const float fu = static_cast<float>(u);
+    const float w = keys[u];
+    const float inv_w = 1.0f / w;
+    const float s = (face.h[0] * fu + face.h[1] * fv + face.h[2]) * inv_w;
+    const float t = (face.h[3] * fu + face.h[4] * fv + face.h[5]) * inv_w;
+    const float footprint = inv_w * face.mip_per_z;
+    const int level = footprint < 2.0f ? 0 : std::min(std::ilogb(footprint), face.max_level);
+    out[u] = sampleBilinear(surfaces_[id].mips[level], s, t);
+    if (z_out) z_out[u] = inv_w;
+  }
+}
+
+void SceneRenderer::render(const Eigen::Isometry3d& world_from_camera,
+                           const StereoCameraModel& model, cv::Mat1f* luminance, cv::Mat1f* depth) {
+  const Eye eye = prepareEye(world_from_camera, model, &raster_);
+  luminance->create(model.height, model.width);
+  if (depth) depth->create(model.height, model.width);
+  for (int v = 0; v < model.height; ++v) {
+    shadeRow(eye, model, v, luminance->ptr<float>(v), depth ? depth->ptr<float>(v) : nullptr);
+  }
+}
+
+void SceneRenderer::renderSum(const std::vector<Eigen::Isometry3d>& world_from_cameras,
+                              const std::vector<const cv::Mat1f*>& rendered,
+                              const StereoCameraModel& model, cv::Mat1f* sum) {
+  const size_t n = world_from_cameras.size();
+  CV_Assert(rendered.empty() || rendered.size() == n);
+  if (sub_pose_rasters_.size() < n) sub_pose_rasters_.resize(n);
+  std::vector<Eye> eyes(n);
+  for (size_t k = 0; k < n; ++k) {
+    const cv::Mat1f* given = rendered.empty() ? nullptr : rendered[k];
+    if (given) {
+      CV_Assert(given->rows == model.height && given->cols == model.width);
+    } else {
+      eyes[k] = prepareEye(world_from_cameras[k], model, &sub_pose_rasters_[k]);
+    }
+  }
+  sum->create(model.height, model.width);
+  std::vector<float> row(model.width);
+  // Row by row through all poses: a row of one pose reads nearly the texels
+  // the same row of the pose before read, still in the cache.
+  for (int v = 0; v < model.height; ++v) {
+    float* out = sum->ptr<float>(v);
+    std::fill(out, out + model.width, 0.0f);
+    for (size_t k = 0; k < n; ++k) {
+      const cv::Mat1f* given = rendered.empty() ? nullptr : rendered[k];
+      const float* add = given ? given->ptr<float>(v) : row.data();
+      if (!given) shadeRow(eyes[k], model, v, row.data(), nullptr);
+      for (int u = 0; u < model.width; ++u) out[u] += add[u];
     }
   }
 }

@@ -53,6 +53,15 @@ class SceneRenderer {
   // when `depth` is given, z of the visible surface [m] (+inf where none).
   void render(const Eigen::Isometry3d& world_from_camera, const StereoCameraModel& model,
               cv::Mat1f* luminance, cv::Mat1f* depth = nullptr);
+  // Sum of the luminance images render() gives at each of `world_from_cameras`
+  // (motion blur's sub-poses), added in their order pixel by pixel, so equal
+  // bit for bit to adding the renders one by one; where `rendered` (empty, or
+  // one entry per pose) holds an image, that is added instead of rendering
+  // the pose. Faster than separate renders: it shades row by row through all
+  // poses, and nearby poses read the same texels.
+  void renderSum(const std::vector<Eigen::Isometry3d>& world_from_cameras,
+                 const std::vector<const cv::Mat1f*>& rendered, const StereoCameraModel& model,
+                 cv::Mat1f* sum);
 
  private:
   struct Surface {
@@ -61,6 +70,22 @@ class SceneRenderer {
     double texel_m = 0.0;         // level-0 texel size (larger axis) [m]
   };
   void combine(size_t index);
+  // One eye's visibility (in `raster`) and per-face texture mapping.
+  struct FaceView {
+    float h[9];  // pixel -> plane homography
+    float mip_per_z;
+    int max_level;
+  };
+  struct Eye {
+    const Raster* raster = nullptr;
+    std::vector<FaceView> faces;
+    Eigen::Vector3d up;  // world z of the optical frame's axes, for the sky
+  };
+  Eye prepareEye(const Eigen::Isometry3d& world_from_camera, const StereoCameraModel& model,
+                 Raster* raster) const;
+  // Luminance (and z, when z_out) of image row v.
+  void shadeRow(const Eye& eye, const StereoCameraModel& model, int v, float* out,
+                float* z_out) const;
 
   Scene scene_;
   RendererOptions options_;
@@ -70,6 +95,7 @@ class SceneRenderer {
   double time_s_ = 0.0;
   int sky_ = -1;   // index of the sky light, -1 when none
   Raster raster_;  // scratch
+  std::vector<Raster> sub_pose_rasters_;
 };
 
 }  // namespace sim
