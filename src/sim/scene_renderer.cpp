@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include "hdr_stereo/sim/surface_texture.h"
@@ -14,14 +16,23 @@ namespace sim {
 namespace {
 constexpr int kMaxMipLevels = 12;
 
+// std::ilogb of a positive float >= 2 (normal, or +inf: above every mip
+// level), from its exponent bits: the library call costs the shading of far
+// surfaces more than the lookup.
+inline int floatExponent(float f) {
+  uint32_t bits;
+  std::memcpy(&bits, &f, sizeof bits);
+  return static_cast<int>((bits >> 23) & 0xffu) - 127;
+}
+
 // Bilinear lookup at texture coordinates s, t in [0, 1] (clamped at the border).
-inline float sampleBilinear(const cv::Mat1f& texture, float s, float t) {
-  const float x = std::clamp(s * texture.cols - 0.5f, 0.0f, texture.cols - 1.001f);
-  const float y = std::clamp(t * texture.rows - 0.5f, 0.0f, texture.rows - 1.001f);
+inline float sampleBilinear(const SceneRenderer::MipView& texture, float s, float t) {
+  const float x = std::clamp(s * texture.cols - 0.5f, 0.0f, texture.max_x);
+  const float y = std::clamp(t * texture.rows - 0.5f, 0.0f, texture.max_y);
   const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
   const float fx = x - x0, fy = y - y0;
-  const float* row0 = texture.ptr<float>(y0) + x0;
-  const float* row1 = texture.ptr<float>(y0 + 1) + x0;
+  const float* row0 = texture.data + y0 * texture.stride + x0;
+  const float* row1 = row0 + texture.stride;
   const float top = row0[0] + fx * (row0[1] - row0[0]);
   const float bottom = row1[0] + fx * (row1[1] - row1[0]);
   return top + fy * (bottom - top);
@@ -123,6 +134,17 @@ void SceneRenderer::combine(size_t index) {
                cv::INTER_AREA);
     surface.mips.push_back(half);
   }
+  surface.views.clear();
+  for (const cv::Mat1f& mip : surface.mips) {
+    MipView view;
+    view.data = mip.ptr<float>();
+    view.stride = mip.step1();
+    view.cols = static_cast<float>(mip.cols);
+    view.rows = static_cast<float>(mip.rows);
+    view.max_x = mip.cols - 1.001f;
+    view.max_y = mip.rows - 1.001f;
+    surface.views.push_back(view);
+  }
 }
 
 SceneRenderer::Eye SceneRenderer::prepareEye(const Eigen::Isometry3d& world_from_camera,
@@ -148,6 +170,7 @@ SceneRenderer::Eye SceneRenderer::prepareEye(const Eigen::Isometry3d& world_from
     }
     eye.faces[i].mip_per_z = static_cast<float>(1.0 / (model.fx * surfaces_[i].texel_m));
     eye.faces[i].max_level = static_cast<int>(surfaces_[i].mips.size()) - 1;
+    eye.faces[i].levels = surfaces_[i].views.data();
   }
   // Sky luminance depends on the ray's elevation: world z of (x/z, y/z, 1).
   const Eigen::Matrix3d& rotation = world_from_camera.linear();
@@ -192,8 +215,8 @@ void SceneRenderer::shadeRow(const Eye& eye, const StereoCameraModel& model, int
     const float s = (face.h[0] * fu + face.h[1] * fv + face.h[2]) * inv_w;
     const float t = (face.h[3] * fu + face.h[4] * fv + face.h[5]) * inv_w;
     const float footprint = inv_w * face.mip_per_z;
-    const int level = footprint < 2.0f ? 0 : std::min(std::ilogb(footprint), face.max_level);
-    out[u] = sampleBilinear(surfaces_[id].mips[level], s, t);
+    const int level = footprint < 2.0f ? 0 : std::min(floatExponent(footprint), face.max_level);
+    out[u] = sampleBilinear(face.levels[level], s, t);
     if (z_out) z_out[u] = inv_w;
   }
 }

@@ -63,10 +63,21 @@ class SceneRenderer {
                  const std::vector<const cv::Mat1f*>& rendered, const StereoCameraModel& model,
                  cv::Mat1f* sum);
 
+ public:
+  // One mip level as the per-pixel lookup reads it: no indirection through
+  // cv::Mat's header, which costs the shading a chain of dependent loads.
+  struct MipView {
+    const float* data;
+    size_t stride;       // floats per row
+    float cols, rows;    // as floats, as the lookup scales by them
+    float max_x, max_y;  // cols - 1.001, rows - 1.001: clamp for the 2x2 lookup
+  };
+
  private:
   struct Surface {
     cv::Mat1f albedo;
     std::vector<cv::Mat1f> mips;  // luminance [cd/m^2], level 0 = albedo resolution
+    std::vector<MipView> views;   // of `mips`, for the per-pixel lookup
     double texel_m = 0.0;         // level-0 texel size (larger axis) [m]
   };
   void combine(size_t index);
@@ -75,6 +86,7 @@ class SceneRenderer {
     float h[9];  // pixel -> plane homography
     float mip_per_z;
     int max_level;
+    const MipView* levels;  // the face's mips
   };
   struct Eye {
     const Raster* raster = nullptr;
