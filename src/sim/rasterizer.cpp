@@ -144,11 +144,12 @@ void rasterize(const std::vector<Quad>& quads, const View& view, Raster* raster)
       short* ids = raster->quad.ptr<short>(v);
       float k = static_cast<float>(key_a * u_begin + key_b);
       const float k_step = static_cast<float>(key_a);
+      // Without a branch: the depth order flips along a row where faces
+      // cross, and a mispredicted branch there costs more than the stores.
       for (int u = u_begin; u <= u_end; ++u, k += k_step) {
-        if (k > key[u]) {
-          key[u] = k;
-          ids[u] = id;
-        }
+        const bool nearer = k > key[u];
+        key[u] = nearer ? k : key[u];
+        ids[u] = nearer ? id : ids[u];
       }
     }
   }
