@@ -55,6 +55,20 @@ Bounds pixelBounds(const Eigen::Vector3d corners[4], const View& view) {
   return bounds;
 }
 
+// A face's span of one row: pixels u_begin..u_end, key k at u_begin, k_step per pixel.
+struct Span {
+  int v, u_begin, u_end;
+  float k, k_step;
+};
+
+// Without a branch: the depth order flips along a row where faces cross,
+// and a mispredicted branch there costs more than the stores.
+inline void depthTest(float k, short id, float* key, short* ids) {
+  const bool nearer = k > *key;
+  *key = nearer ? k : *key;
+  *ids = nearer ? id : *ids;
+}
+
 }  // namespace
 
 void rasterize(const std::vector<Quad>& quads, const View& view, Raster* raster) {
@@ -73,6 +87,7 @@ void rasterize(const std::vector<Quad>& quads, const View& view, Raster* raster)
   const double max_key = view.orthographic ? std::numeric_limits<double>::max() : 1.0 / view.near_m;
   const double min_key = (!view.orthographic && view.far_m > 0.0) ? 1.0 / view.far_m : kEmpty;
 
+  std::vector<Span> spans;  // of the face's rows
   for (size_t index = 0; index < quads.size(); ++index) {
     const Quad& quad = quads[index];
     const Eigen::Vector3d normal = quad.edge_u.cross(quad.edge_v);
@@ -107,6 +122,7 @@ void rasterize(const std::vector<Quad>& quads, const View& view, Raster* raster)
     // Orthographic key: -z = -(depth_row . H p), affine in the pixel.
     const Eigen::RowVector3d key_row = -raster->depth_row[index] * h;
     const short id = static_cast<short>(index);
+    spans.clear();
     for (int v = bounds.v0; v <= bounds.v1; ++v) {
       // Along a row, s*w, t*w, w and the key are affine in u: each inside
       // condition is a half-line, so the face covers one span of the row.
@@ -140,16 +156,37 @@ void rasterize(const std::vector<Quad>& quads, const View& view, Raster* raster)
       const int u_begin = static_cast<int>(std::ceil(lo - 1e-9));
       const int u_end = static_cast<int>(std::floor(hi + 1e-9));
       if (u_begin > u_end) continue;
-      float* key = raster->key.ptr<float>(v);
-      short* ids = raster->quad.ptr<short>(v);
-      float k = static_cast<float>(key_a * u_begin + key_b);
-      const float k_step = static_cast<float>(key_a);
-      // Without a branch: the depth order flips along a row where faces
-      // cross, and a mispredicted branch there costs more than the stores.
-      for (int u = u_begin; u <= u_end; ++u, k += k_step) {
-        const bool nearer = k > key[u];
-        key[u] = nearer ? k : key[u];
-        ids[u] = nearer ? id : ids[u];
+      spans.push_back({v, u_begin, u_end, static_cast<float>(key_a * u_begin + key_b),
+                       static_cast<float>(key_a)});
+    }
+    // The depth test, two rows at a time: the key steps along a row by
+    // adding, a chain of dependent additions that one row alone waits on.
+    size_t i = 0;
+    for (; i + 1 < spans.size(); i += 2) {
+      const Span& a = spans[i];
+      const Span& b = spans[i + 1];
+      float* key_a_row = raster->key.ptr<float>(a.v) + a.u_begin;
+      short* ids_a = raster->quad.ptr<short>(a.v) + a.u_begin;
+      float* key_b_row = raster->key.ptr<float>(b.v) + b.u_begin;
+      short* ids_b = raster->quad.ptr<short>(b.v) + b.u_begin;
+      const int n_a = a.u_end - a.u_begin + 1, n_b = b.u_end - b.u_begin + 1;
+      const int both = std::min(n_a, n_b);
+      float k_a = a.k, k_b = b.k;
+      int u = 0;
+      for (; u < both; ++u, k_a += a.k_step, k_b += b.k_step) {
+        depthTest(k_a, id, key_a_row + u, ids_a + u);
+        depthTest(k_b, id, key_b_row + u, ids_b + u);
+      }
+      for (int w = u; w < n_a; ++w, k_a += a.k_step) depthTest(k_a, id, key_a_row + w, ids_a + w);
+      for (int w = u; w < n_b; ++w, k_b += b.k_step) depthTest(k_b, id, key_b_row + w, ids_b + w);
+    }
+    if (i < spans.size()) {
+      const Span& a = spans[i];
+      float* key_row = raster->key.ptr<float>(a.v) + a.u_begin;
+      short* ids = raster->quad.ptr<short>(a.v) + a.u_begin;
+      float k = a.k;
+      for (int u = 0; u <= a.u_end - a.u_begin; ++u, k += a.k_step) {
+        depthTest(k, id, key_row + u, ids + u);
       }
     }
   }
