@@ -24,7 +24,7 @@ using Pair = std::pair<cv::Mat, cv::Mat>;
 
 std::vector<SadKernel> simdKernels() {
   std::vector<SadKernel> kernels;
-  for (SadKernel k : {SadKernel::kSse2, SadKernel::kAvx2}) {
+  for (SadKernel k : {SadKernel::kSse2, SadKernel::kAvx2, SadKernel::kAvx512}) {
     if (sadKernelAvailable(k)) kernels.push_back(k);
   }
   return kernels;

@@ -140,6 +140,7 @@ struct Lanes {
   struct Reg {
     int16_t v[kLanes];
   };
+  using Mask = Reg;
   static Reg zero() { return set1(0); }
   static Reg set1(int16_t value) {
     Reg r;
@@ -183,6 +184,11 @@ struct Lanes {
     for (int i = 0; i < kLanes; ++i) r.v[i] = mask.v[i] ? a.v[i] : b.v[i];
     return r;
   }
+  static Mask emptyMask() { return zero(); }
+  // p[i] = a[i] where the mask is set; the other lanes of p keep their value.
+  static void storeuWhere(int16_t* p, const Mask& mask, const Reg& a) {
+    storeu(p, select(mask, a, loadu(p)));
+  }
   static Reg absDiff(uint8_t l, const uint8_t* r) {
     Reg d;
     for (int i = 0; i < kLanes; ++i) d.v[i] = static_cast<int16_t>(std::abs(l - r[i]));
@@ -194,11 +200,11 @@ struct Lanes {
   }
   static int16_t horizontalMin(const Reg& a) { return *std::min_element(a.v, a.v + kLanes); }
   // Bit i of the result: lane i of the masks a then b (all ones or zero).
-  static uint32_t maskBits2(const Reg& a, const Reg& b) {
-    uint32_t bits = 0;
+  static uint64_t maskBits2(const Reg& a, const Reg& b) {
+    uint64_t bits = 0;
     for (int i = 0; i < kLanes; ++i) {
-      bits |= static_cast<uint32_t>(a.v[i] != 0) << i;
-      bits |= static_cast<uint32_t>(b.v[i] != 0) << (kLanes + i);
+      bits |= static_cast<uint64_t>(a.v[i] != 0) << i;
+      bits |= static_cast<uint64_t>(b.v[i] != 0) << (kLanes + i);
     }
     return bits;
   }
@@ -227,7 +233,8 @@ inline int16_t horizontalMin128(__m128i v) {
   static Reg add(Reg a, Reg b) { return P##_add_epi16(a, b); }                                   \
   static Reg sub(Reg a, Reg b) { return P##_sub_epi16(a, b); }                                   \
   static Reg min(Reg a, Reg b) { return P##_min_epi16(a, b); }                                   \
-  static Reg greater(Reg a, Reg b) { return P##_cmpgt_epi16(a, b); }
+  static Reg greater(Reg a, Reg b) { return P##_cmpgt_epi16(a, b); }                            \
+  static Reg emptyMask() { return zero(); }
 // clang-format on
 
 inline __m128i absDiffBytes128(__m128i a, __m128i b) {
@@ -238,11 +245,13 @@ namespace sse2 {
 struct Lanes {
   static constexpr int kLanes = 8;
   using Reg = __m128i;
+  using Mask = Reg;
   HDR_STEREO_INT16_LANE_OPS(_mm, si128)
   static Reg iota() { return _mm_setr_epi16(0, 1, 2, 3, 4, 5, 6, 7); }
   static Reg select(Reg mask, Reg a, Reg b) {
     return _mm_or_si128(_mm_and_si128(mask, a), _mm_andnot_si128(mask, b));
   }
+  static void storeuWhere(int16_t* p, Mask mask, Reg a) { storeu(p, select(mask, a, loadu(p))); }
   static Reg absDiff(uint8_t l, const uint8_t* r) {
     const __m128i rv = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(r));
     const __m128i d = absDiffBytes128(_mm_set1_epi8(static_cast<char>(l)), rv);
@@ -256,7 +265,7 @@ struct Lanes {
   }
   static int16_t horizontalMin(Reg a) { return horizontalMin128(a); }
   // Signed saturation keeps all-ones lanes all ones: one byte per lane, a then b.
-  static uint32_t maskBits2(Reg a, Reg b) {
+  static uint64_t maskBits2(Reg a, Reg b) {
     return static_cast<uint32_t>(_mm_movemask_epi8(_mm_packs_epi16(a, b)));
   }
 };
@@ -273,11 +282,13 @@ namespace avx2 {
 struct Lanes {
   static constexpr int kLanes = 16;
   using Reg = __m256i;
+  using Mask = Reg;
   HDR_STEREO_INT16_LANE_OPS(_mm256, si256)
   static Reg iota() {
     return _mm256_setr_epi16(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   }
   static Reg select(Reg mask, Reg a, Reg b) { return _mm256_blendv_epi8(b, a, mask); }
+  static void storeuWhere(int16_t* p, Mask mask, Reg a) { storeu(p, select(mask, a, loadu(p))); }
   static Reg absDiff(uint8_t l, const uint8_t* r) {
     const __m128i rv = _mm_loadu_si128(reinterpret_cast<const __m128i*>(r));
     return _mm256_cvtepu8_epi16(absDiffBytes128(_mm_set1_epi8(static_cast<char>(l)), rv));
@@ -295,13 +306,80 @@ struct Lanes {
   }
   // packs interleaves the 128-bit halves (a lo, b lo, a hi, b hi); the permute
   // puts a's lanes before b's.
-  static uint32_t maskBits2(Reg a, Reg b) {
+  static uint64_t maskBits2(Reg a, Reg b) {
     const __m256i packed = _mm256_permute4x64_epi64(_mm256_packs_epi16(a, b), 0xd8);
     return static_cast<uint32_t>(_mm256_movemask_epi8(packed));
   }
 };
 #include "sad_kernel_rows.inc"
 }  // namespace avx2
+#pragma GCC pop_options
+
+// AVX-512BW: 32 int16 lanes, so 64 disparities take two registers instead of
+// four, and comparisons give bit masks (no pack and movemask; the left-right
+// minima's columns are written by masked stores). Compiled per function as AVX2
+// is; needs the disparity count to be a multiple of 32 (the dispatcher sends
+// others to the AVX2 path). Loads and stores unaligned: the matcher's buffers
+// are 64-byte aligned on OpenCV 4, where they cost nothing, but need not be.
+#pragma GCC push_options
+#pragma GCC target("avx2,avx512f,avx512bw")
+namespace avx512 {
+alignas(64) constexpr int16_t kIota[32] = {0,  1,  2,  3,  4,  5,  6,  7,  8,  9,  10,
+                                           11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21,
+                                           22, 23, 24, 25, 26, 27, 28, 29, 30, 31};
+// The halves of a register, without _mm512_castsi512_si256 and the plain
+// extract: GCC 12 spells both with an "undefined" register that
+// -Wmaybe-uninitialized reports. The copy compiles to a register rename.
+inline __m256i lowerHalf(__m512i v) {
+  __m256i low;
+  std::memcpy(&low, &v, sizeof(low));
+  return low;
+}
+inline __m256i upperHalf(__m512i v) {
+  return _mm512_maskz_extracti64x4_epi64(0xff, v, 1);
+}
+struct Lanes {
+  static constexpr int kLanes = 32;
+  using Reg = __m512i;
+  using Mask = __mmask32;  // bit i: lane i
+  static Reg zero() { return _mm512_setzero_si512(); }
+  static Reg set1(int16_t value) { return _mm512_set1_epi16(value); }
+  static Reg iota() { return loadu(kIota); }
+  static Reg load(const int16_t* p) { return _mm512_loadu_si512(p); }
+  static Reg loadu(const int16_t* p) { return _mm512_loadu_si512(p); }
+  static void store(int16_t* p, Reg r) { _mm512_storeu_si512(p, r); }
+  static void storeu(int16_t* p, Reg r) { _mm512_storeu_si512(p, r); }
+  static Reg add(Reg a, Reg b) { return _mm512_add_epi16(a, b); }
+  static Reg sub(Reg a, Reg b) { return _mm512_sub_epi16(a, b); }
+  static Reg min(Reg a, Reg b) { return _mm512_min_epi16(a, b); }
+  static Mask greater(Reg a, Reg b) { return _mm512_cmpgt_epi16_mask(a, b); }
+  static Reg select(Mask mask, Reg a, Reg b) { return _mm512_mask_blend_epi16(mask, b, a); }
+  static Mask emptyMask() { return 0; }
+  static void storeuWhere(int16_t* p, Mask mask, Reg a) { _mm512_mask_storeu_epi16(p, mask, a); }
+  static Reg absDiff(uint8_t l, const uint8_t* r) {
+    const __m256i rv = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(r));
+    const __m256i lv = _mm256_set1_epi8(static_cast<char>(l));
+    return _mm512_cvtepu8_epi16(
+        _mm256_or_si256(_mm256_subs_epu8(lv, rv), _mm256_subs_epu8(rv, lv)));
+  }
+  static void absDiff2(uint8_t l, const uint8_t* r, Reg* d0, Reg* d1) {
+    const __m512i rv = _mm512_loadu_si512(r);
+    const __m512i lv = _mm512_set1_epi8(static_cast<char>(l));
+    const __m512i d = _mm512_or_si512(_mm512_subs_epu8(lv, rv), _mm512_subs_epu8(rv, lv));
+    *d0 = _mm512_cvtepu8_epi16(lowerHalf(d));
+    *d1 = _mm512_cvtepu8_epi16(upperHalf(d));
+  }
+  static int16_t horizontalMin(Reg a) {
+    const __m256i m = _mm256_min_epi16(lowerHalf(a), upperHalf(a));
+    return horizontalMin128(
+        _mm_min_epi16(_mm256_castsi256_si128(m), _mm256_extracti128_si256(m, 1)));
+  }
+  static uint64_t maskBits2(Mask a, Mask b) {
+    return static_cast<uint64_t>(a) | (static_cast<uint64_t>(b) << 32);
+  }
+};
+#include "sad_kernel_rows.inc"
+}  // namespace avx512
 #pragma GCC pop_options
 #endif  // HDR_STEREO_HAVE_AVX2
 
@@ -324,6 +402,14 @@ bool sadKernelAvailable(SadKernel kernel) {
 #else
       return false;
 #endif
+    case SadKernel::kAvx512:
+#ifdef HDR_STEREO_HAVE_AVX2
+      // The OS must save the zmm and mask registers too: GCC's check includes that.
+      return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("avx512f") &&
+             __builtin_cpu_supports("avx512bw");
+#else
+      return false;
+#endif
   }
   return false;
 }
@@ -338,6 +424,8 @@ const char* sadKernelName(SadKernel kernel) {
       return "sse2";
     case SadKernel::kAvx2:
       return "avx2";
+    case SadKernel::kAvx512:
+      return "avx512";
   }
   return "?";
 }
@@ -350,7 +438,8 @@ SadKernel automaticSadKernel() {
   static const SadKernel chosen = [] {
     const char* forced = std::getenv("HDR_STEREO_SAD_KERNEL");
     if (forced != nullptr && *forced != '\0' && std::string(forced) != "auto") {
-      for (SadKernel k : {SadKernel::kPortable, SadKernel::kSse2, SadKernel::kAvx2}) {
+      for (SadKernel k :
+           {SadKernel::kPortable, SadKernel::kSse2, SadKernel::kAvx2, SadKernel::kAvx512}) {
         if (std::string(forced) != sadKernelName(k)) continue;
         if (!sadKernelAvailable(k)) {
           throw std::invalid_argument(std::string("HDR_STEREO_SAD_KERNEL = ") + forced +
@@ -359,8 +448,9 @@ SadKernel automaticSadKernel() {
         return k;
       }
       throw std::invalid_argument(std::string("HDR_STEREO_SAD_KERNEL = '") + forced +
-                                  "' must be auto, portable, sse2 or avx2");
+                                  "' must be auto, portable, sse2, avx2 or avx512");
     }
+    if (sadKernelAvailable(SadKernel::kAvx512)) return SadKernel::kAvx512;
     if (sadKernelAvailable(SadKernel::kAvx2)) return SadKernel::kAvx2;
     if (sadKernelAvailable(SadKernel::kSse2)) return SadKernel::kSse2;
     return SadKernel::kPortable;
@@ -420,6 +510,10 @@ void matchRowBand(const SadKernelConfig& config, const cv::Mat& left, const cv::
                      const cv::Mat&, int, int, cv::Mat&, cv::Mat&) = portable::matchBand;
   switch (resolveSadKernel(config.kernel)) {
 #ifdef HDR_STEREO_HAVE_AVX2
+    case SadKernel::kAvx512:
+      // Disparity counts of an odd number of 16s fill no whole 32-lane register.
+      match_band = s.count % avx512::kLanes == 0 ? avx512::matchBand : avx2::matchBand;
+      break;
     case SadKernel::kAvx2:
       match_band = avx2::matchBand;
       break;

@@ -8,6 +8,7 @@
 #define HDR_STEREO_INLINE inline __attribute__((always_inline))
 
 using Reg = Lanes::Reg;
+using Mask = Lanes::Mask;  // a lane-wise comparison: Reg of all-ones lanes, or a bit mask
 constexpr int kLanes = Lanes::kLanes;
 
 // Column sums of one more row: hs[k] += |l - r[k]|.
@@ -60,12 +61,13 @@ HDR_STEREO_INLINE void slideColumn(Reg (&sad)[kRegs], int16_t* hs, const int16_t
 // mask (all ones or zero) is set. Two registers' bits never straddle a word.
 constexpr int kMaskWords = (kMaxDisparities + 63) / 64;
 template <int kRegs>
-HDR_STEREO_INLINE void maskBits(const Reg (&mask)[kRegs], uint64_t (&bits)[kMaskWords]) {
+HDR_STEREO_INLINE void maskBits(const Mask (&mask)[kRegs], uint64_t (&bits)[kMaskWords]) {
   for (uint64_t& word : bits) word = 0;
   for (int b = 0; b < kRegs; b += 2) {
-    const uint32_t pair = Lanes::maskBits2(mask[b], b + 1 < kRegs ? mask[b + 1] : Lanes::zero());
+    const uint64_t pair =
+        Lanes::maskBits2(mask[b], b + 1 < kRegs ? mask[b + 1] : Lanes::emptyMask());
     const int first = kLanes * b;
-    bits[first / 64] |= static_cast<uint64_t>(pair) << (first % 64);
+    bits[first / 64] |= pair << (first % 64);
   }
 }
 
@@ -78,7 +80,7 @@ HDR_STEREO_INLINE int bestIndex(const Reg (&sad)[kRegs], int* min_cost) {
   const int16_t best = Lanes::horizontalMin(min_v);
   *min_cost = best;
   const Reg above_best = Lanes::set1(static_cast<int16_t>(best + 1));  // best < kMaxCost
-  Reg at_best[kRegs];
+  Mask at_best[kRegs];
   for (int b = 0; b < kRegs; ++b) at_best[b] = Lanes::greater(above_best, sad[b]);
   uint64_t bits[kMaskWords];
   maskBits<kRegs>(at_best, bits);
@@ -93,7 +95,7 @@ HDR_STEREO_INLINE int bestIndex(const Reg (&sad)[kRegs], int* min_cost) {
 template <int kRegs>
 HDR_STEREO_INLINE bool isUnique(const Reg (&sad)[kRegs], int best_k, int threshold) {
   const Reg limit = Lanes::set1(static_cast<int16_t>(threshold + 1));
-  Reg close[kRegs];
+  Mask close[kRegs];
   for (int b = 0; b < kRegs; ++b) close[b] = Lanes::greater(limit, sad[b]);
   uint64_t bits[kMaskWords];
   maskBits<kRegs>(close, bits);
@@ -119,7 +121,7 @@ HDR_STEREO_INLINE void updateRightMin(const Reg (&sad)[kRegs], Reg column, int16
     int16_t* m = right_min + kLanes * b;
     int16_t* f = right_first + kLanes * b;
     const Reg current = Lanes::loadu(m);
-    Lanes::storeu(f, Lanes::select(Lanes::greater(current, sad[b]), column, Lanes::loadu(f)));
+    Lanes::storeuWhere(f, Lanes::greater(current, sad[b]), column);
     Lanes::storeu(m, Lanes::min(current, sad[b]));
   }
 }
@@ -267,12 +269,19 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
 void matchBand(const SadKernelConfig& config, const BandSetup& s, const cv::Mat& left,
                const cv::Mat& right_padded, const cv::Mat& clipped, int row_begin, int row_end,
                cv::Mat& disparity16, cv::Mat& confidence) {
-  // count is a multiple of 16 (validated), so 16 / kLanes registers per 16 disparities.
+  // count is a multiple of 16 (validated), so 16 / kLanes registers per 16
+  // disparities; lanes wider than 16 need a multiple of their width (the
+  // dispatcher sends other counts to a narrower path).
+  constexpr int kSixteensPerReg = kLanes > 16 ? kLanes / 16 : 1;
   switch (s.count / 16) {
-#define HDR_STEREO_SIXTEENS(n)                                                             \
-  case n:                                                                                  \
-    matchRows<n * 16 / kLanes>(config, s, left, right_padded, clipped, row_begin, row_end, \
-                               disparity16, confidence);                                   \
+#define HDR_STEREO_SIXTEENS(n)                                                               \
+  case n:                                                                                    \
+    if constexpr (n % kSixteensPerReg == 0) {                                                \
+      matchRows<n * 16 / kLanes>(config, s, left, right_padded, clipped, row_begin, row_end, \
+                                 disparity16, confidence);                                   \
+    } else {                                                                                 \
+      CV_Error(cv::Error::StsBadArg, "num_disparities is no multiple of this path's lanes"); \
+    }                                                                                        \
     break;
     HDR_STEREO_SIXTEENS(1)
     HDR_STEREO_SIXTEENS(2)
