@@ -1,4 +1,4 @@
-// The SAD kernel's instruction-set paths (portable, SSE2, AVX2) against each
+// The SAD kernel's instruction-set paths (portable, SSE2, AVX2, AVX-512BW) against each
 // other, bit for bit: disparity and confidence of every pixel, on the Middlebury
 // pairs and on random images, over the matcher's parameter space. The portable
 // path is the reference (plain C++); each SIMD path this CPU runs must equal it.
@@ -88,6 +88,18 @@ TEST(SadKernel, AutoIsAvailableAndNamed) {
 #if defined(__x86_64__)
   EXPECT_TRUE(sadKernelAvailable(SadKernel::kSse2));
 #endif
+  // HDR_STEREO_SAD_KERNEL forces a path (run this test with each name, as
+  // doc/stereo.md does); unset, kAuto takes the widest this CPU has.
+  const char* forced = std::getenv("HDR_STEREO_SAD_KERNEL");
+  if (forced != nullptr && *forced != '\0' && std::string(forced) != "auto") {
+    EXPECT_EQ(std::string(sadKernelName(chosen)), forced);
+  } else {
+    SadKernel widest = SadKernel::kPortable;
+    for (SadKernel k : {SadKernel::kSse2, SadKernel::kAvx2, SadKernel::kAvx512}) {
+      if (sadKernelAvailable(k)) widest = k;
+    }
+    EXPECT_EQ(chosen, widest);
+  }
 }
 
 TEST(SadKernel, PathsAgreeBitForBitOnMiddlebury) {

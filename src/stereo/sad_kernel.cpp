@@ -67,9 +67,12 @@ inline void textureRow(const BandSetup& s, int max_clipped, const uint32_t* text
 }
 
 // The decision at one centre column from its costs: winner, uniqueness, subpixel.
+// The subpixel step is a rounded division, numerator / denominator, left to
+// subpixelRow (one vectorisable pass per row instead of a division's latency
+// per pixel); the caller's 0 / 1 stays where there is none.
 inline int16_t decide(const BandSetup& s, bool subpixel, const int16_t* sad, int best_k,
-                      int min_cost) {
-  int value = 16 * (s.min_disparity + s.count - 1 - best_k);
+                      int min_cost, int32_t* numerator_out, int32_t* denominator_out) {
+  const int value = 16 * (s.min_disparity + s.count - 1 - best_k);
   if (subpixel && best_k > 0 && best_k < s.count - 1) {
     // Equiangular fit: SAD is V-shaped around its minimum, not parabolic.
     const int towards_larger = sad[best_k - 1];   // cost at disparity + 1
@@ -77,16 +80,26 @@ inline int16_t decide(const BandSetup& s, bool subpixel, const int16_t* sad, int
     const int denominator = 2 * (std::max(towards_larger, towards_smaller) - min_cost);
     if (denominator > 0) {
       const int numerator = 16 * (towards_smaller - towards_larger);
-      // Rounded integer division, either sign, in float (faster than idiv and
-      // exact: both operands are integers below 2^20, and a quotient that is no
-      // integer lies at least 1/denominator > 2^-17 from one, far more than
-      // the float rounding error of a quotient of at most 9, < 2^-20).
-      const int rounded =
-          numerator >= 0 ? numerator + denominator / 2 : numerator - denominator / 2;
-      value += static_cast<int>(static_cast<float>(rounded) / static_cast<float>(denominator));
+      *numerator_out = numerator >= 0 ? numerator + denominator / 2 : numerator - denominator / 2;
+      *denominator_out = denominator;
     }
   }
   return static_cast<int16_t>(value);
+}
+
+// The subpixel steps of one row's decided columns [begin, end): rounded integer
+// division, either sign, in float (faster than idiv and exact: both operands are
+// integers below 2^20, and a quotient that is no integer lies at least
+// 1/denominator > 2^-17 from one, far more than the float rounding error of a
+// quotient of at most 9, < 2^-20). IEEE division and truncation give the same
+// bits in a scalar or a vector register, so every path agrees.
+inline void subpixelRow(const int32_t* numerators, const int32_t* denominators, int begin, int end,
+                        int16_t* disparity_row) {
+  for (int xc = begin; xc < end; ++xc) {
+    const int step =
+        static_cast<int>(static_cast<float>(numerators[xc]) / static_cast<float>(denominators[xc]));
+    disparity_row[xc] = static_cast<int16_t>(disparity_row[xc] + step);
+  }
 }
 
 inline int uniquenessThreshold(const BandSetup& s, int min_cost) {
@@ -185,10 +198,15 @@ struct Lanes {
     return r;
   }
   static Mask emptyMask() { return zero(); }
-  // p[i] = a[i] where the mask is set; the other lanes of p keep their value.
-  static void storeuWhere(int16_t* p, const Mask& mask, const Reg& a) {
-    storeu(p, select(mask, a, loadu(p)));
+  // Lanes 1.. of a, then lane 0 of next: a row of lanes moved down by one.
+  static Reg shiftIn(const Reg& a, const Reg& next) {
+    Reg r;
+    for (int i = 0; i + 1 < kLanes; ++i) r.v[i] = a.v[i + 1];
+    r.v[kLanes - 1] = next.v[0];
+    return r;
   }
+  static int16_t firstLane(const Reg& a) { return a.v[0]; }
+  static void cleanUpper() {}
   static Reg absDiff(uint8_t l, const uint8_t* r) {
     Reg d;
     for (int i = 0; i < kLanes; ++i) d.v[i] = static_cast<int16_t>(std::abs(l - r[i]));
@@ -251,7 +269,11 @@ struct Lanes {
   static Reg select(Reg mask, Reg a, Reg b) {
     return _mm_or_si128(_mm_and_si128(mask, a), _mm_andnot_si128(mask, b));
   }
-  static void storeuWhere(int16_t* p, Mask mask, Reg a) { storeu(p, select(mask, a, loadu(p))); }
+  static Reg shiftIn(Reg a, Reg next) {
+    return _mm_or_si128(_mm_srli_si128(a, 2), _mm_slli_si128(next, 14));
+  }
+  static int16_t firstLane(Reg a) { return static_cast<int16_t>(_mm_cvtsi128_si32(a)); }
+  static void cleanUpper() {}
   static Reg absDiff(uint8_t l, const uint8_t* r) {
     const __m128i rv = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(r));
     const __m128i d = absDiffBytes128(_mm_set1_epi8(static_cast<char>(l)), rv);
@@ -288,7 +310,14 @@ struct Lanes {
     return _mm256_setr_epi16(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   }
   static Reg select(Reg mask, Reg a, Reg b) { return _mm256_blendv_epi8(b, a, mask); }
-  static void storeuWhere(int16_t* p, Mask mask, Reg a) { storeu(p, select(mask, a, loadu(p))); }
+  // alignr shifts within 128-bit halves: the permute supplies each half's successor.
+  static Reg shiftIn(Reg a, Reg next) {
+    return _mm256_alignr_epi8(_mm256_permute2x128_si256(a, next, 0x21), a, 2);
+  }
+  static int16_t firstLane(Reg a) {
+    return static_cast<int16_t>(_mm_cvtsi128_si32(_mm256_castsi256_si128(a)));
+  }
+  static void cleanUpper() { _mm256_zeroupper(); }
   static Reg absDiff(uint8_t l, const uint8_t* r) {
     const __m128i rv = _mm_loadu_si128(reinterpret_cast<const __m128i*>(r));
     return _mm256_cvtepu8_epi16(absDiffBytes128(_mm_set1_epi8(static_cast<char>(l)), rv));
@@ -316,8 +345,8 @@ struct Lanes {
 #pragma GCC pop_options
 
 // AVX-512BW: 32 int16 lanes, so 64 disparities take two registers instead of
-// four, and comparisons give bit masks (no pack and movemask; the left-right
-// minima's columns are written by masked stores). Compiled per function as AVX2
+// four, comparisons give bit masks (no pack and movemask), and the left-right
+// minima move by one lane in one two-source permute. Compiled per function as AVX2
 // is; needs the disparity count to be a multiple of 32 (the dispatcher sends
 // others to the AVX2 path). Loads and stores unaligned: the matcher's buffers
 // are 64-byte aligned on OpenCV 4, where they cost nothing, but need not be.
@@ -338,6 +367,9 @@ inline __m256i lowerHalf(__m512i v) {
 inline __m256i upperHalf(__m512i v) {
   return _mm512_maskz_extracti64x4_epi64(0xff, v, 1);
 }
+alignas(64) constexpr int16_t kShiftIndex[32] = {1,  2,  3,  4,  5,  6,  7,  8,  9,  10, 11,
+                                                 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22,
+                                                 23, 24, 25, 26, 27, 28, 29, 30, 31, 32};
 struct Lanes {
   static constexpr int kLanes = 32;
   using Reg = __m512i;
@@ -355,7 +387,14 @@ struct Lanes {
   static Mask greater(Reg a, Reg b) { return _mm512_cmpgt_epi16_mask(a, b); }
   static Reg select(Mask mask, Reg a, Reg b) { return _mm512_mask_blend_epi16(mask, b, a); }
   static Mask emptyMask() { return 0; }
-  static void storeuWhere(int16_t* p, Mask mask, Reg a) { _mm512_mask_storeu_epi16(p, mask, a); }
+  // Lane i takes lane i + 1 of the pair (a, next): one two-source permute.
+  static Reg shiftIn(Reg a, Reg next) {
+    return _mm512_permutex2var_epi16(a, loadu(kShiftIndex), next);
+  }
+  static int16_t firstLane(Reg a) {
+    return static_cast<int16_t>(_mm_cvtsi128_si32(_mm256_castsi256_si128(lowerHalf(a))));
+  }
+  static void cleanUpper() { _mm256_zeroupper(); }
   static Reg absDiff(uint8_t l, const uint8_t* r) {
     const __m256i rv = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(r));
     const __m256i lv = _mm256_set1_epi8(static_cast<char>(l));

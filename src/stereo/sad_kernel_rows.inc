@@ -113,18 +113,49 @@ HDR_STEREO_INLINE bool isUnique(const Reg (&sad)[kRegs], int best_k, int thresho
 // Right-image minima for the left-right check: the left pixel's cost at index k
 // belongs to right pixel (base + k), so both are walked contiguously. With each
 // minimum, the first left column that reaches it: columns come in increasing
-// order, so only a strictly smaller cost moves it.
+// order, so only a strictly smaller cost moves it. The minima of right pixels
+// base .. base + D - 1 stay in registers (lane k: pixel base + k): the next
+// column's window is this one moved by one pixel, which in memory would be a
+// load overlapping the last store by all but one lane, a store-forwarding
+// stall per column. Pixel base is final here (no later column reaches it), so
+// it goes to memory and the lanes move down by one; the pixel entering at the
+// top was reached by no column yet.
 template <int kRegs>
-HDR_STEREO_INLINE void updateRightMin(const Reg (&sad)[kRegs], Reg column, int16_t* right_min,
-                                      int16_t* right_first) {
-  for (int b = 0; b < kRegs; ++b) {
-    int16_t* m = right_min + kLanes * b;
-    int16_t* f = right_first + kLanes * b;
-    const Reg current = Lanes::loadu(m);
-    Lanes::storeuWhere(f, Lanes::greater(current, sad[b]), column);
-    Lanes::storeu(m, Lanes::min(current, sad[b]));
+struct RightMinima {
+  Reg min[kRegs], first[kRegs];
+  Reg none_min, none_first;
+
+  RightMinima() : none_min(Lanes::set1(kMaxCost)), none_first(Lanes::set1(kNoColumn)) {
+    for (int b = 0; b < kRegs; ++b) {
+      min[b] = none_min;
+      first[b] = none_first;
+    }
   }
-}
+
+  HDR_STEREO_INLINE void update(const Reg (&sad)[kRegs], Reg column, int16_t* right_min,
+                                int16_t* right_first) {
+    for (int b = 0; b < kRegs; ++b) {
+      first[b] = Lanes::select(Lanes::greater(min[b], sad[b]), column, first[b]);
+      min[b] = Lanes::min(min[b], sad[b]);
+    }
+    *right_min = Lanes::firstLane(min[0]);
+    *right_first = Lanes::firstLane(first[0]);
+    for (int b = 0; b + 1 < kRegs; ++b) {
+      min[b] = Lanes::shiftIn(min[b], min[b + 1]);
+      first[b] = Lanes::shiftIn(first[b], first[b + 1]);
+    }
+    min[kRegs - 1] = Lanes::shiftIn(min[kRegs - 1], none_min);
+    first[kRegs - 1] = Lanes::shiftIn(first[kRegs - 1], none_first);
+  }
+
+  // After the row's last column: the pixels still in registers (from base).
+  void flush(int16_t* right_min, int16_t* right_first) const {
+    for (int b = 0; b < kRegs; ++b) {
+      Lanes::storeu(right_min + kLanes * b, min[b]);
+      Lanes::storeu(right_first + kLanes * b, first[b]);
+    }
+  }
+};
 
 template <int kRegs>
 void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat& left,
@@ -153,6 +184,7 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
         cv::Mat(width, count, CV_16SC1, cv::Scalar(0));  // read before written at the borders
   }
   std::vector<int16_t> best_ks(width, 0);
+  std::vector<int32_t> numerators(width, 0), denominators(width, 1);  // subpixel steps
 
   // The band's first row: column sums from scratch.
   for (int r = row_begin - half; r <= row_begin + half; ++r) {
@@ -186,6 +218,10 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
       }
     }
     textureRow(s, config.max_clipped_count, texture_columns.data(), confidence_row, energy.data());
+    if (s.match_begin < s.full_end) {
+      std::fill(numerators.begin() + s.match_begin, numerators.begin() + s.full_end, 0);
+      std::fill(denominators.begin() + s.match_begin, denominators.begin() + s.full_end, 1);
+    }
     if (check_right) {
       std::fill(right_min.begin(), right_min.end(), kMaxCost);
       std::fill(right_first.begin(), right_first.end(), kNoColumn);
@@ -193,6 +229,7 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
 
     Reg sad[kRegs];
     for (int b = 0; b < kRegs; ++b) sad[b] = Lanes::zero();
+    RightMinima<kRegs> right_minima;
     for (int x = s.sad_begin; x < width; ++x) {
       int16_t* hs = column_sums.ptr<int16_t>(x);
       const bool full = x >= s.sad_begin + window;
@@ -219,8 +256,8 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
         for (int b = 0; b < kRegs; ++b) Lanes::store(costs + kLanes * b, sad[b]);
       }
       if (check_right) {
-        updateRightMin<kRegs>(sad, Lanes::set1(static_cast<int16_t>(xc)),
-                              right_min.data() + xc + offset, right_first.data() + xc + offset);
+        right_minima.update(sad, Lanes::set1(static_cast<int16_t>(xc)),
+                            right_min.data() + xc + offset, right_first.data() + xc + offset);
       }
       if (!decide_here) continue;
 
@@ -254,10 +291,24 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
           continue;
         }
       }
-      disparity_row[xc] = decide(s, config.subpixel, decision_costs, best_k, min_cost);
+      disparity_row[xc] = decide(s, config.subpixel, decision_costs, best_k, min_cost,
+                                 &numerators[xc], &denominators[xc]);
       best_ks[xc] = static_cast<int16_t>(best_k);
     }
 
+    // Invalid columns have the fraction 0 / 1, so they keep their value.
+    if (config.subpixel) {
+      subpixelRow(numerators.data(), denominators.data(), s.match_begin, s.full_end, disparity_row);
+    }
+    if (check_right) {
+      right_minima.flush(right_min.data() + width - half + offset,
+                         right_first.data() + width - half + offset);
+    }
+    // Upper register halves zeroed before baseline (SSE-encoded) code runs:
+    // GCC omits the vzeroupper before a call to a local function when it keeps
+    // registers live across it, and SSE code with dirty upper halves ran 2.5x
+    // slower here (in leftRightCheck, and in StereoBM after our return).
+    Lanes::cleanUpper();
     if (check_right) {
       leftRightCheck(config, s, row_costs, right_min, right_first, best_ks, disparity_row);
     }
