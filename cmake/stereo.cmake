@@ -15,7 +15,7 @@ target_sources(hdr_stereo_core PRIVATE
 # (still baseline SSE2 on x86-64, no -march; the AVX2 path of sad_kernel.cpp is
 # compiled per function and chosen at run time).
 set_source_files_properties(src/stereo/sad_kernel.cpp src/stereo/prefilter.cpp
-  src/stereo/speckle_filter.cpp
+  src/stereo/speckle_filter.cpp src/stereo/block_matcher.cpp
   PROPERTIES COMPILE_OPTIONS "-O3")
 
 target_sources(hdr_stereo_ros PRIVATE

@@ -1,9 +1,10 @@
 // Hot loop of the block matcher, compiled with -O3 (cmake/stereo.cmake). The row
-// loop (sad_kernel_rows.inc) is compiled three times, against three lane types:
-// portable (plain int16 arrays, any CPU), SSE2 (part of every x86-64 CPU) and
-// AVX2 (16 int16 lanes; compiled here under `#pragma GCC target("avx2")`, so
-// the build stays plain x86-64 and only CPUs that report AVX2 at run time take
-// it). All paths give bit-identical disparities and confidences.
+// loop (sad_kernel_rows.inc) is compiled four times, against four lane types:
+// portable (plain int16 arrays, any CPU), SSE2 (part of every x86-64 CPU), AVX2
+// (16 int16 lanes; compiled here under `#pragma GCC target("avx2")`, so the
+// build stays plain x86-64 and only CPUs that report AVX2 at run time take it)
+// and AVX-512BW (32 lanes, likewise). All paths give bit-identical disparities
+// and confidences.
 #include "sad_kernel.h"
 
 #include <algorithm>
@@ -329,9 +330,10 @@ struct Lanes {
     *d0 = _mm256_cvtepu8_epi16(_mm256_castsi256_si128(d));
     *d1 = _mm256_cvtepu8_epi16(_mm256_extracti128_si256(d, 1));
   }
+  // Costs are never negative, so the unsigned minimum (one phminposuw) is theirs.
   static int16_t horizontalMin(Reg a) {
-    return horizontalMin128(
-        _mm_min_epi16(_mm256_castsi256_si128(a), _mm256_extracti128_si256(a, 1)));
+    return static_cast<int16_t>(_mm_cvtsi128_si32(_mm_minpos_epu16(
+        _mm_min_epi16(_mm256_castsi256_si128(a), _mm256_extracti128_si256(a, 1)))));
   }
   // packs interleaves the 128-bit halves (a lo, b lo, a hi, b hi); the permute
   // puts a's lanes before b's.
@@ -410,8 +412,8 @@ struct Lanes {
   }
   static int16_t horizontalMin(Reg a) {
     const __m256i m = _mm256_min_epi16(lowerHalf(a), upperHalf(a));
-    return horizontalMin128(
-        _mm_min_epi16(_mm256_castsi256_si128(m), _mm256_extracti128_si256(m, 1)));
+    return static_cast<int16_t>(_mm_cvtsi128_si32(_mm_minpos_epu16(
+        _mm_min_epi16(_mm256_castsi256_si128(m), _mm256_extracti128_si256(m, 1)))));
   }
   static uint64_t maskBits2(Mask a, Mask b) {
     return static_cast<uint64_t>(a) | (static_cast<uint64_t>(b) << 32);

@@ -1,9 +1,10 @@
 // The block matcher's row loop, written once against a lane type `Lanes` (int16
 // lanes in a register, see sad_kernel.cpp) and compiled once per instruction set:
 // sad_kernel.cpp includes this file inside one namespace per path (portable,
-// SSE2, AVX2 under `#pragma GCC target`), after defining that path's Lanes. All
-// arithmetic is int16 in the same order on every path, so the paths agree bit
-// for bit (test_stereo_matcher checks it). No include guard: included per path.
+// SSE2, AVX2 and AVX-512BW under `#pragma GCC target`), after defining that
+// path's Lanes. All arithmetic is int16 in the same order on every path, so the
+// paths agree bit for bit (test_stereo_sad_kernel checks it). No include
+// guard: included per path.
 
 #define HDR_STEREO_INLINE inline __attribute__((always_inline))
 
