@@ -12,8 +12,8 @@ target_sources(hdr_stereo_core PRIVATE
   src/stereo/rectification.cpp
   src/stereo/disparity_quality.cpp)
 # The matcher's inner loops: -O3 lets the compiler unroll and vectorise them
-# (still baseline SSE2 on x86-64, no -march; the AVX2 path of sad_kernel.cpp is
-# compiled per function and chosen at run time).
+# (still baseline SSE2 on x86-64, no -march; the AVX2 and AVX-512BW paths of
+# sad_kernel.cpp are compiled per function and chosen at run time).
 set_source_files_properties(src/stereo/sad_kernel.cpp src/stereo/prefilter.cpp
   src/stereo/speckle_filter.cpp src/stereo/block_matcher.cpp
   PROPERTIES COMPILE_OPTIONS "-O3")
