@@ -1,9 +1,10 @@
 // Hot loop of the block matcher, compiled with -O3 (cmake/stereo.cmake). The row
-// loop (sad_kernel_rows.inc) is compiled three times, against three lane types:
-// portable (plain int16 arrays, any CPU), SSE2 (part of every x86-64 CPU) and
-// AVX2 (16 int16 lanes; compiled here under `#pragma GCC target("avx2")`, so
-// the build stays plain x86-64 and only CPUs that report AVX2 at run time take
-// it). All paths give bit-identical disparities and confidences.
+// loop (sad_kernel_rows.inc) is compiled four times, against four lane types:
+// portable (plain int16 arrays, any CPU), SSE2 (part of every x86-64 CPU), AVX2
+// (16 int16 lanes; compiled here under `#pragma GCC target("avx2")`, so the
+// build stays plain x86-64 and only CPUs that report AVX2 at run time take it)
+// and AVX-512BW (32 lanes, likewise). All paths give bit-identical disparities
+// and confidences.
 #include "sad_kernel.h"
 
 #include <algorithm>
@@ -67,9 +68,12 @@ inline void textureRow(const BandSetup& s, int max_clipped, const uint32_t* text
 }
 
 // The decision at one centre column from its costs: winner, uniqueness, subpixel.
+// The subpixel step is a rounded division, numerator / denominator, left to
+// subpixelRow (one vectorisable pass per row instead of a division's latency
+// per pixel); the caller's 0 / 1 stays where there is none.
 inline int16_t decide(const BandSetup& s, bool subpixel, const int16_t* sad, int best_k,
-                      int min_cost) {
-  int value = 16 * (s.min_disparity + s.count - 1 - best_k);
+                      int min_cost, int32_t* numerator_out, int32_t* denominator_out) {
+  const int value = 16 * (s.min_disparity + s.count - 1 - best_k);
   if (subpixel && best_k > 0 && best_k < s.count - 1) {
     // Equiangular fit: SAD is V-shaped around its minimum, not parabolic.
     const int towards_larger = sad[best_k - 1];   // cost at disparity + 1
@@ -77,16 +81,26 @@ inline int16_t decide(const BandSetup& s, bool subpixel, const int16_t* sad, int
     const int denominator = 2 * (std::max(towards_larger, towards_smaller) - min_cost);
     if (denominator > 0) {
       const int numerator = 16 * (towards_smaller - towards_larger);
-      // Rounded integer division, either sign, in float (faster than idiv and
-      // exact: both operands are integers below 2^20, and a quotient that is no
-      // integer lies at least 1/denominator > 2^-17 from one, far more than
-      // the float rounding error of a quotient of at most 9, < 2^-20).
-      const int rounded =
-          numerator >= 0 ? numerator + denominator / 2 : numerator - denominator / 2;
-      value += static_cast<int>(static_cast<float>(rounded) / static_cast<float>(denominator));
+      *numerator_out = numerator >= 0 ? numerator + denominator / 2 : numerator - denominator / 2;
+      *denominator_out = denominator;
     }
   }
   return static_cast<int16_t>(value);
+}
+
+// The subpixel steps of one row's decided columns [begin, end): rounded integer
+// division, either sign, in float (faster than idiv and exact: both operands are
+// integers below 2^20, and a quotient that is no integer lies at least
+// 1/denominator > 2^-17 from one, far more than the float rounding error of a
+// quotient of at most 9, < 2^-20). IEEE division and truncation give the same
+// bits in a scalar or a vector register, so every path agrees.
+inline void subpixelRow(const int32_t* numerators, const int32_t* denominators, int begin, int end,
+                        int16_t* disparity_row) {
+  for (int xc = begin; xc < end; ++xc) {
+    const int step =
+        static_cast<int>(static_cast<float>(numerators[xc]) / static_cast<float>(denominators[xc]));
+    disparity_row[xc] = static_cast<int16_t>(disparity_row[xc] + step);
+  }
 }
 
 inline int uniquenessThreshold(const BandSetup& s, int min_cost) {
@@ -140,6 +154,7 @@ struct Lanes {
   struct Reg {
     int16_t v[kLanes];
   };
+  using Mask = Reg;
   static Reg zero() { return set1(0); }
   static Reg set1(int16_t value) {
     Reg r;
@@ -183,6 +198,16 @@ struct Lanes {
     for (int i = 0; i < kLanes; ++i) r.v[i] = mask.v[i] ? a.v[i] : b.v[i];
     return r;
   }
+  static Mask emptyMask() { return zero(); }
+  // Lanes 1.. of a, then lane 0 of next: a row of lanes moved down by one.
+  static Reg shiftIn(const Reg& a, const Reg& next) {
+    Reg r;
+    for (int i = 0; i + 1 < kLanes; ++i) r.v[i] = a.v[i + 1];
+    r.v[kLanes - 1] = next.v[0];
+    return r;
+  }
+  static int16_t firstLane(const Reg& a) { return a.v[0]; }
+  static void cleanUpper() {}
   static Reg absDiff(uint8_t l, const uint8_t* r) {
     Reg d;
     for (int i = 0; i < kLanes; ++i) d.v[i] = static_cast<int16_t>(std::abs(l - r[i]));
@@ -194,11 +219,11 @@ struct Lanes {
   }
   static int16_t horizontalMin(const Reg& a) { return *std::min_element(a.v, a.v + kLanes); }
   // Bit i of the result: lane i of the masks a then b (all ones or zero).
-  static uint32_t maskBits2(const Reg& a, const Reg& b) {
-    uint32_t bits = 0;
+  static uint64_t maskBits2(const Reg& a, const Reg& b) {
+    uint64_t bits = 0;
     for (int i = 0; i < kLanes; ++i) {
-      bits |= static_cast<uint32_t>(a.v[i] != 0) << i;
-      bits |= static_cast<uint32_t>(b.v[i] != 0) << (kLanes + i);
+      bits |= static_cast<uint64_t>(a.v[i] != 0) << i;
+      bits |= static_cast<uint64_t>(b.v[i] != 0) << (kLanes + i);
     }
     return bits;
   }
@@ -227,7 +252,8 @@ inline int16_t horizontalMin128(__m128i v) {
   static Reg add(Reg a, Reg b) { return P##_add_epi16(a, b); }                                   \
   static Reg sub(Reg a, Reg b) { return P##_sub_epi16(a, b); }                                   \
   static Reg min(Reg a, Reg b) { return P##_min_epi16(a, b); }                                   \
-  static Reg greater(Reg a, Reg b) { return P##_cmpgt_epi16(a, b); }
+  static Reg greater(Reg a, Reg b) { return P##_cmpgt_epi16(a, b); }                            \
+  static Reg emptyMask() { return zero(); }
 // clang-format on
 
 inline __m128i absDiffBytes128(__m128i a, __m128i b) {
@@ -238,11 +264,17 @@ namespace sse2 {
 struct Lanes {
   static constexpr int kLanes = 8;
   using Reg = __m128i;
+  using Mask = Reg;
   HDR_STEREO_INT16_LANE_OPS(_mm, si128)
   static Reg iota() { return _mm_setr_epi16(0, 1, 2, 3, 4, 5, 6, 7); }
   static Reg select(Reg mask, Reg a, Reg b) {
     return _mm_or_si128(_mm_and_si128(mask, a), _mm_andnot_si128(mask, b));
   }
+  static Reg shiftIn(Reg a, Reg next) {
+    return _mm_or_si128(_mm_srli_si128(a, 2), _mm_slli_si128(next, 14));
+  }
+  static int16_t firstLane(Reg a) { return static_cast<int16_t>(_mm_cvtsi128_si32(a)); }
+  static void cleanUpper() {}
   static Reg absDiff(uint8_t l, const uint8_t* r) {
     const __m128i rv = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(r));
     const __m128i d = absDiffBytes128(_mm_set1_epi8(static_cast<char>(l)), rv);
@@ -256,7 +288,7 @@ struct Lanes {
   }
   static int16_t horizontalMin(Reg a) { return horizontalMin128(a); }
   // Signed saturation keeps all-ones lanes all ones: one byte per lane, a then b.
-  static uint32_t maskBits2(Reg a, Reg b) {
+  static uint64_t maskBits2(Reg a, Reg b) {
     return static_cast<uint32_t>(_mm_movemask_epi8(_mm_packs_epi16(a, b)));
   }
 };
@@ -273,11 +305,20 @@ namespace avx2 {
 struct Lanes {
   static constexpr int kLanes = 16;
   using Reg = __m256i;
+  using Mask = Reg;
   HDR_STEREO_INT16_LANE_OPS(_mm256, si256)
   static Reg iota() {
     return _mm256_setr_epi16(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   }
   static Reg select(Reg mask, Reg a, Reg b) { return _mm256_blendv_epi8(b, a, mask); }
+  // alignr shifts within 128-bit halves: the permute supplies each half's successor.
+  static Reg shiftIn(Reg a, Reg next) {
+    return _mm256_alignr_epi8(_mm256_permute2x128_si256(a, next, 0x21), a, 2);
+  }
+  static int16_t firstLane(Reg a) {
+    return static_cast<int16_t>(_mm_cvtsi128_si32(_mm256_castsi256_si128(a)));
+  }
+  static void cleanUpper() { _mm256_zeroupper(); }
   static Reg absDiff(uint8_t l, const uint8_t* r) {
     const __m128i rv = _mm_loadu_si128(reinterpret_cast<const __m128i*>(r));
     return _mm256_cvtepu8_epi16(absDiffBytes128(_mm_set1_epi8(static_cast<char>(l)), rv));
@@ -289,19 +330,97 @@ struct Lanes {
     *d0 = _mm256_cvtepu8_epi16(_mm256_castsi256_si128(d));
     *d1 = _mm256_cvtepu8_epi16(_mm256_extracti128_si256(d, 1));
   }
+  // Costs are never negative, so the unsigned minimum (one phminposuw) is theirs.
   static int16_t horizontalMin(Reg a) {
-    return horizontalMin128(
-        _mm_min_epi16(_mm256_castsi256_si128(a), _mm256_extracti128_si256(a, 1)));
+    return static_cast<int16_t>(_mm_cvtsi128_si32(_mm_minpos_epu16(
+        _mm_min_epi16(_mm256_castsi256_si128(a), _mm256_extracti128_si256(a, 1)))));
   }
   // packs interleaves the 128-bit halves (a lo, b lo, a hi, b hi); the permute
   // puts a's lanes before b's.
-  static uint32_t maskBits2(Reg a, Reg b) {
+  static uint64_t maskBits2(Reg a, Reg b) {
     const __m256i packed = _mm256_permute4x64_epi64(_mm256_packs_epi16(a, b), 0xd8);
     return static_cast<uint32_t>(_mm256_movemask_epi8(packed));
   }
 };
 #include "sad_kernel_rows.inc"
 }  // namespace avx2
+#pragma GCC pop_options
+
+// AVX-512BW: 32 int16 lanes, so 64 disparities take two registers instead of
+// four, comparisons give bit masks (no pack and movemask), and the left-right
+// minima move by one lane in one two-source permute. Compiled per function as AVX2
+// is; needs the disparity count to be a multiple of 32 (the dispatcher sends
+// others to the AVX2 path). Loads and stores unaligned: the matcher's buffers
+// are 64-byte aligned on OpenCV 4, where they cost nothing, but need not be.
+#pragma GCC push_options
+#pragma GCC target("avx2,avx512f,avx512bw")
+namespace avx512 {
+alignas(64) constexpr int16_t kIota[32] = {0,  1,  2,  3,  4,  5,  6,  7,  8,  9,  10,
+                                           11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21,
+                                           22, 23, 24, 25, 26, 27, 28, 29, 30, 31};
+// The halves of a register, without _mm512_castsi512_si256 and the plain
+// extract: GCC 12 spells both with an "undefined" register that
+// -Wmaybe-uninitialized reports. The copy compiles to a register rename.
+inline __m256i lowerHalf(__m512i v) {
+  __m256i low;
+  std::memcpy(&low, &v, sizeof(low));
+  return low;
+}
+inline __m256i upperHalf(__m512i v) {
+  return _mm512_maskz_extracti64x4_epi64(0xff, v, 1);
+}
+alignas(64) constexpr int16_t kShiftIndex[32] = {1,  2,  3,  4,  5,  6,  7,  8,  9,  10, 11,
+                                                 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22,
+                                                 23, 24, 25, 26, 27, 28, 29, 30, 31, 32};
+struct Lanes {
+  static constexpr int kLanes = 32;
+  using Reg = __m512i;
+  using Mask = __mmask32;  // bit i: lane i
+  static Reg zero() { return _mm512_setzero_si512(); }
+  static Reg set1(int16_t value) { return _mm512_set1_epi16(value); }
+  static Reg iota() { return loadu(kIota); }
+  static Reg load(const int16_t* p) { return _mm512_loadu_si512(p); }
+  static Reg loadu(const int16_t* p) { return _mm512_loadu_si512(p); }
+  static void store(int16_t* p, Reg r) { _mm512_storeu_si512(p, r); }
+  static void storeu(int16_t* p, Reg r) { _mm512_storeu_si512(p, r); }
+  static Reg add(Reg a, Reg b) { return _mm512_add_epi16(a, b); }
+  static Reg sub(Reg a, Reg b) { return _mm512_sub_epi16(a, b); }
+  static Reg min(Reg a, Reg b) { return _mm512_min_epi16(a, b); }
+  static Mask greater(Reg a, Reg b) { return _mm512_cmpgt_epi16_mask(a, b); }
+  static Reg select(Mask mask, Reg a, Reg b) { return _mm512_mask_blend_epi16(mask, b, a); }
+  static Mask emptyMask() { return 0; }
+  // Lane i takes lane i + 1 of the pair (a, next): one two-source permute.
+  static Reg shiftIn(Reg a, Reg next) {
+    return _mm512_permutex2var_epi16(a, loadu(kShiftIndex), next);
+  }
+  static int16_t firstLane(Reg a) {
+    return static_cast<int16_t>(_mm_cvtsi128_si32(_mm256_castsi256_si128(lowerHalf(a))));
+  }
+  static void cleanUpper() { _mm256_zeroupper(); }
+  static Reg absDiff(uint8_t l, const uint8_t* r) {
+    const __m256i rv = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(r));
+    const __m256i lv = _mm256_set1_epi8(static_cast<char>(l));
+    return _mm512_cvtepu8_epi16(
+        _mm256_or_si256(_mm256_subs_epu8(lv, rv), _mm256_subs_epu8(rv, lv)));
+  }
+  static void absDiff2(uint8_t l, const uint8_t* r, Reg* d0, Reg* d1) {
+    const __m512i rv = _mm512_loadu_si512(r);
+    const __m512i lv = _mm512_set1_epi8(static_cast<char>(l));
+    const __m512i d = _mm512_or_si512(_mm512_subs_epu8(lv, rv), _mm512_subs_epu8(rv, lv));
+    *d0 = _mm512_cvtepu8_epi16(lowerHalf(d));
+    *d1 = _mm512_cvtepu8_epi16(upperHalf(d));
+  }
+  static int16_t horizontalMin(Reg a) {
+    const __m256i m = _mm256_min_epi16(lowerHalf(a), upperHalf(a));
+    return static_cast<int16_t>(_mm_cvtsi128_si32(_mm_minpos_epu16(
+        _mm_min_epi16(_mm256_castsi256_si128(m), _mm256_extracti128_si256(m, 1)))));
+  }
+  static uint64_t maskBits2(Mask a, Mask b) {
+    return static_cast<uint64_t>(a) | (static_cast<uint64_t>(b) << 32);
+  }
+};
+#include "sad_kernel_rows.inc"
+}  // namespace avx512
 #pragma GCC pop_options
 #endif  // HDR_STEREO_HAVE_AVX2
 
@@ -324,6 +443,14 @@ bool sadKernelAvailable(SadKernel kernel) {
 #else
       return false;
 #endif
+    case SadKernel::kAvx512:
+#ifdef HDR_STEREO_HAVE_AVX2
+      // The OS must save the zmm and mask registers too: GCC's check includes that.
+      return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("avx512f") &&
+             __builtin_cpu_supports("avx512bw");
+#else
+      return false;
+#endif
   }
   return false;
 }
@@ -338,6 +465,8 @@ const char* sadKernelName(SadKernel kernel) {
       return "sse2";
     case SadKernel::kAvx2:
       return "avx2";
+    case SadKernel::kAvx512:
+      return "avx512";
   }
   return "?";
 }
@@ -350,7 +479,8 @@ SadKernel automaticSadKernel() {
   static const SadKernel chosen = [] {
     const char* forced = std::getenv("HDR_STEREO_SAD_KERNEL");
     if (forced != nullptr && *forced != '\0' && std::string(forced) != "auto") {
-      for (SadKernel k : {SadKernel::kPortable, SadKernel::kSse2, SadKernel::kAvx2}) {
+      for (SadKernel k :
+           {SadKernel::kPortable, SadKernel::kSse2, SadKernel::kAvx2, SadKernel::kAvx512}) {
         if (std::string(forced) != sadKernelName(k)) continue;
         if (!sadKernelAvailable(k)) {
           throw std::invalid_argument(std::string("HDR_STEREO_SAD_KERNEL = ") + forced +
@@ -359,8 +489,9 @@ SadKernel automaticSadKernel() {
         return k;
       }
       throw std::invalid_argument(std::string("HDR_STEREO_SAD_KERNEL = '") + forced +
-                                  "' must be auto, portable, sse2 or avx2");
+                                  "' must be auto, portable, sse2, avx2 or avx512");
     }
+    if (sadKernelAvailable(SadKernel::kAvx512)) return SadKernel::kAvx512;
     if (sadKernelAvailable(SadKernel::kAvx2)) return SadKernel::kAvx2;
     if (sadKernelAvailable(SadKernel::kSse2)) return SadKernel::kSse2;
     return SadKernel::kPortable;
@@ -420,6 +551,10 @@ void matchRowBand(const SadKernelConfig& config, const cv::Mat& left, const cv::
                      const cv::Mat&, int, int, cv::Mat&, cv::Mat&) = portable::matchBand;
   switch (resolveSadKernel(config.kernel)) {
 #ifdef HDR_STEREO_HAVE_AVX2
+    case SadKernel::kAvx512:
+      // Disparity counts of an odd number of 16s fill no whole 32-lane register.
+      match_band = s.count % avx512::kLanes == 0 ? avx512::matchBand : avx2::matchBand;
+      break;
     case SadKernel::kAvx2:
       match_band = avx2::matchBand;
       break;

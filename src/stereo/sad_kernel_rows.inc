@@ -1,13 +1,15 @@
 // The block matcher's row loop, written once against a lane type `Lanes` (int16
 // lanes in a register, see sad_kernel.cpp) and compiled once per instruction set:
 // sad_kernel.cpp includes this file inside one namespace per path (portable,
-// SSE2, AVX2 under `#pragma GCC target`), after defining that path's Lanes. All
-// arithmetic is int16 in the same order on every path, so the paths agree bit
-// for bit (test_stereo_matcher checks it). No include guard: included per path.
+// SSE2, AVX2 and AVX-512BW under `#pragma GCC target`), after defining that
+// path's Lanes. All arithmetic is int16 in the same order on every path, so the
+// paths agree bit for bit (test_stereo_sad_kernel checks it). No include
+// guard: included per path.
 
 #define HDR_STEREO_INLINE inline __attribute__((always_inline))
 
 using Reg = Lanes::Reg;
+using Mask = Lanes::Mask;  // a lane-wise comparison: Reg of all-ones lanes, or a bit mask
 constexpr int kLanes = Lanes::kLanes;
 
 // Column sums of one more row: hs[k] += |l - r[k]|.
@@ -60,12 +62,13 @@ HDR_STEREO_INLINE void slideColumn(Reg (&sad)[kRegs], int16_t* hs, const int16_t
 // mask (all ones or zero) is set. Two registers' bits never straddle a word.
 constexpr int kMaskWords = (kMaxDisparities + 63) / 64;
 template <int kRegs>
-HDR_STEREO_INLINE void maskBits(const Reg (&mask)[kRegs], uint64_t (&bits)[kMaskWords]) {
+HDR_STEREO_INLINE void maskBits(const Mask (&mask)[kRegs], uint64_t (&bits)[kMaskWords]) {
   for (uint64_t& word : bits) word = 0;
   for (int b = 0; b < kRegs; b += 2) {
-    const uint32_t pair = Lanes::maskBits2(mask[b], b + 1 < kRegs ? mask[b + 1] : Lanes::zero());
+    const uint64_t pair =
+        Lanes::maskBits2(mask[b], b + 1 < kRegs ? mask[b + 1] : Lanes::emptyMask());
     const int first = kLanes * b;
-    bits[first / 64] |= static_cast<uint64_t>(pair) << (first % 64);
+    bits[first / 64] |= pair << (first % 64);
   }
 }
 
@@ -78,7 +81,7 @@ HDR_STEREO_INLINE int bestIndex(const Reg (&sad)[kRegs], int* min_cost) {
   const int16_t best = Lanes::horizontalMin(min_v);
   *min_cost = best;
   const Reg above_best = Lanes::set1(static_cast<int16_t>(best + 1));  // best < kMaxCost
-  Reg at_best[kRegs];
+  Mask at_best[kRegs];
   for (int b = 0; b < kRegs; ++b) at_best[b] = Lanes::greater(above_best, sad[b]);
   uint64_t bits[kMaskWords];
   maskBits<kRegs>(at_best, bits);
@@ -93,7 +96,7 @@ HDR_STEREO_INLINE int bestIndex(const Reg (&sad)[kRegs], int* min_cost) {
 template <int kRegs>
 HDR_STEREO_INLINE bool isUnique(const Reg (&sad)[kRegs], int best_k, int threshold) {
   const Reg limit = Lanes::set1(static_cast<int16_t>(threshold + 1));
-  Reg close[kRegs];
+  Mask close[kRegs];
   for (int b = 0; b < kRegs; ++b) close[b] = Lanes::greater(limit, sad[b]);
   uint64_t bits[kMaskWords];
   maskBits<kRegs>(close, bits);
@@ -111,18 +114,49 @@ HDR_STEREO_INLINE bool isUnique(const Reg (&sad)[kRegs], int best_k, int thresho
 // Right-image minima for the left-right check: the left pixel's cost at index k
 // belongs to right pixel (base + k), so both are walked contiguously. With each
 // minimum, the first left column that reaches it: columns come in increasing
-// order, so only a strictly smaller cost moves it.
+// order, so only a strictly smaller cost moves it. The minima of right pixels
+// base .. base + D - 1 stay in registers (lane k: pixel base + k): the next
+// column's window is this one moved by one pixel, which in memory would be a
+// load overlapping the last store by all but one lane, a store-forwarding
+// stall per column. Pixel base is final here (no later column reaches it), so
+// it goes to memory and the lanes move down by one; the pixel entering at the
+// top was reached by no column yet.
 template <int kRegs>
-HDR_STEREO_INLINE void updateRightMin(const Reg (&sad)[kRegs], Reg column, int16_t* right_min,
-                                      int16_t* right_first) {
-  for (int b = 0; b < kRegs; ++b) {
-    int16_t* m = right_min + kLanes * b;
-    int16_t* f = right_first + kLanes * b;
-    const Reg current = Lanes::loadu(m);
-    Lanes::storeu(f, Lanes::select(Lanes::greater(current, sad[b]), column, Lanes::loadu(f)));
-    Lanes::storeu(m, Lanes::min(current, sad[b]));
+struct RightMinima {
+  Reg min[kRegs], first[kRegs];
+  Reg none_min, none_first;
+
+  RightMinima() : none_min(Lanes::set1(kMaxCost)), none_first(Lanes::set1(kNoColumn)) {
+    for (int b = 0; b < kRegs; ++b) {
+      min[b] = none_min;
+      first[b] = none_first;
+    }
   }
-}
+
+  HDR_STEREO_INLINE void update(const Reg (&sad)[kRegs], Reg column, int16_t* right_min,
+                                int16_t* right_first) {
+    for (int b = 0; b < kRegs; ++b) {
+      first[b] = Lanes::select(Lanes::greater(min[b], sad[b]), column, first[b]);
+      min[b] = Lanes::min(min[b], sad[b]);
+    }
+    *right_min = Lanes::firstLane(min[0]);
+    *right_first = Lanes::firstLane(first[0]);
+    for (int b = 0; b + 1 < kRegs; ++b) {
+      min[b] = Lanes::shiftIn(min[b], min[b + 1]);
+      first[b] = Lanes::shiftIn(first[b], first[b + 1]);
+    }
+    min[kRegs - 1] = Lanes::shiftIn(min[kRegs - 1], none_min);
+    first[kRegs - 1] = Lanes::shiftIn(first[kRegs - 1], none_first);
+  }
+
+  // After the row's last column: the pixels still in registers (from base).
+  void flush(int16_t* right_min, int16_t* right_first) const {
+    for (int b = 0; b < kRegs; ++b) {
+      Lanes::storeu(right_min + kLanes * b, min[b]);
+      Lanes::storeu(right_first + kLanes * b, first[b]);
+    }
+  }
+};
 
 template <int kRegs>
 void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat& left,
@@ -151,6 +185,7 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
         cv::Mat(width, count, CV_16SC1, cv::Scalar(0));  // read before written at the borders
   }
   std::vector<int16_t> best_ks(width, 0);
+  std::vector<int32_t> numerators(width, 0), denominators(width, 1);  // subpixel steps
 
   // The band's first row: column sums from scratch.
   for (int r = row_begin - half; r <= row_begin + half; ++r) {
@@ -184,6 +219,10 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
       }
     }
     textureRow(s, config.max_clipped_count, texture_columns.data(), confidence_row, energy.data());
+    if (s.match_begin < s.full_end) {
+      std::fill(numerators.begin() + s.match_begin, numerators.begin() + s.full_end, 0);
+      std::fill(denominators.begin() + s.match_begin, denominators.begin() + s.full_end, 1);
+    }
     if (check_right) {
       std::fill(right_min.begin(), right_min.end(), kMaxCost);
       std::fill(right_first.begin(), right_first.end(), kNoColumn);
@@ -191,6 +230,7 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
 
     Reg sad[kRegs];
     for (int b = 0; b < kRegs; ++b) sad[b] = Lanes::zero();
+    RightMinima<kRegs> right_minima;
     for (int x = s.sad_begin; x < width; ++x) {
       int16_t* hs = column_sums.ptr<int16_t>(x);
       const bool full = x >= s.sad_begin + window;
@@ -217,8 +257,8 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
         for (int b = 0; b < kRegs; ++b) Lanes::store(costs + kLanes * b, sad[b]);
       }
       if (check_right) {
-        updateRightMin<kRegs>(sad, Lanes::set1(static_cast<int16_t>(xc)),
-                              right_min.data() + xc + offset, right_first.data() + xc + offset);
+        right_minima.update(sad, Lanes::set1(static_cast<int16_t>(xc)),
+                            right_min.data() + xc + offset, right_first.data() + xc + offset);
       }
       if (!decide_here) continue;
 
@@ -252,10 +292,24 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
           continue;
         }
       }
-      disparity_row[xc] = decide(s, config.subpixel, decision_costs, best_k, min_cost);
+      disparity_row[xc] = decide(s, config.subpixel, decision_costs, best_k, min_cost,
+                                 &numerators[xc], &denominators[xc]);
       best_ks[xc] = static_cast<int16_t>(best_k);
     }
 
+    // Invalid columns have the fraction 0 / 1, so they keep their value.
+    if (config.subpixel) {
+      subpixelRow(numerators.data(), denominators.data(), s.match_begin, s.full_end, disparity_row);
+    }
+    if (check_right) {
+      right_minima.flush(right_min.data() + width - half + offset,
+                         right_first.data() + width - half + offset);
+    }
+    // Upper register halves zeroed before baseline (SSE-encoded) code runs:
+    // GCC omits the vzeroupper before a call to a local function when it keeps
+    // registers live across it, and SSE code with dirty upper halves ran 2.5x
+    // slower here (in leftRightCheck, and in StereoBM after our return).
+    Lanes::cleanUpper();
     if (check_right) {
       leftRightCheck(config, s, row_costs, right_min, right_first, best_ks, disparity_row);
     }
@@ -267,12 +321,19 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
 void matchBand(const SadKernelConfig& config, const BandSetup& s, const cv::Mat& left,
                const cv::Mat& right_padded, const cv::Mat& clipped, int row_begin, int row_end,
                cv::Mat& disparity16, cv::Mat& confidence) {
-  // count is a multiple of 16 (validated), so 16 / kLanes registers per 16 disparities.
+  // count is a multiple of 16 (validated), so 16 / kLanes registers per 16
+  // disparities; lanes wider than 16 need a multiple of their width (the
+  // dispatcher sends other counts to a narrower path).
+  constexpr int kSixteensPerReg = kLanes > 16 ? kLanes / 16 : 1;
   switch (s.count / 16) {
-#define HDR_STEREO_SIXTEENS(n)                                                             \
-  case n:                                                                                  \
-    matchRows<n * 16 / kLanes>(config, s, left, right_padded, clipped, row_begin, row_end, \
-                               disparity16, confidence);                                   \
+#define HDR_STEREO_SIXTEENS(n)                                                               \
+  case n:                                                                                    \
+    if constexpr (n % kSixteensPerReg == 0) {                                                \
+      matchRows<n * 16 / kLanes>(config, s, left, right_padded, clipped, row_begin, row_end, \
+                                 disparity16, confidence);                                   \
+    } else {                                                                                 \
+      CV_Error(cv::Error::StsBadArg, "num_disparities is no multiple of this path's lanes"); \
+    }                                                                                        \
     break;
     HDR_STEREO_SIXTEENS(1)
     HDR_STEREO_SIXTEENS(2)
