@@ -14,6 +14,8 @@
 
 #include "hdr_stereo/camera/dc1394_options.h"
 
+#include "ros_wait.h"
+
 namespace {
 
 struct Report {
@@ -56,11 +58,7 @@ TEST(CameraNodeNoDevice, ReportsWhatItLookedForStaysUpAndKeepsRetrying) {
   auto left = nh.subscribe<sensor_msgs::Image>("left/image_raw", 10, count);
   auto right = nh.subscribe<sensor_msgs::Image>("right/image_raw", 10, count);
 
-  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(duration);
-  while (ros::ok() && ros::WallTime::now() < end) {
-    ros::spinOnce();
-    ros::WallDuration(0.01).sleep();
-  }
+  hdr_stereo::test::spinFor(duration);
 
   std::vector<Report> not_found;
   std::copy_if(reports.begin(), reports.end(), std::back_inserter(not_found),

@@ -10,6 +10,8 @@
 
 #include <vector>
 
+#include "ros_wait.h"
+
 namespace {
 
 TEST(CameraNodeDc1394Delay, TheMeasuredDelayReachesTheScheduler) {
@@ -23,11 +25,7 @@ TEST(CameraNodeDc1394Delay, TheMeasuredDelayReachesTheScheduler) {
   auto sub = nh.subscribe<hdr_stereo::ExposureInfo>(
       "exposure_info", 1000,
       [&](const hdr_stereo::ExposureInfo::ConstPtr& info) { infos.push_back(*info); });
-  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(duration);
-  while (ros::ok() && ros::WallTime::now() < end) {
-    ros::spinOnce();
-    ros::WallDuration(0.005).sleep();
-  }
+  hdr_stereo::test::spinFor(duration);
   ASSERT_GT(infos.size(), 60u) << "camera_node published too few frames";
 
   size_t assumed = 0, first_measured = infos.size(), measured_after = 0;

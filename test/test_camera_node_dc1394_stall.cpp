@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "ros_wait.h"
+
 namespace {
 
 std::string value(const diagnostic_msgs::DiagnosticStatus& status, const std::string& key) {
@@ -56,11 +58,7 @@ TEST(CameraNodeDc1394Stall, RecoversWithinMaxConsecutiveFailuresAndSaysSo) {
         }
       });
 
-  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(duration);
-  while (ros::ok() && ros::WallTime::now() < end) {
-    ros::spinOnce();
-    ros::WallDuration(0.005).sleep();
-  }
+  hdr_stereo::test::spinFor(duration);
 
   ASSERT_GT(arrivals.size(), 20u) << "camera_node published too few images";
   // The longest pause between two images is the stall and its recovery.

@@ -22,6 +22,8 @@
 #include <string>
 #include <vector>
 
+#include "ros_wait.h"
+
 namespace {
 
 std::string value(const diagnostic_msgs::DiagnosticStatus& status, const std::string& key) {
@@ -75,11 +77,7 @@ class CameraNodeFaults : public testing::Test {
 
   // Spins until `done` or the wall-clock bound (only a bound, for a loaded machine).
   void spinUntil(const std::function<bool()>& done, double bound_s = 90.0) {
-    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(bound_s);
-    while (ros::ok() && ros::WallTime::now() < end && !done()) {
-      ros::spinOnce();
-      ros::WallDuration(0.005).sleep();
-    }
+    hdr_stereo::test::spinUntil(done, bound_s);
   }
 
   // The first "camera" status after index `from` satisfying `match`, or null.

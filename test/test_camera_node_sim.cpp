@@ -11,8 +11,11 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <algorithm>
 #include <map>
 #include <set>
+
+#include "ros_wait.h"
 
 namespace {
 
@@ -53,13 +56,12 @@ TEST(CameraNodeSim, PublishesStampedFramesPoseAndClock) {
   auto s6 = nh.subscribe<rosgraph_msgs::Clock>(
       "/clock", 100, [&](const rosgraph_msgs::ClockConstPtr& m) { r.clock.push_back(m->clock); });
 
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(30.0);
-  while (ros::ok() && ros::WallTime::now() < deadline &&
-         (r.left.size() < static_cast<size_t>(frames) || r.exposure.size() < r.left.size() ||
-          r.clock.size() < static_cast<size_t>(frames))) {
-    ros::spinOnce();
-    ros::WallDuration(0.005).sleep();
-  }
+  hdr_stereo::test::spinUntil(
+      [&] {
+        return r.left.size() >= static_cast<size_t>(frames) && r.exposure.size() >= r.left.size() &&
+               r.clock.size() >= static_cast<size_t>(frames);
+      },
+      30.0);
   ASSERT_GE(r.left.size(), static_cast<size_t>(frames));
   ASSERT_GE(r.clock.size(), static_cast<size_t>(frames));
   EXPECT_GT(r.left.front().toSec(), 0.0);
@@ -124,17 +126,14 @@ TEST(CameraNodeSim, PublishesStampedFramesPoseAndClock) {
   reconfigure.request.config.doubles.push_back(setting);
   ASSERT_TRUE(ros::service::call("camera/set_parameters", reconfigure));
   const size_t before = r.exposure.size();
-  const ros::WallTime fixed_deadline = ros::WallTime::now() + ros::WallDuration(20.0);
-  bool fixed = false;
-  while (ros::ok() && ros::WallTime::now() < fixed_deadline && !fixed) {
-    ros::spinOnce();
-    ros::WallDuration(0.005).sleep();
-    for (size_t i = before; i < r.exposure.size() && !fixed; ++i) {
-      const auto& e = r.exposure[i];
-      fixed = e.mode == hdr_stereo::ExposureInfo::MODE_FIXED && e.settled &&
-              std::abs(e.effective_setting - 30.0) < 1e-6;
-    }
-  }
+  const bool fixed = hdr_stereo::test::spinUntil(
+      [&] {
+        return std::any_of(r.exposure.begin() + before, r.exposure.end(), [](const auto& e) {
+          return e.mode == hdr_stereo::ExposureInfo::MODE_FIXED && e.settled &&
+                 std::abs(e.effective_setting - 30.0) < 1e-6;
+        });
+      },
+      20.0);
   EXPECT_TRUE(fixed) << "no settled fixed-mode frame at setting 30 after reconfiguring";
 }
 

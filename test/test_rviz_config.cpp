@@ -17,6 +17,8 @@
 #include <set>
 #include <string>
 
+#include "ros_wait.h"
+
 namespace {
 
 const std::string kRviz = "/stereo/rviz";
@@ -91,12 +93,7 @@ TEST(RvizConfig, RvizSubscribesStaysAliveAndRenders) {
   }
 
   // The pipeline produces everything rviz shows (wall time: the clock is the camera's).
-  const ros::WallTime data_deadline = ros::WallTime::now() + ros::WallDuration(30.0);
-  while (ros::ok() && ros::WallTime::now() < data_deadline &&
-         (points == 0 || markers == 0 || images == 0)) {
-    ros::spinOnce();
-    ros::WallDuration(0.05).sleep();
-  }
+  hdr_stereo::test::spinUntil([&] { return points > 0 && markers > 0 && images > 0; }, 30.0, 0.05);
   ASSERT_GT(images, 0) << "no left/image_raw from the pipeline";
   ASSERT_GT(points, 0) << "no /points2 from the pipeline";
   ASSERT_GT(markers, 0) << "no occupied voxels on /occupied_cells_vis_array";
@@ -104,11 +101,7 @@ TEST(RvizConfig, RvizSubscribesStaysAliveAndRenders) {
   // rviz keeps answering for 5 s of data (roslaunch also ends the test if rviz exits).
   const int points_before = points;
   for (int second = 0; second < 5; ++second) {
-    const ros::WallTime next = ros::WallTime::now() + ros::WallDuration(1.0);
-    while (ros::WallTime::now() < next) {
-      ros::spinOnce();
-      ros::WallDuration(0.05).sleep();
-    }
+    hdr_stereo::test::spinFor(1.0, 0.05);
     ASSERT_TRUE(nodeAnswers(kRviz)) << kRviz << " stopped answering after " << second << " s";
   }
   EXPECT_GT(points, points_before) << "the pipeline stopped while rviz ran";

@@ -17,10 +17,12 @@
 
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <map>
 
 #include "hdr_stereo/ros/camera_info_conversion.h"
+#include "ros_wait.h"
 
 namespace {
 
@@ -66,13 +68,13 @@ class StereoNodePipeline : public testing::Test {
     model_ = hdr_stereo::StereoCameraModel::reference(kWidth, kHeight);
 
     // Wait until stereo_node is connected to all inputs and outputs.
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(20.0);
-    while (ros::ok() && ros::WallTime::now() < deadline &&
-           (left_pub_.getNumSubscribers() == 0 || right_info_pub_.getNumSubscribers() == 0 ||
-            exposure_pub_.getNumSubscribers() == 0 || subs_[4].getNumPublishers() == 0 ||
-            subs_[3].getNumPublishers() == 0)) {
-      ros::WallDuration(0.05).sleep();
-    }
+    hdr_stereo::test::spinUntil(
+        [&] {
+          return left_pub_.getNumSubscribers() > 0 && right_info_pub_.getNumSubscribers() > 0 &&
+                 exposure_pub_.getNumSubscribers() > 0 && subs_[4].getNumPublishers() > 0 &&
+                 subs_[3].getNumPublishers() > 0;
+        },
+        20.0, 0.05);
     ros::WallDuration(0.5).sleep();
   }
 
@@ -122,14 +124,8 @@ class StereoNodePipeline : public testing::Test {
     right_info_pub_.publish(right_info);
   }
 
-  template <typename Predicate>
-  bool waitUntil(Predicate done, double seconds = 10.0) {
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(seconds);
-    while (ros::ok() && !done() && ros::WallTime::now() < deadline) {
-      ros::spinOnce();
-      ros::WallDuration(0.02).sleep();
-    }
-    return done();
+  bool waitUntil(const std::function<bool()>& done, double seconds = 10.0) {
+    return hdr_stereo::test::spinUntil(done, seconds, 0.02);
   }
 
   ros::NodeHandle nh_;
