@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -176,14 +178,26 @@ void BlockMatcher::compute(const cv::Mat& left, const cv::Mat& right, DisparityI
 
   result.disparity.create(height, width, CV_32FC1);
   const float nan = std::numeric_limits<float>::quiet_NaN();
+  uint32_t nan_bits;
+  std::memcpy(&nan_bits, &nan, sizeof(nan_bits));
   cv::parallel_for_(
       cv::Range(0, height),
       [&](const cv::Range& rows) {
         for (int y = rows.start; y < rows.end; ++y) {
           const int16_t* in = disparity16_.ptr<int16_t>(y);
           float* out = result.disparity.ptr<float>(y);
-          for (int x = 0; x < width; ++x) {
-            out[x] = in[x] == invalid ? nan : in[x] * (1.0f / 16.0f);
+          // NaN where invalid by a bit mask: GCC leaves the loop scalar for
+          // `invalid ? nan : value`. The captures copied: the byte copies could alias them.
+          const int columns = width;
+          const int16_t none_value = invalid;
+          const uint32_t nan_pattern = nan_bits;
+          for (int x = 0; x < columns; ++x) {
+            const float scaled = static_cast<float>(in[x]) * (1.0f / 16.0f);
+            uint32_t bits;
+            std::memcpy(&bits, &scaled, sizeof(bits));
+            const uint32_t none = 0u - static_cast<uint32_t>(in[x] == none_value);
+            bits = (bits & ~none) | (nan_pattern & none);
+            std::memcpy(&out[x], &bits, sizeof(bits));
           }
         }
       },

@@ -85,10 +85,13 @@ void prefilter(const cv::Mat& src, Prefilter kind, int prefilter_size, int cap, 
 
 void clippedMaskRows(const cv::Mat& src, int black_level, int saturation_level, int row_begin,
                      int row_end, cv::Mat& dst) {
+  // The width in a local: with src.cols in the loop condition the compiler
+  // cannot rule out that the stores change it, and leaves the loop scalar.
+  const int width = src.cols;
   for (int y = row_begin; y < row_end; ++y) {
     const uint8_t* in = src.ptr<uint8_t>(y);
     uint8_t* out = dst.ptr<uint8_t>(y);
-    for (int x = 0; x < src.cols; ++x) {
+    for (int x = 0; x < width; ++x) {
       out[x] = static_cast<uint8_t>((in[x] <= black_level) | (in[x] >= saturation_level));
     }
   }

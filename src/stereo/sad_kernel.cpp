@@ -67,39 +67,46 @@ inline void textureRow(const BandSetup& s, int max_clipped, const uint32_t* text
   }
 }
 
-// The decision at one centre column from its costs: winner, uniqueness, subpixel.
-// The subpixel step is a rounded division, numerator / denominator, left to
-// subpixelRow (one vectorisable pass per row instead of a division's latency
-// per pixel); the caller's 0 / 1 stays where there is none.
-inline int16_t decide(const BandSetup& s, bool subpixel, const int16_t* sad, int best_k,
-                      int min_cost, int32_t* numerator_out, int32_t* denominator_out) {
-  const int value = 16 * (s.min_disparity + s.count - 1 - best_k);
-  if (subpixel && best_k > 0 && best_k < s.count - 1) {
-    // Equiangular fit: SAD is V-shaped around its minimum, not parabolic.
-    const int towards_larger = sad[best_k - 1];   // cost at disparity + 1
-    const int towards_smaller = sad[best_k + 1];  // cost at disparity - 1
-    const int denominator = 2 * (std::max(towards_larger, towards_smaller) - min_cost);
-    if (denominator > 0) {
-      const int numerator = 16 * (towards_smaller - towards_larger);
-      *numerator_out = numerator >= 0 ? numerator + denominator / 2 : numerator - denominator / 2;
-      *denominator_out = denominator;
-    }
-  }
-  return static_cast<int16_t>(value);
-}
-
-// The subpixel steps of one row's decided columns [begin, end): rounded integer
-// division, either sign, in float (faster than idiv and exact: both operands are
-// integers below 2^20, and a quotient that is no integer lies at least
-// 1/denominator > 2^-17 from one, far more than the float rounding error of a
-// quotient of at most 9, < 2^-20). IEEE division and truncation give the same
-// bits in a scalar or a vector register, so every path agrees.
-inline void subpixelRow(const int32_t* numerators, const int32_t* denominators, int begin, int end,
-                        int16_t* disparity_row) {
+// One row's decisions, from what the column loop found per centre column xc in
+// [begin, end): the winner best_k (-1: none, the column stays invalid), its
+// cost and the costs one index either side. Here the disparity and the
+// subpixel step (the equiangular fit: SAD is V-shaped around its minimum, not
+// parabolic) are formed in one pass without a branch: the column loop only
+// stores, since branches on the uniqueness outcome or on the sign of the fit
+// are as good as random, and each mispredicted one cost the work of the
+// columns after it. The fit's rounded division is done in float (faster than
+// idiv and exact: both operands are integers below 2^20, and a quotient that is
+// no integer lies at least 1/denominator > 2^-17 from one, far more than the
+// float rounding error of a quotient of at most 9, < 2^-20). IEEE division and
+// truncation give the same bits in a scalar or a vector register, so every path
+// agrees, however the compiler vectorises this loop.
+inline void decisionRow(const BandSetup& s, bool subpixel, const int32_t* __restrict best_ks,
+                        const int32_t* __restrict min_costs, const int32_t* __restrict larger_costs,
+                        const int32_t* __restrict smaller_costs, int begin, int end,
+                        int16_t* __restrict disparity_row) {
+  // Masks (all ones or zero) instead of conditions, so that the loop vectorises.
+  const int top = s.min_disparity + s.count - 1;
+  const int last_k = s.count - 1;
+  const int invalid = s.invalid;
+  const int fit_wanted = subpixel ? -1 : 0;
   for (int xc = begin; xc < end; ++xc) {
+    const int best_k = best_ks[xc];
+    const int towards_larger = larger_costs[xc];    // cost at disparity + 1
+    const int towards_smaller = smaller_costs[xc];  // cost at disparity - 1
+    const int half_denominator = std::max(towards_larger, towards_smaller) - min_costs[xc];
+    const int numerator = 16 * (towards_smaller - towards_larger);
+    // numerator >= 0 ? numerator + half : numerator - half.
+    const int sign = -static_cast<int>(numerator < 0);
+    const int rounded = numerator + ((half_denominator ^ sign) - sign);
+    const int fit = fit_wanted & -static_cast<int>(best_k > 0) &
+                    -static_cast<int>(best_k < last_k) & -static_cast<int>(half_denominator > 0);
+    // Where there is no fit: 0 / 1.
     const int step =
-        static_cast<int>(static_cast<float>(numerators[xc]) / static_cast<float>(denominators[xc]));
-    disparity_row[xc] = static_cast<int16_t>(disparity_row[xc] + step);
+        static_cast<int>(static_cast<float>(rounded & fit) /
+                         static_cast<float>((2 * half_denominator & fit) | (1 & ~fit)));
+    const int none = -static_cast<int>(best_k < 0);
+    disparity_row[xc] =
+        static_cast<int16_t>(((16 * (top - best_k) + step) & ~none) | (invalid & none));
   }
 }
 
@@ -123,15 +130,16 @@ void leftRightCheck(const SadKernelConfig& config, const BandSetup& s, const cv:
   const int first_x = s.sad_begin + s.half;
   const int last_x = s.width - 1 - s.half;
   const int max_diff = config.left_right_max_diff;
+  const int16_t invalid = s.invalid;
   for (int xc = s.match_begin; xc < s.full_end; ++xc) {
-    if (disparity_row[xc] == s.invalid) continue;
+    // Most columns are decided by right_first alone, without a branch on it:
+    // where the disparity is invalid, k is a stale winner (still in range) and
+    // the outcome is discarded. Only the rare ties left of the window branch.
+    const int16_t disparity = disparity_row[xc];
     const int k = best_ks[xc];
     const int first_left = right_first[xc + s.offset + k];
-    if (first_left > xc + max_diff) {
-      disparity_row[xc] = s.invalid;
-      continue;
-    }
-    if (first_left >= xc - max_diff) continue;
+    disparity_row[xc] = first_left > xc + max_diff ? invalid : disparity;
+    if (!(first_left < xc - max_diff && disparity != invalid)) continue;
     const int right_best = right_min[xc + s.offset + k];
     bool consistent = false;
     for (int j = -max_diff; j <= max_diff && !consistent; ++j) {

@@ -172,8 +172,13 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
 
   // Running column sums (width x D int16, rows 64-byte aligned by cv::Mat).
   cv::Mat column_sums(width, count, CV_16SC1, cv::Scalar(0));
-  alignas(64) int16_t scratch[kMaxDisparities];
-  alignas(64) int16_t masked[kMaxDisparities];
+  // Costs of one column, with a register of zeros either side: the decision
+  // reads the costs one index beyond the winner unconditionally (used only
+  // where it lies inside).
+  alignas(64) int16_t scratch_buffer[kMaxDisparities + 2 * kLanes] = {};
+  alignas(64) int16_t masked_buffer[kMaxDisparities + 2 * kLanes] = {};
+  int16_t* const scratch = scratch_buffer + kLanes;
+  int16_t* const masked = masked_buffer + kLanes;
   std::vector<uint32_t> texture_columns(width, 0);
   std::vector<int> energy(width, 0);
   std::vector<int16_t> right_min, right_first;
@@ -184,8 +189,11 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
     row_costs =
         cv::Mat(width, count, CV_16SC1, cv::Scalar(0));  // read before written at the borders
   }
-  std::vector<int16_t> best_ks(width, 0);
-  std::vector<int32_t> numerators(width, 0), denominators(width, 1);  // subpixel steps
+  std::vector<int16_t> best_ks(width, 0);  // for the left-right check
+  // Per centre column, for decisionRow: winner (-1: none), its cost, and the
+  // costs at the indices either side.
+  std::vector<int32_t> candidates(width, -1), min_costs(width, 0), larger_costs(width, 0),
+      smaller_costs(width, 0);
 
   // The band's first row: column sums from scratch.
   for (int r = row_begin - half; r <= row_begin + half; ++r) {
@@ -220,8 +228,7 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
     }
     textureRow(s, config.max_clipped_count, texture_columns.data(), confidence_row, energy.data());
     if (s.match_begin < s.full_end) {
-      std::fill(numerators.begin() + s.match_begin, numerators.begin() + s.full_end, 0);
-      std::fill(denominators.begin() + s.match_begin, denominators.begin() + s.full_end, 1);
+      std::fill(candidates.begin() + s.match_begin, candidates.begin() + s.full_end, -1);
     }
     if (check_right) {
       std::fill(right_min.begin(), right_min.end(), kMaxCost);
@@ -262,8 +269,11 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
       }
       if (!decide_here) continue;
 
+      // No branch on the outcome from here (see decisionRow): the winner, or
+      // -1 when it is rejected, and the costs the fit needs are stored.
       int min_cost = 0;
       int best_k = 0;
+      bool accepted = true;
       const int16_t* decision_costs = costs;
       if (xc < s.full_begin) {
         // Left border: only the disparities whose window fits in the right image.
@@ -279,28 +289,27 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
         }
         best_k = bestIndex<kRegs>(masked_sad, &min_cost);
         // A minimum on the cut-off is no minimum: the match may lie beyond it.
-        if (best_k == first_k) continue;
-        if (s.uniqueness_q16 > 0 &&
-            !isUnique<kRegs>(masked_sad, best_k, uniquenessThreshold(s, min_cost))) {
-          continue;
+        accepted = best_k != first_k;
+        if (s.uniqueness_q16 > 0) {
+          accepted &= isUnique<kRegs>(masked_sad, best_k, uniquenessThreshold(s, min_cost));
         }
         decision_costs = masked;
       } else {
         best_k = bestIndex<kRegs>(sad, &min_cost);
-        if (s.uniqueness_q16 > 0 &&
-            !isUnique<kRegs>(sad, best_k, uniquenessThreshold(s, min_cost))) {
-          continue;
+        if (s.uniqueness_q16 > 0) {
+          accepted = isUnique<kRegs>(sad, best_k, uniquenessThreshold(s, min_cost));
         }
       }
-      disparity_row[xc] = decide(s, config.subpixel, decision_costs, best_k, min_cost,
-                                 &numerators[xc], &denominators[xc]);
+      // best_k | 0 when accepted, | -1 (all ones) when not.
+      candidates[xc] = best_k | (static_cast<int>(accepted) - 1);
+      min_costs[xc] = min_cost;
+      larger_costs[xc] = decision_costs[best_k - 1];
+      smaller_costs[xc] = decision_costs[best_k + 1];
       best_ks[xc] = static_cast<int16_t>(best_k);
     }
 
-    // Invalid columns have the fraction 0 / 1, so they keep their value.
-    if (config.subpixel) {
-      subpixelRow(numerators.data(), denominators.data(), s.match_begin, s.full_end, disparity_row);
-    }
+    decisionRow(s, config.subpixel, candidates.data(), min_costs.data(), larger_costs.data(),
+                smaller_costs.data(), s.match_begin, s.full_end, disparity_row);
     if (check_right) {
       right_minima.flush(right_min.data() + width - half + offset,
                          right_first.data() + width - half + offset);

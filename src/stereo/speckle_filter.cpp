@@ -7,13 +7,6 @@
 namespace hdr_stereo {
 namespace stereo {
 
-int32_t SpeckleFilter::newLabel() {
-  const int32_t label = static_cast<int32_t>(parent_.size());
-  parent_.push_back(label);
-  size_.push_back(0);
-  return label;
-}
-
 int32_t SpeckleFilter::root(int32_t label) {
   int32_t r = label;
   while (parent_[r] != r) r = parent_[r];
@@ -44,60 +37,74 @@ void SpeckleFilter::apply(cv::Mat& disparity, int16_t invalid, int max_speckle_s
   }
   const int width = disparity.cols;
   const int height = disparity.rows;
-  labels_.resize(static_cast<size_t>(width) * height);
-  parent_.clear();
-  size_.clear();
-  newLabel();  // label 0: invalid pixels, no region
+  run_begin_.clear();
+  run_end_.clear();
+  row_runs_.assign(1, 0);
 
-  // Pass 1: provisional labels from the left and upper neighbours, joined when
-  // both connect; counts per provisional label.
+  // Pass 1, per row: the runs (maximal horizontal stretches of valid pixels,
+  // neighbours within max_diff), each a provisional label (its index); then
+  // every run joined with each run above it that it overlaps and touches
+  // somewhere within max_diff. Runs of both rows are in increasing x, so the
+  // overlapping pairs come from one merge walk.
+  parent_.clear();
   for (int y = 0; y < height; ++y) {
     const int16_t* row = disparity.ptr<int16_t>(y);
-    const int16_t* up = y > 0 ? disparity.ptr<int16_t>(y - 1) : nullptr;
-    int32_t* labels = labels_.data() + static_cast<size_t>(width) * y;
-    const int32_t* labels_up = labels - width;
-    for (int x = 0; x < width; ++x) {
-      const int d = row[x];
-      if (d == invalid) {
-        labels[x] = 0;
-        continue;
+    const int32_t first = static_cast<int32_t>(run_begin_.size());
+    int x = 0;
+    while (x < width) {
+      while (x < width && row[x] == invalid) ++x;
+      if (x == width) break;
+      const int begin = x;
+      for (++x; x < width && row[x] != invalid && std::abs(row[x] - row[x - 1]) <= max_diff; ++x) {
       }
-      int32_t label = 0;
-      if (x > 0 && labels[x - 1] != 0 && std::abs(d - row[x - 1]) <= max_diff) {
-        label = labels[x - 1];
-      }
-      if (up != nullptr && labels_up[x] != 0 && std::abs(d - up[x]) <= max_diff) {
-        if (label == 0) {
-          label = labels_up[x];
-        } else if (label != labels_up[x]) {
-          merge(label, labels_up[x]);
+      parent_.push_back(static_cast<int32_t>(run_begin_.size()));
+      run_begin_.push_back(begin);
+      run_end_.push_back(x);
+    }
+    const int32_t end = static_cast<int32_t>(run_begin_.size());
+    row_runs_.push_back(end);
+    if (y == 0) continue;
+    const int16_t* up = disparity.ptr<int16_t>(y - 1);
+    int32_t a = first;             // this row's run
+    int32_t b = row_runs_[y - 1];  // the row above's run
+    const int32_t b_end = first;
+    while (a < end && b < b_end) {
+      const int lo = std::max(run_begin_[a], run_begin_[b]);
+      const int hi = std::min(run_end_[a], run_end_[b]);
+      if (lo < hi && root(a) != root(b)) {
+        for (int xo = lo; xo < hi; ++xo) {
+          if (std::abs(row[xo] - up[xo]) <= max_diff) {
+            merge(a, b);
+            break;
+          }
         }
       }
-      if (label == 0) label = newLabel();
-      labels[x] = label;
-      ++size_[label];
+      if (run_end_[a] < run_end_[b]) {
+        ++a;
+      } else {
+        ++b;
+      }
     }
   }
 
-  // Pass 2: every label to its root (parents are smaller, so already resolved),
-  // sizes summed into the roots; then per label whether its region goes.
-  const int32_t count = static_cast<int32_t>(parent_.size());
-  for (int32_t label = 1; label < count; ++label) {
-    const int32_t r = parent_[parent_[label]];
-    parent_[label] = r;
-    if (r != label) size_[r] += size_[label];
-  }
-  removed_.assign(count, 0);
-  for (int32_t label = 1; label < count; ++label) {
-    removed_[label] = size_[parent_[label]] <= max_speckle_size ? 1 : 0;
+  // Pass 2: every run to its root (parents are smaller, so already resolved),
+  // lengths summed into the roots; then per run whether its region goes.
+  const int32_t count = static_cast<int32_t>(run_begin_.size());
+  size_.resize(count);
+  for (int32_t run = 0; run < count; ++run) size_[run] = run_end_[run] - run_begin_[run];
+  for (int32_t run = 0; run < count; ++run) {
+    const int32_t r = parent_[parent_[run]];
+    parent_[run] = r;
+    if (r != run) size_[r] += size_[run];
   }
 
-  // Pass 3: small regions invalid (label 0, the invalid pixels, is never removed).
+  // Pass 3: the runs of small regions invalid.
   for (int y = 0; y < height; ++y) {
     int16_t* row = disparity.ptr<int16_t>(y);
-    const int32_t* labels = labels_.data() + static_cast<size_t>(width) * y;
-    for (int x = 0; x < width; ++x) {
-      if (removed_[labels[x]]) row[x] = invalid;
+    for (int32_t run = row_runs_[y]; run < row_runs_[y + 1]; ++run) {
+      if (size_[parent_[run]] <= max_speckle_size) {
+        std::fill(row + run_begin_[run], row + run_end_[run], invalid);
+      }
     }
   }
 }

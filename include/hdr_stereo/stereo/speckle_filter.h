@@ -6,7 +6,9 @@
 // neighbours; a region of at most max_speckle_size pixels is set invalid. The
 // result equals cv::filterSpeckles (test_stereo_speckle_filter checks it), but
 // by union-find in raster order with buffers kept between frames instead of a
-// flood fill per region, which costs the matcher a third less time.
+// flood fill per region: over runs (a row's stretches of connected pixels)
+// rather than pixels, so that the per-pixel work is a compare, and regions are
+// joined once per pair of overlapping runs of consecutive rows.
 
 #include <opencv2/core.hpp>
 
@@ -24,14 +26,15 @@ class SpeckleFilter {
   void apply(cv::Mat& disparity, int16_t invalid, int max_speckle_size, int max_diff);
 
  private:
-  int32_t newLabel();
-  int32_t root(int32_t label);
+  int32_t root(int32_t run);
   void merge(int32_t a, int32_t b);
 
-  std::vector<int32_t> labels_;   // per pixel: provisional region label, 0 = invalid
-  std::vector<int32_t> parent_;   // per label: union-find parent (smaller label), root = self
-  std::vector<int32_t> size_;     // per label: pixels labelled with it, then per root: region size
-  std::vector<uint8_t> removed_;  // per label: 1 when its region is a speckle
+  // Runs: maximal horizontal stretches of one row's valid pixels whose
+  // neighbours differ by at most max_diff, numbered in raster order.
+  std::vector<int32_t> run_begin_, run_end_;  // per run: its columns [begin, end)
+  std::vector<int32_t> row_runs_;             // per row y: runs [row_runs_[y], row_runs_[y + 1])
+  std::vector<int32_t> parent_;  // per run: union-find parent (a smaller run), root = self
+  std::vector<int32_t> size_;    // per run: its length, then per root: the region's size
 };
 
 }  // namespace stereo
