@@ -226,6 +226,17 @@ struct Lanes {
     *d1 = absDiff(l, r + kLanes);
   }
   static int16_t horizontalMin(const Reg& a) { return *std::min_element(a.v, a.v + kLanes); }
+  static Reg broadcastMin(const Reg& a) { return set1(horizontalMin(a)); }
+  static Reg equal(const Reg& a, const Reg& b) {
+    return map(a, b, [](int x, int y) { return x == y ? -1 : 0; });
+  }
+  // (a * b) >> 16 of the lanes as unsigned 16-bit numbers.
+  static Reg mulhiUnsigned(const Reg& a, const Reg& b) {
+    return map(a, b, [](int x, int y) {
+      return static_cast<int>(
+          (static_cast<uint32_t>(static_cast<uint16_t>(x)) * static_cast<uint16_t>(y)) >> 16);
+    });
+  }
   // Bit i of the result: lane i of the masks a then b (all ones or zero).
   static uint64_t maskBits2(const Reg& a, const Reg& b) {
     uint64_t bits = 0;
@@ -261,6 +272,8 @@ inline int16_t horizontalMin128(__m128i v) {
   static Reg sub(Reg a, Reg b) { return P##_sub_epi16(a, b); }                                   \
   static Reg min(Reg a, Reg b) { return P##_min_epi16(a, b); }                                   \
   static Reg greater(Reg a, Reg b) { return P##_cmpgt_epi16(a, b); }                            \
+  static Reg equal(Reg a, Reg b) { return P##_cmpeq_epi16(a, b); }                               \
+  static Reg mulhiUnsigned(Reg a, Reg b) { return P##_mulhi_epu16(a, b); }                       \
   static Reg emptyMask() { return zero(); }
 // clang-format on
 
@@ -295,6 +308,12 @@ struct Lanes {
     *d1 = _mm_unpackhi_epi8(d, _mm_setzero_si128());
   }
   static int16_t horizontalMin(Reg a) { return horizontalMin128(a); }
+  static Reg broadcastMin(Reg v) {
+    v = _mm_min_epi16(v, _mm_shuffle_epi32(v, _MM_SHUFFLE(1, 0, 3, 2)));
+    v = _mm_min_epi16(v, _mm_shuffle_epi32(v, _MM_SHUFFLE(2, 3, 0, 1)));
+    return _mm_min_epi16(v, _mm_shufflehi_epi16(_mm_shufflelo_epi16(v, _MM_SHUFFLE(2, 3, 0, 1)),
+                                                _MM_SHUFFLE(2, 3, 0, 1)));
+  }
   // Signed saturation keeps all-ones lanes all ones: one byte per lane, a then b.
   static uint64_t maskBits2(Reg a, Reg b) {
     return static_cast<uint32_t>(_mm_movemask_epi8(_mm_packs_epi16(a, b)));
@@ -342,6 +361,11 @@ struct Lanes {
   static int16_t horizontalMin(Reg a) {
     return static_cast<int16_t>(_mm_cvtsi128_si32(_mm_minpos_epu16(
         _mm_min_epi16(_mm256_castsi256_si128(a), _mm256_extracti128_si256(a, 1)))));
+  }
+  // The same minimum in every lane, without a round trip through a scalar register.
+  static Reg broadcastMin(Reg a) {
+    return _mm256_broadcastw_epi16(
+        _mm_minpos_epu16(_mm_min_epi16(_mm256_castsi256_si128(a), _mm256_extracti128_si256(a, 1))));
   }
   // packs interleaves the 128-bit halves (a lo, b lo, a hi, b hi); the permute
   // puts a's lanes before b's.
@@ -395,6 +419,8 @@ struct Lanes {
   static Reg sub(Reg a, Reg b) { return _mm512_sub_epi16(a, b); }
   static Reg min(Reg a, Reg b) { return _mm512_min_epi16(a, b); }
   static Mask greater(Reg a, Reg b) { return _mm512_cmpgt_epi16_mask(a, b); }
+  static Mask equal(Reg a, Reg b) { return _mm512_cmpeq_epi16_mask(a, b); }
+  static Reg mulhiUnsigned(Reg a, Reg b) { return _mm512_mulhi_epu16(a, b); }
   static Reg select(Mask mask, Reg a, Reg b) { return _mm512_mask_blend_epi16(mask, b, a); }
   static Mask emptyMask() { return 0; }
   // Lane i takes lane i + 1 of the pair (a, next): one two-source permute.
@@ -422,6 +448,13 @@ struct Lanes {
     const __m256i m = _mm256_min_epi16(lowerHalf(a), upperHalf(a));
     return static_cast<int16_t>(_mm_cvtsi128_si32(_mm_minpos_epu16(
         _mm_min_epi16(_mm256_castsi256_si128(m), _mm256_extracti128_si256(m, 1)))));
+  }
+  static Reg broadcastMin(Reg a) {
+    const __m256i m = _mm256_min_epi16(lowerHalf(a), upperHalf(a));
+    // The zero-masked form: the plain one spells an "undefined" register (see lowerHalf).
+    return _mm512_maskz_broadcastw_epi16(
+        ~__mmask32{0},
+        _mm_minpos_epu16(_mm_min_epi16(_mm256_castsi256_si128(m), _mm256_extracti128_si256(m, 1))));
   }
   static uint64_t maskBits2(Mask a, Mask b) {
     return static_cast<uint64_t>(a) | (static_cast<uint64_t>(b) << 32);

@@ -111,6 +111,41 @@ HDR_STEREO_INLINE bool isUnique(const Reg (&sad)[kRegs], int best_k, int thresho
   return others == 0;
 }
 
+// bestIndex and isUnique in one, for up to 64 costs (one mask word), with a
+// shorter dependency chain: the minimum is broadcast and the threshold formed
+// in vector registers (no round trip through a scalar register), and the
+// uniqueness test takes the winner's bit from the mask (lowest set bit) rather
+// than from its index. Same results: threshold = min(best + best * q >> 16,
+// kMaxCost - 1) as uniquenessThreshold (q < 2^16 here, so the product's upper
+// half is the shift); best < kMaxCost, so nothing overflows.
+template <int kRegs>
+HDR_STEREO_INLINE int decideWord(const Reg (&sad)[kRegs], bool test_uniqueness, Reg q, bool q_full,
+                                 int* min_cost, bool* unique) {
+  static_assert(kRegs * kLanes <= 64, "one mask word");
+  Reg min_v = sad[0];
+  for (int b = 1; b < kRegs; ++b) min_v = Lanes::min(min_v, sad[b]);
+  min_v = Lanes::broadcastMin(min_v);
+  *min_cost = Lanes::firstLane(min_v);
+  Mask at_best[kRegs];
+  for (int b = 0; b < kRegs; ++b) at_best[b] = Lanes::equal(sad[b], min_v);
+  uint64_t best_bits[kMaskWords];
+  maskBits<kRegs>(at_best, best_bits);
+  if (test_uniqueness) {
+    // limit = threshold + 1: min(best + best * q >> 16, kMaxCost - 1) + 1.
+    // q = 2^16 (uniqueness_ratio 100) has no 16-bit lane: best * q >> 16 = best.
+    const Reg product = q_full ? min_v : Lanes::mulhiUnsigned(min_v, q);
+    const Reg excess = Lanes::min(product, Lanes::sub(Lanes::set1(kMaxCost - 1), min_v));
+    const Reg limit = Lanes::add(Lanes::add(min_v, excess), Lanes::set1(1));
+    Mask close[kRegs];
+    for (int b = 0; b < kRegs; ++b) close[b] = Lanes::greater(limit, sad[b]);
+    uint64_t close_bits[kMaskWords];
+    maskBits<kRegs>(close, close_bits);
+    const uint64_t first = best_bits[0] & (~best_bits[0] + 1);  // the winner's bit
+    *unique = (close_bits[0] & ~(first | (first << 1) | (first >> 1))) == 0;
+  }
+  return __builtin_ctzll(best_bits[0]);
+}
+
 // Right-image minima for the left-right check: the left pixel's cost at index k
 // belongs to right pixel (base + k), so both are walked contiguously. With each
 // minimum, the first left column that reaches it: columns come in increasing
@@ -238,6 +273,11 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
     Reg sad[kRegs];
     for (int b = 0; b < kRegs; ++b) sad[b] = Lanes::zero();
     RightMinima<kRegs> right_minima;
+    // Up to 64 disparities: decideWord.
+    constexpr bool kOneWord = kRegs * kLanes <= 64;
+    const bool uniqueness_in_word = s.uniqueness_q16 > 0;
+    const bool q_full = s.uniqueness_q16 > 0xffff;
+    const Reg q_v = Lanes::set1(static_cast<int16_t>(s.uniqueness_q16 & 0xffff));
     for (int x = s.sad_begin; x < width; ++x) {
       int16_t* hs = column_sums.ptr<int16_t>(x);
       const bool full = x >= s.sad_begin + window;
@@ -287,19 +327,31 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
           Lanes::store(masked + kLanes * b, masked_sad[b]);
           k_v = Lanes::add(k_v, Lanes::set1(kLanes));
         }
-        best_k = bestIndex<kRegs>(masked_sad, &min_cost);
-        // A minimum on the cut-off is no minimum: the match may lie beyond it.
-        accepted = best_k != first_k;
-        if (s.uniqueness_q16 > 0) {
-          accepted &= isUnique<kRegs>(masked_sad, best_k, uniquenessThreshold(s, min_cost));
+        if constexpr (kOneWord) {
+          bool unique = true;
+          best_k =
+              decideWord<kRegs>(masked_sad, uniqueness_in_word, q_v, q_full, &min_cost, &unique);
+          accepted = unique;
+        } else {
+          best_k = bestIndex<kRegs>(masked_sad, &min_cost);
+          if (s.uniqueness_q16 > 0) {
+            accepted = isUnique<kRegs>(masked_sad, best_k, uniquenessThreshold(s, min_cost));
+          }
         }
+        // A minimum on the cut-off is no minimum: the match may lie beyond it.
+        accepted &= best_k != first_k;
         decision_costs = masked;
+      } else if constexpr (kOneWord) {
+        bool unique = true;
+        best_k = decideWord<kRegs>(sad, uniqueness_in_word, q_v, q_full, &min_cost, &unique);
+        accepted = unique;
       } else {
         best_k = bestIndex<kRegs>(sad, &min_cost);
         if (s.uniqueness_q16 > 0) {
           accepted = isUnique<kRegs>(sad, best_k, uniquenessThreshold(s, min_cost));
         }
       }
+
       // best_k | 0 when accepted, | -1 (all ones) when not.
       candidates[xc] = best_k | (static_cast<int>(accepted) - 1);
       min_costs[xc] = min_cost;

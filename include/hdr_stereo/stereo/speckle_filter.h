@@ -33,6 +33,9 @@ class SpeckleFilter {
   // neighbours differ by at most max_diff, numbered in raster order.
   std::vector<int32_t> run_begin_, run_end_;  // per run: its columns [begin, end)
   std::vector<int32_t> row_runs_;             // per row y: runs [row_runs_[y], row_runs_[y + 1])
+  // Per pixel of the current row: a condition as 0/1 bytes, then as bits (64 a word).
+  std::vector<uint8_t> flags_;
+  std::vector<uint64_t> valid_bits_, joins_left_, joins_up_;
   std::vector<int32_t> parent_;  // per run: union-find parent (a smaller run), root = self
   std::vector<int32_t> size_;    // per run: its length, then per root: the region's size
 };
