@@ -2,19 +2,27 @@
 // other, bit for bit: disparity and confidence of every pixel, on the Middlebury
 // pairs and on random images, over the matcher's parameter space. The portable
 // path is the reference (plain C++); each SIMD path this CPU runs must equal it.
+// And every path against a direct implementation of the matcher's rules (each
+// window's SAD summed from scratch, no incremental sums, no SIMD, no shared
+// code but the prefilter), so that a faster kernel cannot change the output.
 #include <gtest/gtest.h>
 
+#include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "hdr_stereo/stereo/block_matcher.h"
+#include "hdr_stereo/stereo/prefilter.h"
 
 namespace hdr_stereo {
 namespace stereo {
@@ -174,6 +182,190 @@ TEST(SadKernel, PathsAgreeBitForBitOnRandomImagesAndParameters) {
   }
   EXPECT_GT(compared, 20);
   EXPECT_GT(valid, 0);
+}
+
+// The matcher's rules, written out directly (doc/stereo.md, "Matching"):
+// SAD over the window of the prefiltered images (the right one "no response",
+// cap, outside the image), texture energy with the clipped rule, winner = the
+// first smallest cost, StereoBM's uniqueness test, the border search's cut-off,
+// the equiangular subpixel fit (exact integer division), the left-right check
+// (the right pixel's best cost over all left pixels reached within
+// left_right_max_diff), then cv::filterSpeckles.
+DisparityImage directMatch(const cv::Mat& left, const cv::Mat& right, const MatcherParams& p) {
+  cv::Mat l, r, clipped;
+  prefilter(left, p.prefilter, p.prefilter_size, p.prefilter_cap, l);
+  prefilter(right, p.prefilter, p.prefilter_size, p.prefilter_cap, r);
+  clippedMask(left, p.black_level, p.saturation_level, clipped);
+  const int width = left.cols, height = left.rows, half = p.window_size / 2;
+  const int count = p.num_disparities, cap = p.prefilter_cap, min_d = p.min_disparity;
+  const int16_t invalid = static_cast<int16_t>(16 * (min_d - 1));
+  const int max_clipped =
+      static_cast<int>(std::floor(p.max_clipped_fraction * p.window_size * p.window_size));
+  const int texture_threshold = std::max(1, static_cast<int>(std::ceil(p.texture_threshold)));
+  const int64_t q16 = std::lround(p.uniqueness_ratio / 100.0 * 65536.0);
+  // k = 0 .. count - 1 is disparity min_d + count - 1 - k.
+  auto disparityOf = [&](int k) { return min_d + count - 1 - k; };
+  const int full_begin = std::max(half, min_d + count - 1 + half);
+  const int full_end = std::min(width - half, width - half + min_d);
+  const int match_begin =
+      p.border_search
+          ? std::min(full_begin, std::max(half, min_d + half - 1 + p.min_border_disparities))
+          : full_begin;
+
+  cv::Mat disparity16(height, width, CV_16SC1, cv::Scalar(invalid));
+  DisparityImage out;
+  out.confidence = cv::Mat(height, width, CV_32FC1, cv::Scalar(0.0f));
+  std::vector<int> costs(static_cast<size_t>(width) * count);  // one row: costs[x * count + k]
+  for (int y = half; y < height - half; ++y) {
+    for (int x = half; x < width - half; ++x) {
+      int energy = 0, clipped_count = 0;
+      for (int dy = -half; dy <= half; ++dy) {
+        for (int dx = -half; dx <= half; ++dx) {
+          energy += std::abs(l.at<uint8_t>(y + dy, x + dx) - cap);
+          clipped_count += clipped.at<uint8_t>(y + dy, x + dx);
+        }
+      }
+      out.confidence.at<float>(y, x) = static_cast<float>(clipped_count > max_clipped ? 0 : energy);
+      for (int k = 0; k < count; ++k) {
+        int sad = 0;
+        for (int dy = -half; dy <= half; ++dy) {
+          for (int dx = -half; dx <= half; ++dx) {
+            const int xr = x + dx - disparityOf(k);
+            const int rv = xr >= 0 && xr < width ? r.at<uint8_t>(y + dy, xr) : cap;
+            sad += std::abs(l.at<uint8_t>(y + dy, x + dx) - rv);
+          }
+        }
+        costs[static_cast<size_t>(x) * count + k] = sad;
+      }
+    }
+    std::vector<int> best_ks(width, 0);
+    int16_t* row = disparity16.ptr<int16_t>(y);
+    for (int x = match_begin; x < full_end; ++x) {
+      if (out.confidence.at<float>(y, x) < texture_threshold) continue;
+      std::vector<int> c(costs.begin() + static_cast<long>(x) * count,
+                         costs.begin() + static_cast<long>(x + 1) * count);
+      const int first_k = x < full_begin ? min_d + count - 1 - x + half : 0;
+      for (int k = 0; k < first_k; ++k) c[k] = 32767;  // windows beyond the right image
+      const int best_k = static_cast<int>(std::min_element(c.begin(), c.end()) - c.begin());
+      const int best = c[best_k];
+      if (x < full_begin && best_k == first_k) continue;
+      if (q16 > 0) {
+        const int threshold = static_cast<int>(std::min<int64_t>(best + best * q16 / 65536, 32766));
+        bool unique = true;
+        for (int k = 0; k < count; ++k) {
+          if (std::abs(k - best_k) > 1 && c[k] <= threshold) unique = false;
+        }
+        if (!unique) continue;
+      }
+      int value = 16 * disparityOf(best_k);
+      if (p.subpixel && best_k > 0 && best_k < count - 1) {
+        const int larger = c[best_k - 1], smaller = c[best_k + 1];
+        const int denominator = 2 * (std::max(larger, smaller) - best);
+        if (denominator > 0) {
+          const int numerator = 16 * (smaller - larger);
+          value += (numerator >= 0 ? numerator + denominator / 2 : numerator - denominator / 2) /
+                   denominator;
+        }
+      }
+      row[x] = static_cast<int16_t>(value);
+      best_ks[x] = best_k;
+    }
+    if (!p.left_right_check) continue;
+    for (int x = match_begin; x < full_end; ++x) {
+      if (row[x] == invalid) continue;
+      // Left pixel x at index k sees the right pixel x + k - (min_d + count - 1);
+      // so does x' at k' = x + k - x'.
+      const int k = best_ks[x];
+      int right_best = std::numeric_limits<int>::max();
+      for (int xo = half; xo < width - half; ++xo) {
+        const int ko = x + k - xo;
+        if (ko >= 0 && ko < count) {
+          right_best = std::min(right_best, costs[static_cast<size_t>(xo) * count + ko]);
+        }
+      }
+      bool consistent = false;
+      for (int j = -p.left_right_max_diff; j <= p.left_right_max_diff; ++j) {
+        const int xj = x + j, kj = k - j;
+        if (xj >= half && xj < width - half && kj >= 0 && kj < count &&
+            costs[static_cast<size_t>(xj) * count + kj] <= right_best) {
+          consistent = true;
+        }
+      }
+      if (!consistent) row[x] = invalid;
+    }
+  }
+  if (p.speckle_size > 0) {
+    cv::filterSpeckles(disparity16, invalid, p.speckle_size,
+                       static_cast<int>(std::lround(16.0 * p.speckle_range)));
+  }
+  out.disparity = cv::Mat(height, width, CV_32FC1);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const int16_t d = disparity16.at<int16_t>(y, x);
+      out.disparity.at<float>(y, x) =
+          d == invalid ? std::numeric_limits<float>::quiet_NaN() : d / 16.0f;
+    }
+  }
+  return out;
+}
+
+TEST(SadKernel, EveryPathEqualsTheDirectImplementationOfTheRules) {
+  cv::RNG rng(20261216);
+  int compared = 0;
+  long valid = 0;
+  std::vector<SadKernel> kernels = simdKernels();
+  kernels.push_back(SadKernel::kPortable);
+  for (int trial = 0; trial < 60; ++trial) {
+    // Small random scenes (the direct SAD is slow), as in the test above.
+    const int width = rng.uniform(72, 120);
+    const int height = rng.uniform(24, 40);
+    cv::Mat scene(height, width + 80, CV_8UC1);
+    rng.fill(scene, cv::RNG::UNIFORM, 0, 256);
+    const int blur = 1 + 2 * rng.uniform(0, 3);
+    cv::GaussianBlur(scene, scene, cv::Size(blur, blur), 0);
+    scene(cv::Rect(rng.uniform(0, width / 2), 0, 12, height / 2)).setTo(255);
+    const int shift = rng.uniform(0, 40);
+    cv::Mat left = scene.colRange(40, 40 + width).clone();
+    cv::Mat right = scene.colRange(40 - shift / 2, 40 - shift / 2 + width).clone();
+    cv::Mat noise(right.size(), CV_8UC1);
+    rng.fill(noise, cv::RNG::UNIFORM, 0, 6);
+    right += noise;
+
+    MatcherParams params;
+    params.window_size = 5 + 2 * rng.uniform(0, 4);  // 5..11
+    // 16..80: one register, several, and more than one 64-bit mask word.
+    params.num_disparities = 16 * rng.uniform(1, 6);
+    params.min_disparity = rng.uniform(-12, 12);
+    params.texture_threshold = rng.uniform(0, 100);
+    const int uniqueness = rng.uniform(0, 4);
+    params.uniqueness_ratio = uniqueness == 0   ? 0.0
+                              : uniqueness == 1 ? 100.0
+                                                : rng.uniform(1.0, 40.0);
+    params.left_right_check = rng.uniform(0, 3) != 0;
+    params.left_right_max_diff = rng.uniform(0, 3);
+    params.subpixel = rng.uniform(0, 4) != 0;
+    params.border_search = rng.uniform(0, 3) != 0;
+    params.min_border_disparities = std::min(params.num_disparities, rng.uniform(2, 24));
+    params.speckle_size = rng.uniform(0, 2) == 0 ? 0 : 20;
+    params.speckle_range = rng.uniform(0, 3) * 0.5;
+    params.max_clipped_fraction = rng.uniform(0.0, 1.0);
+    params.threads = 1;
+    if (width < params.window_size + params.num_disparities) continue;
+    ASSERT_EQ(params.validate(), "");
+    const DisparityImage direct = directMatch(left, right, params);
+    for (SadKernel kernel : kernels) {
+      params.sad_kernel = kernel;
+      const DisparityImage result = BlockMatcher(params).compute(left, right);
+      EXPECT_EQ(differingPixels(direct, result), 0)
+          << sadKernelName(kernel) << ", trial " << trial << ": " << width << "x" << height
+          << ", window " << params.window_size << ", disparities " << params.min_disparity << "+"
+          << params.num_disparities << ", uniqueness " << params.uniqueness_ratio;
+    }
+    valid += cv::countNonZero(direct.disparity == direct.disparity);
+    ++compared;
+  }
+  EXPECT_GT(compared, 30);
+  EXPECT_GT(valid, 3000);
 }
 
 }  // namespace
