@@ -111,6 +111,41 @@ HDR_STEREO_INLINE bool isUnique(const Reg (&sad)[kRegs], int best_k, int thresho
   return others == 0;
 }
 
+// bestIndex and isUnique in one, for up to 64 costs (one mask word), with a
+// shorter dependency chain: the minimum is broadcast and the threshold formed
+// in vector registers (no round trip through a scalar register), and the
+// uniqueness test takes the winner's bit from the mask (lowest set bit) rather
+// than from its index. Same results: threshold = min(best + best * q >> 16,
+// kMaxCost - 1) as uniquenessThreshold (q < 2^16 here, so the product's upper
+// half is the shift); best < kMaxCost, so nothing overflows.
+template <int kRegs>
+HDR_STEREO_INLINE int decideWord(const Reg (&sad)[kRegs], bool test_uniqueness, Reg q, bool q_full,
+                                 int* min_cost, bool* unique) {
+  static_assert(kRegs * kLanes <= 64, "one mask word");
+  Reg min_v = sad[0];
+  for (int b = 1; b < kRegs; ++b) min_v = Lanes::min(min_v, sad[b]);
+  min_v = Lanes::broadcastMin(min_v);
+  *min_cost = Lanes::firstLane(min_v);
+  Mask at_best[kRegs];
+  for (int b = 0; b < kRegs; ++b) at_best[b] = Lanes::equal(sad[b], min_v);
+  uint64_t best_bits[kMaskWords];
+  maskBits<kRegs>(at_best, best_bits);
+  if (test_uniqueness) {
+    // limit = threshold + 1: min(best + best * q >> 16, kMaxCost - 1) + 1.
+    // q = 2^16 (uniqueness_ratio 100) has no 16-bit lane: best * q >> 16 = best.
+    const Reg product = q_full ? min_v : Lanes::mulhiUnsigned(min_v, q);
+    const Reg excess = Lanes::min(product, Lanes::sub(Lanes::set1(kMaxCost - 1), min_v));
+    const Reg limit = Lanes::add(Lanes::add(min_v, excess), Lanes::set1(1));
+    Mask close[kRegs];
+    for (int b = 0; b < kRegs; ++b) close[b] = Lanes::greater(limit, sad[b]);
+    uint64_t close_bits[kMaskWords];
+    maskBits<kRegs>(close, close_bits);
+    const uint64_t first = best_bits[0] & (~best_bits[0] + 1);  // the winner's bit
+    *unique = (close_bits[0] & ~(first | (first << 1) | (first >> 1))) == 0;
+  }
+  return __builtin_ctzll(best_bits[0]);
+}
+
 // Right-image minima for the left-right check: the left pixel's cost at index k
 // belongs to right pixel (base + k), so both are walked contiguously. With each
 // minimum, the first left column that reaches it: columns come in increasing
@@ -172,8 +207,13 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
 
   // Running column sums (width x D int16, rows 64-byte aligned by cv::Mat).
   cv::Mat column_sums(width, count, CV_16SC1, cv::Scalar(0));
-  alignas(64) int16_t scratch[kMaxDisparities];
-  alignas(64) int16_t masked[kMaxDisparities];
+  // Costs of one column, with a register of zeros either side: the decision
+  // reads the costs one index beyond the winner unconditionally (used only
+  // where it lies inside).
+  alignas(64) int16_t scratch_buffer[kMaxDisparities + 2 * kLanes] = {};
+  alignas(64) int16_t masked_buffer[kMaxDisparities + 2 * kLanes] = {};
+  int16_t* const scratch = scratch_buffer + kLanes;
+  int16_t* const masked = masked_buffer + kLanes;
   std::vector<uint32_t> texture_columns(width, 0);
   std::vector<int> energy(width, 0);
   std::vector<int16_t> right_min, right_first;
@@ -184,8 +224,11 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
     row_costs =
         cv::Mat(width, count, CV_16SC1, cv::Scalar(0));  // read before written at the borders
   }
-  std::vector<int16_t> best_ks(width, 0);
-  std::vector<int32_t> numerators(width, 0), denominators(width, 1);  // subpixel steps
+  std::vector<int16_t> best_ks(width, 0);  // for the left-right check
+  // Per centre column, for decisionRow: winner (-1: none), its cost, and the
+  // costs at the indices either side.
+  std::vector<int32_t> candidates(width, -1), min_costs(width, 0), larger_costs(width, 0),
+      smaller_costs(width, 0);
 
   // The band's first row: column sums from scratch.
   for (int r = row_begin - half; r <= row_begin + half; ++r) {
@@ -220,8 +263,7 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
     }
     textureRow(s, config.max_clipped_count, texture_columns.data(), confidence_row, energy.data());
     if (s.match_begin < s.full_end) {
-      std::fill(numerators.begin() + s.match_begin, numerators.begin() + s.full_end, 0);
-      std::fill(denominators.begin() + s.match_begin, denominators.begin() + s.full_end, 1);
+      std::fill(candidates.begin() + s.match_begin, candidates.begin() + s.full_end, -1);
     }
     if (check_right) {
       std::fill(right_min.begin(), right_min.end(), kMaxCost);
@@ -231,6 +273,11 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
     Reg sad[kRegs];
     for (int b = 0; b < kRegs; ++b) sad[b] = Lanes::zero();
     RightMinima<kRegs> right_minima;
+    // Up to 64 disparities: decideWord.
+    constexpr bool kOneWord = kRegs * kLanes <= 64;
+    const bool uniqueness_in_word = s.uniqueness_q16 > 0;
+    const bool q_full = s.uniqueness_q16 > 0xffff;
+    const Reg q_v = Lanes::set1(static_cast<int16_t>(s.uniqueness_q16 & 0xffff));
     for (int x = s.sad_begin; x < width; ++x) {
       int16_t* hs = column_sums.ptr<int16_t>(x);
       const bool full = x >= s.sad_begin + window;
@@ -262,8 +309,11 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
       }
       if (!decide_here) continue;
 
+      // No branch on the outcome from here (see decisionRow): the winner, or
+      // -1 when it is rejected, and the costs the fit needs are stored.
       int min_cost = 0;
       int best_k = 0;
+      bool accepted = true;
       const int16_t* decision_costs = costs;
       if (xc < s.full_begin) {
         // Left border: only the disparities whose window fits in the right image.
@@ -277,30 +327,41 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
           Lanes::store(masked + kLanes * b, masked_sad[b]);
           k_v = Lanes::add(k_v, Lanes::set1(kLanes));
         }
-        best_k = bestIndex<kRegs>(masked_sad, &min_cost);
-        // A minimum on the cut-off is no minimum: the match may lie beyond it.
-        if (best_k == first_k) continue;
-        if (s.uniqueness_q16 > 0 &&
-            !isUnique<kRegs>(masked_sad, best_k, uniquenessThreshold(s, min_cost))) {
-          continue;
+        if constexpr (kOneWord) {
+          bool unique = true;
+          best_k =
+              decideWord<kRegs>(masked_sad, uniqueness_in_word, q_v, q_full, &min_cost, &unique);
+          accepted = unique;
+        } else {
+          best_k = bestIndex<kRegs>(masked_sad, &min_cost);
+          if (s.uniqueness_q16 > 0) {
+            accepted = isUnique<kRegs>(masked_sad, best_k, uniquenessThreshold(s, min_cost));
+          }
         }
+        // A minimum on the cut-off is no minimum: the match may lie beyond it.
+        accepted &= best_k != first_k;
         decision_costs = masked;
+      } else if constexpr (kOneWord) {
+        bool unique = true;
+        best_k = decideWord<kRegs>(sad, uniqueness_in_word, q_v, q_full, &min_cost, &unique);
+        accepted = unique;
       } else {
         best_k = bestIndex<kRegs>(sad, &min_cost);
-        if (s.uniqueness_q16 > 0 &&
-            !isUnique<kRegs>(sad, best_k, uniquenessThreshold(s, min_cost))) {
-          continue;
+        if (s.uniqueness_q16 > 0) {
+          accepted = isUnique<kRegs>(sad, best_k, uniquenessThreshold(s, min_cost));
         }
       }
-      disparity_row[xc] = decide(s, config.subpixel, decision_costs, best_k, min_cost,
-                                 &numerators[xc], &denominators[xc]);
+
+      // best_k | 0 when accepted, | -1 (all ones) when not.
+      candidates[xc] = best_k | (static_cast<int>(accepted) - 1);
+      min_costs[xc] = min_cost;
+      larger_costs[xc] = decision_costs[best_k - 1];
+      smaller_costs[xc] = decision_costs[best_k + 1];
       best_ks[xc] = static_cast<int16_t>(best_k);
     }
 
-    // Invalid columns have the fraction 0 / 1, so they keep their value.
-    if (config.subpixel) {
-      subpixelRow(numerators.data(), denominators.data(), s.match_begin, s.full_end, disparity_row);
-    }
+    decisionRow(s, config.subpixel, candidates.data(), min_costs.data(), larger_costs.data(),
+                smaller_costs.data(), s.match_begin, s.full_end, disparity_row);
     if (check_right) {
       right_minima.flush(right_min.data() + width - half + offset,
                          right_first.data() + width - half + offset);
