@@ -108,7 +108,7 @@ stereo::ValidMask maskWhere(Keep keep) {
   return stereo::validMaskOf(image);
 }
 
-TEST(CoverageProber, OnANoisyCameraAnotherFrameOfTheSceneBeatsAWeakSetting) {
+TEST(CoverageProber, OnANoisyCameraNewPixelsComeFirstThenAnotherFrameOfTheScene) {
   // 50, 75 and 100 can all match pixels 0 .. 899; each frame misses a tenth
   // of them (its noise: a different tenth each). 25 alone sees 20 more. The
   // probe took two frames at 75.
@@ -126,14 +126,21 @@ TEST(CoverageProber, OnANoisyCameraAnotherFrameOfTheSceneBeatsAWeakSetting) {
   ASSERT_TRUE(rate);
   EXPECT_DOUBLE_EQ(*rate, 720.0 / 810.0);
   EXPECT_FALSE(redrawRate({{50, &m50}, {75, &m75}, {100, &m100}}, 1));  // no pair
-  // The set cover would spend the third frame on 25's 20 new pixels; a third
-  // frame of the scene is expected to find about 25 of its pixels no frame has.
+  // 25's 20 pixels are seen by no other setting: with a floor of 1 they
+  // are a surface worth the third frame (the map takes every frame, so a
+  // repeat draws nothing new there), ahead of a third frame of the scene.
   const CoverageChoice choice = chooseCoverageSettings(samples, 3, 1);
   EXPECT_DOUBLE_EQ(choice.redraw_rate, *rate);
-  EXPECT_EQ(choice.settings, (std::vector<double>{50, 75, 100}));
-  EXPECT_EQ(choice.covered_count, 900u);
-  // With five frames the weak one's 20 pixels (17.8 expected) come before a
-  // fourth draw of the scene (about 2.7); then a setting comes twice.
+  EXPECT_EQ(choice.settings, (std::vector<double>{25, 50, 75}));
+  EXPECT_EQ(choice.covered_count, 920u);
+  // With a floor above them, the expected coverage takes the third slot: a
+  // third frame of the scene finds about 25 of its pixels no frame has.
+  const CoverageChoice above = chooseCoverageSettings(samples, 3, 21);
+  EXPECT_DOUBLE_EQ(above.redraw_rate, *rate);
+  EXPECT_EQ(above.settings, (std::vector<double>{50, 75, 100}));
+  EXPECT_EQ(above.covered_count, 900u);
+  // With five frames: the weak setting, then a fourth draw of the scene at
+  // 100 (about 24.7 expected), then a setting comes twice.
   const CoverageChoice five = chooseCoverageSettings(samples, 5, 1);
   EXPECT_EQ(five.settings, (std::vector<double>{25, 50, 50, 75, 100}));
   // Without the noise (the two frames at 75 alike), the set cover chooses:
@@ -149,6 +156,26 @@ TEST(CoverageProber, OnANoisyCameraAnotherFrameOfTheSceneBeatsAWeakSetting) {
   // Too few pixels in the pair to measure the rate: the set cover.
   EXPECT_FALSE(redrawRate(samples, 811));
   EXPECT_DOUBLE_EQ(chooseCoverageSettings(samples, 3, 811).redraw_rate, 1.0);
+}
+
+// The scheduler takes the next probe's second frame at covering[0]: the
+// setting whose frame matched most, whichever rule chose.
+TEST(CoverageProber, TheFirstPickIsTheSettingThatMatchedMost) {
+  const stereo::ValidMask a = band(0, 3), b = band(2, 8), c = band(7, 10), again = band(3, 8);
+  // No pair: the set cover.
+  const CoverageChoice cover = chooseCoverageSettings({{0, &a}, {50, &b}, {100, &c}}, 3, 1);
+  EXPECT_DOUBLE_EQ(cover.redraw_rate, 1.0);
+  ASSERT_FALSE(cover.covering.empty());
+  EXPECT_DOUBLE_EQ(cover.covering.front(), 50);
+  // A pair at 50 with a rate below 1: the expected coverage.
+  const CoverageChoice expected =
+      chooseCoverageSettings({{0, &a}, {50, &b}, {50, &again}, {100, &c}}, 3, 1);
+  EXPECT_LT(expected.redraw_rate, 1.0);
+  ASSERT_FALSE(expected.covering.empty());
+  EXPECT_DOUBLE_EQ(expected.covering.front(), 50);
+  // Nothing valid: no pick.
+  const stereo::ValidMask none = band(0, 0);
+  EXPECT_TRUE(chooseCoverageSettings({{0, &none}, {50, &none}}, 3, 1).covering.empty());
 }
 
 TEST(CoverageProber, NothingValidFallsBackToTheFullRangeAndMissingMasksAreSkipped) {

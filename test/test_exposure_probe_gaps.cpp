@@ -117,8 +117,7 @@ std::map<int, Sample> finalSamples(const FaultyRun& r) {
   return last;
 }
 
-void expectSamplesAtTheirSettings(const FaultyRun& r, int probe_settings) {
-  const std::vector<double> settings = probeSettings(probe_settings);
+void expectSamplesAtTheirSettings(const FaultyRun& r, const std::vector<double>& settings) {
   for (const auto& s : r.samples) {
     EXPECT_DOUBLE_EQ(s.truth, settings[s.index])
         << "sample " << s.index << " taken from frame " << s.frame << " exposed at " << s.truth;
@@ -140,7 +139,7 @@ TEST(ProbeGapsPaper, AShortGapOnlyDelaysTheProbeAndGivesTheSameLimits) {
   for (const auto& sample : result.samples) EXPECT_TRUE(sample.valid_count);
   EXPECT_DOUBLE_EQ(result.limits.min, reference.results[0].limits.min);
   EXPECT_DOUBLE_EQ(result.limits.max, reference.results[0].limits.max);
-  expectSamplesAtTheirSettings(r, 8);
+  expectSamplesAtTheirSettings(r, probeSettings(8));
 }
 
 TEST(ProbeGapsPaper, AGapLongerThanTheSampleTimeoutRestartsTheProbe) {
@@ -170,7 +169,7 @@ TEST(ProbeGapsPaper, AGapLongerThanTheSampleTimeoutRestartsTheProbe) {
   ASSERT_EQ(reference.results.size(), 1u);
   EXPECT_DOUBLE_EQ(result.limits.min, reference.results[0].limits.min);
   EXPECT_DOUBLE_EQ(result.limits.max, reference.results[0].limits.max);
-  expectSamplesAtTheirSettings(r, 8);
+  expectSamplesAtTheirSettings(r, probeSettings(8));
 }
 
 TEST(ProbeGapsPaper, ASampleAtACommandNotTakenIsTakenAgainAtItsSetting) {
@@ -186,7 +185,7 @@ TEST(ProbeGapsPaper, ASampleAtACommandNotTakenIsTakenAgainAtItsSetting) {
   EXPECT_TRUE(r.results[0].limits_updated) << r.results[0].status;
   EXPECT_DOUBLE_EQ(r.results[0].limits.min, reference.results[0].limits.min);
   EXPECT_DOUBLE_EQ(r.results[0].limits.max, reference.results[0].limits.max);
-  expectSamplesAtTheirSettings(r, 8);
+  expectSamplesAtTheirSettings(r, probeSettings(8));
 }
 
 TEST(ProbeGapsPaper, AFixedSettingNotTakenIsSentAgain) {
@@ -212,7 +211,8 @@ TEST(ProbeGapsPaper, AFixedSettingNotTakenIsSentAgain) {
 
 TEST(ProbeGapsAdaptive, AProbeFrameLostRestartsTheProbe) {
   ExposureScheduler scheduler(adaptiveConfig(), kFramePeriod, kSpanDb);
-  // The first probe's frames are 5 .. 12 (one setting a frame); frame 8 is lost.
+  // The first probe's frames are 5 .. 13 (one setting a frame, and a second
+  // frame at the middle setting for the re-draw rate); frame 8 is lost.
   const FaultyRun r = runFaulty(scheduler, 60, {8});
   ASSERT_GE(r.results.size(), 1u);
   const ProbeResult& result = r.results[0];
@@ -222,9 +222,11 @@ TEST(ProbeGapsAdaptive, AProbeFrameLostRestartsTheProbe) {
       << result.status;
   EXPECT_EQ(result.covered_count, 100u);
   const auto final_samples = finalSamples(r);
-  ASSERT_EQ(final_samples.size(), 8u);
+  ASSERT_EQ(final_samples.size(), 9u);
   for (const auto& [index, sample] : final_samples) EXPECT_GT(sample.frame, 8) << index;
-  expectSamplesAtTheirSettings(r, 8);
+  std::vector<double> settings = probeSettings(8);
+  settings.push_back(settings[4]);
+  expectSamplesAtTheirSettings(r, settings);
 }
 
 TEST(ProbeGapsAdaptive, AGapInTheCycleRestartsNothing) {
@@ -245,7 +247,7 @@ TEST(ProbeGapsAdaptive, AProbeFrameNotAtItsSettingRestartsTheProbe) {
   EXPECT_TRUE(r.results[0].limits_updated) << r.results[0].status;
   EXPECT_EQ(r.results[0].restarts, 1);
   EXPECT_EQ(r.results[0].covered_count, 100u);
-  expectSamplesAtTheirSettings(r, 8);
+  expectSamplesAtTheirSettings(r, probeSettings(8));
 }
 
 TEST(ProbeGapsAdaptive, AProbeThatKeepsLosingFramesSaysSoAndKeepsTheSettings) {
@@ -260,7 +262,7 @@ TEST(ProbeGapsAdaptive, AProbeThatKeepsLosingFramesSaysSoAndKeepsTheSettings) {
   EXPECT_NE(result.status.find("probe restarted 3 time(s): frames missing"), std::string::npos)
       << result.status;
   EXPECT_TRUE(result.cycle_settings.empty());
-  expectSamplesAtTheirSettings(r, 8);
+  expectSamplesAtTheirSettings(r, probeSettings(8));
 }
 
 }  // namespace

@@ -338,7 +338,10 @@ AdaptiveRun runAdaptive(ExposureScheduler& scheduler, int frames,
 TEST(ExposureSchedulerAdaptive, ProbesOneSettingAFrameLabelledByTheResponseDelay) {
   ExposureScheduler scheduler(adaptiveConfig(), kFramePeriod, kSpanDb);
   const AdaptiveRun r = runAdaptive(scheduler, 50);
-  const std::vector<double> probe = probeSettings(8);
+  // The first probe's 9th frame is a second one at the middle setting (the
+  // re-draw rate's pair; no probe before it says where the scene is seen).
+  std::vector<double> probe = probeSettings(8);
+  probe.push_back(probe[4]);
   std::vector<int> sample_frames;
   for (size_t k = 0; k < r.plans.size(); ++k) {
     const FrameLabel& label = r.plans[k].frame;
@@ -350,12 +353,12 @@ TEST(ExposureSchedulerAdaptive, ProbesOneSettingAFrameLabelledByTheResponseDelay
     EXPECT_EQ(label.role, FrameRole::kProbe);
     EXPECT_EQ(label.merge.kind, stereo::MergeTag::Kind::kSet);
     EXPECT_EQ(label.merge.index, label.sample_index);
-    EXPECT_EQ(label.merge.size, 8);
+    EXPECT_EQ(label.merge.size, 9);
   }
-  // Eight consecutive frames, the first a response delay (5 frames) after the first command.
-  ASSERT_EQ(sample_frames.size(), 8u);
+  // Nine consecutive frames, the first a response delay (5 frames) after the first command.
+  ASSERT_EQ(sample_frames.size(), 9u);
   EXPECT_EQ(sample_frames.front(), 5);
-  EXPECT_EQ(sample_frames.back(), 12);
+  EXPECT_EQ(sample_frames.back(), 13);
   // Every frame the camera took at a commanded setting is merged: no dead frames.
   for (size_t k = 0; k < r.plans.size(); ++k) {
     if (r.truth[k]) {
@@ -421,13 +424,15 @@ TEST(ExposureSchedulerAdaptive, ProbesAgainWhenACycleSettingsCountDrops) {
   EXPECT_EQ(patient.reprobesOnDrop(), 0);
 }
 
-// From the second probe on, a consecutive probe takes one frame more, at the
-// setting that matched most at the probe before, for the re-draw rate.
+// A consecutive probe takes one frame more, for the re-draw rate: the first
+// at the middle setting, the later ones at the setting that matched most at
+// the probe before (the choice's first pick, CoverageChoice::covering[0]).
 TEST(ExposureSchedulerAdaptive, ProbesTakeASecondFrameWhereTheLastProbeMatchedMost) {
   ExposureScheduler scheduler(adaptiveConfig(), kFramePeriod, kSpanDb);
   const AdaptiveRun r = runAdaptive(scheduler, 25 * 6);  // probes at 0 s and 5 s
   ASSERT_GE(r.results.size(), 2u);
-  ASSERT_EQ(r.results[0].samples.size(), 8u);
+  ASSERT_EQ(r.results[0].samples.size(), 9u);
+  EXPECT_DOUBLE_EQ(r.results[0].samples[8].setting, probeSettings(8)[4]);
   ASSERT_EQ(r.results[1].samples.size(), 9u);
   // The first probe's most (14.3, 28.6, 71.4 and 85.7 each see one half,
   // 50 pixels): the first of equals, 14.3.
@@ -446,7 +451,7 @@ TEST(ExposureSchedulerAdaptive, ProbesTakeASecondFrameWhereTheLastProbeMatchedMo
   int nine = 0;
   for (size_t k = 0; k < r.plans.size(); ++k) {
     const FrameLabel& label = r.plans[k].frame;
-    if (label.sample_index != 8) continue;
+    if (label.sample_index != 8 || stampOf(k) <= r.result_stamps[0]) continue;
     ++nine;
     EXPECT_DOUBLE_EQ(*r.truth[k], most_setting);
     EXPECT_EQ(label.merge.size, 9);

@@ -76,10 +76,12 @@ TEST(ExposureSimLoop, AdaptiveLabelsAreTheSettingsFramesWereExposedAt) {
     EXPECT_NEAR(effective, *plan.frame.effective_setting, 1e-6) << "frame " << k;
     if (plan.frame.sample_index >= 0) {
       ++samples;
-      EXPECT_NEAR(effective, probeSettings(8)[plan.frame.sample_index], 1e-6);
+      // The 9th frame: a second one at the middle setting, for the re-draw rate.
+      const int index = plan.frame.sample_index == 8 ? 4 : plan.frame.sample_index;
+      EXPECT_NEAR(effective, probeSettings(8)[index], 1e-6);
     }
   }
-  EXPECT_EQ(samples, 8);
+  EXPECT_EQ(samples, 9);
 }
 
 TEST(ExposureSimLoop, GreyWorldAutoReachesEighteenPercentGrey) {

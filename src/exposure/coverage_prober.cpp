@@ -49,6 +49,18 @@ namespace {
 // than one at a setting that matches a few pixels more. With redraw 1 this
 // is the set cover. Greedy on this coverage function (monotone, submodular)
 // is within 1 - 1/e of the best choice of nE frames among the probed settings.
+//
+// Distinct settings come first, though: while a probed setting matches at
+// least `floor` pixels no chosen frame matches, it takes the next slot (the
+// one with the most such pixels, the set cover's pick). A merged set gains
+// from a second draw of pixels already matched, the map does not: it takes
+// every frame and draws each chosen setting again in every set the choice
+// serves (25 sets in a 5 s probe period at 25 Hz), so a pixel matched at a
+// rate well above 1/25 is all but surely mapped, and only a setting that sees
+// it can add a surface. On a moving camera the measured rate is low (what
+// moves between the pair's frames reads as noise), and weighing by it alone
+// dropped such settings for repeats of the strongest (issue 11's drives).
+// The slots left after the set cover go to the expected coverage.
 CoverageChoice chooseExpectedCoverage(const std::vector<CoverageSample>& usable, int n_settings,
                                       uint32_t floor, double redraw) {
   CoverageChoice choice;
@@ -68,19 +80,37 @@ CoverageChoice chooseExpectedCoverage(const std::vector<CoverageSample>& usable,
   };
   stereo::ValidMask covered = first;
   std::fill(covered.bits.begin(), covered.bits.end(), 0);
+  auto candidate = [&](size_t i) {
+    if (usable[i].mask->count() < floor) return false;  // too few pixels to judge a setting by
+    // A setting's second frame (the re-draw rate's) is no other candidate.
+    return i == 0 || std::abs(usable[i].setting - usable[i - 1].setting) >= kSameSetting;
+  };
   double expected = 0.0;
   while (static_cast<int>(choice.settings.size()) < n_settings) {
     int best = -1;
     double best_gain = 0.0;
     for (size_t i = 0; i < usable.size(); ++i) {
-      if (usable[i].mask->count() < floor) continue;  // too few pixels to judge a setting by
-      // A setting's second frame (the re-draw rate's) is no other candidate.
-      if (i > 0 && std::abs(usable[i].setting - usable[i - 1].setting) < kSameSetting) continue;
+      if (!candidate(i)) continue;
       const double gain = gainOf(*usable[i].mask);
       if (gain > best_gain) {
         best_gain = gain;
         best = static_cast<int>(i);
       }
+    }
+    // The set cover's pick while one adds `floor` pixels (above).
+    int cover = -1;
+    uint32_t cover_gain = 0;
+    for (size_t i = 0; i < usable.size(); ++i) {
+      if (!candidate(i)) continue;
+      const uint32_t gain = stereo::countNew(covered, *usable[i].mask);
+      if (gain > cover_gain) {
+        cover_gain = gain;
+        cover = static_cast<int>(i);
+      }
+    }
+    if (cover >= 0 && cover_gain >= floor) {
+      best = cover;
+      best_gain = gainOf(*usable[cover].mask);
     }
     // Fewer than the floor's pixels expected: not worth a frame; the set
     // cover and its spare-slot rules (chooseCoverageSettings) choose instead.

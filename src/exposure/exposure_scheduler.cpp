@@ -244,7 +244,15 @@ void ExposureScheduler::adaptiveFrame(double stamp_s, FramePlan* plan) {
     // One frame more, at the setting that matched most at the last probe: two
     // frames at one setting measure how often a frame finds a pixel it can
     // match (the re-draw rate the coverage choice weighs repeated frames by).
-    if (config_.response_delay_known && redraw_setting_) settings.push_back(*redraw_setting_);
+    // The first probe has no probe before it: its second frame is at the
+    // middle of the range (the upper of the two middle probe settings), the
+    // guess that is furthest from neither end. Without the rate the first
+    // choice fell to the set cover, which on a noisy camera leaves a strong
+    // setting out for a weak one whose few pixels no other sees; on a drive
+    // that choice serves the first probe period, half of a short run.
+    if (config_.response_delay_known) {
+      settings.push_back(redraw_setting_ ? *redraw_setting_ : settings[settings.size() / 2]);
+    }
     startProbe(settings);
     probe_.consecutive = config_.response_delay_known;
   }
@@ -298,16 +306,10 @@ void ExposureScheduler::evaluateAdaptive() {
     try {
       const CoverageChoice choice =
           chooseCoverageSettings(samples, config_.n_exposures, config_.min_valid_count);
-      // The next probe's second frame: where this one matched most (the
-      // first of equals), if that is enough to measure by.
+      // The next probe's second frame: where this one matched most, the
+      // choice's first pick (none if no setting had min_valid_count pixels).
       redraw_setting_.reset();
-      uint32_t most = 0;
-      for (const auto& sample : samples) {
-        if (sample.mask->count() >= config_.min_valid_count && sample.mask->count() > most) {
-          most = sample.mask->count();
-          redraw_setting_ = sample.setting;
-        }
-      }
+      if (!choice.covering.empty()) redraw_setting_ = choice.covering.front();
       result.limits_updated = true;
       result.fell_back_to_full_range = choice.fell_back_to_full_range;
       result.cycle_settings = choice.settings;

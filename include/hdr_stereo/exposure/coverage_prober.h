@@ -21,11 +21,14 @@
 // No probed setting reaching `min_gain` falls back to the full range, evenly.
 //
 // With a re-draw rate below 1 (measured on the probe, which takes a second
-// frame at one setting: redrawRate), the choice is instead greedy on the expected number of pixels
-// the nE frames find, a pixel being found by each frame that can match it with
-// the re-draw rate's chance; a setting may be chosen more than once. Where
-// that cannot fill the nE slots with expected gains of `min_gain` each, the
-// set cover and the rules above choose.
+// frame at one setting: redrawRate), the choice is instead: the set cover's
+// picks while one adds `min_gain` pixels no chosen setting has (a surface only
+// a setting that sees it can add to the map, which takes every frame), then
+// greedy on the expected number of pixels the nE frames find, a pixel being
+// found by each frame that can match it with the re-draw rate's chance; a
+// setting may be chosen more than once. Where that cannot fill the nE slots
+// with expected gains of `min_gain` each, the set cover and the rules above
+// choose.
 
 #include <cstdint>
 #include <optional>
@@ -44,8 +47,9 @@ struct CoverageSample {
 
 struct CoverageChoice {
   std::vector<double> settings;  // nE settings for the cycle, ascending
-  std::vector<double> covering;  // the probed settings the set cover picked, in pick order
-  uint32_t covered_count = 0;    // valid pixels in the union of the covering settings' masks
+  // The probed settings picked, in pick order: the first is the one that matched most.
+  std::vector<double> covering;
+  uint32_t covered_count = 0;  // valid pixels in the union of the covering settings' masks
   bool fell_back_to_full_range = false;
   // The chance that a frame finds a pixel it can match (redrawRate); 1: the
   // set cover and the spare-slot rules chose.
