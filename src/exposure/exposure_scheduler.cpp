@@ -245,11 +245,13 @@ void ExposureScheduler::adaptiveFrame(double stamp_s, FramePlan* plan) {
     // frames at one setting measure how often a frame finds a pixel it can
     // match (the re-draw rate the coverage choice weighs repeated frames by).
     // The first probe has no probe before it: its second frame is at the
-    // middle of the range (the upper of the two middle probe settings), the
-    // guess that is furthest from neither end. Without the rate the first
-    // choice fell to the set cover, which on a noisy camera leaves a strong
-    // setting out for a weak one whose few pixels no other sees; on a drive
-    // that choice serves the first probe period, half of a short run.
+    // middle of the range (the upper of the two middle probe settings), where
+    // nothing known yet makes another setting likelier to see the scene, so
+    // that the first choice is weighed by a measured rate like every later
+    // one (on a drive it serves the first probe period, up to half a run). A
+    // pair there with fewer than min_valid_count pixels gives no rate and the
+    // set cover chooses; a pair at a weak setting measures its marginal
+    // pixels' rate, lower than the scene's (doc/exposure.md).
     if (config_.response_delay_known) {
       settings.push_back(redraw_setting_ ? *redraw_setting_ : settings[settings.size() / 2]);
     }
