@@ -14,6 +14,7 @@ option(HDR_STEREO_SANITIZE
   "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/run_tests --sanitize)" OFF)
 option(HDR_STEREO_FUZZ "Build the libFuzzer targets in test/fuzz (needs clang)" OFF)
 include(cmake/sanitize.cmake)
+include(cmake/build_speed.cmake)
 
 set(HDR_STEREO_CATKIN_COMPONENTS
   roscpp std_msgs std_srvs geometry_msgs sensor_msgs stereo_msgs visualization_msgs nav_msgs
