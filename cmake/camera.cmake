@@ -49,15 +49,11 @@ hdr_stereo_add_rostest_gtest(test_camera_dc1394_no_device test/camera_node_no_de
 # camera_node's driver on the fake IIDC bus: a camera stalled mid-run is
 # reopened within max_consecutive_failures capture timeouts, and diagnostics say so.
 if(CATKIN_ENABLE_TESTING)
-  add_executable(fake_dc1394_camera_node test/fake_dc1394_camera_node.cpp
-    src/nodes/camera/camera_driver.cpp
-    src/nodes/camera/exposure_messages.cpp
-    src/nodes/camera/stereo_camera_info.cpp
-    src/nodes/camera/sim_backend.cpp
-    src/nodes/camera/dc1394_backend.cpp)
+  # The driver's classes come from hdr_stereo_nodes (compiled once, as camera_node uses them).
+  add_executable(fake_dc1394_camera_node test/fake_dc1394_camera_node.cpp)
   hdr_stereo_configure(fake_dc1394_camera_node)
   target_include_directories(fake_dc1394_camera_node PRIVATE ${PROJECT_SOURCE_DIR}/src/nodes)
-  target_link_libraries(fake_dc1394_camera_node hdr_stereo_ros)
+  target_link_libraries(fake_dc1394_camera_node hdr_stereo_nodes)
 endif()
 hdr_stereo_add_rostest_gtest(test_camera_node_dc1394_stall test/camera_node_dc1394_stall.test
   test/test_camera_node_dc1394_stall.cpp)
