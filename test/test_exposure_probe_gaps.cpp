@@ -117,8 +117,17 @@ std::map<int, Sample> finalSamples(const FaultyRun& r) {
   return last;
 }
 
+// The adaptive mode's first probe: the eight probe settings, then a second
+// frame at the middle one (the re-draw rate's pair).
+std::vector<double> adaptiveFirstProbeSettings() {
+  std::vector<double> settings = probeSettings(8);
+  settings.push_back(settings[settings.size() / 2]);
+  return settings;
+}
+
 void expectSamplesAtTheirSettings(const FaultyRun& r, const std::vector<double>& settings) {
   for (const auto& s : r.samples) {
+    ASSERT_LT(static_cast<size_t>(s.index), settings.size()) << "sample from frame " << s.frame;
     EXPECT_DOUBLE_EQ(s.truth, settings[s.index])
         << "sample " << s.index << " taken from frame " << s.frame << " exposed at " << s.truth;
   }
@@ -224,9 +233,7 @@ TEST(ProbeGapsAdaptive, AProbeFrameLostRestartsTheProbe) {
   const auto final_samples = finalSamples(r);
   ASSERT_EQ(final_samples.size(), 9u);
   for (const auto& [index, sample] : final_samples) EXPECT_GT(sample.frame, 8) << index;
-  std::vector<double> settings = probeSettings(8);
-  settings.push_back(settings[4]);
-  expectSamplesAtTheirSettings(r, settings);
+  expectSamplesAtTheirSettings(r, adaptiveFirstProbeSettings());
 }
 
 TEST(ProbeGapsAdaptive, AGapInTheCycleRestartsNothing) {
@@ -247,7 +254,7 @@ TEST(ProbeGapsAdaptive, AProbeFrameNotAtItsSettingRestartsTheProbe) {
   EXPECT_TRUE(r.results[0].limits_updated) << r.results[0].status;
   EXPECT_EQ(r.results[0].restarts, 1);
   EXPECT_EQ(r.results[0].covered_count, 100u);
-  expectSamplesAtTheirSettings(r, probeSettings(8));
+  expectSamplesAtTheirSettings(r, adaptiveFirstProbeSettings());
 }
 
 TEST(ProbeGapsAdaptive, AProbeThatKeepsLosingFramesSaysSoAndKeepsTheSettings) {
@@ -262,7 +269,7 @@ TEST(ProbeGapsAdaptive, AProbeThatKeepsLosingFramesSaysSoAndKeepsTheSettings) {
   EXPECT_NE(result.status.find("probe restarted 3 time(s): frames missing"), std::string::npos)
       << result.status;
   EXPECT_TRUE(result.cycle_settings.empty());
-  expectSamplesAtTheirSettings(r, probeSettings(8));
+  expectSamplesAtTheirSettings(r, adaptiveFirstProbeSettings());
 }
 
 }  // namespace
