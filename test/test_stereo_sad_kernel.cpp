@@ -131,28 +131,37 @@ TEST(SadKernel, PathsAgreeBitForBitOnMiddlebury) {
   }
 }
 
+// A random scene (noise of random smoothness, a clipped white patch of
+// `patch_width` in the upper half and, with `dark_patch`, a black one in the
+// lower), the right view shifted by a random disparity plus noise.
+std::pair<cv::Mat, cv::Mat> randomPair(cv::RNG& rng, int width, int height, int patch_width,
+                                       bool dark_patch) {
+  cv::Mat scene(height, width + 80, CV_8UC1);
+  rng.fill(scene, cv::RNG::UNIFORM, 0, 256);
+  const int blur = 1 + 2 * rng.uniform(0, 3);
+  cv::GaussianBlur(scene, scene, cv::Size(blur, blur), 0);
+  scene(cv::Rect(rng.uniform(0, width / 2), 0, patch_width, height / 2)).setTo(255);
+  if (dark_patch) {
+    scene(cv::Rect(rng.uniform(0, width / 2), height / 2, patch_width, height / 2)).setTo(0);
+  }
+  const int shift = rng.uniform(0, 40);
+  cv::Mat left = scene.colRange(40, 40 + width).clone();
+  cv::Mat right = scene.colRange(40 - shift / 2, 40 - shift / 2 + width).clone();
+  cv::Mat noise(right.size(), CV_8UC1);
+  rng.fill(noise, cv::RNG::UNIFORM, 0, 6);
+  right += noise;
+  return {left, right};
+}
+
 TEST(SadKernel, PathsAgreeBitForBitOnRandomImagesAndParameters) {
   if (simdKernels().empty()) GTEST_SKIP() << "no SIMD path on this CPU";
   cv::RNG rng(20260115);
   int compared = 0;
   long valid = 0;
   for (int trial = 0; trial < 40; ++trial) {
-    // A random scene (noise of random smoothness, some flat and clipped
-    // patches), the right view shifted by a random disparity plus noise.
     const int width = rng.uniform(96, 400);
     const int height = rng.uniform(40, 160);
-    cv::Mat scene(height, width + 80, CV_8UC1);
-    rng.fill(scene, cv::RNG::UNIFORM, 0, 256);
-    const int blur = 1 + 2 * rng.uniform(0, 3);
-    cv::GaussianBlur(scene, scene, cv::Size(blur, blur), 0);
-    scene(cv::Rect(rng.uniform(0, width / 2), 0, 20, height / 2)).setTo(255);
-    scene(cv::Rect(rng.uniform(0, width / 2), height / 2, 20, height / 2)).setTo(0);
-    const int shift = rng.uniform(0, 40);
-    cv::Mat left = scene.colRange(40, 40 + width).clone();
-    cv::Mat right = scene.colRange(40 - shift / 2, 40 - shift / 2 + width).clone();
-    cv::Mat noise(right.size(), CV_8UC1);
-    rng.fill(noise, cv::RNG::UNIFORM, 0, 6);
-    right += noise;
+    const auto [left, right] = randomPair(rng, width, height, 20, true);
 
     MatcherParams params;
     params.window_size = 5 + 2 * rng.uniform(0, 9);   // 5..21
@@ -319,17 +328,7 @@ TEST(SadKernel, EveryPathEqualsTheDirectImplementationOfTheRules) {
     // Small random scenes (the direct SAD is slow), as in the test above.
     const int width = rng.uniform(72, 120);
     const int height = rng.uniform(24, 40);
-    cv::Mat scene(height, width + 80, CV_8UC1);
-    rng.fill(scene, cv::RNG::UNIFORM, 0, 256);
-    const int blur = 1 + 2 * rng.uniform(0, 3);
-    cv::GaussianBlur(scene, scene, cv::Size(blur, blur), 0);
-    scene(cv::Rect(rng.uniform(0, width / 2), 0, 12, height / 2)).setTo(255);
-    const int shift = rng.uniform(0, 40);
-    cv::Mat left = scene.colRange(40, 40 + width).clone();
-    cv::Mat right = scene.colRange(40 - shift / 2, 40 - shift / 2 + width).clone();
-    cv::Mat noise(right.size(), CV_8UC1);
-    rng.fill(noise, cv::RNG::UNIFORM, 0, 6);
-    right += noise;
+    const auto [left, right] = randomPair(rng, width, height, 12, false);
 
     MatcherParams params;
     params.window_size = 5 + 2 * rng.uniform(0, 4);  // 5..11
