@@ -108,10 +108,26 @@ stereo::ValidMask maskWhere(Keep keep) {
   return stereo::validMaskOf(image);
 }
 
+TEST(CoverageProber, APixelCountsOnlyWhereItIsBestExposed) {
+  // Probe grid 0, 25, 50. 0 matches every pixel, 50 matches 4 .. 9 and 25
+  // 5 .. 9: at 0 those six are seen darkest, with the most noise in their
+  // matches; they count at 50 (the highest setting that matches them) and
+  // 25 (one spacing below). 0 keeps 0 .. 3, which nothing brighter sees.
+  const stereo::ValidMask all = band(0, 10), mid = band(5, 10), top = band(4, 10);
+  const std::vector<CoverageSample> samples = {{0, &all}, {25, &mid}, {50, &top}};
+  const CoverageChoice one = chooseCoverageSettings(samples, 1, 1);
+  EXPECT_EQ(one.settings, (std::vector<double>{50}));  // counted everywhere, 0 would win
+  EXPECT_EQ(one.covered_count, 6u);                    // the frame's own valid pixels
+  const CoverageChoice two = chooseCoverageSettings(samples, 2, 1);
+  EXPECT_EQ(two.covering, (std::vector<double>{50, 0}));
+  EXPECT_EQ(two.covered_count, 10u);
+}
+
 TEST(CoverageProber, OnANoisyCameraNewPixelsComeFirstThenAnotherFrameOfTheScene) {
   // 50, 75 and 100 can all match pixels 0 .. 899; each frame misses a tenth
   // of them (its noise: a different tenth each). 25 alone sees 20 more. The
-  // probe took two frames at 75.
+  // probe took two frames at 75. Each pixel counts where it is best exposed:
+  // 75 and 100 keep theirs, 50 only the 90 that 100 misses.
   const stereo::ValidMask none = maskWhere([](int) { return false; });
   const stereo::ValidMask weak = maskWhere([](int x) { return x >= 900 && x < 920; });
   const stereo::ValidMask m50 = maskWhere([](int x) { return x < 900 && x % 10 != 3; });
@@ -126,23 +142,24 @@ TEST(CoverageProber, OnANoisyCameraNewPixelsComeFirstThenAnotherFrameOfTheScene)
   ASSERT_TRUE(rate);
   EXPECT_DOUBLE_EQ(*rate, 720.0 / 810.0);
   EXPECT_FALSE(redrawRate({{50, &m50}, {75, &m75}, {100, &m100}}, 1));  // no pair
-  // 25's 20 pixels are seen by no other setting: with a floor of 1 they
-  // are a surface worth the third frame (the map takes every frame, so a
-  // repeat draws nothing new there), ahead of a third frame of the scene.
+  // 75, then 100 (the 90 pixels 75 misses), then 25's 20 pixels, seen by no
+  // other setting: with a floor of 1 a surface worth the third frame (the
+  // map takes every frame, so a repeat draws nothing new there).
   const CoverageChoice choice = chooseCoverageSettings(samples, 3, 1);
   EXPECT_DOUBLE_EQ(choice.redraw_rate, *rate);
-  EXPECT_EQ(choice.settings, (std::vector<double>{25, 50, 75}));
+  EXPECT_EQ(choice.settings, (std::vector<double>{25, 75, 100}));
   EXPECT_EQ(choice.covered_count, 920u);
-  // With a floor above them, the expected coverage takes the third slot: a
-  // third frame of the scene finds about 25 of its pixels no frame has.
+  // With a floor above 25's 20 pixels no third frame is expected to find
+  // 21 (another draw of the scene finds about 17): the set cover and its
+  // spare-slot rule, a frame between the two strong settings.
   const CoverageChoice above = chooseCoverageSettings(samples, 3, 21);
-  EXPECT_DOUBLE_EQ(above.redraw_rate, *rate);
-  EXPECT_EQ(above.settings, (std::vector<double>{50, 75, 100}));
+  EXPECT_DOUBLE_EQ(above.redraw_rate, 1.0);
+  EXPECT_EQ(above.settings, (std::vector<double>{75, 87.5, 100}));
   EXPECT_EQ(above.covered_count, 900u);
-  // With five frames: the weak setting, then a fourth draw of the scene at
-  // 100 (about 24.7 expected), then a setting comes twice.
+  // With five frames: the weak setting, then further draws of the scene at
+  // the settings that see it best; 50 sees too few of its pixels best.
   const CoverageChoice five = chooseCoverageSettings(samples, 5, 1);
-  EXPECT_EQ(five.settings, (std::vector<double>{25, 50, 50, 75, 100}));
+  EXPECT_EQ(five.settings, (std::vector<double>{25, 75, 75, 100, 100}));
   // Without the noise (the two frames at 75 alike), the set cover chooses:
   // the weak setting's 20 pixels are the only new ones.
   const stereo::ValidMask all = maskWhere([](int x) { return x < 900; });
@@ -152,7 +169,7 @@ TEST(CoverageProber, OnANoisyCameraNewPixelsComeFirstThenAnotherFrameOfTheScene)
   EXPECT_DOUBLE_EQ(*redrawRate(exact, 1), 1.0);
   const CoverageChoice cover = chooseCoverageSettings(exact, 3, 1);
   EXPECT_DOUBLE_EQ(cover.redraw_rate, 1.0);
-  EXPECT_EQ(cover.covering, (std::vector<double>{50, 25}));
+  EXPECT_EQ(cover.covering, (std::vector<double>{75, 25}));
   // Too few pixels in the pair to measure the rate: the set cover.
   EXPECT_FALSE(redrawRate(samples, 811));
   EXPECT_DOUBLE_EQ(chooseCoverageSettings(samples, 3, 811).redraw_rate, 1.0);

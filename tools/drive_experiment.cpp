@@ -43,7 +43,7 @@ namespace {
 const char kUsage[] =
     "usage: drive_experiment [--out DIR] [--camera realistic|ideal] [--scenes a,b,...]\n"
     "                        [--resolution M] [--width W --height H] [--frame-step K]\n"
-    "                        [--techniques a,b,...] [--reprobe-drop F]";
+    "                        [--techniques a,b,...] [--reprobe-drop F] [--start-frames K]";
 
 struct Options {
   std::string out = "results/drives";
@@ -58,6 +58,10 @@ struct Options {
   std::vector<hs::experiments::ExposureTechnique> techniques =
       hs::experiments::parseTechniques("auto,fixed,paper,full_bracket,adaptive");
   double reprobe_drop = -1.0;  // >= 0: the adaptive scheduler's, else its default
+  // Frames of the trajectory skipped before the first one the scheduler sees:
+  // shifts every probe and set against the scene (each technique alike), to
+  // tell a rule's gain from its timing's.
+  int start_frames = 0;
 };
 
 // The paper's Table II (real runs): distance, voxel fill auto, multi-exposure.
@@ -122,6 +126,7 @@ RunResult runDrive(const Options& options, const std::string& scene,
   if (options.reprobe_drop >= 0.0) rig_options.scheduler.reprobe_drop = options.reprobe_drop;
   hs::experiments::ExperimentRig rig(rig_options);
 
+  rig.camera().skipFrames(static_cast<uint64_t>(options.start_frames));
   hs::mapping::OccupancyParams occupancy;
   occupancy.resolution = options.resolution_m;
   hs::mapping::OccupancyMap map(occupancy, hs::mapping::IntegrationParams());
@@ -186,7 +191,8 @@ hs::experiments::CommandLine commandLine(Options* o) {
       .option("--frame-step", &o->frame_step)
       .option("--techniques", &o->techniques, hs::experiments::parseTechniques,
               hs::experiments::techniqueNames)
-      .option("--reprobe-drop", &o->reprobe_drop);
+      .option("--reprobe-drop", &o->reprobe_drop)
+      .option("--start-frames", &o->start_frames);
   return line;
 }
 
@@ -198,6 +204,7 @@ int main(int argc, char** argv) {
     const auto line = commandLine(&options);
     if (!line.parse(argc, argv)) return 0;
     options.frame_step = std::max(1, options.frame_step);
+    if (options.start_frames < 0) throw std::invalid_argument("--start-frames must be >= 0");
     std::cout << "drive_experiment: " << line.settings() << std::endl;
     hs::experiments::createOutputDirectory(options.out);
     hs::experiments::Progress progress("drive_experiment",

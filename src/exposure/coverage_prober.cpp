@@ -34,6 +34,64 @@ bool widestGapMidpoint(const std::vector<double>& points, double max_gap, double
   return widest > 2 * kSameSetting;
 }
 
+// Spacing of the probe grid: the closest two distinct probed settings
+// (`sorted` by setting; the full range when there is only one).
+double probeSpacing(const std::vector<CoverageSample>& sorted) {
+  double spacing = kMaxSetting - kMinSetting;
+  for (size_t i = 1; i < sorted.size(); ++i) {
+    const double gap = sorted[i].setting - sorted[i - 1].setting;
+    if (gap >= kSameSetting) spacing = std::min(spacing, gap);
+  }
+  return spacing;
+}
+
+// The masks the choice weighs (`sorted` by setting): each pixel only at the
+// settings within one probe spacing of the highest probed setting that
+// matches it. A pixel's signal grows with exposure until it clips, so the
+// highest setting that still matches it matches it best, and a setting far
+// below sees it darker, with more of its matches the noise's (on the
+// simulated drives the share of wrong disparities among valid ones rises from
+// under 1% at mid settings to 5-17% at the lowest). Counted everywhere it is
+// valid, such a pixel made low settings look as if they saw it, and the
+// settings above, which see it well, look as if they added nothing. The
+// setting one spacing below keeps its share: it is the next best frame of
+// the pixel, and a probe frame's validity at the top is itself one draw.
+std::vector<stereo::ValidMask> bestExposedMasks(const std::vector<CoverageSample>& sorted,
+                                                double spacing) {
+  std::vector<stereo::ValidMask> best(sorted.size());
+  if (sorted.empty()) return best;
+  stereo::ValidMask above = *sorted.back().mask;  // pixels matched further than a spacing up
+  std::fill(above.bits.begin(), above.bits.end(), 0);
+  size_t lowest_above = sorted.size();  // sorted[lowest_above..] are in `above`
+  for (size_t i = sorted.size(); i-- > 0;) {
+    while (lowest_above > 0 &&
+           sorted[lowest_above - 1].setting > sorted[i].setting + spacing + kSameSetting) {
+      stereo::unite(&above, *sorted[--lowest_above].mask);
+    }
+    best[i] = *sorted[i].mask;
+    for (size_t k = 0; k < above.bits.size(); ++k) best[i].bits[k] &= ~above.bits[k];
+  }
+  return best;
+}
+
+// Valid pixels of the first sample at each of `settings`, together.
+uint32_t unionCount(const std::vector<CoverageSample>& samples,
+                    const std::vector<double>& settings) {
+  std::optional<stereo::ValidMask> all;
+  for (double setting : settings) {
+    for (const auto& sample : samples) {
+      if (std::abs(sample.setting - setting) >= kSameSetting) continue;
+      if (all) {
+        stereo::unite(&*all, *sample.mask);
+      } else {
+        all = *sample.mask;
+      }
+      break;
+    }
+  }
+  return all ? all->count() : 0;
+}
+
 }  // namespace
 
 namespace {
@@ -61,7 +119,10 @@ namespace {
 // moves between the pair's frames reads as noise), and weighing by it alone
 // dropped such settings for repeats of the strongest (issue 11's drives).
 // The slots left after the set cover go to the expected coverage.
-CoverageChoice chooseExpectedCoverage(const std::vector<CoverageSample>& usable, int n_settings,
+// `usable`: the best-exposed masks the choice weighs; `raw`: the frames' own
+// (what the chosen settings cover).
+CoverageChoice chooseExpectedCoverage(const std::vector<CoverageSample>& usable,
+                                      const std::vector<CoverageSample>& raw, int n_settings,
                                       uint32_t floor, double redraw) {
   CoverageChoice choice;
   const stereo::ValidMask& first = *usable[0].mask;
@@ -130,7 +191,7 @@ CoverageChoice chooseExpectedCoverage(const std::vector<CoverageSample>& usable,
   }
   if (static_cast<int>(choice.settings.size()) < n_settings) return CoverageChoice{};
   std::sort(choice.settings.begin(), choice.settings.end());
-  choice.covered_count = covered.count();
+  choice.covered_count = unionCount(raw, choice.covering);
   choice.redraw_rate = redraw;
   std::ostringstream status;
   status << "settings";
@@ -173,11 +234,17 @@ CoverageChoice chooseCoverageSettings(const std::vector<CoverageSample>& samples
   std::sort(usable.begin(), usable.end(),
             [](const CoverageSample& a, const CoverageSample& b) { return a.setting < b.setting; });
   const uint32_t floor = std::max<uint32_t>(min_gain, 1);
+  // From here on the choice weighs each pixel where it is best exposed; what
+  // the chosen settings cover is counted on the frames' own masks (raw).
+  const std::vector<CoverageSample> raw = usable;
+  const double spacing = probeSpacing(usable);
+  const std::vector<stereo::ValidMask> best_exposed = bestExposedMasks(usable, spacing);
+  for (size_t i = 0; i < usable.size(); ++i) usable[i].mask = &best_exposed[i];
   CoverageChoice choice;
   std::ostringstream status;
   const std::optional<double> redraw = redrawRate(usable, floor);
   if (redraw && *redraw < 1.0 && *redraw > 0.0) {
-    choice = chooseExpectedCoverage(usable, n_settings, floor, *redraw);
+    choice = chooseExpectedCoverage(usable, raw, n_settings, floor, *redraw);
     if (!choice.settings.empty()) return choice;
     choice = CoverageChoice{};
   }
@@ -210,7 +277,7 @@ CoverageChoice chooseCoverageSettings(const std::vector<CoverageSample>& samples
       stereo::unite(&covered, *usable[best].mask);
       choice.covering.push_back(usable[best].setting);
     }
-    choice.covered_count = covered.count();
+    choice.covered_count = unionCount(raw, choice.covering);
   }
   if (choice.covering.empty()) {
     for (int i = 0; i < n_settings; ++i) {
@@ -225,11 +292,6 @@ CoverageChoice chooseCoverageSettings(const std::vector<CoverageSample>& samples
   }
 
   std::vector<double> settings = choice.covering;
-  // Spacing of the probe grid (the closest two probed settings).
-  double spacing = kMaxSetting - kMinSetting;
-  for (size_t i = 1; i < usable.size(); ++i) {
-    spacing = std::min(spacing, std::max(usable[i].setting - usable[i - 1].setting, kSameSetting));
-  }
   // 1.+2. Spare slots, one at a time, to the candidate expected to see the
   // most: an unchosen probed setting sees its own valid pixels; a setting
   // between two neighbours no more than a probe spacing apart sees (the

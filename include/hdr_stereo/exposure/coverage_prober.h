@@ -20,6 +20,11 @@
 // than one at a setting that sees little (issue 11, realistic camera).
 // No probed setting reaching `min_gain` falls back to the full range, evenly.
 //
+// Every rule weighs a pixel only at the settings within one probe spacing of
+// the highest probed setting that matches it (where it is best exposed: its
+// signal grows with exposure until it clips, and far below that more of its
+// matches are the noise's); covered_count counts the frames' own masks.
+//
 // With a re-draw rate below 1 (measured on the probe, which takes a second
 // frame at one setting: redrawRate), the choice is instead: the set cover's
 // picks while one adds `min_gain` pixels no chosen setting has (a surface only
