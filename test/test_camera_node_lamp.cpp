@@ -21,6 +21,8 @@
 #include <fstream>
 #include <map>
 
+#include "ros_wait.h"
+
 namespace {
 
 struct LimitsAt {
@@ -120,12 +122,9 @@ TEST(CameraNodeLamp, LimitsFollowTheLamp) {
       "exposure_info", 200, [&](const hdr_stereo::ExposureInfoConstPtr& m) {
         r.exposure[m->header.stamp.toSec() - clock_start] = *m;
       });
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(wall_timeout);
-  while (ros::ok() && ros::WallTime::now() < deadline &&
-         (ros::Time::now().isZero() || ros::Time::now().toSec() - clock_start < end)) {
-    ros::spinOnce();
-    ros::WallDuration(0.01).sleep();
-  }
+  hdr_stereo::test::spinUntil(
+      [&] { return !ros::Time::now().isZero() && ros::Time::now().toSec() - clock_start >= end; },
+      wall_timeout, 0.01);
   ASSERT_GE(ros::Time::now().toSec() - clock_start, end) << "simulated time did not reach the end";
 
   plot(r, end, lamp_on, lamp_off, plot_path);

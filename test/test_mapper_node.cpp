@@ -29,6 +29,7 @@
 #include "hdr_stereo/mapping/map_file.h"
 #include "hdr_stereo/mapping/occupied_voxels.h"
 #include "hdr_stereo/ros/point_cloud_conversion.h"
+#include "ros_wait.h"
 
 namespace {
 
@@ -86,18 +87,19 @@ class MapperNodeTest : public ::testing::Test {
     broadcaster_.sendTransform(cameraPose());
   }
 
-  // Spins until `done` or `timeout_s`, calling `tick` every 100 ms.
+  // Spins until `done` or `timeout_s`, calling `tick` every 100 ms while not done.
   bool spinUntil(
       const std::function<bool()>& done, double timeout_s,
       const std::function<void()>& tick = [] {}) {
-    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout_s);
-    while (ros::ok() && ros::WallTime::now() < end) {
-      tick();
-      ros::WallDuration(0.1).sleep();
-      ros::spinOnce();
-      if (done()) return true;
-    }
-    return false;
+    bool met = false;
+    hdr_stereo::test::spinUntil(
+        [&] {
+          met = done();
+          if (!met) tick();
+          return met;
+        },
+        timeout_s, 0.1);
+    return met;
   }
 
   ros::NodeHandle nh_;
