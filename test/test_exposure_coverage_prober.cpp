@@ -51,6 +51,26 @@ TEST(ValidMask, PacksOneBitPerPixelAndCountsUnions) {
   EXPECT_THROW(stereo::unite(&u, other), std::invalid_argument);
 }
 
+TEST(ValidMask, IntersectsAndSubtracts) {
+  const stereo::ValidMask a = band(0, 6), b = band(4, 10);
+  stereo::ValidMask both = a, only_a = a;
+  stereo::intersect(&both, b);
+  stereo::subtract(&only_a, b);
+  EXPECT_EQ(both.count(), 2u);  // pixels 4 and 5
+  EXPECT_TRUE(both.test(4, 0));
+  EXPECT_FALSE(both.test(3, 0));
+  EXPECT_EQ(only_a.count(), 4u);  // pixels 0 .. 3
+  EXPECT_TRUE(only_a.test(3, 0));
+  EXPECT_FALSE(only_a.test(4, 0));
+  // The unused bits of the last byte stay 0 (count() relies on it).
+  EXPECT_EQ(only_a.bits.back(), 0u);
+  stereo::ValidMask other = band(0, 6);
+  other.width = 5;
+  other.height = 2;
+  EXPECT_THROW(stereo::intersect(&both, other), std::invalid_argument);
+  EXPECT_THROW(stereo::subtract(&only_a, other), std::invalid_argument);
+}
+
 TEST(CoverageProber, PicksTheSettingsWhoseUnionIsLargestNotTheLargestCounts) {
   // Two big overlapping settings and a small one that sees what they miss.
   const stereo::ValidMask m0 = band(0, 3), m1 = band(2, 9), m2 = band(3, 9), m3 = band(9, 10);

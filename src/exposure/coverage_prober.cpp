@@ -69,7 +69,7 @@ std::vector<stereo::ValidMask> bestExposedMasks(const std::vector<CoverageSample
       stereo::unite(&above, *sorted[--lowest_above].mask);
     }
     best[i] = *sorted[i].mask;
-    for (size_t k = 0; k < above.bits.size(); ++k) best[i].bits[k] &= ~above.bits[k];
+    stereo::subtract(&best[i], above);
   }
   return best;
 }
@@ -348,7 +348,7 @@ CoverageChoice chooseCoverageSettings(const std::vector<CoverageSample>& samples
       known.push_back({usable[best_probe].setting, usable[best_probe].mask, nullptr});
     } else if (best_a) {
       auto both = std::make_shared<stereo::ValidMask>(*best_a);
-      for (size_t k = 0; k < both->bits.size(); ++k) both->bits[k] &= best_b->bits[k];
+      stereo::intersect(both.get(), *best_b);
       settings.push_back(best_setting);
       known.push_back({best_setting, both.get(), both});
     } else {

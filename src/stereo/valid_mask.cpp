@@ -64,6 +64,16 @@ void unite(ValidMask* a, const ValidMask& b) {
   for (size_t i = 0; i < a->bits.size(); ++i) a->bits[i] |= b.bits[i];
 }
 
+void intersect(ValidMask* a, const ValidMask& b) {
+  requireSameSize(*a, b);
+  for (size_t i = 0; i < a->bits.size(); ++i) a->bits[i] &= b.bits[i];
+}
+
+void subtract(ValidMask* a, const ValidMask& b) {
+  requireSameSize(*a, b);
+  for (size_t i = 0; i < a->bits.size(); ++i) a->bits[i] &= static_cast<uint8_t>(~b.bits[i]);
+}
+
 uint32_t countNew(const ValidMask& covered, const ValidMask& candidate) {
   requireSameSize(covered, candidate);
   uint32_t n = 0;

@@ -35,6 +35,10 @@ ValidMask validMaskOf(const DisparityImage& image);
 void requireSameSize(const ValidMask& a, const ValidMask& b);
 // a |= b.
 void unite(ValidMask* a, const ValidMask& b);
+// a &= b: the pixels both have.
+void intersect(ValidMask* a, const ValidMask& b);
+// a &= ~b: a's pixels that b does not have.
+void subtract(ValidMask* a, const ValidMask& b);
 // Pixels set in `candidate` but not in `covered`: what adding it would gain.
 uint32_t countNew(const ValidMask& covered, const ValidMask& candidate);
 
