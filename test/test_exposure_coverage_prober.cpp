@@ -71,6 +71,22 @@ TEST(ValidMask, IntersectsAndSubtracts) {
   EXPECT_THROW(stereo::subtract(&only_a, other), std::invalid_argument);
 }
 
+TEST(CoverageProber, TheLastPickExploresTheUnmeasuredSettingsBetweenNeighbours) {
+  // Picks 30 (7 pixels), 0 (2 new), 90 (1 new): 90 adds least, so its slot
+  // explores; between neighbouring chosen settings one probe spacing (30)
+  // apart lies 15, which no probe frame measured; 30 and 90 are two spacings
+  // apart (60 between them was measured and not chosen).
+  const stereo::ValidMask m0 = band(0, 3), m1 = band(2, 9), m2 = band(3, 9), m3 = band(9, 10);
+  const std::vector<CoverageSample> samples = {{0, &m0}, {30, &m1}, {60, &m2}, {90, &m3}};
+  const CoverageChoice choice = chooseCoverageSettings(samples, 3, 1);
+  ASSERT_EQ(choice.settings, (std::vector<double>{0, 30, 90}));
+  EXPECT_EQ(choice.exploring_setting, 90.0);
+  EXPECT_EQ(choice.explored, (std::vector<double>{15}));
+  EXPECT_NE(choice.status.find("the slot at 90 explores 15"), std::string::npos) << choice.status;
+  // One slot has nothing to keep beside it: no exploring.
+  EXPECT_TRUE(chooseCoverageSettings(samples, 1, 1).explored.empty());
+}
+
 TEST(CoverageProber, PicksTheSettingsWhoseUnionIsLargestNotTheLargestCounts) {
   // Two big overlapping settings and a small one that sees what they miss.
   const stereo::ValidMask m0 = band(0, 3), m1 = band(2, 9), m2 = band(3, 9), m3 = band(9, 10);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <set>
 
@@ -377,14 +378,41 @@ TEST(ExposureSchedulerAdaptive, ChoosesSettingsWhoseUnionCoversBothHalves) {
   EXPECT_EQ(first.covered_count, 100u);
   ASSERT_EQ(first.cycle_settings.size(), 5u);
   EXPECT_EQ(scheduler.cycleSettings(), first.cycle_settings);
-  // The cycle's frames after the choice really are at the chosen settings, a full set each 5.
+  // The cycle's frames after the choice really are at the chosen settings, a
+  // full set each 5, but for the exploring slot: it takes its own setting, then
+  // each setting between neighbouring chosen ones a probe spacing apart (the
+  // midpoints the 8-setting probe did not measure), a set each, in turn.
+  const std::vector<double> midpoints = {0.5 * (first.cycle_settings[0] + first.cycle_settings[1]),
+                                         0.5 * (first.cycle_settings[1] + first.cycle_settings[2]),
+                                         0.5 * (first.cycle_settings[3] + first.cycle_settings[4])};
+  ASSERT_EQ(first.cycle_settings.size(), 5u);
+  ASSERT_EQ(first.explored.size(), midpoints.size()) << first.status;
+  for (size_t i = 0; i < midpoints.size(); ++i) EXPECT_DOUBLE_EQ(first.explored[i], midpoints[i]);
   std::set<double> seen;
+  std::vector<std::vector<double>> sets;
   for (size_t k = 40; k < r.plans.size(); ++k) {
-    if (r.plans[k].frame.role != FrameRole::kCycle) continue;
-    EXPECT_EQ(r.plans[k].frame.merge.kind, stereo::MergeTag::Kind::kSet);
+    const FrameLabel& label = r.plans[k].frame;
+    if (label.role != FrameRole::kCycle) continue;
+    EXPECT_EQ(label.merge.kind, stereo::MergeTag::Kind::kSet);
     seen.insert(*r.truth[k]);
+    if (label.merge.index == 0 || sets.empty()) sets.emplace_back();
+    sets.back().push_back(*r.truth[k]);
   }
-  EXPECT_EQ(std::vector<double>(seen.begin(), seen.end()), first.cycle_settings);
+  std::set<double> expected(first.cycle_settings.begin(), first.cycle_settings.end());
+  expected.insert(midpoints.begin(), midpoints.end());
+  EXPECT_EQ(seen, expected);
+  int explored_sets = 0;
+  for (size_t i = 1; i + 1 < sets.size(); ++i) {  // whole sets
+    std::vector<double> set = sets[i];
+    std::sort(set.begin(), set.end());
+    ASSERT_EQ(set.size(), 5u);
+    std::vector<double> others;  // what is not the chosen settings but the exploring one
+    std::set_difference(set.begin(), set.end(), first.cycle_settings.begin(),
+                        first.cycle_settings.end(), std::back_inserter(others));
+    EXPECT_LE(others.size(), 1u) << "set " << i;
+    explored_sets += static_cast<int>(others.size());
+  }
+  EXPECT_GE(explored_sets, 3);
   stereo::ValidMask covered = sceneMask(first.cycle_settings[0]);
   for (double e : first.cycle_settings) stereo::unite(&covered, sceneMask(e));
   EXPECT_EQ(covered.count(), 100u);

@@ -92,6 +92,37 @@ uint32_t unionCount(const std::vector<CoverageSample>& samples,
   return all ? all->count() : 0;
 }
 
+// Settings the probe did not measure between chosen ones: the midpoint of
+// each gap between neighbouring distinct `settings` no wider than one probe
+// spacing. A surface matched only between two probe settings is invisible to
+// the choice; the map takes every frame, so the slot that adds least explores
+// these (a midpoint sees, the response being monotone in exposure, what both
+// ends see, so a set loses at most the weakest pick's own pixels).
+std::vector<double> unmeasuredBetween(std::vector<double> settings, double spacing) {
+  std::sort(settings.begin(), settings.end());
+  std::vector<double> midpoints;
+  for (size_t i = 1; i < settings.size(); ++i) {
+    const double gap = settings[i] - settings[i - 1];
+    if (gap > kSameSetting && gap <= spacing + kSameSetting) {
+      midpoints.push_back(0.5 * (settings[i] + settings[i - 1]));
+    }
+  }
+  return midpoints;
+}
+
+// The weakest slot explores (above) when there is a second slot to keep.
+// Called last: it adds to the status.
+void exploreFrom(double weakest, double spacing, CoverageChoice* choice) {
+  if (choice->settings.size() < 2) return;
+  choice->exploring_setting = weakest;
+  choice->explored = unmeasuredBetween(choice->settings, spacing);
+  if (choice->explored.empty()) return;
+  std::ostringstream status;
+  status << "; the slot at " << std::round(weakest * 10.0) / 10.0 << " explores";
+  for (double s : choice->explored) status << " " << std::round(s * 10.0) / 10.0;
+  choice->status += status.str();
+}
+
 }  // namespace
 
 namespace {
@@ -123,7 +154,7 @@ namespace {
 // (what the chosen settings cover).
 CoverageChoice chooseExpectedCoverage(const std::vector<CoverageSample>& usable,
                                       const std::vector<CoverageSample>& raw, int n_settings,
-                                      uint32_t floor, double redraw) {
+                                      uint32_t floor, double redraw, double spacing) {
   CoverageChoice choice;
   const stereo::ValidMask& first = *usable[0].mask;
   const size_t pixels = static_cast<size_t>(first.width) * static_cast<size_t>(first.height);
@@ -190,6 +221,7 @@ CoverageChoice chooseExpectedCoverage(const std::vector<CoverageSample>& usable,
     }
   }
   if (static_cast<int>(choice.settings.size()) < n_settings) return CoverageChoice{};
+  const double weakest = choice.settings.back();  // the last pick
   std::sort(choice.settings.begin(), choice.settings.end());
   choice.covered_count = unionCount(raw, choice.covering);
   choice.redraw_rate = redraw;
@@ -200,6 +232,7 @@ CoverageChoice chooseExpectedCoverage(const std::vector<CoverageSample>& usable,
          << ": " << std::lround(expected) << " pixels; " << choice.covering.size()
          << " probed settings cover " << choice.covered_count << " valid pixels)";
   choice.status = status.str();
+  exploreFrom(weakest, spacing, &choice);
   return choice;
 }
 
@@ -244,7 +277,7 @@ CoverageChoice chooseCoverageSettings(const std::vector<CoverageSample>& samples
   std::ostringstream status;
   const std::optional<double> redraw = redrawRate(usable, floor);
   if (redraw && *redraw < 1.0 && *redraw > 0.0) {
-    choice = chooseExpectedCoverage(usable, raw, n_settings, floor, *redraw);
+    choice = chooseExpectedCoverage(usable, raw, n_settings, floor, *redraw, spacing);
     if (!choice.settings.empty()) return choice;
     choice = CoverageChoice{};
   }
@@ -375,6 +408,7 @@ CoverageChoice chooseCoverageSettings(const std::vector<CoverageSample>& samples
   }
   // Fewer distinct settings than slots (a one-setting range): repeat the best.
   while (static_cast<int>(settings.size()) < n_settings) settings.push_back(choice.covering[0]);
+  const double weakest = settings.back();  // the last slot filled
   std::sort(settings.begin(), settings.end());
   choice.settings = settings;
 
@@ -383,6 +417,7 @@ CoverageChoice chooseCoverageSettings(const std::vector<CoverageSample>& samples
   status << " (set cover: " << choice.covering.size() << " probed settings cover "
          << choice.covered_count << " valid pixels)";
   choice.status = status.str();
+  exploreFrom(weakest, spacing, &choice);
   return choice;
 }
 

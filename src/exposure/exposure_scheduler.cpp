@@ -133,6 +133,7 @@ void ExposureScheduler::configure(const SchedulerConfig& config) {
     // Settings chosen for another mode or another nE: spaced between the limits until a probe.
     cycle_settings_.clear();
     pending_settings_.reset();
+    exploration_ = pending_exploration_ = Exploration{};
     stale_settings_ = false;
     levels_.clear();
     ++generation_;
@@ -204,6 +205,7 @@ void ExposureScheduler::commandCycle(double stamp_s, FramePlan* plan) {
   if (pending_settings_ && pattern_.position(cycle_step_) == 0) {
     cycle_settings_ = std::move(*pending_settings_);
     pending_settings_.reset();
+    exploration_ = std::move(pending_exploration_);
     stale_settings_ = false;
     ++generation_;
     levels_.clear();
@@ -212,14 +214,42 @@ void ExposureScheduler::commandCycle(double stamp_s, FramePlan* plan) {
   const int index = pattern_.index(step);
   const bool chosen = config_.limits == LimitsMode::kAdaptive && !stale_settings_ &&
                       static_cast<int>(cycle_settings_.size()) == config_.n_exposures;
+  const int position = pattern_.position(step);
+  if (chosen && (position == 0 || set_generation_ != generation_ ||
+                 set_slots_.size() != cycle_settings_.size())) {
+    planSet(position == 0);
+  }
   // Settings known to have gone stale wait for the probe's choice on the full
   // range (the prior of a scene not yet seen), not on the settings that lost it.
-  const double setting = chosen            ? cycle_settings_[index]
+  const double setting = chosen            ? set_slots_[index].setting
                          : stale_settings_ ? pattern_.setting(index, ExposureLimits{})
                                            : pattern_.setting(index, limits_);
-  const int position = pattern_.position(step);
   command(setting, FrameRole::kCycle, position, stamp_s, plan,
-          stereo::MergeTag::set(position, config_.n_exposures), index);
+          stereo::MergeTag::set(position, config_.n_exposures),
+          chosen ? set_slots_[index].chosen_index : index);
+}
+
+void ExposureScheduler::planSet(bool new_set) {
+  if (set_generation_ != generation_) {
+    set_generation_ = generation_;
+    sets_of_choice_ = 0;
+  }
+  set_slots_.clear();
+  for (size_t i = 0; i < cycle_settings_.size(); ++i) {
+    set_slots_.push_back({cycle_settings_[i], static_cast<int>(i)});
+  }
+  // The exploring slot takes its own setting, then each explored one, a set each.
+  const uint64_t turn = new_set ? sets_of_choice_++ % (exploration_.explored.size() + 1) : 0;
+  if (turn > 0) {
+    for (SetSlot& slot : set_slots_) {
+      if (std::abs(slot.setting - exploration_.setting) < 1e-6) {
+        slot = {exploration_.explored[turn - 1], -1};
+        break;
+      }
+    }
+  }
+  std::stable_sort(set_slots_.begin(), set_slots_.end(),
+                   [](const SetSlot& a, const SetSlot& b) { return a.setting < b.setting; });
 }
 
 void ExposureScheduler::adaptiveFrame(double stamp_s, FramePlan* plan) {
@@ -320,6 +350,9 @@ void ExposureScheduler::evaluateAdaptive() {
       result.status = choice.status;
       limits_ = result.limits;
       pending_settings_ = choice.settings;
+      pending_exploration_ = {choice.exploring_setting, choice.explored};
+      result.exploring_setting = choice.exploring_setting;
+      result.explored = choice.explored;
     } catch (const std::invalid_argument& e) {
       result.status = std::string(e.what()) + "; kept the cycle's settings";
       result.cycle_settings = cycle_settings_;

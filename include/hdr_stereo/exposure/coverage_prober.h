@@ -59,6 +59,12 @@ struct CoverageChoice {
   // The chance that a frame finds a pixel it can match (redrawRate); 1: the
   // set cover and the spare-slot rules chose.
   double redraw_rate = 1.0;
+  // The slot whose frame adds least (the choice's last pick, one of
+  // `settings`) and the settings it takes in turn, set by set, after its own:
+  // midpoints between neighbouring chosen settings one probe spacing apart,
+  // which the probe did not measure. Empty: every set at `settings`.
+  double exploring_setting = 0.0;
+  std::vector<double> explored;
   std::string status;  // one line for logs and diagnostics
 };
 

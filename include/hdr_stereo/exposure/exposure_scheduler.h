@@ -207,6 +207,7 @@ class ExposureScheduler {
     int setting_index;    // which of the nE settings (cycle commands), else -1
   };
   const Command* effectiveAt(double stamp_s) const;
+  void planSet(bool new_set);
 
   std::optional<double> commanded_;
   double command_in_force_s_ = 0.0;  // stamp from which the command applies
@@ -222,6 +223,22 @@ class ExposureScheduler {
   // at the next set boundary), and the recent N at each cycle index.
   std::vector<double> cycle_settings_;
   std::optional<std::vector<double>> pending_settings_;
+  // The choice's exploring slot (CoverageChoice::exploring_setting and
+  // explored), applied with its settings, and the set being commanded: its
+  // settings ascending, each with the index of the chosen setting it stands
+  // for (-1: an explored setting, whose N judges no chosen setting's level).
+  struct Exploration {
+    double setting = 0.0;
+    std::vector<double> explored;
+  };
+  struct SetSlot {
+    double setting;
+    int chosen_index;
+  };
+  Exploration exploration_, pending_exploration_;
+  std::vector<SetSlot> set_slots_;
+  uint64_t sets_of_choice_ = 0;  // sets begun since the settings' generation began
+  uint64_t set_generation_ = ~0ull;
   uint64_t generation_ = 0;
   int next_probe_id_ = 1;
   bool reprobe_requested_ = false;
