@@ -93,25 +93,24 @@ uint32_t unionCount(const std::vector<CoverageSample>& samples,
 }
 
 // Settings the probe did not measure between chosen ones: the midpoint of
-// each gap between neighbouring distinct `settings` no wider than one probe
+// each gap between neighbouring distinct `sorted` settings no wider than one probe
 // spacing. A surface matched only between two probe settings is invisible to
 // the choice; the map takes every frame, so the slot that adds least explores
 // these (a midpoint sees, the response being monotone in exposure, what both
 // ends see, so a set loses at most the weakest pick's own pixels).
-std::vector<double> unmeasuredBetween(std::vector<double> settings, double spacing) {
-  std::sort(settings.begin(), settings.end());
+std::vector<double> unmeasuredBetween(const std::vector<double>& sorted, double spacing) {
   std::vector<double> midpoints;
-  for (size_t i = 1; i < settings.size(); ++i) {
-    const double gap = settings[i] - settings[i - 1];
+  for (size_t i = 1; i < sorted.size(); ++i) {
+    const double gap = sorted[i] - sorted[i - 1];
     if (gap > kSameSetting && gap <= spacing + kSameSetting) {
-      midpoints.push_back(0.5 * (settings[i] + settings[i - 1]));
+      midpoints.push_back(0.5 * (sorted[i] + sorted[i - 1]));
     }
   }
   return midpoints;
 }
 
 // The weakest slot explores (above) when there is a second slot to keep.
-// Called last: it adds to the status.
+// Called last, on the sorted settings: it adds to the status.
 void exploreFrom(double weakest, double spacing, CoverageChoice* choice) {
   if (choice->settings.size() < 2) return;
   choice->exploring_setting = weakest;

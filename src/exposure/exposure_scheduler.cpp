@@ -240,14 +240,7 @@ void ExposureScheduler::planSet(bool new_set) {
   }
   // The exploring slot takes its own setting, then each explored one, a set each.
   const uint64_t turn = new_set ? sets_of_choice_++ % (exploration_.explored.size() + 1) : 0;
-  if (turn > 0) {
-    for (SetSlot& slot : set_slots_) {
-      if (std::abs(slot.setting - exploration_.setting) < 1e-6) {
-        slot = {exploration_.explored[turn - 1], -1};
-        break;
-      }
-    }
-  }
+  if (turn > 0) set_slots_[exploration_.slot] = {exploration_.explored[turn - 1], -1};
   std::stable_sort(set_slots_.begin(), set_slots_.end(),
                    [](const SetSlot& a, const SetSlot& b) { return a.setting < b.setting; });
 }
@@ -350,8 +343,11 @@ void ExposureScheduler::evaluateAdaptive() {
       result.status = choice.status;
       limits_ = result.limits;
       pending_settings_ = choice.settings;
-      pending_exploration_ = {choice.exploring_setting, choice.explored};
-      result.exploring_setting = choice.exploring_setting;
+      // exploring_setting is one of the settings (a copy): its first place there.
+      const size_t slot = static_cast<size_t>(
+          std::find(choice.settings.begin(), choice.settings.end(), choice.exploring_setting) -
+          choice.settings.begin());
+      pending_exploration_ = {slot, choice.explored};
       result.explored = choice.explored;
     } catch (const std::invalid_argument& e) {
       result.status = std::string(e.what()) + "; kept the cycle's settings";

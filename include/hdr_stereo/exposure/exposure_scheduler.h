@@ -223,12 +223,13 @@ class ExposureScheduler {
   // at the next set boundary), and the recent N at each cycle index.
   std::vector<double> cycle_settings_;
   std::optional<std::vector<double>> pending_settings_;
-  // The choice's exploring slot (CoverageChoice::exploring_setting and
-  // explored), applied with its settings, and the set being commanded: its
-  // settings ascending, each with the index of the chosen setting it stands
-  // for (-1: an explored setting, whose N judges no chosen setting's level).
+  // The choice's exploring slot (the index of CoverageChoice::exploring_setting
+  // in its settings, and explored), applied with its settings, and the set
+  // being commanded: its settings ascending, each with the index of the chosen
+  // setting it stands for (-1: an explored setting, whose N judges no chosen
+  // setting's level).
   struct Exploration {
-    double setting = 0.0;
+    size_t slot = 0;
     std::vector<double> explored;
   };
   struct SetSlot {

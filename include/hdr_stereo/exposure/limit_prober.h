@@ -36,9 +36,9 @@ struct ProbeResult {
   // union covers in the probe frames.
   std::vector<double> cycle_settings;
   uint32_t covered_count = 0;
-  // Adaptive: the slot that explores, set by set, the settings between chosen
-  // ones the probe did not measure (CoverageChoice::exploring_setting, explored).
-  double exploring_setting = 0.0;
+  // Adaptive: the settings between chosen ones the probe did not measure,
+  // which the exploring slot takes set by set (CoverageChoice::explored; the
+  // status names the slot).
   std::vector<double> explored;
   // Times the probe started again because frames were missing (the status says so).
   int restarts = 0;
