@@ -6,11 +6,14 @@
 // reprojected, moved into the world by the ground-truth pose and integrated
 // into a log-odds OctoMap. Reports voxel fill (the paper's metric) and, since
 // the simulator knows the truth, precision and recall of the occupied voxels
-// against the surfaces a perfect sensor would have seen.
+// against the surfaces a perfect sensor would have seen, and the matched
+// pixels against the simulator's true disparity (how many a frame has, what
+// share of them is wrong): a map's precision falls with more of them even at
+// the same share wrong, so the two tell a worse exposure from more data.
 // usage: kUsage below (drive_experiment --help).
 // Writes DIR/table2.md and DIR/<scene>_top.png (the techniques left to right);
 // prints the table and, as its last line, one JSON object {scene: {technique:
-// {voxel_fill, precision, recall}}}.
+// {voxel_fill, precision, recall, valid_per_frame, bad_share}}}.
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -33,6 +36,7 @@
 #include "hdr_stereo/mapping/point_cloud.h"
 #include "hdr_stereo/mapping/top_view.h"
 #include "hdr_stereo/sim/visible_surfaces.h"
+#include "hdr_stereo/stereo/disparity_quality.h"
 #include "hdr_stereo/stereo/disparity_statistics.h"
 #include "hdr_stereo/stereo/reprojection.h"
 
@@ -80,6 +84,13 @@ struct RunResult {
   uint64_t voxel_fill = 0;
   hs::mapping::MapComparison truth;
   double mean_valid_fraction = 0.0;
+  // Matched pixels over all frames: valid, valid where the truth is known, of those wrong.
+  uint64_t valid_pixels = 0, known_pixels = 0, bad_pixels = 0;
+  int frames = 0;
+  double validPerFrame() const { return frames ? static_cast<double>(valid_pixels) / frames : 0.0; }
+  double badShare() const {
+    return known_pixels ? static_cast<double>(bad_pixels) / static_cast<double>(known_pixels) : 0.0;
+  }
   cv::Mat top_view;
 };
 
@@ -89,6 +100,9 @@ struct RunResult {
 constexpr int kFixedCandidates = 11;
 // A mapped voxel this many voxels from a true one counts as right (and a true one as found).
 constexpr int kToleranceVoxels = 1;
+// A valid disparity further than this from the true one is wrong [pixels]
+// (the matcher's sub-pixel error is well under it).
+constexpr double kBadDisparityPx = 1.0;
 constexpr int kFixedPoints = 5;
 double bestFixedSetting(const Options& options, const std::string& scene) {
   hs::experiments::RigOptions rig_options;
@@ -133,8 +147,8 @@ RunResult runDrive(const Options& options, const std::string& scene,
   const auto model = rig.camera().model();
   const double end_s = rig.camera().trajectoryDuration();
   std::vector<Eigen::Vector3d> path;
+  RunResult result;
   double valid_sum = 0.0;
-  int frames = 0;
   for (uint64_t k = 0; rig.camera().nextFrameTime() <= end_s + 1e-9; ++k) {
     const auto frame = rig.step();
     const auto disparity = rig.matchAndReport(frame);
@@ -142,8 +156,13 @@ RunResult runDrive(const Options& options, const std::string& scene,
       std::cerr << "drive_experiment: " << scene << " " << hs::experiments::techniqueName(technique)
                 << " probe at " << frame.stamp_s << " s: " << probe->status << "\n";
     }
+    const auto quality = hs::stereo::evaluateDisparity(
+        disparity.disparity, rig.camera().groundTruthDisparity(), kBadDisparityPx);
+    result.valid_pixels += static_cast<uint64_t>(quality.valid);
+    result.known_pixels += static_cast<uint64_t>(quality.valid_known);
+    result.bad_pixels += static_cast<uint64_t>(quality.bad);
     valid_sum += hs::stereo::computeStatistics(disparity).valid_fraction;
-    ++frames;
+    ++result.frames;
     const Eigen::Isometry3d& pose = *frame.world_from_camera;
     path.push_back(pose.translation());
     if (k % options.frame_step != 0) continue;
@@ -160,12 +179,11 @@ RunResult runDrive(const Options& options, const std::string& scene,
     std::cerr << "drive_experiment: " << scene << " adaptive: " << rig.scheduler().reprobesOnDrop()
               << " probes on a drop of N\n";
   }
-  RunResult result;
   result.voxel_fill = map.statistics().occupied_voxels;
   std::vector<Eigen::Vector3d> centres;
   for (const auto& key : reference.keys) centres.push_back(reference.centre(key));
   result.truth = hs::mapping::compareWithReference(map.tree(), centres, kToleranceVoxels);
-  result.mean_valid_fraction = frames ? valid_sum / frames : 0.0;
+  result.mean_valid_fraction = result.frames ? valid_sum / result.frames : 0.0;
   hs::mapping::TopViewOptions view;
   view.path = path;
   view.min_z = 0.25;
@@ -228,10 +246,12 @@ int main(int argc, char** argv) {
           << " points of the run; paper: the cycle with limit probing; full_bracket: "
           << scheduler.n_exposures
           << " settings over the full range; adaptive: coverage-chosen settings, probes without"
-             " dead time.\n\n"
+             " dead time. Matched pixels: valid disparities per frame, and the share of them more "
+             "than "
+          << kBadDisparityPx << " px from the true disparity.\n\n"
           << "| Run | Scene | Distance (m) | Technique | Voxel fill | Recall | Precision |"
-             " Paper voxel fill auto / multi |\n"
-          << "|---|---|---|---|---|---|---|---|\n";
+             " Valid per frame | Wrong (%) | Paper voxel fill auto / multi |\n"
+          << "|---|---|---|---|---|---|---|---|---|---|\n";
     int run = 0;
     for (const auto& scene : options.scenes) {
       ++run;
@@ -268,11 +288,14 @@ int main(int argc, char** argv) {
                       ? " (" + std::to_string(static_cast<int>(std::lround(fixed))) + ")"
                       : std::string())
               << " | " << r.voxel_fill << " | " << std::setprecision(2) << r.truth.recall << " | "
-              << r.truth.precision << " | " << paper << " |\n";
+              << r.truth.precision << " | " << std::setprecision(0) << r.validPerFrame() << " | "
+              << std::setprecision(1) << 100.0 * r.badShare() << " | " << paper << " |\n";
         scene_json.add(name, hs::experiments::JsonObject()
                                  .add("voxel_fill", r.voxel_fill)
                                  .add("precision", r.truth.precision, 4)
-                                 .add("recall", r.truth.recall, 4));
+                                 .add("recall", r.truth.recall, 4)
+                                 .add("valid_per_frame", r.validPerFrame(), 0)
+                                 .add("bad_share", r.badShare(), 4));
         views.push_back(r.top_view);
       }
       json.add(scene, scene_json);
