@@ -294,7 +294,7 @@ int main(int argc, char** argv) {
                                  .add("voxel_fill", r.voxel_fill)
                                  .add("precision", r.truth.precision, 4)
                                  .add("recall", r.truth.recall, 4)
-                                 .add("valid_per_frame", r.validPerFrame(), 0)
+                                 .add("valid_per_frame", std::llround(r.validPerFrame()))
                                  .add("bad_share", r.badShare(), 4));
         views.push_back(r.top_view);
       }
