@@ -83,7 +83,6 @@ const PaperRun kPaper[] = {
 struct RunResult {
   uint64_t voxel_fill = 0;
   hs::mapping::MapComparison truth;
-  double mean_valid_fraction = 0.0;
   // Matched pixels over all frames: valid, valid where the truth is known, of those wrong.
   uint64_t valid_pixels = 0, known_pixels = 0, bad_pixels = 0;
   int frames = 0;
@@ -148,7 +147,6 @@ RunResult runDrive(const Options& options, const std::string& scene,
   const double end_s = rig.camera().trajectoryDuration();
   std::vector<Eigen::Vector3d> path;
   RunResult result;
-  double valid_sum = 0.0;
   for (uint64_t k = 0; rig.camera().nextFrameTime() <= end_s + 1e-9; ++k) {
     const auto frame = rig.step();
     const auto disparity = rig.matchAndReport(frame);
@@ -161,7 +159,6 @@ RunResult runDrive(const Options& options, const std::string& scene,
     result.valid_pixels += static_cast<uint64_t>(quality.valid);
     result.known_pixels += static_cast<uint64_t>(quality.valid_known);
     result.bad_pixels += static_cast<uint64_t>(quality.bad);
-    valid_sum += hs::stereo::computeStatistics(disparity).valid_fraction;
     ++result.frames;
     const Eigen::Isometry3d& pose = *frame.world_from_camera;
     path.push_back(pose.translation());
@@ -183,7 +180,6 @@ RunResult runDrive(const Options& options, const std::string& scene,
   std::vector<Eigen::Vector3d> centres;
   for (const auto& key : reference.keys) centres.push_back(reference.centre(key));
   result.truth = hs::mapping::compareWithReference(map.tree(), centres, kToleranceVoxels);
-  result.mean_valid_fraction = result.frames ? valid_sum / result.frames : 0.0;
   hs::mapping::TopViewOptions view;
   view.path = path;
   view.min_z = 0.25;
