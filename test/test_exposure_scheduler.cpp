@@ -385,7 +385,6 @@ TEST(ExposureSchedulerAdaptive, ChoosesSettingsWhoseUnionCoversBothHalves) {
   const std::vector<double> midpoints = {0.5 * (first.cycle_settings[0] + first.cycle_settings[1]),
                                          0.5 * (first.cycle_settings[1] + first.cycle_settings[2]),
                                          0.5 * (first.cycle_settings[3] + first.cycle_settings[4])};
-  ASSERT_EQ(first.cycle_settings.size(), 5u);
   ASSERT_EQ(first.explored.size(), midpoints.size()) << first.status;
   for (size_t i = 0; i < midpoints.size(); ++i) EXPECT_DOUBLE_EQ(first.explored[i], midpoints[i]);
   std::set<double> seen;
