@@ -115,6 +115,36 @@ TEST(SimPresets, RealisticDiffersAndNamesParse) {
   }
 }
 
+TEST(SimPresets, EachEffectIsTakenBackAloneAndUnknownOnesAreNamed) {
+  SimStereoCameraOptions realistic;
+  camera::applySimCameraPreset(camera::SimCameraPreset::kRealistic, &realistic);
+  const SimStereoCameraOptions ideal;
+  SimStereoCameraOptions all_back = realistic;
+  for (const auto& effect : camera::simCameraEffects()) {
+    SimStereoCameraOptions one = realistic;
+    camera::withoutSimCameraEffect(effect, &one);
+    EXPECT_NE(framesHash("industrial_street", small(one)),
+              framesHash("industrial_street", small(realistic)))
+        << effect << " changed nothing";
+    camera::withoutSimCameraEffect(effect, &all_back);
+  }
+  // Only the named effect goes: the rest of the preset stays.
+  SimStereoCameraOptions no_glare = realistic;
+  camera::withoutSimCameraEffect("glare", &no_glare);
+  EXPECT_EQ(no_glare.glare.scatteredFraction(), 0.0);
+  EXPECT_EQ(no_glare.sensor.response, sim::SensorResponse::kCompanded);
+  EXPECT_TRUE(no_glare.rendering.indirect_light);
+  // Every effect taken back is the ideal camera.
+  EXPECT_EQ(framesHash("shed_drive", small(all_back)), framesHash("shed_drive", small(ideal)));
+  try {
+    camera::withoutSimCameraEffect("lens_flare", &no_glare);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("lens_flare"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("glare, motion_blur"), std::string::npos) << e.what();
+  }
+}
+
 // A camera sliding sideways (+y, looking along +x) at `speed` past a wall
 // `distance` m ahead whose left half (y > 0) glows and right half is dark.
 std::string slidingPastAnEdge(double distance, double speed) {

@@ -30,6 +30,7 @@
 
 #include "experiment_cli.h"
 #include "experiment_rig.h"
+#include "hdr_stereo/camera/sim_camera_preset.h"
 #include "hdr_stereo/mapping/ground_truth_comparison.h"
 #include "hdr_stereo/mapping/mapper_params.h"
 #include "hdr_stereo/mapping/occupancy_map.h"
@@ -47,7 +48,10 @@ namespace {
 const char kUsage[] =
     "usage: drive_experiment [--out DIR] [--camera realistic|ideal] [--scenes a,b,...]\n"
     "                        [--resolution M] [--width W --height H] [--frame-step K]\n"
-    "                        [--techniques a,b,...] [--reprobe-drop F] [--start-frames K]";
+    "                        [--techniques a,b,...] [--reprobe-drop F] [--start-frames K]\n"
+    "                        [--without effect,...]  (the preset's effects taken back: glare,\n"
+    "                        motion_blur, companding, fixed_pattern, indirect_light, "
+    "weak_textures)";
 
 struct Options {
   std::string out = "results/drives";
@@ -56,6 +60,7 @@ struct Options {
                                      "industrial_street", "underpass"};
   double resolution_m = 0.25;        // the paper's vehicle experiments
   std::string camera = "realistic";  // simulated camera preset: realistic or ideal
+  std::vector<std::string> without;  // effects of the preset taken back (simCameraEffects)
   int width = 640;
   int height = 480;
   int frame_step = 1;  // integrate every k-th frame (the exposure loop still sees every frame)
@@ -107,6 +112,7 @@ double bestFixedSetting(const Options& options, const std::string& scene) {
   hs::experiments::RigOptions rig_options;
   rig_options.scene = scene;
   rig_options.camera = options.camera;
+  rig_options.without = options.without;
   rig_options.width = options.width;
   rig_options.height = options.height;
   hs::experiments::ExperimentRig rig(rig_options);
@@ -133,6 +139,7 @@ RunResult runDrive(const Options& options, const std::string& scene,
   hs::experiments::RigOptions rig_options;
   rig_options.scene = scene;
   rig_options.camera = options.camera;
+  rig_options.without = options.without;
   rig_options.width = options.width;
   rig_options.height = options.height;
   rig_options.scheduler = hs::experiments::schedulerFor(technique, fixed_setting);
@@ -206,7 +213,8 @@ hs::experiments::CommandLine commandLine(Options* o) {
       .option("--techniques", &o->techniques, hs::experiments::parseTechniques,
               hs::experiments::techniqueNames)
       .option("--reprobe-drop", &o->reprobe_drop)
-      .option("--start-frames", &o->start_frames);
+      .option("--start-frames", &o->start_frames)
+      .option("--without", &o->without, hs::experiments::splitList, hs::experiments::joinList);
   return line;
 }
 
@@ -219,6 +227,10 @@ int main(int argc, char** argv) {
     if (!line.parse(argc, argv)) return 0;
     options.frame_step = std::max(1, options.frame_step);
     if (options.start_frames < 0) throw std::invalid_argument("--start-frames must be >= 0");
+    {
+      hs::camera::SimStereoCameraOptions check;  // unknown effect names fail here, not mid-run
+      for (const auto& effect : options.without) hs::camera::withoutSimCameraEffect(effect, &check);
+    }
     std::cout << "drive_experiment: " << line.settings() << std::endl;
     hs::experiments::createOutputDirectory(options.out);
     hs::experiments::Progress progress("drive_experiment",
@@ -231,10 +243,12 @@ int main(int argc, char** argv) {
     const hs::exposure::SchedulerConfig scheduler;
     table << std::fixed << std::setprecision(2)
           << "# Table II on the simulator: every exposure technique\n\n"
-          << "Camera preset " << options.camera << ", " << options.width << "x" << options.height
-          << ", voxels " << options.resolution_m << " m, hit threshold "
-          << integration.hit_threshold << ", map range " << integration.max_range << " m, every "
-          << options.frame_step
+          << "Camera preset " << options.camera
+          << (options.without.empty() ? ""
+                                      : " without " + hs::experiments::joinList(options.without))
+          << ", " << options.width << "x" << options.height << ", voxels " << options.resolution_m
+          << " m, hit threshold " << integration.hit_threshold << ", map range "
+          << integration.max_range << " m, every " << options.frame_step
           << ". frame integrated; precision/recall against the surfaces a perfect sensor sees"
              " within "
           << truth_range.max_range_m << " m (tolerance " << kToleranceVoxels

@@ -17,6 +17,7 @@ namespace hdr_stereo::experiments {
 ExperimentRig::ExperimentRig(const RigOptions& options) {
   camera::SimStereoCameraOptions sim;
   camera::applySimCameraPreset(camera::parseSimCameraPreset(options.camera), &sim);
+  for (const auto& effect : options.without) camera::withoutSimCameraEffect(effect, &sim);
   sim.width = options.width;
   sim.height = options.height;
   sim.lamp_schedules = options.lamp_schedules;

@@ -22,6 +22,8 @@ struct RigOptions {
   std::string scene;  // shipped scene name or file
   // Simulated camera preset (sim_camera_preset.h): "realistic" or "ideal".
   std::string camera = "realistic";
+  // Effects of the preset taken back (camera::simCameraEffects()), e.g. {"glare"}.
+  std::vector<std::string> without;
   int width = 640;
   int height = 480;
   std::map<std::string, std::vector<sim::LampInterval>> lamp_schedules;

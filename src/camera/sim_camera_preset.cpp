@@ -54,5 +54,36 @@ void applySimCameraPreset(SimCameraPreset preset, SimStereoCameraOptions* option
   options->rendering.weak_textures = true;
 }
 
+const std::vector<std::string>& simCameraEffects() {
+  static const std::vector<std::string> effects = {
+      "glare", "motion_blur", "companding", "fixed_pattern", "indirect_light", "weak_textures"};
+  return effects;
+}
+
+void withoutSimCameraEffect(const std::string& effect, SimStereoCameraOptions* options) {
+  const SimStereoCameraOptions ideal;
+  if (effect == "glare") {
+    options->glare = ideal.glare;
+  } else if (effect == "motion_blur") {
+    options->motion_blur_step_px = ideal.motion_blur_step_px;
+    options->motion_blur_max_sub_poses = ideal.motion_blur_max_sub_poses;
+  } else if (effect == "companding") {
+    options->sensor.response = ideal.sensor.response;
+  } else if (effect == "fixed_pattern") {
+    options->sensor.prnu = ideal.sensor.prnu;
+    options->sensor.dsnu_e = ideal.sensor.dsnu_e;
+    options->sensor.dark_current_e_per_s = ideal.sensor.dark_current_e_per_s;
+    options->right_gain_ratio = ideal.right_gain_ratio;
+  } else if (effect == "indirect_light") {
+    options->rendering.indirect_light = ideal.rendering.indirect_light;
+  } else if (effect == "weak_textures") {
+    options->rendering.weak_textures = ideal.rendering.weak_textures;
+  } else {
+    std::string known;
+    for (const auto& name : simCameraEffects()) known += (known.empty() ? "" : ", ") + name;
+    throw std::invalid_argument("camera effect '" + effect + "' is not one of " + known);
+  }
+}
+
 }  // namespace camera
 }  // namespace hdr_stereo

@@ -8,6 +8,7 @@
 // to `realistic`.
 
 #include <string>
+#include <vector>
 
 #include "hdr_stereo/camera/sim_stereo_camera.h"
 
@@ -24,6 +25,15 @@ std::string toString(SimCameraPreset preset);
 // glare, motion blur, eye gain, scene rendering) to the preset's; size, seed,
 // exposure range, lamps, rectification and pose error options are kept.
 void applySimCameraPreset(SimCameraPreset preset, SimStereoCameraOptions* options);
+
+// The realistic preset's effects, each of which can be taken back alone, to
+// tell which one a result turns on: glare, motion_blur, companding,
+// fixed_pattern (PRNU, DSNU, dark current and the eyes' gain difference),
+// indirect_light, weak_textures.
+const std::vector<std::string>& simCameraEffects();
+// Sets `effect`'s options of `options` back to the ideal preset's; throws
+// std::invalid_argument naming the known effects when `effect` is none of them.
+void withoutSimCameraEffect(const std::string& effect, SimStereoCameraOptions* options);
 
 }  // namespace camera
 }  // namespace hdr_stereo
