@@ -10,7 +10,7 @@
 // pixels against the simulator's true disparity (how many a frame has, what
 // share of them is wrong): a map's precision falls with more of them even at
 // the same share wrong, so the two tell a worse exposure from more data.
-// usage: kUsage below (drive_experiment --help).
+// usage: usage() below (drive_experiment --help).
 // Writes DIR/table2.md and DIR/<scene>_top.png (the techniques left to right);
 // prints the table and, as its last line, one JSON object {scene: {technique:
 // {voxel_fill, precision, recall, valid_per_frame, bad_share}}}.
@@ -45,13 +45,14 @@ namespace hs = hdr_stereo;
 
 namespace {
 
-const char kUsage[] =
-    "usage: drive_experiment [--out DIR] [--camera realistic|ideal] [--scenes a,b,...]\n"
-    "                        [--resolution M] [--width W --height H] [--frame-step K]\n"
-    "                        [--techniques a,b,...] [--reprobe-drop F] [--start-frames K]\n"
-    "                        [--without effect,...]  (the preset's effects taken back: glare,\n"
-    "                        motion_blur, companding, fixed_pattern, indirect_light, "
-    "weak_textures)";
+std::string usage() {
+  return "usage: drive_experiment [--out DIR] [--camera realistic|ideal] [--scenes a,b,...]\n"
+         "                        [--resolution M] [--width W --height H] [--frame-step K]\n"
+         "                        [--techniques a,b,...] [--reprobe-drop F] [--start-frames K]\n"
+         "                        [--without effect,...]\n"
+         "--without: effects of the camera preset taken back, of " +
+         hs::experiments::joinList(hs::camera::simCameraEffects());
+}
 
 struct Options {
   std::string out = "results/drives";
@@ -202,7 +203,7 @@ RunResult runDrive(const Options& options, const std::string& scene,
 
 // The command line, every flag declared once with the option it sets.
 hs::experiments::CommandLine commandLine(Options* o) {
-  hs::experiments::CommandLine line("drive_experiment", kUsage);
+  hs::experiments::CommandLine line("drive_experiment", usage());
   line.option("--out", &o->out)
       .option("--camera", &o->camera)
       .option("--scenes", &o->scenes, hs::experiments::splitList, hs::experiments::joinList)

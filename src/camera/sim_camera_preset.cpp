@@ -15,20 +15,52 @@ std::string toString(SimCameraPreset preset) {
   return preset == SimCameraPreset::kIdeal ? "ideal" : "realistic";
 }
 
+namespace {
+
+// One effect of the realistic preset: what taking it back resets to the ideal's.
+struct Effect {
+  const char* name;
+  void (*take_back)(const SimStereoCameraOptions& ideal, SimStereoCameraOptions* options);
+};
+
+const Effect kEffects[] = {
+    {"glare", [](const SimStereoCameraOptions& ideal,
+                 SimStereoCameraOptions* options) { options->glare = ideal.glare; }},
+    {"motion_blur",
+     [](const SimStereoCameraOptions& ideal, SimStereoCameraOptions* options) {
+       options->motion_blur_step_px = ideal.motion_blur_step_px;
+       options->motion_blur_max_sub_poses = ideal.motion_blur_max_sub_poses;
+     }},
+    {"companding",
+     [](const SimStereoCameraOptions& ideal, SimStereoCameraOptions* options) {
+       options->sensor.response = ideal.sensor.response;
+     }},
+    {"fixed_pattern",
+     [](const SimStereoCameraOptions& ideal, SimStereoCameraOptions* options) {
+       options->sensor.prnu = ideal.sensor.prnu;
+       options->sensor.dsnu_e = ideal.sensor.dsnu_e;
+       options->sensor.dark_current_e_per_s = ideal.sensor.dark_current_e_per_s;
+       options->right_gain_ratio = ideal.right_gain_ratio;
+     }},
+    {"indirect_light",
+     [](const SimStereoCameraOptions& ideal, SimStereoCameraOptions* options) {
+       options->rendering.indirect_light = ideal.rendering.indirect_light;
+       options->rendering.indirect = ideal.rendering.indirect;
+     }},
+    {"weak_textures",
+     [](const SimStereoCameraOptions& ideal, SimStereoCameraOptions* options) {
+       options->rendering.weak_textures = ideal.rendering.weak_textures;
+     }},
+};
+
+}  // namespace
+
 void applySimCameraPreset(SimCameraPreset preset, SimStereoCameraOptions* options) {
   const SimStereoCameraOptions ideal;
-  sim::SensorParameters& sensor = options->sensor;
-  sensor.response = ideal.sensor.response;
-  sensor.prnu = ideal.sensor.prnu;
-  sensor.dsnu_e = ideal.sensor.dsnu_e;
-  sensor.dark_current_e_per_s = ideal.sensor.dark_current_e_per_s;
-  options->rendering = ideal.rendering;
-  options->glare = ideal.glare;
-  options->motion_blur_step_px = ideal.motion_blur_step_px;
-  options->motion_blur_max_sub_poses = ideal.motion_blur_max_sub_poses;
-  options->right_gain_ratio = ideal.right_gain_ratio;
+  for (const Effect& effect : kEffects) effect.take_back(ideal, options);
   if (preset == SimCameraPreset::kIdeal) return;
 
+  sim::SensorParameters& sensor = options->sensor;
   // The reference sensor (MT9V022) in its companding mode, which 8-bit
   // machine-vision set-ups use to hold more of the scene.
   sensor.response = sim::SensorResponse::kCompanded;
@@ -55,34 +87,24 @@ void applySimCameraPreset(SimCameraPreset preset, SimStereoCameraOptions* option
 }
 
 const std::vector<std::string>& simCameraEffects() {
-  static const std::vector<std::string> effects = {
-      "glare", "motion_blur", "companding", "fixed_pattern", "indirect_light", "weak_textures"};
-  return effects;
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> all;
+    for (const Effect& effect : kEffects) all.push_back(effect.name);
+    return all;
+  }();
+  return names;
 }
 
 void withoutSimCameraEffect(const std::string& effect, SimStereoCameraOptions* options) {
-  const SimStereoCameraOptions ideal;
-  if (effect == "glare") {
-    options->glare = ideal.glare;
-  } else if (effect == "motion_blur") {
-    options->motion_blur_step_px = ideal.motion_blur_step_px;
-    options->motion_blur_max_sub_poses = ideal.motion_blur_max_sub_poses;
-  } else if (effect == "companding") {
-    options->sensor.response = ideal.sensor.response;
-  } else if (effect == "fixed_pattern") {
-    options->sensor.prnu = ideal.sensor.prnu;
-    options->sensor.dsnu_e = ideal.sensor.dsnu_e;
-    options->sensor.dark_current_e_per_s = ideal.sensor.dark_current_e_per_s;
-    options->right_gain_ratio = ideal.right_gain_ratio;
-  } else if (effect == "indirect_light") {
-    options->rendering.indirect_light = ideal.rendering.indirect_light;
-  } else if (effect == "weak_textures") {
-    options->rendering.weak_textures = ideal.rendering.weak_textures;
-  } else {
-    std::string known;
-    for (const auto& name : simCameraEffects()) known += (known.empty() ? "" : ", ") + name;
-    throw std::invalid_argument("camera effect '" + effect + "' is not one of " + known);
+  for (const Effect& known : kEffects) {
+    if (effect == known.name) {
+      known.take_back(SimStereoCameraOptions(), options);
+      return;
+    }
   }
+  std::string names;
+  for (const auto& name : simCameraEffects()) names += (names.empty() ? "" : ", ") + name;
+  throw std::invalid_argument("camera effect '" + effect + "' is not one of " + names);
 }
 
 }  // namespace camera
