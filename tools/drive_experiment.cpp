@@ -49,7 +49,7 @@ std::string usage() {
   return "usage: drive_experiment [--out DIR] [--camera realistic|ideal] [--scenes a,b,...]\n"
          "                        [--resolution M] [--width W --height H] [--frame-step K]\n"
          "                        [--techniques a,b,...] [--reprobe-drop F] [--start-frames K]\n"
-         "                        [--without effect,...]\n"
+         "                        [--without effect,...] [--seed N]\n"
          "--without: effects of the camera preset taken back, of " +
          hs::experiments::joinList(hs::camera::simCameraEffects());
 }
@@ -62,6 +62,9 @@ struct Options {
   double resolution_m = 0.25;        // the paper's vehicle experiments
   std::string camera = "realistic";  // simulated camera preset: realistic or ideal
   std::vector<std::string> without;  // effects of the preset taken back (simCameraEffects)
+  // The camera's noise: another seed, other noise draws on the same run
+  // (every technique alike), to tell a rule's gain from the noise's.
+  int seed = 1;
   int width = 640;
   int height = 480;
   int frame_step = 1;  // integrate every k-th frame (the exposure loop still sees every frame)
@@ -114,6 +117,7 @@ double bestFixedSetting(const Options& options, const std::string& scene) {
   rig_options.scene = scene;
   rig_options.camera = options.camera;
   rig_options.without = options.without;
+  rig_options.seed = static_cast<uint64_t>(options.seed);
   rig_options.width = options.width;
   rig_options.height = options.height;
   hs::experiments::ExperimentRig rig(rig_options);
@@ -141,6 +145,7 @@ RunResult runDrive(const Options& options, const std::string& scene,
   rig_options.scene = scene;
   rig_options.camera = options.camera;
   rig_options.without = options.without;
+  rig_options.seed = static_cast<uint64_t>(options.seed);
   rig_options.width = options.width;
   rig_options.height = options.height;
   rig_options.scheduler = hs::experiments::schedulerFor(technique, fixed_setting);
@@ -215,7 +220,8 @@ hs::experiments::CommandLine commandLine(Options* o) {
               hs::experiments::techniqueNames)
       .option("--reprobe-drop", &o->reprobe_drop)
       .option("--start-frames", &o->start_frames)
-      .option("--without", &o->without, hs::experiments::splitList, hs::experiments::joinList);
+      .option("--without", &o->without, hs::experiments::splitList, hs::experiments::joinList)
+      .option("--seed", &o->seed);
   return line;
 }
 
@@ -228,6 +234,7 @@ int main(int argc, char** argv) {
     if (!line.parse(argc, argv)) return 0;
     options.frame_step = std::max(1, options.frame_step);
     if (options.start_frames < 0) throw std::invalid_argument("--start-frames must be >= 0");
+    if (options.seed < 0) throw std::invalid_argument("--seed must be >= 0");
     {
       hs::camera::SimStereoCameraOptions check;  // unknown effect names fail here, not mid-run
       for (const auto& effect : options.without) hs::camera::withoutSimCameraEffect(effect, &check);
@@ -247,7 +254,8 @@ int main(int argc, char** argv) {
           << "Camera preset " << options.camera
           << (options.without.empty() ? ""
                                       : " without " + hs::experiments::joinList(options.without))
-          << ", " << options.width << "x" << options.height << ", voxels " << options.resolution_m
+          << (options.seed == 1 ? "" : ", noise seed " + std::to_string(options.seed)) << ", "
+          << options.width << "x" << options.height << ", voxels " << options.resolution_m
           << " m, hit threshold " << integration.hit_threshold << ", map range "
           << integration.max_range << " m, every " << options.frame_step
           << ". frame integrated; precision/recall against the surfaces a perfect sensor sees"

@@ -18,6 +18,7 @@ ExperimentRig::ExperimentRig(const RigOptions& options) {
   camera::SimStereoCameraOptions sim;
   camera::applySimCameraPreset(camera::parseSimCameraPreset(options.camera), &sim);
   for (const auto& effect : options.without) camera::withoutSimCameraEffect(effect, &sim);
+  sim.seed = options.seed;
   sim.width = options.width;
   sim.height = options.height;
   sim.lamp_schedules = options.lamp_schedules;

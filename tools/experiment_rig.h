@@ -24,6 +24,7 @@ struct RigOptions {
   std::string camera = "realistic";
   // Effects of the preset taken back (camera::simCameraEffects()), e.g. {"glare"}.
   std::vector<std::string> without;
+  uint64_t seed = 1;  // the camera's noise (SimStereoCameraOptions::seed)
   int width = 640;
   int height = 480;
   std::map<std::string, std::vector<sim::LampInterval>> lamp_schedules;
