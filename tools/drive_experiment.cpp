@@ -102,6 +102,18 @@ struct RunResult {
   cv::Mat top_view;
 };
 
+// The run's camera as every technique's rig sees it (the scheduler left to the caller).
+hs::experiments::RigOptions cameraOf(const Options& options, const std::string& scene) {
+  hs::experiments::RigOptions rig_options;
+  rig_options.scene = scene;
+  rig_options.camera = options.camera;
+  rig_options.without = options.without;
+  rig_options.seed = static_cast<uint64_t>(options.seed);
+  rig_options.width = options.width;
+  rig_options.height = options.height;
+  return rig_options;
+}
+
 // The best fixed exposure for a run, as one would set it by hand: of
 // kFixedCandidates settings over the full range, the one with the most valid
 // disparities summed over kFixedPoints points of the trajectory.
@@ -113,14 +125,7 @@ constexpr int kToleranceVoxels = 1;
 constexpr double kBadDisparityPx = 1.0;
 constexpr int kFixedPoints = 5;
 double bestFixedSetting(const Options& options, const std::string& scene) {
-  hs::experiments::RigOptions rig_options;
-  rig_options.scene = scene;
-  rig_options.camera = options.camera;
-  rig_options.without = options.without;
-  rig_options.seed = static_cast<uint64_t>(options.seed);
-  rig_options.width = options.width;
-  rig_options.height = options.height;
-  hs::experiments::ExperimentRig rig(rig_options);
+  hs::experiments::ExperimentRig rig(cameraOf(options, scene));
   const std::vector<double> candidates = hs::experiments::evenSettings(kFixedCandidates);
   std::vector<double> totals(candidates.size(), 0.0);
   const double end_s = rig.camera().trajectoryDuration();
@@ -141,13 +146,7 @@ double bestFixedSetting(const Options& options, const std::string& scene) {
 RunResult runDrive(const Options& options, const std::string& scene,
                    hs::experiments::ExposureTechnique technique, double fixed_setting,
                    const hs::sim::VoxelSet& reference) {
-  hs::experiments::RigOptions rig_options;
-  rig_options.scene = scene;
-  rig_options.camera = options.camera;
-  rig_options.without = options.without;
-  rig_options.seed = static_cast<uint64_t>(options.seed);
-  rig_options.width = options.width;
-  rig_options.height = options.height;
+  hs::experiments::RigOptions rig_options = cameraOf(options, scene);
   rig_options.scheduler = hs::experiments::schedulerFor(technique, fixed_setting);
   if (options.reprobe_drop >= 0.0) rig_options.scheduler.reprobe_drop = options.reprobe_drop;
   hs::experiments::ExperimentRig rig(rig_options);
