@@ -72,6 +72,7 @@
         required="$(arg exit_at_end)">
     <param name="scene" value="$(arg scene)" />
     <param name="mode" value="$(arg mode)" />
+    <param name="limits" value="$(arg limits)" />
     <param name="output_dir" value="$(arg output_dir)" />
     <param name="resolution" value="$(arg resolution)" />
     <param name="duration" value="$(arg duration)" if="$(eval arg('duration') > 0)" />

@@ -59,6 +59,7 @@ TEST(RunSummary, RoundTripsThroughItsFile) {
   RunSummary s;
   s.scene = "shed_drive";
   s.mode = "bracket";
+  s.limits = "paper";
   s.scene_time_s = 10.7;
   s.wall_time_s = 12.5;
   s.frames.published = 268;
@@ -80,6 +81,8 @@ TEST(RunSummary, RoundTripsThroughItsFile) {
   const RunSummary r = readRunSummary(path);
   EXPECT_EQ(r.scene, s.scene);
   EXPECT_EQ(r.mode, s.mode);
+  EXPECT_EQ(r.limits, "paper");
+  EXPECT_EQ(runLabel(r), "bracket (paper)");
   EXPECT_DOUBLE_EQ(r.scene_time_s, s.scene_time_s);
   EXPECT_EQ(r.frames.published, 268u);
   EXPECT_EQ(r.frames.matched, 260u);
@@ -92,6 +95,27 @@ TEST(RunSummary, RoundTripsThroughItsFile) {
   EXPECT_EQ(r.map_path, s.map_path);
   ASSERT_EQ(r.path.size(), 2u);
   EXPECT_DOUBLE_EQ(r.path[1].y(), -0.25);
+  std::remove(path.c_str());
+}
+
+TEST(RunSummary, AFileWithoutLimitsReadsAsAModeWithoutThem) {
+  // run.yaml written before `limits` was kept, or by a run that is no bracket.
+  RunSummary s;
+  s.scene = "shed_drive";
+  s.mode = "auto";
+  const std::string path = testing::TempDir() + "/run_summary_no_limits.yaml";
+  writeRunSummary(s, path);
+  std::ifstream in(path);
+  std::string text, line;
+  while (std::getline(in, line)) {
+    if (line.rfind("limits:", 0) != 0) text += line + "\n";
+  }
+  in.close();
+  std::ofstream(path) << text;
+  const RunSummary r = readRunSummary(path);
+  EXPECT_EQ(r.mode, "auto");
+  EXPECT_TRUE(r.limits.empty());
+  EXPECT_EQ(runLabel(r), "auto");
   std::remove(path.c_str());
 }
 

@@ -66,7 +66,7 @@ std::string table(const std::vector<Run>& runs) {
   };
   std::ostringstream out;
   out << "| |";
-  for (const auto& run : runs) out << " " << run.summary.mode << " |";
+  for (const auto& run : runs) out << " " << hs::runLabel(run.summary) << " |";
   out << "\n|---|";
   for (size_t i = 0; i < runs.size(); ++i) out << "---|";
   out << "\n";
@@ -134,7 +134,8 @@ int main(int argc, char** argv) {
       view.max_z = 2.5;
       view.pixels_per_m = 30.0;
       const auto& s = runs[i].summary;
-      view.title = s.scene + ", " + s.mode + ": " + std::to_string(s.occupied_voxels) + " voxels" +
+      view.title = s.scene + ", " + hs::runLabel(s) + ": " + std::to_string(s.occupied_voxels) +
+                   " voxels" +
                    (s.compared_with_truth
                         ? ", precision " + fixed(s.precision, 2) + ", recall " + fixed(s.recall, 2)
                         : std::string());
@@ -154,7 +155,8 @@ int main(int argc, char** argv) {
     std::ostringstream md;
     const auto& first = runs.front().summary;
     md << "# hdr_stereo demo: " << first.scene << ", ";
-    for (size_t i = 0; i < runs.size(); ++i) md << (i ? " vs " : "") << runs[i].summary.mode;
+    for (size_t i = 0; i < runs.size(); ++i)
+      md << (i ? " vs " : "") << hs::runLabel(runs[i].summary);
     md << "\n\nThe live ROS pipeline (camera_node on the simulator, stereo_node, mapper_node) on "
           "simulated time; map at "
        << first.resolution_m

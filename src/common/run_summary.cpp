@@ -8,11 +8,16 @@
 
 namespace hdr_stereo {
 
+std::string runLabel(const RunSummary& s) {
+  return s.limits.empty() ? s.mode : s.mode + " (" + s.limits + ")";
+}
+
 void writeRunSummary(const RunSummary& s, const std::string& path) {
   YAML::Emitter out;
   out << YAML::BeginMap;
   out << YAML::Key << "scene" << YAML::Value << s.scene;
   out << YAML::Key << "mode" << YAML::Value << s.mode;
+  out << YAML::Key << "limits" << YAML::Value << s.limits;
   out << YAML::Key << "scene_time_s" << YAML::Value << s.scene_time_s;
   out << YAML::Key << "wall_time_s" << YAML::Value << s.wall_time_s;
   out << YAML::Key << "frames_published" << YAML::Value << s.frames.published;
@@ -52,6 +57,7 @@ RunSummary readRunSummary(const std::string& path) {
     RunSummary s;
     s.scene = node["scene"].as<std::string>();
     s.mode = node["mode"].as<std::string>();
+    if (node["limits"]) s.limits = node["limits"].as<std::string>();  // absent before it was kept
     s.scene_time_s = node["scene_time_s"].as<double>();
     s.wall_time_s = node["wall_time_s"].as<double>();
     s.frames.published = node["frames_published"].as<uint64_t>();

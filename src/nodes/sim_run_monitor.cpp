@@ -67,6 +67,8 @@ class SimRunMonitor {
     top_view_max_z_ = hdr_stereo_ros::boundedParam(pnh_, "top_view_max_z", 2.5, -100.0, 100.0, "m");
     output_dir_ = pnh_.param<std::string>("output_dir", "results/run");
     mode_ = pnh_.param<std::string>("mode", "");
+    // Only a bracket has settings chosen by `limits`; the other modes ignore it.
+    if (mode_ == "bracket") limits_ = pnh_.param<std::string>("limits", "");
     world_frame_ = pnh_.param<std::string>("world_frame", "world");
     camera_frame_ = pnh_.param<std::string>("camera_frame", "stereo_optical");
     if (std::system(("mkdir -p '" + output_dir_ + "'").c_str()) != 0) {
@@ -157,6 +159,7 @@ class SimRunMonitor {
     hdr_stereo::RunSummary run;
     run.scene = scene_;
     run.mode = mode_;
+    run.limits = limits_;
     run.scene_time_s = duration_s_;
     run.wall_time_s = first_frame_wall_ ? (ros::WallTime::now() - *first_frame_wall_).toSec() : 0.0;
     run.frames = accounting_.countsUpTo(duration_s_);
@@ -187,7 +190,8 @@ class SimRunMonitor {
 
     std::ostringstream summary;
     summary << std::fixed << std::setprecision(3);
-    summary << "# hdr_stereo run: " << scene_ << (mode_.empty() ? "" : ", mode " + mode_) << "\n\n"
+    summary << "# hdr_stereo run: " << scene_
+            << (mode_.empty() ? "" : ", mode " + hdr_stereo::runLabel(run)) << "\n\n"
             << "- scene time: " << run.scene_time_s << " s (wall " << run.wall_time_s << " s)\n"
             << "- frames published " << run.frames.published << ", matched " << run.frames.matched
             << ", integrated " << run.frames.integrated << ", dropped " << run.frames.dropped()
@@ -221,7 +225,7 @@ class SimRunMonitor {
     // Between ground and roof: what a vehicle would hit (the paper's Fig. 7).
     view.min_z = top_view_min_z_;
     view.max_z = top_view_max_z_;
-    view.title = scene_ + (mode_.empty() ? "" : " (" + mode_ + ")") +
+    view.title = scene_ + (mode_.empty() ? "" : ", " + hdr_stereo::runLabel(*run)) +
                  cv::format(": occupied voxels %.2f-%.2f m high, vehicle path in black", view.min_z,
                             view.max_z);
     cv::imwrite(output_dir_ + "/map_top.png", hdr_stereo::mapping::renderTopView(*tree, view));
@@ -249,7 +253,7 @@ class SimRunMonitor {
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   std::unique_ptr<hdr_stereo::sim::SceneRenderer> renderer_;
-  std::string scene_, output_dir_, mode_, world_frame_, camera_frame_;
+  std::string scene_, output_dir_, mode_, limits_, world_frame_, camera_frame_;
   double top_view_min_z_ = 0.25, top_view_max_z_ = 2.5;
   double duration_s_ = 0.0, clock_start_s_ = 1.0, resolution_m_ = 0.25, max_range_m_ = 15.0;
   ros::Subscriber exposure_sub_, map_stats_sub_, disparity_stats_sub_, limits_sub_, left_info_sub_,

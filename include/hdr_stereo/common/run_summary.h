@@ -16,6 +16,7 @@ namespace hdr_stereo {
 struct RunSummary {
   std::string scene;
   std::string mode;                  // exposure mode of the run (auto, bracket, ...)
+  std::string limits;                // bracket settings (adaptive, paper, full); empty otherwise
   double scene_time_s = 0.0;         // scene time covered [s]
   double wall_time_s = 0.0;          // wall time from the first frame to the end [s]
   FrameCounts frames;                // published / matched / integrated
@@ -33,6 +34,11 @@ struct RunSummary {
   std::string error;                  // why the run is incomplete, empty if it is not
   std::vector<Eigen::Vector3d> path;  // vehicle positions [m]
 };
+
+// The run's name in tables and titles: the mode, with the bracket settings
+// ("bracket (paper)"), since runs that differ only in `limits` are otherwise
+// told apart by nothing.
+std::string runLabel(const RunSummary& summary);
 
 // Throws std::runtime_error naming the file when it cannot be written or read.
 void writeRunSummary(const RunSummary& summary, const std::string& path);
