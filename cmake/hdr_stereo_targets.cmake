@@ -84,12 +84,21 @@ function(hdr_stereo_add_tool name source)
   endif()
 endfunction()
 
+# Test code is built at -O1 (the code under test keeps the build type's
+# -O3 in its libraries): the test files are a third of the cold build's CPU
+# time, most of it gtest's and the ROS messages' templates, and -O1 compiles
+# them about a quarter faster than -O3 (GCC takes the last -O given).
+function(hdr_stereo_configure_test target)
+  hdr_stereo_configure(${target})
+  target_compile_options(${target} PRIVATE -O1)
+endfunction()
+
 # A gtest of the core: no ROS master, no ROS includes needed.
 function(hdr_stereo_add_gtest name)
   if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(${name} ${ARGN} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     if(TARGET ${name})
-      hdr_stereo_configure(${name})
+      hdr_stereo_configure_test(${name})
       target_link_libraries(${name} hdr_stereo_core ${GTEST_MAIN_LIBRARIES})
       target_compile_definitions(${name} PRIVATE
         HDR_STEREO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -122,7 +131,7 @@ function(hdr_stereo_add_rostest_gtest name launch_file)
     find_package(rostest REQUIRED)
     add_rostest_gtest(${name} ${launch_file} ${ARGN})
     if(TARGET ${name})
-      hdr_stereo_configure(${name})
+      hdr_stereo_configure_test(${name})
       target_link_libraries(${name} hdr_stereo_ros)
     endif()
   endif()
