@@ -120,11 +120,13 @@ TEST(SimPresets, EachEffectIsTakenBackAloneAndUnknownOnesAreNamed) {
   camera::applySimCameraPreset(camera::SimCameraPreset::kRealistic, &realistic);
   const SimStereoCameraOptions ideal;
   SimStereoCameraOptions all_back = realistic;
+  // Rendered once: under AddressSanitizer a render of the realistic preset
+  // takes about 20 s.
+  const uint64_t realistic_hash = framesHash("industrial_street", small(realistic));
   for (const auto& effect : camera::simCameraEffects()) {
     SimStereoCameraOptions one = realistic;
     camera::withoutSimCameraEffect(effect, &one);
-    EXPECT_NE(framesHash("industrial_street", small(one)),
-              framesHash("industrial_street", small(realistic)))
+    EXPECT_NE(framesHash("industrial_street", small(one)), realistic_hash)
         << effect << " changed nothing";
     camera::withoutSimCameraEffect(effect, &all_back);
   }
