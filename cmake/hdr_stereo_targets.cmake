@@ -84,10 +84,10 @@ function(hdr_stereo_add_tool name source)
   endif()
 endfunction()
 
-# Test code is built at -O1 (the code under test keeps the build type's
-# -O3 in its libraries): the test files are a third of the cold build's CPU
-# time, most of it gtest's and the ROS messages' templates, and -O1 compiles
-# them about a quarter faster than -O3 (GCC takes the last -O given).
+# Test code is built at -O1 (the code under test keeps the build type's -O3
+# in its libraries): the test files are two fifths of the cold build's
+# compiler time, most of it gtest's and the ROS messages' templates, and -O1
+# compiles them a fifth faster than -O3 (GCC takes the last -O given).
 function(hdr_stereo_configure_test target)
   hdr_stereo_configure(${target})
   target_compile_options(${target} PRIVATE -O1)
