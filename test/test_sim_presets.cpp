@@ -13,6 +13,7 @@
 #include "hdr_stereo/camera/sim_stereo_camera.h"
 #include "hdr_stereo/sim/scene_file.h"
 #include "hdr_stereo/stereo/block_matcher.h"
+#include "sim_frames_hash.h"
 
 #include <fstream>
 
@@ -22,36 +23,9 @@ namespace {
 using camera::SimStereoCamera;
 using camera::SimStereoCameraOptions;
 using camera::StereoFrame;
-
-// FNV-1a over the bytes of a matrix.
-uint64_t hashBytes(const cv::Mat& m, uint64_t h = 1469598103934665603ull) {
-  const cv::Mat c = m.isContinuous() ? m : m.clone();
-  const auto* p = c.ptr<uint8_t>();
-  for (size_t i = 0; i < c.total() * c.elemSize(); ++i) h = (h ^ p[i]) * 1099511628211ull;
-  return h;
-}
-
-// Hash of frames of `scene` at a short and a long exposure, halfway along the
-// trajectory: images, ground-truth depth and luminance of both eyes.
-uint64_t framesHash(const std::string& scene, const SimStereoCameraOptions& options) {
-  SimStereoCamera camera(sim::shippedScenesDirectory() + "/" + scene + ".yaml", options);
-  StereoFrame frame;
-  std::string error;
-  const uint64_t half =
-      static_cast<uint64_t>(camera.trajectoryDuration() / 2 / camera.framePeriod());
-  camera.skipFrames(half);
-  uint64_t h = 1469598103934665603ull;
-  for (const double shutter : {0.002, 0.04}) {
-    camera.commandExposure({shutter, 6.0});
-    for (int i = 0; i < 6; ++i) EXPECT_TRUE(camera.grab(&frame, &error)) << error;
-    h = hashBytes(frame.left, h);
-    h = hashBytes(frame.right, h);
-    h = hashBytes(camera.groundTruthDepth(), h);
-    h = hashBytes(camera.leftLuminance(), h);
-    h = hashBytes(camera.rightLuminance(), h);
-  }
-  return h;
-}
+using sim_test::framesHash;
+using sim_test::hashBytes;
+using sim_test::small;
 
 struct Baseline {
   const char* scene;
@@ -72,12 +46,6 @@ const Baseline kBaseline[] = {
     {"industrial_street", 0xbced2a9bf5ee6855ull},
     {"underpass", 0xa063a8dd23257848ull},
 };
-
-SimStereoCameraOptions small(SimStereoCameraOptions options) {
-  options.width = 320;
-  options.height = 240;
-  return options;
-}
 
 TEST(SimPresets, IdealIsTheFormerSimulatorBitForBit) {
   if (std::string(CV_VERSION) != kBaselineOpenCv) {
@@ -112,38 +80,6 @@ TEST(SimPresets, RealisticDiffersAndNamesParse) {
     ADD_FAILURE() << "no exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("realistic, ideal"), std::string::npos) << e.what();
-  }
-}
-
-TEST(SimPresets, EachEffectIsTakenBackAloneAndUnknownOnesAreNamed) {
-  SimStereoCameraOptions realistic;
-  camera::applySimCameraPreset(camera::SimCameraPreset::kRealistic, &realistic);
-  const SimStereoCameraOptions ideal;
-  SimStereoCameraOptions all_back = realistic;
-  // Rendered once: under AddressSanitizer a render of the realistic preset
-  // takes about 20 s.
-  const uint64_t realistic_hash = framesHash("industrial_street", small(realistic));
-  for (const auto& effect : camera::simCameraEffects()) {
-    SimStereoCameraOptions one = realistic;
-    camera::withoutSimCameraEffect(effect, &one);
-    EXPECT_NE(framesHash("industrial_street", small(one)), realistic_hash)
-        << effect << " changed nothing";
-    camera::withoutSimCameraEffect(effect, &all_back);
-  }
-  // Only the named effect goes: the rest of the preset stays.
-  SimStereoCameraOptions no_glare = realistic;
-  camera::withoutSimCameraEffect("glare", &no_glare);
-  EXPECT_EQ(no_glare.glare.scatteredFraction(), 0.0);
-  EXPECT_EQ(no_glare.sensor.response, sim::SensorResponse::kCompanded);
-  EXPECT_TRUE(no_glare.rendering.indirect_light);
-  // Every effect taken back is the ideal camera.
-  EXPECT_EQ(framesHash("shed_drive", small(all_back)), framesHash("shed_drive", small(ideal)));
-  try {
-    camera::withoutSimCameraEffect("lens_flare", &no_glare);
-    ADD_FAILURE() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("lens_flare"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("glare, motion_blur"), std::string::npos) << e.what();
   }
 }
 

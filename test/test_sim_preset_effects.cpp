@@ -1,0 +1,55 @@
+// The realistic preset's effects, each taken back alone (drive_experiment
+// --without): each changes the frames, all of them back is the ideal camera.
+// Its own file: under AddressSanitizer each render of the realistic preset
+// takes about 20 s, and this test is the longest of the sanitizer pass.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include "hdr_stereo/camera/sim_camera_preset.h"
+#include "hdr_stereo/camera/sim_stereo_camera.h"
+#include "sim_frames_hash.h"
+
+namespace hdr_stereo {
+namespace {
+
+using camera::SimStereoCameraOptions;
+using sim_test::framesHash;
+using sim_test::small;
+
+TEST(SimPresets, EachEffectIsTakenBackAloneAndUnknownOnesAreNamed) {
+  SimStereoCameraOptions realistic;
+  camera::applySimCameraPreset(camera::SimCameraPreset::kRealistic, &realistic);
+  const SimStereoCameraOptions ideal;
+  SimStereoCameraOptions all_back = realistic;
+  // Rendered once: under AddressSanitizer a render of the realistic preset
+  // takes about 20 s.
+  const uint64_t realistic_hash = framesHash("industrial_street", small(realistic));
+  for (const auto& effect : camera::simCameraEffects()) {
+    SimStereoCameraOptions one = realistic;
+    camera::withoutSimCameraEffect(effect, &one);
+    EXPECT_NE(framesHash("industrial_street", small(one)), realistic_hash)
+        << effect << " changed nothing";
+    camera::withoutSimCameraEffect(effect, &all_back);
+  }
+  // Only the named effect goes: the rest of the preset stays.
+  SimStereoCameraOptions no_glare = realistic;
+  camera::withoutSimCameraEffect("glare", &no_glare);
+  EXPECT_EQ(no_glare.glare.scatteredFraction(), 0.0);
+  EXPECT_EQ(no_glare.sensor.response, sim::SensorResponse::kCompanded);
+  EXPECT_TRUE(no_glare.rendering.indirect_light);
+  // Every effect taken back is the ideal camera.
+  EXPECT_EQ(framesHash("shed_drive", small(all_back)), framesHash("shed_drive", small(ideal)));
+  try {
+    camera::withoutSimCameraEffect("lens_flare", &no_glare);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("lens_flare"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("glare, motion_blur"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace hdr_stereo
