@@ -16,8 +16,10 @@
 
 namespace hdr_stereo::sim_test {
 
-// FNV-1a over the bytes of a matrix.
-inline uint64_t hashBytes(const cv::Mat& m, uint64_t h = 1469598103934665603ull) {
+constexpr uint64_t kFnvOffsetBasis = 1469598103934665603ull;
+
+// FNV-1a over the bytes of a matrix, continuing from `h`.
+inline uint64_t hashBytes(const cv::Mat& m, uint64_t h = kFnvOffsetBasis) {
   const cv::Mat c = m.isContinuous() ? m : m.clone();
   const auto* p = c.ptr<uint8_t>();
   for (size_t i = 0; i < c.total() * c.elemSize(); ++i) h = (h ^ p[i]) * 1099511628211ull;
@@ -35,7 +37,7 @@ inline uint64_t framesHash(const std::string& scene,
   const uint64_t half =
       static_cast<uint64_t>(sim_camera.trajectoryDuration() / 2 / sim_camera.framePeriod());
   sim_camera.skipFrames(half);
-  uint64_t h = 1469598103934665603ull;
+  uint64_t h = kFnvOffsetBasis;
   for (const double shutter : {0.002, 0.04}) {
     sim_camera.commandExposure({shutter, 6.0});
     for (int i = 0; i < 6; ++i) EXPECT_TRUE(sim_camera.grab(&frame, &error)) << error;

@@ -24,8 +24,7 @@ TEST(SimPresets, EachEffectIsTakenBackAloneAndUnknownOnesAreNamed) {
   camera::applySimCameraPreset(camera::SimCameraPreset::kRealistic, &realistic);
   const SimStereoCameraOptions ideal;
   SimStereoCameraOptions all_back = realistic;
-  // Rendered once: under AddressSanitizer a render of the realistic preset
-  // takes about 20 s.
+  // Rendered once (the cost above), not once per effect.
   const uint64_t realistic_hash = framesHash("industrial_street", small(realistic));
   for (const auto& effect : camera::simCameraEffects()) {
     SimStereoCameraOptions one = realistic;
