@@ -51,10 +51,12 @@ hdr_stereo_add_core_library()
 hdr_stereo_add_ros_library()
 hdr_stereo_add_node_library()
 hdr_stereo_add_nodelet_library()
+# sim first: its two preset gtests are the longest (2.6 and 1.3 min under
+# the sanitizers), and make -j starts tests in the order they are declared.
+include(cmake/sim.cmake)
 include(cmake/common.cmake)
 include(cmake/exposure.cmake)
 include(cmake/camera.cmake)
-include(cmake/sim.cmake)
 include(cmake/stereo.cmake)
 include(cmake/mapping.cmake)
 include(cmake/ros.cmake)

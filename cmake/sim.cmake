@@ -19,6 +19,9 @@ target_sources(hdr_stereo_core PRIVATE
 set_property(SOURCE src/sim/scene_file.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   HDR_STEREO_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 
+# The longest gtests first (CMakeLists.txt: the order tests start in).
+hdr_stereo_add_gtest(test_sim_preset_effects test/test_sim_preset_effects.cpp)
+hdr_stereo_add_gtest(test_sim_presets test/test_sim_presets.cpp)
 hdr_stereo_add_gtest(test_sim_camera test/test_sim_camera.cpp)
 
 # Tools: snapshots of scenes.
@@ -35,6 +38,4 @@ hdr_stereo_add_gtest(test_sim_image_scene test/test_sim_image_scene.cpp)
 hdr_stereo_add_gtest(test_sim_lighting test/test_sim_lighting.cpp)
 hdr_stereo_add_gtest(test_sim_realism test/test_sim_realism.cpp)
 hdr_stereo_add_gtest(test_sim_indirect_light test/test_sim_indirect_light.cpp)
-hdr_stereo_add_gtest(test_sim_presets test/test_sim_presets.cpp)
-hdr_stereo_add_gtest(test_sim_preset_effects test/test_sim_preset_effects.cpp)
 hdr_stereo_add_tool(sim_texture_stats tools/sim_texture_stats.cpp hdr_stereo_experiment_rig)
