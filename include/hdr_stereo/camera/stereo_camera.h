@@ -42,10 +42,10 @@ struct ExposureRange {
 };
 
 struct StereoFrame {
-  cv::Mat left;            // CV_8UC1
-  cv::Mat right;           // CV_8UC1, same size
-  double stamp_s = 0.0;    // capture time: wall clock on hardware, scene time on the simulator
-  uint64_t sequence = 0;   // frame counter of the backend
+  cv::Mat left;           // CV_8UC1
+  cv::Mat right;          // CV_8UC1, same size
+  double stamp_s = 0.0;   // capture time: wall clock on hardware, scene time on the simulator
+  uint64_t sequence = 0;  // frame counter of the backend
   // The exposure the frame was really taken with, where the backend knows it
   // (the simulator does; on hardware it is inferred from the command history).
   std::optional<Exposure> true_exposure;

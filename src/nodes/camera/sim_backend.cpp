@@ -76,14 +76,13 @@ bool simCameraFaults(const ros::NodeHandle& pnh, hdr_stereo::camera::SimCameraFa
       pnh, "fault_fail_exposure_command", 0, 0, 1000000000, "(the N-th command; 0: none)"));
   f.fail_exposure_fraction =
       boundedParam(pnh, "fault_fail_exposure_fraction", 0.0, 0.0, 0.9, "(of each command)");
-  f.max_consecutive_failures = boundedParam(pnh, "max_consecutive_failures",
-                                            f.max_consecutive_failures, 1, 1000, "frames");
+  f.max_consecutive_failures =
+      boundedParam(pnh, "max_consecutive_failures", f.max_consecutive_failures, 1, 1000, "frames");
   f.retry_period_s = boundedParam(pnh, "retry_period", f.retry_period_s, 0.1, 60.0, "s");
   const std::string error = f.validate();
   if (!error.empty()) throw hdr_stereo_ros::ParameterError("parameter ~" + error);
   return !f.drop_frames.empty() || f.drop_probability > 0.0 || f.stall_at_s >= 0.0 ||
-         f.disconnect_at_s >= 0.0 || f.fail_exposure_command > 0 ||
-         f.fail_exposure_fraction > 0.0;
+         f.disconnect_at_s >= 0.0 || f.fail_exposure_command > 0 || f.fail_exposure_fraction > 0.0;
 }
 
 }  // namespace
