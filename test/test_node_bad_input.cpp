@@ -1,7 +1,8 @@
 // Bad input to the nodes, as a hostile user gives it (issue 14): start
 // parameters of the wrong type or out of range, a map file cut short, a
 // kill -9 in the middle of save_map, reconfigure requests that must be
-// refused and reverted. The nodes are real processes started from here.
+// refused and reverted; and a start with the defaults, which must warn of
+// nothing. The nodes are real processes started from here.
 #include <dynamic_reconfigure/client.h>
 #include <gtest/gtest.h>
 #include <hdr_stereo/CameraConfig.h>
@@ -42,8 +43,13 @@ struct NodeRun {
 };
 
 // Runs a node to its end (at most 30 s) with the given arguments; its output.
-NodeRun runNode(const std::string& node, const std::string& arguments) {
-  const std::string command = "timeout 30 " + node + " " + arguments + " 2>&1";
+// With `interrupt_after_s`, it gets SIGINT then (Ctrl-C), and exit_code is the
+// node's own (0 for a clean shutdown).
+NodeRun runNode(const std::string& node, const std::string& arguments, int interrupt_after_s = 0) {
+  const std::string timeout = interrupt_after_s > 0 ? "timeout --preserve-status -s INT " +
+                                                          std::to_string(interrupt_after_s) + " "
+                                                    : "timeout 30 ";
+  const std::string command = timeout + node + " " + arguments + " 2>&1";
   FILE* pipe = ::popen(command.c_str(), "r");
   NodeRun run;
   if (pipe == nullptr) return run;
@@ -109,6 +115,18 @@ TEST(MapperNodeParameters, AStringWhereANumberBelongsIsRefused) {
   EXPECT_EQ(flag.exit_code, 1) << flag.output;
   EXPECT_TRUE(contains(flag.output, "~clear_beyond_max_range = 2 is an int, not a bool"))
       << flag.output;
+}
+
+// dynamic_reconfigure warns of a possible deadlock ("updateConfig() called on
+// a dynamic_reconfigure::Server that provides its own mutex") when a node sets
+// the server's values without handing it the lock; the mapper did at every start.
+TEST(NodeStart, StereoAndMapperStartWithoutADynamicReconfigureWarning) {
+  for (const char* node : {HDR_STEREO_STEREO_NODE, HDR_STEREO_MAPPER_NODE}) {
+    const NodeRun run = runNode(node, "__name:=quiet_start", 4);
+    EXPECT_EQ(run.exit_code, 0) << node << ":\n" << run.output;
+    EXPECT_FALSE(contains(run.output, "updateConfig()")) << node << ":\n" << run.output;
+    EXPECT_FALSE(contains(run.output, "WARN")) << node << ":\n" << run.output;
+  }
 }
 
 std::string tempFolder() {

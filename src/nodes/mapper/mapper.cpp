@@ -105,12 +105,15 @@ Mapper::Mapper(ros::NodeHandle nh, ros::NodeHandle pnh)
   last_good_config_.clear_beyond_max_range = params_.integration.clear_beyond_max_range;
   last_good_config_.hit_threshold = params_.integration.hit_threshold;
   last_good_config_.publish_rate = params_.publish_rate_hz;
-  reconfigure_server_ =
-      std::make_unique<dynamic_reconfigure::Server<hdr_stereo::MapperConfig>>(pnh_);
+  reconfigure_server_ = std::make_unique<dynamic_reconfigure::Server<hdr_stereo::MapperConfig>>(
+      reconfigure_mutex_, pnh_);
   // The server read ~max_range etc. itself: give it the values in force (an
   // octomap_server alias such as sensor_model/max_range included), or its
   // first callback would set the defaults back.
-  reconfigure_server_->updateConfig(last_good_config_);
+  {
+    std::lock_guard<boost::recursive_mutex> lock(reconfigure_mutex_);
+    reconfigure_server_->updateConfig(last_good_config_);
+  }
   reconfigure_server_->setCallback([this](hdr_stereo::MapperConfig& config, std::uint32_t level) {
     reconfigure(config, level);
   });

@@ -15,6 +15,8 @@
 #include <tf2_ros/message_filter.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <boost/thread/recursive_mutex.hpp>
+
 #include <atomic>
 #include <condition_variable>
 #include <deque>
@@ -120,6 +122,9 @@ class Mapper {
   ros::ServiceServer reset_srv_;
   ros::Timer publish_timer_;
   ros::WallTimer autosave_timer_;
+  // The server's own lock, held when the node sets the server's values
+  // (updateConfig), as dynamic_reconfigure asks; declared first, destroyed last.
+  boost::recursive_mutex reconfigure_mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<hdr_stereo::MapperConfig>> reconfigure_server_;
 
   // What the diagnostics report. Counters since start (reset does not clear
