@@ -123,7 +123,8 @@ class Mapper {
   ros::Timer publish_timer_;
   ros::WallTimer autosave_timer_;
   // The server's own lock, held when the node sets the server's values
-  // (updateConfig), as dynamic_reconfigure asks; declared first, destroyed last.
+  // (updateConfig), as dynamic_reconfigure asks; declared before the server,
+  // so that it outlives it.
   boost::recursive_mutex reconfigure_mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<hdr_stereo::MapperConfig>> reconfigure_server_;
 
