@@ -44,11 +44,14 @@ struct NodeRun {
 
 // Runs a node to its end (at most 30 s) with the given arguments; its output.
 // With `interrupt_after_s`, it gets SIGINT then (Ctrl-C), and exit_code is the
-// node's own (0 for a clean shutdown).
+// node's own (0 for a clean shutdown); a node that does not stop on it is
+// killed by the 30 s (exit code 137), so a hang fails the test, not the suite.
 NodeRun runNode(const std::string& node, const std::string& arguments, int interrupt_after_s = 0) {
-  const std::string timeout = interrupt_after_s > 0 ? "timeout --preserve-status -s INT " +
-                                                          std::to_string(interrupt_after_s) + " "
-                                                    : "timeout 30 ";
+  const std::string timeout = interrupt_after_s > 0
+                                  ? "timeout --preserve-status -s INT -k " +
+                                        std::to_string(30 - interrupt_after_s) + " " +
+                                        std::to_string(interrupt_after_s) + " "
+                                  : "timeout 30 ";
   const std::string command = timeout + node + " " + arguments + " 2>&1";
   FILE* pipe = ::popen(command.c_str(), "r");
   NodeRun run;
