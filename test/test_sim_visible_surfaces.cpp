@@ -38,6 +38,15 @@ TEST(VisibleSurfaces, CornerLampSeesOnlyThePartitionFronts) {
   // its voxel count at 5 cm is a few thousand, not the whole room.
   EXPECT_LT(voxels.size(), 6000u);
   EXPECT_TRUE(voxels.containsPoint(Eigen::Vector3d(3.0 + 0.32, 0.32 + 0.001, 1.01)));
+  // A static camera sees each voxel from where it stands: the first range is
+  // the voxel's distance from the camera, to within the voxel's half diagonal.
+  ASSERT_EQ(voxels.first_range_m.size(), voxels.size());
+  const Eigen::Vector3d camera = renderer.scene().trajectory.worldFromCamera(0.0).translation();
+  for (size_t i = 0; i < voxels.size(); ++i) {
+    EXPECT_NEAR(voxels.first_range_m[i], (voxels.centre(voxels.keys[i]) - camera).norm(),
+                half_diagonal + 1e-6)
+        << voxels.centre(voxels.keys[i]).transpose();
+  }
 }
 
 TEST(VisibleSurfaces, ShedDriveSeesObstacleFrontsNotTheirInsides) {

@@ -11,9 +11,15 @@
 // share of them is wrong): a map's precision falls with more of them even at
 // the same share wrong, so the two tell a worse exposure from more data.
 // usage: usage() below (drive_experiment --help).
+// Where a map is right: precision and recall per range band (< 8, 8-10, 10-12,
+// 12-15 m and, past a --max-range over 15 m, 15-M), by the range a voxel was
+// first seen at: a map voxel by the range from the camera of the first point
+// the mapper took as a hit in it (truth-free), a true voxel by the range the
+// perfect sensor first saw it at (sim::VoxelSet::first_range_m).
 // Writes DIR/table2.md and DIR/<scene>_top.png (the techniques left to right);
 // prints the table and, as its last line, one JSON object {scene: {technique:
-// {voxel_fill, precision, recall, valid_per_frame, bad_share}}}.
+// {voxel_fill, precision, recall, valid_per_frame, bad_share, bands: {band:
+// {map_voxels, precision, reference_voxels, recall}}}}}.
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -23,9 +29,11 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "experiment_cli.h"
@@ -34,6 +42,7 @@
 #include "hdr_stereo/mapping/ground_truth_comparison.h"
 #include "hdr_stereo/mapping/mapper_params.h"
 #include "hdr_stereo/mapping/occupancy_map.h"
+#include "hdr_stereo/mapping/occupied_voxels.h"
 #include "hdr_stereo/mapping/point_cloud.h"
 #include "hdr_stereo/mapping/top_view.h"
 #include "hdr_stereo/sim/visible_surfaces.h"
@@ -49,7 +58,11 @@ std::string usage() {
   return "usage: drive_experiment [--out DIR] [--camera realistic|ideal] [--scenes a,b,...]\n"
          "                        [--resolution M] [--width W --height H] [--frame-step K]\n"
          "                        [--techniques a,b,...] [--reprobe-drop F] [--start-frames K]\n"
-         "                        [--without effect,...] [--seed N]\n"
+         "                        [--without effect,...] [--seed N] [--max-range M]\n"
+         "                        [--truth-range T]\n"
+         "--max-range: the mapper's range and the evaluation's [m] (default the mapper's);\n"
+         "--truth-range: the evaluation's alone (default --max-range), e.g. to compare maps\n"
+         "of several ranges against the same surfaces;\n"
          "--without: effects of the camera preset taken back, of " +
          hs::experiments::joinList(hs::camera::simCameraEffects());
 }
@@ -75,7 +88,85 @@ struct Options {
   // shifts every probe and set against the scene (each technique alike), to
   // tell a rule's gain from its timing's.
   int start_frames = 0;
+  // The mapper's range (points farther are not hits) and the ground truth's
+  // (surfaces farther are not "seen") [m]; truth_range_m <= 0: max_range_m.
+  double max_range_m = hs::mapping::IntegrationParams().max_range;
+  double truth_range_m = 0.0;
+  double truthRange() const { return truth_range_m > 0.0 ? truth_range_m : max_range_m; }
 };
+
+// Upper edges of the range bands [m] (the last band is open above): where the
+// rig's depth error (f B = 120 px m) passes one and two voxels lies in 10-15 m.
+const std::vector<double> kBandEdges = {8.0, 10.0, 12.0, 15.0};
+
+// The band names: "<8", "8-10", "10-12", "12-15" and, for a range over the
+// last edge, "15-M" (M the range, rounded).
+std::vector<std::string> bandNames(double range_m) {
+  auto text = [](double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+  };
+  std::vector<std::string> names = {"<" + text(kBandEdges.front())};
+  for (size_t i = 1; i < kBandEdges.size(); ++i) {
+    names.push_back(text(kBandEdges[i - 1]) + "-" + text(kBandEdges[i]));
+  }
+  if (range_m > kBandEdges.back()) {
+    names.push_back(text(kBandEdges.back()) + "-" + text(std::round(range_m)));
+  }
+  return names;
+}
+
+// The band of a voxel first seen at `range_m`, of `bands` bands (a voxel past
+// the last edge is in the last band: a true voxel whose centre lies just
+// beyond the range, say).
+size_t bandOf(double range_m, size_t bands) {
+  size_t band = 0;
+  while (band < kBandEdges.size() && range_m >= kBandEdges[band]) ++band;
+  return std::min(band, bands - 1);
+}
+
+// Voxel -> the range [m] from the camera of the first point that fell into it.
+using FirstSeen = std::unordered_map<hs::mapping::PackedKey, float>;
+
+// A map's precision and recall in one range band.
+struct BandComparison {
+  size_t map_voxels = 0, reference_voxels = 0;
+  double precision = 1.0, recall = 1.0;
+};
+
+// Per band: the precision of the map's voxels first seen in it (against every
+// true voxel, so that one across a band edge still counts) and the recall of
+// the true voxels the perfect sensor first saw in it (against every map voxel).
+std::vector<BandComparison> compareByBand(const octomap::OcTree& tree, const FirstSeen& map_seen,
+                                          const FirstSeen& reference_seen, size_t bands,
+                                          int tolerance_voxels) {
+  const std::vector<hs::mapping::PackedKey> map = hs::mapping::occupiedVoxelKeys(tree);
+  std::vector<hs::mapping::PackedKey> reference;
+  reference.reserve(reference_seen.size());
+  for (const auto& entry : reference_seen) reference.push_back(entry.first);
+  auto split = [&](const std::vector<hs::mapping::PackedKey>& keys, const FirstSeen& seen) {
+    std::vector<std::vector<hs::mapping::PackedKey>> by_band(bands);
+    for (const auto packed : keys) {
+      const auto it = seen.find(packed);
+      const double range = it == seen.end() ? std::numeric_limits<double>::infinity() : it->second;
+      by_band[bandOf(range, bands)].push_back(packed);
+    }
+    return by_band;
+  };
+  const auto map_bands = split(map, map_seen);
+  const auto reference_bands = split(reference, reference_seen);
+  std::vector<BandComparison> result(bands);
+  for (size_t b = 0; b < bands; ++b) {
+    const auto precision = hs::mapping::compareVoxels(map_bands[b], reference, tolerance_voxels);
+    const auto recall = hs::mapping::compareVoxels(map, reference_bands[b], tolerance_voxels);
+    result[b].map_voxels = precision.map_voxels;
+    result[b].precision = precision.precision;
+    result[b].reference_voxels = recall.reference_voxels;
+    result[b].recall = recall.recall;
+  }
+  return result;
+}
 
 // The paper's Table II (real runs): distance, voxel fill auto, multi-exposure.
 struct PaperRun {
@@ -92,6 +183,7 @@ const PaperRun kPaper[] = {
 struct RunResult {
   uint64_t voxel_fill = 0;
   hs::mapping::MapComparison truth;
+  std::vector<BandComparison> bands;
   // Matched pixels over all frames: valid, valid where the truth is known, of those wrong.
   uint64_t valid_pixels = 0, known_pixels = 0, bad_pixels = 0;
   int frames = 0;
@@ -154,10 +246,15 @@ RunResult runDrive(const Options& options, const std::string& scene,
   rig.camera().skipFrames(static_cast<uint64_t>(options.start_frames));
   hs::mapping::OccupancyParams occupancy;
   occupancy.resolution = options.resolution_m;
-  hs::mapping::OccupancyMap map(occupancy, hs::mapping::IntegrationParams());
+  hs::mapping::IntegrationParams integration;
+  integration.max_range = options.max_range_m;
+  hs::mapping::OccupancyMap map(occupancy, integration);
   const auto model = rig.camera().model();
   const double end_s = rig.camera().trajectoryDuration();
   std::vector<Eigen::Vector3d> path;
+  FirstSeen first_seen;
+  const double min_range_sq = integration.min_range * integration.min_range;
+  const double max_range_sq = integration.max_range * integration.max_range;
   RunResult result;
   for (uint64_t k = 0; rig.camera().nextFrameTime() <= end_s + 1e-9; ++k) {
     const auto frame = rig.step();
@@ -181,7 +278,17 @@ RunResult runDrive(const Options& options, const std::string& scene,
     for (auto it = points.begin<cv::Vec3f>(); it != points.end<cv::Vec3f>(); ++it) {
       cloud.emplace_back((*it)[0], (*it)[1], (*it)[2]);
     }
-    map.integrate(hs::mapping::transformCloud(cloud, pose), pose.translation().cast<float>());
+    const hs::mapping::PointCloud world = hs::mapping::transformCloud(cloud, pose);
+    // The range each voxel is first hit from (points the mapper takes as hits).
+    octomap::OcTreeKey key;
+    for (size_t i = 0; i < cloud.size(); ++i) {
+      const double range_sq = cloud[i].squaredNorm();
+      if (!(range_sq >= min_range_sq && range_sq <= max_range_sq)) continue;
+      if (map.tree().coordToKeyChecked(world[i].x(), world[i].y(), world[i].z(), key)) {
+        first_seen.try_emplace(hs::mapping::packKey(key), static_cast<float>(std::sqrt(range_sq)));
+      }
+    }
+    map.integrate(world, pose.translation().cast<float>());
   }
 
   if (technique == hs::experiments::ExposureTechnique::kAdaptive) {
@@ -192,6 +299,16 @@ RunResult runDrive(const Options& options, const std::string& scene,
   std::vector<Eigen::Vector3d> centres;
   for (const auto& key : reference.keys) centres.push_back(reference.centre(key));
   result.truth = hs::mapping::compareWithReference(map.tree(), centres, kToleranceVoxels);
+  FirstSeen reference_seen;
+  octomap::OcTreeKey key;
+  for (size_t i = 0; i < centres.size(); ++i) {
+    const auto& c = centres[i];
+    if (map.tree().coordToKeyChecked(c.x(), c.y(), c.z(), key)) {
+      reference_seen.try_emplace(hs::mapping::packKey(key), reference.first_range_m[i]);
+    }
+  }
+  result.bands = compareByBand(map.tree(), first_seen, reference_seen,
+                               bandNames(options.max_range_m).size(), kToleranceVoxels);
   hs::mapping::TopViewOptions view;
   view.path = path;
   view.min_z = 0.25;
@@ -220,7 +337,9 @@ hs::experiments::CommandLine commandLine(Options* o) {
       .option("--reprobe-drop", &o->reprobe_drop)
       .option("--start-frames", &o->start_frames)
       .option("--without", &o->without, hs::experiments::splitList, hs::experiments::joinList)
-      .option("--seed", &o->seed);
+      .option("--seed", &o->seed)
+      .option("--max-range", &o->max_range_m)
+      .option("--truth-range", &o->truth_range_m);
   return line;
 }
 
@@ -235,6 +354,16 @@ int main(int argc, char** argv) {
     if (options.start_frames < 0) throw std::invalid_argument("--start-frames must be >= 0");
     if (options.seed < 0) throw std::invalid_argument("--seed must be >= 0");
     {
+      hs::mapping::IntegrationParams check;  // the mapper's own range check
+      check.max_range = options.max_range_m;
+      const std::string problem = check.validate();
+      if (!problem.empty()) throw std::invalid_argument("--max-range: " + problem);
+    }
+    if (options.truth_range_m < 0.0) {
+      throw std::invalid_argument("--truth-range " + std::to_string(options.truth_range_m) +
+                                  " must be > 0 (or 0: --max-range)");
+    }
+    {
       hs::camera::SimStereoCameraOptions check;  // unknown effect names fail here, not mid-run
       for (const auto& effect : options.without) hs::camera::withoutSimCameraEffect(effect, &check);
     }
@@ -245,8 +374,8 @@ int main(int argc, char** argv) {
     std::ostringstream table;
     hs::experiments::JsonObject json;
     // The settings as the runs use them (runDrive's mapper, the truth's range).
-    const hs::mapping::IntegrationParams integration;
-    const hs::sim::VisibleSurfaceOptions truth_range;
+    hs::mapping::IntegrationParams integration;
+    integration.max_range = options.max_range_m;
     const hs::exposure::SchedulerConfig scheduler;
     table << std::fixed << std::setprecision(2)
           << "# Table II on the simulator: every exposure technique\n\n"
@@ -259,7 +388,7 @@ int main(int argc, char** argv) {
           << integration.max_range << " m, every " << options.frame_step
           << ". frame integrated; precision/recall against the surfaces a perfect sensor sees"
              " within "
-          << truth_range.max_range_m << " m (tolerance " << kToleranceVoxels
+          << options.truthRange() << " m (tolerance " << kToleranceVoxels
           << " voxel). fixed: the best of " << kFixedCandidates << " settings at " << kFixedPoints
           << " points of the run; paper: the cycle with limit probing; full_bracket: "
           << scheduler.n_exposures
@@ -270,6 +399,16 @@ int main(int argc, char** argv) {
           << "| Run | Scene | Distance (m) | Technique | Voxel fill | Recall | Precision |"
              " Valid per frame | Wrong (%) | Paper voxel fill auto / multi |\n"
           << "|---|---|---|---|---|---|---|---|---|---|\n";
+    // The same runs per range band (by the voxel's distance from the trajectory).
+    const std::vector<std::string> band_names = bandNames(options.max_range_m);
+    std::ostringstream band_table;
+    band_table << std::fixed
+               << "\nPer range band (the range a voxel was first seen at, m): precision /"
+                  " recall (map voxels in the band)\n\n| Run | Scene | Technique |";
+    for (const auto& b : band_names) band_table << " " << b << " m |";
+    band_table << "\n|---|---|---|";
+    for (size_t b = 0; b < band_names.size(); ++b) band_table << "---|";
+    band_table << "\n";
     int run = 0;
     for (const auto& scene : options.scenes) {
       ++run;
@@ -281,6 +420,7 @@ int main(int argc, char** argv) {
       hs::experiments::ExperimentRig truth_rig(probe);
       hs::sim::VisibleSurfaceOptions truth_options;
       truth_options.resolution_m = options.resolution_m;
+      truth_options.max_range_m = options.truthRange();
       const auto reference = hs::sim::computeVisibleSurfaceVoxels(
           &truth_rig.camera().renderer(), truth_rig.camera().model(), truth_options);
       const double distance = truth_rig.camera().scene().trajectory.length();
@@ -308,12 +448,26 @@ int main(int argc, char** argv) {
               << " | " << r.voxel_fill << " | " << std::setprecision(2) << r.truth.recall << " | "
               << r.truth.precision << " | " << std::setprecision(0) << r.validPerFrame() << " | "
               << std::setprecision(1) << 100.0 * r.badShare() << " | " << paper << " |\n";
+        hs::experiments::JsonObject bands_json;
+        band_table << "| " << run << " | " << scene << " | " << name;
+        for (size_t b = 0; b < r.bands.size(); ++b) {
+          const auto& band = r.bands[b];
+          bands_json.add(band_names[b], hs::experiments::JsonObject()
+                                            .add("map_voxels", band.map_voxels)
+                                            .add("precision", band.precision, 4)
+                                            .add("reference_voxels", band.reference_voxels)
+                                            .add("recall", band.recall, 4));
+          band_table << " | " << std::setprecision(2) << band.precision << " / " << band.recall
+                     << " (" << band.map_voxels << ")";
+        }
+        band_table << " |\n";
         scene_json.add(name, hs::experiments::JsonObject()
                                  .add("voxel_fill", r.voxel_fill)
                                  .add("precision", r.truth.precision, 4)
                                  .add("recall", r.truth.recall, 4)
                                  .add("valid_per_frame", std::llround(r.validPerFrame()))
-                                 .add("bad_share", r.badShare(), 4));
+                                 .add("bad_share", r.badShare(), 4)
+                                 .add("bands", bands_json));
         views.push_back(r.top_view);
       }
       json.add(scene, scene_json);
@@ -321,6 +475,7 @@ int main(int argc, char** argv) {
         cv::imwrite(options.out + "/" + scene + "_top.png", hs::mapping::sideBySide(views));
       }
     }
+    table << band_table.str();
     std::ofstream(options.out + "/table2.md") << table.str();
     std::cout << table.str() << "\nWritten to " << options.out << "/\n";
     // Last line: per scene, per technique, the map's numbers as one JSON object.

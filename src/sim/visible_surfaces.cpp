@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_set>
+#include <unordered_map>
 
 namespace hdr_stereo {
 namespace sim {
@@ -52,7 +52,7 @@ VoxelSet computeVisibleSurfaceVoxels(SceneRenderer* renderer, const StereoCamera
   for (double t = 0.0; t < trajectory.duration(); t += options.time_step_s) times.push_back(t);
   times.push_back(trajectory.duration());
 
-  std::unordered_set<uint64_t> seen;
+  std::unordered_map<uint64_t, float> seen;  // voxel -> range it was first seen at
   cv::Mat1f luminance, depth;
   const double saved_time = renderer->time();
   for (const double t : times) {
@@ -65,7 +65,8 @@ VoxelSet computeVisibleSurfaceVoxels(SceneRenderer* renderer, const StereoCamera
         if (!(z[u] <= options.max_range_m)) continue;  // also +inf: nothing there
         const Eigen::Vector3d camera_point((u - model.cx) * z[u] / model.fx,
                                            (v - model.cy) * z[u] / model.fy, z[u]);
-        seen.insert(pack(VoxelSet::keyOf(pose * camera_point, options.resolution_m)));
+        seen.emplace(pack(VoxelSet::keyOf(pose * camera_point, options.resolution_m)),
+                     static_cast<float>(camera_point.norm()));
       }
     }
   }
@@ -73,9 +74,17 @@ VoxelSet computeVisibleSurfaceVoxels(SceneRenderer* renderer, const StereoCamera
 
   VoxelSet voxels;
   voxels.resolution_m = options.resolution_m;
-  voxels.keys.reserve(seen.size());
-  for (const uint64_t packed : seen) voxels.keys.push_back(unpack(packed));
-  std::sort(voxels.keys.begin(), voxels.keys.end(), keyLess);
+  std::vector<std::pair<Eigen::Vector3i, float>> sorted;
+  sorted.reserve(seen.size());
+  for (const auto& [packed, range] : seen) sorted.emplace_back(unpack(packed), range);
+  std::sort(sorted.begin(), sorted.end(),
+            [](const auto& a, const auto& b) { return keyLess(a.first, b.first); });
+  voxels.keys.reserve(sorted.size());
+  voxels.first_range_m.reserve(sorted.size());
+  for (const auto& [key, range] : sorted) {
+    voxels.keys.push_back(key);
+    voxels.first_range_m.push_back(range);
+  }
   return voxels;
 }
 

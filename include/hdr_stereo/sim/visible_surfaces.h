@@ -19,6 +19,9 @@ namespace sim {
 struct VoxelSet {
   double resolution_m = 0.1;
   std::vector<Eigen::Vector3i> keys;  // sorted (x, then y, then z), unique
+  // Per key, the range [m] from the camera at which the trajectory first saw it
+  // (where the maps' errors grow: the depth error goes with the range squared).
+  std::vector<float> first_range_m;
 
   static Eigen::Vector3i keyOf(const Eigen::Vector3d& point, double resolution_m);
   Eigen::Vector3d centre(const Eigen::Vector3i& key) const {
