@@ -30,3 +30,12 @@ endif()
 # Data of the paper's Fig. 2, 3 and 4 (scripts/plot_figures draws them).
 hdr_stereo_add_tool(paper_figures tools/paper_figures.cpp hdr_stereo_experiment_rig)
 target_compile_definitions(paper_figures PRIVATE HDR_STEREO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# drive_experiment's range bands and scripts/compare_techniques (the protocol
+# for "A is at least as good as B" on the drives) on one small run, two draws.
+hdr_stereo_add_gtest(test_compare_techniques test/test_compare_techniques.cpp)
+if(TARGET test_compare_techniques)
+  add_dependencies(test_compare_techniques drive_experiment)
+  target_compile_definitions(test_compare_techniques PRIVATE
+    HDR_STEREO_DRIVE_EXPERIMENT="$<TARGET_FILE:drive_experiment>")
+endif()
