@@ -1,7 +1,8 @@
 // bracket_eval end to end on a small scene (a crop of Middlebury Art, both
 // views and both truths cut at the same columns so the disparities hold):
 // its JSON has one object per method with valid, bad2 and coverage in range,
-// and it refuses a bad parameter by name.
+// and each method's bad-2 beside the best single exposure's on the pixels both
+// match and at equal valid count; it refuses a bad parameter by name.
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
@@ -56,7 +57,10 @@ TEST(BracketEval, JsonHoldsEveryMethodInRange) {
   int m = 0;
   for (const char* method : {"single", "auto", "mertens", "bracket", "adaptive"}) {
     const std::regex entry("\"" + std::string(method) + "\": \\{\"valid\": " + number +
-                           ", \"bad2\": " + number + ", \"coverage\": " + number);
+                           ", \"bad2\": " + number + ", \"coverage\": " + number +
+                           ", \"common\": " + number + ", \"bad2_common\": " + number +
+                           ", \"single_bad2_common\": " + number + ", \"equal_valid\": " + number +
+                           ", \"bad2_equal\": " + number + ", \"single_bad2_equal\": " + number);
     std::smatch match;
     ASSERT_TRUE(std::regex_search(out, match, entry)) << method << " missing in " << out;
     const double valid = std::stod(match[1]), bad2 = std::stod(match[2]);
@@ -68,6 +72,22 @@ TEST(BracketEval, JsonHoldsEveryMethodInRange) {
     EXPECT_GE(coverage[m], 0.0) << method;
     // Good pixels are valid pixels: coverage of the known ones cannot exceed 1.
     EXPECT_LE(coverage[m], 1.0) << method;
+    const double common = std::stod(match[4]), bad2_common = std::stod(match[5]),
+                 single_bad2_common = std::stod(match[6]), equal = std::stod(match[7]),
+                 bad2_equal = std::stod(match[8]), single_bad2_equal = std::stod(match[9]);
+    // The pixels both match are at most as many as the one with fewer has.
+    EXPECT_GE(common, 0.0) << method;
+    EXPECT_LE(common, equal) << method;
+    EXPECT_LE(equal, 1.0) << method;
+    for (double rate : {bad2_common, single_bad2_common, bad2_equal, single_bad2_equal}) {
+      EXPECT_GE(rate, 0.0) << method;
+      EXPECT_LE(rate, 1.0) << method;
+    }
+    if (m == 0) {  // the single exposure beside itself: the same pixels, the same rate
+      EXPECT_EQ(bad2_common, bad2) << out;
+      EXPECT_EQ(single_bad2_common, bad2) << out;
+      EXPECT_EQ(bad2_equal, bad2) << out;
+    }
     ++m;
   }
   // The scene at 1000:1 is matchable at all: the best exposure finds some of it.

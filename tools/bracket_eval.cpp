@@ -13,12 +13,22 @@
 //   adaptive: the coverage prober's nE settings (exposure/coverage_prober.h)
 //             from one probe over the full range, matched and merged alike.
 // Each gives the valid fraction, the bad-2 rate (valid pixels with known truth
-// more than 2 px off) and the good coverage (known pixels within 2 px).
+// more than 2 px off) and the good coverage (known pixels within 2 px). A
+// method that matches more pixels than another adds the hard ones (the
+// shadowed half the best single exposure never matches), so bad-2 alone
+// compares different pixels; beside it, each method against the best single
+// exposure on the same footing:
+//   common: bad-2 of both on the pixels both match (valid, truth known);
+//   equal:  bad-2 of both at equal valid count, the one with more valid known
+//           pixels keeping only its most confident ones, as many as the other has.
 // usage: kUsage below (bracket_eval --help).
 // Prints the settings it used and a table per folder; its last line is one
 // JSON object {single, auto, mertens, bracket, adaptive: {valid, bad2,
-// coverage, settings}} (with several folders, these hold the geometric mean
-// over the folders and "scenes" holds each one). --json prints that line only.
+// coverage, common, bad2_common, single_bad2_common, equal_valid, bad2_equal,
+// single_bad2_equal, settings}} (common and equal_valid: the shares of the
+// known pixels the two comparisons rest on) (with several folders, these hold the geometric mean
+// over the folders, the paired rates pooled over their pixels, null where no
+// pixel is shared, and "scenes" holds each one). --json prints that line only.
 #include <opencv2/imgproc.hpp>
 #include <opencv2/photo.hpp>
 
@@ -26,6 +36,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -73,10 +84,89 @@ struct Options {
 const std::vector<std::string> kMethods = {"single", "auto", "mertens", "bracket", "adaptive"};
 constexpr double kBadThresholdPx = 2.0;  // bad-2: further than this from the truth
 
+// A method against the best single exposure on the same pixels, as pixel
+// counts (so that several scenes pool: rates over their summed pixels).
+struct PairedBad2 {
+  double known = 0;                                       // pixels of known truth
+  double both = 0, bad = 0, single_bad = 0;               // both match; of those bad-2 in each
+  double equal = 0, bad_equal = 0, single_bad_equal = 0;  // at equal count
+  static double rate(double part, double whole) {
+    return whole > 0 ? part / whole : std::numeric_limits<double>::quiet_NaN();
+  }
+  double common() const { return rate(both, known); }
+  double bad2Common() const { return rate(bad, both); }
+  double singleBad2Common() const { return rate(single_bad, both); }
+  double equalValid() const { return rate(equal, known); }
+  double bad2Equal() const { return rate(bad_equal, equal); }
+  double singleBad2Equal() const { return rate(single_bad_equal, equal); }
+  PairedBad2& operator+=(const PairedBad2& o) {
+    known += o.known, both += o.both, bad += o.bad, single_bad += o.single_bad;
+    equal += o.equal, bad_equal += o.bad_equal, single_bad_equal += o.single_bad_equal;
+    return *this;
+  }
+};
+
 struct Quality {
   double valid = 0.0, bad2 = 0.0, coverage = 0.0;
-  std::vector<double> settings;  // the exposure settings the method used
+  std::vector<double> settings;      // the exposure settings the method used
+  hs::stereo::DisparityImage image;  // the method's disparity and confidence
+  PairedBad2 paired;                 // against the best single exposure
 };
+
+// Valid pixels of known truth: their confidence and whether they are bad-2.
+struct KnownMatch {
+  float confidence;
+  bool bad;
+};
+std::vector<KnownMatch> knownMatches(const hs::stereo::DisparityImage& image,
+                                     const cv::Mat1f& truth) {
+  std::vector<KnownMatch> matches;
+  for (int y = 0; y < truth.rows; ++y) {
+    for (int x = 0; x < truth.cols; ++x) {
+      const float d = image.disparity.at<float>(y, x), t = truth(y, x);
+      if (std::isnan(d) || !(t > 0.0f)) continue;
+      matches.push_back({image.confidence.at<float>(y, x), std::abs(d - t) > kBadThresholdPx});
+    }
+  }
+  return matches;
+}
+
+// Bad-2 pixels among the `count` most confident of `matches`.
+double badOfMostConfident(std::vector<KnownMatch> matches, size_t count) {
+  if (count == 0) return 0.0;
+  std::nth_element(
+      matches.begin(), matches.begin() + (count - 1), matches.end(),
+      [](const KnownMatch& a, const KnownMatch& b) { return a.confidence > b.confidence; });
+  const auto bad = std::count_if(matches.begin(), matches.begin() + count,
+                                 [](const KnownMatch& m) { return m.bad; });
+  return static_cast<double>(bad);
+}
+
+PairedBad2 pairedWithSingle(const Quality& method, const Quality& single, const cv::Mat1f& truth,
+                            int known) {
+  PairedBad2 paired;
+  int both = 0, bad = 0, single_bad = 0;
+  for (int y = 0; y < truth.rows; ++y) {
+    for (int x = 0; x < truth.cols; ++x) {
+      const float t = truth(y, x), d = method.image.disparity.at<float>(y, x),
+                  s = single.image.disparity.at<float>(y, x);
+      if (!(t > 0.0f) || std::isnan(d) || std::isnan(s)) continue;
+      ++both;
+      bad += std::abs(d - t) > kBadThresholdPx;
+      single_bad += std::abs(s - t) > kBadThresholdPx;
+    }
+  }
+  paired.known = known;
+  paired.both = both;
+  paired.bad = bad;
+  paired.single_bad = single_bad;
+  const auto ours = knownMatches(method.image, truth), theirs = knownMatches(single.image, truth);
+  const size_t count = std::min(ours.size(), theirs.size());
+  paired.equal = static_cast<double>(count);
+  paired.bad_equal = badOfMostConfident(ours, count);
+  paired.single_bad_equal = badOfMostConfident(theirs, count);
+  return paired;
+}
 
 // The relit scene through one camera: its sensor (response, fixed pattern,
 // noise) and its lens glare, as SimStereoCamera applies them to rendered scenes.
@@ -111,6 +201,7 @@ class RelitPair {
   const hs::stereo::MatcherParams& params() const { return params_; }
   const hs::sim::SensorParameters& sensor() const { return camera_.sensor; }
   int known() const { return known_; }
+  const cv::Mat1f& truth() const { return truth_; }
   cv::Size size() const { return left_.size(); }
 
   // One frame of both eyes at `setting`, each with its own noise.
@@ -130,14 +221,15 @@ class RelitPair {
     expose(setting, &left, &right);
     return match(left, right);
   }
-  Quality quality(const cv::Mat& disparity, std::vector<double> settings) const {
+  Quality quality(const hs::stereo::DisparityImage& image, std::vector<double> settings) const {
     const hs::stereo::DisparityQuality q =
-        hs::stereo::evaluateDisparity(disparity, truth_, kBadThresholdPx);
+        hs::stereo::evaluateDisparity(image.disparity, truth_, kBadThresholdPx);
     Quality result;
     result.valid = q.valid_fraction();
     result.bad2 = q.bad_rate();
     result.coverage = static_cast<double>(q.valid_known - q.bad) / known_;
     result.settings = std::move(settings);
+    result.image = image;
     return result;
   }
 
@@ -199,7 +291,7 @@ std::map<std::string, Quality> evaluate(const std::string& folder, const Options
   Quality best;
   best.coverage = -1.0;
   for (double s : hs::exposure::probeSettings(options.sweep)) {
-    const Quality q = pair.quality(pair.frameAt(s).disparity, {s});
+    const Quality q = pair.quality(pair.frameAt(s), {s});
     if (q.coverage > best.coverage) best = q;
   }
   results["single"] = best;
@@ -216,7 +308,7 @@ std::map<std::string, Quality> evaluate(const std::string& folder, const Options
     if (std::abs(next - setting) < 0.05) break;  // converged: less than a twentieth of a step
     setting = next;
   }
-  results["auto"] = pair.quality(pair.match(left, right).disparity, {setting});
+  results["auto"] = pair.quality(pair.match(left, right), {setting});
 
   const std::vector<double> bracket =
       hs::exposure::CyclePattern(hs::exposure::CyclePatternType::kRampUpDown, options.n_exposures)
@@ -229,11 +321,11 @@ std::map<std::string, Quality> evaluate(const std::string& folder, const Options
       lefts.push_back(left.clone());
       rights.push_back(right.clone());
     }
-    results["mertens"] = pair.quality(pair.match(fuse(lefts), fuse(rights)).disparity, bracket);
+    results["mertens"] = pair.quality(pair.match(fuse(lefts), fuse(rights)), bracket);
   }
 
   log("full-range bracket");
-  results["bracket"] = pair.quality(mergeAt(pair, bracket).disparity, bracket);
+  results["bracket"] = pair.quality(mergeAt(pair, bracket), bracket);
 
   log("adaptive selection");
   {
@@ -244,7 +336,11 @@ std::map<std::string, Quality> evaluate(const std::string& folder, const Options
     for (size_t i = 0; i < probe.size(); ++i) samples.push_back({probe[i], &masks[i]});
     const auto choice = hs::exposure::chooseCoverageSettings(samples, options.n_exposures,
                                                              scheduler.min_valid_count);
-    results["adaptive"] = pair.quality(mergeAt(pair, choice.settings).disparity, choice.settings);
+    results["adaptive"] = pair.quality(mergeAt(pair, choice.settings), choice.settings);
+  }
+  for (const auto& m : kMethods) {
+    results[m].paired =
+        pairedWithSingle(results[m], results.at("single"), pair.truth(), pair.known());
   }
 
   std::ostringstream text;
@@ -269,22 +365,45 @@ JsonObject jsonOf(const std::map<std::string, Quality>& results, bool with_setti
   for (const auto& m : kMethods) {
     const Quality& q = results.at(m);
     JsonObject method;
-    method.add("valid", q.valid, 5).add("bad2", q.bad2, 5).add("coverage", q.coverage, 5);
+    const PairedBad2& p = q.paired;
+    method.add("valid", q.valid, 5)
+        .add("bad2", q.bad2, 5)
+        .add("coverage", q.coverage, 5)
+        .add("common", p.common(), 5)
+        .add("bad2_common", p.bad2Common(), 5)
+        .add("single_bad2_common", p.singleBad2Common(), 5)
+        .add("equal_valid", p.equalValid(), 5)
+        .add("bad2_equal", p.bad2Equal(), 5)
+        .add("single_bad2_equal", p.singleBad2Equal(), 5);
     if (with_settings) method.add("settings", q.settings, 5);
     json.add(m, method);
   }
   return json;
 }
 
+// A share as a percentage with `digits` decimals; "-" when there is none (NaN).
+std::string percent(double share, int digits) {
+  if (std::isnan(share)) return "-";
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.*f%%", digits, 100 * share);
+  return text;
+}
+
 void printTable(const std::map<std::string, Quality>& results) {
   const double single = results.at("single").coverage;
-  std::printf("| method | valid | bad-2 | good coverage | x single | settings |\n");
-  std::printf("|---|---|---|---|---|---|\n");
+  std::printf(
+      "| method | valid | bad-2 | good coverage | x single | both match | bad-2 there: method /"
+      " single | equal count | bad-2 there: method / single | settings |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   for (const auto& m : kMethods) {
     const Quality& q = results.at(m);
-    std::printf("| %s | %.1f%% | %.2f%% | %.1f%% | %.2f | %s |\n", m.c_str(), 100 * q.valid,
-                100 * q.bad2, 100 * q.coverage, single > 0 ? q.coverage / single : 0.0,
-                settingsList(q.settings).c_str());
+    const PairedBad2& p = q.paired;
+    std::printf("| %s | %.1f%% | %.2f%% | %.1f%% | %.2f | %s | %s / %s | %s | %s / %s | %s |\n",
+                m.c_str(), 100 * q.valid, 100 * q.bad2, 100 * q.coverage,
+                single > 0 ? q.coverage / single : 0.0, percent(p.common(), 1).c_str(),
+                percent(p.bad2Common(), 2).c_str(), percent(p.singleBad2Common(), 2).c_str(),
+                percent(p.equalValid(), 1).c_str(), percent(p.bad2Equal(), 2).c_str(),
+                percent(p.singleBad2Equal(), 2).c_str(), settingsList(q.settings).c_str());
   }
 }
 
@@ -367,6 +486,7 @@ int main(int argc, char** argv) {
         q.valid += std::log(std::max(r.at(m).valid, 1e-6));
         q.bad2 += std::log(std::max(r.at(m).bad2, 1e-6));
         q.coverage += std::log(std::max(r.at(m).coverage, 1e-6));
+        q.paired += r.at(m).paired;  // the paired rates pool the scenes' pixels
       }
       const double n = static_cast<double>(all.size());
       q.valid = std::exp(q.valid / n);
@@ -375,7 +495,10 @@ int main(int argc, char** argv) {
       mean[m] = q;
     }
     if (!options.json_only) {
-      std::printf("\ngeometric mean over %zu scenes\n", all.size());
+      std::printf(
+          "\ngeometric mean over %zu scenes (both match, equal count: pooled over their "
+          "pixels)\n",
+          all.size());
       printTable(mean);
     }
     JsonObject json = jsonOf(mean, false);
