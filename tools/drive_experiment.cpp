@@ -89,10 +89,14 @@ struct Options {
   // tell a rule's gain from its timing's.
   int start_frames = 0;
   // The mapper's range (points farther are not hits) and the ground truth's
-  // (surfaces farther are not "seen") [m]; truth_range_m <= 0: max_range_m.
+  // (surfaces farther are not "seen") [m]; truth_range_m <= 0: max_range_m, or
+  // the ground truth's own default when the mapper has no fixed range (0).
   double max_range_m = hs::mapping::IntegrationParams().max_range;
   double truth_range_m = 0.0;
-  double truthRange() const { return truth_range_m > 0.0 ? truth_range_m : max_range_m; }
+  double truthRange() const {
+    if (truth_range_m > 0.0) return truth_range_m;
+    return max_range_m > 0.0 ? max_range_m : hs::sim::VisibleSurfaceOptions().max_range_m;
+  }
 };
 
 // Upper edges of the range bands [m] (the last band is open above): where the
@@ -254,7 +258,9 @@ RunResult runDrive(const Options& options, const std::string& scene,
   std::vector<Eigen::Vector3d> path;
   FirstSeen first_seen;
   const double min_range_sq = integration.min_range * integration.min_range;
-  const double max_range_sq = integration.max_range * integration.max_range;
+  // Points beyond the range are no hits (a mapper without a fixed range: the truth's).
+  const double max_range_sq =
+      std::pow(options.max_range_m > 0.0 ? options.max_range_m : options.truthRange(), 2);
   RunResult result;
   for (uint64_t k = 0; rig.camera().nextFrameTime() <= end_s + 1e-9; ++k) {
     const auto frame = rig.step();
@@ -308,7 +314,7 @@ RunResult runDrive(const Options& options, const std::string& scene,
     }
   }
   result.bands = compareByBand(map.tree(), first_seen, reference_seen,
-                               bandNames(options.max_range_m).size(), kToleranceVoxels);
+                               bandNames(options.truthRange()).size(), kToleranceVoxels);
   hs::mapping::TopViewOptions view;
   view.path = path;
   view.min_z = 0.25;
@@ -400,7 +406,7 @@ int main(int argc, char** argv) {
              " Valid per frame | Wrong (%) | Paper voxel fill auto / multi |\n"
           << "|---|---|---|---|---|---|---|---|---|---|\n";
     // The same runs per range band (by the voxel's distance from the trajectory).
-    const std::vector<std::string> band_names = bandNames(options.max_range_m);
+    const std::vector<std::string> band_names = bandNames(options.truthRange());
     std::ostringstream band_table;
     band_table << std::fixed
                << "\nPer range band (the range a voxel was first seen at, m): precision /"
