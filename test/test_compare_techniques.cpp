@@ -135,6 +135,11 @@ TEST(CompareTechniques, VerdictTableAndJsonOverTwoDrawsResumingFromItsCache) {
   std::ifstream err_file(dir + "/second.err");
   std::stringstream err;
   err << err_file.rdbuf();
+  // With a third seed asked for and --available: nothing run, the two draws judged.
+  std::string available = command;
+  available.replace(available.find("--seeds 1,2"), 11, "--seeds 1,2,3 --available");
+  const std::string third = run(available + " 2>/dev/null", &status);
+  EXPECT_EQ(status, 0) << third;
   // One draw's cached result, as drive_experiment wrote it.
   std::string cached;
   {
@@ -148,6 +153,7 @@ TEST(CompareTechniques, VerdictTableAndJsonOverTwoDrawsResumingFromItsCache) {
 
   EXPECT_NE(err.str().find("0 of 2 drive_experiment runs to do"), std::string::npos) << err.str();
   EXPECT_EQ(lastLine(first), lastLine(second));
+  EXPECT_EQ(lastLine(first), lastLine(third));
   expectBandsAddUp(cached, {"<8", "8-10", "10-12", "12-15"});
 
   // The table: the claim, its run, a verdict, and the warning of too few draws.
