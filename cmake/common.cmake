@@ -5,7 +5,10 @@ target_sources(hdr_stereo_core PRIVATE
   src/common/frame_accounting.cpp
   src/common/run_summary.cpp
   src/common/atomic_file.cpp
-  src/common/drop_log.cpp)
+  src/common/drop_log.cpp
+  src/common/regular_file.cpp
+  src/common/image_header.cpp
+  src/common/save_directory.cpp)
 
 hdr_stereo_add_gtest(test_stereo_camera_model test/test_stereo_camera_model.cpp)
 hdr_stereo_add_gtest(test_run_summary test/test_run_summary.cpp)

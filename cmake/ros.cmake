@@ -13,5 +13,6 @@ if(TARGET test_node_bad_input)
   add_dependencies(test_node_bad_input stereo_node mapper_node camera_node)
   target_compile_definitions(test_node_bad_input PRIVATE
     HDR_STEREO_STEREO_NODE="$<TARGET_FILE:stereo_node>"
-    HDR_STEREO_MAPPER_NODE="$<TARGET_FILE:mapper_node>")
+    HDR_STEREO_MAPPER_NODE="$<TARGET_FILE:mapper_node>"
+    HDR_STEREO_CAMERA_NODE="$<TARGET_FILE:camera_node>")
 endif()

@@ -65,6 +65,7 @@
   <include file="$(find hdr_stereo)/launch/mapper.launch">
     <arg name="resolution" value="$(arg resolution)" />
     <arg name="hit_threshold" value="$(arg hit_threshold)" />
+    <arg name="save_directory" value="$(arg output_dir)" />
     <arg name="manager" value="pipeline_manager" if="$(arg nodelets)" />
   </include>
 

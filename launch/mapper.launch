@@ -9,6 +9,8 @@
   <arg name="hit_threshold" default="2" />
   <arg name="max_range" default="15.0" />
   <arg name="map_file" default="" />
+  <arg name="save_directory" default=""
+       doc="save_map and autosave write only here or below; empty: the node's default, $ROS_HOME (~/.ros)" />
   <arg name="manager" default=""
        doc="nodelet manager to load hdr_stereo/mapper into; empty: run mapper_node" />
   <arg name="name" default="mapper" doc="node (or nodelet) name; its private parameters" />
@@ -20,6 +22,8 @@
     <param name="hit_threshold" value="$(arg hit_threshold)" />
     <param name="max_range" value="$(arg max_range)" />
     <param name="map_file" value="$(arg map_file)" />
+    <param if="$(eval arg('save_directory') != '')" name="save_directory"
+           value="$(arg save_directory)" />
   </group>
   <node if="$(eval arg('manager') == '')" pkg="hdr_stereo" type="mapper_node" name="$(arg name)"
         output="screen">

@@ -5,7 +5,8 @@
      The bag needs /tf, left|right/<image>, left|right/camera_info (and
      exposure_info for the cycle merge) under the namespace `camera`. Playback
      starts once the nodes subscribe. Afterwards the mapper still runs:
-       rosservice call /save_map "path: '$PWD/replayed.bt'" -->
+       rosservice call /save_map "path: '$HOME/.ros/replayed.bt'"
+     (save_map writes only under save_directory, default $ROS_HOME: ~/.ros) -->
 <launch>
   <arg name="bag" doc="the bag file (absolute path)" />
   <arg name="rate" default="1.0" doc="playback rate, x the recording's speed" />
@@ -16,6 +17,8 @@
   <arg name="nodelets" default="true" doc="stereo and mapper as nodelets in one manager" />
   <arg name="resolution" default="0.25" doc="map voxel size [m]" />
   <arg name="exit_at_end" default="false" doc="stop the launch when the bag has played" />
+  <arg name="save_directory" default=""
+       doc="where save_map may write (and below); empty: $ROS_HOME (~/.ros)" />
 
   <param name="/use_sim_time" value="true" />
 
@@ -44,6 +47,7 @@
     </node>
     <include file="$(find hdr_stereo)/launch/mapper.launch">
       <arg name="resolution" value="$(arg resolution)" />
+      <arg name="save_directory" value="$(arg save_directory)" />
       <arg name="manager" value="/replay_manager" if="$(arg nodelets)" />
     </include>
   </group>

@@ -6,10 +6,20 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <functional>
 #include <sstream>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <vector>
 
 #include "hdr_stereo/common/atomic_file.h"
 #include "hdr_stereo/common/drop_log.h"
+#include "hdr_stereo/common/image_header.h"
+#include "hdr_stereo/common/regular_file.h"
+#include "hdr_stereo/common/save_directory.h"
 
 namespace hdr_stereo {
 namespace {
@@ -69,6 +79,166 @@ TEST(AtomicFile, RefusesDevicesFoldersAndMissingFolders) {
     EXPECT_NE(std::string(error.what()).find("No such file"), std::string::npos) << error.what();
   }
   EXPECT_THROW(writeFileAtomically("", "x"), AtomicFileError);
+}
+
+std::string tempName(const std::string& suffix) {
+  return "/tmp/hdr_stereo_reliability_" + std::to_string(::getpid()) + suffix;
+}
+
+std::string errorOf(const std::function<void()>& call) {
+  try {
+    call();
+  } catch (const std::exception& error) {
+    return error.what();
+  }
+  return "";
+}
+
+// A FIFO blocked open() (deaf to SIGINT), a device was read for gigabytes, a
+// folder gave a misleading message: each is refused at once, by name.
+TEST(RegularFile, RefusesFifosDevicesAndFoldersByNameWithoutBlocking) {
+  const std::string fifo = tempName("_fifo");
+  std::remove(fifo.c_str());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const auto start = std::chrono::steady_clock::now();
+  std::string error = errorOf([&] { readRegularFile(fifo, 1000, "map file"); });
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+  EXPECT_EQ(error, "map file '" + fifo + "': it is a FIFO, not a regular file");
+  std::remove(fifo.c_str());
+  error = errorOf([&] { readRegularFile("/dev/zero", 1000, "map file"); });
+  EXPECT_EQ(error, "map file '/dev/zero': it is a character device, not a regular file");
+  error = errorOf([&] { readRegularFile("/tmp", 1000, "map file"); });
+  EXPECT_EQ(error, "map file '/tmp': it is a folder, not a regular file");
+  error = errorOf([&] { readRegularFile("/no/such/file", 1000, "map file"); });
+  EXPECT_NE(error.find("'/no/such/file': cannot open it: No such file"), std::string::npos)
+      << error;
+}
+
+TEST(RegularFile, ReadsUpToTheBoundAndRefusesMoreBeforeReading) {
+  const std::string path = tempName("_bound");
+  std::ofstream(path) << std::string(1000, 'x');
+  EXPECT_EQ(readRegularFile(path, 1000, "map file"), std::string(1000, 'x'));
+  const std::string error = errorOf([&] { readRegularFile(path, 999, "map file"); });
+  EXPECT_EQ(error,
+            "map file '" + path + "': it has 1000 bytes, more than the 999 a map file may have");
+  std::remove(path.c_str());
+}
+
+// A legal name of 250 characters was refused as "File name too long": the
+// temporary name added 12 to it.
+TEST(AtomicFile, ALegalLongNameIsWritten) {
+  const std::string path = "/tmp/" + std::string(250 - 4, 'n') + ".bin";
+  ASSERT_EQ(path.size() - 5, 250u);
+  writeFileAtomically(path, "long");
+  EXPECT_EQ(readFile(path), "long");
+  writeFileAtomically(path, "again");
+  EXPECT_EQ(readFile(path), "again");
+  EXPECT_LE(atomicTemporaryPrefix(path).size() + 6, 255u);
+  std::remove(path.c_str());
+}
+
+// A dangling link's target was created by a save; now refused, nothing made.
+TEST(AtomicFile, NeverCreatesADanglingLinksTarget) {
+  const std::string link = tempName("_dangling");
+  const std::string target = tempName("_never_made");
+  std::remove(link.c_str());
+  std::remove(target.c_str());
+  ASSERT_EQ(::symlink(target.c_str(), link.c_str()), 0);
+  const std::string error = errorOf([&] { writeFileAtomically(link, "x"); });
+  EXPECT_NE(error.find(link), std::string::npos) << error;
+  EXPECT_NE(error.find("a link's target is never created"), std::string::npos) << error;
+  struct stat info;
+  EXPECT_NE(::lstat(target.c_str(), &info), 0) << target << " was created";
+  std::remove(link.c_str());
+}
+
+// save_map took any path the node's user can write: now only inside the save
+// folder, links included.
+TEST(SaveDirectory, SavesResolveInsideTheFolderOrAreRefusedNamingIt) {
+  const std::string dir = tempName("_saves");
+  const std::string outside = tempName("_outside.bt");
+  ::rmdir((dir + "/sub").c_str());
+  std::remove((dir + "/escape.bt").c_str());
+  std::remove((dir + "/up").c_str());
+  std::remove((dir + "/dangling.bt").c_str());
+  ::rmdir(dir.c_str());
+  const std::string real = prepareSaveDirectory(dir, "~save_directory");  // made when missing
+  EXPECT_EQ(real, dir);
+  ASSERT_EQ(::mkdir((dir + "/sub").c_str(), 0775), 0);
+  EXPECT_EQ(resolveSavePath(dir + "/map.bt", real, "~save_directory"), dir + "/map.bt");
+  EXPECT_EQ(resolveSavePath(dir + "/sub/../sub/map.bt", real, "~save_directory"),
+            dir + "/sub/map.bt");
+  const auto refusal = [&](const std::string& path) {
+    return errorOf([&] { resolveSavePath(path, real, "~save_directory"); });
+  };
+  std::string error = refusal(outside);
+  EXPECT_NE(error.find("path '" + outside + "' is outside ~save_directory '" + dir + "'"),
+            std::string::npos)
+      << error;
+  error = refusal(dir + "/../escape.bt");
+  EXPECT_NE(error.find("is outside ~save_directory"), std::string::npos) << error;
+  std::ofstream(outside) << "precious";
+  ASSERT_EQ(::symlink(outside.c_str(), (dir + "/escape.bt").c_str()), 0);
+  error = refusal(dir + "/escape.bt");
+  EXPECT_NE(error.find("is a symbolic link to '" + outside + "', outside ~save_directory"),
+            std::string::npos)
+      << error;
+  ASSERT_EQ(::symlink("/tmp", (dir + "/up").c_str()), 0);
+  error = refusal(dir + "/up/map.bt");
+  EXPECT_NE(error.find("its folder resolves to '/tmp'"), std::string::npos) << error;
+  ASSERT_EQ(::symlink((dir + "/none.bt").c_str(), (dir + "/dangling.bt").c_str()), 0);
+  error = refusal(dir + "/dangling.bt");
+  EXPECT_NE(error.find("which does not exist; a link's target is never created"), std::string::npos)
+      << error;
+  error = refusal("map.bt");
+  EXPECT_NE(error.find("is not absolute"), std::string::npos) << error;
+  error = errorOf([&] { prepareSaveDirectory(outside, "~save_directory"); });
+  EXPECT_EQ(error, "~save_directory '" + outside + "': is not a folder");
+  EXPECT_EQ(readFile(outside), "precious");
+  for (const char* name : {"/escape.bt", "/up", "/dangling.bt"}) std::remove((dir + name).c_str());
+  ::rmdir((dir + "/sub").c_str());
+  ::rmdir(dir.c_str());
+  std::remove(outside.c_str());
+}
+
+std::string encoded(const char* extension, int width, int height) {
+  std::vector<unsigned char> bytes;
+  EXPECT_TRUE(cv::imencode(extension, cv::Mat(height, width, CV_8U, cv::Scalar(90)), bytes));
+  return std::string(bytes.begin(), bytes.end());
+}
+
+// The header's size is the decoded size, for PNG and JPEG as OpenCV writes them.
+TEST(ImageHeader, GivesTheSizeTheImageDecodesTo) {
+  for (const auto& [width, height] : {std::pair<int, int>{1, 1}, {640, 480}, {17, 3001}}) {
+    const ImageHeader png = readImageHeader(encoded(".png", width, height), "a.png");
+    EXPECT_EQ(png.format, ImageHeader::Format::kPng);
+    EXPECT_EQ(png.width, static_cast<std::uint32_t>(width));
+    EXPECT_EQ(png.height, static_cast<std::uint32_t>(height));
+    const ImageHeader jpeg = readImageHeader(encoded(".jpg", width, height), "a.jpg");
+    EXPECT_EQ(jpeg.format, ImageHeader::Format::kJpeg);
+    EXPECT_EQ(jpeg.width, static_cast<std::uint32_t>(width));
+    EXPECT_EQ(jpeg.height, static_cast<std::uint32_t>(height));
+  }
+}
+
+TEST(ImageHeader, RefusesOtherFormatsCutHeadersAndEmptySizes) {
+  const std::string png = encoded(".png", 8, 8);
+  const std::string jpeg = encoded(".jpg", 8, 8);
+  for (std::size_t cut = 0; cut < 24; ++cut) {
+    EXPECT_THROW(readImageHeader(png.substr(0, cut), "a.png"), ImageHeaderError) << cut;
+  }
+  std::size_t sof = jpeg.find("\xff\xc0");
+  ASSERT_NE(sof, std::string::npos);
+  for (std::size_t cut = 0; cut < sof + 9; ++cut) {
+    EXPECT_THROW(readImageHeader(jpeg.substr(0, cut), "a.jpg"), ImageHeaderError) << cut;
+  }
+  std::string zero = png;
+  zero[16] = zero[17] = zero[18] = zero[19] = 0;  // width 0
+  std::string error = errorOf([&] { readImageHeader(zero, "z.png"); });
+  EXPECT_EQ(error,
+            "z.png: its header gives the size 0 x 8 pixels (each side must be in [1, 2147483647])");
+  error = errorOf([&] { readImageHeader(encoded(".bmp", 8, 8), "a.bmp"); });
+  EXPECT_EQ(error, "a.bmp: not a PNG or JPEG image (the only formats read)");
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -229,6 +230,7 @@ TEST(MapFile, SaveThroughASymlinkReplacesItsTarget) {
   const std::string target = tempPath("_target.ot");
   const std::string link = tempPath("_link.ot");
   std::remove(link.c_str());
+  saveMap(octomap::OcTree(0.5), target);  // an older map
   ASSERT_EQ(::symlink(target.c_str(), link.c_str()), 0);
   saveMap(tree, link);
   struct stat info;
@@ -237,6 +239,131 @@ TEST(MapFile, SaveThroughASymlinkReplacesItsTarget) {
   EXPECT_EQ(loadMap(target)->size(), tree.size());
   std::remove(link.c_str());
   std::remove(target.c_str());
+}
+
+// A save through a link replaced whatever it pointed to (the extension check
+// looked at the link's name only) and created a dangling link's target; an
+// existing file that is not a map was overwritten. Each is refused now, and
+// the file is left byte for byte.
+TEST(MapFile, ASaveNeverReplacesAFileThatIsNotAMap) {
+  octomap::OcTree tree(0.25);
+  tree.updateNode(octomap::point3d(1, 2, 3), true);
+  const std::string precious_txt = tempPath("_precious.txt");
+  const std::string precious_bt = tempPath("_precious.bt");
+  writeFile(precious_txt, "not a map\n");
+  writeFile(precious_bt, "not a map either\n");
+  const std::string link = tempPath("_link.bt");
+  const auto refusal = [&](const std::string& path) {
+    try {
+      saveMap(tree, path);
+    } catch (const MapFileError& error) {
+      return std::string(error.what());
+    }
+    return std::string();
+  };
+  std::remove(link.c_str());
+  ASSERT_EQ(::symlink(precious_txt.c_str(), link.c_str()), 0);
+  std::string error = refusal(link);
+  EXPECT_NE(error.find("is a symbolic link to '" + precious_txt + "', not a .bt file"),
+            std::string::npos)
+      << error;
+  std::remove(link.c_str());
+  ASSERT_EQ(::symlink(precious_bt.c_str(), link.c_str()), 0);
+  error = refusal(link);
+  EXPECT_NE(error.find("'" + precious_bt + "' (where it links) exists and is not an OctoMap file"),
+            std::string::npos)
+      << error;
+  error = refusal(precious_bt);
+  EXPECT_NE(error.find("it exists and is not an OctoMap file; a save replaces only a map"),
+            std::string::npos)
+      << error;
+  std::remove(link.c_str());
+  const std::string never = tempPath("_never.bt");
+  std::remove(never.c_str());
+  ASSERT_EQ(::symlink(never.c_str(), link.c_str()), 0);
+  error = refusal(link);
+  EXPECT_NE(error.find("a link's target is never created"), std::string::npos) << error;
+  struct stat info;
+  EXPECT_NE(::stat(never.c_str(), &info), 0) << never << " was created";
+  EXPECT_EQ(readFile(precious_txt), "not a map\n");
+  EXPECT_EQ(readFile(precious_bt), "not a map either\n");
+  for (const std::string& path : {link, precious_txt, precious_bt}) std::remove(path.c_str());
+}
+
+// A map file that is a FIFO hung mapper_node in open(); a link to a device
+// was read for gigabytes; a folder gave a misleading message.
+TEST(MapFile, FifosDevicesAndFoldersAreRefusedByNameAtOnce) {
+  const std::string fifo = tempPath("_fifo.bt");
+  std::remove(fifo.c_str());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string device = tempPath("_zero.ot");
+  std::remove(device.c_str());
+  ASSERT_EQ(::symlink("/dev/zero", device.c_str()), 0);
+  const std::string folder = tempPath("_folder.bt");
+  ::rmdir(folder.c_str());
+  ASSERT_EQ(::mkdir(folder.c_str(), 0700), 0);
+  for (const auto& [path, kind] : {std::pair<std::string, std::string>{fifo, "a FIFO"},
+                                   {device, "a character device"},
+                                   {folder, "a folder"}}) {
+    const auto start = std::chrono::steady_clock::now();
+    try {
+      loadMap(path);
+      ADD_FAILURE() << path << " loaded";
+    } catch (const MapFileError& error) {
+      EXPECT_EQ(std::string(error.what()),
+                "map file '" + path + "': it is " + kind + ", not a regular file");
+    }
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5)) << path;
+  }
+  std::remove(fifo.c_str());
+  std::remove(device.c_str());
+  ::rmdir(folder.c_str());
+}
+
+// A header resolution that parses but lies outside the range a map may have
+// (1e-5 m, 1e300 m) was loaded, and clouds were then integrated into nothing.
+TEST(MapFile, AResolutionOutsideItsRangeIsRefused) {
+  octomap::OcTree tree(0.25);
+  tree.updateNode(octomap::point3d(1, 2, 3), true);
+  for (const char* extension : {".bt", ".ot"}) {
+    const std::string path = tempPath(extension);
+    saveMap(tree, path);
+    const std::string bytes = readFile(path);
+    const std::size_t res = bytes.find("\nres ");
+    ASSERT_NE(res, std::string::npos);
+    const std::size_t end = bytes.find('\n', res + 1);
+    for (const char* value : {"1e-05", "1e+300", "0.0001", "1000"}) {
+      const std::string bad = bytes.substr(0, res) + "\nres " + value + bytes.substr(end);
+      try {
+        parseMap(bad, mapFormatOf(path), path);
+        ADD_FAILURE() << "res " << value << " loaded";
+      } catch (const MapFileError& error) {
+        EXPECT_NE(std::string(error.what()).find(path), std::string::npos) << error.what();
+        EXPECT_NE(std::string(error.what()).find("resolution = "), std::string::npos)
+            << error.what();
+        EXPECT_NE(std::string(error.what()).find("is outside ["), std::string::npos)
+            << error.what();
+      }
+    }
+    std::remove(path.c_str());
+  }
+}
+
+// Two voxels at opposite corners of the key space (a small crafted file)
+// made projectMap allocate 65536 x 65536 cells: std::bad_alloc aborted the
+// mapper. The grid is refused before allocating, naming its size.
+TEST(ProjectedMap, AGridBeyondItsBoundIsRefusedBeforeAllocating) {
+  octomap::OcTree tree(0.25);
+  const double corner = 0.25 * 32768 - 0.125;
+  tree.updateNode(octomap::point3d(-corner, -corner, 0.1f), true);
+  tree.updateNode(octomap::point3d(corner, corner, 0.1f), true);
+  try {
+    projectMap(tree, -1.0, 1.0);
+    FAIL() << "a 65536 x 65536 grid was made";
+  } catch (const ProjectedMapTooLarge& error) {
+    EXPECT_NE(std::string(error.what()).find("65536 x 65536 cells"), std::string::npos)
+        << error.what();
+  }
 }
 
 // projectMap against the obvious oracle: every voxel of the key box looked up

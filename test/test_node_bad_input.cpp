@@ -86,6 +86,10 @@ TEST(StereoNodeParameters, EveryBadStartValueIsRefusedWithNameValueAndRange) {
       {"_max_clipped_fraction:=.nan", {"~max_clipped_fraction = '.nan'", "not a number"}},
       {"_correlation_window_size:=abc", {"~correlation_window_size = 'abc'", "a string", "an int"}},
       {"_rectify:=maybe", {"~rectify = 'maybe'", "a bool"}},
+      // An unknown transport aborted the node (as a nodelet: "Failed to load
+      // nodelet" with no reason).
+      {"_image_transport:=nosuch",
+       {"~image_transport = 'nosuch' is not an installed image transport", "installed:", " raw"}},
   };
   ros::NodeHandle nh;
   for (const auto& c : cases) {
@@ -202,7 +206,7 @@ TEST(MapperNodeSave, KillDuringSaveKeepsThePreviousFile) {
   }
   const std::string ns = "/kill_test";
   std::vector<std::string> args = {HDR_STEREO_MAPPER_NODE, "__name:=mapper", "__ns:=" + ns,
-                                   "_map_file:=" + big};
+                                   "_map_file:=" + big, "_save_directory:=" + folder};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(&a[0]);
   argv.push_back(nullptr);
@@ -266,11 +270,21 @@ TEST(MapperNodeAutosave, SavesALoadableMapPeriodically) {
               "__name:=autosave_bad _autosave_period:=5 _autosave_path:=/tmp/m.pcd");
   EXPECT_EQ(bad_ext.exit_code, 1) << bad_ext.output;
   EXPECT_TRUE(contains(bad_ext.output, "must end in .bt or .ot")) << bad_ext.output;
+  // An autosave outside ~save_directory is refused at start, naming both.
+  const NodeRun outside = runNode(HDR_STEREO_MAPPER_NODE,
+                                  "__name:=autosave_bad _autosave_period:=5 "
+                                  "_autosave_path:=/tmp/outside.bt _save_directory:=/proc");
+  EXPECT_EQ(outside.exit_code, 1) << outside.output;
+  EXPECT_TRUE(contains(outside.output,
+                       "~autosave_path: path '/tmp/outside.bt' is outside "
+                       "~save_directory '/proc'"))
+      << outside.output;
 
   const std::string folder = tempFolder();
   const std::string path = folder + "/autosave.bt";
-  std::vector<std::string> args = {HDR_STEREO_MAPPER_NODE, "__name:=autosaver", "__ns:=/autosave",
-                                   "_autosave_period:=0.3", "_autosave_path:=" + path};
+  std::vector<std::string> args = {HDR_STEREO_MAPPER_NODE,    "__name:=autosaver",
+                                   "__ns:=/autosave",         "_autosave_period:=0.3",
+                                   "_autosave_path:=" + path, "_save_directory:=" + folder};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(&a[0]);
   argv.push_back(nullptr);
@@ -293,6 +307,145 @@ TEST(MapperNodeAutosave, SavesALoadableMapPeriodically) {
   EXPECT_NO_THROW(hdr_stereo::mapping::loadMap(path));
   std::remove(path.c_str());
   ::rmdir(folder.c_str());
+}
+
+// A map file of each hostile kind: refused at start, within 5 s, naming the
+// file and why (a FIFO hung the node in open(), deaf to SIGINT; /dev/zero was
+// read for gigabytes; a folder gave a misleading message; a legal but absurd
+// resolution was loaded).
+TEST(MapperNodeMapFile, HostileMapFilesAreRefusedAtOnceNamingTheFile) {
+  const std::string folder = tempFolder();
+  const std::string fifo = folder + "/fifo.bt";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const std::string device = folder + "/zero.ot";
+  ASSERT_EQ(::symlink("/dev/zero", device.c_str()), 0);
+  const std::string directory = folder + "/folder.bt";
+  ASSERT_EQ(::mkdir(directory.c_str(), 0700), 0);
+  // A resolution inside the core's range but outside ~resolution's [0.01, 10].
+  const std::string fine = folder + "/fine.bt";
+  hdr_stereo::mapping::saveMap(octomap::OcTree(0.005), fine);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {fifo, "it is a FIFO, not a regular file"},
+      {device, "it is a character device, not a regular file"},
+      {directory, "it is a folder, not a regular file"},
+      {fine, "outside ~resolution's range"}};
+  for (const auto& [path, why] : cases) {
+    const auto start = std::chrono::steady_clock::now();
+    const NodeRun run = runNode(HDR_STEREO_MAPPER_NODE, "__name:=hostile_map _map_file:=" + path);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(run.exit_code, 1) << path << "\n" << run.output;
+    EXPECT_TRUE(contains(run.output, "FATAL")) << run.output;
+    EXPECT_TRUE(contains(run.output, path)) << run.output;
+    EXPECT_TRUE(contains(run.output, why)) << run.output;
+    EXPECT_LT(seconds, 5.0) << path;
+  }
+  for (const std::string& path : {fifo, device, fine}) std::remove(path.c_str());
+  ::rmdir(directory.c_str());
+  ::rmdir(folder.c_str());
+}
+
+// A small map file with two voxels at opposite corners of the key space made
+// the mapper abort (std::bad_alloc from the 65536 x 65536 projected map): it
+// runs on, saying why projected_map is not published.
+TEST(MapperNodeMapFile, AMapWhoseProjectionIsTooLargeDoesNotStopTheNode) {
+  const std::string folder = tempFolder();
+  const std::string path = folder + "/corners.bt";
+  octomap::OcTree tree(0.25);
+  const float corner = 0.25f * 32768 - 0.125f;
+  tree.updateNode(octomap::point3d(-corner, -corner, 0.1f), true);
+  tree.updateNode(octomap::point3d(corner, corner, 0.1f), true);
+  hdr_stereo::mapping::saveMap(tree, path);
+  const NodeRun run =
+      runNode(HDR_STEREO_MAPPER_NODE, "__name:=corner_mapper _map_file:=" + path, 4);
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_TRUE(contains(run.output,
+                       "projected_map not published: the projected map would be "
+                       "65536 x 65536 cells"))
+      << run.output;
+  std::remove(path.c_str());
+  ::rmdir(folder.c_str());
+}
+
+// save_map wrote anywhere the node's user could, through links to any file:
+// now only into ~save_directory, never replacing a file that is not a map.
+TEST(MapperNodeSave, SavesOutsideTheFolderOrThroughLinksToOtherFilesAreRefused) {
+  const std::string folder = tempFolder();
+  const std::string elsewhere = tempFolder();
+  const std::string precious = elsewhere + "/precious.bt";
+  std::ofstream(precious) << "not a map\n";
+  const std::string notes = folder + "/notes.txt";
+  std::ofstream(notes) << "notes\n";
+  ASSERT_EQ(::symlink(precious.c_str(), (folder + "/out.bt").c_str()), 0);
+  ASSERT_EQ(::symlink(notes.c_str(), (folder + "/notes.bt").c_str()), 0);
+  ASSERT_EQ(::symlink((folder + "/none.bt").c_str(), (folder + "/dangling.bt").c_str()), 0);
+  const std::string ns = "/save_test";
+  std::vector<std::string> args = {HDR_STEREO_MAPPER_NODE, "__name:=mapper", "__ns:=" + ns,
+                                   "_save_directory:=" + folder};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(&a[0]);
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(::posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ), 0);
+  ASSERT_TRUE(ros::service::waitForService(ns + "/save_map", ros::Duration(60.0)));
+  const auto save = [&](const std::string& path) {
+    hdr_stereo::SaveMap call;
+    call.request.path = path;
+    EXPECT_TRUE(ros::service::call(ns + "/save_map", call)) << path;
+    return call.response;
+  };
+  const std::vector<std::pair<std::string, std::string>> refused = {
+      {elsewhere + "/map.bt", "is outside ~save_directory '" + folder + "'"},
+      {folder + "/../map.bt", "is outside ~save_directory"},
+      {folder + "/out.bt", "is a symbolic link to '" + precious + "', outside ~save_directory"},
+      {folder + "/notes.bt", "is a symbolic link to '" + notes + "', not a .bt file"},
+      {folder + "/dangling.bt", "a link's target is never created"},
+      {"map.bt", "is not absolute"}};
+  for (const auto& [path, why] : refused) {
+    const auto response = save(path);
+    EXPECT_FALSE(response.success) << path;
+    EXPECT_TRUE(contains(response.message, why)) << path << ": " << response.message;
+  }
+  const auto good = save(folder + "/map.bt");
+  EXPECT_TRUE(good.success) << good.message;
+  EXPECT_NO_THROW(hdr_stereo::mapping::loadMap(folder + "/map.bt"));
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  EXPECT_EQ(readFile(precious), "not a map\n");
+  EXPECT_EQ(readFile(notes), "notes\n");
+  struct stat info;
+  EXPECT_NE(::stat((folder + "/none.bt").c_str(), &info), 0) << "a dangling link's target was made";
+  for (const char* name : {"/out.bt", "/notes.bt", "/dangling.bt", "/notes.txt", "/map.bt"}) {
+    std::remove((folder + name).c_str());
+  }
+  std::remove(precious.c_str());
+  ::rmdir(folder.c_str());
+  ::rmdir(elsewhere.c_str());
+}
+
+// camera_node took `_scene:=42` or `_publish_tf:=maybe` silently and used the
+// defaults: every start parameter is read with its type checked.
+TEST(CameraNodeParameters, EveryStartParameterIsTyped) {
+  const std::vector<BadParameter> cases = {
+      {"_scene:=42", {"~scene = 42 is an int, not a string"}},
+      {"_publish_tf:=maybe", {"~publish_tf = 'maybe' is a string, not a bool"}},
+      {"_publish_rect:=1", {"~publish_rect = 1 is an int, not a bool"}},
+      {"_frame_id:=3.5", {"~frame_id = 3.5 is a double, not a string"}},
+      {"_wait_for_probe_stats:=2", {"~wait_for_probe_stats = 2 is an int, not a bool"}},
+  };
+  ros::NodeHandle nh;
+  for (const auto& c : cases) {
+    nh.deleteParam("/bad_camera");  // the previous case's value stays on the server
+    const NodeRun run =
+        runNode(HDR_STEREO_CAMERA_NODE, "__name:=bad_camera " + std::string(c.argument));
+    EXPECT_EQ(run.exit_code, 1) << c.argument << "\n" << run.output;
+    EXPECT_TRUE(contains(run.output, "FATAL")) << c.argument << "\n" << run.output;
+    for (const auto& part : c.expected) {
+      EXPECT_TRUE(contains(run.output, part)) << c.argument << ": no '" << part << "' in\n"
+                                              << run.output;
+    }
+  }
 }
 
 // Issue 14.6: after `threshold_fraction nan` was rejected (but not reverted)

@@ -142,9 +142,10 @@ pid_t startPlayback(const std::string& bag, double rate) {
 // `roslaunch hdr_stereo replay.launch` on this master, as README.md documents
 // it; it keeps running after the bag (its mapper serves save_map).
 pid_t startReplayLaunch(const std::string& bag, double rate) {
-  std::vector<std::string> args = {"roslaunch",         "hdr_stereo",
-                                   "replay.launch",     "bag:=" + bag,
-                                   "image:=image_rect", "rate:=" + std::to_string(rate)};
+  std::vector<std::string> args = {"roslaunch",           "hdr_stereo",
+                                   "replay.launch",       "bag:=" + bag,
+                                   "image:=image_rect",   "rate:=" + std::to_string(rate),
+                                   "save_directory:=/tmp"};
   return hdr_stereo::test::startProcess(args);
 }
 

@@ -1,12 +1,18 @@
 // Scene files: every shipped scene loads; errors name the file and the line.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
 #include <string>
 
 #include "hdr_stereo/sim/scene_file.h"
 #include "hdr_stereo/sim/scene_memory.h"
+#include "hdr_stereo/sim/surface_texture.h"
 
 namespace hdr_stereo {
 namespace sim {
@@ -193,6 +199,110 @@ TEST(SceneMemory, HugeTexturesAreRefusedWithTheEstimate) {
       " texel_m: 0.004}\ntrajectory: {pose: {position: [0, 0, 1]}}\n",
       "one.yaml");
   EXPECT_GE(estimateSceneMemoryBytes(one), std::size_t{4096} * 4096 * 4 * 7 / 3);
+}
+
+// A scene with one face textured by the image at `path`.
+std::string imageScene(const std::string& path) {
+  return "objects:\n  - {type: rectangle, origin: [0, 0, 0], u: [2, 0, 0], v: [0, 2, 0],"
+         " texture: {image: '" +
+         path + "'}}\ntrajectory: {pose: {position: [0, 0, 1]}}\n";
+}
+
+std::string tempTexture(const std::string& suffix) {
+  return "/tmp/hdr_stereo_texture_" + std::to_string(::getpid()) + suffix;
+}
+
+void writeBytes(const std::string& path, const std::vector<unsigned char>& bytes) {
+  std::ofstream(path, std::ios::binary)
+      .write(reinterpret_cast<const char*>(bytes.data()),
+             static_cast<std::streamsize>(bytes.size()));
+}
+
+// An image texture is charged with its real size: the estimate of a 64 x 48
+// PNG face is that of 64 x 48 texels, and the face is built at that size.
+TEST(SceneMemory, ImageTexturesAreChargedWithTheirHeadersSize) {
+  const std::string path = tempTexture(".png");
+  std::vector<unsigned char> png;
+  ASSERT_TRUE(cv::imencode(".png", cv::Mat(48, 64, CV_8U, cv::Scalar(128)), png));
+  writeBytes(path, png);
+  const Scene scene = parseScene(imageScene(path), "image.yaml");
+  ASSERT_EQ(scene.quads.size(), 1u);
+  EXPECT_EQ(scene.quads[0].texture.image_size, cv::Size(64, 48));
+  EXPECT_LT(estimateSceneMemoryBytes(scene), std::size_t{4096} * 4096 * 4);
+  EXPECT_EQ(makeAlbedoTexture(scene.quads[0]).size(), cv::Size(64, 48));
+  std::remove(path.c_str());
+}
+
+// A small PNG whose header says 30000 x 30000 passed the budget (which
+// assumed 4096 x 4096) and failed deep in OpenCV; now refused at parse time
+// from its header, naming the file, the size and the budget.
+TEST(SceneMemory, AnImageThatDecodesBeyondTheBudgetIsRefusedFromItsHeader) {
+  const std::string path = tempTexture("_huge.png");
+  std::vector<unsigned char> png;
+  ASSERT_TRUE(cv::imencode(".png", cv::Mat(8, 8, CV_8U, cv::Scalar(0)), png));
+  for (int i = 0; i < 2; ++i) {  // IHDR width and height: 30000, big-endian
+    png[16 + 4 * i + 2] = 30000 >> 8;
+    png[16 + 4 * i + 3] = 30000 & 0xff;
+  }
+  writeBytes(path, png);
+  const std::string error = errorOf(imageScene(path));
+  EXPECT_NE(error.find(path), std::string::npos) << error;
+  EXPECT_NE(error.find("30000 x 30000"), std::string::npos) << error;
+  EXPECT_NE(error.find("budget"), std::string::npos) << error;
+  std::remove(path.c_str());
+}
+
+// A texture that is a FIFO hung camera_node in open(); a folder or a
+// device, or a file that is not PNG or JPEG, is refused by name as well.
+TEST(SceneFile, TexturesThatAreNotRegularImageFilesAreRefusedByName) {
+  const std::string fifo = tempTexture("_fifo.png");
+  std::remove(fifo.c_str());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const auto start = std::chrono::steady_clock::now();
+  std::string error = errorOf(imageScene(fifo));
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+  EXPECT_NE(error.find(fifo), std::string::npos) << error;
+  EXPECT_NE(error.find("a FIFO, not a regular file"), std::string::npos) << error;
+  std::remove(fifo.c_str());
+  error = errorOf(imageScene("/tmp"));
+  EXPECT_NE(error.find("a folder"), std::string::npos) << error;
+  error = errorOf(imageScene("/dev/zero"));
+  EXPECT_NE(error.find("a character device"), std::string::npos) << error;
+  const std::string text = tempTexture(".txt");
+  std::ofstream(text) << "not an image\n";
+  error = errorOf(imageScene(text));
+  EXPECT_NE(error.find("not a PNG or JPEG"), std::string::npos) << error;
+  std::remove(text.c_str());
+}
+
+// A scene file that is a FIFO, a device or a folder is refused at once by name.
+TEST(SceneFile, SceneFilesThatAreNotRegularFilesAreRefusedByName) {
+  const std::string fifo = tempTexture("_scene.yaml");
+  std::remove(fifo.c_str());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  for (const auto& [path, kind] : {std::pair<std::string, std::string>{fifo, "a FIFO"},
+                                   {"/dev/zero", "a character device"},
+                                   {"/tmp", "a folder"}}) {
+    try {
+      loadSceneFile(path);
+      ADD_FAILURE() << path << " loaded";
+    } catch (const SceneError& error) {
+      EXPECT_NE(std::string(error.what()).find("scene file '" + path + "': it is " + kind),
+                std::string::npos)
+          << error.what();
+    }
+  }
+  std::remove(fifo.c_str());
+}
+
+// Deep nesting gave yaml-cpp's "bad file" (and recursion without a bound
+// in yaml-cpp 0.6, Noetic's): refused naming the line and what is wrong.
+TEST(SceneFile, DeepNestingIsRefusedSayingSo) {
+  const std::string deep = "objects: " + std::string(5000, '[') + std::string(5000, ']') + "\n";
+  const std::string error = errorOf(deep);
+  EXPECT_EQ(error,
+            "bad.yaml:1: [ ] or { } nested more than 64 deep (a scene file is a few levels deep)");
+  EXPECT_EQ(error.find("bad file"), std::string::npos);
 }
 
 TEST(SceneMemory, ShippedScenesFitTheBudget) {

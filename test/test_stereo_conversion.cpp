@@ -6,7 +6,11 @@
 
 #include <cmath>
 #include <cstring>
+#include <functional>
+#include <string>
+#include <utility>
 
+#include "hdr_stereo/ros/camera_info_conversion.h"
 #include "hdr_stereo/ros/exposure_feedback.h"
 #include "hdr_stereo/ros/point_cloud_conversion.h"
 #include "hdr_stereo/ros/stereo_config.h"
@@ -282,6 +286,134 @@ TEST(ToMono8, RejectsSizesWhoseProductsOverflow32Bits) {
   image.height = 1;
   image.step = 3000000000u;
   EXPECT_THROW(hdr_stereo_ros::toMono8(image), hdr_stereo_ros::ImageError);
+}
+
+std::string errorOf(const std::function<void()>& call) {
+  try {
+    call();
+  } catch (const std::exception& error) {
+    return error.what();
+  }
+  return "";
+}
+
+// The messages say what is wrong and nothing else: a step smaller than a row
+// said "does not fit its data".
+TEST(ToMono8, EachSizeErrorSaysWhichRuleFailed) {
+  sensor_msgs::Image image;
+  image.encoding = "rgb8";
+  image.width = 4;
+  image.height = 2;
+  image.step = 10;
+  image.data.assign(24, 0);
+  EXPECT_EQ(errorOf([&] { hdr_stereo_ros::toMono8(image); }),
+            "image 4x2 rgb8: step 10 is smaller than width x 3 channel(s) = 12 bytes");
+  image.step = 12;
+  image.data.resize(20);
+  EXPECT_EQ(errorOf([&] { hdr_stereo_ros::toMono8(image); }),
+            "image 4x2 rgb8: step 12 x height 2 = 24 bytes do not fit its 20 bytes of data");
+  image.width = 4294967295u;
+  EXPECT_EQ(errorOf([&] { hdr_stereo_ros::toMono8(image); }),
+            "image 4294967295x2 rgb8: each side must be in [1, 2147483647]");
+}
+
+sensor_msgs::CameraInfo referenceInfo(hdr_stereo_ros::Eye eye) {
+  return hdr_stereo_ros::toCameraInfo(hdr_stereo::StereoCameraModel::reference(640, 480), eye,
+                                      "optical");
+}
+
+// Binning and ROI were ignored: depth from the unbinned focal length. Now the
+// model is that of the published images, as image_geometry makes it.
+TEST(CameraInfo, BinningAndRoiGiveTheModelOfThePublishedImages) {
+  using hdr_stereo_ros::Eye;
+  auto left = referenceInfo(Eye::kLeft), right = referenceInfo(Eye::kRight);
+  const auto full = hdr_stereo_ros::fromCameraInfo(left, right);
+  for (auto* info : {&left, &right}) {
+    info->binning_x = info->binning_y = 2;
+    info->roi.x_offset = 40;
+    info->roi.y_offset = 20;
+    info->roi.width = 320;
+    info->roi.height = 240;
+  }
+  const auto binned = hdr_stereo_ros::fromCameraInfo(left, right);
+  EXPECT_EQ(binned.width, 160);
+  EXPECT_EQ(binned.height, 120);
+  EXPECT_DOUBLE_EQ(binned.fx, full.fx / 2);
+  EXPECT_DOUBLE_EQ(binned.fy, full.fy / 2);
+  EXPECT_DOUBLE_EQ(binned.cx, (full.cx - 40) / 2);
+  EXPECT_DOUBLE_EQ(binned.cy, (full.cy - 20) / 2);
+  EXPECT_DOUBLE_EQ(binned.baseline_m, full.baseline_m);
+  // The same disparity in binned pixels is half the full one: the same depth.
+  EXPECT_DOUBLE_EQ(binned.fx * binned.baseline_m / 10.0, full.fx * full.baseline_m / 20.0);
+  EXPECT_EQ(hdr_stereo_ros::imageSizeOf(left), std::make_pair(160u, 120u));
+  // ~rectify does not take them: refused naming the field.
+  EXPECT_NE(errorOf([&] { hdr_stereo_ros::toEyeCalibration(left); }).find("binning_x = 2"),
+            std::string::npos);
+  left.binning_x = left.binning_y = 1;
+  EXPECT_NE(
+      errorOf([&] { hdr_stereo_ros::toEyeCalibration(left); }).find("camera_info roi 320x240"),
+      std::string::npos);
+  EXPECT_NE(
+      errorOf([&] { hdr_stereo_ros::fromCameraInfo(left, right); }).find("left binning is 1x1"),
+      std::string::npos);
+  left.binning_x = left.binning_y = 2;
+  left.roi.width = 640;  // beyond the image from x 40
+  EXPECT_NE(errorOf([&] {
+              hdr_stereo_ros::fromCameraInfo(left, right);
+            }).find("left roi 640x240 at 40, 20 does not lie within its 640x480"),
+            std::string::npos);
+}
+
+// Sizes were printed signed ("image size -1x240") with an unrelated baseline
+// suffix.
+TEST(CameraInfo, SizeErrorsAreUnsignedAndSayNothingElse) {
+  using hdr_stereo_ros::Eye;
+  auto left = referenceInfo(Eye::kLeft), right = referenceInfo(Eye::kRight);
+  left.width = right.width = 4294967295u;
+  const std::string error = errorOf([&] { hdr_stereo_ros::fromCameraInfo(left, right); });
+  EXPECT_EQ(error,
+            "inconsistent stereo camera_info: left is 4294967295x480 (each side must be in [1, "
+            "2147483647])");
+  left = referenceInfo(Eye::kLeft);
+  right = referenceInfo(Eye::kRight);
+  right.P[3] = 0.0;  // no baseline: the suffix says where it comes from
+  EXPECT_NE(errorOf([&] {
+              hdr_stereo_ros::fromCameraInfo(left, right);
+            }).find("(baseline from right P[3] = -fx * baseline)"),
+            std::string::npos);
+}
+
+// A finite but absurd focal length put z = inf in points2.
+TEST(Reprojection, NoPointIsEverInfinite) {
+  auto model = hdr_stereo::StereoCameraModel::reference(8, 4);
+  model.fx = model.fy = 1e300;
+  cv::Mat disparity(4, 8, CV_32FC1, cv::Scalar(0.5f));
+  disparity.at<float>(0, 0) = 1e-30f;
+  const cv::Mat points = hdr_stereo::stereo::reprojectTo3d(disparity, model);
+  for (int v = 0; v < points.rows; ++v) {
+    for (int u = 0; u < points.cols; ++u) {
+      const cv::Vec3f p = points.at<cv::Vec3f>(v, u);
+      EXPECT_FALSE(std::isinf(p[0]) || std::isinf(p[1]) || std::isinf(p[2])) << u << "," << v;
+      EXPECT_TRUE(std::isnan(p[2])) << u << "," << v;  // no float holds this depth
+    }
+  }
+}
+
+// NaN fields of exposure_info were copied into disparity_stats.
+TEST(ExposureFeedback, NonFiniteOrOutOfRangeExposureInfoIsNamed) {
+  hdr_stereo::ExposureInfo info;
+  info.effective_setting = 40.0;
+  info.commanded_setting = 40.0;
+  info.limit_max = 100.0;
+  EXPECT_EQ(hdr_stereo_ros::exposureInfoError(info), "");
+  info.effective_setting = std::nan("");
+  EXPECT_EQ(hdr_stereo_ros::exposureInfoError(info), "effective_setting = nan is outside [0, 100]");
+  info.effective_setting = 40.0;
+  info.shutter_s = INFINITY;
+  EXPECT_EQ(hdr_stereo_ros::exposureInfoError(info), "shutter_s = inf is not finite");
+  info.shutter_s = 0.01;
+  info.limit_min = -3.0;
+  EXPECT_EQ(hdr_stereo_ros::exposureInfoError(info), "limit_min = -3 is outside [0, 100]");
 }
 
 TEST(StereoConfig, SanitizesAndMapsOntoMatcherParams) {

@@ -18,20 +18,21 @@ namespace {
   throw AtomicFileError("cannot write '" + path + "': " + what + ": " + std::strerror(error));
 }
 
-// The file that will be replaced: `path`, or what its symlink chain points to.
+// The file that will be replaced: `path`, or the existing file its symlink
+// chain points to. A dangling link is refused: writing would create its
+// target, a file the caller never named.
 std::string resolvedTarget(const std::string& path) {
   struct stat link_info;
   if (::lstat(path.c_str(), &link_info) != 0 || !S_ISLNK(link_info.st_mode)) return path;
   char resolved[PATH_MAX];
   if (::realpath(path.c_str(), resolved) != nullptr) return resolved;
-  // A dangling link: write where it points (relative to the link's folder).
-  std::vector<char> target(PATH_MAX + 1);
+  const int error = errno;
+  std::vector<char> target(PATH_MAX + 1, '\0');
   const ssize_t n = ::readlink(path.c_str(), target.data(), PATH_MAX);
-  if (n <= 0) fail(path, "readlink", errno);
-  std::string pointed(target.data(), static_cast<std::size_t>(n));
-  if (pointed[0] == '/') return pointed;
-  const std::size_t slash = path.rfind('/');
-  return slash == std::string::npos ? pointed : path.substr(0, slash + 1) + pointed;
+  throw AtomicFileError("cannot write '" + path + "': it is a symbolic link to '" +
+                        (n > 0 ? std::string(target.data(), static_cast<std::size_t>(n)) : "?") +
+                        "', which cannot be resolved (" + std::strerror(error) +
+                        "); a link's target is never created");
 }
 
 std::string folderOf(const std::string& path) {
@@ -42,10 +43,17 @@ std::string folderOf(const std::string& path) {
 
 }  // namespace
 
+std::string atomicWriteTarget(const std::string& path) {
+  return resolvedTarget(path);
+}
+
 std::string atomicTemporaryPrefix(const std::string& path) {
   const std::size_t slash = path.rfind('/');
   const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  return "." + name + ".tmp.";
+  // "." + name + ".tmp." + 6 random characters within NAME_MAX (255): a
+  // legal name of up to 255 characters has a legal temporary name.
+  constexpr std::size_t kKept = NAME_MAX - 1 - 5 - 6;
+  return "." + name.substr(0, kKept) + ".tmp.";
 }
 
 void writeFileAtomically(const std::string& path, const std::string& contents) {

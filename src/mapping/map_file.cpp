@@ -1,14 +1,18 @@
 #include "hdr_stereo/mapping/map_file.h"
 
+#include <fcntl.h>
 #include <octomap/AbstractOcTree.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 #include <vector>
 
 #include "hdr_stereo/common/atomic_file.h"
+#include "hdr_stereo/common/regular_file.h"
+#include "hdr_stereo/mapping/mapper_params.h"
 
 namespace hdr_stereo::mapping {
 
@@ -82,6 +86,12 @@ Header readHeader(const std::string& bytes, const char* first_line, const std::s
   if (header.id != "OcTree") fail("it holds '" + header.id + "', not an OcTree");
   if (!has_size) fail("the header has no size");
   if (!(header.resolution > 0.0)) fail("the header has no resolution");
+  // The range a map's resolution may have (OccupancyParams::validate's):
+  // a legal but absurd one (1e-5, 1e300) would load and map nothing.
+  OccupancyParams resolution_only;
+  resolution_only.resolution = header.resolution;
+  const std::string range_error = resolution_only.validate();
+  if (!range_error.empty()) fail("its header's " + range_error + " m");
   header.data_offset = pos;
   return header;
 }
@@ -163,6 +173,35 @@ std::size_t checkNodes(const std::string& bytes, std::size_t offset, MapFormat f
   return nodes;
 }
 
+// Refuses a save that would replace a file that is not a map of `format`:
+// through a link to a file of another name, or over an existing file that
+// does not start with an OctoMap header (an empty file is no loss).
+void checkReplacesOnlyAMap(const std::string& path, MapFormat format) {
+  const std::string target = atomicWriteTarget(path);
+  const auto fail = [&](const std::string& why) {
+    return MapFileError("cannot write '" + path + "': " + why + "; a save replaces only a map");
+  };
+  const char* extension = format == MapFormat::kBinary ? ".bt" : ".ot";
+  if (target != path && !endsWith(target, extension)) {
+    throw fail("it is a symbolic link to '" + target + "', not a " + extension + " file");
+  }
+  const int fd = ::open(target.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) return;  // nothing there yet (or unreadable: the write will say)
+  struct stat info;
+  char head[32] = {};
+  ssize_t n = -1;
+  const bool regular = ::fstat(fd, &info) == 0 && S_ISREG(info.st_mode);
+  if (regular) n = ::read(fd, head, sizeof(head));
+  ::close(fd);
+  if (!regular || n == 0) return;  // not regular: writeFileAtomically refuses it by type
+  const std::string shown = target != path ? "'" + target + "' (where it links)" : "it";
+  const char* magic = "# Octomap OcTree";
+  if (n < static_cast<ssize_t>(std::strlen(magic)) ||
+      std::memcmp(head, magic, std::strlen(magic)) != 0) {
+    throw fail(shown + " exists and is not an OctoMap file");
+  }
+}
+
 }  // namespace
 
 MapFormat mapFormatOf(const std::string& path) {
@@ -189,6 +228,7 @@ void saveMap(const octomap::OcTree& tree, const std::string& path) {
   }
   if (!ok || !buffer) throw MapFileError("could not serialize the map for '" + path + "'");
   try {
+    checkReplacesOnlyAMap(path, format);
     writeFileAtomically(path, buffer.str());
   } catch (const AtomicFileError& error) {
     throw MapFileError(error.what());
@@ -230,12 +270,13 @@ std::unique_ptr<octomap::OcTree> parseMap(const std::string& bytes, MapFormat fo
 
 std::unique_ptr<octomap::OcTree> loadMap(const std::string& path) {
   const MapFormat format = mapFormatOf(path);
-  std::ifstream file(path, std::ios::in | std::ios::binary);
-  if (!file.good()) throw MapFileError("cannot open map file '" + path + "'");
-  std::ostringstream bytes(std::ios::out | std::ios::binary);
-  bytes << file.rdbuf();
-  if (file.bad()) throw MapFileError("cannot read map file '" + path + "'");
-  return parseMap(bytes.str(), format, path);
+  std::string bytes;
+  try {
+    bytes = readRegularFile(path, kMaxMapFileBytes, "map file");
+  } catch (const FileReadError& error) {
+    throw MapFileError(error.what());
+  }
+  return parseMap(bytes, format, path);
 }
 
 }  // namespace hdr_stereo::mapping

@@ -1,7 +1,9 @@
 #include "hdr_stereo/mapping/projected_map.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <limits>
+#include <string>
 
 namespace hdr_stereo::mapping {
 
@@ -22,8 +24,14 @@ ProjectedMap projectMap(const octomap::OcTree& tree, double min_z, double max_z)
     max_x = std::max<unsigned>(max_x, key[0] + span - 1);
     max_y = std::max<unsigned>(max_y, key[1] + span - 1);
   }
-  map.width = static_cast<int>(max_x - min_x + 1);
-  map.height = static_cast<int>(max_y - min_y + 1);
+  const std::uint64_t width = max_x - min_x + 1, height = max_y - min_y + 1;
+  if (width * height > kMaxProjectedMapCells) {
+    throw ProjectedMapTooLarge("the projected map would be " + std::to_string(width) + " x " +
+                               std::to_string(height) + " cells, more than the " +
+                               std::to_string(kMaxProjectedMapCells) + " it may have");
+  }
+  map.width = static_cast<int>(width);
+  map.height = static_cast<int>(height);
   map.origin_x = tree.keyToCoord(static_cast<octomap::key_type>(min_x)) - 0.5 * map.resolution;
   map.origin_y = tree.keyToCoord(static_cast<octomap::key_type>(min_y)) - 0.5 * map.resolution;
   map.cells.assign(static_cast<std::size_t>(map.width) * map.height, ProjectedMap::kUnknown);

@@ -1,5 +1,9 @@
 #include "hdr_stereo/ros/exposure_feedback.h"
 
+#include <cmath>
+#include <sstream>
+#include <utility>
+
 #include <stdexcept>
 
 namespace hdr_stereo_ros {
@@ -60,6 +64,31 @@ std::optional<hdr_stereo::stereo::ValidMask> validMaskOf(const hdr_stereo::Dispa
   mask.height = static_cast<int>(stats.mask_height);
   mask.bits = stats.valid_mask;
   return mask;
+}
+
+std::string exposureInfoError(const hdr_stereo::ExposureInfo& info) {
+  const std::pair<const char*, double> settings[] = {{"commanded_setting", info.commanded_setting},
+                                                     {"effective_setting", info.effective_setting},
+                                                     {"limit_min", info.limit_min},
+                                                     {"limit_max", info.limit_max}};
+  for (const auto& [name, value] : settings) {
+    if (!(value >= 0.0 && value <= 100.0)) {
+      std::ostringstream error;
+      error << name << " = " << value << " is outside [0, 100]";
+      return error.str();
+    }
+  }
+  const std::pair<const char*, double> finite[] = {{"shutter_s", info.shutter_s},
+                                                   {"gain_db", info.gain_db},
+                                                   {"response_delay_s", info.response_delay_s}};
+  for (const auto& [name, value] : finite) {
+    if (!std::isfinite(value)) {
+      std::ostringstream error;
+      error << name << " = " << value << " is not finite";
+      return error.str();
+    }
+  }
+  return "";
 }
 
 }  // namespace hdr_stereo_ros

@@ -29,13 +29,21 @@ cv::Mat toMono8(const sensor_msgs::Image& image) {
   // (width 1431655766, rgb8), and cv::Mat takes int rows and columns.
   const uint64_t min_step = static_cast<uint64_t>(image.width) * channels;
   constexpr uint64_t kMaxSide = std::numeric_limits<int>::max();
-  if (image.width == 0 || image.height == 0 || image.width > kMaxSide || image.height > kMaxSide ||
-      image.step < min_step ||
-      image.data.size() < static_cast<uint64_t>(image.step) * image.height) {
-    std::ostringstream error;
-    error << "image " << image.width << "x" << image.height << " " << image.encoding
-          << " with step " << image.step << " does not fit its " << image.data.size()
-          << " bytes of data";
+  std::ostringstream error;
+  error << "image " << image.width << "x" << image.height << " " << image.encoding << ": ";
+  if (image.width == 0 || image.height == 0 || image.width > kMaxSide || image.height > kMaxSide) {
+    error << "each side must be in [1, " << kMaxSide << "]";
+    throw ImageError(error.str());
+  }
+  if (image.step < min_step) {
+    error << "step " << image.step << " is smaller than width x " << channels
+          << " channel(s) = " << min_step << " bytes";
+    throw ImageError(error.str());
+  }
+  if (image.data.size() < static_cast<uint64_t>(image.step) * image.height) {
+    error << "step " << image.step << " x height " << image.height << " = "
+          << static_cast<uint64_t>(image.step) * image.height << " bytes do not fit its "
+          << image.data.size() << " bytes of data";
     throw ImageError(error.str());
   }
   const cv::Mat view(image.height, image.width, CV_8UC(channels),
@@ -47,6 +55,23 @@ cv::Mat toMono8(const sensor_msgs::Image& image) {
 }
 
 hdr_stereo::stereo::EyeCalibration toEyeCalibration(const sensor_msgs::CameraInfo& info) {
+  // The rectification maps are made at full resolution from K, D, R, P: a
+  // binned or ROI image would be rectified with the wrong pixels.
+  if (info.binning_x > 1 || info.binning_y > 1) {
+    throw std::invalid_argument(
+        "camera_info binning_x = " + std::to_string(info.binning_x) +
+        ", binning_y = " + std::to_string(info.binning_y) +
+        ": ~rectify takes unbinned images only (rectify binned ones upstream)");
+  }
+  const auto& roi = info.roi;
+  if (!(roi.x_offset == 0 && roi.y_offset == 0 &&
+        ((roi.width == 0 && roi.height == 0) ||
+         (roi.width == info.width && roi.height == info.height)))) {
+    throw std::invalid_argument("camera_info roi " + std::to_string(roi.width) + "x" +
+                                std::to_string(roi.height) + " at " + std::to_string(roi.x_offset) +
+                                ", " + std::to_string(roi.y_offset) +
+                                ": ~rectify takes full images only (rectify ROIs upstream)");
+  }
   hdr_stereo::stereo::EyeCalibration calibration;
   calibration.size = cv::Size(static_cast<int>(info.width), static_cast<int>(info.height));
   for (int i = 0; i < 9; ++i) {

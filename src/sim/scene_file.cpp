@@ -2,7 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "hdr_stereo/common/regular_file.h"
 #include "hdr_stereo/sim/scene_memory.h"
+#include "hdr_stereo/sim/surface_texture.h"
 
 #include <dlfcn.h>
 #include <sys/stat.h>
@@ -184,8 +186,12 @@ class SceneParser {
       if (!spec.image_path.empty() && spec.image_path[0] != '/') {
         spec.image_path = base_dir_ + "/" + spec.image_path;
       }
-      std::ifstream probe(spec.image_path);
-      if (!probe) r.fail(image, "cannot open texture image " + spec.image_path);
+      // Its header's size, so that the memory estimate charges the real one.
+      try {
+        spec.image_size = readTextureImage(spec.image_path).size;
+      } catch (const SceneError& error) {
+        r.fail(image, error.what());
+      }
     }
     spec.albedo_min = r.number(node, "albedo_min", spec.albedo_min, 0.0, 1.0);
     spec.albedo_max = r.number(node, "albedo_max", spec.albedo_max, spec.albedo_min, 1.0);
@@ -431,6 +437,46 @@ int Scene::findLamp(const std::string& lamp_name) const {
   return -1;
 }
 
+namespace {
+
+// A scene nests a few levels deep; yaml-cpp recurses once per level (0.6,
+// Noetic's, without a bound). Flow collections ([ ], { }) nested deeper than
+// kMaxFlowNesting are refused before YAML sees them, naming the line.
+constexpr int kMaxFlowNesting = 64;
+
+void checkFlowNesting(const std::string& text, const std::string& source_name) {
+  int depth = 0, line = 1;
+  char quote = 0;
+  bool comment = false;
+  for (const char c : text) {
+    if (c == '\n') {
+      ++line;
+      comment = false;
+      continue;
+    }
+    if (comment) continue;
+    if (quote != 0) {
+      if (c == quote) quote = 0;
+      continue;
+    }
+    if (c == '#') {
+      comment = true;
+    } else if (c == '\'' || c == '"') {
+      quote = c;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxFlowNesting) {
+        throw SceneError(source_name + ":" + std::to_string(line) + ": [ ] or { } nested more " +
+                         "than " + std::to_string(kMaxFlowNesting) +
+                         " deep (a scene file is a few levels deep)");
+      }
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+}
+
+}  // namespace
+
 Scene parseScene(const std::string& yaml_text, const std::string& source_name,
                  const std::string& base_dir) {
   if (yaml_text.size() > kMaxSceneFileBytes) {
@@ -438,11 +484,18 @@ Scene parseScene(const std::string& yaml_text, const std::string& source_name,
                      " bytes, more than the " + std::to_string(kMaxSceneFileBytes) +
                      " a scene file may have");
   }
+  checkFlowNesting(yaml_text, source_name);
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::ParserException& error) {
-    throw SceneError(source_name + ":" + std::to_string(error.mark.line + 1) + ": " + error.msg);
+    // yaml-cpp 0.7's recursion guard says "bad file" (the message of a file
+    // it cannot open): say what it means.
+    const std::string what = error.msg == "bad file"
+                                 ? "the YAML nests deeper than yaml-cpp parses (a scene file "
+                                   "is a few levels deep)"
+                                 : error.msg;
+    throw SceneError(source_name + ":" + std::to_string(error.mark.line + 1) + ": " + what);
   }
   try {
     Scene scene = SceneParser(source_name, base_dir).parse(root);
@@ -455,13 +508,14 @@ Scene parseScene(const std::string& yaml_text, const std::string& source_name,
 }
 
 Scene loadSceneFile(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw SceneError(path + ": cannot open scene file");
-  // At most one byte more than a scene may have (a device or a huge file
-  // is not read to its end).
-  std::string text(kMaxSceneFileBytes + 1, '\0');
-  file.read(&text[0], static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(file.gcount()));
+  // A regular file only (a FIFO would block the open, a device be read
+  // for ever), of at most the size a scene may have.
+  std::string text;
+  try {
+    text = readRegularFile(path, kMaxSceneFileBytes, "scene file");
+  } catch (const FileReadError& error) {
+    throw SceneError(error.what());
+  }
   const size_t slash = path.find_last_of('/');
   const std::string base_dir = slash == std::string::npos ? "." : path.substr(0, slash);
   Scene scene = parseScene(text, path, base_dir);

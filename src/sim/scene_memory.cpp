@@ -16,12 +16,18 @@ std::size_t estimateSceneMemoryBytes(const Scene& scene) {
   constexpr std::size_t kFloat = sizeof(float);
   std::size_t total = 0;
   std::size_t largest_texture = 0;
+  std::size_t largest_decode = 0;
   for (const Quad& quad : scene.quads) {
-    const bool image_own_size =
-        quad.texture.kind == TextureSpec::Kind::kImage && quad.texel_m <= 0.0;
-    const cv::Size texture = image_own_size ? cv::Size(4096, 4096) : textureSize(quad);
+    const bool image = quad.texture.kind == TextureSpec::Kind::kImage;
+    // An image's size as its header gave it at parse time (4096 x 4096 when
+    // the scene was made in code without one).
+    const cv::Size image_size =
+        quad.texture.image_size.empty() ? cv::Size(4096, 4096) : quad.texture.image_size;
+    const cv::Size texture = image && quad.texel_m <= 0.0 ? image_size : textureSize(quad);
     const std::size_t texels = static_cast<std::size_t>(texture.width) * texture.height;
     largest_texture = std::max(largest_texture, texels);
+    // Decoding an image: its grey and float copies, beside the face's own.
+    if (image) largest_decode = std::max(largest_decode, textureDecodeBytes(image_size));
     // Albedo, plus luminance with its mips (1 + 1/4 + 1/16 + ... < 4/3).
     total += texels * kFloat + texels * kFloat * 4 / 3;
     if (quad.emission_cd_m2 <= 0.0) {
@@ -30,8 +36,9 @@ std::size_t estimateSceneMemoryBytes(const Scene& scene) {
     }
   }
   // While one face is built: its noise octaves, the irradiance upsampled to
-  // the texture and the product (three more texture-sized images).
-  return total + 3 * largest_texture * kFloat;
+  // the texture and the product (three more texture-sized images), or an
+  // image being decoded.
+  return total + std::max(3 * largest_texture * kFloat, largest_decode);
 }
 
 void checkSceneMemory(const Scene& scene, const std::string& source_name,

@@ -5,7 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
+#include "hdr_stereo/common/image_header.h"
+#include "hdr_stereo/common/regular_file.h"
 #include "hdr_stereo/sim/scene_file.h"
 
 namespace hdr_stereo {
@@ -67,11 +71,68 @@ double texelSize(const Quad& quad) {
   return std::clamp(quad.texture.scale_m / 6.0, kMinTexelM, kMaxTexelM);
 }
 
+std::size_t textureDecodeBytes(const cv::Size& size) {
+  return static_cast<std::size_t>(size.width) * static_cast<std::size_t>(size.height) *
+         (1 + sizeof(float));
+}
+
+EncodedTexture readTextureImage(const std::string& path) {
+  EncodedTexture encoded;
+  try {
+    encoded.bytes = readRegularFile(path, kMaxTextureFileBytes, "texture image");
+    const ImageHeader header = readImageHeader(encoded.bytes, "texture image '" + path + "'");
+    // Each side < 2^31 (readImageHeader): the product fits in 64 bits.
+    const std::uint64_t pixels = std::uint64_t{header.width} * header.height;
+    if (header.width > static_cast<std::uint32_t>(std::numeric_limits<int>::max()) ||
+        header.height > static_cast<std::uint32_t>(std::numeric_limits<int>::max()) ||
+        pixels * (1 + sizeof(float)) > kSceneMemoryBudgetBytes) {
+      throw SceneError("texture image '" + path + "': its header gives " +
+                       std::to_string(header.width) + " x " + std::to_string(header.height) +
+                       " pixels, which take " + std::to_string(pixels * (1 + sizeof(float)) >> 20) +
+                       " MiB to decode, more than the scene memory budget of " +
+                       std::to_string(kSceneMemoryBudgetBytes >> 20) + " MiB");
+    }
+    encoded.size = cv::Size(static_cast<int>(header.width), static_cast<int>(header.height));
+  } catch (const FileReadError& error) {
+    throw SceneError(error.what());
+  } catch (const ImageHeaderError& error) {
+    throw SceneError(error.what());
+  }
+  return encoded;
+}
+
+cv::Mat decodeTextureImage(const EncodedTexture& encoded, const std::string& path) {
+  cv::Mat image;
+  try {
+    const cv::Mat buffer(1, static_cast<int>(encoded.bytes.size()), CV_8U,
+                         const_cast<char*>(encoded.bytes.data()));
+    image = cv::imdecode(buffer, cv::IMREAD_GRAYSCALE);
+  } catch (const cv::Exception& error) {
+    throw SceneError("texture image '" + path + "': cannot decode it: " + error.what());
+  }
+  if (image.empty()) throw SceneError("texture image '" + path + "': cannot decode it");
+  if (image.size() != encoded.size) {
+    throw SceneError("texture image '" + path + "': decoded to " + std::to_string(image.cols) +
+                     " x " + std::to_string(image.rows) + " pixels, its header gives " +
+                     std::to_string(encoded.size.width) + " x " +
+                     std::to_string(encoded.size.height));
+  }
+  return image;
+}
+
 cv::Mat1f makeAlbedoTexture(const Quad& quad) {
   const TextureSpec& spec = quad.texture;
   if (spec.kind == TextureSpec::Kind::kImage) {
-    const cv::Mat image = cv::imread(spec.image_path, cv::IMREAD_GRAYSCALE);
-    if (image.empty()) throw SceneError(spec.image_path + ": cannot read texture image");
+    const EncodedTexture encoded = readTextureImage(spec.image_path);
+    if (!spec.image_size.empty() && encoded.size != spec.image_size) {
+      throw SceneError("texture image '" + spec.image_path + "': it is now " +
+                       std::to_string(encoded.size.width) + " x " +
+                       std::to_string(encoded.size.height) + " pixels, " +
+                       std::to_string(spec.image_size.width) + " x " +
+                       std::to_string(spec.image_size.height) +
+                       " when the scene was parsed and its memory estimated");
+    }
+    const cv::Mat image = decodeTextureImage(encoded, spec.image_path);
     cv::Mat1f albedo;
     image.convertTo(albedo, CV_32F, 1.0 / 255.0);
     for (auto& value : albedo) {

@@ -18,6 +18,7 @@ cv::Mat reprojectTo3d(const cv::Mat& disparity, const StereoCameraModel& model) 
   if (!error.empty()) throw std::invalid_argument("reprojection: camera model: " + error);
   cv::Mat points(disparity.size(), CV_32FC3);
   const float nan = std::numeric_limits<float>::quiet_NaN();
+  constexpr double kMaxCoordinate = std::numeric_limits<float>::max();
   // Same formulae as StereoCameraModel::reproject, hoisted per row.
   const double depth_scale = model.fx * model.baseline_m;
   for (int v = 0; v < disparity.rows; ++v) {
@@ -30,8 +31,16 @@ cv::Mat reprojectTo3d(const cv::Mat& disparity, const StereoCameraModel& model) 
         continue;
       }
       const double z = depth_scale / d[u];
-      out[u] = cv::Vec3f(static_cast<float>((u - model.cx) * z / model.fx),
-                         static_cast<float>(y_over_z * z), static_cast<float>(z));
+      const double x = (u - model.cx) * z / model.fx;
+      const double y = y_over_z * z;
+      // An absurd but finite model (fx = 1e300) gives depths no float holds:
+      // never published as inf, the point is invalid (NaN) as without disparity.
+      if (!(std::abs(x) <= kMaxCoordinate && std::abs(y) <= kMaxCoordinate &&
+            std::abs(z) <= kMaxCoordinate)) {
+        out[u] = cv::Vec3f(nan, nan, nan);
+        continue;
+      }
+      out[u] = cv::Vec3f(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
     }
   }
   return points;

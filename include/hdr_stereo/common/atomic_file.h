@@ -15,14 +15,23 @@ class AtomicFileError : public std::runtime_error {
 };
 
 // Writes `contents` to `path` atomically: a temporary file beside the target
-// (".<name>.tmp.XXXXXX", so that rename stays within one file system), every
-// write checked, fsync, rename onto the target, fsync of the folder. A symlink
-// at `path` is followed, so the file it points to is replaced; a target that
-// exists and is not a regular file (a device such as /dev/full, a folder) is
-// refused, since rename would replace the device node itself. Throws
+// (".<name>.tmp.XXXXXX" made by mkstemp, so that rename stays within one file
+// system and the name can neither collide nor be predicted; <name> cut to
+// keep it within NAME_MAX), every write checked, fsync, rename onto the
+// target, fsync of the folder. A symlink at `path` is followed to an existing
+// file, which is replaced; a dangling link is refused (its target is never
+// created); a target that exists and is not a regular file (a device such as
+// /dev/full, a folder) is refused, since rename would replace the device node
+// itself. Callers that must not replace an arbitrary file through a link
+// check the target first (mapping::saveMap). Throws
 // AtomicFileError naming the path and the failed call (with strerror);
 // the temporary file is removed on failure and the old file is untouched.
 void writeFileAtomically(const std::string& path, const std::string& contents);
+
+// The file writeFileAtomically(path, ...) would replace: `path`, or the
+// existing file its symlink chain resolves to. Throws AtomicFileError for a
+// dangling link.
+std::string atomicWriteTarget(const std::string& path);
 
 // The prefix of the temporary files writeFileAtomically makes for `path`
 // (a file name in the same folder), e.g. for tests that watch a save.

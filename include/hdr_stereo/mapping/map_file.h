@@ -2,6 +2,7 @@
 
 #include <octomap/OcTree.h>
 
+#include <cstddef>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -31,11 +32,18 @@ MapFormat mapFormatOf(const std::string& path);
 // disk), naming the path and the failed call.
 void saveMap(const octomap::OcTree& tree, const std::string& path);
 
-// Reads a .bt or .ot file written by saveMap (or octomap_server). The file is
-// checked completely before OctoMap sees it (header, node structure within the
-// tree depth, node count against the header, exact length, finite log-odds),
-// so a truncated or garbage file is refused. Throws MapFileError naming the
-// path and what is wrong.
+// The largest map file loadMap reads [bytes]: 1 GiB. The bytes, the checked
+// copy OctoMap reads and the tree are in memory at once while it loads.
+constexpr std::size_t kMaxMapFileBytes = std::size_t{1} << 30;
+
+// Reads a .bt or .ot file written by saveMap (or octomap_server). Only a
+// regular file of at most kMaxMapFileBytes is read (a FIFO, a device or a
+// folder is refused by name, and the open never blocks). The file is
+// checked completely before OctoMap sees it (header, resolution within
+// OccupancyParams' range, node structure within the tree depth, node count
+// against the header, exact length, finite log-odds), so a truncated, garbage
+// or absurd file is refused. Throws MapFileError naming the path and what is
+// wrong.
 std::unique_ptr<octomap::OcTree> loadMap(const std::string& path);
 
 // loadMap on the bytes of a file; `name` is only for messages.

@@ -8,9 +8,20 @@
 #include <octomap/OcTree.h>
 
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 namespace hdr_stereo::mapping {
+
+// The most cells a projected map may have: 2^26 (64 MiB as an OccupancyGrid,
+// an 8192 x 8192 grid, 2 km square at 25 cm). A tree's x-y extent can reach
+// 65536 x 65536 keys (two voxels at opposite corners of a loaded file).
+constexpr std::uint64_t kMaxProjectedMapCells = std::uint64_t{1} << 26;
+
+class ProjectedMapTooLarge : public std::length_error {
+ public:
+  using std::length_error::length_error;
+};
 
 struct ProjectedMap {
   static constexpr std::int8_t kUnknown = -1;  // OccupancyGrid's values
@@ -32,7 +43,8 @@ struct ProjectedMap {
 // z lies strictly between min_z and max_z [m] (octomap_server's
 // occupancy_min_z / occupancy_max_z). Pruned leaves count voxel by voxel: a
 // big free leaf that reaches into the band marks every cell below it. An empty
-// tree gives an empty grid.
+// tree gives an empty grid. Throws ProjectedMapTooLarge, before allocating,
+// for a grid of more than kMaxProjectedMapCells.
 ProjectedMap projectMap(const octomap::OcTree& tree, double min_z, double max_z);
 
 }  // namespace hdr_stereo::mapping

@@ -22,6 +22,11 @@ namespace hdr_stereo_ros {
 // is refused with std::invalid_argument naming the fields.
 hdr_stereo::stereo::MergeTag mergeTagOf(const hdr_stereo::ExposureInfo* info);
 
+// Empty when every number of `info` is usable; else the first field that is
+// not finite, or a setting outside [0, 100], with its value. stereo_node
+// refuses such an ExposureInfo (it would be copied into disparity_stats).
+std::string exposureInfoError(const hdr_stereo::ExposureInfo& info);
+
 void attachValidMask(const hdr_stereo::stereo::ValidMask& mask, hdr_stereo::DisparityStats* stats);
 // Empty when the message has no mask; `error` says what is wrong when its
 // size and byte count disagree (the mask is then not used).

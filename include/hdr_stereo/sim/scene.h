@@ -27,6 +27,7 @@ struct TextureSpec {
   double realistic_contrast = -1.0;
   double scale_m = 0.1;      // size of the coarsest texture feature [m]
   std::string image_path;    // kImage: grey image stretched over the face
+  cv::Size image_size;       // kImage: its size from its header, read at parse time
   double albedo_min = 0.05;  // kImage: reflectance of black
   double albedo_max = 0.9;   // kImage: reflectance of white
 };

@@ -18,8 +18,9 @@ constexpr std::size_t kSceneMemoryBudgetBytes = std::size_t{1} << 30;
 // Bytes SceneRenderer allocates for `scene`: per face its albedo and the mip
 // pyramid of its luminance (4/3 of a level), its light maps (one layer plus
 // one per lamp), and the peak of the temporaries while one face is built.
-// Image textures without texel_m count at 4096 x 4096 (their largest size
-// is then the image's own, unknown before decoding).
+// An image texture counts at the size its header gave at parse time
+// (TextureSpec::image_size; 4096 x 4096 for a scene made in code without
+// one), and its decoding (grey and float copies) as a temporary.
 std::size_t estimateSceneMemoryBytes(const Scene& scene);
 
 // Throws SceneError "<source>: the scene needs an estimated N MiB ..., more

@@ -10,7 +10,9 @@ namespace hdr_stereo {
 namespace stereo {
 
 // CV_32FC3 of (x, y, z) in the left optical frame [m], one per pixel; NaN where
-// the disparity is invalid (NaN) or not positive (point at or beyond infinity).
+// the disparity is invalid (NaN) or not positive (point at or beyond infinity),
+// and where a coordinate would not fit a float (an absurd but finite model,
+// fx = 1e300): no point is ever inf.
 // disparity: CV_32FC1 of the model's size [pixels]. Throws std::invalid_argument.
 cv::Mat reprojectTo3d(const cv::Mat& disparity, const StereoCameraModel& model);
 

@@ -116,17 +116,17 @@ CameraDriver::CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
   // process is the manager, shared with the other nodelets.
   backend_name_ = hdr_stereo_ros::choiceParam(pnh_, "backend", "sim", {"sim", "dc1394"});
   const CameraConfig start = startConfig(pnh_);
-  pnh_.param<std::string>("frame_id", frame_id_, "stereo_optical");
-  pnh_.param<std::string>("world_frame", world_frame_, "world");
+  frame_id_ = hdr_stereo_ros::typedParam(pnh_, "frame_id", std::string("stereo_optical"));
+  world_frame_ = hdr_stereo_ros::typedParam(pnh_, "world_frame", std::string("world"));
   const bool simulated = backend_name_ == "sim";
   // image_raw only by default, as camera1394: image_rect is the rectifier's
   // (stereo_image_proc's, in the same namespace) to publish.
-  pnh_.param("publish_rect", publish_rect_, false);
-  pnh_.param("publish_tf", publish_tf_, true);
-  pnh_.param("publish_clock", publish_clock_, false);
+  publish_rect_ = hdr_stereo_ros::typedParam(pnh_, "publish_rect", false);
+  publish_tf_ = hdr_stereo_ros::typedParam(pnh_, "publish_tf", true);
+  publish_clock_ = hdr_stereo_ros::typedParam(pnh_, "publish_clock", false);
   rate_factor_ = hdr_stereo_ros::boundedParam(pnh_, "rate_factor", 1.0, 0.0, 1000.0,
                                               "x real time (0: as fast as possible)");
-  pnh_.param("wait_for_probe_stats", wait_for_probe_stats_, true);
+  wait_for_probe_stats_ = hdr_stereo_ros::typedParam(pnh_, "wait_for_probe_stats", true);
   stats_wait_timeout_s_ =
       hdr_stereo_ros::boundedParam(pnh_, "stats_wait_timeout", 5.0, 0.0, 600.0, "s wall time");
   wait_for_stereo_s_ = hdr_stereo_ros::boundedParam(pnh_, "wait_for_stereo", 0.0, 0.0, 600.0,
@@ -153,8 +153,8 @@ CameraDriver::CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
     camera_info_ = std::make_unique<StereoCameraInfo>(model, frame_id_);
   } else {
     std::string left_url, right_url;
-    pnh_.param<std::string>("left_camera_info_url", left_url, "");
-    pnh_.param<std::string>("right_camera_info_url", right_url, "");
+    left_url = hdr_stereo_ros::typedParam(pnh_, "left_camera_info_url", std::string(""));
+    right_url = hdr_stereo_ros::typedParam(pnh_, "right_camera_info_url", std::string(""));
     camera_info_ = std::make_unique<StereoCameraInfo>(nh_, model, frame_id_, left_url, right_url);
   }
   refreshExposureSpace();

@@ -22,21 +22,25 @@ Backend makeDc1394Backend(const ros::NodeHandle& pnh,
                           hdr_stereo::camera::Dc1394StereoCamera::Sleep sleep) {
   using hdr_stereo_ros::boundedParam;
   hdr_stereo::camera::Dc1394Options options;
-  pnh.param<std::string>("left_guid", options.left_guid, "");
-  pnh.param<std::string>("right_guid", options.right_guid, "");
-  pnh.param<std::string>("guid", options.guid, "");
-  pnh.param("interleaved", options.interleaved, options.interleaved);
-  pnh.param("interleaved_first_is_left", options.interleaved_first_is_left,
-            options.interleaved_first_is_left);
+  options.left_guid = hdr_stereo_ros::typedParam(pnh, "left_guid", std::string(""));
+  options.right_guid = hdr_stereo_ros::typedParam(pnh, "right_guid", std::string(""));
+  options.guid = hdr_stereo_ros::typedParam(pnh, "guid", std::string(""));
+  options.interleaved = hdr_stereo_ros::typedParam(pnh, "interleaved", options.interleaved);
+  options.interleaved_first_is_left = hdr_stereo_ros::typedParam(pnh, "interleaved_first_is_left",
+                                                                 options.interleaved_first_is_left);
   options.bayer_pattern =
       hdr_stereo_ros::choiceParam(pnh, "bayer_pattern", options.bayer_pattern,
                                   {"auto", "none", "rggb", "gbrg", "grbg", "bggr"});
-  pnh.param("embedded_frame_info", options.embedded_frame_info, options.embedded_frame_info);
-  pnh.param("load_factory_defaults", options.load_factory_defaults, options.load_factory_defaults);
-  pnh.param("external_trigger", options.external_trigger, options.external_trigger);
+  options.embedded_frame_info =
+      hdr_stereo_ros::typedParam(pnh, "embedded_frame_info", options.embedded_frame_info);
+  options.load_factory_defaults =
+      hdr_stereo_ros::typedParam(pnh, "load_factory_defaults", options.load_factory_defaults);
+  options.external_trigger =
+      hdr_stereo_ros::typedParam(pnh, "external_trigger", options.external_trigger);
   options.trigger_source =
       boundedParam(pnh, "trigger_source", options.trigger_source, 0, 3, "(trigger input)");
-  pnh.param("trigger_rising_edge", options.trigger_rising_edge, options.trigger_rising_edge);
+  options.trigger_rising_edge =
+      hdr_stereo_ros::typedParam(pnh, "trigger_rising_edge", options.trigger_rising_edge);
   options.video_mode = hdr_stereo_ros::choiceParam(pnh, "video_mode", options.video_mode,
                                                    hdr_stereo::camera::dc1394VideoModeNames());
   options.frame_rate = boundedParam(pnh, "frame_rate", options.frame_rate, 0.1, 240.0, "Hz");
@@ -57,8 +61,8 @@ Backend makeDc1394Backend(const ros::NodeHandle& pnh,
       boundedParam(pnh, "shutter_delay_frames", options.shutter_delay_frames, 0, 30, "frames");
   options.gain_delay_frames =
       boundedParam(pnh, "gain_delay_frames", options.gain_delay_frames, 0, 30, "frames");
-  pnh.param("measure_response_delay", options.measure_response_delay,
-            options.measure_response_delay);
+  options.measure_response_delay =
+      hdr_stereo_ros::typedParam(pnh, "measure_response_delay", options.measure_response_delay);
   options.raw_shutter_min_s =
       boundedParam(pnh, "raw_shutter_min", options.raw_shutter_min_s, 1e-7, 10.0, "s");
   options.raw_shutter_max_s = boundedParam(pnh, "raw_shutter_max", options.raw_shutter_max_s, 0.0,

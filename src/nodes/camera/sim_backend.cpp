@@ -113,7 +113,7 @@ Backend makeSimBackend(const ros::NodeHandle& pnh, double rate_factor) {
       boundedParam(pnh, "pose_noise_m_per_sqrt_m", 0.0, 0.0, 1.0, "m per sqrt(m) travelled");
   options.pose_noise.yaw_deg_per_sqrt_m =
       boundedParam(pnh, "pose_noise_deg_per_sqrt_m", 0.0, 0.0, 10.0, "deg per sqrt(m) travelled");
-  const std::string scene = pnh.param<std::string>("scene", "corner_lamp");
+  const std::string scene = hdr_stereo_ros::typedParam(pnh, "scene", "corner_lamp");
   hdr_stereo::camera::SimCameraFaults faults;
   const bool faulty = simCameraFaults(pnh, &faults);
 

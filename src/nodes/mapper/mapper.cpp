@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "hdr_stereo/common/save_directory.h"
 #include "hdr_stereo/mapping/map_file.h"
+#include "hdr_stereo/mapping/projected_map.h"
 #include "hdr_stereo/ros/map_conversion.h"
 #include "hdr_stereo/ros/parameters.h"
 #include "hdr_stereo/ros/point_cloud_conversion.h"
@@ -41,6 +43,13 @@ Mapper::Mapper(ros::NodeHandle nh, ros::NodeHandle pnh)
   // process is the manager, shared with the other nodelets.
   if (!params_.map_file.empty()) {
     map_.load(params_.map_file);
+    const double resolution = map_.tree().getResolution();
+    if (!(resolution >= kMinResolutionM && resolution <= kMaxResolutionM)) {
+      throw hdr_stereo::mapping::MapFileError(
+          "'" + params_.map_file + "' has a resolution of " + std::to_string(resolution) +
+          " m, outside ~resolution's range [" + std::to_string(kMinResolutionM) + ", " +
+          std::to_string(kMaxResolutionM) + "] m");
+    }
     ROS_INFO("loaded map %s: %zu occupied voxels at %.3f m", params_.map_file.c_str(),
              static_cast<std::size_t>(map_.statistics().occupied_voxels),
              map_.tree().getResolution());
@@ -253,6 +262,8 @@ void Mapper::integrationLoop() {
       publishStats(header);
     } catch (const std::invalid_argument& error) {  // bad fields or origin outside the map
       dropCloud(cloud, "cloud", error.what());
+    } catch (const std::bad_alloc&) {
+      dropCloud(cloud, "memory", "out of memory while integrating it");
     }
     {
       std::lock_guard<std::mutex> lock(queue_mutex_);
@@ -278,8 +289,18 @@ void Mapper::publishStats(const std_msgs::Header& header) {
   stats_pub_.publish(stats);
 }
 
-void Mapper::publishMap(const ros::TimerEvent&) {
+void Mapper::publishMap(const ros::TimerEvent& event) {
   if (!map_changed_.exchange(false)) return;
+  // Everything published is derived from the map, which a loaded file may
+  // make huge: a failed allocation skips this publication, not the node.
+  try {
+    publishMapUnguarded(event);
+  } catch (const std::bad_alloc&) {
+    ROS_ERROR_THROTTLE(60.0, "publishing the map: out of memory; skipped (the map is kept)");
+  }
+}
+
+void Mapper::publishMapUnguarded(const ros::TimerEvent&) {
   const ros::Time now = ros::Time::now();
   std::lock_guard<std::mutex> lock(map_mutex_);
   if (markers_pub_.getNumSubscribers() > 0 || markers_pub_.isLatched()) {
@@ -290,10 +311,14 @@ void Mapper::publishMap(const ros::TimerEvent&) {
   free_markers_pub_.publish(params_.publish_free_space
                                 ? toFreeCellsMarkers(map_.tree(), params_.world_frame, now)
                                 : visualization_msgs::MarkerArray());
-  projected_pub_.publish(
-      toOccupancyGrid(hdr_stereo::mapping::projectMap(map_.tree(), params_.occupancy_min_z,
-                                                      params_.occupancy_max_z),
-                      params_.world_frame, now));
+  try {
+    projected_pub_.publish(
+        toOccupancyGrid(hdr_stereo::mapping::projectMap(map_.tree(), params_.occupancy_min_z,
+                                                        params_.occupancy_max_z),
+                        params_.world_frame, now));
+  } catch (const hdr_stereo::mapping::ProjectedMapTooLarge& error) {
+    ROS_ERROR_THROTTLE(60.0, "projected_map not published: %s", error.what());
+  }
 #ifdef HDR_STEREO_HAVE_OCTOMAP_MSGS
   // Latched, as octomap_server with latch: a late subscriber gets the last map.
   for (const bool binary : {true, false}) {
@@ -305,20 +330,23 @@ void Mapper::publishMap(const ros::TimerEvent&) {
 
 bool Mapper::saveMap(hdr_stereo::SaveMap::Request& request,
                      hdr_stereo::SaveMap::Response& response) {
-  // Refused rather than resolved: relative to the mapper's working directory
-  // ($ROS_HOME under roslaunch), the file would land where the caller does not look.
-  if (request.path.empty() || request.path.front() != '/') {
+  // Any client of the ROS graph may call this: the path must be absolute
+  // (relative to the mapper's working directory the file would land where the
+  // caller does not look) and resolve into ~save_directory, links included.
+  std::string file;
+  try {
+    file =
+        hdr_stereo::resolveSavePath(request.path, params_.real_save_directory, "~save_directory");
+  } catch (const hdr_stereo::SavePathError& error) {
     response.success = false;
-    response.message = "path '" + request.path +
-                       "' is not absolute; give the full path (a relative one would be "
-                       "written under the mapper's working directory, $ROS_HOME)";
+    response.message = error.what();
     ROS_ERROR("save_map: %s", response.message.c_str());
     return true;
   }
   awaitIntegration();  // the map holds every cloud received before the call
   std::lock_guard<std::mutex> lock(map_mutex_);
   try {
-    map_.save(request.path);
+    map_.save(file);
     response.success = true;
     response.message = "wrote " + std::to_string(map_.statistics().occupied_voxels) +
                        " occupied voxels to " + request.path;
@@ -327,6 +355,10 @@ bool Mapper::saveMap(hdr_stereo::SaveMap::Request& request,
     response.success = false;
     response.message = error.what();
     ROS_ERROR("save_map: %s", error.what());
+  } catch (const std::bad_alloc&) {
+    response.success = false;
+    response.message = "cannot save to '" + request.path + "': out of memory serializing the map";
+    ROS_ERROR("save_map: %s", response.message.c_str());
   }
   return true;
 }
@@ -334,10 +366,17 @@ bool Mapper::saveMap(hdr_stereo::SaveMap::Request& request,
 void Mapper::autosave(const ros::WallTimerEvent&) {
   std::lock_guard<std::mutex> lock(map_mutex_);
   try {
-    map_.save(params_.autosave_path);  // atomic: a crash now leaves the previous autosave whole
+    // Resolved again each time: a link put at the path since the start counts.
+    const std::string file = hdr_stereo::resolveSavePath(
+        params_.autosave_path, params_.real_save_directory, "~save_directory");
+    map_.save(file);  // atomic: a crash now leaves the previous autosave whole
     ROS_DEBUG("autosaved the map to %s", params_.autosave_path.c_str());
   } catch (const hdr_stereo::mapping::MapFileError& error) {
     ROS_ERROR_THROTTLE(60.0, "autosave failed: %s", error.what());
+  } catch (const hdr_stereo::SavePathError& error) {
+    ROS_ERROR_THROTTLE(60.0, "autosave failed: %s", error.what());
+  } catch (const std::bad_alloc&) {
+    ROS_ERROR_THROTTLE(60.0, "autosave failed: out of memory serializing the map");
   }
 }
 
@@ -444,7 +483,7 @@ void Mapper::diagnoseInput(diagnostic_updater::DiagnosticStatusWrapper& status) 
   status.add("tf timeouts", activity.tf_timeouts);
   status.add("clouds dropped", dropped);
   // Every reason mapper_node drops for, 0 when none yet, so the keys are stable.
-  for (const char* reason : {"tf", "cloud", "queue"}) {
+  for (const char* reason : {"tf", "cloud", "queue", "memory"}) {
     const auto it = drops.find(reason);
     status.add(std::string("dropped: ") + reason, it == drops.end() ? 0 : it->second);
   }

@@ -61,7 +61,8 @@ class Mapper {
   // Waits until the integration thread has integrated every queued cloud.
   void awaitIntegration();
   void publishStats(const std_msgs::Header& header);  // map_mutex_ held
-  void publishMap(const ros::TimerEvent& event);
+  void publishMap(const ros::TimerEvent& event);  // publishMapUnguarded, allocation failures caught
+  void publishMapUnguarded(const ros::TimerEvent& event);
   bool saveMap(hdr_stereo::SaveMap::Request& request, hdr_stereo::SaveMap::Response& response);
   bool reset(std_srvs::Empty::Request& request, std_srvs::Empty::Response& response);
   void autosave(const ros::WallTimerEvent& event);

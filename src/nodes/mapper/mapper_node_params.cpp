@@ -2,10 +2,12 @@
 
 #include <hdr_stereo/MapperConfig.h>
 
+#include "hdr_stereo/common/save_directory.h"
 #include "hdr_stereo/mapping/map_file.h"
 #include "hdr_stereo/ros/parameters.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 namespace hdr_stereo_ros {
@@ -27,6 +29,13 @@ std::string aliased(const ros::NodeHandle& pnh, const std::string& ours,
 
 }  // namespace
 
+std::string defaultSaveDirectory() {
+  const char* ros_home = std::getenv("ROS_HOME");
+  if (ros_home != nullptr && *ros_home != '\0') return ros_home;
+  const char* home = std::getenv("HOME");
+  return std::string(home != nullptr && *home != '\0' ? home : "/tmp") + "/.ros";
+}
+
 MapperNodeParams readMapperNodeParams(const ros::NodeHandle& pnh) {
   MapperNodeParams p;
   p.world_frame = typedParam(pnh, aliased(pnh, "world_frame", "frame_id"), "world");
@@ -38,7 +47,7 @@ MapperNodeParams readMapperNodeParams(const ros::NodeHandle& pnh) {
 
   // Fixed for the map's life; defaults are octomap_server's.
   hdr_stereo::mapping::OccupancyParams& o = p.occupancy;
-  o.resolution = boundedParam(pnh, "resolution", 0.25, 0.01, 10.0, "m");
+  o.resolution = boundedParam(pnh, "resolution", 0.25, kMinResolutionM, kMaxResolutionM, "m");
   o.prob_hit = boundedParam(pnh, aliased(pnh, "prob_hit", "sensor_model/hit"), 0.7, 0.5, 0.999, "");
   o.prob_miss =
       boundedParam(pnh, aliased(pnh, "prob_miss", "sensor_model/miss"), 0.4, 0.001, 0.5, "");
@@ -71,6 +80,12 @@ MapperNodeParams readMapperNodeParams(const ros::NodeHandle& pnh) {
       boundedParam(pnh, "publish_rate", def.publish_rate, min.publish_rate, max.publish_rate, "Hz");
   p.autosave_period_s = boundedParam(pnh, "autosave_period", 0.0, 0.0, 86400.0, "s (0: off)");
   p.autosave_path = typedParam(pnh, "autosave_path", "");
+  p.save_directory = typedParam(pnh, "save_directory", defaultSaveDirectory());
+  try {
+    p.real_save_directory = hdr_stereo::prepareSaveDirectory(p.save_directory, "~save_directory");
+  } catch (const hdr_stereo::SavePathError& error) {
+    throw ParameterError("parameter " + std::string(error.what()));
+  }
   if (p.autosave_period_s > 0.0) {
     if (p.autosave_path.empty()) {
       throw ParameterError("parameter ~autosave_period = " + std::to_string(p.autosave_period_s) +
@@ -78,7 +93,10 @@ MapperNodeParams readMapperNodeParams(const ros::NodeHandle& pnh) {
     }
     try {
       hdr_stereo::mapping::mapFormatOf(p.autosave_path);
+      hdr_stereo::resolveSavePath(p.autosave_path, p.real_save_directory, "~save_directory");
     } catch (const hdr_stereo::mapping::MapFileError& error) {
+      throw ParameterError("parameter ~autosave_path: " + std::string(error.what()));
+    } catch (const hdr_stereo::SavePathError& error) {
       throw ParameterError("parameter ~autosave_path: " + std::string(error.what()));
     }
   }

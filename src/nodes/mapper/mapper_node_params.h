@@ -8,6 +8,13 @@
 
 namespace hdr_stereo_ros {
 
+// ~resolution's range [m]; a map loaded from ~map_file is held to it too.
+constexpr double kMinResolutionM = 0.01;
+constexpr double kMaxResolutionM = 10.0;
+
+// ~save_directory's default: $ROS_HOME, else ~/.ros (ROS's own folder).
+std::string defaultSaveDirectory();
+
 // mapper_node's private parameters, each validated against its range at start
 // (hdr_stereo_ros::ParameterError names the parameter and the range).
 // octomap_server's names are aliases: frame_id (world_frame), sensor_model/hit,
@@ -23,7 +30,11 @@ struct MapperNodeParams {
   double publish_rate_hz;
   double autosave_period_s;   // save the map to autosave_path this often (wall time); 0: never
   std::string autosave_path;  // .bt or .ot, written atomically
-  double occupancy_min_z;     // projected_map counts voxels with centre z in (min_z, max_z) [m]
+  // save_map and autosave write only here or below (links included); made
+  // when missing. real_save_directory: its realpath, resolved at start.
+  std::string save_directory;
+  std::string real_save_directory;
+  double occupancy_min_z;  // projected_map counts voxels with centre z in (min_z, max_z) [m]
   double occupancy_max_z;
   bool publish_free_space;  // free_cells_vis_array filled (octomap_server's switch; off: empty)
   hdr_stereo::mapping::OccupancyParams occupancy;

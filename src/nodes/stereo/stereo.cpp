@@ -41,8 +41,16 @@ Stereo::Stereo(ros::NodeHandle nh, ros::NodeHandle pnh)
   reconfigure_->setCallback([this](hdr_stereo::StereoConfig& c, uint32_t) { reconfigure(c); });
 
   exposure_sub_ = nh.subscribe<hdr_stereo::ExposureInfo>(
-      "exposure_info", 50,
-      [this](const hdr_stereo::ExposureInfoConstPtr& info) { exposures_.remember(info); });
+      "exposure_info", 50, [this](const hdr_stereo::ExposureInfoConstPtr& info) {
+        // A NaN or out-of-range number would be copied into disparity_stats.
+        const std::string error = exposureInfoError(*info);
+        if (!error.empty()) {
+          ROS_WARN_THROTTLE(5.0, "stereo_node: exposure_info at stamp %.6f refused: %s",
+                            info->header.stamp.toSec(), error.c_str());
+          return;
+        }
+        exposures_.remember(info);
+      });
   diagnostics_ = std::make_unique<StereoDiagnostics>(nh, pnh, drops_, [this] {
     StereoDiagnostics::Counts counts;
     // Called from start() on, when input_ exists.
@@ -86,10 +94,11 @@ void Stereo::reconfigure(hdr_stereo::StereoConfig& config) {
 
 cv::Mat Stereo::prepare(const sensor_msgs::Image& image, const sensor_msgs::CameraInfo& info,
                         hdr_stereo::stereo::Rectifier& rectifier) const {
-  if (image.width != info.width || image.height != info.height) {
+  const auto [width, height] = imageSizeOf(info);  // binning and ROI applied
+  if (image.width != width || image.height != height) {
     throw ImageError("image " + std::to_string(image.width) + "x" + std::to_string(image.height) +
-                     " differs from its camera_info " + std::to_string(info.width) + "x" +
-                     std::to_string(info.height));
+                     " differs from its camera_info's " + std::to_string(width) + "x" +
+                     std::to_string(height) + cameraInfoSizeNote(info));
   }
   cv::Mat grey = toMono8(image);  // a view of the message's data for mono8
   if (!params_.rectify) return grey;
@@ -150,7 +159,7 @@ void Stereo::match(const sensor_msgs::ImageConstPtr& left_msg,
   }
 
   // stereo_image_proc's d = u_l - u_r - (cx_l - cx_r), for verged principal points.
-  const double offset = left_info->P[2] - right_info->P[2];
+  const double offset = principalPointOffset(*left_info, *right_info);
   output_.publishFrame(result_, left, model, params, header, offset);
 
   // The cycle merge only while someone listens (its topics are latched: a

@@ -2,6 +2,11 @@
 
 #include <boost/bind/bind.hpp>
 
+#include <algorithm>
+#include <vector>
+
+#include "hdr_stereo/ros/parameters.h"
+
 namespace hdr_stereo_ros {
 
 using namespace boost::placeholders;
@@ -16,10 +21,29 @@ StereoPairInput::StereoPairInput(ros::NodeHandle nh, const ros::NodeHandle& pnh,
       sync_check_s_(params.sync_check_period_s),
       it_(nh) {
   const std::string image = params.imageTopic();
-  // ~image_transport selects the transport, as for stereo_image_proc.
+  // ~image_transport selects the transport, as for stereo_image_proc. One
+  // that is not installed made the subscriber throw (the node aborted, the
+  // nodelet failed to load with no reason): refused naming those found.
+  const std::string transport = typedParam(pnh, "image_transport", std::string("raw"));
+  const std::vector<std::string> loadable = it_.getLoadableTransports();
+  if (std::find(loadable.begin(), loadable.end(), "image_transport/" + transport) ==
+      loadable.end()) {
+    std::string found;
+    for (const std::string& name : loadable) {
+      found += " " + (name.rfind("image_transport/", 0) == 0 ? name.substr(16) : name);
+    }
+    throw ParameterError("parameter ~image_transport = '" + transport +
+                         "' is not an installed image transport; installed:" +
+                         (found.empty() ? std::string(" none") : found));
+  }
   image_transport::TransportHints hints("raw", ros::TransportHints(), pnh);
-  left_image_.subscribe(it_, "left/" + image, 1, hints);
-  right_image_.subscribe(it_, "right/" + image, 1, hints);
+  try {
+    left_image_.subscribe(it_, "left/" + image, 1, hints);
+    right_image_.subscribe(it_, "right/" + image, 1, hints);
+  } catch (const image_transport::TransportLoadException& error) {
+    throw ParameterError("parameter ~image_transport = '" + transport +
+                         "': cannot be loaded: " + error.what());
+  }
   left_info_.subscribe(nh, "left/camera_info", 1);
   right_info_.subscribe(nh, "right/camera_info", 1);
   if (params.approximate_sync) {
