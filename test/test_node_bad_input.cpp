@@ -433,6 +433,11 @@ TEST(CameraNodeParameters, EveryStartParameterIsTyped) {
       {"_publish_rect:=1", {"~publish_rect = 1 is an int, not a bool"}},
       {"_frame_id:=3.5", {"~frame_id = 3.5 is a double, not a string"}},
       {"_wait_for_probe_stats:=2", {"~wait_for_probe_stats = 2 is an int, not a bool"}},
+      // A calibration file that is a FIFO blocked the start in camera_info_manager.
+      {"_backend:=dc1394 _left_guid:=00b09d01deadbeef _right_guid:=00b09d01deadbee0 "
+       "_left_camera_info_url:=file:///dev/zero",
+       {"~left_camera_info_url = 'file:///dev/zero': calibration file '/dev/zero': it is a "
+        "character device, not a regular file"}},
   };
   ros::NodeHandle nh;
   for (const auto& c : cases) {

@@ -2,9 +2,37 @@
 
 #include <ros/console.h>
 
+#include <sys/stat.h>
+
+#include <cerrno>
+
+#include "hdr_stereo/common/regular_file.h"
 #include "hdr_stereo/ros/camera_info_conversion.h"
+#include "hdr_stereo/ros/parameters.h"
 
 namespace hdr_stereo_camera {
+
+namespace {
+
+// camera_info_manager reads a file:// calibration with an ifstream: a FIFO
+// would block the node's start, a device be read without end. One that is
+// there must be a regular file of at most 1 MiB (a calibration is ~1 KB);
+// a missing one is camera_info_manager's to report (it then publishes none).
+void checkCalibrationFile(const char* eye, const std::string& url) {
+  const std::string scheme = "file://";
+  if (url.compare(0, scheme.size(), scheme) != 0) return;
+  const std::string path = url.substr(scheme.size());
+  struct stat info;
+  if (::stat(path.c_str(), &info) != 0 && errno == ENOENT) return;
+  try {
+    hdr_stereo::readRegularFile(path, std::size_t{1} << 20, "calibration file");
+  } catch (const hdr_stereo::FileReadError& error) {
+    throw hdr_stereo_ros::ParameterError(std::string("parameter ~") + eye + "_camera_info_url = '" +
+                                         url + "': " + error.what());
+  }
+}
+
+}  // namespace
 
 StereoCameraInfo::StereoCameraInfo(const hdr_stereo::StereoCameraModel& model,
                                    const std::string& frame_id)
@@ -17,6 +45,8 @@ StereoCameraInfo::StereoCameraInfo(const ros::NodeHandle& nh,
                                    const std::string& frame_id, const std::string& left_url,
                                    const std::string& right_url)
     : StereoCameraInfo(model, frame_id) {
+  checkCalibrationFile("left", left_url);
+  checkCalibrationFile("right", right_url);
   left_manager_ = std::make_unique<camera_info_manager::CameraInfoManager>(
       ros::NodeHandle(nh, "left"), "left", left_url);
   right_manager_ = std::make_unique<camera_info_manager::CameraInfoManager>(
