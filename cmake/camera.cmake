@@ -30,6 +30,8 @@ target_sources(hdr_stereo_core PRIVATE
   src/camera/sim_camera_faults.cpp
   src/camera/dc1394_options.cpp
   src/camera/dc1394_open.cpp
+  src/camera/dc1394_format7.cpp
+  src/camera/dc1394_frame_period.cpp
   src/camera/dc1394_camera_state.cpp
   src/camera/dc1394_capture.cpp
   src/camera/dc1394_frame.cpp
@@ -40,6 +42,7 @@ target_sources(hdr_stereo_core PRIVATE
 hdr_stereo_add_gtest(test_camera_dc1394_libdc1394 test/test_camera_dc1394_libdc1394.cpp)
 hdr_stereo_add_gtest(test_camera_dc1394_options test/test_camera_dc1394_options.cpp)
 hdr_stereo_add_gtest(test_camera_dc1394 test/test_camera_dc1394.cpp)
+hdr_stereo_add_gtest(test_camera_dc1394_pair test/test_camera_dc1394_pair.cpp)
 # The simulator's injected camera faults through CaptureRecovery, on scene time.
 hdr_stereo_add_gtest(test_sim_camera_faults test/test_sim_camera_faults.cpp)
 # camera_node with backend:=dc1394 and no such cameras: no images, a clear error
@@ -66,6 +69,13 @@ hdr_stereo_add_rostest_gtest(test_camera_node_dc1394_delay test/camera_node_dc13
   test/test_camera_node_dc1394_delay.cpp)
 if(TARGET test_camera_node_dc1394_delay)
   add_dependencies(test_camera_node_dc1394_delay fake_dc1394_camera_node)
+endif()
+# Two Format7 pairs on fake 400 Mb/s buses: 640x480 at 25 Hz streams, at 80 Hz
+# the node says which packet size and bandwidth it needed and what fits.
+hdr_stereo_add_rostest_gtest(test_camera_node_dc1394_bandwidth
+  test/camera_node_dc1394_bandwidth.test test/test_camera_node_dc1394_bandwidth.cpp)
+if(TARGET test_camera_node_dc1394_bandwidth)
+  add_dependencies(test_camera_node_dc1394_bandwidth fake_dc1394_camera_node)
 endif()
 # camera_node on the simulator with injected camera faults (~fault_*): dropped
 # frames, a stall, a disconnect and reconnect, exposure commands not taken;

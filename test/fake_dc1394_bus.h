@@ -13,12 +13,21 @@
 //   to the camera's register step.
 // - Exposure takes effect on a later frame, with its own delay for SHUTTER and
 //   GAIN; the exposure each frame was really taken with is recorded.
-// - An external trigger: frames come on a shared pulse train's edges only.
+// - An external trigger: frames come on a shared pulse train's edges only,
+//   its source selectable only where the camera lists sources.
+// - Isochronous bandwidth booked per camera at capture setup as libdc1394
+//   books it (bytes per packet / 4 + 3, times 1600 Mb/s / speed) against the
+//   bus's 4915 units a cycle; Format7 cameras run at the rate their packet
+//   size carries, FRAME_RATE's where it is powered on, at most their sensor's.
+// - Feature writes that take time per camera; a vendor ID (Point Grey's
+//   registers only on Point Grey cameras); corrupt frames whose bytes are
+//   shifted by lost packets (juju cannot tell); an embedded frame counter.
 
 #include <opencv2/core.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <deque>
 #include <functional>
 #include <limits>
@@ -53,7 +62,13 @@ struct FakeTriggerPulses {
 struct FakeFrame {
   long number = 0;  // k: taken at phase + k * period (or the trigger edge j)
   double time_s = 0.0;
-  Exposure exposure;  // what it was taken with
+  Exposure exposure;     // what it was taken with
+  bool shifted = false;  // packets were lost: its bytes arrive shifted
+};
+
+// The isochronous resources of one bus.
+struct FakeIsoBus {
+  int units_free = 4915;
 };
 
 // One camera on the fake bus; it outlives the device objects that open it.
@@ -62,6 +77,18 @@ struct FakeCamera {
   FakeClock* clock = nullptr;
   std::map<Dc1394Feature, Dc1394FeatureInfo> features;
   bool has_trigger = true;
+  std::vector<int> trigger_sources{0, 1, 2, 3};  // empty: no source selection
+  uint32_t vendor_id = kDc1394PointGreyVendorId;
+
+  // Format7 and the bus.
+  bool format7 = false;
+  int iso_speed = 400;
+  int packet_unit_bytes = 8;
+  int packet_max_bytes_s400 = 4096;  // doubles at 800 Mb/s
+  int packet_bytes = 0;              // 0: the recommended one, the largest
+  double sensor_max_rate_hz = 0.0;   // > 0: the sensor cannot go faster
+  FakeIsoBus* iso_bus = nullptr;
+  int booked_units = 0;
 
   // State that persists across opens.
   std::map<Dc1394Feature, bool> manual;
@@ -86,6 +113,9 @@ struct FakeCamera {
   std::optional<double> transmission_off_at_s;  // another program switches it off then
   double open_time_s = 0.05;                    // dc1394_camera_new reads the config ROM
   double transmission_time_s = 0.0;             // switching transmission on waits for it to start
+  double write_time_s = 0.0;                    // each feature write takes this long
+  int frames_to_shift = 0;                      // the next this many frames arrive shifted
+  int shift_bytes = 40;                         // by this much (a lost packet)
 
   // Pictures.
   uint8_t pixel = 0;  // grey level; interleaved: the high byte's eye, the low one is pixel + 1
@@ -116,7 +146,39 @@ struct FakeCamera {
   std::vector<FakeFrame> delivered;  // dequeued, in order
   int lost = 0;                      // came while the ring was full
 
-  double periodS() const { return 1.0 / (fixed_rate_hz > 0.0 ? fixed_rate_hz : asked_rate_hz); }
+  double periodS() const { return 1.0 / rateHz(); }
+  double rateHz() const {
+    if (fixed_rate_hz > 0.0) return fixed_rate_hz;
+    if (!format7) return asked_rate_hz;
+    // One packet a cycle: the packet size sets how fast a frame goes ...
+    const long packets = (frameBytes() + packetBytes() - 1) / packetBytes();
+    double rate = 8000.0 / static_cast<double>(packets);
+    // ... FRAME_RATE slows it where powered on, manual and absolute ...
+    auto on = [&](const auto& map) {
+      const auto found = map.find(Dc1394Feature::kFrameRate);
+      return found != map.end() && found->second;
+    };
+    if (features.count(Dc1394Feature::kFrameRate) > 0 && on(power) && on(manual) &&
+        on(absolute_control)) {
+      rate = std::min(rate, absolute_value.at(Dc1394Feature::kFrameRate));
+    }
+    // ... and the sensor has its own limit.
+    return sensor_max_rate_hz > 0.0 ? std::min(rate, sensor_max_rate_hz) : rate;
+  }
+  long frameBytes() const {
+    const bool two = interleaved || coding == "mono16" || coding == "raw16";
+    return static_cast<long>(width) * height * (two ? 2 : 1);
+  }
+  int maxPacketBytes() const { return packet_max_bytes_s400 * iso_speed / 400; }
+  int packetBytes() const { return packet_bytes > 0 ? packet_bytes : maxPacketBytes(); }
+  // libdc1394's booking, written out again here (not the backend's function).
+  int bandwidthUnits() const {
+    const long bytes = format7
+                           ? packetBytes()
+                           : static_cast<long>(std::ceil(frameBytes() * asked_rate_hz / 8000.0));
+    const int shift = iso_speed == 100 ? 4 : iso_speed == 200 ? 3 : iso_speed == 800 ? 1 : 2;
+    return static_cast<int>((bytes + 3) / 4 + 3) << shift;
+  }
   double now() const { return clock != nullptr ? clock->now() : 0.0; }
 
   Dc1394Result call(const std::string& name, const std::string& what) {
@@ -139,7 +201,7 @@ struct FakeCamera {
   }
   // The value a feature has for a frame at t, d frames after the write's frame.
   double valueFor(Dc1394Feature feature, double t, int delay) const {
-    const double before = t - (delay - 1) * periodS();
+    const double before = t - (delay - 1) * framePeriod();  // in frames, triggered or not
     const auto found = writes.find(feature);
     if (found == writes.end() || found->second.empty()) return value_in_units(feature);
     double value = initial.at(feature);
@@ -183,6 +245,10 @@ struct FakeCamera {
       frame.exposure.shutter_s =
           valueFor(Dc1394Feature::kShutter, frame.time_s, shutter_delay_frames);
       frame.exposure.gain_db = valueFor(Dc1394Feature::kGain, frame.time_s, gain_delay_frames);
+      if (frames_to_shift > 0) {
+        --frames_to_shift;
+        frame.shifted = true;
+      }
       if (frames_to_lose > 0) {
         --frames_to_lose;
         ++lost;
@@ -236,10 +302,23 @@ struct FakeCamera {
       if (info->second & kDc1394EmbedShutter) {
         quadlets.push_back(0x82000000u | rawFor(Dc1394Feature::kShutter, frame.exposure.shutter_s));
       }
+      if (info->second & kDc1394EmbedFrameCounter) {
+        quadlets.push_back(static_cast<uint32_t>(frame.number));
+      }
       uint8_t* row = out.ptr<uint8_t>(0);
       for (size_t q = 0; q < quadlets.size(); ++q) {
         for (int b = 0; b < 4; ++b) row[4 * q + b] = (quadlets[q] >> (24 - 8 * b)) & 0xff;
       }
+    }
+    if (frame.shifted) {
+      // A packet lost: the frame's bytes slide by its size, the previous
+      // frame's tail (here: the same level) in front.
+      cv::Mat flat = out.reshape(1, 1).clone();
+      const int n = static_cast<int>(flat.total());
+      uint8_t* bytes = flat.ptr<uint8_t>(0);
+      std::memmove(bytes + shift_bytes, bytes, static_cast<size_t>(n - shift_bytes));
+      std::fill(bytes, bytes + shift_bytes, bytes[shift_bytes + 4 * 8]);
+      out = flat.reshape(out.channels(), out.rows);
     }
     return out;
   }
@@ -335,6 +414,7 @@ class FakeDevice : public Dc1394Device {
   }
   ~FakeDevice() override {
     if (turned_on_) camera_->transmitting = false;
+    release();
     camera_->capturing = false;
     camera_->ring.clear();
     camera_->open = false;
@@ -342,13 +422,21 @@ class FakeDevice : public Dc1394Device {
 
   uint64_t guid() const override { return camera_->guid; }
   std::string model() const override { return "Fake IIDC"; }
+  uint32_t vendorId() const override { return camera_->vendor_id; }
   Dc1394Result setIsoSpeed(int mbps) override {
-    return camera_->call("dc1394_video_set_iso_speed", "iso " + std::to_string(mbps));
+    const auto result = camera_->call("dc1394_video_set_iso_speed", "iso " + std::to_string(mbps));
+    if (result.ok()) camera_->iso_speed = mbps;
+    return result;
   }
   Dc1394Result setVideoMode(const std::string& mode) override {
-    return camera_->call("dc1394_video_set_mode", "mode " + mode);
+    const auto result = camera_->call("dc1394_video_set_mode", "mode " + mode);
+    if (result.ok()) camera_->format7 = mode.rfind("format7_", 0) == 0;
+    return result;
   }
   Dc1394Result setFrameRate(const std::string&, double hz) override {
+    if (camera_->format7) {
+      return Dc1394Result::failure("dc1394_video_set_framerate", "Format7 has no rate register");
+    }
     const auto result = camera_->call("dc1394_video_set_framerate", "rate " + std::to_string(hz));
     if (result.ok()) camera_->asked_rate_hz = hz;
     return result;
@@ -361,10 +449,37 @@ class FakeDevice : public Dc1394Device {
   }
   Dc1394Result setFormat7(const std::string& mode, const Dc1394Roi& roi,
                           const std::string& coding) override {
-    return camera_->call("dc1394_format7_set_roi",
-                         "format7 " + mode + " " + std::to_string(roi.left) + "," +
-                             std::to_string(roi.top) + " " + std::to_string(roi.width) + "x" +
-                             std::to_string(roi.height) + " " + coding);
+    const auto result = camera_->call(
+        "dc1394_format7_set_roi", "format7 " + mode + " " + std::to_string(roi.left) + "," +
+                                      std::to_string(roi.top) + " " + std::to_string(roi.width) +
+                                      "x" + std::to_string(roi.height) + " " + coding);
+    if (result.ok()) {
+      camera_->packet_bytes = 0;  // libdc1394's USE_RECOMMENDED
+      if (roi.width > 0) camera_->width = roi.width;
+      if (roi.height > 0) camera_->height = roi.height;
+    }
+    return result;
+  }
+  Dc1394Result format7PacketParameters(const std::string&,
+                                       Dc1394PacketParameters* parameters) override {
+    parameters->unit_bytes = camera_->packet_unit_bytes;
+    parameters->max_bytes = camera_->maxPacketBytes();
+    parameters->recommended_bytes = camera_->maxPacketBytes();
+    parameters->frame_bytes = camera_->frameBytes();
+    return Dc1394Result::success();
+  }
+  Dc1394Result setFormat7PacketSize(const std::string&, int bytes) override {
+    if (bytes <= 0 || bytes % camera_->packet_unit_bytes != 0 ||
+        bytes > camera_->maxPacketBytes()) {
+      return Dc1394Result::failure("dc1394_format7_set_packet_size", "Invalid argument value");
+    }
+    const auto result =
+        camera_->call("dc1394_format7_set_packet_size", "packet " + std::to_string(bytes));
+    if (result.ok()) {
+      camera_->produce();
+      camera_->packet_bytes = bytes;
+    }
+    return result;
   }
   Dc1394Result format7ColorFilter(const std::string&, std::string* pattern) override {
     *pattern = camera_->coding.rfind("raw", 0) == 0 ? camera_->bayer : "";
@@ -396,6 +511,8 @@ class FakeDevice : public Dc1394Device {
     return camera_->call("dc1394_feature_set_absolute_control", "");
   }
   Dc1394Result setAbsoluteValue(Dc1394Feature feature, double value) override {
+    camera_->produce();
+    if (camera_->write_time_s > 0.0) camera_->clock->sleep(camera_->write_time_s);
     const auto result = camera_->call("dc1394_feature_set_absolute_value", "");
     if (!result.ok() || camera_->swallowed("dc1394_feature_set_absolute_value")) return result;
     const auto step = camera_->absolute_step.find(feature);
@@ -406,6 +523,8 @@ class FakeDevice : public Dc1394Device {
     return result;
   }
   Dc1394Result setRawValue(Dc1394Feature feature, uint32_t value) override {
+    camera_->produce();
+    if (camera_->write_time_s > 0.0) camera_->clock->sleep(camera_->write_time_s);
     const auto result = camera_->call("dc1394_feature_set_value", "");
     if (!result.ok() || camera_->swallowed("dc1394_feature_set_value")) return result;
     camera_->recordWrite(feature, value);
@@ -429,6 +548,11 @@ class FakeDevice : public Dc1394Device {
     if (!camera_->has_trigger) {
       return Dc1394Result::failure("dc1394_external_trigger_set_power", "Feature not available");
     }
+    if (trigger.on && trigger.select_source &&
+        std::find(camera_->trigger_sources.begin(), camera_->trigger_sources.end(),
+                  trigger.source) == camera_->trigger_sources.end()) {
+      return Dc1394Result::failure("dc1394_external_trigger_set_source", "Function not supported");
+    }
     const auto result = camera_->call("dc1394_external_trigger_set_power",
                                       std::string("trigger ") + (trigger.on ? "on" : "off"));
     if (result.ok()) {
@@ -437,6 +561,10 @@ class FakeDevice : public Dc1394Device {
       camera_->produce();
     }
     return result;
+  }
+  Dc1394Result triggerSources(std::vector<int>* sources) override {
+    *sources = camera_->trigger_sources;
+    return Dc1394Result::success();
   }
   Dc1394Result loadMemoryChannel(uint32_t channel) override {
     const auto result =
@@ -462,6 +590,17 @@ class FakeDevice : public Dc1394Device {
   Dc1394Result setupCapture(int dma_buffers) override {
     const auto result =
         camera_->call("dc1394_capture_setup", "capture " + std::to_string(dma_buffers));
+    if (!result.ok()) return result;
+    release();
+    // Bandwidth: what this camera's packets book, against what is left.
+    const int units = camera_->bandwidthUnits();
+    if (camera_->iso_bus != nullptr) {
+      if (units > camera_->iso_bus->units_free) {
+        return Dc1394Result::failure("dc1394_capture_setup", "Could not allocate bandwidth");
+      }
+      camera_->iso_bus->units_free -= units;
+      camera_->booked_units = units;
+    }
     if (result.ok()) {
       camera_->produce();
       camera_->capturing = true;
@@ -516,6 +655,10 @@ class FakeDevice : public Dc1394Device {
   }
 
  private:
+  void release() {
+    if (camera_->iso_bus != nullptr) camera_->iso_bus->units_free += camera_->booked_units;
+    camera_->booked_units = 0;
+  }
   std::shared_ptr<FakeCamera> camera_;
   bool turned_on_ = false;
 };
@@ -526,6 +669,7 @@ class FakeBus : public Dc1394Bus {
     std::vector<std::shared_ptr<FakeCamera>> cameras;
     FakeClock* clock = nullptr;
     bool cannot_start = false;
+    FakeIsoBus iso;  // every camera on this bus shares it
     int enumerations = 0;
     bool open = false;
   };
@@ -552,6 +696,7 @@ class FakeBus : public Dc1394Bus {
         if (camera->clock != nullptr && camera->open_time_s > 0.0) {
           camera->clock->sleep(camera->open_time_s);
         }
+        camera->iso_bus = &state_->iso;
         *device = std::make_unique<FakeDevice>(camera);
         return Dc1394Result::success();
       }

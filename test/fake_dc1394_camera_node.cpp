@@ -2,8 +2,9 @@
 // time, for rostests of what the node does when real cameras misbehave: two
 // cameras, and ~stall_after seconds after start another program switches the
 // right camera's transmission off (a stall the node can only get out of by
-// reopening, which resets transmission). ~fake_* parameters set the cameras'
-// scene level and response delays.
+// reopening, which resets transmission; ~stall_after 0: never). ~fake_*
+// parameters set the cameras' scene level, response delays, image size, and
+// whether they have a FRAME_RATE feature (Format7 pairs on one bus).
 #include <ros/ros.h>
 
 #include <chrono>
@@ -31,6 +32,9 @@ int main(int argc, char** argv) {
   const double level_per_exposure = pnh.param("fake_level_per_exposure", 0.0);
   const int shutter_delay = pnh.param("fake_shutter_delay_frames", 1);
   const int gain_delay = pnh.param("fake_gain_delay_frames", 1);
+  const int width = pnh.param("fake_width", 160);
+  const int height = pnh.param("fake_height", 120);
+  const bool frame_rate_feature = pnh.param("fake_frame_rate_feature", false);
   for (const std::string name : {"left_guid", "right_guid"}) {
     const auto guid = parseDc1394Guid(pnh.param<std::string>(name, ""));
     if (!guid) {
@@ -39,12 +43,20 @@ int main(int argc, char** argv) {
     }
     auto camera = fake::absoluteCamera(*guid, name == "left_guid" ? 60 : 80);
     camera->clock = &clock;
-    camera->width = 160;
-    camera->height = 120;
+    camera->width = width;
+    camera->height = height;
+    if (frame_rate_feature) {
+      Dc1394FeatureInfo rate = fake::absoluteFeature(1, 4095, 1.0, 240.0);
+      rate.on_off_capable = true;
+      camera->features[Dc1394Feature::kFrameRate] = rate;
+      camera->absolute_value[Dc1394Feature::kFrameRate] = 240.0;
+    }
     camera->level_per_exposure = level_per_exposure;
     camera->shutter_delay_frames = shutter_delay;
     camera->gain_delay_frames = gain_delay;
-    if (name == "right_guid") camera->transmission_off_at_s = clock.now() + stall_after;
+    if (name == "right_guid" && stall_after > 0.0) {
+      camera->transmission_off_at_s = clock.now() + stall_after;
+    }
     state->cameras.push_back(camera);
   }
   try {

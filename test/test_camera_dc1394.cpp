@@ -13,62 +13,11 @@
 #include <map>
 #include <memory>
 
-#include "fake_dc1394_bus.h"
-#include "hdr_stereo/camera/dc1394_stereo_camera.h"
+#include "dc1394_camera_test.h"
 
 namespace hdr_stereo {
 namespace camera {
 namespace {
-
-constexpr uint64_t kLeft = 0x00b09d0100a1b2c3ULL;
-constexpr uint64_t kRight = 0x00b09d0100a1b2c4ULL;
-constexpr uint64_t kStereo = 0x00b09d0100c0ffeeULL;
-constexpr uint64_t kOther = 0x0814436102000123ULL;
-
-using fake::absoluteCamera;
-using fake::absoluteFeature;
-using fake::FakeBus;
-using fake::FakeCamera;
-using fake::rawCamera;
-using fake::rawFeature;
-
-class Dc1394StereoCameraTest : public ::testing::Test {
- protected:
-  Dc1394StereoCameraTest() : bus_(std::make_shared<FakeBus::State>()) {
-    options_.left_guid = formatDc1394Guid(kLeft);
-    options_.right_guid = formatDc1394Guid(kRight);
-    options_.measure_response_delay = false;  // its own test; the others count frames exactly
-    clock_.now = [this] { return now_; };
-    clock_.sleep = [this](double s) {
-      slept_ += s;
-      now_ += s;
-    };
-    bus_->clock = &clock_;
-  }
-
-  std::shared_ptr<FakeCamera> add(std::shared_ptr<FakeCamera> camera) {
-    camera->clock = &clock_;
-    bus_->cameras.push_back(camera);
-    return camera;
-  }
-
-  std::unique_ptr<Dc1394StereoCamera> make() {
-    return std::make_unique<Dc1394StereoCamera>(options_, std::make_unique<FakeBus>(bus_),
-                                                clock_.now, clock_.sleep);
-  }
-
-  static bool has(const FakeCamera& camera, const std::string& call) {
-    return std::find(camera.calls.begin(), camera.calls.end(), call) != camera.calls.end();
-  }
-
-  Dc1394Options options_;
-  std::shared_ptr<FakeBus::State> bus_;
-  fake::FakeClock clock_;
-  double now_ = 1000.0;
-  double slept_ = 0.0;
-  StereoFrame frame_;
-  std::string error_;
-};
 
 TEST_F(Dc1394StereoCameraTest, OpensLeftAndRightByGuidAndConfiguresVideo) {
   add(absoluteCamera(kOther, 7));
@@ -130,7 +79,9 @@ TEST_F(Dc1394StereoCameraTest, Format7SetsTheRoiAndColourCoding) {
   EXPECT_EQ(camera->model().width, 320);  // known from the ROI before opening
   ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
   EXPECT_TRUE(has(*left, "format7 format7_mode1 16,8 320x240 mono8"));
-  EXPECT_TRUE(has(*left, "rate 25.000000"));
+  // 76800 bytes a frame in 319 cycles: 241 bytes, in the camera's 8-byte units.
+  EXPECT_TRUE(has(*left, "packet 248"));
+  EXPECT_EQ(frame_.left.size(), cv::Size(320, 240));
 }
 
 TEST_F(Dc1394StereoCameraTest, ShutterGainAndFittedIrisGoToManual) {
@@ -649,7 +600,9 @@ TEST_F(Dc1394StereoCameraTest, ResponseDelaysAreMeasuredOnOpening) {
   EXPECT_LT(unknown, 60);
   EXPECT_EQ(camera->status().shutter_delay_frames, 3);
   EXPECT_EQ(camera->status().gain_delay_frames, 1);
-  EXPECT_EQ(camera->status().delay_measurement, "SHUTTER 3 frames; GAIN 1 frames");
+  EXPECT_EQ(camera->status().delay_measurement,
+            "left SHUTTER 3 frames; right SHUTTER 3 frames; left GAIN 1 frames; right GAIN 1 "
+            "frames");
   EXPECT_TRUE(camera->status().delays_measured);
   // From then on, the frames' exposures are right with the measured delays.
   for (int i = 0; i < 10; ++i) {
@@ -706,7 +659,8 @@ TEST_F(Dc1394StereoCameraTest, EmbeddedShutterAndGainDecideTheFramesExposure) {
     EXPECT_EQ(camera->status().embedded_exposure, embedded);
     if (embedded) {
       EXPECT_EQ(left->registers.at(kDc1394FrameInfoRegister),
-                kDc1394RegisterPresent | kDc1394EmbedGain | kDc1394EmbedShutter);
+                kDc1394RegisterPresent | kDc1394EmbedGain | kDc1394EmbedShutter |
+                    kDc1394EmbedFrameCounter);
       EXPECT_EQ(wrong, 0);
     } else {
       EXPECT_GT(wrong, 10);  // the count alone, with the wrong delays

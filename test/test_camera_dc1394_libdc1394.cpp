@@ -1,11 +1,19 @@
 // The real libdc1394 seam, where it can be tested without a camera: its
-// deinterlacing, its video mode table, and the no-camera path on this machine.
+// deinterlacing, its video mode table, the conversion of its own frame
+// structure (as dc1394_capture_dequeue hands it over) into the backend's
+// image, its colour coding sizes against the Format7 bandwidth arithmetic,
+// and the no-camera path on this machine.
+#include <dc1394/dc1394.h>
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstring>
 #include <iostream>
+#include <utility>
+#include <vector>
 
 #include "hdr_stereo/camera/dc1394_bus.h"
+#include "hdr_stereo/camera/dc1394_format7.h"
 #include "hdr_stereo/camera/dc1394_frame.h"
 #include "hdr_stereo/camera/dc1394_stereo_camera.h"
 
@@ -66,6 +74,75 @@ TEST(Libdc1394VideoModes, EveryAcceptedNameMapsToALibdc1394Mode) {
     EXPECT_TRUE(libdc1394KnowsVideoMode(mode)) << mode;
   }
   EXPECT_FALSE(libdc1394KnowsVideoMode("640x480_rgb8"));
+}
+
+// A frame as juju's dequeue fills libdc1394's structure: 16-bit pixels in
+// rows with padding, a microsecond timestamp, a data depth. The backend keeps
+// the rows' pixels only, the stamp in seconds, and the backlog it reports.
+TEST(Libdc1394Frame, DequeuedFrameBecomesTheBackendsImage) {
+  const int width = 5, height = 3, stride = 16;  // 10 bytes of pixels, 6 of padding
+  std::vector<unsigned char> buffer(stride * height);
+  for (size_t i = 0; i < buffer.size(); ++i) buffer[i] = static_cast<unsigned char>(i);
+  dc1394video_frame_t frame;
+  std::memset(&frame, 0, sizeof(frame));
+  frame.image = buffer.data();
+  frame.size[0] = width;
+  frame.size[1] = height;
+  frame.color_coding = DC1394_COLOR_CODING_MONO16;
+  frame.data_depth = 12;
+  frame.stride = stride;
+  frame.timestamp = 1234567890123456ULL;
+  frame.frames_behind = 3;
+  Dc1394Image image;
+  libdc1394FrameToImage(frame, &image);
+  EXPECT_EQ(image.coding, "mono16");
+  EXPECT_EQ(image.data_depth, 12);
+  EXPECT_DOUBLE_EQ(image.stamp_s, 1234567890.123456);
+  EXPECT_EQ(image.frames_behind, 3);
+  ASSERT_EQ(image.bytes.type(), CV_8UC2);
+  ASSERT_EQ(image.bytes.size(), cv::Size(width, height));
+  for (int r = 0; r < height; ++r) {
+    for (int c = 0; c < width; ++c) {
+      EXPECT_EQ(image.bytes.at<cv::Vec2b>(r, c)[0], r * stride + 2 * c);
+      EXPECT_EQ(image.bytes.at<cv::Vec2b>(r, c)[1], r * stride + 2 * c + 1);
+    }
+  }
+  buffer.assign(buffer.size(), 0);  // the ring's buffer goes back: the image is a copy
+  EXPECT_EQ(image.bytes.at<cv::Vec2b>(2, 4)[1], 2 * stride + 9);
+  frame.color_coding = DC1394_COLOR_CODING_RGB8;
+  libdc1394FrameToImage(frame, &image);
+  EXPECT_TRUE(image.bytes.empty());
+  EXPECT_EQ(image.coding, "rgb8");
+}
+
+// The Format7 packet arithmetic's bytes per pixel are libdc1394's: the codings
+// the backend takes are 8 or 16 bits in dc1394_get_color_coding_bit_size, and
+// a 640x480 mono8 frame at 25 Hz gives the packet the pair test books.
+TEST(Libdc1394Format7, CodingSizesAndPacketArithmeticAgreeWithLibdc1394) {
+  const std::pair<dc1394color_coding_t, uint32_t> codings[] = {{DC1394_COLOR_CODING_MONO8, 8},
+                                                               {DC1394_COLOR_CODING_RAW8, 8},
+                                                               {DC1394_COLOR_CODING_MONO16, 16},
+                                                               {DC1394_COLOR_CODING_RAW16, 16}};
+  for (const auto& [coding, bits] : codings) {
+    uint32_t size = 0;
+    ASSERT_EQ(dc1394_get_color_coding_bit_size(coding, &size), DC1394_SUCCESS);
+    EXPECT_EQ(size, bits);
+  }
+  uint32_t bits = 0;
+  ASSERT_EQ(dc1394_get_color_coding_bit_size(DC1394_COLOR_CODING_MONO8, &bits), DC1394_SUCCESS);
+  Dc1394PacketParameters camera;
+  camera.unit_bytes = 8;
+  camera.max_bytes = 4096;
+  camera.frame_bytes = 640L * 480 * bits / 8;
+  Dc1394PacketPlan plan;
+  std::string error;
+  ASSERT_TRUE(planDc1394Packets(camera, 25.0, 0, 2, 400, &plan, &error)) << error;
+  EXPECT_EQ(plan.packet_bytes, 968);
+  // dc1394_video_get_bandwidth_usage (video.h): four units a quadlet at S400,
+  // three header quadlets added.
+  EXPECT_EQ(plan.units_per_camera, (968 / 4 + 3) * 4);
+  EXPECT_EQ(dc1394BandwidthUnits(968, 800), (968 / 4 + 3) * 2);
+  EXPECT_EQ(dc1394BandwidthUnits(968, 100), (968 / 4 + 3) * 16);
 }
 
 // This machine has no FireWire bus: the real backend must say what it looked

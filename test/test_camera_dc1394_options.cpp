@@ -68,6 +68,13 @@ TEST(Dc1394Options, VideoModeAndFrameRateAreIidcOnes) {
   options.format7_color_coding = "mono8";
   options.format7_roi.width = -8;
   expectRejected(options, "format7_roi");
+  options.format7_roi.width = 0;
+  options.format7_packet_size = 8192;  // S800's largest payload
+  EXPECT_EQ(options.validate(), "");
+  options.format7_packet_size = 8200;
+  expectRejected(options, "format7_packet_size 8200 is outside [0, 8192] bytes (0: auto");
+  options.format7_packet_size = -4;
+  expectRejected(options, "format7_packet_size -4 is outside [0, 8192] bytes");
 }
 
 TEST(Dc1394Options, InterleavedStereoNeedsSixteenBitPixels) {

@@ -41,6 +41,8 @@ bool startDc1394Capture(std::vector<Dc1394OpenCamera>& cameras, int dma_buffers,
     if (!result.ok()) {
       *failed = i;
       *failure = result.call + " failed: " + result.text;
+      // Bandwidth is booked here: say what this camera asked for.
+      if (cameras[i].packets) *failure += " (Format7: " + cameras[i].packets->describe() + ")";
       return false;
     }
   }

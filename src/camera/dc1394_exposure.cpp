@@ -69,6 +69,10 @@ const char* dc1394FeatureName(Dc1394Feature feature) {
       return "GAMMA";
     case Dc1394Feature::kBrightness:
       return "BRIGHTNESS";
+    case Dc1394Feature::kWhiteBalance:
+      return "WHITE_BALANCE";
+    case Dc1394Feature::kSharpness:
+      return "SHARPNESS";
     case Dc1394Feature::kFrameRate:
       return "FRAME_RATE";
   }
@@ -171,7 +175,8 @@ void setRaw(std::optional<Dc1394RawExposure>* raw, std::optional<uint32_t> shutt
 
 bool applyDc1394Exposure(Dc1394Device& device, const Dc1394ExposureFeatures& features,
                          const Exposure& exposure, Exposure* applied, std::string* mismatch,
-                         std::string* error, std::optional<Dc1394RawExposure>* raw) {
+                         std::string* error, std::optional<Dc1394RawExposure>* raw,
+                         const std::function<void(Dc1394Feature)>& written_callback) {
   mismatch->clear();
   std::optional<uint32_t> shutter_raw, gain_raw;
   auto apply = [&](const Dc1394FeatureControl& control, double wanted, double* result,
@@ -201,6 +206,7 @@ bool applyDc1394Exposure(Dc1394Device& device, const Dc1394ExposureFeatures& fea
                    units(control, *result) + " (the write was reported as done)";
     }
     *held = heldRaw(device, control, held_raw);
+    if (written_callback) written_callback(control.feature);
     return true;
   };
   const bool ok = apply(features.shutter, exposure.shutter_s, &applied->shutter_s, &shutter_raw) &&
@@ -245,35 +251,41 @@ bool setDc1394AutoExposure(Dc1394Device& device, const Dc1394ExposureFeatures& f
 void Dc1394ExposureHistory::start(const Exposure& exposure,
                                   const std::optional<Dc1394RawExposure>& raw) {
   entries_.clear();
-  entries_.push_back({-std::numeric_limits<double>::infinity(), exposure, raw});
+  const double always = -std::numeric_limits<double>::infinity();
+  entries_.push_back({always, always, exposure, raw});
 }
 
-void Dc1394ExposureHistory::command(double after_stamp_s, const Exposure& applied,
+void Dc1394ExposureHistory::command(double after_shutter_s, double after_gain_s,
+                                    const Exposure& applied,
                                     const std::optional<Dc1394RawExposure>& raw) {
-  entries_.push_back({after_stamp_s, applied, raw});
+  entries_.push_back({after_shutter_s, after_gain_s, applied, raw});
   while (entries_.size() > kKept) entries_.pop_front();
 }
 
 std::optional<Exposure> Dc1394ExposureHistory::at(
     double stamp_s, double frame_period_s, const std::optional<Dc1394RawExposure>& embedded) {
-  // Frames since the frame a command followed, counted on the stamps.
-  auto frames = [&](const Entry& entry) {
-    if (std::isinf(entry.after_s)) return std::numeric_limits<long>::max();
-    return std::lround((stamp_s - entry.after_s) / frame_period_s);
+  // Frames since the frame a command's write followed, counted on the stamps.
+  auto frames = [&](double after_s) {
+    if (std::isinf(after_s)) return std::numeric_limits<long>::max();
+    return std::lround((stamp_s - after_s) / frame_period_s);
   };
-  auto inForce = [&](const Entry& entry, int delay) { return frames(entry) >= delay; };
   std::optional<double> shutter, gain;
   if (embedded) {
     // The newest command that set the registers the frame carries.
     for (auto it = entries_.rbegin(); it != entries_.rend(); ++it) {
-      if (!it->raw || frames(*it) < 1) continue;  // not before the frame after
-      if (!shutter && it->raw->shutter == embedded->shutter) shutter = it->exposure.shutter_s;
-      if (!gain && it->raw->gain == embedded->gain) gain = it->exposure.gain_db;
+      if (!it->raw) continue;
+      // Not before the frame after the write.
+      if (!shutter && frames(it->after_shutter_s) >= 1 && it->raw->shutter == embedded->shutter) {
+        shutter = it->exposure.shutter_s;
+      }
+      if (!gain && frames(it->after_gain_s) >= 1 && it->raw->gain == embedded->gain) {
+        gain = it->exposure.gain_db;
+      }
     }
   }
   for (auto it = entries_.rbegin(); it != entries_.rend(); ++it) {
-    if (!shutter && inForce(*it, shutter_delay_)) shutter = it->exposure.shutter_s;
-    if (!gain && inForce(*it, gain_delay_)) gain = it->exposure.gain_db;
+    if (!shutter && frames(it->after_shutter_s) >= shutter_delay_) shutter = it->exposure.shutter_s;
+    if (!gain && frames(it->after_gain_s) >= gain_delay_) gain = it->exposure.gain_db;
   }
   if (!shutter || !gain) return std::nullopt;
   return Exposure{*shutter, *gain};

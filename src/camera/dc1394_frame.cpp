@@ -12,9 +12,28 @@ bool isSixteenBit(const std::string& coding) {
   return coding == "mono16" || coding == "raw16";
 }
 
+// Whether values said to have `bits` valid bits are aligned to the top of the
+// 16 (as Point Grey's Y16 is, data depth 12 or not): a value above the range
+// the depth allows, or every value's low 16 - bits bits clear.
+bool msbAligned(const cv::Mat& values, int bits) {
+  const uint32_t low_mask = (1u << (16 - bits)) - 1u;
+  uint32_t low_bits = 0;
+  bool any = false;
+  for (int r = 0; r < values.rows; ++r) {
+    const auto* in = values.ptr<uint16_t>(r);
+    for (int c = 0; c < values.cols; ++c) {
+      if ((in[c] >> bits) != 0) return true;
+      low_bits |= in[c] & low_mask;
+      any = any || in[c] != 0;
+    }
+  }
+  return any && low_bits == 0;
+}
+
 // 16-bit values with `depth` valid bits, down to 8 bits: the top 8 valid bits.
 cv::Mat toEightBit(const cv::Mat& values, int depth) {
-  const int bits = depth > 8 && depth <= 16 ? depth : 16;
+  int bits = depth > 8 && depth <= 16 ? depth : 16;
+  if (bits < 16 && msbAligned(values, bits)) bits = 16;
   // A shift truncates, as the camera's own 8-bit modes do (convertTo would round).
   cv::Mat shifted(values.size(), CV_8UC1);
   for (int r = 0; r < values.rows; ++r) {
@@ -58,24 +77,35 @@ cv::Mat demosaicToGrey(const cv::Mat& mosaic, const std::string& bayer) {
   return grey;
 }
 
+namespace {
+
+// The big-endian quadlet at `index` of the frame's first bytes, if it has them.
+std::optional<uint32_t> embeddedQuadlet(const Dc1394Image& frame, int index) {
+  if (index < 0 || frame.bytes.empty() ||
+      frame.bytes.cols * frame.bytes.elemSize() < 4 * static_cast<size_t>(index + 1)) {
+    return std::nullopt;
+  }
+  const uint8_t* q = frame.bytes.ptr<uint8_t>(0) + 4 * index;
+  return (static_cast<uint32_t>(q[0]) << 24) | (static_cast<uint32_t>(q[1]) << 16) |
+         (static_cast<uint32_t>(q[2]) << 8) | q[3];
+}
+
+}  // namespace
+
 std::optional<Dc1394RawExposure> embeddedDc1394Exposure(const Dc1394Image& frame,
                                                         const Dc1394PixelFormat& format) {
-  if (format.embedded_gain_quadlet < 0 || format.embedded_shutter_quadlet < 0) return std::nullopt;
-  const size_t needed =
-      4 * static_cast<size_t>(
-              std::max(format.embedded_gain_quadlet, format.embedded_shutter_quadlet) + 1);
-  if (frame.bytes.empty() || frame.bytes.cols * frame.bytes.elemSize() < needed)
-    return std::nullopt;
-  const uint8_t* row = frame.bytes.ptr<uint8_t>(0);
-  auto quadlet = [&](int index) {
-    const uint8_t* q = row + 4 * index;
-    return (static_cast<uint32_t>(q[0]) << 24) | (static_cast<uint32_t>(q[1]) << 16) |
-           (static_cast<uint32_t>(q[2]) << 8) | q[3];
-  };
+  const auto gain = embeddedQuadlet(frame, format.embedded_gain_quadlet);
+  const auto shutter = embeddedQuadlet(frame, format.embedded_shutter_quadlet);
+  if (!gain || !shutter) return std::nullopt;
   Dc1394RawExposure raw;
-  raw.gain = quadlet(format.embedded_gain_quadlet) & 0xfffu;
-  raw.shutter = quadlet(format.embedded_shutter_quadlet) & 0xfffu;
+  raw.gain = *gain & 0xfffu;
+  raw.shutter = *shutter & 0xfffu;
   return raw;
+}
+
+std::optional<uint32_t> embeddedDc1394FrameCounter(const Dc1394Image& frame,
+                                                   const Dc1394PixelFormat& format) {
+  return embeddedQuadlet(frame, format.embedded_counter_quadlet);
 }
 
 bool decodeDc1394Grey(const Dc1394Image& frame, const Dc1394PixelFormat& format, cv::Mat* grey,

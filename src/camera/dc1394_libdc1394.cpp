@@ -38,6 +38,10 @@ dc1394feature_t toDc1394(Dc1394Feature feature) {
       return DC1394_FEATURE_GAMMA;
     case Dc1394Feature::kBrightness:
       return DC1394_FEATURE_BRIGHTNESS;
+    case Dc1394Feature::kWhiteBalance:
+      return DC1394_FEATURE_WHITE_BALANCE;
+    case Dc1394Feature::kSharpness:
+      return DC1394_FEATURE_SHARPNESS;
     case Dc1394Feature::kFrameRate:
       return DC1394_FEATURE_FRAME_RATE;
   }
@@ -138,6 +142,7 @@ class Libdc1394Device : public Dc1394Device {
   }
 
   uint64_t guid() const override { return camera_->guid; }
+  uint32_t vendorId() const override { return camera_->vendor_id; }
   std::string model() const override {
     return std::string(camera_->vendor != nullptr ? camera_->vendor : "") + " " +
            (camera_->model != nullptr ? camera_->model : "");
@@ -174,25 +179,8 @@ class Libdc1394Device : public Dc1394Device {
     const auto known = videoModeOf(name, &mode);
     if (!known.ok()) return known;
     if (dc1394_is_video_mode_scalable(mode) == DC1394_TRUE) {
-      // Format7 has no rate register; cameras that can, take it as a feature.
-      dc1394feature_info_t info;
-      std::memset(&info, 0, sizeof(info));
-      info.id = DC1394_FEATURE_FRAME_RATE;
-      auto result = check(dc1394_feature_get(camera_, &info), "dc1394_feature_get");
-      if (!result.ok() || info.available != DC1394_TRUE || info.absolute_capable != DC1394_TRUE) {
-        return result;  // not fitted: the packet size sets the rate
-      }
-      result = check(
-          dc1394_feature_set_mode(camera_, DC1394_FEATURE_FRAME_RATE, DC1394_FEATURE_MODE_MANUAL),
-          "dc1394_feature_set_mode");
-      if (!result.ok()) return result;
-      result =
-          check(dc1394_feature_set_absolute_control(camera_, DC1394_FEATURE_FRAME_RATE, DC1394_ON),
-                "dc1394_feature_set_absolute_control");
-      if (!result.ok()) return result;
-      return check(dc1394_feature_set_absolute_value(camera_, DC1394_FEATURE_FRAME_RATE,
-                                                     static_cast<float>(hz)),
-                   "dc1394_feature_set_absolute_value");
+      return Dc1394Result::failure("dc1394_video_set_framerate",
+                                   "Format7 has no rate register (FRAME_RATE sets it)");
     }
     static const std::pair<double, dc1394framerate_t> rates[] = {
         {1.875, DC1394_FRAMERATE_1_875}, {3.75, DC1394_FRAMERATE_3_75}, {7.5, DC1394_FRAMERATE_7_5},
@@ -227,6 +215,47 @@ class Libdc1394Device : public Dc1394Device {
     return check(dc1394_format7_set_roi(camera_, mode, coding, DC1394_USE_RECOMMENDED, roi.left,
                                         roi.top, width, height),
                  "dc1394_format7_set_roi");
+  }
+
+  Dc1394Result format7PacketParameters(const std::string& name,
+                                       Dc1394PacketParameters* parameters) override {
+    dc1394video_mode_t mode;
+    const auto known = videoModeOf(name, &mode);
+    if (!known.ok()) return known;
+    uint32_t unit = 0, max = 0, recommended = 0, width = 0, height = 0, bits = 0;
+    dc1394color_coding_t coding;
+    auto result = check(dc1394_format7_get_packet_parameters(camera_, mode, &unit, &max),
+                        "dc1394_format7_get_packet_parameters");
+    if (result.ok()) {
+      result = check(dc1394_format7_get_image_size(camera_, mode, &width, &height),
+                     "dc1394_format7_get_image_size");
+    }
+    if (result.ok()) {
+      result = check(dc1394_format7_get_color_coding(camera_, mode, &coding),
+                     "dc1394_format7_get_color_coding");
+    }
+    if (result.ok()) {
+      result = check(dc1394_get_color_coding_bit_size(coding, &bits),
+                     "dc1394_get_color_coding_bit_size");
+    }
+    if (!result.ok()) return result;
+    // "Ignore if zero" (format7.h): the camera has no recommendation then.
+    if (dc1394_format7_get_recommended_packet_size(camera_, mode, &recommended) != DC1394_SUCCESS) {
+      recommended = 0;
+    }
+    parameters->unit_bytes = static_cast<int>(unit);
+    parameters->max_bytes = static_cast<int>(max);
+    parameters->recommended_bytes = static_cast<int>(recommended);
+    parameters->frame_bytes = static_cast<long>(width) * height * bits / 8;
+    return result;
+  }
+
+  Dc1394Result setFormat7PacketSize(const std::string& name, int bytes) override {
+    dc1394video_mode_t mode;
+    const auto known = videoModeOf(name, &mode);
+    if (!known.ok()) return known;
+    return check(dc1394_format7_set_packet_size(camera_, mode, static_cast<uint32_t>(bytes)),
+                 "dc1394_format7_set_packet_size");
   }
 
   Dc1394Result frameRate(const std::string& name, double* hz) override {
@@ -389,7 +418,7 @@ class Libdc1394Device : public Dc1394Device {
     if (trigger.on) {
       auto result = check(dc1394_external_trigger_set_mode(camera_, DC1394_TRIGGER_MODE_0),
                           "dc1394_external_trigger_set_mode");
-      if (result.ok()) {
+      if (result.ok() && trigger.select_source) {
         result = check(dc1394_external_trigger_set_source(
                            camera_, static_cast<dc1394trigger_source_t>(DC1394_TRIGGER_SOURCE_0 +
                                                                         trigger.source)),
@@ -405,6 +434,20 @@ class Libdc1394Device : public Dc1394Device {
     }
     return check(dc1394_external_trigger_set_power(camera_, trigger.on ? DC1394_ON : DC1394_OFF),
                  "dc1394_external_trigger_set_power");
+  }
+
+  Dc1394Result triggerSources(std::vector<int>* sources) override {
+    sources->clear();
+    dc1394trigger_sources_t supported;
+    std::memset(&supported, 0, sizeof(supported));
+    const auto result = check(dc1394_external_trigger_get_supported_sources(camera_, &supported),
+                              "dc1394_external_trigger_get_supported_sources");
+    if (!result.ok()) return result;
+    for (uint32_t i = 0; i < supported.num && i < DC1394_TRIGGER_SOURCE_NUM; ++i) {
+      const int input = static_cast<int>(supported.sources[i]) - DC1394_TRIGGER_SOURCE_0;
+      if (input >= 0 && input <= 3) sources->push_back(input);
+    }
+    return result;
   }
 
   Dc1394Result loadMemoryChannel(uint32_t channel) override {
@@ -467,19 +510,7 @@ class Libdc1394Device : public Dc1394Device {
       return Dc1394Result::failure("dc1394_capture_is_frame_corrupt",
                                    "frame corrupt (packets lost)");
     }
-    image->stamp_s = static_cast<double>(frame->timestamp) * 1e-6;
-    image->coding = codingName(frame->color_coding);
-    image->data_depth = static_cast<int>(frame->data_depth);
-    const bool two_bytes = frame->color_coding == DC1394_COLOR_CODING_MONO16 ||
-                           frame->color_coding == DC1394_COLOR_CODING_RAW16 ||
-                           frame->color_coding == DC1394_COLOR_CODING_YUV422;
-    const bool one_byte = frame->color_coding == DC1394_COLOR_CODING_MONO8 ||
-                          frame->color_coding == DC1394_COLOR_CODING_RAW8;
-    if (two_bytes || one_byte) {
-      wrapFrame(*frame, two_bytes ? 2 : 1).copyTo(image->bytes);  // the ring's buffer goes back
-    } else {
-      image->bytes.release();
-    }
+    libdc1394FrameToImage(*frame, image);
     *got = true;
     return check(dc1394_capture_enqueue(camera_, frame), "dc1394_capture_enqueue");
   }
@@ -575,6 +606,23 @@ Dc1394Result deinterlaceDc1394Stereo(const cv::Mat& interleaved, cv::Mat* stacke
   in.total_bytes = in.image_bytes;
   in.allocated_image_bytes = in.image_bytes;
   return deinterlace(&in, stacked);
+}
+
+void libdc1394FrameToImage(const dc1394video_frame_t& frame, Dc1394Image* image) {
+  image->stamp_s = static_cast<double>(frame.timestamp) * 1e-6;
+  image->coding = codingName(frame.color_coding);
+  image->data_depth = static_cast<int>(frame.data_depth);
+  image->frames_behind = static_cast<int>(frame.frames_behind);
+  const bool two_bytes = frame.color_coding == DC1394_COLOR_CODING_MONO16 ||
+                         frame.color_coding == DC1394_COLOR_CODING_RAW16 ||
+                         frame.color_coding == DC1394_COLOR_CODING_YUV422;
+  const bool one_byte = frame.color_coding == DC1394_COLOR_CODING_MONO8 ||
+                        frame.color_coding == DC1394_COLOR_CODING_RAW8;
+  if (two_bytes || one_byte) {
+    wrapFrame(frame, two_bytes ? 2 : 1).copyTo(image->bytes);  // the ring's buffer goes back
+  } else {
+    image->bytes.release();
+  }
 }
 
 bool libdc1394KnowsVideoMode(const std::string& mode) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "hdr_stereo/camera/dc1394_camera_state.h"
+#include "hdr_stereo/camera/dc1394_format7.h"
 
 namespace hdr_stereo {
 namespace camera {
@@ -37,8 +38,8 @@ std::string present(const std::vector<uint64_t>& guids) {
   return text;
 }
 
-bool configure(Dc1394Device& device, const Dc1394Options& options, Dc1394PixelFormat* format,
-               std::string* failure) {
+bool configure(Dc1394Device& device, const Dc1394Options& options, int cameras_on_bus,
+               Dc1394OpenCamera* camera, std::string* failure) {
   if (!resetDc1394CameraState(device, options, failure)) return false;
   const bool format7 = options.video_mode.rfind("format7_", 0) == 0;
   Dc1394Result result = device.setIsoSpeed(options.iso_speed);
@@ -47,12 +48,17 @@ bool configure(Dc1394Device& device, const Dc1394Options& options, Dc1394PixelFo
     result =
         device.setFormat7(options.video_mode, options.format7_roi, options.format7_color_coding);
   }
-  if (result.ok()) result = device.setFrameRate(options.video_mode, options.frame_rate);
+  if (result.ok() && !format7) result = device.setFrameRate(options.video_mode, options.frame_rate);
   if (!result.ok()) {
     *failure = result.call + " failed: " + result.text;
     return false;
   }
-  return readDc1394PixelFormat(device, options, format, failure);
+  if (format7) {
+    Dc1394PacketPlan plan;
+    if (!configureDc1394Format7(device, options, cameras_on_bus, &plan, failure)) return false;
+    camera->packets = plan;
+  }
+  return readDc1394PixelFormat(device, options, &camera->format, failure);
 }
 
 }  // namespace
@@ -102,7 +108,7 @@ bool openDc1394Cameras(Dc1394Bus& bus, const Dc1394Options& options,
       return false;  // `opened` closes what was opened so far
     }
     std::string failure;
-    if (!configure(*open.device, options, &open.format, &failure)) {
+    if (!configure(*open.device, options, static_cast<int>(wanted.size()), &open, &failure)) {
       *error =
           describeDc1394Camera(bus, camera.guid, camera.eye, open.device->model()) + ": " + failure;
       return false;

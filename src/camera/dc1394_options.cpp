@@ -105,6 +105,11 @@ std::string Dc1394Options::validate() const {
     if (std::find(codings.begin(), codings.end(), format7_color_coding) == codings.end()) {
       return "format7_color_coding '" + format7_color_coding + "' is not one of: " + join(codings);
     }
+    if (format7_packet_size < 0 || format7_packet_size > 8192) {
+      error << "format7_packet_size " << format7_packet_size
+            << " is outside [0, 8192] bytes (0: auto, from frame_rate and the bus bandwidth)";
+      return error.str();
+    }
     if (format7_roi.left < 0 || format7_roi.top < 0 || format7_roi.width < 0 ||
         format7_roi.height < 0 || format7_roi.width > 8192 || format7_roi.height > 8192) {
       return "format7_roi must have left, top >= 0 and width, height in [0, 8192] "

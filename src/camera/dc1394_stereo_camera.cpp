@@ -31,11 +31,7 @@ std::string sizeOf(const cv::Mat& image) {
 
 Dc1394StereoCamera::Dc1394StereoCamera(const Dc1394Options& options, std::unique_ptr<Dc1394Bus> bus,
                                        Clock clock, Sleep sleep)
-    : options_(options),
-      bus_(std::move(bus)),
-      clock_(std::move(clock)),
-      sleep_(std::move(sleep)),
-      history_(options.shutter_delay_frames, options.gain_delay_frames) {
+    : options_(options), bus_(std::move(bus)), clock_(std::move(clock)), sleep_(std::move(sleep)) {
   const std::string error = options_.validate();
   if (!error.empty()) throw std::invalid_argument("dc1394 backend: " + error);
   if (!bus_ || !clock_ || !sleep_) {
@@ -46,6 +42,8 @@ Dc1394StereoCamera::Dc1394StereoCamera(const Dc1394Options& options, std::unique
   range_ = configuredDc1394ExposureRange(options_, frame_period_s_);
   status_.shutter_delay_frames = options_.shutter_delay_frames;
   status_.gain_delay_frames = options_.gain_delay_frames;
+  delays_.assign(options_.interleaved ? 1 : 2,
+                 {options_.shutter_delay_frames, options_.gain_delay_frames});
   recovery_.emplace(options_.max_consecutive_failures, options_.retry_period_s, clock_, sleep_);
 }
 
@@ -68,7 +66,21 @@ double Dc1394StereoCamera::framePeriod() const {
 }
 
 double Dc1394StereoCamera::captureTimeout() const {
-  return dc1394CaptureTimeout(frame_period_s_, range_.shutter_max_s);
+  const double timeout = dc1394CaptureTimeout(frame_period_s_, range_.shutter_max_s);
+  // Triggered: the edges set the period, unknown until measured; until then
+  // a trigger slower than frame_rate (down to 1 Hz) must not time out.
+  if (options_.external_trigger && !measured_period_.period()) return std::max(timeout, 2.0);
+  return timeout;
+}
+
+std::optional<double> Dc1394StereoCamera::followedStamp(size_t camera) const {
+  const auto& last = eyes_[camera].last_stamp_s;
+  if (!last) return std::nullopt;
+  // Frames the camera took since the last one delivered are in its ring (or
+  // lost): a write now follows the newest of them, not the one delivered.
+  const double since = clock_() - *last;
+  const double frames = std::max(0.0, std::floor(since / frame_period_s_ + 1e-6));
+  return *last + frames * frame_period_s_;
 }
 
 std::string Dc1394StereoCamera::describe(size_t camera) const {
@@ -78,7 +90,7 @@ std::string Dc1394StereoCamera::describe(size_t camera) const {
 
 void Dc1394StereoCamera::commandExposure(const Exposure& exposure) {
   wanted_ = exposure;
-  if (!isOpen() || measurement_) return;  // applied when the camera opens, or measured
+  if (!isOpen() || measuring_) return;  // applied when the camera opens, or measured
   std::string error;
   if (!applyCommand(&error)) command_error_ = error;
 }
@@ -123,7 +135,7 @@ bool Dc1394StereoCamera::switchToCameraAuto(std::string* error) {
     }
   }
   status_.auto_exposure_error.clear();
-  history_.clear();  // the cameras choose: unknown from here
+  for (auto& eye : eyes_) eye.history.clear();  // the cameras choose: unknown from here
   return true;
 }
 
@@ -165,6 +177,9 @@ bool Dc1394StereoCamera::tryOpen(std::string* error) {
   }
   status_.frame_rate_hz = slowest_hz;
   status_.frame_rate_note.clear();
+  status_.measured_period_s = 0.0;
+  measured_period_.clear();
+  status_.format7_packets = cameras_[0].packets ? cameras_[0].packets->describe() : "";
   frame_period_s_ = 1.0 / options_.frame_rate;
   if (slowest_hz > 0.0) {
     frame_period_s_ = 1.0 / slowest_hz;
@@ -193,30 +208,38 @@ bool Dc1394StereoCamera::tryOpen(std::string* error) {
   status_.embedded_exposure = cameras_[0].format.embedded_shutter_quadlet >= 0;
   status_.bayer = cameras_[0].format.bayer;
   command_error_.clear();
-  last_stamp_s_.reset();
-  history_.clear();
+  eyes_.assign(cameras_.size(), Eye());
+  for (size_t i = 0; i < eyes_.size(); ++i) {
+    eyes_[i].history.setDelays(delays_[i].first, delays_[i].second);
+  }
   if (wanted_) {
     if (!applyCommand(error)) return closeAgain();  // the error names the camera
   } else {
-    std::string failure;
-    if (!readDc1394Exposure(*cameras_[0].device, features_[0], &applied_, &failure,
-                            &applied_raw_)) {
-      return fail(0, failure);
+    for (size_t i = 0; i < cameras_.size(); ++i) {
+      std::string failure;
+      if (!readDc1394Exposure(*cameras_[i].device, features_[i], &eyes_[i].applied, &failure,
+                              &eyes_[i].raw)) {
+        return fail(i, failure);
+      }
     }
   }
   // Set before capture starts: in force from the first frame.
-  history_.start(applied_, applied_raw_);
+  for (auto& eye : eyes_) eye.history.start(eye.applied, eye.raw);
   if (camera_auto_) {
     std::string refused;  // kept in status(); the cameras stay open in manual
     switchToCameraAuto(&refused);
   }
-  measurement_.reset();
+  measuring_ = false;
   if (options_.measure_response_delay && !delay_measured_ && !camera_auto_) {
     delay_measured_ = true;  // once: the delays are the camera's, not the scene's
     const int longest = std::max(options_.shutter_delay_frames, options_.gain_delay_frames);
-    measurement_.emplace(applied_, range_, std::min(30, 2 * longest + 4));
-    if (!applyExposure(measurement_->start(), error)) return closeAgain();
-    history_.start(applied_, applied_raw_);
+    // One measurement for both eyes (the left paces it), each eye counted on its own.
+    Dc1394DelayMeasurement measurement(eyes_[0].applied, range_, std::min(30, 2 * longest + 4),
+                                       options_.interleaved ? 1 : 2);
+    eyes_[0].measurement.emplace(measurement);
+    measuring_ = true;
+    if (!applyExposure(measurement.start(), error)) return closeAgain();
+    for (auto& eye : eyes_) eye.history.start(eye.applied, eye.raw);
   }
   size_t failed = 0;
   std::string failure;
@@ -226,18 +249,35 @@ bool Dc1394StereoCamera::tryOpen(std::string* error) {
   return true;
 }
 
-bool Dc1394StereoCamera::measureDelay(const cv::Mat& left, std::string* error) {
-  const auto next = measurement_->onFrame(cv::mean(left)[0]);
+bool Dc1394StereoCamera::measureDelay(const std::vector<Dc1394Image>& images, const cv::Mat& left,
+                                      const cv::Mat& right, std::string* error) {
+  Dc1394DelayMeasurement& measurement = *eyes_[0].measurement;
+  std::vector<double> levels = {cv::mean(left)[0]};
+  std::vector<double> stamps = {images[0].stamp_s};
+  if (!options_.interleaved) {
+    levels.push_back(cv::mean(right)[0]);
+    stamps.push_back(images[1].stamp_s);
+  }
+  const auto next = measurement.onFrame(levels, stamps, frame_period_s_);
   if (next && !applyExposure(*next, error)) return false;
-  if (!measurement_->done()) return true;
-  status_.delay_measurement = measurement_->note();
-  status_.shutter_delay_frames =
-      measurement_->shutterDelayFrames().value_or(options_.shutter_delay_frames);
-  status_.gain_delay_frames = measurement_->gainDelayFrames().value_or(options_.gain_delay_frames);
-  status_.delays_measured =
-      measurement_->shutterDelayFrames().has_value() && measurement_->gainDelayFrames().has_value();
-  history_.setDelays(status_.shutter_delay_frames, status_.gain_delay_frames);
-  measurement_.reset();
+  if (!measurement.done()) return true;
+  status_.delay_measurement = measurement.note();
+  status_.delays_measured = true;
+  status_.shutter_delay_frames = 0;
+  status_.gain_delay_frames = 0;
+  for (size_t i = 0; i < eyes_.size(); ++i) {
+    const auto shutter = measurement.shutterDelayFrames(i);
+    const auto gain = measurement.gainDelayFrames(i);
+    status_.delays_measured = status_.delays_measured && shutter && gain;
+    delays_[i] = {shutter.value_or(options_.shutter_delay_frames),
+                  gain.value_or(options_.gain_delay_frames)};
+    eyes_[i].history.setDelays(delays_[i].first, delays_[i].second);
+    // The scheduler waits for the later eye.
+    status_.shutter_delay_frames = std::max(status_.shutter_delay_frames, delays_[i].first);
+    status_.gain_delay_frames = std::max(status_.gain_delay_frames, delays_[i].second);
+  }
+  eyes_[0].measurement.reset();
+  measuring_ = false;
   return !wanted_ || applyCommand(error);  // what was commanded meanwhile
 }
 
@@ -269,8 +309,15 @@ bool Dc1394StereoCamera::applyExposure(const Exposure& exposure, std::string* er
     Exposure applied;
     std::string mismatch;
     std::optional<Dc1394RawExposure> raw;
+    // Each write takes bus time: the frame a write follows is the newest
+    // this camera took when that write was done, one for each feature.
+    std::optional<double> after_shutter, after_gain;
+    auto written = [&](Dc1394Feature feature) {
+      (feature == Dc1394Feature::kShutter ? after_shutter : after_gain) = followedStamp(i);
+    };
     if (ok) {
-      ok = applyDc1394Exposure(device, features_[i], clamped, &applied, &mismatch, &failure, &raw);
+      ok = applyDc1394Exposure(device, features_[i], clamped, &applied, &mismatch, &failure, &raw,
+                               written);
     }
     if (!ok) {
       *error = describe(i) + ": " + failure;
@@ -280,18 +327,22 @@ bool Dc1394StereoCamera::applyExposure(const Exposure& exposure, std::string* er
       ++status_.exposure_mismatches;
       status_.last_exposure_mismatch = describe(i) + ": " + mismatch;
     }
-    if (i == 0) {  // what the left eye holds, read back
-      applied_ = applied;
-      applied_raw_ = raw;
+    // What this camera holds, read back, counted from the newest frame it
+    // took before each write (frames already in the ring are from before
+    // it); before its first frame, in force from the start.
+    Eye& eye = eyes_[i];
+    eye.applied = applied;
+    eye.raw = raw;
+    if (after_shutter && after_gain) {
+      eye.history.command(*after_shutter, *after_gain, applied, raw);
+      if (measuring_ && eyes_[0].measurement) {
+        eyes_[0].measurement->commanded(i, *after_shutter, *after_gain);
+      }
+    } else {
+      eye.history.start(applied, raw);
     }
   }
   camera_auto_ = false;
-  // Counted from the last frame delivered; before the first, in force from the start.
-  if (last_stamp_s_) {
-    history_.command(*last_stamp_s_, applied_, applied_raw_);
-  } else {
-    history_.start(applied_, applied_raw_);
-  }
   return true;
 }
 
@@ -349,24 +400,80 @@ bool Dc1394StereoCamera::captureFrame(StereoFrame* frame, std::string* error) {
     return fail(describe(failed) + ": " + failure);
   }
   status_.frames_dropped += static_cast<uint64_t>(frames.dropped);
+  if (!checkFrameCounters(frames.images, &failure)) return fail(failure);
   cv::Mat left, right;
   if (!decode(frames.images, &left, &right, &failure)) return fail(failure);
   recovery_->captureSucceeded();
   width_ = left.cols;
   height_ = left.rows;
+  const auto& images = frames.images;
   frame->left = left;
   frame->right = right;
-  frame->stamp_s = frames.images[0].stamp_s;
+  frame->stamp_s = images[0].stamp_s;
   frame->sequence = sequence_++;
-  // The camera's auto, or delays being measured: not known.
-  frame->true_exposure =
-      camera_auto_ || measurement_
-          ? std::nullopt
-          : history_.at(frame->stamp_s, frame_period_s_,
-                        embeddedDc1394Exposure(frames.images[0], cameras_[0].format));
+  frame->eye_offset_s = images.size() > 1 ? images[1].stamp_s - images[0].stamp_s : 0.0;
+  status_.eye_offset_s = frame->eye_offset_s;
+  // The period the frames really come at (a trigger's, a sensor's limit).
+  measured_period_.add(images[0].stamp_s);
+  if (const auto period = measured_period_.period()) {
+    status_.measured_period_s = *period;
+    if (std::abs(*period - frame_period_s_) > 0.02 * frame_period_s_) {
+      char text[160];
+      std::snprintf(text, sizeof(text),
+                    "the frames come every %.4g ms (%s), not every %.4g ms: counting on that",
+                    *period * 1e3, options_.external_trigger ? "the trigger" : "measured",
+                    frame_period_s_ * 1e3);
+      status_.frame_rate_note = text;
+      frame_period_s_ = *period;
+    }
+  }
+  // Frames newer than this one already waiting in the ring (juju's
+  // frames_behind is always 0): the time since it was taken, in periods.
+  status_.frames_behind =
+      std::max(images[0].frames_behind,
+               static_cast<int>(std::max(
+                   0.0, std::floor((clock_() - images[0].stamp_s) / frame_period_s_ + 1e-6))));
+  // The camera's auto, or delays being measured: not known. Each eye by its
+  // own camera's writes, delays and embedded registers.
+  auto exposureOf = [&](size_t i) -> std::optional<Exposure> {
+    if (camera_auto_ || measuring_) return std::nullopt;
+    // Triggered: the period is the trigger's, unknown until measured.
+    if (options_.external_trigger && !measured_period_.period()) return std::nullopt;
+    return eyes_[i].history.at(images[i].stamp_s, frame_period_s_,
+                               embeddedDc1394Exposure(images[i], cameras_[i].format));
+  };
+  frame->true_exposure = exposureOf(0);
+  frame->true_exposure_right.reset();
+  if (images.size() > 1) frame->true_exposure_right = exposureOf(1);
   frame->world_from_camera.reset();
-  last_stamp_s_ = frame->stamp_s;
-  if (measurement_ && !measureDelay(left, &failure)) command_error_ = failure;
+  for (size_t i = 0; i < images.size(); ++i) eyes_[i].last_stamp_s = images[i].stamp_s;
+  if (measuring_ && !measureDelay(images, left, right, &failure)) command_error_ = failure;
+  return true;
+}
+
+bool Dc1394StereoCamera::checkFrameCounters(const std::vector<Dc1394Image>& images,
+                                            std::string* failure) {
+  // A lost packet shifts the frame's bytes (juju implements no
+  // capture_is_frame_corrupt): the embedded counter then disagrees with the
+  // frames the stamps say passed. Checked once the period is measured.
+  const auto period = measured_period_.period();
+  std::vector<std::optional<uint32_t>> counters(images.size());
+  for (size_t i = 0; i < images.size(); ++i) {
+    counters[i] = embeddedDc1394FrameCounter(images[i], cameras_[i].format);
+    const Eye& eye = eyes_[i];
+    if (!counters[i] || !eye.last_counter || !eye.last_stamp_s || !period) continue;
+    const long passed = std::lround((images[i].stamp_s - *eye.last_stamp_s) / *period);
+    const uint32_t expected = *eye.last_counter + static_cast<uint32_t>(passed);
+    if (*counters[i] != expected) {
+      ++status_.corrupt_frames;
+      *failure = describe(i) + ": frame corrupt: embedded frame counter " +
+                 std::to_string(*counters[i]) + " where its stamp says " +
+                 std::to_string(expected) + " (packets lost: its bytes are shifted)";
+      status_.last_corrupt_frame = *failure;
+      return false;
+    }
+  }
+  for (size_t i = 0; i < images.size(); ++i) eyes_[i].last_counter = counters[i];
   return true;
 }
 

@@ -7,7 +7,8 @@
 // the camera's own auto exposure (EXPOSURE) off, GAMMA off so the response is
 // linear, BRIGHTNESS (black level) in manual; and how its pixels will arrive:
 // Point Grey's IMAGE_DATA_FORMAT register set to IIDC big-endian and read
-// back, the Bayer filter from BAYER_TILE_MAPPING or Format7.
+// back, the Bayer filter from BAYER_TILE_MAPPING or Format7. Point Grey's
+// registers are touched only on cameras with Point Grey's vendor ID.
 
 #include <cstdint>
 #include <string>
@@ -25,10 +26,13 @@ constexpr uint64_t kDc1394ImageDataFormatRegister = 0x1048;   // bit 0: 1 big-, 
 constexpr uint64_t kDc1394BayerTileMappingRegister = 0x1040;  // ASCII "RGGB", ...; "YYYY" grey
 constexpr uint64_t kDc1394FrameInfoRegister = 0x12F8;         // embedded image information
 constexpr uint32_t kDc1394RegisterPresent = 0x80000000u;
-// FRAME_INFO's enable bits (IIDC bits 31, 30, 29): quadlets in this order.
+// FRAME_INFO's enable bits (IIDC bits 31 down to 22: timestamp, gain, shutter,
+// brightness, exposure, white balance, frame counter, ...): the enabled ones
+// are embedded as quadlets in this order.
 constexpr uint32_t kDc1394EmbedTimestamp = 0x1u;
 constexpr uint32_t kDc1394EmbedGain = 0x2u;
 constexpr uint32_t kDc1394EmbedShutter = 0x4u;
+constexpr uint32_t kDc1394EmbedFrameCounter = 0x40u;
 
 // Before the video mode is set: transmission, memory channel, trigger and the
 // features that change the level. False with `error` naming feature and call.

@@ -9,6 +9,7 @@
 // exposure frames are recorded with.
 
 #include <deque>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -56,10 +57,13 @@ bool setUpDc1394Exposure(Dc1394Device& device, const Dc1394Options& options, dou
 // the one written (more than a register step off: a write libdc1394 reported
 // as done) is not an error, but `mismatch` says so; else it is left empty.
 // `raw`, where not null, gets the register values the camera holds (read back
-// for absolute control too; unset when it cannot say).
+// for absolute control too; unset when it cannot say). `written`, where set,
+// is called once each feature is written and read back (SHUTTER, then GAIN):
+// each write takes bus time, and a frame may come in between.
 bool applyDc1394Exposure(Dc1394Device& device, const Dc1394ExposureFeatures& features,
                          const Exposure& exposure, Exposure* applied, std::string* mismatch,
-                         std::string* error, std::optional<Dc1394RawExposure>* raw = nullptr);
+                         std::string* error, std::optional<Dc1394RawExposure>* raw = nullptr,
+                         const std::function<void(Dc1394Feature)>& written = {});
 
 // What SHUTTER and GAIN hold now, in units.
 bool readDc1394Exposure(Dc1394Device& device, const Dc1394ExposureFeatures& features,
@@ -89,6 +93,12 @@ class Dc1394ExposureHistory {
   void start(const Exposure& exposure, const std::optional<Dc1394RawExposure>& raw = {});
   // Applied after the frame stamped after_stamp_s.
   void command(double after_stamp_s, const Exposure& applied,
+               const std::optional<Dc1394RawExposure>& raw = {}) {
+    command(after_stamp_s, after_stamp_s, applied, raw);
+  }
+  // SHUTTER written after the frame stamped after_shutter_s, GAIN after the
+  // one stamped after_gain_s.
+  void command(double after_shutter_s, double after_gain_s, const Exposure& applied,
                const std::optional<Dc1394RawExposure>& raw = {});
   // The exposure of the frame stamped stamp_s; nullopt when not known.
   std::optional<Exposure> at(double stamp_s, double frame_period_s,
@@ -99,7 +109,8 @@ class Dc1394ExposureHistory {
 
  private:
   struct Entry {
-    double after_s;
+    double after_shutter_s;
+    double after_gain_s;
     Exposure exposure;
     std::optional<Dc1394RawExposure> raw;
   };

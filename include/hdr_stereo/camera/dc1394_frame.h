@@ -4,8 +4,9 @@
 // eyes the matcher takes: 16-bit values assembled in the byte order the camera
 // really sends (Point Grey cameras can be little-endian, which libdc1394 never
 // reports), deeper than 8 bits shifted by data_depth - 8 (a 12-bit value keeps
-// its top 8 bits, not its top byte), interleaved stereo split into its eyes by
-// byte, and Bayer mosaics demosaiced before they are made grey.
+// its top 8 bits, not its top byte; a camera that reports depth 12 but
+// aligns its values to the top of the 16 bits keeps its top byte), interleaved stereo split into
+// its eyes by byte, and Bayer mosaics demosaiced before they are made grey.
 
 #include <opencv2/core.hpp>
 
@@ -26,6 +27,9 @@ struct Dc1394PixelFormat {
   // SHUTTER registers the frame was taken with; -1 when not embedded.
   int embedded_gain_quadlet = -1;
   int embedded_shutter_quadlet = -1;
+  // The frame counter's quadlet (FRAME_INFO's frame counter), -1 when not
+  // embedded: frames whose counter disagrees with their stamps are corrupt.
+  int embedded_counter_quadlet = -1;
 };
 
 // The raw SHUTTER and GAIN register values (the low 12 bits of the embedded
@@ -36,6 +40,10 @@ struct Dc1394RawExposure {
 };
 std::optional<Dc1394RawExposure> embeddedDc1394Exposure(const Dc1394Image& frame,
                                                         const Dc1394PixelFormat& format);
+
+// The camera's frame counter embedded in the frame, where it is.
+std::optional<uint32_t> embeddedDc1394FrameCounter(const Dc1394Image& frame,
+                                                   const Dc1394PixelFormat& format);
 
 // The 16-bit pixel values of a CV_8UC2 frame (CV_16UC1), in the camera's byte order.
 cv::Mat assembleDc1394Pixels(const cv::Mat& bytes, bool little_endian);

@@ -49,7 +49,14 @@ struct Dc1394Options {
   // Format7 pixel coding: "mono8", "mono16", "raw8" (a colour sensor's mosaic)
   // or "raw16" (interleaved stereo, or a deep mosaic).
   std::string format7_color_coding = "mono8";
-  int iso_speed = 400;  // [Mb/s]: 100, 200, 400 or 800 (800 switches to 1394b)
+  // Format7 bytes per isochronous packet (camera1394's name): 0 = auto, the
+  // smallest packet that carries frame_rate, checked against the bus's
+  // bandwidth for all cameras of the pair (dc1394_format7.h); else this size,
+  // a multiple of the camera's packet unit, at most 8192 bytes.
+  int format7_packet_size = 0;
+  // [Mb/s]: 100, 200, 400 or 800 (800 switches to 1394b: a Bumblebee XB3 pair
+  // of eyes at 1280x960 needs it).
+  int iso_speed = 400;
   int dma_buffers = 4;  // capture ring [frames], 1..32
 
   // Consecutive failed captures after which the device is closed and reopened.

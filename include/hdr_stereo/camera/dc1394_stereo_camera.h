@@ -21,6 +21,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hdr_stereo/camera/capture_recovery.h"
@@ -28,6 +29,7 @@
 #include "hdr_stereo/camera/dc1394_capture.h"
 #include "hdr_stereo/camera/dc1394_delay_measurement.h"
 #include "hdr_stereo/camera/dc1394_exposure.h"
+#include "hdr_stereo/camera/dc1394_frame_period.h"
 #include "hdr_stereo/camera/dc1394_open.h"
 #include "hdr_stereo/camera/dc1394_options.h"
 #include "hdr_stereo/camera/stereo_camera.h"
@@ -47,15 +49,21 @@ class Dc1394StereoCamera : public StereoCamera {
 
   // What the backend has seen, for diagnostics.
   struct Status {
-    int reopens = 0;                   // closed after max_consecutive_failures and reopened
-    std::string last_reopen_cause;     // the failure that closed it
-    uint64_t frames_dropped = 0;       // dropped to bring the eyes into step
-    double frame_rate_hz = 0.0;        // what the cameras report running at (0: not read)
-    std::string frame_rate_note;       // set when that is not the rate asked for
+    int reopens = 0;                 // closed after max_consecutive_failures and reopened
+    std::string last_reopen_cause;   // the failure that closed it
+    uint64_t frames_dropped = 0;     // dropped to bring the eyes into step
+    double frame_rate_hz = 0.0;      // what the cameras report running at (0: not read)
+    std::string frame_rate_note;     // set when that is not the rate asked for
+    double measured_period_s = 0.0;  // from the frames' stamps (0: not yet)
+    std::string format7_packets;     // Format7: packet size and bandwidth booked
+    double eye_offset_s = 0.0;       // right stamp - left stamp of the last pair
+    int frames_behind = 0;           // newer frames already in the ring at the last grab
+    uint64_t corrupt_frames = 0;     // frames whose embedded counter disagreed with their stamp
+    std::string last_corrupt_frame;
     uint64_t exposure_mismatches = 0;  // writes the camera did not take
     std::string last_exposure_mismatch;
     std::string auto_exposure_error;  // why the camera's auto exposure was refused
-    int shutter_delay_frames = 0;     // in use: measured, else configured
+    int shutter_delay_frames = 0;     // in use: measured, else configured (the later eye's)
     int gain_delay_frames = 0;
     std::string delay_measurement;   // what the measurement found, or why not
     bool delays_measured = false;    // both delays in use are the measurement's
@@ -86,15 +94,21 @@ class Dc1394StereoCamera : public StereoCamera {
   bool isOpen() const { return !cameras_.empty(); }
   // Whether the open cameras take absolute (s, dB) exposure commands.
   bool absoluteExposure() const { return absolute_; }
-  // The exposure last applied, after clamping to the device's range.
-  const Exposure& appliedExposure() const { return applied_; }
+  // The exposure last applied, after clamping to the device's range, as the
+  // left camera (0) or the right one (1) read it back.
+  const Exposure& appliedExposure(size_t camera = 0) const { return eyes_.at(camera).applied; }
 
  private:
   bool tryOpen(std::string* error);
   void closeCameras();
   bool applyCommand(std::string* error);
   bool applyExposure(const Exposure& exposure, std::string* error);
-  bool measureDelay(const cv::Mat& left, std::string* error);
+  bool measureDelay(const std::vector<Dc1394Image>& images, const cv::Mat& left,
+                    const cv::Mat& right, std::string* error);
+  bool checkFrameCounters(const std::vector<Dc1394Image>& images, std::string* failure);
+  // The stamp of the newest frame camera i took before now (the one a write
+  // now follows), from its last delivered frame and the period.
+  std::optional<double> followedStamp(size_t camera) const;
   bool switchToCameraAuto(std::string* error);
   bool captureFrame(StereoFrame* frame, std::string* error);
   bool decode(const std::vector<Dc1394Image>& images, cv::Mat* left, cv::Mat* right,
@@ -113,13 +127,23 @@ class Dc1394StereoCamera : public StereoCamera {
   bool absolute_ = false;
   bool camera_auto_ = false;
   std::optional<Exposure> wanted_;  // last command, re-applied after a reopen
-  Exposure applied_;
-  std::optional<Dc1394RawExposure> applied_raw_;  // its register values
-  std::string command_error_;                     // a failed command, reported by the next grab
-  Dc1394ExposureHistory history_;
-  std::optional<Dc1394DelayMeasurement> measurement_;  // running on the first opening
+  // What each camera holds and has been told, one per camera (index 0 is
+  // the left eye, or the interleaved head).
+  struct Eye {
+    Exposure applied;                                   // read back after the last write
+    std::optional<Dc1394RawExposure> raw;               // its register values
+    Dc1394ExposureHistory history{0, 0};                // which exposure each frame had
+    std::optional<double> last_stamp_s;                 // of its last frame delivered
+    std::optional<uint32_t> last_counter;               // embedded frame counter of that frame
+    std::optional<Dc1394DelayMeasurement> measurement;  // on the first opening
+  };
+  std::vector<Eye> eyes_{1};
+  // Per camera: SHUTTER and GAIN delays in use (configured, else measured).
+  std::vector<std::pair<int, int>> delays_;
+  std::string command_error_;  // a failed command, reported by the next grab
+  bool measuring_ = false;     // the delay measurement runs
   bool delay_measured_ = false;
-  std::optional<double> last_stamp_s_;       // of the last frame delivered
+  Dc1394FramePeriod measured_period_;        // of the left camera's frames
   std::optional<CaptureRecovery> recovery_;  // made once the options are checked
   uint64_t sequence_ = 0;
   int width_ = 0;

@@ -48,7 +48,15 @@ struct StereoFrame {
   uint64_t sequence = 0;  // frame counter of the backend
   // The exposure the frame was really taken with, where the backend knows it
   // (the simulator does; on hardware it is inferred from the command history).
+  // The left eye's; the right eye's where the backend knows it on its own.
   std::optional<Exposure> true_exposure;
+  // The right eye's exposure, where it can differ from the left's (two
+  // cameras, written one after the other, each holding its own read-back
+  // value and delay); unset when the backend does not tell the eyes apart.
+  std::optional<Exposure> true_exposure_right;
+  // The right eye's capture time minus the left's [s]; 0 where the eyes are
+  // one exposure (a simulator, an interleaved stereo head).
+  double eye_offset_s = 0.0;
   // Ground-truth pose of the left optical frame in the world (simulator only).
   std::optional<Eigen::Isometry3d> world_from_camera;
 };

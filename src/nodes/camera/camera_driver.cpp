@@ -594,6 +594,12 @@ void CameraDriver::diagnoseCamera(diagnostic_updater::DiagnosticStatusWrapper& s
     status.add("frames dropped to keep the eyes in step", dc1394.frames_dropped);
     status.add("frame rate read back [Hz]", dc1394.frame_rate_hz);
     if (!dc1394.frame_rate_note.empty()) status.add("frame rate", dc1394.frame_rate_note);
+    status.add("frame period measured [s]", dc1394.measured_period_s);
+    if (!dc1394.format7_packets.empty()) status.add("format7 packets", dc1394.format7_packets);
+    status.add("eye offset, right - left [ms]", dc1394.eye_offset_s * 1e3);
+    status.add("frames behind (already in the ring)", dc1394.frames_behind);
+    status.add("corrupt frames (embedded counter)", dc1394.corrupt_frames);
+    status.add("last corrupt frame", dc1394.last_corrupt_frame);
     status.add("shutter delay [frames]", dc1394.shutter_delay_frames);
     status.add("gain delay [frames]", dc1394.gain_delay_frames);
     status.add("delay measurement", dc1394.delay_measurement);

@@ -51,6 +51,9 @@ Backend makeDc1394Backend(const ros::NodeHandle& pnh,
   options.format7_color_coding =
       hdr_stereo_ros::choiceParam(pnh, "format7_color_coding", options.format7_color_coding,
                                   {"mono8", "mono16", "raw8", "raw16"});
+  options.format7_packet_size =
+      boundedParam(pnh, "format7_packet_size", options.format7_packet_size, 0, 8192,
+                   "bytes (0: auto, from frame_rate and the bus bandwidth)");
   options.iso_speed = boundedParam(pnh, "iso_speed", options.iso_speed, 100, 800, "Mb/s");
   options.dma_buffers = boundedParam(pnh, "dma_buffers", options.dma_buffers, 1, 32, "frames");
   options.max_consecutive_failures = boundedParam(
