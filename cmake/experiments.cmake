@@ -39,3 +39,11 @@ if(TARGET test_compare_techniques)
   target_compile_definitions(test_compare_techniques PRIVATE
     HDR_STEREO_DRIVE_EXPERIMENT="$<TARGET_FILE:drive_experiment>")
 endif()
+
+# A diagnostic of the mapper's depth sensor model (doc/results/sensor_model):
+# the truth-free disparity noise estimate against the simulator's true error.
+# Not installed: it is no part of the product.
+add_executable(disparity_sigma_study doc/results/sensor_model/disparity_sigma_study.cpp)
+hdr_stereo_configure(disparity_sigma_study)
+target_include_directories(disparity_sigma_study PRIVATE tools)
+target_link_libraries(disparity_sigma_study hdr_stereo_experiment_rig)

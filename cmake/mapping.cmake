@@ -3,6 +3,7 @@
 target_sources(hdr_stereo_core PRIVATE
   src/mapping/point_cloud.cpp
   src/mapping/mapper_params.cpp
+  src/mapping/depth_sensor_model.cpp
   src/mapping/hit_voxel_binning.cpp
   src/mapping/voxel_key_set.cpp
   src/mapping/cloud_integrator.cpp
@@ -17,6 +18,7 @@ target_sources(hdr_stereo_core PRIVATE
 hdr_stereo_add_gtest(test_mapping_voxel_ray test/test_mapping_voxel_ray.cpp)
 hdr_stereo_add_gtest(test_mapping_integrator test/test_mapping_integrator.cpp)
 hdr_stereo_add_gtest(test_mapping_map test/test_mapping_map.cpp)
+hdr_stereo_add_gtest(test_mapping_depth_sensor_model test/test_mapping_depth_sensor_model.cpp)
 
 hdr_stereo_add_benchmark(bench_mapper bench/bench_mapper.cpp)
 if(TARGET bench_mapper)

@@ -10,7 +10,8 @@ target_sources(hdr_stereo_core PRIVATE
   src/stereo/disparity_statistics.cpp
   src/stereo/reprojection.cpp
   src/stereo/rectification.cpp
-  src/stereo/disparity_quality.cpp)
+  src/stereo/disparity_quality.cpp
+  src/stereo/disparity_noise.cpp)
 # The matcher's inner loops: -O3 lets the compiler unroll and vectorise them
 # (still baseline SSE2 on x86-64, no -march; the AVX2 and AVX-512BW paths of
 # sad_kernel.cpp are compiled per function and chosen at run time).
@@ -39,6 +40,7 @@ hdr_stereo_add_gtest(test_stereo_sad_kernel test/test_stereo_sad_kernel.cpp)
 hdr_stereo_add_gtest(test_stereo_speckle_filter test/test_stereo_speckle_filter.cpp)
 hdr_stereo_add_gtest(test_stereo_merge test/test_stereo_merge.cpp)
 hdr_stereo_add_gtest(test_stereo_quality test/test_stereo_quality.cpp)
+hdr_stereo_add_gtest(test_stereo_disparity_noise test/test_stereo_disparity_noise.cpp)
 hdr_stereo_add_gtest(test_stereo_rectification test/test_stereo_rectification.cpp)
 # Message conversions: a gtest without master, so it links the ROS adapter library.
 hdr_stereo_add_gtest(test_stereo_conversion test/test_stereo_conversion.cpp)

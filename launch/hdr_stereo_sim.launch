@@ -17,6 +17,8 @@
   <arg name="duration" default="0" doc="scene time to run [s]; 0: the scene's trajectory" />
   <arg name="resolution" default="0.25" doc="map voxel size [m]" />
   <arg name="hit_threshold" default="2" />
+  <arg name="sensor_model" default="depth"
+       doc="the mapper's: depth (each point's range sigma) or constant (octomap_server's)" />
   <arg name="record" default="false" doc="record the run's topics to output_dir/run.bag" />
   <arg name="rviz" default="false" />
   <arg name="exit_at_end" default="true"
@@ -66,6 +68,7 @@
     <arg name="resolution" value="$(arg resolution)" />
     <arg name="hit_threshold" value="$(arg hit_threshold)" />
     <arg name="save_directory" value="$(arg output_dir)" />
+    <arg name="sensor_model" value="$(arg sensor_model)" />
     <arg name="manager" value="pipeline_manager" if="$(arg nodelets)" />
   </include>
 

@@ -7,7 +7,10 @@
   <arg name="world_frame" default="world" />
   <arg name="resolution" default="0.25" />
   <arg name="hit_threshold" default="2" />
-  <arg name="max_range" default="15.0" />
+  <arg name="max_range" default="0.0"
+       doc="[m]; 0: the sensor model's own (depth: where a point's range sigma reaches half a voxel; constant: 15 m)" />
+  <arg name="sensor_model" default="depth"
+       doc="depth (from each point's range sigma, stereo_node's clouds) or constant (octomap_server's)" />
   <arg name="map_file" default="" />
   <arg name="save_directory" default=""
        doc="save_map and autosave write only here or below; empty: the node's default, $ROS_HOME (~/.ros)" />
@@ -21,6 +24,7 @@
     <param name="resolution" value="$(arg resolution)" />
     <param name="hit_threshold" value="$(arg hit_threshold)" />
     <param name="max_range" value="$(arg max_range)" />
+    <param name="sensor_model" value="$(arg sensor_model)" />
     <param name="map_file" value="$(arg map_file)" />
     <param if="$(eval arg('save_directory') != '')" name="save_directory"
            value="$(arg save_directory)" />

@@ -9,6 +9,8 @@ uint64 clouds_integrated           # clouds integrated since start or reset [clo
 uint64 points_integrated           # points integrated since start or reset [points]
 uint32 hit_voxels_last_cloud       # hit voxels of the last cloud [voxels]
 float64 insertion_time_s           # wall time to integrate the last cloud [s]
+string sensor_model                # the last cloud's sensor model: depth or constant ("" before one)
+float64 max_range_m                # the last cloud's range beyond which points were no hits [m]
 uint64 clouds_dropped              # clouds dropped (no tf within tf_timeout, bad fields) since start or reset [clouds]
 string[] drop_reasons              # each reason seen since start or reset: tf, cloud
 uint64[] drop_counts               # clouds dropped for drop_reasons[i] [clouds]

@@ -167,7 +167,12 @@ TEST(CloudIntegrator, RejectsBadOriginAndParameters) {
   params.hit_threshold = 0;
   EXPECT_THROW(CloudIntegrator{params}, std::invalid_argument);
   params = IntegrationParams();
+  params.max_range = 5.0;
   params.min_range = params.max_range;
+  EXPECT_THROW(CloudIntegrator{params}, std::invalid_argument);
+  // max_range 0 (the sensor model's own) is the constant model's 15 m here.
+  params.max_range = 0.0;
+  params.min_range = kConstantModelMaxRange;
   EXPECT_THROW(CloudIntegrator{params}, std::invalid_argument);
 }
 

@@ -10,6 +10,7 @@
 //   demo_report --out results/demo results/demo/auto results/demo/bracket
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -24,6 +25,7 @@
 #include "experiment_cli.h"
 #include "hdr_stereo/common/run_summary.h"
 #include "hdr_stereo/mapping/map_file.h"
+#include "hdr_stereo/mapping/occupied_voxels.h"
 #include "hdr_stereo/mapping/top_view.h"
 
 namespace hs = hdr_stereo;
@@ -61,6 +63,11 @@ std::string table(const std::vector<Run>& runs) {
        }},
       {"mean valid fraction", [](auto& s) { return fixed(s.mean_valid_fraction, 3); }},
       {"limit probes", [](auto& s) { return std::to_string(s.limit_probes); }},
+      {"mapper sensor model, max range (m)",
+       [](auto& s) {
+         return (s.sensor_model.empty() ? std::string("-") : s.sensor_model) + ", " +
+                fixed(s.mapper_max_range_m, 1);
+       }},
       {"scene time / wall time (s)",
        [](auto& s) { return fixed(s.scene_time_s, 1) + " / " + fixed(s.wall_time_s, 1); }},
   };
@@ -139,6 +146,22 @@ int main(int argc, char** argv) {
                    (s.compared_with_truth
                         ? ", precision " + fixed(s.precision, 2) + ", recall " + fixed(s.recall, 2)
                         : std::string());
+      // The ground truth sim_run_monitor saved beside the map: its outline, and
+      // the map's voxels off it in their own colour.
+      const std::string truth_path = runs[i].folder + "/truth.bt";
+      if (std::ifstream(truth_path).good()) {
+        const auto truth = hs::mapping::loadMap(truth_path);
+        const double r = truth->getResolution();
+        // A pruned leaf stands for all the voxels it covers.
+        for (const auto& cell : hs::mapping::occupiedCells(*truth)) {
+          const int n = std::max(1, static_cast<int>(std::lround(cell.size / r)));
+          const Eigen::Vector3d first = cell.centre - Eigen::Vector3d::Constant((n - 1) * r / 2);
+          for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j)
+              for (int k = 0; k < n; ++k)
+                view.truth.push_back(first + r * Eigen::Vector3d(i, j, k));
+        }
+      }
       const auto e = hs::mapping::topViewExtent(runs[i].map ? *runs[i].map : empty, view);
       extent = extent ? hs::mapping::unite(*extent, e) : e;
     }

@@ -46,6 +46,7 @@
 #include "hdr_stereo/mapping/point_cloud.h"
 #include "hdr_stereo/mapping/top_view.h"
 #include "hdr_stereo/sim/visible_surfaces.h"
+#include "hdr_stereo/stereo/disparity_noise.h"
 #include "hdr_stereo/stereo/disparity_quality.h"
 #include "hdr_stereo/stereo/disparity_statistics.h"
 #include "hdr_stereo/stereo/reprojection.h"
@@ -59,7 +60,7 @@ std::string usage() {
          "                        [--resolution M] [--width W --height H] [--frame-step K]\n"
          "                        [--techniques a,b,...] [--reprobe-drop F] [--start-frames K]\n"
          "                        [--without effect,...] [--seed N] [--max-range M]\n"
-         "                        [--truth-range T]\n"
+         "                        [--truth-range T] [--sensor-model depth|constant]\n"
          "--max-range: the mapper's range and the evaluation's [m] (default the mapper's);\n"
          "--truth-range: the evaluation's alone (default --max-range), e.g. to compare maps\n"
          "of several ranges against the same surfaces;\n"
@@ -97,6 +98,9 @@ struct Options {
     if (truth_range_m > 0.0) return truth_range_m;
     return max_range_m > 0.0 ? max_range_m : hs::sim::VisibleSurfaceOptions().max_range_m;
   }
+  // The mapper's sensor model (depth: the default, from each frame's measured
+  // depth uncertainty; constant: octomap_server's).
+  std::string sensor_model = "depth";
 };
 
 // Upper edges of the range bands [m] (the last band is open above): where the
@@ -191,6 +195,12 @@ struct RunResult {
   // Matched pixels over all frames: valid, valid where the truth is known, of those wrong.
   uint64_t valid_pixels = 0, known_pixels = 0, bad_pixels = 0;
   int frames = 0;
+  // The mapper's max range summed over the integrated clouds (the depth model's varies) [m].
+  double max_range_sum_m = 0.0;
+  int integrated_clouds = 0;
+  double meanMaxRange() const {
+    return integrated_clouds ? max_range_sum_m / integrated_clouds : 0.0;
+  }
   double validPerFrame() const { return frames ? static_cast<double>(valid_pixels) / frames : 0.0; }
   double badShare() const {
     return known_pixels ? static_cast<double>(bad_pixels) / static_cast<double>(known_pixels) : 0.0;
@@ -252,6 +262,7 @@ RunResult runDrive(const Options& options, const std::string& scene,
   occupancy.resolution = options.resolution_m;
   hs::mapping::IntegrationParams integration;
   integration.max_range = options.max_range_m;
+  integration.sensor_model = hs::mapping::parseSensorModel(options.sensor_model);
   hs::mapping::OccupancyMap map(occupancy, integration);
   const auto model = rig.camera().model();
   const double end_s = rig.camera().trajectoryDuration();
@@ -284,17 +295,26 @@ RunResult runDrive(const Options& options, const std::string& scene,
     for (auto it = points.begin<cv::Vec3f>(); it != points.end<cv::Vec3f>(); ++it) {
       cloud.emplace_back((*it)[0], (*it)[1], (*it)[2]);
     }
+    const auto uncertainty = hs::mapping::cloudUncertainty(
+        cloud, hs::stereo::measureDepthUncertainty(disparity.disparity, model,
+                                                   rig.matcherParams().window_size));
     const hs::mapping::PointCloud world = hs::mapping::transformCloud(cloud, pose);
-    // The range each voxel is first hit from (points the mapper takes as hits).
+    // The range each voxel is first hit from (points the mapper takes as hits:
+    // with the depth model, those within half a voxel of range sigma).
+    const bool depth_model = integration.sensor_model == hs::mapping::SensorModel::kDepth;
+    const double sigma_limit = hs::mapping::reliableRangeSigma(options.resolution_m);
     octomap::OcTreeKey key;
     for (size_t i = 0; i < cloud.size(); ++i) {
       const double range_sq = cloud[i].squaredNorm();
       if (!(range_sq >= min_range_sq && range_sq <= max_range_sq)) continue;
+      if (depth_model && !(uncertainty[i].range_sigma_m <= sigma_limit)) continue;
       if (map.tree().coordToKeyChecked(world[i].x(), world[i].y(), world[i].z(), key)) {
         first_seen.try_emplace(hs::mapping::packKey(key), static_cast<float>(std::sqrt(range_sq)));
       }
     }
-    map.integrate(world, pose.translation().cast<float>());
+    const auto integrated = map.integrate(world, pose.translation().cast<float>(), &uncertainty);
+    result.max_range_sum_m += integrated.max_range_m;
+    ++result.integrated_clouds;
   }
 
   if (technique == hs::experiments::ExposureTechnique::kAdaptive) {
@@ -324,6 +344,8 @@ RunResult runDrive(const Options& options, const std::string& scene,
   title << scene << " " << hs::experiments::techniqueName(technique) << ": " << result.voxel_fill
         << " voxels";
   view.title = title.str();
+  view.truth = centres;
+  view.truth_tolerance_voxels = kToleranceVoxels;
   result.top_view = hs::mapping::renderTopView(map.tree(), view);
   return result;
 }
@@ -345,7 +367,8 @@ hs::experiments::CommandLine commandLine(Options* o) {
       .option("--without", &o->without, hs::experiments::splitList, hs::experiments::joinList)
       .option("--seed", &o->seed)
       .option("--max-range", &o->max_range_m)
-      .option("--truth-range", &o->truth_range_m);
+      .option("--truth-range", &o->truth_range_m)
+      .option("--sensor-model", &o->sensor_model);
   return line;
 }
 
@@ -359,6 +382,7 @@ int main(int argc, char** argv) {
     options.frame_step = std::max(1, options.frame_step);
     if (options.start_frames < 0) throw std::invalid_argument("--start-frames must be >= 0");
     if (options.seed < 0) throw std::invalid_argument("--seed must be >= 0");
+    hs::mapping::parseSensorModel(options.sensor_model);  // an unknown name fails here
     {
       hs::mapping::IntegrationParams check;  // the mapper's own range check
       check.max_range = options.max_range_m;
@@ -383,6 +407,14 @@ int main(int argc, char** argv) {
     hs::mapping::IntegrationParams integration;
     integration.max_range = options.max_range_m;
     const hs::exposure::SchedulerConfig scheduler;
+    std::ostringstream map_range;
+    if (options.sensor_model == "constant") {
+      map_range << integration.constantModelMaxRange() << " m";
+    } else {
+      map_range << "where a point's range sigma reaches half a voxel (mean per run: max_range_m "
+                   "in the JSON)";
+      if (options.max_range_m > 0.0) map_range << ", at most " << options.max_range_m << " m";
+    }
     table << std::fixed << std::setprecision(2)
           << "# Table II on the simulator: every exposure technique\n\n"
           << "Camera preset " << options.camera
@@ -390,8 +422,9 @@ int main(int argc, char** argv) {
                                       : " without " + hs::experiments::joinList(options.without))
           << (options.seed == 1 ? "" : ", noise seed " + std::to_string(options.seed)) << ", "
           << options.width << "x" << options.height << ", voxels " << options.resolution_m
-          << " m, hit threshold " << integration.hit_threshold << ", map range "
-          << integration.max_range << " m, every " << options.frame_step
+          << " m, hit threshold " << integration.hit_threshold << ", sensor model "
+          << options.sensor_model << ", map range " << map_range.str() << ", every "
+          << options.frame_step
           << ". frame integrated; precision/recall against the surfaces a perfect sensor sees"
              " within "
           << options.truthRange() << " m (tolerance " << kToleranceVoxels
@@ -473,6 +506,7 @@ int main(int argc, char** argv) {
                                  .add("recall", r.truth.recall, 4)
                                  .add("valid_per_frame", std::llround(r.validPerFrame()))
                                  .add("bad_share", r.badShare(), 4)
+                                 .add("max_range_m", r.meanMaxRange(), 2)
                                  .add("bands", bands_json));
         views.push_back(r.top_view);
       }

@@ -48,6 +48,7 @@ class ExperimentRig {
   // The scheduler's label of the frame the last step() grabbed (role, cycle index).
   const exposure::FrameLabel& lastLabel() const { return last_label_; }
   stereo::DisparityImage match(const camera::StereoFrame& frame);
+  const stereo::MatcherParams& matcherParams() const { return matcher_.params(); }
   // Matches `frame` and gives its N to the scheduler (the limit prober needs it).
   stereo::DisparityImage matchAndReport(const camera::StereoFrame& frame);
 

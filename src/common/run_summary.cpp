@@ -31,6 +31,8 @@ void writeRunSummary(const RunSummary& s, const std::string& path) {
   out << YAML::Key << "resolution_m" << YAML::Value << s.resolution_m;
   out << YAML::Key << "occupied_voxels" << YAML::Value << s.occupied_voxels;
   out << YAML::Key << "free_voxels" << YAML::Value << s.free_voxels;
+  out << YAML::Key << "sensor_model" << YAML::Value << s.sensor_model;
+  out << YAML::Key << "mapper_max_range_m" << YAML::Value << s.mapper_max_range_m;
   out << YAML::Key << "compared_with_truth" << YAML::Value << s.compared_with_truth;
   out << YAML::Key << "reference_voxels" << YAML::Value << s.reference_voxels;
   out << YAML::Key << "precision" << YAML::Value << s.precision;
@@ -71,6 +73,9 @@ RunSummary readRunSummary(const std::string& path) {
     s.resolution_m = node["resolution_m"].as<double>();
     s.occupied_voxels = node["occupied_voxels"].as<uint64_t>();
     s.free_voxels = node["free_voxels"].as<uint64_t>();
+    // Absent before the mapper reported them.
+    if (node["sensor_model"]) s.sensor_model = node["sensor_model"].as<std::string>();
+    if (node["mapper_max_range_m"]) s.mapper_max_range_m = node["mapper_max_range_m"].as<double>();
     s.compared_with_truth = node["compared_with_truth"].as<bool>();
     s.reference_voxels = node["reference_voxels"].as<uint64_t>();
     s.precision = node["precision"].as<double>();

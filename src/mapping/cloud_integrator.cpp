@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
+#include <string>
 #include <thread>
+#include <unordered_map>
 
 #include "hdr_stereo/mapping/tree_update.h"
 #include "hdr_stereo/mapping/voxel_ray.h"
@@ -77,7 +80,8 @@ void CloudIntegrator::binPoints(const Eigen::Vector3f* begin, const Eigen::Vecto
   bins.counts = BinCounts();
   BinCounts& result = bins.counts;
   const float min_range_sq = static_cast<float>(params_.min_range * params_.min_range);
-  const float max_range_sq = static_cast<float>(params_.max_range * params_.max_range);
+  const double max_range = params_.constantModelMaxRange();
+  const float max_range_sq = static_cast<float>(max_range * max_range);
   const KeyQuantizer quantizer(tree);
   octomap::OcTreeKey key;
   // Fast path: runs of neighbouring pixels inside one voxel that lies wholly
@@ -151,7 +155,8 @@ void CloudIntegrator::binPoints(const Eigen::Vector3f* begin, const Eigen::Vecto
 
 IntegrationResult CloudIntegrator::computeUpdate(const PointCloud& cloud,
                                                  const Eigen::Vector3f& origin,
-                                                 const octomap::OcTree& tree, CloudUpdate& update) {
+                                                 const octomap::OcTree& tree, CloudUpdate& update,
+                                                 const CloudUncertainty* uncertainty) {
   const auto start = std::chrono::steady_clock::now();
   octomap::OcTreeKey origin_key;
   if (!origin.allFinite() || !tree.coordToKeyChecked(toPoint3d(origin), origin_key)) {
@@ -159,9 +164,22 @@ IntegrationResult CloudIntegrator::computeUpdate(const PointCloud& cloud,
   }
   update.hit_voxels.clear();
   update.free_voxels.clear();
+  update.hit_log_odds.clear();
+  if (uncertainty != nullptr && uncertainty->size() != cloud.size()) {
+    throw std::invalid_argument("the cloud's uncertainty has " +
+                                std::to_string(uncertainty->size()) + " entries for " +
+                                std::to_string(cloud.size()) + " points");
+  }
 
   IntegrationResult result;
   result.points = cloud.size();
+  if (params_.sensor_model == SensorModel::kDepth && uncertainty != nullptr) {
+    computeDepthUpdate(cloud, *uncertainty, origin, tree, update, result);
+    result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+  }
+  result.sensor_model = SensorModel::kConstant;
+  result.max_range_m = params_.constantModelMaxRange();
   // Binning is split over the threads by cloud rows; the bins are merged.
   const std::size_t threads = std::max<std::size_t>(
       1, std::min<std::size_t>(params_.threads, cloud.size() / kMinPointsPerThread));
@@ -207,7 +225,8 @@ IntegrationResult CloudIntegrator::computeUpdate(const PointCloud& cloud,
   for (PackedKey far : far_ends_) {
     const octomap::point3d direction =
         (tree.keyToCoord(unpackKey(far)) - origin_point).normalized();
-    const octomap::point3d end = origin_point + direction * static_cast<float>(params_.max_range);
+    const octomap::point3d end =
+        origin_point + direction * static_cast<float>(params_.constantModelMaxRange());
     if (tree.coordToKeyChecked(end, key)) {
       ray_ends_.push_back(end);
       box.extend(key);
@@ -223,6 +242,145 @@ IntegrationResult CloudIntegrator::computeUpdate(const PointCloud& cloud,
   result.free_voxels = update.free_voxels.size();
   result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+void CloudIntegrator::computeDepthUpdate(const PointCloud& cloud,
+                                         const CloudUncertainty& uncertainty,
+                                         const Eigen::Vector3f& origin, const octomap::OcTree& tree,
+                                         CloudUpdate& update, IntegrationResult& result) {
+  result.sensor_model = SensorModel::kDepth;
+  const double voxel = tree.getResolution();
+  const double sigma_limit = reliableRangeSigma(voxel);
+  const double cap =
+      params_.max_range > 0.0 ? params_.max_range : std::numeric_limits<double>::infinity();
+  const double min_range_sq = params_.min_range * params_.min_range;
+  const KeyQuantizer quantizer(tree);
+  // Per bin: point count and summed range sigma; per far voxel: the range its
+  // clearing ray ends at. Insertion order kept, so the update is deterministic.
+  struct Bin {
+    std::uint32_t count = 0;
+    double sigma_sum = 0.0;
+  };
+  std::unordered_map<PackedKey, Bin> bins;
+  std::unordered_map<PackedKey, float> clear_to;
+  std::vector<PackedKey> bin_order;
+  std::vector<PackedKey> far_order;
+  bins.reserve(kInitialVoxels);
+  // Every kRangeSample-th point's reliable range, for the cloud's median.
+  constexpr std::size_t kRangeSample = 16;
+  std::vector<double> reliable_ranges;
+  octomap::OcTreeKey key;
+  PackedKey last_key = ~PackedKey{0};
+  Bin* last_bin = nullptr;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const Eigen::Vector3f& p = cloud[i];
+    if (!p.allFinite()) {
+      ++result.non_finite_points;
+      continue;
+    }
+    const double range = (p - origin).cast<double>().norm();
+    if (range * range < min_range_sq) {
+      ++result.near_points;
+      continue;
+    }
+    const double sigma = uncertainty[i].range_sigma_m;
+    const double reliable_range = reliableRangeOf(range, sigma, voxel);
+    if (i % kRangeSample == 0) reliable_ranges.push_back(reliable_range);
+    if (sigma > sigma_limit || range > cap) {
+      ++result.far_points;
+      if (!params_.clear_beyond_max_range) continue;
+      if (!quantizer.key(p.x(), p.y(), p.z(), key)) {
+        ++result.outside_map_points;
+        continue;
+      }
+      // Free up to where the point is reliable, never within its sigma.
+      const float end = static_cast<float>(std::min({cap, reliable_range, range - sigma}));
+      if (!(end > 0.0f)) continue;
+      const auto [it, inserted] = clear_to.emplace(packKey(key), end);
+      if (inserted) {
+        far_order.push_back(it->first);
+      } else {
+        it->second = std::min(it->second, end);
+      }
+      continue;
+    }
+    if (!quantizer.key(p.x(), p.y(), p.z(), key)) {
+      ++result.outside_map_points;
+      continue;
+    }
+    const PackedKey packed = packKey(key);
+    if (packed != last_key) {
+      const auto [it, inserted] = bins.try_emplace(packed);
+      if (inserted) bin_order.push_back(packed);
+      last_key = packed;
+      last_bin = &it->second;
+    }
+    ++last_bin->count;
+    last_bin->sigma_sum += sigma;
+    ++result.binned_points;
+  }
+  result.binned_voxels = bins.size();
+  if (!reliable_ranges.empty()) {
+    auto middle = reliable_ranges.begin() + static_cast<std::ptrdiff_t>(reliable_ranges.size() / 2);
+    std::nth_element(reliable_ranges.begin(), middle, reliable_ranges.end());
+    result.max_range_m = std::min(cap, *middle);
+  } else {
+    result.max_range_m = std::isfinite(cap) ? cap : 0.0;
+  }
+
+  // Hit voxels: a bin of at least hit_threshold points that holds more than
+  // its neighbours along the ray (one voxel nearer, one farther) spill into it
+  // (a surface's points beyond a voxel face, spill / in-voxel probability of
+  // that surface's own count); its log-odds the tree's hit scaled by the
+  // in-voxel probability. Its ray stops one range sigma short of its centre.
+  const octomap::point3d origin_point = toPoint3d(origin);
+  const float hit_log_odds = tree.getProbHitLog();
+  auto count_at = [&](const octomap::point3d& c) -> std::uint32_t {
+    octomap::OcTreeKey k;
+    if (!tree.coordToKeyChecked(c, k)) return 0;
+    const auto it = bins.find(packKey(k));
+    return it == bins.end() ? 0 : it->second.count;
+  };
+  ray_ends_.clear();
+  octomap::OcTreeKey origin_key;
+  tree.coordToKeyChecked(origin_point, origin_key);
+  KeyBox box;
+  box.extend(origin_key);
+  for (PackedKey packed : bin_order) {
+    const Bin& bin = bins.at(packed);
+    if (bin.count < static_cast<std::uint32_t>(params_.hit_threshold)) continue;
+    const double sigma = bin.sigma_sum / bin.count;
+    const octomap::OcTreeKey hit_key = unpackKey(packed);
+    const octomap::point3d centre = tree.keyToCoord(hit_key);
+    const octomap::point3d direction = (centre - origin_point).normalized();
+    const std::uint32_t neighbour =
+        std::max(count_at(centre - direction * static_cast<float>(voxel)),
+                 count_at(centre + direction * static_cast<float>(voxel)));
+    const double in_voxel = inVoxelProbability(sigma, voxel);
+    if (bin.count <= spillProbability(sigma, voxel) / in_voxel * neighbour) {
+      ++result.shell_voxels;
+      continue;
+    }
+    update.hit_voxels.push_back(packed);
+    update.hit_log_odds.push_back(static_cast<float>(hit_log_odds * in_voxel));
+    ray_ends_.push_back(centre - direction * static_cast<float>(sigma));
+    box.extend(hit_key);
+  }
+  for (PackedKey far : far_order) {
+    const octomap::point3d direction =
+        (tree.keyToCoord(unpackKey(far)) - origin_point).normalized();
+    const octomap::point3d end = origin_point + direction * clear_to.at(far);
+    if (tree.coordToKeyChecked(end, key)) {
+      ray_ends_.push_back(end);
+      box.extend(key);
+    }
+  }
+  result.clearing_rays = ray_ends_.size() - update.hit_voxels.size();
+  update_set_.reset(box.padded(1));
+  for (PackedKey hit : update.hit_voxels) update_set_.insert(unpackKey(hit), false);
+  traceRays(tree, origin_point, update);
+  result.hit_voxels = update.hit_voxels.size();
+  result.free_voxels = update.free_voxels.size();
 }
 
 void CloudIntegrator::traceRays(const octomap::OcTree& tree, const octomap::point3d& origin,
@@ -251,9 +409,10 @@ void CloudIntegrator::traceRays(const octomap::OcTree& tree, const octomap::poin
 }
 
 IntegrationResult CloudIntegrator::integrate(const PointCloud& cloud, const Eigen::Vector3f& origin,
-                                             octomap::OcTree& tree) {
+                                             octomap::OcTree& tree,
+                                             const CloudUncertainty* uncertainty) {
   const auto start = std::chrono::steady_clock::now();
-  IntegrationResult result = computeUpdate(cloud, origin, tree, update_);
+  IntegrationResult result = computeUpdate(cloud, origin, tree, update_, uncertainty);
   applyUpdate(update_, tree);
   result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

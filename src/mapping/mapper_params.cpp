@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 namespace hdr_stereo::mapping {
 
@@ -41,6 +42,16 @@ std::unique_ptr<octomap::OcTree> makeOcTree(const OccupancyParams& params) {
   return tree;
 }
 
+const char* sensorModelName(SensorModel model) {
+  return model == SensorModel::kConstant ? "constant" : "depth";
+}
+
+SensorModel parseSensorModel(const std::string& name) {
+  if (name == "depth") return SensorModel::kDepth;
+  if (name == "constant") return SensorModel::kConstant;
+  throw std::invalid_argument("sensor_model = '" + name + "' is none of depth, constant");
+}
+
 std::string IntegrationParams::validate() const {
   for (const std::string& error : {checkRange("min_range", min_range, 0.0, 1.0e5),
                                    checkRange("max_range", max_range, 0.0, 1.0e5),
@@ -48,7 +59,9 @@ std::string IntegrationParams::validate() const {
                                    checkRange("threads", threads, 1, 64)}) {
     if (!error.empty()) return error;
   }
-  if (!(max_range > min_range)) return "max_range must be greater than min_range";
+  if (!(constantModelMaxRange() > min_range)) {
+    return "max_range must be greater than min_range (0: the sensor model's own range)";
+  }
   return "";
 }
 

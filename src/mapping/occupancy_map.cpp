@@ -19,8 +19,11 @@ const OccupancyParams& validated(const OccupancyParams& params) {
 OccupancyMap::OccupancyMap(const OccupancyParams& occupancy, const IntegrationParams& integration)
     : occupancy_(validated(occupancy)), integrator_(integration), tree_(makeOcTree(occupancy)) {}
 
-IntegrationResult OccupancyMap::integrate(const PointCloud& cloud, const Eigen::Vector3f& origin) {
-  const IntegrationResult result = integrator_.integrate(cloud, origin, *tree_);
+IntegrationResult OccupancyMap::integrate(const PointCloud& cloud, const Eigen::Vector3f& origin,
+                                          const CloudUncertainty* uncertainty) {
+  const IntegrationResult result = integrator_.integrate(cloud, origin, *tree_, uncertainty);
+  counters_.sensor_model_last_cloud = sensorModelName(result.sensor_model);
+  counters_.max_range_last_cloud_m = result.max_range_m;
   ++counters_.clouds_integrated;
   counters_.points_integrated += result.binned_points;
   counters_.hit_voxels_last_cloud = result.hit_voxels;
@@ -54,6 +57,8 @@ MapStatistics OccupancyMap::statistics() const {
   stats.points_integrated = counters_.points_integrated;
   stats.hit_voxels_last_cloud = counters_.hit_voxels_last_cloud;
   stats.insertion_time_s = counters_.insertion_time_s;
+  stats.sensor_model_last_cloud = counters_.sensor_model_last_cloud;
+  stats.max_range_last_cloud_m = counters_.max_range_last_cloud_m;
   return stats;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace hdr_stereo::mapping {
@@ -88,6 +89,18 @@ void applyUpdate(const CloudUpdate& update, octomap::OcTree& tree) {
   }
   const float hit = tree.getProbHitLog();
   const float miss = tree.getProbMissLog();
+  // Per-voxel hit log-odds (the depth model's), in the Morton order of the
+  // hit entries of `codes`, read one after the other.
+  thread_local std::vector<std::pair<std::uint64_t, float>> hit_values;
+  hit_values.clear();
+  const bool per_voxel_hits = !update.hit_log_odds.empty();
+  if (per_voxel_hits) {
+    for (std::size_t i = 0; i < update.hit_voxels.size(); ++i) {
+      hit_values.emplace_back(mortonCode(update.hit_voxels[i]), update.hit_log_odds[i]);
+    }
+    std::sort(hit_values.begin(), hit_values.end());
+  }
+  std::size_t next_hit = 0;
 
   // path[d]: node at depth d on the path to the previous key; valid to depth_max.
   octomap::OcTreeNode* path[17];
@@ -121,7 +134,9 @@ void applyUpdate(const CloudUpdate& update, octomap::OcTree& tree) {
       path[d + 1] = tree.getNodeChild(node, pos);
       just_created = created;
     }
-    tree.updateNodeLogOdds(path[depth_max], (entry & 1) ? hit : miss);
+    float value = miss;
+    if (entry & 1) value = per_voxel_hits ? hit_values[next_hit++].second : hit;
+    tree.updateNodeLogOdds(path[depth_max], value);
     previous = code;
     first = false;
   }

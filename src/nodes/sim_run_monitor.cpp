@@ -95,6 +95,11 @@ class SimRunMonitor {
   }
   void onMapStats(const hdr_stereo::MapStats& stats) {
     map_stats_ = stats;
+    if (!stats.sensor_model.empty()) {
+      sensor_model_ = stats.sensor_model;
+      max_range_sum_m_ += stats.max_range_m;
+      ++max_range_clouds_;
+    }
     accounting_.onIntegrated(sceneTime(stats.header.stamp));
   }
   void onDisparityStats(const hdr_stereo::DisparityStats& stats) {
@@ -172,6 +177,8 @@ class SimRunMonitor {
     run.resolution_m = map_stats_.resolution_m;
     run.occupied_voxels = map_stats_.occupied_voxels;
     run.free_voxels = map_stats_.free_voxels;
+    run.sensor_model = sensor_model_;
+    run.mapper_max_range_m = max_range_clouds_ ? max_range_sum_m_ / max_range_clouds_ : 0.0;
     run.path = path_;
 
     const std::string map_path = output_dir_ + "/map.bt";
@@ -202,7 +209,9 @@ class SimRunMonitor {
             << "- limit probes: " << run.limit_probes << ", last limits [" << run.limit_min << ", "
             << run.limit_max << "]\n"
             << "- voxel fill (occupied voxels at " << run.resolution_m
-            << " m): " << run.occupied_voxels << ", free voxels " << run.free_voxels << "\n";
+            << " m): " << run.occupied_voxels << ", free voxels " << run.free_voxels << "\n"
+            << "- mapper: sensor model " << (run.sensor_model.empty() ? "-" : run.sensor_model)
+            << ", max range " << run.mapper_max_range_m << " m (mean over the clouds)\n";
     if (!run.map_path.empty()) {
       summary << "- map: " << run.map_path << ", top view: " << output_dir_ << "/map_top.png\n";
     }
@@ -228,9 +237,8 @@ class SimRunMonitor {
     view.title = scene_ + (mode_.empty() ? "" : ", " + hdr_stereo::runLabel(*run)) +
                  cv::format(": occupied voxels %.2f-%.2f m high, vehicle path in black", view.min_z,
                             view.max_z);
-    cv::imwrite(output_dir_ + "/map_top.png", hdr_stereo::mapping::renderTopView(*tree, view));
-
     if (!left_info_ || !right_info_) {
+      cv::imwrite(output_dir_ + "/map_top.png", hdr_stereo::mapping::renderTopView(*tree, view));
       run->error = "no camera_info seen, map not compared with the ground truth";
       return;
     }
@@ -242,6 +250,14 @@ class SimRunMonitor {
     std::vector<Eigen::Vector3d> centres;
     for (const auto& key : voxels.keys) centres.push_back(voxels.centre(key));
     const auto comparison = hdr_stereo::mapping::compareWithReference(*tree, centres, 1);
+    // The truth beside the map (demo_report draws its outline), and the top
+    // view with it: the voxels off the truth in their own colour.
+    octomap::OcTree truth_tree(resolution_m_);
+    for (const auto& c : centres)
+      truth_tree.updateNode(octomap::point3d(c.x(), c.y(), c.z()), true);
+    hdr_stereo::mapping::saveMap(truth_tree, output_dir_ + "/truth.bt");
+    view.truth = centres;
+    cv::imwrite(output_dir_ + "/map_top.png", hdr_stereo::mapping::renderTopView(*tree, view));
     run->compared_with_truth = true;
     run->reference_voxels = comparison.reference_voxels;
     run->precision = comparison.precision;
@@ -264,6 +280,9 @@ class SimRunMonitor {
   std::optional<ros::WallTime> first_frame_wall_, end_wall_;
   ros::WallTime last_progress_;
   hdr_stereo::MapStats map_stats_;
+  std::string sensor_model_;
+  double max_range_sum_m_ = 0.0;
+  uint64_t max_range_clouds_ = 0;
   hdr_stereo::ExposureLimits last_limits_;
   std::optional<sensor_msgs::CameraInfo> left_info_, right_info_;
   std::vector<Eigen::Vector3d> path_;

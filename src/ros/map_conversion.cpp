@@ -122,6 +122,8 @@ hdr_stereo::MapStats toMapStats(const hdr_stereo::mapping::MapStatistics& stats,
   msg.points_integrated = stats.points_integrated;
   msg.hit_voxels_last_cloud = static_cast<std::uint32_t>(stats.hit_voxels_last_cloud);
   msg.insertion_time_s = stats.insertion_time_s;
+  msg.sensor_model = stats.sensor_model_last_cloud;
+  msg.max_range_m = stats.max_range_last_cloud_m;
   return msg;
 }
 

@@ -64,6 +64,37 @@ hdr_stereo::mapping::PointCloud fromPointCloud2(const sensor_msgs::PointCloud2& 
   return cloud;
 }
 
+hdr_stereo::mapping::CloudUncertainty uncertaintyFromPointCloud2(
+    const sensor_msgs::PointCloud2& msg) {
+  const sensor_msgs::PointField* fields[2] = {nullptr, nullptr};
+  for (const auto& f : msg.fields) {
+    if (f.name == kRangeSigmaField) fields[0] = &f;
+    if (f.name == kFootprintField) fields[1] = &f;
+  }
+  hdr_stereo::mapping::CloudUncertainty uncertainty;
+  for (const auto* f : fields) {
+    if (f == nullptr || f->datatype != sensor_msgs::PointField::FLOAT32 ||
+        static_cast<std::size_t>(f->offset) + 4 > msg.point_step) {
+      return uncertainty;
+    }
+  }
+  const std::size_t points = static_cast<std::size_t>(msg.width) * msg.height;
+  if (points == 0 || msg.is_bigendian ||
+      msg.row_step < static_cast<std::size_t>(msg.width) * msg.point_step ||
+      msg.data.size() < static_cast<std::size_t>(msg.height) * msg.row_step) {
+    return uncertainty;
+  }
+  uncertainty.reserve(points);
+  for (std::uint32_t row = 0; row < msg.height; ++row) {
+    const std::uint8_t* p = msg.data.data() + static_cast<std::size_t>(row) * msg.row_step;
+    for (std::uint32_t col = 0; col < msg.width; ++col, p += msg.point_step) {
+      uncertainty.push_back(
+          {read<float>(p + fields[0]->offset), read<float>(p + fields[1]->offset)});
+    }
+  }
+  return uncertainty;
+}
+
 sensor_msgs::PointCloud2 toPointCloud2(const std::vector<Eigen::Vector3f>& points,
                                        const std::string& frame_id, const ros::Time& stamp) {
   sensor_msgs::PointCloud2 msg;
@@ -89,17 +120,20 @@ sensor_msgs::PointCloud2 toPointCloud2(const std::vector<Eigen::Vector3f>& point
   return msg;
 }
 
-sensor_msgs::PointCloud2 toStereoPointCloud2(const cv::Mat& points, const cv::Mat& intensity,
-                                             const cv::Mat* confidence,
-                                             const std_msgs::Header& header) {
+sensor_msgs::PointCloud2 toStereoPointCloud2(
+    const cv::Mat& points, const cv::Mat& intensity, const cv::Mat* confidence,
+    const std_msgs::Header& header, const hdr_stereo::mapping::CloudUncertainty* uncertainty) {
   CV_Assert(points.type() == CV_32FC3 && intensity.type() == CV_8UC1 &&
             points.size() == intensity.size());
   CV_Assert(!confidence || (confidence->type() == CV_32FC1 && confidence->size() == points.size()));
+  CV_Assert(!uncertainty || uncertainty->size() == points.total());
   sensor_msgs::PointCloud2 cloud;
   cloud.header = header;
   // The layout PointCloud2Modifier gives stereo_image_proc for "xyz", "rgb".
   constexpr std::uint32_t kRgbOffset = 16;
   constexpr std::uint32_t kConfidenceOffset = 20;
+  constexpr std::uint32_t kRangeSigmaOffset = 24;
+  constexpr std::uint32_t kFootprintOffset = 28;
   constexpr std::uint32_t kPointStep = 32;
   const auto add = [&cloud](const char* name, std::uint32_t offset) {
     sensor_msgs::PointField field;
@@ -114,6 +148,10 @@ sensor_msgs::PointCloud2 toStereoPointCloud2(const cv::Mat& points, const cv::Ma
   add("z", 8);
   add("rgb", kRgbOffset);
   if (confidence) add("confidence", kConfidenceOffset);
+  if (uncertainty) {
+    add(kRangeSigmaField, kRangeSigmaOffset);
+    add(kFootprintField, kFootprintOffset);
+  }
   cloud.height = static_cast<std::uint32_t>(points.rows);
   cloud.width = static_cast<std::uint32_t>(points.cols);
   cloud.is_bigendian = false;
@@ -132,6 +170,11 @@ sensor_msgs::PointCloud2 toStereoPointCloud2(const cv::Mat& points, const cv::Ma
       const std::uint32_t rgb = (g << 16) | (g << 8) | g;
       std::memcpy(out + kRgbOffset, &rgb, sizeof(rgb));
       if (c) std::memcpy(out + kConfidenceOffset, &c[x], sizeof(float));
+      if (uncertainty) {
+        const auto& u = (*uncertainty)[static_cast<std::size_t>(y) * points.cols + x];
+        std::memcpy(out + kRangeSigmaOffset, &u.range_sigma_m, sizeof(float));
+        std::memcpy(out + kFootprintOffset, &u.footprint_m, sizeof(float));
+      }
     }
   }
   return cloud;

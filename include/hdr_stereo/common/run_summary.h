@@ -27,6 +27,8 @@ struct RunSummary {
   double resolution_m = 0.0;
   uint64_t occupied_voxels = 0;  // the paper's voxel fill
   uint64_t free_voxels = 0;
+  std::string sensor_model;         // the mapper's (map_stats), "" when unknown
+  double mapper_max_range_m = 0.0;  // its max range, mean over the clouds [m]
   bool compared_with_truth = false;
   uint64_t reference_voxels = 0;  // voxels a perfect sensor sees
   double precision = 0.0, recall = 0.0;

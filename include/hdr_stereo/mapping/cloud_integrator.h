@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "hdr_stereo/mapping/depth_sensor_model.h"
 #include "hdr_stereo/mapping/hit_voxel_binning.h"
 #include "hdr_stereo/mapping/mapper_params.h"
 #include "hdr_stereo/mapping/point_cloud.h"
@@ -20,6 +21,9 @@ namespace hdr_stereo::mapping {
 struct CloudUpdate {
   std::vector<PackedKey> hit_voxels;
   std::vector<PackedKey> free_voxels;
+  // The log-odds of each hit voxel's update (the depth model's); empty: the
+  // tree's hit log-odds for all (the constant model's).
+  std::vector<float> hit_log_odds;
 };
 
 // What became of a cloud's points.
@@ -34,7 +38,15 @@ struct IntegrationResult {
   std::size_t hit_voxels = 0;          // voxels whose bin count reached the hit threshold
   std::size_t free_voxels = 0;         // voxels given a miss update
   std::size_t clearing_rays = 0;       // distinct rays cut at max_range (free space only)
-  double time_s = 0.0;                 // wall time of the integration [s]
+  // The sensor model the cloud was integrated with (the constant one for a
+  // cloud without uncertainty, whatever the parameters say).
+  SensorModel sensor_model = SensorModel::kConstant;
+  // The range beyond which points were no hits [m]: the constant model's max
+  // range, or the depth model's (the median over the cloud's points of the
+  // range where their range sigma reaches half a voxel, capped by max_range).
+  double max_range_m = 0.0;
+  std::size_t shell_voxels = 0;  // depth model: bins rejected as a neighbour's spill
+  double time_s = 0.0;           // wall time of the integration [s]
 };
 
 // Integration of one point cloud, seen from a sensor origin, into an OcTree
@@ -58,12 +70,15 @@ class CloudIntegrator {
   // The update `cloud` (in the tree's frame) seen from `origin` makes to `tree`,
   // which is not modified. Throws std::invalid_argument when the origin is not
   // finite or outside the tree.
+  // `uncertainty`: one per point of `cloud`, or null (then the constant
+  // model); throws std::invalid_argument when its size differs from the cloud's.
   IntegrationResult computeUpdate(const PointCloud& cloud, const Eigen::Vector3f& origin,
-                                  const octomap::OcTree& tree, CloudUpdate& update);
+                                  const octomap::OcTree& tree, CloudUpdate& update,
+                                  const CloudUncertainty* uncertainty = nullptr);
 
   // computeUpdate() and applyUpdate() into `tree`.
   IntegrationResult integrate(const PointCloud& cloud, const Eigen::Vector3f& origin,
-                              octomap::OcTree& tree);
+                              octomap::OcTree& tree, const CloudUncertainty* uncertainty = nullptr);
 
   // The update of the last integrate() call.
   const CloudUpdate& lastUpdate() const { return update_; }
@@ -98,6 +113,10 @@ class CloudIntegrator {
   void binPoints(const Eigen::Vector3f* begin, const Eigen::Vector3f* end,
                  const Eigen::Vector3f& origin, const octomap::OcTree& tree, Bins& bins) const;
   void traceRays(const octomap::OcTree& tree, const octomap::point3d& origin, CloudUpdate& update);
+  // The depth model's update (computeUpdate with uncertainty, one thread).
+  void computeDepthUpdate(const PointCloud& cloud, const CloudUncertainty& uncertainty,
+                          const Eigen::Vector3f& origin, const octomap::OcTree& tree,
+                          CloudUpdate& update, IntegrationResult& result);
 
   IntegrationParams params_;
   std::vector<Bins> bins_;  // one per thread

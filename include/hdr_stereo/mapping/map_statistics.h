@@ -16,6 +16,10 @@ struct MapStatistics {
   std::uint64_t points_integrated = 0;  // points binned since start or reset
   std::uint64_t hit_voxels_last_cloud = 0;
   double insertion_time_s = 0.0;  // wall time of the last integration [s]
+  // The last cloud's: its sensor model ("depth" or "constant"; "" before a
+  // cloud) and the range beyond which its points were no hits [m].
+  const char* sensor_model_last_cloud = "";
+  double max_range_last_cloud_m = 0.0;
 };
 
 // The tree's part of the statistics: resolution, voxel counts (a pruned leaf

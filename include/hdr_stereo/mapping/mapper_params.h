@@ -23,15 +23,41 @@ struct OccupancyParams {
 // An empty OcTree configured with `params` (which must be valid).
 std::unique_ptr<octomap::OcTree> makeOcTree(const OccupancyParams& params);
 
+// How a cloud's points become evidence (include/hdr_stereo/mapping/depth_sensor_model.h).
+enum class SensorModel {
+  // From each point's range uncertainty (clouds that carry it; others get the
+  // constant model): points whose range sigma exceeds half a voxel are no hits,
+  // a hit's log-odds is scaled by the probability that its points lie in it, a
+  // bin needs more points than its neighbour along the ray spills into it, and
+  // no miss is claimed within a range sigma before a hit.
+  kDepth,
+  // octomap_server's: every hit and miss alike, out to a fixed range.
+  kConstant,
+};
+// "depth" / "constant"; parseSensorModel throws std::invalid_argument naming the value.
+const char* sensorModelName(SensorModel model);
+SensorModel parseSensorModel(const std::string& name);
+
+// The constant model's range when max_range is 0 (octomap_server's users set theirs) [m].
+constexpr double kConstantModelMaxRange = 15.0;
+
 // Parameters of the integration of one cloud; may change between clouds.
 struct IntegrationParams {
-  double min_range = 0.3;              // points nearer to the origin are dropped [m]
-  double max_range = 15.0;             // points farther are not hits [m]
+  SensorModel sensor_model = SensorModel::kDepth;
+  double min_range = 0.3;  // points nearer to the origin are dropped [m]
+  // Points farther are not hits [m]. 0: the depth model's own range for each
+  // point (where its range sigma reaches half a voxel), kConstantModelMaxRange
+  // for the constant model; > 0: a cap for both.
+  double max_range = 0.0;
   bool clear_beyond_max_range = true;  // points farther clear free space up to max_range
   int hit_threshold = 2;               // bin count a voxel needs to be a hit voxel [points]
   int threads = 1;                     // threads that trace rays (1 or 2 pay off)
 
   std::string validate() const;
+  // The constant model's range: max_range, or kConstantModelMaxRange when it is 0 [m].
+  double constantModelMaxRange() const {
+    return max_range > 0.0 ? max_range : kConstantModelMaxRange;
+  }
 };
 
 }  // namespace hdr_stereo::mapping

@@ -18,8 +18,10 @@ class OccupancyMap {
   // Throws std::invalid_argument when either parameter set is invalid.
   OccupancyMap(const OccupancyParams& occupancy, const IntegrationParams& integration);
 
-  // Integrates `cloud` (in the map frame) seen from `origin` [m].
-  IntegrationResult integrate(const PointCloud& cloud, const Eigen::Vector3f& origin);
+  // Integrates `cloud` (in the map frame) seen from `origin` [m]; `uncertainty`
+  // (one per point, or null) feeds the depth sensor model.
+  IntegrationResult integrate(const PointCloud& cloud, const Eigen::Vector3f& origin,
+                              const CloudUncertainty* uncertainty = nullptr);
 
   void setIntegrationParams(const IntegrationParams& params) { integrator_.setParams(params); }
   const IntegrationParams& integrationParams() const { return integrator_.params(); }

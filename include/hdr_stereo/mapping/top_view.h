@@ -2,7 +2,9 @@
 
 // A map seen from above, as an image (the paper's Fig. 7): occupied voxels as
 // filled squares coloured by height (octomap_server's colours), the higher
-// voxel on top, with the vehicle path and a scale bar.
+// voxel on top, with the vehicle path and a scale bar. Given the ground truth,
+// the true surfaces' outline is drawn and the voxels off it (no true voxel
+// within the tolerance) are grey, with a legend.
 
 #include <octomap/OcTree.h>
 
@@ -36,6 +38,10 @@ struct TopViewOptions {
   double max_z = std::numeric_limits<double>::infinity();
   // The box to show; unset: the map's drawn voxels and the path, plus margin_m.
   std::optional<TopViewExtent> extent;
+  // The true surfaces' voxel centres [m] (the simulator's visible-surface
+  // voxels, at the map's resolution); empty: no outline, every voxel coloured.
+  std::vector<Eigen::Vector3d> truth;
+  int truth_tolerance_voxels = 1;  // a voxel this near a true one (every axis) is on it
 };
 
 // What renderTopView shows of this map with these options when no extent is set.

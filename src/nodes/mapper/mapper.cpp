@@ -240,15 +240,26 @@ void Mapper::integrationLoop() {
     try {
       // An organised stereo cloud is mostly NaN (no disparity): drop those
       // before the transform rather than after (the integrator would).
+      // The points' depth uncertainty (stereo_node's fields) goes along.
       auto sensor_points = fromPointCloud2(cloud);
-      sensor_points.erase(std::remove_if(sensor_points.begin(), sensor_points.end(),
-                                         [](const Eigen::Vector3f& p) { return !p.allFinite(); }),
-                          sensor_points.end());
+      auto uncertainty = uncertaintyFromPointCloud2(cloud);
+      const bool has_uncertainty = uncertainty.size() == sensor_points.size();
+      std::size_t kept = 0;
+      for (std::size_t i = 0; i < sensor_points.size(); ++i) {
+        if (!sensor_points[i].allFinite()) continue;
+        sensor_points[kept] = sensor_points[i];
+        if (has_uncertainty) uncertainty[kept] = uncertainty[i];
+        ++kept;
+      }
+      sensor_points.resize(kept);
+      uncertainty.resize(has_uncertainty ? kept : 0);
       const auto points = hdr_stereo::mapping::transformCloud(sensor_points, job.world_from_sensor);
       std::lock_guard<std::mutex> lock(map_mutex_);
       const auto start = ros::WallTime::now();
-      map_.integrate(points, job.world_from_sensor.translation().cast<float>());
+      const auto result = map_.integrate(points, job.world_from_sensor.translation().cast<float>(),
+                                         has_uncertainty ? &uncertainty : nullptr);
       const double seconds = (ros::WallTime::now() - start).toSec();
+      reportSensorModel(result);
       {
         std::lock_guard<std::mutex> activity_lock(activity_mutex_);
         ++activity_.integrated;
@@ -276,6 +287,25 @@ void Mapper::integrationLoop() {
 void Mapper::awaitIntegration() {
   std::unique_lock<std::mutex> lock(queue_mutex_);
   queue_idle_.wait(lock, [this] { return stopping_ || (queue_.empty() && !integrating_); });
+}
+
+void Mapper::reportSensorModel(const hdr_stereo::mapping::IntegrationResult& result) {
+  if (model_reported_ && result.sensor_model == last_model_reported_) return;
+  model_reported_ = true;
+  last_model_reported_ = result.sensor_model;
+  if (result.sensor_model == hdr_stereo::mapping::SensorModel::kDepth) {
+    ROS_INFO(
+        "mapper: depth sensor model: points are hits out to %.2f m, where their range "
+        "sigma (the rig's f, B and the frame's measured disparity noise) reaches half a "
+        "voxel (map_stats max_range_m follows it cloud by cloud)",
+        result.max_range_m);
+  } else {
+    ROS_INFO("mapper: constant sensor model (%s) out to %.2f m",
+             map_.integrationParams().sensor_model == hdr_stereo::mapping::SensorModel::kDepth
+                 ? "the cloud has no range_sigma/footprint fields"
+                 : "~sensor_model constant",
+             result.max_range_m);
+  }
 }
 
 void Mapper::publishStats(const std_msgs::Header& header) {

@@ -61,6 +61,11 @@ class Mapper {
   // Waits until the integration thread has integrated every queued cloud.
   void awaitIntegration();
   void publishStats(const std_msgs::Header& header);  // map_mutex_ held
+  // Logs the sensor model and max range of the first cloud and of any cloud
+  // whose model differs from the last one's.
+  void reportSensorModel(const hdr_stereo::mapping::IntegrationResult& result);
+  hdr_stereo::mapping::SensorModel last_model_reported_ = hdr_stereo::mapping::SensorModel::kDepth;
+  bool model_reported_ = false;
   void publishMap(const ros::TimerEvent& event);  // publishMapUnguarded, allocation failures caught
   void publishMapUnguarded(const ros::TimerEvent& event);
   bool saveMap(hdr_stereo::SaveMap::Request& request, hdr_stereo::SaveMap::Response& response);

@@ -56,6 +56,27 @@ MapperNodeParams readMapperNodeParams(const ros::NodeHandle& pnh) {
   o.clamp_max =
       boundedParam(pnh, aliased(pnh, "clamp_max", "sensor_model/max"), 0.97, 0.5, 0.999, "");
 
+  // The sensor model, fixed for the map's life. Not a dynamic_reconfigure
+  // parameter: octomap_server's names put a namespace ~sensor_model/ (hit,
+  // miss, min, max, max_range), which a reconfigure server writing ~sensor_model
+  // back would erase. A node set up with those names is octomap_server's: the
+  // constant model.
+  XmlRpc::XmlRpcValue model_value;
+  const bool octomap_names = pnh.getParam("sensor_model", model_value) &&
+                             model_value.getType() == XmlRpc::XmlRpcValue::TypeStruct;
+  if (octomap_names) {
+    p.integration.sensor_model = hdr_stereo::mapping::SensorModel::kConstant;
+  } else {
+    const std::string model = typedParam(pnh, "sensor_model", "depth");
+    try {
+      p.integration.sensor_model = hdr_stereo::mapping::parseSensorModel(model);
+    } catch (const std::invalid_argument&) {
+      throw ParameterError("parameter ~sensor_model = '" + model +
+                           "' must be depth (the rig's depth uncertainty) or constant "
+                           "(octomap_server's)");
+    }
+  }
+
   // Runtime parameters: ranges and defaults from cfg/Mapper.cfg, declared there once.
   const auto& def = hdr_stereo::MapperConfig::__getDefault__();
   const auto& min = hdr_stereo::MapperConfig::__getMin__();
@@ -110,8 +131,10 @@ MapperNodeParams readMapperNodeParams(const ros::NodeHandle& pnh) {
                          " m: the band needs min_z < max_z");
   }
   p.publish_free_space = typedParam(pnh, "publish_free_space", false);
-  if (!(i.max_range > i.min_range)) {
-    throw ParameterError("parameter ~max_range must be greater than ~min_range");
+  if (!(i.constantModelMaxRange() > i.min_range)) {
+    throw ParameterError(
+        "parameter ~max_range must be greater than ~min_range (0: the sensor "
+        "model's own range, 15 m for the constant model)");
   }
   return p;
 }

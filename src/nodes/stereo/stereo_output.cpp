@@ -8,6 +8,7 @@
 
 #include "hdr_stereo/ros/point_cloud_conversion.h"
 #include "hdr_stereo/ros/stereo_conversion.h"
+#include "hdr_stereo/stereo/disparity_noise.h"
 #include "hdr_stereo/stereo/disparity_statistics.h"
 #include "hdr_stereo/stereo/reprojection.h"
 
@@ -60,8 +61,18 @@ void StereoOutput::publishFrame(const hdr_stereo::stereo::DisparityImage& result
   }
   if (want_points) {
     const cv::Mat points = hdr_stereo::stereo::reprojectTo3d(disparity, model);
-    points_pub_.publish(shared(toStereoPointCloud2(
-        points, left_grey, cloud_confidence_ ? &result.confidence : nullptr, header)));
+    // Each point's depth uncertainty, from the rig and the frame's measured
+    // disparity noise: what the mapper's depth sensor model reads.
+    const auto rig =
+        hdr_stereo::stereo::measureDepthUncertainty(disparity, model, params.window_size);
+    hdr_stereo::mapping::CloudUncertainty uncertainty;
+    uncertainty.reserve(points.total());
+    for (auto it = points.begin<cv::Vec3f>(); it != points.end<cv::Vec3f>(); ++it) {
+      uncertainty.push_back(rig.of(Eigen::Vector3f((*it)[0], (*it)[1], (*it)[2])));
+    }
+    points_pub_.publish(shared(toStereoPointCloud2(points, left_grey,
+                                                   cloud_confidence_ ? &result.confidence : nullptr,
+                                                   header, &uncertainty)));
   }
 }
 
