@@ -408,12 +408,14 @@ int main(int argc, char** argv) {
     integration.max_range = options.max_range_m;
     const hs::exposure::SchedulerConfig scheduler;
     std::ostringstream map_range;
+    map_range << std::fixed << std::setprecision(2);
     if (options.sensor_model == "constant") {
       map_range << integration.constantModelMaxRange() << " m";
     } else {
-      map_range << "where a point's range sigma reaches half a voxel (mean per run: max_range_m "
-                   "in the JSON)";
-      if (options.max_range_m > 0.0) map_range << ", at most " << options.max_range_m << " m";
+      if (options.max_range_m > 0.0) map_range << options.max_range_m << " m or less (";
+      map_range << "where a point's range sigma reaches half a voxel; mean per run: max_range_m "
+                   "in the JSON"
+                << (options.max_range_m > 0.0 ? ")" : "");
     }
     table << std::fixed << std::setprecision(2)
           << "# Table II on the simulator: every exposure technique\n\n"
