@@ -98,7 +98,8 @@ class StereoNodePipeline : public testing::Test {
 
   // One frame; exposure_index < 0: no ExposureInfo.
   void publishFrame(ros::Time stamp, const std::string& encoding = "mono8", int exposure_index = -1,
-                    int right_width = kWidth, bool nan_info = false, bool right_image = true) {
+                    int right_width = kWidth, bool nan_info = false, bool right_image = true,
+                    bool binned = false) {
     if (exposure_index >= 0) {
       hdr_stereo::ExposureInfo info;
       info.header.stamp = stamp;
@@ -118,6 +119,16 @@ class StereoNodePipeline : public testing::Test {
     cv::Mat right = right_;
     if (right_width != kWidth) right = cv::Mat(kHeight, right_width, CV_8UC1, cv::Scalar(9));
     right_info.width = right.cols;
+    if (binned) {
+      // The same images described as 2x2-binned ones of a camera twice their size.
+      for (auto* info : {&left_info, &right_info}) {
+        info->width *= 2;
+        info->height *= 2;
+        info->binning_x = info->binning_y = 2;
+        for (int i : {0, 2, 4, 5}) info->K[i] *= 2;
+        for (int i : {0, 2, 3, 5, 6}) info->P[i] *= 2;
+      }
+    }
     left_pub_.publish(toImage(left_, encoding, stamp));
     if (right_image) right_pub_.publish(toImage(right, encoding, stamp));
     left_info_pub_.publish(left_info);
@@ -246,6 +257,38 @@ TEST_F(StereoNodePipeline, DropsBadFramesAndKeepsRunning) {
   EXPECT_GE(drops["image"], 1u);
   EXPECT_GE(drops["camera_info"], 2u);
   EXPECT_EQ(last.frames_dropped, sum);
+}
+
+// camera_info binning was ignored: the images, half the camera_info's size,
+// were dropped as "differs from its camera_info" (and matched, the depth came
+// from the unbinned focal length). Matched with the binned model, as
+// image_geometry's.
+TEST_F(StereoNodePipeline, BinnedCameraInfoGivesTheBinnedModel) {
+  publishFrame(ros::Time(300.0), "mono8", -1, kWidth, false, true, true);
+  ASSERT_TRUE(waitUntil([&] {
+    return got_.disparity && got_.disparity->header.stamp == ros::Time(300.0);
+  })) << "the binned pair was not matched";
+  EXPECT_FLOAT_EQ(got_.disparity->f, static_cast<float>(model_.fx));
+  EXPECT_FLOAT_EQ(got_.disparity->T, static_cast<float>(model_.baseline_m));
+  EXPECT_EQ(got_.disparity->image.width, static_cast<uint32_t>(kWidth));
+}
+
+// NaN fields of exposure_info were copied into disparity_stats: refused, the
+// frame matched as one without exposure_info.
+TEST_F(StereoNodePipeline, NonFiniteExposureInfoIsRefused) {
+  hdr_stereo::ExposureInfo info;
+  info.header.stamp = ros::Time(400.0);
+  info.mode = hdr_stereo::ExposureInfo::MODE_BRACKET;
+  info.effective_setting = std::numeric_limits<double>::quiet_NaN();
+  info.n_exposures = 2;
+  exposure_pub_.publish(info);
+  ros::WallDuration(0.05).sleep();
+  publishFrame(ros::Time(400.0));
+  ASSERT_TRUE(waitUntil([&] {
+    return !got_.stats.empty() && got_.stats.back()->header.stamp == ros::Time(400.0);
+  })) << "the frame was not matched";
+  EXPECT_FALSE(got_.stats.back()->has_exposure);
+  EXPECT_TRUE(std::isfinite(got_.stats.back()->exposure_setting));
 }
 
 // Issue 14.8: after a gap in one eye, the older incomplete pairs were dropped

@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -186,14 +187,24 @@ void checkReplacesOnlyAMap(const std::string& path, MapFormat format) {
     throw fail("it is a symbolic link to '" + target + "', not a " + extension + " file");
   }
   const int fd = ::open(target.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
-  if (fd < 0) return;  // nothing there yet (or unreadable: the write will say)
+  if (fd < 0) {
+    if (errno == ENOENT) return;  // nothing there yet
+    // There, but what it holds cannot be seen: it may not be a map.
+    throw fail("'" + target + "' cannot be read to check that it is a map: " +
+               std::strerror(errno));
+  }
   struct stat info;
   char head[32] = {};
   ssize_t n = -1;
   const bool regular = ::fstat(fd, &info) == 0 && S_ISREG(info.st_mode);
   if (regular) n = ::read(fd, head, sizeof(head));
+  const int read_error = errno;
   ::close(fd);
   if (!regular || n == 0) return;  // not regular: writeFileAtomically refuses it by type
+  if (n < 0) {
+    throw fail("'" + target + "' cannot be read to check that it is a map: " +
+               std::strerror(read_error));
+  }
   const std::string shown = target != path ? "'" + target + "' (where it links)" : "it";
   const char* magic = "# Octomap OcTree";
   if (n < static_cast<ssize_t>(std::strlen(magic)) ||
