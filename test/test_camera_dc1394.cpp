@@ -3,7 +3,7 @@
 // modes, absolute versus clamped raw exposure commands, retrying at the retry
 // period on an injected clock, reopening after N consecutive capture failures,
 // errors that name the bus, the GUIDs and the libdc1394 call; and what real
-// cameras do that a simple fake does not show (issue 16): rings with a
+// cameras do that a simple fake does not show: rings with a
 // backlog, eyes out of step, stalls, state left by other programs, byte
 // order, exposure the camera did not take, delays in frames, Format7 rates,
 // deep pixels, Bayer mosaics, cameras without auto mode, external trigger.

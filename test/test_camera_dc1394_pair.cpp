@@ -225,9 +225,28 @@ TEST_F(Dc1394PairTest, FramesAlreadyInTheRingKeepTheExposureTheyWereTakenWith) {
         << "grab " << i;
     behind = std::max(behind, camera->status().frames_behind);
     camera->commandExposure({0.001 * (i + 1), 0.5 * (i + 1)});
-    if (i % 4 == 0) clock_.sleep(3.5 / 30.0);  // the consumer falls behind now and then
+    if (i % 4 == 0) clock_.sleep(4.5 / 30.0);  // the consumer falls behind now and then
   }
-  EXPECT_GE(behind, 2);  // the backlog is visible
+  // Visible: 3 frames newer than the one delivered after each pause. (The
+  // estimate takes a frame's sending time, a period here, off its age; the
+  // fake's frames arrive whole at their stamp, so it counts one low.)
+  EXPECT_GE(behind, 2);
+}
+
+// A consumer at half the camera's rate: the ring fills, every other frame is
+// lost, and the frames delivered are two periods apart. That is not the
+// camera's period: it keeps the one read back.
+TEST_F(Dc1394PairTest, ASlowConsumerDoesNotHalveTheMeasuredRate) {
+  add(absoluteCamera(kLeft, 10));
+  add(absoluteCamera(kRight, 20));
+  auto camera = make();
+  for (int i = 0; i < 40; ++i) {
+    ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
+    clock_.sleep(2.0 / 30.0);
+  }
+  EXPECT_GE(camera->status().frames_behind, 2);
+  EXPECT_DOUBLE_EQ(camera->framePeriod(), 1.0 / 30.0);
+  EXPECT_TRUE(camera->status().frame_rate_note.empty()) << camera->status().frame_rate_note;
 }
 
 // Triggered at 5 Hz while frame_rate says 30: the period, the capture timeout

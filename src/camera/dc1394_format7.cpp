@@ -112,6 +112,7 @@ bool planDc1394Packets(const Dc1394PacketParameters& camera, double frame_rate_h
   }
   plan->packet_bytes = packet;
   plan->rate_hz = dc1394PacketRate(camera.frame_bytes, packet);
+  plan->packets_per_frame = (camera.frame_bytes + packet - 1) / packet;
   plan->units_per_camera = dc1394BandwidthUnits(packet, iso_speed_mbps);
   plan->units_on_bus = n * plan->units_per_camera;
   plan->cameras_on_bus = n;

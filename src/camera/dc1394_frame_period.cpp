@@ -6,7 +6,11 @@
 namespace hdr_stereo {
 namespace camera {
 
-void Dc1394FramePeriod::add(double stamp_s) {
+void Dc1394FramePeriod::add(double stamp_s, bool fresh) {
+  if (!fresh) {
+    last_.reset();
+    return;
+  }
   if (last_ && stamp_s > *last_) {
     intervals_.push_back(stamp_s - *last_);
     while (intervals_.size() > kIntervals) intervals_.pop_front();

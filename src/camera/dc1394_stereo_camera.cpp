@@ -73,6 +73,14 @@ double Dc1394StereoCamera::captureTimeout() const {
   return timeout;
 }
 
+double Dc1394StereoCamera::transferTime() const {
+  // Format7: one packet a cycle; the standard modes spread a frame over its period.
+  if (!cameras_.empty() && cameras_[0].packets) {
+    return static_cast<double>(cameras_[0].packets->packets_per_frame) / kDc1394CyclesPerSecond;
+  }
+  return frame_period_s_;
+}
+
 std::optional<double> Dc1394StereoCamera::followedStamp(size_t camera) const {
   const auto& last = eyes_[camera].last_stamp_s;
   if (!last) return std::nullopt;
@@ -413,8 +421,14 @@ bool Dc1394StereoCamera::captureFrame(StereoFrame* frame, std::string* error) {
   frame->sequence = sequence_++;
   frame->eye_offset_s = images.size() > 1 ? images[1].stamp_s - images[0].stamp_s : 0.0;
   status_.eye_offset_s = frame->eye_offset_s;
+  // Frames newer than this one already waiting in the ring (juju's
+  // frames_behind is always 0): the time since its first packet came, less
+  // the time it took to send, in periods.
+  const double since_taken = clock_() - images[0].stamp_s - transferTime();
+  const int newer = static_cast<int>(std::floor(since_taken / frame_period_s_ + 1e-6));
+  status_.frames_behind = std::max({0, images[0].frames_behind, newer});
   // The period the frames really come at (a trigger's, a sensor's limit).
-  measured_period_.add(images[0].stamp_s);
+  measured_period_.add(images[0].stamp_s, status_.frames_behind == 0);
   if (const auto period = measured_period_.period()) {
     status_.measured_period_s = *period;
     if (std::abs(*period - frame_period_s_) > 0.02 * frame_period_s_) {
@@ -427,12 +441,6 @@ bool Dc1394StereoCamera::captureFrame(StereoFrame* frame, std::string* error) {
       frame_period_s_ = *period;
     }
   }
-  // Frames newer than this one already waiting in the ring (juju's
-  // frames_behind is always 0): the time since it was taken, in periods.
-  status_.frames_behind =
-      std::max(images[0].frames_behind,
-               static_cast<int>(std::max(
-                   0.0, std::floor((clock_() - images[0].stamp_s) / frame_period_s_ + 1e-6))));
   // The camera's auto, or delays being measured: not known. Each eye by its
   // own camera's writes, delays and embedded registers.
   auto exposureOf = [&](size_t i) -> std::optional<Exposure> {

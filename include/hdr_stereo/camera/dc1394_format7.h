@@ -38,9 +38,10 @@ double dc1394PacketRate(long frame_bytes, int packet_bytes);
 // The packet size chosen, and what it books on the bus.
 struct Dc1394PacketPlan {
   int packet_bytes = 0;
-  double rate_hz = 0.0;      // what this packet size carries
-  int units_per_camera = 0;  // libdc1394's booking
-  int units_on_bus = 0;      // for all cameras on the bus
+  double rate_hz = 0.0;        // what this packet size carries
+  long packets_per_frame = 0;  // cycles one frame takes to send
+  int units_per_camera = 0;    // libdc1394's booking
+  int units_on_bus = 0;        // for all cameras on the bus
   int cameras_on_bus = 1;
   std::string describe() const;  // "968-byte packets, 980 units per camera, 1960 of 4915 for 2"
 };

@@ -4,8 +4,9 @@
 // consecutive frames: an external trigger sets it (not frame_rate), and a
 // Format7 camera limited by its sensor runs slower than its packets would
 // carry (the 8000 / packets-per-frame read-back overestimates it). The
-// median of the last intervals, so that a frame dropped now and then (two
-// periods apart) does not count.
+// median of the last intervals between fresh frames (none newer waiting in
+// the ring), so that a frame dropped now and then does not count, nor a
+// consumer slower than the camera, whose ring loses every other frame.
 
 #include <deque>
 #include <optional>
@@ -22,8 +23,9 @@ class Dc1394FramePeriod {
     last_.reset();
     intervals_.clear();
   }
-  // The stamp of the next frame one camera delivered [s].
-  void add(double stamp_s);
+  // The stamp of the next frame one camera delivered [s], and whether it was
+  // fresh; an interval counts between two fresh frames.
+  void add(double stamp_s, bool fresh);
   // The median interval, once kIntervals are in [s].
   std::optional<double> period() const;
 

@@ -109,6 +109,8 @@ class Dc1394StereoCamera : public StereoCamera {
   // The stamp of the newest frame camera i took before now (the one a write
   // now follows), from its last delivered frame and the period.
   std::optional<double> followedStamp(size_t camera) const;
+  // How long a frame takes to come over the bus after its stamp (its first packet) [s].
+  double transferTime() const;
   bool switchToCameraAuto(std::string* error);
   bool captureFrame(StereoFrame* frame, std::string* error);
   bool decode(const std::vector<Dc1394Image>& images, cv::Mat* left, cv::Mat* right,
