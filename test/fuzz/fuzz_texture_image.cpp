@@ -10,6 +10,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <string>
 
@@ -18,7 +20,12 @@
 #include "hdr_stereo/sim/surface_texture.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  static const std::string path = "fuzz_texture_" + std::to_string(::getpid()) + ".img";
+  // The input as a file (the path camera_node reads), removed at exit.
+  static const std::string path = [] {
+    static std::string name = "fuzz_texture_" + std::to_string(::getpid()) + ".img";
+    std::atexit([] { std::remove(name.c_str()); });
+    return name;
+  }();
   std::ofstream(path, std::ios::binary | std::ios::trunc)
       .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   hdr_stereo::sim::EncodedTexture encoded;
