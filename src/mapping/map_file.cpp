@@ -190,8 +190,8 @@ void checkReplacesOnlyAMap(const std::string& path, MapFormat format) {
   if (fd < 0) {
     if (errno == ENOENT) return;  // nothing there yet
     // There, but what it holds cannot be seen: it may not be a map.
-    throw fail("'" + target + "' cannot be read to check that it is a map: " +
-               std::strerror(errno));
+    throw fail("'" + target +
+               "' cannot be read to check that it is a map: " + std::strerror(errno));
   }
   struct stat info;
   char head[32] = {};
@@ -202,8 +202,8 @@ void checkReplacesOnlyAMap(const std::string& path, MapFormat format) {
   ::close(fd);
   if (!regular || n == 0) return;  // not regular: writeFileAtomically refuses it by type
   if (n < 0) {
-    throw fail("'" + target + "' cannot be read to check that it is a map: " +
-               std::strerror(read_error));
+    throw fail("'" + target +
+               "' cannot be read to check that it is a map: " + std::strerror(read_error));
   }
   const std::string shown = target != path ? "'" + target + "' (where it links)" : "it";
   const char* magic = "# Octomap OcTree";
