@@ -71,11 +71,12 @@ PointCloud pointsAt(const octomap::OcTree& tree, const Eigen::Vector3f& directio
 TEST(DepthSensorModel, AHitsLogOddsIsScaledByItsInVoxelProbability) {
   octomap::OcTree tree(kVoxel);
   const Eigen::Vector3f direction = Eigen::Vector3f(0.8f, 0.36f, 0.48f).normalized();
-  const PointCloud cloud = pointsAt(tree, direction, 5.0f, 4);
+  const PointCloud cloud = pointsAt(tree, direction, 5.0f, 40);
   const StereoDepthUncertainty rig = referenceRig(0.2);
   const float range = (cloud.front() - kOrigin).norm();
   const float sigma = static_cast<float>(rig.rangeSigma(range));
-  const CloudUncertainty uncertainty(cloud.size(), PointUncertainty{sigma, 0.005f});
+  const CloudUncertainty uncertainty(
+      cloud.size(), PointUncertainty{sigma, static_cast<float>(rig.footprint(range))});
   CloudIntegrator integrator;  // depth model, hit threshold 2
   const IntegrationResult result = integrator.integrate(cloud, kOrigin, tree, &uncertainty);
   EXPECT_EQ(result.sensor_model, SensorModel::kDepth);
@@ -133,8 +134,11 @@ TEST(DepthSensorModel, ABinNoFullerThanItsNeighboursSpillIsTheShellNotAHit) {
       spillProbability(sigma, kVoxel) / inVoxelProbability(sigma, kVoxel) * 200.0;  // 46.5 points
   const PointCloud shell = pointsAt(tree, direction, 7.25f, static_cast<int>(spill_count));
   cloud.insert(cloud.end(), shell.begin(), shell.end());
+  // Footprints of a cloud of one point in 4 x 4 pixels: the face-on spill
+  // (25 points) stays below the neighbour's (46), which decides here.
+  const float footprint = 0.02f;
   const CloudUncertainty uncertainty(cloud.size(),
-                                     PointUncertainty{static_cast<float>(sigma), 0.005f});
+                                     PointUncertainty{static_cast<float>(sigma), footprint});
   CloudIntegrator integrator;
   IntegrationResult result = integrator.integrate(cloud, kOrigin, tree, &uncertainty);
   EXPECT_EQ(result.hit_voxels, 1u);
@@ -143,11 +147,36 @@ TEST(DepthSensorModel, ABinNoFullerThanItsNeighboursSpillIsTheShellNotAHit) {
   PointCloud two = pointsAt(tree, direction, 7.0f, 200);
   const PointCloud second = pointsAt(tree, direction, 7.25f, static_cast<int>(spill_count) + 2);
   two.insert(two.end(), second.begin(), second.end());
-  const CloudUncertainty two_u(two.size(), PointUncertainty{static_cast<float>(sigma), 0.005f});
+  const CloudUncertainty two_u(two.size(), PointUncertainty{static_cast<float>(sigma), footprint});
   octomap::OcTree fresh(kVoxel);
   result = integrator.integrate(two, kOrigin, fresh, &two_u);
   EXPECT_EQ(result.hit_voxels, 2u);
   EXPECT_EQ(result.shell_voxels, 0u);
+}
+
+TEST(DepthSensorModel, ABinNoFullerThanAFaceOnSurfacesSpillIsNoHit) {
+  // What the voxel spans at 9 m on the reference rig, and the spill of a
+  // surface in its neighbour at that range sigma.
+  const StereoDepthUncertainty rig = referenceRig(0.15);
+  const Eigen::Vector3f direction(0.0f, 0.6f, 0.8f);
+  octomap::OcTree probe(kVoxel);
+  const float range = (pointsAt(probe, direction, 9.0f, 1).front() - kOrigin).norm();
+  const double sigma = rig.rangeSigma(range);
+  const double footprint = rig.footprint(range);
+  const double span = kVoxel * kVoxel / (footprint * footprint);
+  const double face_on_spill = spillProbability(sigma, kVoxel) * span;
+  ASSERT_GT(face_on_spill, 3.0);
+  for (const int extra : {0, 1}) {
+    octomap::OcTree tree(kVoxel);
+    const int count = static_cast<int>(std::floor(face_on_spill)) + extra;
+    const PointCloud cloud = pointsAt(tree, direction, 9.0f, count);
+    const CloudUncertainty uncertainty(
+        cloud.size(), PointUncertainty{static_cast<float>(sigma), static_cast<float>(footprint)});
+    const IntegrationResult result =
+        CloudIntegrator().integrate(cloud, kOrigin, tree, &uncertainty);
+    EXPECT_EQ(result.hit_voxels, static_cast<std::size_t>(extra)) << count << " points";
+    EXPECT_EQ(result.shell_voxels, static_cast<std::size_t>(1 - extra)) << count << " points";
+  }
 }
 
 TEST(DepthSensorModel, WithoutUncertaintyOrWithTheConstantModelTheUpdateIsTheConstantOne) {

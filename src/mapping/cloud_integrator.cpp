@@ -260,6 +260,7 @@ void CloudIntegrator::computeDepthUpdate(const PointCloud& cloud,
   struct Bin {
     std::uint32_t count = 0;
     double sigma_sum = 0.0;
+    double span_sum = 0.0;  // summed (voxel / footprint)^2: the pixels the voxel spans
   };
   std::unordered_map<PackedKey, Bin> bins;
   std::unordered_map<PackedKey, float> clear_to;
@@ -317,6 +318,8 @@ void CloudIntegrator::computeDepthUpdate(const PointCloud& cloud,
     }
     ++last_bin->count;
     last_bin->sigma_sum += sigma;
+    const double footprint = uncertainty[i].footprint_m;
+    if (footprint > 0.0) last_bin->span_sum += voxel * voxel / (footprint * footprint);
     ++result.binned_points;
   }
   result.binned_voxels = bins.size();
@@ -357,7 +360,11 @@ void CloudIntegrator::computeDepthUpdate(const PointCloud& cloud,
         std::max(count_at(centre - direction * static_cast<float>(voxel)),
                  count_at(centre + direction * static_cast<float>(voxel)));
     const double in_voxel = inVoxelProbability(sigma, voxel);
-    if (bin.count <= spillProbability(sigma, voxel) / in_voxel * neighbour) {
+    const double spill = spillProbability(sigma, voxel);
+    // What a surface seen face-on in the next voxel spills into this one: the
+    // pixels the voxel spans at its range times the spill.
+    const double face_on_spill = spill * bin.span_sum / bin.count;
+    if (bin.count <= face_on_spill || bin.count <= spill / in_voxel * neighbour) {
       ++result.shell_voxels;
       continue;
     }
