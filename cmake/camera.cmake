@@ -4,6 +4,7 @@ target_sources(hdr_stereo_nodes PRIVATE
   src/nodes/camera/exposure_messages.cpp
   src/nodes/camera/stereo_camera_info.cpp
   src/nodes/camera/sim_backend.cpp
+  src/nodes/camera/rig_tf.cpp
   src/nodes/camera/dc1394_backend.cpp)
 target_sources(hdr_stereo_nodelets PRIVATE src/nodes/camera/camera_nodelet.cpp)
 hdr_stereo_add_node(camera_node src/nodes/camera_node.cpp)
@@ -77,6 +78,9 @@ hdr_stereo_add_rostest_gtest(test_camera_node_dc1394_bandwidth
 if(TARGET test_camera_node_dc1394_bandwidth)
   add_dependencies(test_camera_node_dc1394_bandwidth fake_dc1394_camera_node)
 endif()
+# The calibration path (doc/vehicle.md) on the same fake bus: fixed exposure,
+# the calibrator's topics, set_camera_info writing the camera_info URLs' YAML.
+hdr_stereo_add_rostest(test/camera_node_calibration.test DEPENDENCIES fake_dc1394_camera_node)
 # camera_node on the simulator with injected camera faults (~fault_*): dropped
 # frames, a stall, a disconnect and reconnect, exposure commands not taken;
 # one launch file per fault, one test executable.

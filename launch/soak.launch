@@ -28,7 +28,9 @@
     <remap from="right/image_rect" to="right/image_raw" />
   </node>
 
-  <include file="$(find hdr_stereo)/launch/mapper.launch" />
+  <include file="$(find hdr_stereo)/launch/mapper.launch">
+    <arg name="camera" value="/" />
+  </include>
 
   <node pkg="hdr_stereo" type="soak_monitor" name="soak_monitor" output="screen" required="true">
     <param name="duration" value="$(arg duration)" />

@@ -3,7 +3,6 @@
 #include <cv_bridge/cv_bridge.h>
 #include <ros/callback_queue.h>
 #include <rosgraph_msgs/Clock.h>
-#include <tf2_eigen/tf2_eigen.h>
 
 #include <opencv2/core.hpp>
 
@@ -117,12 +116,14 @@ CameraDriver::CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
   backend_name_ = hdr_stereo_ros::choiceParam(pnh_, "backend", "sim", {"sim", "dc1394"});
   const CameraConfig start = startConfig(pnh_);
   frame_id_ = hdr_stereo_ros::typedParam(pnh_, "frame_id", std::string("stereo_optical"));
-  world_frame_ = hdr_stereo_ros::typedParam(pnh_, "world_frame", std::string("world"));
   const bool simulated = backend_name_ == "sim";
   // image_raw only by default, as camera1394: image_rect is the rectifier's
   // (stereo_image_proc's, in the same namespace) to publish.
   publish_rect_ = hdr_stereo_ros::typedParam(pnh_, "publish_rect", false);
-  publish_tf_ = hdr_stereo_ros::typedParam(pnh_, "publish_tf", true);
+  // The mount on /tf_static; the simulator's pose as a robot's, world -> base_link.
+  if (hdr_stereo_ros::typedParam(pnh_, "publish_tf", true)) {
+    rig_tf_ = std::make_unique<RigTf>(pnh_, frame_id_, simulated);
+  }
   publish_clock_ = hdr_stereo_ros::typedParam(pnh_, "publish_clock", false);
   rate_factor_ = hdr_stereo_ros::boundedParam(pnh_, "rate_factor", 1.0, 0.0, 1000.0,
                                               "x real time (0: as fast as possible)");
@@ -276,7 +277,14 @@ void CameraDriver::awaitStereoNode() {
            images(right_raw_pub_, right_rect_pub_) && left_info_pub_.getNumSubscribers() > 0 &&
            right_info_pub_.getNumSubscribers() > 0;
   };
-  while (running() && !connected()) {
+  for (int waited = 0; running() && !connected(); ++waited) {
+    // Sim-time nodes started meanwhile (rosbag record) see valid time: the
+    // scene's start, which the first frame then carries (10 Hz).
+    if (publish_clock_ && waited % 10 == 0) {
+      rosgraph_msgs::Clock clock;
+      clock.clock = ros::Time(clock_start_s_);
+      clock_pub_.publish(clock);
+    }
     if (ros::WallTime::now() > deadline) {
       ROS_WARN("camera_node: no stereo node connected within %.1f s (~wait_for_stereo); starting",
                wait_for_stereo_s_);
@@ -439,13 +447,7 @@ void CameraDriver::publishFrame(const hdr_stereo::camera::StereoFrame& frame,
   header.frame_id = frame_id_;
   header.seq = static_cast<uint32_t>(frame.sequence);
 
-  if (publish_tf_ && frame.world_from_camera) {
-    geometry_msgs::TransformStamped pose = tf2::eigenToTransform(*frame.world_from_camera);
-    pose.header.stamp = stamp;
-    pose.header.frame_id = world_frame_;
-    pose.child_frame_id = frame_id_;
-    tf_broadcaster_.sendTransform(pose);
-  }
+  if (rig_tf_ && frame.world_from_camera) rig_tf_->publishPose(*frame.world_from_camera, stamp);
 
   // The backend's truth (simulator) or inference; else the scheduler's.
   const double effective =
@@ -510,7 +512,14 @@ void CameraDriver::publishProbeResult(const ros::Time& stamp) {
   exposure_limits_pub_.publish(message);
   if (!result->limits_updated) {
     ++probes_kept_;
-    ROS_WARN("camera_node: limit probe: %s", result->status.c_str());
+    // Without a stereo node nothing can be measured: a camera run alone (for
+    // calibration, or recording) keeps its settings, as it should.
+    if (stats_sub_.getNumPublishers() > 0) {
+      ROS_WARN("camera_node: limit probe: %s", result->status.c_str());
+    } else {
+      ROS_INFO_ONCE("camera_node: limit probe: no disparity_stats publisher (no stereo node): %s",
+                    result->status.c_str());
+    }
   } else {
     result->fell_back_to_full_range ? ++probes_full_range_ : ++probes_updated_;
     ROS_DEBUG("camera_node: limit probe: %s", result->status.c_str());

@@ -18,7 +18,6 @@
 #include <hdr_stereo/DisparityStats.h>
 #include <image_transport/image_transport.h>
 #include <ros/ros.h>
-#include <tf2_ros/transform_broadcaster.h>
 
 #include <atomic>
 #include <functional>
@@ -29,6 +28,7 @@
 #include "backend.h"
 #include "hdr_stereo/exposure/exposure_scheduler.h"
 #include "hdr_stereo/exposure/exposure_space.h"
+#include "rig_tf.h"
 #include "stereo_camera_info.h"
 
 namespace hdr_stereo_camera {
@@ -89,9 +89,7 @@ class CameraDriver {
 
   // Parameters.
   std::string frame_id_;
-  std::string world_frame_;
   bool publish_rect_ = false;
-  bool publish_tf_ = true;
   bool publish_clock_ = false;
   double rate_factor_ = 1.0;
   bool wait_for_probe_stats_ = true;
@@ -104,7 +102,7 @@ class CameraDriver {
   ros::Publisher left_info_pub_, right_info_pub_, exposure_info_pub_, exposure_limits_pub_;
   ros::Publisher clock_pub_;
   ros::Subscriber stats_sub_;
-  tf2_ros::TransformBroadcaster tf_broadcaster_;
+  std::unique_ptr<RigTf> rig_tf_;  // with ~publish_tf
   std::unique_ptr<dynamic_reconfigure::Server<hdr_stereo::CameraConfig>> reconfigure_;
   hdr_stereo::CameraConfig last_good_config_;  // what a rejected reconfigure reverts to
   diagnostic_updater::Updater diagnostics_;
