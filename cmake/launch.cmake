@@ -15,3 +15,21 @@ if(CATKIN_ENABLE_TESTING)
       hdr_stereo_nodelets)
   endforeach()
 endif()
+
+# The shipped launch files started as a user starts them: vehicle.launch on the
+# sim backend, and camera.launch + stereo.launch + mapper.launch together.
+hdr_stereo_add_rostest(test/vehicle_launch.test
+  DEPENDENCIES hdr_stereo_nodelets)
+hdr_stereo_add_rostest(test/launch_files_together.test
+  DEPENDENCIES camera_node stereo_node mapper_node)
+# doc/vehicle.md's recipes as typed: the nodelet recipe beside image_proc, and
+# the vehicle / base station split as two roslaunch processes on two loopback
+# addresses.
+hdr_stereo_add_rostest(test/nodelet_recipe.test
+  DEPENDENCIES hdr_stereo_nodelets)
+hdr_stereo_add_rostest(test/two_machines.test
+  DEPENDENCIES hdr_stereo_nodelets mapper_node)
+# Clean runs of hdr_stereo_sim.launch (to its end), replay.launch (on that
+# run's bag, to its end) and vehicle.launch (sim) log nothing at WARN or above.
+hdr_stereo_add_rostest(test/quiet_runs.test
+  DEPENDENCIES hdr_stereo_nodelets sim_run_monitor)

@@ -3,7 +3,8 @@ target_sources(hdr_stereo_ros PRIVATE
   src/ros/parameters.cpp
   src/ros/frame_memory.cpp
   src/ros/camera_info_conversion.cpp
-  src/ros/exposure_feedback.cpp)
+  src/ros/exposure_feedback.cpp
+  src/ros/launch_end.cpp)
 
 # Bad input to the nodes (issue 14): bad start parameters, cut map files, a
 # kill -9 during save_map, refused reconfigures. Starts stereo and mapper nodes itself.

@@ -65,6 +65,7 @@
   </node>
 
   <include file="$(find hdr_stereo)/launch/mapper.launch">
+    <arg name="camera" value="/" />
     <arg name="resolution" value="$(arg resolution)" />
     <arg name="hit_threshold" value="$(arg hit_threshold)" />
     <arg name="save_directory" value="$(arg output_dir)" />
@@ -72,8 +73,10 @@
     <arg name="manager" value="pipeline_manager" if="$(arg nodelets)" />
   </include>
 
-  <node pkg="hdr_stereo" type="sim_run_monitor" name="run_monitor" output="screen"
-        required="$(arg exit_at_end)">
+  <!-- Not required: at the end it stops roslaunch as Ctrl-C does (a required
+       node ending is reported as a failure). -->
+  <node pkg="hdr_stereo" type="sim_run_monitor" name="run_monitor" output="screen">
+    <param name="end_launch" value="$(arg exit_at_end)" />
     <param name="scene" value="$(arg scene)" />
     <param name="mode" value="$(arg mode)" />
     <param name="limits" value="$(arg limits)" />
@@ -82,8 +85,9 @@
     <param name="duration" value="$(arg duration)" if="$(eval arg('duration') > 0)" />
   </node>
 
-  <node if="$(arg record)" pkg="rosbag" type="record" name="record"
-        args="-O $(arg output_dir)/run.bag /clock /tf /left/image_raw /right/image_raw
+  <!-- In output_dir, which run_monitor may not have made yet. -->
+  <node if="$(arg record)" pkg="hdr_stereo" type="make_dir_then.py" name="record"
+        args="$(arg output_dir) rosrun rosbag record -O $(arg output_dir)/run.bag /clock /tf /tf_static /left/image_raw /right/image_raw
               /left/camera_info /right/camera_info /exposure_info /exposure_limits
               /disparity_stats /map_stats" />
 

@@ -22,8 +22,13 @@
 
   <param name="/use_sim_time" value="true" />
 
-  <node pkg="rosbag" type="play" name="play" required="$(arg exit_at_end)" output="screen"
-        args="$(eval '--clock --quiet --wait-for-subscribers --rate ' + str(arg('rate')) + ' ' + arg('bag') + ' --topics /tf /tf_static ' + arg('camera').rstrip('/') + '/left/' + arg('image') + ' ' + arg('camera').rstrip('/') + '/right/' + arg('image') + ' ' + arg('camera').rstrip('/') + '/left/camera_info ' + arg('camera').rstrip('/') + '/right/camera_info ' + arg('camera').rstrip('/') + '/exposure_info')" />
+  <arg name="play_args" value="$(eval '--clock --quiet --wait-for-subscribers --rate ' + str(arg('rate')) + ' ' + arg('bag') + ' --topics /tf /tf_static ' + arg('camera').rstrip('/') + '/left/' + arg('image') + ' ' + arg('camera').rstrip('/') + '/right/' + arg('image') + ' ' + arg('camera').rstrip('/') + '/left/camera_info ' + arg('camera').rstrip('/') + '/right/camera_info ' + arg('camera').rstrip('/') + '/exposure_info')" />
+  <node unless="$(arg exit_at_end)" pkg="rosbag" type="play" name="play" output="screen"
+        args="$(arg play_args)" />
+  <!-- exit_at_end: when the bag is over, end the launch as Ctrl-C does (a
+       required node ending is reported as a failure). -->
+  <node if="$(arg exit_at_end)" pkg="hdr_stereo" type="end_launch_after.py" name="play"
+        output="screen" args="rosrun rosbag play $(arg play_args)" />
 
   <node if="$(arg nodelets)" pkg="nodelet" type="nodelet" name="replay_manager" args="manager"
         output="screen" required="true" />
@@ -45,10 +50,11 @@
       <remap from="left/image_raw" to="left/$(arg image)" if="$(arg rectify)" />
       <remap from="right/image_raw" to="right/$(arg image)" if="$(arg rectify)" />
     </node>
-    <include file="$(find hdr_stereo)/launch/mapper.launch">
-      <arg name="resolution" value="$(arg resolution)" />
-      <arg name="save_directory" value="$(arg save_directory)" />
-      <arg name="manager" value="/replay_manager" if="$(arg nodelets)" />
-    </include>
   </group>
+  <include file="$(find hdr_stereo)/launch/mapper.launch">
+    <arg name="camera" value="$(arg camera)" />
+    <arg name="resolution" value="$(arg resolution)" />
+    <arg name="save_directory" value="$(arg save_directory)" />
+    <arg name="manager" value="/replay_manager" if="$(arg nodelets)" />
+  </include>
 </launch>

@@ -49,6 +49,24 @@ TEST(DropLog, EachReasonHasItsOwnThrottle) {
   EXPECT_TRUE(log.count("image", 7.0)) << "after a reset a reason is new again";
 }
 
+// A drop expected in a normal run is counted without a line of its own; the
+// first one that is not is logged at once and carries the count.
+TEST(DropLog, QuietDropsAreCountedNotLogged) {
+  DropLog log(5.0);
+  log.countQuietly("unpaired");
+  log.countQuietly("unpaired");
+  EXPECT_EQ(log.count("unpaired"), 2u);
+  EXPECT_EQ(log.unlogged("unpaired"), 2u);
+  EXPECT_EQ(log.total(), 2u);
+  EXPECT_TRUE(log.count("unpaired", 1.0)) << "the first loud drop of a reason is logged at once";
+  EXPECT_EQ(log.count("unpaired"), 3u);
+  EXPECT_FALSE(log.count("unpaired", 2.0));
+  log.countQuietly("unpaired");
+  EXPECT_EQ(log.unlogged("unpaired"), 2u);
+  EXPECT_TRUE(log.count("unpaired", 6.0));
+  EXPECT_EQ(log.total(), 6u);
+}
+
 std::string readFile(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
   std::ostringstream bytes;

@@ -4,16 +4,23 @@ namespace hdr_stereo {
 
 bool DropLog::count(const std::string& reason, double now_s) {
   ++total_;
-  auto [it, first] = reasons_.try_emplace(reason);
-  Reason& r = it->second;
+  Reason& r = reasons_[reason];
   ++r.count;
-  if (first || now_s - r.last_logged_s >= period_s_ || now_s < r.last_logged_s) {
+  if (!r.logged || now_s - r.last_logged_s >= period_s_ || now_s < r.last_logged_s) {
+    r.logged = true;
     r.last_logged_s = now_s;
     r.unlogged = 0;
     return true;
   }
   ++r.unlogged;
   return false;
+}
+
+void DropLog::countQuietly(const std::string& reason) {
+  ++total_;
+  Reason& r = reasons_[reason];
+  ++r.count;
+  ++r.unlogged;
 }
 
 std::uint64_t DropLog::count(const std::string& reason) const {

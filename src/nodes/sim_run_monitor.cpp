@@ -5,8 +5,8 @@
 // When the scene's trajectory is over and the pipeline has drained past its end,
 // it has mapper_node save the map, draws the map from above with the vehicle
 // path, compares it with the simulator's ground truth (surfaces a perfect
-// sensor would have seen), writes summary.md and run.yaml, then exits (the
-// launch file marks it required unless told otherwise, so the run stops).
+// sensor would have seen), writes summary.md and run.yaml, then exits; with
+// ~end_launch it ends the roslaunch run as Ctrl-C would (launch_end.h).
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <tf2_ros/transform_listener.h>
@@ -33,6 +33,7 @@
 #include "hdr_stereo/mapping/map_file.h"
 #include "hdr_stereo/mapping/top_view.h"
 #include "hdr_stereo/ros/camera_info_conversion.h"
+#include "hdr_stereo/ros/launch_end.h"
 #include "hdr_stereo/ros/parameters.h"
 #include "hdr_stereo/sim/scene_file.h"
 #include "hdr_stereo/sim/scene_renderer.h"
@@ -71,6 +72,7 @@ class SimRunMonitor {
     if (mode_ == "bracket") limits_ = pnh_.param<std::string>("limits", "");
     world_frame_ = pnh_.param<std::string>("world_frame", "world");
     camera_frame_ = pnh_.param<std::string>("camera_frame", "stereo_optical");
+    end_launch_ = hdr_stereo_ros::typedParam(pnh_, "end_launch", false);
     if (std::system(("mkdir -p '" + output_dir_ + "'").c_str()) != 0) {
       throw hdr_stereo_ros::ParameterError("parameter ~output_dir: cannot create " + output_dir_);
     }
@@ -143,6 +145,10 @@ class SimRunMonitor {
     finished_ = true;
     writeProgress(duration_s_);
     finish();
+    if (end_launch_ && !hdr_stereo_ros::endParentLaunch()) {
+      ROS_INFO(
+          "sim_run_monitor: run over; not started by roslaunch, so the other nodes keep running");
+    }
     ros::shutdown();
   }
 
@@ -270,6 +276,7 @@ class SimRunMonitor {
   tf2_ros::TransformListener tf_listener_;
   std::unique_ptr<hdr_stereo::sim::SceneRenderer> renderer_;
   std::string scene_, output_dir_, mode_, limits_, world_frame_, camera_frame_;
+  bool end_launch_ = false;  // end the roslaunch run when the run is over
   double top_view_min_z_ = 0.25, top_view_max_z_ = 2.5;
   double duration_s_ = 0.0, clock_start_s_ = 1.0, resolution_m_ = 0.25, max_range_m_ = 15.0;
   ros::Subscriber exposure_sub_, map_stats_sub_, disparity_stats_sub_, limits_sub_, left_info_sub_,

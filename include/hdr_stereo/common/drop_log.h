@@ -20,6 +20,9 @@ class DropLog {
   // message text, which carries sizes) at time `now_s`; true when this drop
   // should be logged now.
   bool count(const std::string& reason, double now_s);
+  // Counts one drop for `reason` that is not to be logged on its own (an
+  // expected one); the next logged line's count includes it.
+  void countQuietly(const std::string& reason);
 
   // Drops of `reason` since start or reset (0 for a reason never seen).
   std::uint64_t count(const std::string& reason) const;
@@ -35,6 +38,7 @@ class DropLog {
     std::uint64_t count = 0;
     std::uint64_t unlogged = 0;
     double last_logged_s = 0.0;
+    bool logged = false;  // a reason's first counted drop is logged at once
   };
   double period_s_;
   std::map<std::string, Reason> reasons_;

@@ -12,6 +12,13 @@ void FrameDrops::report(const std::string& reason, const std::string& what) {
             what.c_str(), static_cast<unsigned long long>(drops_.count(reason)));
 }
 
+void FrameDrops::skip(const std::string& reason, const std::string& what) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  drops_.countQuietly(reason);
+  ROS_DEBUG("stereo_node: frame skipped (%s): %s [%llu dropped for this reason]", reason.c_str(),
+            what.c_str(), static_cast<unsigned long long>(drops_.count(reason)));
+}
+
 void FrameDrops::fill(hdr_stereo::DisparityStats& stats) const {
   std::lock_guard<std::mutex> lock(mutex_);
   stats.frames_dropped = drops_.total();

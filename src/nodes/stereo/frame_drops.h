@@ -21,6 +21,9 @@ class FrameDrops {
 
   // reason: the short fixed name; what: the details for the log.
   void report(const std::string& reason, const std::string& what);
+  // A drop that is expected in a normal run (a pair skipped while the matcher
+  // was busy): counted as report() counts it, logged at DEBUG only.
+  void skip(const std::string& reason, const std::string& what);
   // The totals and per-reason counts into the frame's statistics message.
   void fill(hdr_stereo::DisparityStats& stats) const;
   // Diagnostic task: WARN when frames were dropped since the last call.

@@ -66,7 +66,9 @@ Stereo::Stereo(ros::NodeHandle nh, ros::NodeHandle pnh)
       [this](const auto& left, const auto& left_info, const auto& right, const auto& right_info) {
         match(left, left_info, right, right_info);
       },
-      [this](const std::string& reason, const std::string& what) { drops_.report(reason, what); });
+      [this](const std::string& reason, const std::string& what, bool expected) {
+        expected ? drops_.skip(reason, what) : drops_.report(reason, what);
+      });
   diagnostics_->start();
   ROS_INFO("stereo_node: matching %s pairs (%s sync), window %d, disparities %d..%d, %s SAD kernel",
            params_.imageTopic().c_str(), params_.approximate_sync ? "approximate" : "exact",

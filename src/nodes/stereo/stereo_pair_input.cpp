@@ -69,6 +69,7 @@ void StereoPairInput::onPair(const ImageConstPtr& left, const CameraInfoConstPtr
                              const ImageConstPtr& right, const CameraInfoConstPtr& right_info) {
   ++pairs_received_;
   ++pairs_total_;
+  paired_since_unpaired_ = true;
   pair_(left, left_info, right, right_info);
 }
 
@@ -86,8 +87,11 @@ void StereoPairInput::onUnpaired(const ImageConstPtr& left, const CameraInfoCons
                           : left_info  ? left_info->header.stamp
                           : right_info ? right_info->header.stamp
                                        : ros::Time();
-  dropped_("unpaired", "no pair formed at stamp " + std::to_string(stamp.toSec()) +
-                           " (missing:" + missing + "), newer messages came first");
+  dropped_("unpaired",
+           "no pair formed at stamp " + std::to_string(stamp.toSec()) + " (missing:" + missing +
+               "), newer messages came first",
+           paired_since_unpaired_);
+  paired_since_unpaired_ = false;
 }
 
 void StereoPairInput::checkSynchronized() {

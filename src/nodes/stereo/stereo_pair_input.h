@@ -29,8 +29,10 @@ class StereoPairInput {
   using PairCallback = std::function<void(
       const sensor_msgs::ImageConstPtr&, const sensor_msgs::CameraInfoConstPtr&,
       const sensor_msgs::ImageConstPtr&, const sensor_msgs::CameraInfoConstPtr&)>;
-  // reason, details (as FrameDrops::report).
-  using DropCallback = std::function<void(const std::string&, const std::string&)>;
+  // reason, details (as FrameDrops::report), and whether the drop is expected:
+  // a single pair lost between pairs that formed (the matcher was busy and a
+  // newer frame replaced one eye in its one-message queue), not a run of them.
+  using DropCallback = std::function<void(const std::string&, const std::string&, bool)>;
 
   StereoPairInput(ros::NodeHandle nh, const ros::NodeHandle& pnh, const StereoNodeParams& params,
                   PairCallback pair, DropCallback dropped);
@@ -74,6 +76,7 @@ class StereoPairInput {
   std::atomic<int> pairs_received_{0};
   std::atomic<std::uint64_t> received_total_[4] = {{0}, {0}, {0}, {0}};
   std::atomic<std::uint64_t> pairs_total_{0};
+  bool paired_since_unpaired_ = true;  // synchronizer callbacks: one thread
   ros::WallTimer sync_check_;
 };
 
