@@ -31,7 +31,8 @@ target_sources(hdr_stereo_ros PRIVATE
   src/ros/map_conversion.cpp)
 target_sources(hdr_stereo_nodes PRIVATE
   src/nodes/mapper/mapper.cpp
-  src/nodes/mapper/mapper_node_params.cpp)
+  src/nodes/mapper/mapper_node_params.cpp
+  src/nodes/mapper/octomap_server_params.cpp)
 target_sources(hdr_stereo_nodelets PRIVATE src/nodes/mapper/mapper_nodelet.cpp)
 hdr_stereo_add_node(mapper_node src/nodes/mapper_node.cpp)
 target_link_libraries(mapper_node hdr_stereo_nodes)

@@ -4,6 +4,7 @@
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <gtest/gtest.h>
+#include <hdr_stereo/BoundingBoxQuery.h>
 #include <hdr_stereo/MapStats.h>
 #include <hdr_stereo/SaveMap.h>
 #include <nav_msgs/OccupancyGrid.h>
@@ -329,6 +330,59 @@ TEST_F(MapperNodeTest, TakesOctomapServerNamesAndPublishesFreeCellsAndProjectedM
   }
   EXPECT_GE(occupied, 3u);
   EXPECT_GT(free_cells, occupied);
+}
+
+// octomap_server's pointcloud_min_z crops the wall (world z 0 .. 1 m) to its
+// upper half, latch false publishes unlatched, clear_bbx empties the map.
+TEST_F(MapperNodeTest, CropsByHeightPublishesUnlatchedAndClearsABox) {
+  ros::Publisher cloud = nh_.advertise<sensor_msgs::PointCloud2>("octomap_parity/points2", 10);
+  sensor_msgs::PointCloud2ConstPtr centres;
+  std::string latching;
+  using Event = ros::MessageEvent<const sensor_msgs::PointCloud2>;
+  ros::Subscriber centres_sub = nh_.subscribe<sensor_msgs::PointCloud2, const Event&>(
+      "octomap_parity/octomap_point_cloud_centers", 1,
+      boost::function<void(const Event&)>([&](const Event& event) {
+        centres = event.getMessage();
+        const auto header = event.getConnectionHeaderPtr();
+        latching = header ? (*header)["latching"] : "(no connection header)";
+      }));
+  ASSERT_TRUE(spinUntil([&] { return centres && centres->width > 0; }, 20.0,
+                        [&] { cloud.publish(wallCloud("camera")); }))
+      << "no occupied centres from the cropped wall";
+  EXPECT_EQ(latching, "0") << "~latch false: the map topics are not latched";
+  const auto points = hdr_stereo_ros::fromPointCloud2(*centres);
+  float min_z = 1e9f, max_z = -1e9f;
+  for (const auto& p : points) {
+    min_z = std::min(min_z, p.z());
+    max_z = std::max(max_z, p.z());
+  }
+  // 0.25 m voxels: the kept points (z 0.5 .. 1] lie in the voxels centred at
+  // 0.625, 0.875 and 1.125; without the crop, 0.125 and 0.375 too.
+  EXPECT_GT(min_z, 0.5f);
+  EXPECT_LT(max_z, 1.25f);
+
+  hdr_stereo::BoundingBoxQuery clear;
+  clear.request.min.x = clear.request.min.y = clear.request.min.z = -100.0;
+  clear.request.max.x = clear.request.max.y = clear.request.max.z = 100.0;
+  ASSERT_TRUE(ros::service::call("octomap_parity/clear_bbx", clear));
+  centres.reset();
+  EXPECT_TRUE(spinUntil([&] { return centres && centres->width == 0; }, 10.0))
+      << "occupied centres left after clear_bbx over the whole map";
+}
+
+// Each octomap_server parameter the mapper does not implement, when set, is
+// warned about by name at start (the ground would otherwise stay in the map
+// unnoticed); the node runs on.
+TEST(MapperNodeParameters, WarnsByNameOfEachOctomapServerParameterNotImplemented) {
+  const auto [status, output] = hdr_stereo::test::runCaptured(
+      "timeout -s INT 4 " HDR_STEREO_MAPPER_NODE
+      " __name:=ignored_names _filter_ground:=true _base_frame_id:=base_link _latch:=false");
+  EXPECT_EQ(status, 124) << "the node stopped by itself: " << output;
+  EXPECT_NE(output.find("~filter_ground (octomap_server's) is not implemented"), std::string::npos)
+      << output;
+  EXPECT_NE(output.find("~base_frame_id (octomap_server's) is not implemented"), std::string::npos)
+      << output;
+  EXPECT_EQ(output.find("~latch"), std::string::npos) << "latch is implemented: " << output;
 }
 
 // Ours and octomap_server's name for one parameter both set: refused, naming both.

@@ -143,6 +143,27 @@ TEST(CloudIntegrator, PointsBeyondMaxRangeClearFreeSpaceUpToMaxRange) {
   EXPECT_EQ(untouched.size(), 0u);
 }
 
+// octomap_server's pointcloud_min/max_x/y/z: a box with its bounds, nothing
+// non-finite inside.
+TEST(PointBox, HoldsThePointsWithinItsBounds) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  PointBox box;
+  EXPECT_FALSE(box.bounded());
+  EXPECT_TRUE(box.contains({1e30f, -1e30f, 0}));
+  EXPECT_FALSE(box.contains({nan, 0, 1})) << "NaN is in no box";
+  box.min.z() = 0.0f;
+  box.max.z() = 2.0f;
+  EXPECT_TRUE(box.bounded());
+  EXPECT_TRUE(box.contains({5, 0, 0.0f})) << "bounds included";
+  EXPECT_TRUE(box.contains({-5, 3, 2.0f}));
+  EXPECT_FALSE(box.contains({0, 0, -0.1f}));
+  EXPECT_FALSE(box.contains({0, 0, 2.01f}));
+  box.min.x() = -1.0f;
+  box.max.x() = 4.0f;
+  EXPECT_FALSE(box.contains({5, 0, 1}));
+  EXPECT_TRUE(box.contains({1, 2, 1}));
+}
+
 TEST(CloudIntegrator, DropsNearAndNonFinitePoints) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inf = std::numeric_limits<float>::infinity();

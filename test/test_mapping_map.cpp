@@ -433,6 +433,60 @@ TEST(OccupancyMap, LoadReplacesTheMapAndResetEmptiesIt) {
   EXPECT_EQ(stats.clouds_integrated, 0u);
 }
 
+// octomap_server's clear_bbx: the leaves in the box are free at the clamping
+// minimum, those clear of it keep their log-odds, and the tree's inner nodes
+// follow (a search in the box finds no occupied node).
+TEST(OccupancyMap, ClearBoxFreesTheBoxAndKeepsTheRest) {
+  auto map = mappedScene();
+  const auto before = test::voxelLogOdds(map->tree());
+  const auto& tree = map->tree();
+  // The lower half (in x) of the occupied voxels' extent, and all of y and z.
+  double lo = 1e9, hi = -1e9;
+  for (const auto& key : occupiedVoxelKeys(tree)) {
+    const double x = tree.keyToCoord(unpackKey(key)).x();
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+  }
+  ASSERT_LT(lo, hi);
+  const Eigen::Vector3d min(lo - 1.0, -100.0, -100.0), max(0.5 * (lo + hi), 100.0, 100.0);
+  double largest_leaf = 0.0;
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    largest_leaf = std::max(largest_leaf, it.getSize());
+  }
+  const std::size_t cleared = map->clearBox(min, max);
+  EXPECT_GT(cleared, 0u);
+  const float free_log_odds = octomap::logodds(OccupancyParams().clamp_min);
+  std::size_t inside = 0, outside = 0;
+  for (const auto& [packed, log_odds] : before) {
+    const octomap::point3d c = tree.keyToCoord(unpackKey(packed));
+    const bool in = c.x() >= min.x() && c.x() <= max.x();
+    const bool clear_of_it = c.x() > max.x() + largest_leaf;
+    octomap::OcTreeNode* node = tree.search(c);
+    ASSERT_NE(node, nullptr);
+    if (in) {
+      ++inside;
+      EXPECT_FLOAT_EQ(node->getLogOdds(), free_log_odds) << c;
+      EXPECT_FALSE(tree.isNodeOccupied(node));
+    } else if (clear_of_it) {
+      ++outside;
+      EXPECT_FLOAT_EQ(node->getLogOdds(), log_odds) << c;
+    }
+  }
+  EXPECT_GT(inside, 0u);
+  EXPECT_GT(outside, 0u);
+  // Inner nodes: the maximum of their children, as updateInnerOccupancy leaves them.
+  for (auto it = tree.begin_tree(), end = tree.end_tree(); it != end; ++it) {
+    if (!tree.nodeHasChildren(&*it)) continue;
+    float max_child = -1e9f;
+    for (unsigned i = 0; i < 8; ++i) {
+      if (tree.nodeChildExists(&*it, i)) {
+        max_child = std::max(max_child, tree.getNodeChild(&*it, i)->getLogOdds());
+      }
+    }
+    EXPECT_FLOAT_EQ(it->getLogOdds(), max_child);
+  }
+}
+
 TEST(MapStatistics, CountsVoxelsAtMapResolutionAndTheIntegratedClouds) {
   const auto map = mappedScene();
   const MapStatistics stats = map->statistics();

@@ -36,6 +36,22 @@ void OccupancyMap::reset() {
   counters_ = MapStatistics();
 }
 
+std::size_t OccupancyMap::clearBox(const Eigen::Vector3d& min, const Eigen::Vector3d& max) {
+  // octomap_server's clearBBXSrv, step for step: a pruned leaf partly in the
+  // box is set whole.
+  const float free_log_odds = octomap::logodds(tree_->getClampingThresMin());
+  std::size_t leaves = 0;
+  for (auto it = tree_->begin_leafs_bbx(octomap::point3d(min.x(), min.y(), min.z()),
+                                        octomap::point3d(max.x(), max.y(), max.z())),
+            end = tree_->end_leafs_bbx();
+       it != end; ++it) {
+    it->setLogOdds(free_log_odds);
+    ++leaves;
+  }
+  tree_->updateInnerOccupancy();
+  return leaves;
+}
+
 void OccupancyMap::save(const std::string& path) const {
   saveMap(*tree_, path);
 }

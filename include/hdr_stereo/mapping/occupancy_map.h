@@ -29,6 +29,10 @@ class OccupancyMap {
 
   // Empties the map and the counters.
   void reset();
+  // octomap_server's clear_bbx: every leaf in the box [min, max] (bounds
+  // included, the map frame, m) set to the clamping minimum (free, as sure as
+  // the map can be), inner nodes updated; returns the number of leaves set.
+  std::size_t clearBox(const Eigen::Vector3d& min, const Eigen::Vector3d& max);
   // Writes the map (.bt or .ot); throws MapFileError.
   void save(const std::string& path) const;
   // Replaces the map by a file's (whose resolution then wins) and resets the

@@ -36,11 +36,14 @@ Mapper::Mapper(ros::NodeHandle nh, ros::NodeHandle pnh)
     : nh_(nh),
       pnh_(pnh),
       params_(readMapperNodeParams(pnh)),
+      octomap_server_(readOctomapServerParams(pnh)),
       map_(params_.occupancy, params_.integration),
       tf_listener_(tf_buffer_),
       diagnostics_(nh, pnh, pnh.getNamespace()) {
   // Statuses named by the private namespace, not the process: as a nodelet the
   // process is the manager, shared with the other nodelets.
+  for (const auto& ignored : octomap_server_.ignored) ROS_WARN("mapper: %s", ignored.c_str());
+  const bool latch = octomap_server_.latch;
   if (!params_.map_file.empty()) {
     map_.load(params_.map_file);
     const double resolution = map_.tree().getResolution();
@@ -55,13 +58,13 @@ Mapper::Mapper(ros::NodeHandle nh, ros::NodeHandle pnh)
              map_.tree().getResolution());
   }
   markers_pub_ =
-      nh_.advertise<visualization_msgs::MarkerArray>("occupied_cells_vis_array", 1, true);
+      nh_.advertise<visualization_msgs::MarkerArray>("occupied_cells_vis_array", 1, latch);
   free_markers_pub_ =
-      nh_.advertise<visualization_msgs::MarkerArray>("free_cells_vis_array", 1, true);
-  projected_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("projected_map", 1, true);
+      nh_.advertise<visualization_msgs::MarkerArray>("free_cells_vis_array", 1, latch);
+  projected_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("projected_map", 1, latch);
 #ifdef HDR_STEREO_HAVE_OCTOMAP_MSGS
-  octomap_binary_pub_ = nh_.advertise<octomap_msgs::Octomap>("octomap_binary", 1, true);
-  octomap_full_pub_ = nh_.advertise<octomap_msgs::Octomap>("octomap_full", 1, true);
+  octomap_binary_pub_ = nh_.advertise<octomap_msgs::Octomap>("octomap_binary", 1, latch);
+  octomap_full_pub_ = nh_.advertise<octomap_msgs::Octomap>("octomap_full", 1, latch);
   const auto serve = [this](bool binary) {
     return [this, binary](octomap_msgs::GetOctomap::Request&,
                           octomap_msgs::GetOctomap::Response& response) {
@@ -77,10 +80,11 @@ Mapper::Mapper(ros::NodeHandle nh, ros::NodeHandle pnh)
       nh_.advertiseService<octomap_msgs::GetOctomap::Request, octomap_msgs::GetOctomap::Response>(
           "octomap_full", serve(false));
 #endif
-  centres_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("octomap_point_cloud_centers", 1, true);
+  centres_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("octomap_point_cloud_centers", 1, latch);
   stats_pub_ = nh_.advertise<hdr_stereo::MapStats>("map_stats", 10);
   save_srv_ = nh_.advertiseService("save_map", &Mapper::saveMap, this);
   reset_srv_ = nh_.advertiseService("reset", &Mapper::reset, this);
+  clear_bbx_srv_ = nh_.advertiseService("clear_bbx", &Mapper::clearBox, this);
 
   tf_filter_ = std::make_unique<tf2_ros::MessageFilter<sensor_msgs::PointCloud2>>(
       tf_buffer_, params_.world_frame, static_cast<std::uint32_t>(params_.queue_size), nh_);
@@ -253,7 +257,21 @@ void Mapper::integrationLoop() {
       }
       sensor_points.resize(kept);
       uncertainty.resize(has_uncertainty ? kept : 0);
-      const auto points = hdr_stereo::mapping::transformCloud(sensor_points, job.world_from_sensor);
+      auto points = hdr_stereo::mapping::transformCloud(sensor_points, job.world_from_sensor);
+      // octomap_server's pointcloud_min/max_*: the points outside the box go,
+      // with their uncertainty.
+      const auto& box = octomap_server_.pointcloud_box;
+      if (box.bounded()) {
+        std::size_t inside = 0;
+        for (std::size_t i = 0; i < points.size(); ++i) {
+          if (!box.contains(points[i])) continue;
+          points[inside] = points[i];
+          if (has_uncertainty) uncertainty[inside] = uncertainty[i];
+          ++inside;
+        }
+        points.resize(inside);
+        if (has_uncertainty) uncertainty.resize(inside);
+      }
       std::lock_guard<std::mutex> lock(map_mutex_);
       const auto start = ros::WallTime::now();
       const auto result = map_.integrate(points, job.world_from_sensor.translation().cast<float>(),
@@ -333,21 +351,32 @@ void Mapper::publishMap(const ros::TimerEvent& event) {
 void Mapper::publishMapUnguarded(const ros::TimerEvent&) {
   const ros::Time now = ros::Time::now();
   std::lock_guard<std::mutex> lock(map_mutex_);
-  if (markers_pub_.getNumSubscribers() > 0 || markers_pub_.isLatched()) {
+  // As octomap_server: latched topics at every change, the others only when
+  // someone listens (~latch false).
+  const auto wanted = [](const ros::Publisher& pub) {
+    return pub.isLatched() || pub.getNumSubscribers() > 0;
+  };
+  if (wanted(markers_pub_)) {
     markers_pub_.publish(toOccupiedCellsMarkers(map_.tree(), params_.world_frame, now));
   }
-  centres_pub_.publish(toOccupiedCentres(map_.tree(), params_.world_frame, now));
+  if (wanted(centres_pub_)) {
+    centres_pub_.publish(toOccupiedCentres(map_.tree(), params_.world_frame, now));
+  }
   // As octomap_server: free cells only with ~publish_free_space (an empty array otherwise).
-  free_markers_pub_.publish(params_.publish_free_space
-                                ? toFreeCellsMarkers(map_.tree(), params_.world_frame, now)
-                                : visualization_msgs::MarkerArray());
-  try {
-    projected_pub_.publish(
-        toOccupancyGrid(hdr_stereo::mapping::projectMap(map_.tree(), params_.occupancy_min_z,
-                                                        params_.occupancy_max_z),
-                        params_.world_frame, now));
-  } catch (const hdr_stereo::mapping::ProjectedMapTooLarge& error) {
-    ROS_ERROR_THROTTLE(60.0, "projected_map not published: %s", error.what());
+  if (wanted(free_markers_pub_)) {
+    free_markers_pub_.publish(params_.publish_free_space
+                                  ? toFreeCellsMarkers(map_.tree(), params_.world_frame, now)
+                                  : visualization_msgs::MarkerArray());
+  }
+  if (wanted(projected_pub_)) {
+    try {
+      projected_pub_.publish(
+          toOccupancyGrid(hdr_stereo::mapping::projectMap(map_.tree(), params_.occupancy_min_z,
+                                                          params_.occupancy_max_z),
+                          params_.world_frame, now));
+    } catch (const hdr_stereo::mapping::ProjectedMapTooLarge& error) {
+      ROS_ERROR_THROTTLE(60.0, "projected_map not published: %s", error.what());
+    }
   }
 #ifdef HDR_STEREO_HAVE_OCTOMAP_MSGS
   // Latched, as octomap_server with latch: a late subscriber gets the last map.
@@ -433,6 +462,23 @@ bool Mapper::reset(std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
     publishStats(header);
   }
   ROS_INFO("map reset");
+  return true;
+}
+
+bool Mapper::clearBox(hdr_stereo::BoundingBoxQuery::Request& request,
+                      hdr_stereo::BoundingBoxQuery::Response&) {
+  awaitIntegration();  // the clouds received before the call are in the map first
+  std::size_t leaves = 0;
+  {
+    std::lock_guard<std::mutex> lock(map_mutex_);
+    leaves = map_.clearBox(Eigen::Vector3d(request.min.x, request.min.y, request.min.z),
+                           Eigen::Vector3d(request.max.x, request.max.y, request.max.z));
+  }
+  ROS_INFO("clear_bbx: %zu leaves in (%.2f, %.2f, %.2f) .. (%.2f, %.2f, %.2f) set free", leaves,
+           request.min.x, request.min.y, request.min.z, request.max.x, request.max.y,
+           request.max.z);
+  map_changed_ = true;
+  publishMap(ros::TimerEvent());
   return true;
 }
 

@@ -2,6 +2,7 @@
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <dynamic_reconfigure/server.h>
+#include <hdr_stereo/BoundingBoxQuery.h>
 #include <hdr_stereo/MapperConfig.h>
 #include <hdr_stereo/SaveMap.h>
 #include <nav_msgs/OccupancyGrid.h>
@@ -28,6 +29,7 @@
 #include "hdr_stereo/common/drop_log.h"
 #include "hdr_stereo/mapping/occupancy_map.h"
 #include "mapper_node_params.h"
+#include "octomap_server_params.h"
 
 namespace hdr_stereo_ros {
 
@@ -70,6 +72,8 @@ class Mapper {
   void publishMapUnguarded(const ros::TimerEvent& event);
   bool saveMap(hdr_stereo::SaveMap::Request& request, hdr_stereo::SaveMap::Response& response);
   bool reset(std_srvs::Empty::Request& request, std_srvs::Empty::Response& response);
+  bool clearBox(hdr_stereo::BoundingBoxQuery::Request& request,
+                hdr_stereo::BoundingBoxQuery::Response& response);
   void autosave(const ros::WallTimerEvent& event);
   void reconfigure(hdr_stereo::MapperConfig& config, std::uint32_t level);
 #ifdef HDR_STEREO_HAVE_OCTOMAP_MSGS
@@ -86,6 +90,7 @@ class Mapper {
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
   MapperNodeParams params_;
+  OctomapServerParams octomap_server_;
   std::mutex map_mutex_;  // map_ and the statistics published with it
   hdr_stereo::mapping::OccupancyMap map_;
   std::mutex drops_mutex_;  // clouds_dropped_ and drops_
@@ -126,6 +131,7 @@ class Mapper {
   ros::Publisher stats_pub_;
   ros::ServiceServer save_srv_;
   ros::ServiceServer reset_srv_;
+  ros::ServiceServer clear_bbx_srv_;
   ros::Timer publish_timer_;
   ros::WallTimer autosave_timer_;
   // The server's own lock, held when the node sets the server's values
