@@ -30,15 +30,20 @@ pkg_check_modules(DC1394 REQUIRED libdc1394-2)
 find_package(benchmark QUIET)
 
 add_message_files(FILES ExposureInfo.msg ExposureLimits.msg DisparityStats.msg MapStats.msg)
-add_service_files(FILES SaveMap.srv)
-generate_messages(DEPENDENCIES std_msgs)
+add_service_files(FILES SaveMap.srv BoundingBoxQuery.srv)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 generate_dynamic_reconfigure_options(cfg/Camera.cfg cfg/Stereo.cfg cfg/Mapper.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES hdr_stereo_core
-  CATKIN_DEPENDS message_runtime roscpp std_msgs sensor_msgs stereo_msgs
+  CATKIN_DEPENDS message_runtime roscpp std_msgs std_srvs geometry_msgs sensor_msgs stereo_msgs
+    visualization_msgs nav_msgs rosgraph_msgs dynamic_reconfigure nodelet
   DEPENDS OpenCV EIGEN3 OCTOMAP)
+# catkin_lint asks for include_directories(${catkin_INCLUDE_DIRS}) on every
+# target; only the ROS adapters get them (target_include_directories in
+# cmake/hdr_stereo_targets.cmake), so that the core library cannot include ROS.
+#catkin_lint: ignore unused_catkin_include_dirs
 
 include(cmake/hdr_stereo_targets.cmake)
 
@@ -64,8 +69,12 @@ include(cmake/experiments.cmake)
 include(cmake/bag.cmake)
 include(cmake/rviz.cmake)
 include(cmake/launch.cmake)
+include(cmake/lint.cmake)
 include(cmake/fuzz.cmake)
 hdr_stereo_add_gtests_target()
 
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config scenes DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+catkin_install_python(PROGRAMS src/nodes/end_launch_after.py src/nodes/make_dir_then.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

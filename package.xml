@@ -10,6 +10,10 @@
   </description>
   <maintainer email="hdr_stereo@example.com">hdr_stereo developers</maintainer>
   <license>BSD</license>
+  <url type="website">https://github.com/hdr-stereo/hdr_stereo</url>
+  <url type="repository">https://github.com/hdr-stereo/hdr_stereo</url>
+  <url type="bugtracker">https://github.com/hdr-stereo/hdr_stereo/issues</url>
+  <author>hdr_stereo developers</author>
 
   <buildtool_depend>catkin</buildtool_depend>
   <build_depend>message_generation</build_depend>
@@ -47,6 +51,8 @@
   <!-- scripts/make_figures draws doc/results with it -->
   <exec_depend>python3-matplotlib</exec_depend>
 
+  <!-- roslaunch-check of every launch file -->
+  <test_depend>roslaunch</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>

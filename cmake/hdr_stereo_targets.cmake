@@ -50,7 +50,7 @@ function(hdr_stereo_add_node_library)
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 endfunction()
 
-# The nodelets of nodelet_plugins.xml, one thin wrapper per node class. Kept
+# The nodelets of nodelet_plugins.xml (installed by CMakeLists.txt), one thin wrapper per node class. Kept
 # apart from hdr_stereo_nodes so that the node executables do not carry
 # pluginlib registrations.
 function(hdr_stereo_add_nodelet_library)
@@ -60,7 +60,6 @@ function(hdr_stereo_add_nodelet_library)
   install(TARGETS hdr_stereo_nodelets
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-  install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 endfunction()
 
 # A ROS node: the only kind of target that sees catkin's (ROS) include paths.
