@@ -70,6 +70,7 @@
   <arg name="hit_threshold" default="2" />
   <arg name="max_range" default="15.0" />
   <arg name="map_file" default="" />
+  <arg name="save_directory" default="" doc="save_map writes only here or below; empty: $ROS_HOME" />
 
   <node if="$(arg camera_and_stereo)" ns="$(arg camera)" pkg="nodelet" type="nodelet"
         name="$(arg manager)" args="manager" output="screen" required="true" />
@@ -97,5 +98,6 @@
     <arg name="hit_threshold" value="$(arg hit_threshold)" />
     <arg name="max_range" value="$(arg max_range)" />
     <arg name="map_file" value="$(arg map_file)" />
+    <arg name="save_directory" value="$(arg save_directory)" />
   </include>
 </launch>
