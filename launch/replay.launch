@@ -22,13 +22,12 @@
 
   <param name="/use_sim_time" value="true" />
 
-  <arg name="play_args" value="$(eval '--clock --quiet --wait-for-subscribers --rate ' + str(arg('rate')) + ' ' + arg('bag') + ' --topics /tf /tf_static ' + arg('camera').rstrip('/') + '/left/' + arg('image') + ' ' + arg('camera').rstrip('/') + '/right/' + arg('image') + ' ' + arg('camera').rstrip('/') + '/left/camera_info ' + arg('camera').rstrip('/') + '/right/camera_info ' + arg('camera').rstrip('/') + '/exposure_info')" />
   <node unless="$(arg exit_at_end)" pkg="rosbag" type="play" name="play" output="screen"
-        args="$(arg play_args)" />
+        args="$(eval '--clock --quiet --wait-for-subscribers --rate ' + str(arg('rate')) + ' ' + arg('bag') + ' --topics /tf /tf_static ' + arg('camera').rstrip('/') + '/left/' + arg('image') + ' ' + arg('camera').rstrip('/') + '/right/' + arg('image') + ' ' + arg('camera').rstrip('/') + '/left/camera_info ' + arg('camera').rstrip('/') + '/right/camera_info ' + arg('camera').rstrip('/') + '/exposure_info')" />
   <!-- exit_at_end: when the bag is over, end the launch as Ctrl-C does (a
        required node ending is reported as a failure). -->
   <node if="$(arg exit_at_end)" pkg="hdr_stereo" type="end_launch_after.py" name="play"
-        output="screen" args="rosrun rosbag play $(arg play_args)" />
+        output="screen" args="$(eval 'rosrun rosbag play --clock --quiet --wait-for-subscribers --rate ' + str(arg('rate')) + ' ' + arg('bag') + ' --topics /tf /tf_static ' + arg('camera').rstrip('/') + '/left/' + arg('image') + ' ' + arg('camera').rstrip('/') + '/right/' + arg('image') + ' ' + arg('camera').rstrip('/') + '/left/camera_info ' + arg('camera').rstrip('/') + '/right/camera_info ' + arg('camera').rstrip('/') + '/exposure_info')" />
 
   <node if="$(arg nodelets)" pkg="nodelet" type="nodelet" name="replay_manager" args="manager"
         output="screen" required="true" />
