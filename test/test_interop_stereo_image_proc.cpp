@@ -107,9 +107,12 @@ TEST(InteropStereoImageProc, SameFramesAgreeWhereBothAreValid) {
   EXPECT_GE(static_cast<double>(within) / both, 0.99);
   EXPECT_LT(sum_abs / both, 0.05);
 
-  // points2: stereo_image_proc's layout, field for field.
-  ASSERT_EQ(our_cloud->fields.size(), their_cloud->fields.size());
-  for (std::size_t i = 0; i < our_cloud->fields.size(); ++i) {
+  // points2: stereo_image_proc's layout, field for field, then the depth
+  // sensor model's range_sigma and footprint inside the same point_step.
+  ASSERT_EQ(our_cloud->fields.size(), their_cloud->fields.size() + 2);
+  EXPECT_EQ(our_cloud->fields[their_cloud->fields.size()].name, "range_sigma");
+  EXPECT_EQ(our_cloud->fields[their_cloud->fields.size() + 1].name, "footprint");
+  for (std::size_t i = 0; i < their_cloud->fields.size(); ++i) {
     EXPECT_EQ(our_cloud->fields[i].name, their_cloud->fields[i].name);
     EXPECT_EQ(our_cloud->fields[i].offset, their_cloud->fields[i].offset);
     EXPECT_EQ(our_cloud->fields[i].datatype, their_cloud->fields[i].datatype);

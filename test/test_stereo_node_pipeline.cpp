@@ -190,11 +190,16 @@ TEST_F(StereoNodePipeline, ImagesInDisparityPointsAndStatsOut) {
   EXPECT_FLOAT_EQ(floatAt(d.image.data, 0), -1.0f);
 
   // points2: organised, stereo_image_proc's x y z rgb (no confidence by
-  // default), depth fx B / d.
+  // default) and each point's range_sigma and footprint for the mapper's depth
+  // sensor model, depth fx B / d.
   const auto points = got_.points;
   const auto& p = *points;
-  ASSERT_EQ(p.fields.size(), 4u);
+  ASSERT_EQ(p.fields.size(), 6u);
   EXPECT_EQ(p.fields[3].name, "rgb");
+  EXPECT_EQ(p.fields[4].name, "range_sigma");
+  EXPECT_EQ(p.fields[4].offset, 24u);
+  EXPECT_EQ(p.fields[5].name, "footprint");
+  EXPECT_EQ(p.fields[5].offset, 28u);
   EXPECT_EQ(p.point_step, 32u);
   EXPECT_EQ(p.width, static_cast<uint32_t>(kWidth));
   EXPECT_EQ(p.height, static_cast<uint32_t>(kHeight));
@@ -202,6 +207,10 @@ TEST_F(StereoNodePipeline, ImagesInDisparityPointsAndStatsOut) {
   const size_t centre = (kHeight / 2) * p.row_step + (kWidth * 3 / 4) * p.point_step;
   const double depth = model_.depthFromDisparity(kShift);
   EXPECT_NEAR(floatAt(p.data, centre + 8), depth, 0.03 * depth);
+  // The footprint is z / f (every pixel a point); the range sigma that of the
+  // frame's measured noise, r^2 sigma_d / (f B) >= 0.
+  EXPECT_NEAR(floatAt(p.data, centre + 28), depth / model_.fx, 0.03 * depth / model_.fx);
+  EXPECT_GE(floatAt(p.data, centre + 24), 0.0f);
   EXPECT_TRUE(std::isnan(floatAt(p.data, 0)));
 
   // Confidence image.
