@@ -47,6 +47,7 @@
 #include "hdr_stereo/mapping/top_view.h"
 #include "hdr_stereo/sim/visible_surfaces.h"
 #include "hdr_stereo/stereo/disparity_merge.h"
+#include "hdr_stereo/stereo/disparity_noise.h"
 #include "hdr_stereo/stereo/disparity_quality.h"
 #include "hdr_stereo/stereo/disparity_statistics.h"
 #include "hdr_stereo/stereo/reprojection.h"
@@ -133,8 +134,12 @@ DriveResult mapDrive(const Options& options, const std::string& scene,
     for (auto it = points.begin<cv::Vec3f>(); it != points.end<cv::Vec3f>(); ++it) {
       cloud.emplace_back((*it)[0], (*it)[1], (*it)[2]);
     }
+    // The depth sensor model's input, as drive_experiment and stereo_node give it.
+    const auto uncertainty = hs::mapping::cloudUncertainty(
+        cloud, hs::stereo::measureDepthUncertainty(disparity.disparity, model,
+                                                   rig.matcherParams().window_size));
     result.map->integrate(hs::mapping::transformCloud(cloud, pose),
-                          pose.translation().cast<float>());
+                          pose.translation().cast<float>(), &uncertainty);
   }
   result.valid_per_s = end_s > 0.0 ? valid_sum / end_s : 0.0;
   // Recall against what a perfect sensor sees within the same range.
@@ -143,7 +148,9 @@ DriveResult mapDrive(const Options& options, const std::string& scene,
   ExperimentRig truth_rig(probe);
   hs::sim::VisibleSurfaceOptions truth_options;
   truth_options.resolution_m = options.resolution_m;
-  truth_options.max_range_m = range_m;
+  // A mapper without a fixed range (0: the sensor model's own) is judged
+  // against the truth's default range.
+  if (range_m > 0.0) truth_options.max_range_m = range_m;
   const auto reference = hs::sim::computeVisibleSurfaceVoxels(
       &truth_rig.camera().renderer(), truth_rig.camera().model(), truth_options);
   std::vector<Eigen::Vector3d> centres;
