@@ -40,6 +40,12 @@ hdr_stereo_add_gtest(test_stereo_sad_kernel test/test_stereo_sad_kernel.cpp)
 hdr_stereo_add_gtest(test_stereo_speckle_filter test/test_stereo_speckle_filter.cpp)
 hdr_stereo_add_gtest(test_stereo_merge test/test_stereo_merge.cpp)
 hdr_stereo_add_gtest(test_stereo_quality test/test_stereo_quality.cpp)
+# ... and the tool's command line, checked whole before any matching.
+if(TARGET test_stereo_quality)
+  add_dependencies(test_stereo_quality stereo_quality)
+  target_compile_definitions(test_stereo_quality PRIVATE
+    HDR_STEREO_STEREO_QUALITY="$<TARGET_FILE:stereo_quality>")
+endif()
 hdr_stereo_add_gtest(test_stereo_disparity_noise test/test_stereo_disparity_noise.cpp)
 hdr_stereo_add_gtest(test_stereo_rectification test/test_stereo_rectification.cpp)
 # Message conversions: a gtest without master, so it links the ROS adapter library.

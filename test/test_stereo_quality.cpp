@@ -6,7 +6,12 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <cstdio>
 #include <string>
+#include <tuple>
+#include <utility>
+
+#include <sys/wait.h>
 
 #include "hdr_stereo/stereo/block_matcher.h"
 #include "hdr_stereo/stereo/disparity_quality.h"
@@ -52,4 +57,33 @@ TEST(DisparityQuality, CountsValidKnownAndBadPixels) {
 
 }  // namespace
 }  // namespace stereo
+// tools/stereo_quality: --help prints the usage; a bad value or a missing
+// scene file is refused (exit 2, naming it) before any matching starts.
+std::pair<int, std::string> runTool(const std::string& args) {
+  FILE* pipe =
+      ::popen((std::string(HDR_STEREO_STEREO_QUALITY) + " " + args + " 2>&1").c_str(), "r");
+  std::string output;
+  char buffer[512];
+  while (pipe && std::fgets(buffer, sizeof(buffer), pipe) != nullptr) output += buffer;
+  const int status = pipe ? ::pclose(pipe) : -1;
+  return {status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+TEST(StereoQualityTool, ChecksItsWholeCommandLineBeforeItStarts) {
+  auto [status, output] = runTool("--help");
+  EXPECT_EQ(status, 0) << output;
+  EXPECT_NE(output.find("usage: stereo_quality"), std::string::npos) << output;
+  for (const char* bad : {"--window 4", "--disparities 50", "--bogus", "/nonexistent",
+                          "--data /nonexistent", "a 15 x"}) {
+    std::tie(status, output) = runTool(bad);
+    EXPECT_EQ(status, 2) << bad << ": " << output;
+    EXPECT_EQ(output.find("scene    |"), std::string::npos) << bad << ": the run started";
+  }
+  std::tie(status, output) = runTool("--window 4");
+  EXPECT_NE(output.find("window_size = 4"), std::string::npos) << output;
+  std::tie(status, output) = runTool("/nonexistent");
+  EXPECT_NE(output.find("missing /nonexistent/middlebury/Aloe/view1.png"), std::string::npos)
+      << output;
+}
+
 }  // namespace hdr_stereo

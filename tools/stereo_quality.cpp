@@ -2,16 +2,21 @@
 // scenes (../shared/data/middlebury, single exposure), same window and disparity
 // range (stereo_image_proc's defaults: 15 and 64) and StereoBM otherwise at
 // stereo_image_proc's defaults. Prints valid fraction and bad-2 rate per scene.
-//   build/devel/lib/hdr_stereo/stereo_quality [data_dir] [window] [disparities]
-// Its last line is one JSON object {scene: {ours: {valid, bad2}, stereo_bm:
-// {valid, bad2}}, all: ...}. Exit status 0 when ours reaches StereoBM's valid
-// fraction at no higher bad-2 on every scene, 1 otherwise, 2 on missing data.
+//   build/devel/lib/hdr_stereo/stereo_quality [--data DIR] [--window N] [--disparities N]
+// (or the three positionally, as before: [data_dir] [window] [disparities]).
+// The whole command line and the six scenes' files are checked before any
+// matching; --help prints the usage. Its last line is one JSON object {scene: {ours: {valid, bad2},
+// stereo_bm: {valid, bad2}}, all: ...}. Exit status 0 when ours reaches StereoBM's valid fraction
+// at no higher bad-2 on every scene, 1 otherwise, 2 on missing data.
 #include <opencv2/imgcodecs.hpp>
 
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "experiment_cli.h"
 #include "hdr_stereo/stereo/block_matcher.h"
@@ -39,14 +44,64 @@ hdr_stereo::experiments::JsonObject json(const hdr_stereo::stereo::DisparityQual
       .add("stereo_bm",
            JsonObject().add("valid", bm.valid_fraction(), 5).add("bad2", bm.bad_rate(), 5));
 }
+
+const char* const kScenes[] = {"Aloe", "Art", "Books", "Cloth1", "Dolls", "Moebius"};
+
+const char* const kUsage =
+    "usage: stereo_quality [--data DIR] [--window N] [--disparities N]\n"
+    "       stereo_quality [data_dir] [window] [disparities]\n"
+    "  DIR holds middlebury/<scene>/view1.png, view5.png, disp1.png (default " HDR_STEREO_DATA_DIR
+    ")\n"
+    "  --window: correlation window, odd, as stereo_image_proc's (default 15)\n"
+    "  --disparities: disparity range, a multiple of 16 (default 64)\n";
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace hdr_stereo::stereo;
-  const std::string data = argc > 1 ? argv[1] : HDR_STEREO_DATA_DIR;
+  std::string data = HDR_STEREO_DATA_DIR;
   MatcherParams ours;  // our defaults for everything but window and range
-  ours.window_size = argc > 2 ? std::atoi(argv[2]) : 15;
-  ours.num_disparities = argc > 3 ? std::atoi(argv[3]) : 64;
+  ours.window_size = 15;
+  ours.num_disparities = 64;
+  std::vector<std::string> positional;
+  hdr_stereo::experiments::CommandLine cli("stereo_quality", kUsage);
+  cli.option("--data", &data)
+      .option("--window", &ours.window_size)
+      .option("--disparities", &ours.num_disparities)
+      .positional(&positional);
+  try {
+    if (!cli.parse(argc, argv)) return 0;
+    if (positional.size() > 3) {
+      throw std::invalid_argument("at most three arguments (data_dir window disparities), got " +
+                                  std::to_string(positional.size()));
+    }
+    const auto number = [](const std::string& name, const std::string& text) {
+      std::size_t used = 0;
+      int value = 0;
+      try {
+        value = std::stoi(text, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != text.size() || text.empty()) {
+        throw std::invalid_argument(name + " = '" + text + "' is not a whole number");
+      }
+      return value;
+    };
+    if (positional.size() > 0) data = positional[0];
+    if (positional.size() > 1) ours.window_size = number("window", positional[1]);
+    if (positional.size() > 2) ours.num_disparities = number("disparities", positional[2]);
+    const std::string error = ours.validate();
+    if (!error.empty()) throw std::invalid_argument(error);
+    for (const char* scene : kScenes) {
+      for (const char* file : {"view1.png", "view5.png", "disp1.png"}) {
+        const std::string path = data + "/middlebury/" + scene + "/" + file;
+        if (!std::ifstream(path)) throw std::invalid_argument("missing " + path + " (--data)");
+      }
+    }
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "stereo_quality: %s\n%s", e.what(), kUsage);
+    return 2;
+  }
   // StereoBM as stereo_image_proc configures it (Disparity.cfg defaults; its
   // speckle_range 4 is in StereoBM's 1/16 pixels).
   MatcherParams bm;
@@ -68,7 +123,7 @@ int main(int argc, char** argv) {
   bool all_pass = true;
   DisparityQuality sum_ours, sum_bm;
   hdr_stereo::experiments::JsonObject scenes_json;
-  for (const char* scene : {"Aloe", "Art", "Books", "Cloth1", "Dolls", "Moebius"}) {
+  for (const char* scene : kScenes) {
     const std::string dir = data + "/middlebury/" + scene + "/";
     const cv::Mat left = cv::imread(dir + "view1.png", cv::IMREAD_GRAYSCALE);
     const cv::Mat right = cv::imread(dir + "view5.png", cv::IMREAD_GRAYSCALE);
