@@ -40,6 +40,16 @@ if(TARGET test_compare_techniques)
     HDR_STEREO_DRIVE_EXPERIMENT="$<TARGET_FILE:drive_experiment>")
 endif()
 
+# The experiment tools refuse a bad command line before any work (no result
+# folder made).
+hdr_stereo_add_gtest(test_experiment_command_lines test/test_experiment_command_lines.cpp)
+if(TARGET test_experiment_command_lines)
+  add_dependencies(test_experiment_command_lines drive_experiment corner_experiment)
+  target_compile_definitions(test_experiment_command_lines PRIVATE
+    HDR_STEREO_DRIVE_EXPERIMENT="$<TARGET_FILE:drive_experiment>"
+    HDR_STEREO_CORNER_EXPERIMENT="$<TARGET_FILE:corner_experiment>")
+endif()
+
 # A diagnostic of the mapper's depth sensor model (doc/results/sensor_model):
 # the truth-free disparity noise estimate against the simulator's true error.
 # Not installed: it is no part of the product.

@@ -34,6 +34,7 @@
 
 #include "experiment_cli.h"
 #include "experiment_rig.h"
+#include "hdr_stereo/camera/sim_camera_preset.h"
 #include "hdr_stereo/exposure/exposure_scheduler.h"
 #include "hdr_stereo/exposure/exposure_space.h"
 #include "hdr_stereo/stereo/block_matcher.h"
@@ -423,6 +424,7 @@ hs::experiments::CommandLine commandLine(Options* o) {
 }
 
 void validate(const Options& options) {
+  hs::camera::parseSimCameraPreset(options.camera);  // an unknown preset fails here, not mid-run
   if (options.fixed_sweep < 21 || options.fixed_sweep > 101) {
     throw std::invalid_argument("--fixed-sweep " + std::to_string(options.fixed_sweep) +
                                 " is outside [21, 101]");

@@ -383,6 +383,17 @@ int main(int argc, char** argv) {
     if (options.start_frames < 0) throw std::invalid_argument("--start-frames must be >= 0");
     if (options.seed < 0) throw std::invalid_argument("--seed must be >= 0");
     hs::mapping::parseSensorModel(options.sensor_model);  // an unknown name fails here
+    hs::camera::parseSimCameraPreset(options.camera);     // and an unknown preset
+    {
+      hs::mapping::OccupancyParams check;  // the mapper's own resolution check
+      check.resolution = options.resolution_m;
+      const std::string problem = check.validate();
+      if (!problem.empty()) throw std::invalid_argument("--resolution: " + problem);
+    }
+    if (options.width <= 0 || options.height <= 0) {
+      throw std::invalid_argument("--width " + std::to_string(options.width) + " --height " +
+                                  std::to_string(options.height) + " must be > 0 pixels");
+    }
     {
       hs::mapping::IntegrationParams check;  // the mapper's own range check
       check.max_range = options.max_range_m;
