@@ -44,10 +44,13 @@ endif()
 # folder made).
 hdr_stereo_add_gtest(test_experiment_command_lines test/test_experiment_command_lines.cpp)
 if(TARGET test_experiment_command_lines)
-  add_dependencies(test_experiment_command_lines drive_experiment corner_experiment)
+  add_dependencies(test_experiment_command_lines drive_experiment corner_experiment sim_snapshot
+    sim_doc_images)
   target_compile_definitions(test_experiment_command_lines PRIVATE
     HDR_STEREO_DRIVE_EXPERIMENT="$<TARGET_FILE:drive_experiment>"
-    HDR_STEREO_CORNER_EXPERIMENT="$<TARGET_FILE:corner_experiment>")
+    HDR_STEREO_CORNER_EXPERIMENT="$<TARGET_FILE:corner_experiment>"
+    HDR_STEREO_SIM_SNAPSHOT="$<TARGET_FILE:sim_snapshot>"
+    HDR_STEREO_SIM_DOC_IMAGES="$<TARGET_FILE:sim_doc_images>")
 endif()
 
 # A diagnostic of the mapper's depth sensor model (doc/results/sensor_model):

@@ -1,6 +1,8 @@
-// The experiment tools check their whole command line before they start: an
-// unknown camera preset or a voxel size out of the mapper's range is refused,
-// naming the flag, with no result folder made and nothing run.
+// The experiment and scene tools check their whole command line before they
+// start: an unknown camera preset, a voxel size out of the mapper's range, a
+// number that is not one, an unknown option, a missing data folder are
+// refused by name, with no result folder made and nothing run; --help prints
+// the usage.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -48,7 +50,21 @@ TEST(ExperimentCommandLines, BadValuesAreRefusedBeforeAnyWork) {
     EXPECT_FALSE(exists(out)) << c.tool << " " << c.args << " made " << out << " before refusing";
     ::rmdir(out.c_str());
   }
-  for (const char* tool : {HDR_STEREO_DRIVE_EXPERIMENT, HDR_STEREO_CORNER_EXPERIMENT}) {
+  // The scene tools: numbers that are not numbers, unknown options, and --help.
+  const Case scene_tools[] = {
+      {HDR_STEREO_SIM_SNAPSHOT, "scenes/corner_lamp.yaml /tmp/x 5ms", "shutter_s = '5ms'"},
+      {HDR_STEREO_SIM_SNAPSHOT, "scenes/corner_lamp.yaml /tmp/x 0", "must be > 0"},
+      {HDR_STEREO_SIM_SNAPSHOT, "--bogus scenes/corner_lamp.yaml /tmp/x", "unknown option --bogus"},
+      {HDR_STEREO_SIM_DOC_IMAGES, "/tmp/x /nonexistent", "/nonexistent/Art/view1.png"},
+      {HDR_STEREO_SIM_DOC_IMAGES, "--bogus", "unknown option --bogus"},
+  };
+  for (const auto& c : scene_tools) {
+    const auto [status, output] = run(std::string("timeout 60 ") + c.tool + " " + c.args);
+    EXPECT_EQ(status, 2) << c.tool << " " << c.args << ": " << output;
+    EXPECT_NE(output.find(c.named), std::string::npos) << c.tool << " " << c.args << ": " << output;
+  }
+  for (const char* tool : {HDR_STEREO_DRIVE_EXPERIMENT, HDR_STEREO_CORNER_EXPERIMENT,
+                           HDR_STEREO_SIM_SNAPSHOT, HDR_STEREO_SIM_DOC_IMAGES}) {
     const auto [status, output] = run(std::string(tool) + " --help");
     EXPECT_EQ(status, 0) << tool << ": " << output;
     EXPECT_NE(output.find("usage"), std::string::npos) << tool << ": " << output;

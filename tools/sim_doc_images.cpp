@@ -52,8 +52,32 @@ bool write(const std::string& path, const cv::Mat& image) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  const char* const usage =
+      "usage: sim_doc_images [out_dir] [middlebury_dir]\n"
+      "  out_dir (default doc/images), middlebury_dir holding Art/view1.png\n"
+      "  (default ../shared/data/middlebury)\n";
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "-h" || arg == "--help") {
+      std::cout << usage;
+      return 0;
+    }
+    if (!arg.empty() && arg[0] == '-') {
+      std::cerr << "sim_doc_images: unknown option " << arg << "\n" << usage;
+      return 2;
+    }
+  }
+  if (argc > 3) {
+    std::cerr << "sim_doc_images: at most two arguments\n" << usage;
+    return 2;
+  }
   const std::string out = argc > 1 ? argv[1] : "doc/images";
   const std::string middlebury = argc > 2 ? argv[2] : "../shared/data/middlebury";
+  if (cv::imread(middlebury + "/Art/view1.png").empty()) {
+    std::cerr << "sim_doc_images: no " << middlebury << "/Art/view1.png (middlebury_dir)\n"
+              << usage;
+    return 2;
+  }
   const std::string scenes = hdr_stereo::sim::shippedScenesDirectory();
   const std::vector<std::string> names = {
       "corner_lamp",           "shed_drive",        "shadow_obstacle", "loading_dock",
