@@ -36,7 +36,7 @@ generate_dynamic_reconfigure_options(cfg/Camera.cfg cfg/Stereo.cfg cfg/Mapper.cf
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES hdr_stereo_core
+  LIBRARIES hdr_stereo_core hdr_stereo_eval
   CATKIN_DEPENDS message_runtime roscpp std_msgs std_srvs geometry_msgs sensor_msgs stereo_msgs
     visualization_msgs nav_msgs rosgraph_msgs dynamic_reconfigure nodelet
   DEPENDS OpenCV EIGEN3 OCTOMAP)
@@ -48,11 +48,13 @@ catkin_package(
 include(cmake/hdr_stereo_targets.cmake)
 
 # hdr_stereo_core: the ROS-free library (no ROS include, no ROS link) that holds
-# all of the method. hdr_stereo_ros: message conversions shared by the nodes.
+# all of the method. hdr_stereo_eval: the evaluation on the core (ground
+# truth, run summaries, the experiment rig). hdr_stereo_ros: message conversions shared by the nodes.
 # hdr_stereo_nodes: the node classes; hdr_stereo_nodelets: them as nodelets.
 # Each module file adds its sources to these, and declares its node, tests and
 # benchmarks, so that a module's build lives in one place.
 hdr_stereo_add_core_library()
+hdr_stereo_add_eval_library()
 hdr_stereo_add_ros_library()
 hdr_stereo_add_node_library()
 hdr_stereo_add_nodelet_library()
@@ -64,6 +66,7 @@ include(cmake/exposure.cmake)
 include(cmake/camera.cmake)
 include(cmake/stereo.cmake)
 include(cmake/mapping.cmake)
+include(cmake/eval.cmake)
 include(cmake/ros.cmake)
 include(cmake/experiments.cmake)
 include(cmake/bag.cmake)
@@ -71,6 +74,7 @@ include(cmake/rviz.cmake)
 include(cmake/launch.cmake)
 include(cmake/lint.cmake)
 include(cmake/fuzz.cmake)
+include(cmake/layout.cmake)
 hdr_stereo_add_gtests_target()
 
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})

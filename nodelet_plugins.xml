@@ -1,7 +1,7 @@
 <!-- The pipeline's nodelets (rospack plugins --attrib=plugin nodelet). Each is
      the node of the same name in a nodelet manager: same parameters, topics. -->
 <library path="lib/libhdr_stereo_nodelets">
-  <class name="hdr_stereo/camera" type="hdr_stereo_camera::CameraNodelet"
+  <class name="hdr_stereo/camera" type="hdr_stereo_ros::CameraNodelet"
          base_class_type="nodelet::Nodelet">
     <description>camera_node: the HDR stereo camera driver (sim or dc1394 backend) with
       exposure bracketing and limit probing.</description>

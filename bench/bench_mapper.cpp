@@ -16,6 +16,7 @@
 
 #include "../test/middlebury_cloud.h"
 #include "hdr_stereo/mapping/cloud_integrator.h"
+#include "hdr_stereo/mapping/mapper_ranges.h"
 
 namespace {
 
@@ -23,7 +24,7 @@ using hdr_stereo::mapping::CloudIntegrator;
 using hdr_stereo::mapping::IntegrationParams;
 using hdr_stereo::mapping::PointCloud;
 
-constexpr double kMaxRange = 15.0;
+constexpr double kMaxRange = hdr_stereo::mapping::kConstantModelMaxRange;
 
 struct Cloud {
   PointCloud points;                   // organised, with NaN for unknown disparity

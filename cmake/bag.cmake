@@ -7,7 +7,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_pipeline_bag_replay.cpp)
   if(TARGET test_pipeline_bag_replay)
     target_include_directories(test_pipeline_bag_replay SYSTEM PRIVATE ${rosbag_INCLUDE_DIRS})
-    target_link_libraries(test_pipeline_bag_replay ${rosbag_LIBRARIES})
+    target_link_libraries(test_pipeline_bag_replay ${rosbag_LIBRARIES} hdr_stereo_eval)
     add_dependencies(test_pipeline_bag_replay stereo_node mapper_node)
   endif()
   # The same bag through launch/replay.launch (stereo and mapper nodelets).

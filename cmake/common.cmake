@@ -1,9 +1,8 @@
 # common: value types every module shares (the stereo camera model, a run's
-# frame accounting and summary).
+# frame accounting).
 target_sources(hdr_stereo_core PRIVATE
   src/common/stereo_camera_model.cpp
   src/common/frame_accounting.cpp
-  src/common/run_summary.cpp
   src/common/atomic_file.cpp
   src/common/drop_log.cpp
   src/common/regular_file.cpp
@@ -11,5 +10,4 @@ target_sources(hdr_stereo_core PRIVATE
   src/common/save_directory.cpp)
 
 hdr_stereo_add_gtest(test_stereo_camera_model test/test_stereo_camera_model.cpp)
-hdr_stereo_add_gtest(test_run_summary test/test_run_summary.cpp)
 hdr_stereo_add_gtest(test_common_reliability test/test_common_reliability.cpp)

@@ -1,25 +1,23 @@
 # experiments: tools that reproduce the paper's experiments on the simulator
-# with the core library alone (no ROS master), writing tables and PNG figures.
-add_library(hdr_stereo_experiment_rig STATIC tools/experiment_rig.cpp tools/experiment_cli.cpp)
-hdr_stereo_configure(hdr_stereo_experiment_rig)
-target_link_libraries(hdr_stereo_experiment_rig hdr_stereo_core)
-
-hdr_stereo_add_tool(corner_experiment tools/corner_experiment.cpp hdr_stereo_experiment_rig)
+# with the core and evaluation libraries alone (no ROS master), writing tables
+# and PNG figures.
+hdr_stereo_add_tool(corner_experiment tools/corner_experiment.cpp hdr_stereo_eval)
 
 # The main job's end: saves the map, draws it from above, compares it with the
 # simulator's ground truth and stops the run (launch/hdr_stereo_sim.launch).
 hdr_stereo_add_node(sim_run_monitor src/nodes/sim_run_monitor.cpp)
+target_link_libraries(sim_run_monitor hdr_stereo_eval)
 # scripts/soak's measuring node (launch/soak.launch).
 hdr_stereo_add_node(soak_monitor src/nodes/soak_monitor.cpp)
 
-hdr_stereo_add_tool(drive_experiment tools/drive_experiment.cpp hdr_stereo_experiment_rig)
+hdr_stereo_add_tool(drive_experiment tools/drive_experiment.cpp hdr_stereo_eval)
 
 # scripts/run_demo's last step: the runs side by side (table and top views).
-hdr_stereo_add_tool(demo_report tools/demo_report.cpp hdr_stereo_experiment_rig)
+hdr_stereo_add_tool(demo_report tools/demo_report.cpp hdr_stereo_eval)
 
 # The HDR routes (best single, auto, Mertens fusion, bracket, adaptive) on a
 # relit Middlebury-layout folder, against its ground truth.
-hdr_stereo_add_tool(bracket_eval tools/bracket_eval.cpp hdr_stereo_experiment_rig)
+hdr_stereo_add_tool(bracket_eval tools/bracket_eval.cpp hdr_stereo_eval)
 hdr_stereo_add_gtest(test_bracket_eval test/test_bracket_eval.cpp)
 if(TARGET test_bracket_eval)
   add_dependencies(test_bracket_eval bracket_eval)
@@ -28,7 +26,7 @@ if(TARGET test_bracket_eval)
 endif()
 
 # Data of the paper's Fig. 2, 3 and 4 (scripts/plot_figures draws them).
-hdr_stereo_add_tool(paper_figures tools/paper_figures.cpp hdr_stereo_experiment_rig)
+hdr_stereo_add_tool(paper_figures tools/paper_figures.cpp hdr_stereo_eval)
 target_compile_definitions(paper_figures PRIVATE HDR_STEREO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # drive_experiment's range bands and scripts/compare_techniques (the protocol
@@ -58,5 +56,4 @@ endif()
 # Not installed: it is no part of the product.
 add_executable(disparity_sigma_study doc/results/sensor_model/disparity_sigma_study.cpp)
 hdr_stereo_configure(disparity_sigma_study)
-target_include_directories(disparity_sigma_study PRIVATE tools)
-target_link_libraries(disparity_sigma_study hdr_stereo_experiment_rig)
+target_link_libraries(disparity_sigma_study hdr_stereo_eval)

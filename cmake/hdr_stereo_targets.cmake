@@ -27,6 +27,18 @@ function(hdr_stereo_add_core_library)
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 endfunction()
 
+# The evaluation (ground-truth comparison, run summaries, the experiment rig
+# and the experiment tools' command line): the lab beside the product. It
+# links the core; the core never includes it (scripts/check_layout).
+function(hdr_stereo_add_eval_library)
+  add_library(hdr_stereo_eval SHARED "")
+  hdr_stereo_configure(hdr_stereo_eval)
+  target_link_libraries(hdr_stereo_eval PUBLIC hdr_stereo_core)
+  install(TARGETS hdr_stereo_eval
+    ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+    LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+endfunction()
+
 # Conversions between ROS messages and core types, shared by the nodes.
 function(hdr_stereo_add_ros_library)
   add_library(hdr_stereo_ros SHARED "")

@@ -1,5 +1,5 @@
 # mapping: binning into hit voxels, ray tracing into a log-odds OctoMap, map
-# statistics and files, comparison with ground truth; mapper_node.
+# statistics and files; mapper_node.
 target_sources(hdr_stereo_core PRIVATE
   src/mapping/point_cloud.cpp
   src/mapping/mapper_params.cpp
@@ -12,8 +12,7 @@ target_sources(hdr_stereo_core PRIVATE
   src/mapping/projected_map.cpp
   src/mapping/map_statistics.cpp
   src/mapping/map_file.cpp
-  src/mapping/occupancy_map.cpp
-  src/mapping/ground_truth_comparison.cpp)
+  src/mapping/occupancy_map.cpp)
 
 hdr_stereo_add_gtest(test_mapping_voxel_ray test/test_mapping_voxel_ray.cpp)
 hdr_stereo_add_gtest(test_mapping_integrator test/test_mapping_integrator.cpp)
@@ -59,7 +58,6 @@ hdr_stereo_add_gtest(test_mapping_ros_conversion test/test_mapping_ros_conversio
 if(TARGET test_mapping_ros_conversion)
   target_link_libraries(test_mapping_ros_conversion hdr_stereo_ros)
 endif()
-hdr_stereo_add_gtest(test_mapping_ground_truth test/test_mapping_ground_truth.cpp)
 
 # The map seen from above (the main job's and the experiments' picture).
 target_sources(hdr_stereo_core PRIVATE src/mapping/top_view.cpp)

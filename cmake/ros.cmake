@@ -6,7 +6,7 @@ target_sources(hdr_stereo_ros PRIVATE
   src/ros/exposure_feedback.cpp
   src/ros/launch_end.cpp)
 
-# Bad input to the nodes (issue 14): bad start parameters, cut map files, a
+# Bad input to the nodes: bad start parameters, cut map files, a
 # kill -9 during save_map, refused reconfigures. Starts stereo and mapper nodes itself.
 hdr_stereo_add_rostest_gtest(test_node_bad_input test/node_bad_input.test
   test/test_node_bad_input.cpp)

@@ -64,7 +64,7 @@ hdr_stereo_add_rostest_gtest(test_stereo_node_pipeline test/stereo_node_pipeline
   test/test_stereo_node_pipeline.cpp)
 
 # The quality table against StereoBM on the Middlebury scenes (built by `all`).
-hdr_stereo_add_tool(stereo_quality tools/stereo_quality.cpp hdr_stereo_experiment_rig)
+hdr_stereo_add_tool(stereo_quality tools/stereo_quality.cpp hdr_stereo_eval)
 target_compile_definitions(stereo_quality PRIVATE
   HDR_STEREO_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 set_target_properties(stereo_quality PROPERTIES
@@ -72,7 +72,7 @@ set_target_properties(stereo_quality PROPERTIES
 hdr_stereo_add_rostest(test/stereo_node_rectify.test
   DEPENDENCIES stereo_node test_stereo_node_pipeline)
 
-# Interop with Debian's stereo_image_proc (issue 15): it rectifies our camera's
+# Interop with Debian's stereo_image_proc: it rectifies our camera's
 # raw images for our stereo_node, and both match the same frames.
 hdr_stereo_add_rostest_gtest(test_interop_stereo_image_proc test/interop_stereo_image_proc.test
   test/test_interop_stereo_image_proc.cpp)

@@ -42,8 +42,7 @@
 #include "hdr_stereo/camera/dc1394_camera_state.h"
 #include "hdr_stereo/camera/dc1394_exposure.h"
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 namespace fake {
 
 // The time the cameras live in: the test's injected clock, or the wall clock.
@@ -709,5 +708,4 @@ class FakeBus : public Dc1394Bus {
 };
 
 }  // namespace fake
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

@@ -60,9 +60,9 @@ int main(int argc, char** argv) {
     state->cameras.push_back(camera);
   }
   try {
-    hdr_stereo_camera::CameraDriver driver(nh, pnh, [&](const ros::NodeHandle& private_nh) {
-      return hdr_stereo_camera::makeDc1394Backend(
-          private_nh, std::make_unique<fake::FakeBus>(state), clock.now, clock.sleep);
+    hdr_stereo_ros::CameraDriver driver(nh, pnh, [&](const ros::NodeHandle& private_nh) {
+      return hdr_stereo_ros::makeDc1394Backend(private_nh, std::make_unique<fake::FakeBus>(state),
+                                               clock.now, clock.sleep);
     });
     driver.spin();
   } catch (const hdr_stereo_ros::ParameterError& error) {

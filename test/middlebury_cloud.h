@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "hdr_stereo/common/stereo_camera_model.h"
+#include "hdr_stereo/mapping/mapper_ranges.h"
 #include "hdr_stereo/mapping/point_cloud.h"
 
 namespace hdr_stereo::test {
@@ -28,7 +29,8 @@ inline const std::vector<std::string>& middleburyScenes() {
 
 // The cloud of `scene`'s view `view` (1 or 5) in the left optical frame.
 inline mapping::PointCloud middleburyCloud(const std::string& data_dir, const std::string& scene,
-                                           int view = 1, double max_depth_m = 15.0) {
+                                           int view = 1,
+                                           double max_depth_m = mapping::kConstantModelMaxRange) {
   const std::string path =
       data_dir + "/middlebury/" + scene + "/disp" + std::to_string(view) + ".png";
   const cv::Mat raw = cv::imread(path, cv::IMREAD_GRAYSCALE);

@@ -15,8 +15,7 @@
 
 #include "dc1394_camera_test.h"
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 namespace {
 
 TEST_F(Dc1394StereoCameraTest, OpensLeftAndRightByGuidAndConfiguresVideo) {
@@ -366,7 +365,7 @@ TEST_F(Dc1394StereoCameraTest, CameraAutoExposureUntilTheNextCommand) {
   EXPECT_TRUE(left->manual.at(Dc1394Feature::kGain));
 }
 
-// Issue 16, point 1: the eyes in step. A camera that loses a frame (a corrupt
+// The eyes in step. A camera that loses a frame (a corrupt
 // packet) would pair frame k of one eye with k + 1 of the other from then on
 // if each grab just took one frame per camera.
 TEST_F(Dc1394StereoCameraTest, EyeStampsAreComparedOnEveryGrabAndTheOlderFrameDropped) {
@@ -790,5 +789,4 @@ TEST_F(Dc1394StereoCameraTest, InvalidOptionsAreRejectedAtConstruction) {
 }
 
 }  // namespace
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

@@ -17,8 +17,7 @@
 #include "hdr_stereo/camera/dc1394_frame.h"
 #include "hdr_stereo/camera/dc1394_stereo_camera.h"
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 namespace {
 
 TEST(Libdc1394Deinterlace, FirstByteOfEachPixelGoesToTheTopHalf) {
@@ -170,5 +169,4 @@ TEST(Libdc1394NoDevice, GrabReportsTheMissingCamerasAndRetries) {
 }
 
 }  // namespace
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

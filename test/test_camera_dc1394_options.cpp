@@ -4,8 +4,7 @@
 
 #include "hdr_stereo/camera/dc1394_options.h"
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 namespace {
 
 Dc1394Options twoCameras() {
@@ -142,5 +141,4 @@ TEST(Dc1394Guid, ParsesWithOrWithoutPrefixAndLeadingZeros) {
 }
 
 }  // namespace
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

@@ -1,8 +1,8 @@
-// The closed loop on the simulator (issue 4's acceptance): corner_lamp with the
+// The closed loop on the simulator: corner_lamp with the
 // lamp switching on at lamp_on and off at lamp_off (scene time). With ~limits
 // paper, the probed limits must move to brighter-scene settings (lower E)
 // within two probe periods after the lamp turns on, and back within two after
-// it turns off. With ~limits adaptive (issue 11), the cycle's settings must do
+// it turns off. With ~limits adaptive, the cycle's settings must do
 // the same within ~recovery_bound of each switch (a probe on the drop of N,
 // not the period), and the settings chosen with the lamp on must cover more
 // than any one probe setting sees. Writes the limits and N over time as a PNG

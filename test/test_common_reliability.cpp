@@ -24,7 +24,7 @@
 namespace hdr_stereo {
 namespace {
 
-// Issue 14.8: all reasons shared one 5 s throttle, so a second kind of fault
+// All reasons once shared one 5 s throttle, so a second kind of fault
 // was hidden behind the first.
 TEST(DropLog, EachReasonHasItsOwnThrottle) {
   DropLog log(5.0);

@@ -1,5 +1,5 @@
 // The coverage prober: greedy set cover over probe frames' valid masks, its
-// fill rules, and (the acceptance of issue 11) on the six Middlebury scenes
+// fill rules, and (the acceptance of the adaptive limits) on the six Middlebury scenes
 // relit at 100:1, 1000:1 and 10000:1, the five settings it chooses from an
 // 8-setting probe against the plain bracket of five over the full range and
 // against everything a 41-setting sweep reaches together.
@@ -23,8 +23,7 @@
 #include "hdr_stereo/stereo/block_matcher.h"
 #include "hdr_stereo/stereo/disparity_merge.h"
 
-namespace hdr_stereo {
-namespace exposure {
+namespace hdr_stereo::exposure {
 namespace {
 
 // A 10 x 1 mask with pixels [from, to) set.
@@ -385,5 +384,4 @@ INSTANTIATE_TEST_SUITE_P(SixDevScenes, RelitRatio,
                                           testing::Values(100.0, 1000.0, 10000.0)));
 
 }  // namespace
-}  // namespace exposure
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::exposure

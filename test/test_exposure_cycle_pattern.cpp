@@ -5,8 +5,7 @@
 
 #include "hdr_stereo/exposure/cycle_pattern.h"
 
-namespace hdr_stereo {
-namespace exposure {
+namespace hdr_stereo::exposure {
 namespace {
 
 std::vector<int> indices(const CyclePattern& pattern, int steps) {
@@ -71,5 +70,4 @@ TEST(CyclePattern, OneExposureIsTheMiddleAndNamesParse) {
 }
 
 }  // namespace
-}  // namespace exposure
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::exposure

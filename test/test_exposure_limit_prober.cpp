@@ -5,8 +5,7 @@
 
 #include "hdr_stereo/exposure/limit_prober.h"
 
-namespace hdr_stereo {
-namespace exposure {
+namespace hdr_stereo::exposure {
 namespace {
 
 std::vector<ProbeSample> sample(const std::function<double(double)>& n_of_setting) {
@@ -111,5 +110,4 @@ TEST(LimitProber, HigherThresholdNarrowsTheLimits) {
 }
 
 }  // namespace
-}  // namespace exposure
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::exposure

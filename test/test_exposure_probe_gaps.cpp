@@ -17,8 +17,7 @@
 #include "exposure_test_camera.h"
 #include "hdr_stereo/exposure/exposure_scheduler.h"
 
-namespace hdr_stereo {
-namespace exposure {
+namespace hdr_stereo::exposure {
 namespace {
 
 using test::kFramePeriod;
@@ -273,5 +272,4 @@ TEST(ProbeGapsAdaptive, AProbeThatKeepsLosingFramesSaysSoAndKeepsTheSettings) {
 }
 
 }  // namespace
-}  // namespace exposure
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::exposure

@@ -12,8 +12,7 @@
 #include "exposure_test_camera.h"
 #include "hdr_stereo/exposure/exposure_scheduler.h"
 
-namespace hdr_stereo {
-namespace exposure {
+namespace hdr_stereo::exposure {
 namespace {
 
 using test::DelayedCamera;
@@ -573,5 +572,4 @@ TEST(ExposureSchedulerLimits, FullRangeNeverProbesAndPaperProbeFramesAreNotMerge
 }
 
 }  // namespace
-}  // namespace exposure
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::exposure

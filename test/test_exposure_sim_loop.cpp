@@ -9,8 +9,7 @@
 #include "hdr_stereo/exposure/exposure_scheduler.h"
 #include "hdr_stereo/exposure/exposure_space.h"
 
-namespace hdr_stereo {
-namespace exposure {
+namespace hdr_stereo::exposure {
 namespace {
 
 std::string cornerLamp() {
@@ -114,5 +113,4 @@ TEST(ExposureSimLoop, FixedModeHoldsItsSetting) {
 }
 
 }  // namespace
-}  // namespace exposure
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::exposure

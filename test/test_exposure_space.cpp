@@ -4,8 +4,7 @@
 
 #include "hdr_stereo/exposure/exposure_space.h"
 
-namespace hdr_stereo {
-namespace exposure {
+namespace hdr_stereo::exposure {
 namespace {
 
 // An MT9V022-like camera: the shutter could integrate longer than a 25 Hz frame.
@@ -145,5 +144,4 @@ TEST(ExposureSpace, ShutterOnlyCamera) {
 }
 
 }  // namespace
-}  // namespace exposure
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::exposure

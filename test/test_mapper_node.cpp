@@ -225,7 +225,7 @@ TEST_F(MapperNodeTest, MapsCloudsThroughTfAndDropsCloudsWithoutTf) {
   EXPECT_TRUE(save.response.success) << save.response.message;
   // octomap-tools (Debian's octomap-tools; on Noetic, ros-noetic-octomap) read
   // both files. convert_octree's rewrite of our .bt has exactly its nodes (the
-  // .bt is already pruned: issue 15 found 7130 nodes before, 5906 after), and
+  // .bt is already pruned: 7130 nodes before, 5906 after when this was measured), and
   // bt2vrml writes one box per occupied leaf.
   const auto run = hdr_stereo::test::runCaptured;
   const auto ours_bt = hdr_stereo::mapping::loadMap(path + ".bt");

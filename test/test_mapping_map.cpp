@@ -16,7 +16,6 @@
 #include <string>
 
 #include "hdr_stereo/common/atomic_file.h"
-#include "hdr_stereo/mapping/ground_truth_comparison.h"
 #include "hdr_stereo/mapping/map_file.h"
 #include "hdr_stereo/mapping/map_statistics.h"
 #include "hdr_stereo/mapping/occupancy_map.h"
@@ -116,7 +115,7 @@ void writeFile(const std::string& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary) << bytes;
 }
 
-// Issue 14.3: a truncated .ot loaded as a valid, nearly empty map. Every
+// A truncated .ot once loaded as a valid, nearly empty map. Every
 // truncation of a real map, in either format, must be refused, naming the file.
 TEST(MapFile, RefusesEveryTruncation) {
   const auto map = mappedScene();
@@ -180,7 +179,7 @@ TEST(MapFile, RefusesGarbageData) {
   }
 }
 
-// Issue 14.4: a save to a full disk answered success. /dev/full is refused
+// A save to a full disk once answered success. /dev/full is refused
 // (rename would replace the device); a write that fails (here: beyond the
 // file size limit, EFBIG, as ENOSPC would) is an error and leaves the old file.
 TEST(MapFile, FailedWritesAreErrorsAndKeepTheOldFile) {
@@ -509,26 +508,6 @@ TEST(MapStatistics, PrunedLeavesCountAsTheVoxelsTheyCover) {
   ASSERT_EQ(tree.getNumLeafNodes(), 1u);  // pruned into one 1 m leaf
   EXPECT_EQ(treeStatistics(tree).occupied_voxels, 8u);
   EXPECT_EQ(occupiedVoxelKeys(tree).size(), 8u);
-}
-
-TEST(GroundTruthComparison, PrecisionAndRecallWithTolerance) {
-  octomap::OcTree tree(1.0);
-  tree.updateNode(0.5, 0.5, 0.5, true);   // matches the reference exactly
-  tree.updateNode(3.5, 0.5, 0.5, true);   // one voxel off the reference at 2.5
-  tree.updateNode(10.5, 0.5, 0.5, true);  // no reference near
-  const std::vector<Eigen::Vector3d> reference = {{0.4, 0.6, 0.5},
-                                                  {0.6, 0.4, 0.5},  // same voxel
-                                                  {2.5, 0.5, 0.5},
-                                                  {20.5, 0.5, 0.5}};
-  const MapComparison tolerant = compareWithReference(tree, reference, 1);
-  EXPECT_EQ(tolerant.map_voxels, 3u);
-  EXPECT_EQ(tolerant.reference_voxels, 3u);
-  EXPECT_DOUBLE_EQ(tolerant.precision, 2.0 / 3.0);
-  EXPECT_DOUBLE_EQ(tolerant.recall, 2.0 / 3.0);
-  const MapComparison exact = compareWithReference(tree, reference, 0);
-  EXPECT_DOUBLE_EQ(exact.precision, 1.0 / 3.0);
-  EXPECT_DOUBLE_EQ(exact.recall, 1.0 / 3.0);
-  EXPECT_THROW(compareWithReference(tree, reference, -1), std::invalid_argument);
 }
 
 TEST(HeightColour, RunsFromRedThroughTheHueWheel) {

@@ -1,4 +1,4 @@
-// Bad input to the nodes, as a hostile user gives it (issue 14): start
+// Bad input to the nodes, as a hostile user gives it: start
 // parameters of the wrong type or out of range, a map file cut short, a
 // kill -9 in the middle of save_map, reconfigure requests that must be
 // refused and reverted; and a start with the defaults, which must warn of
@@ -72,7 +72,7 @@ struct BadParameter {
   std::vector<std::string> expected;  // parts of the FATAL message
 };
 
-// Issue 14.5: these made stereo_node exit 1 printing nothing, or were clamped
+// These once made stereo_node exit 1 printing nothing, or were clamped
 // silently (and the clamped value written over the user's).
 TEST(StereoNodeParameters, EveryBadStartValueIsRefusedWithNameValueAndRange) {
   const std::vector<BadParameter> cases = {
@@ -112,7 +112,7 @@ TEST(StereoNodeParameters, EveryBadStartValueIsRefusedWithNameValueAndRange) {
   EXPECT_EQ(window, 4);
 }
 
-// Issue 14.5: `_resolution:=abc` silently used the default.
+// `_resolution:=abc` once silently used the default.
 TEST(MapperNodeParameters, AStringWhereANumberBelongsIsRefused) {
   const NodeRun run = runNode(HDR_STEREO_MAPPER_NODE, "__name:=bad_mapper _resolution:=abc");
   EXPECT_EQ(run.exit_code, 1) << run.output;
@@ -148,7 +148,7 @@ std::string readFile(const std::string& path) {
   return bytes.str();
 }
 
-// Issue 14.3: a truncated .ot (as a killed save left it) loaded as a valid,
+// A truncated .ot (as a killed save left it) once loaded as a valid,
 // nearly empty map.
 TEST(MapperNodeMapFile, ATruncatedMapFileStopsTheNode) {
   octomap::OcTree tree(0.25);
@@ -177,7 +177,7 @@ bool temporaryFileIn(const std::string& folder, const std::string& prefix) {
   return found;
 }
 
-// Issue 14.2: kill -9 during save_map of a large map left the previous file
+// kill -9 during save_map of a large map once left the previous file
 // at that path cut to a fraction. The old file must stay whole.
 TEST(MapperNodeSave, KillDuringSaveKeepsThePreviousFile) {
   const std::string folder = tempFolder();
@@ -453,7 +453,7 @@ TEST(CameraNodeParameters, EveryStartParameterIsTyped) {
   }
 }
 
-// Issue 14.6: after `threshold_fraction nan` was rejected (but not reverted)
+// Once, after `threshold_fraction nan` was rejected (but not reverted),
 // every later change was rejected too; `mode foo` was accepted silently.
 TEST(CameraNodeReconfigure, RejectedChangesAreRevertedAndLaterOnesWork) {
   using hdr_stereo::CameraConfig;

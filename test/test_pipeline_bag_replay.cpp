@@ -30,8 +30,9 @@
 
 #include "child_process.h"
 #include "hdr_stereo/camera/sim_stereo_camera.h"
-#include "hdr_stereo/mapping/ground_truth_comparison.h"
+#include "hdr_stereo/eval/ground_truth_comparison.h"
 #include "hdr_stereo/mapping/map_file.h"
+#include "hdr_stereo/mapping/mapper_ranges.h"
 #include "hdr_stereo/ros/camera_info_conversion.h"
 #include "hdr_stereo/sim/scene_file.h"
 #include "hdr_stereo/sim/visible_surfaces.h"
@@ -50,9 +51,9 @@ struct Params {
   int width = 320;
   int height = 240;
   double shutter_s = 0.005;
-  double rate = 0.5;           // rosbag play -r
-  double resolution_m = 0.25;  // mapper.launch's default
-  double max_range_m = 15.0;   // mapper.launch's default
+  double rate = 0.5;                                                   // rosbag play -r
+  double resolution_m = 0.25;                                          // mapper.launch's default
+  double max_range_m = hdr_stereo::mapping::kConstantModelMaxRange;  // mapper.launch's
   double min_valid_fraction = 0.0;
   double min_precision = 0.0;
   double min_frames_fraction = 0.0;
@@ -292,7 +293,7 @@ TEST_F(PipelineBagReplayTest, ReplayedBagGivesDisparityAndAMapOfTheScene) {
   truth.max_range_m = params_.max_range_m;
   const auto reference =
       hdr_stereo::sim::computeVisibleSurfaceVoxels(&camera.renderer(), camera.model(), truth);
-  const auto comparison = hdr_stereo::mapping::compareWithReference(*tree, reference, 1);
+  const auto comparison = hdr_stereo::eval::compareWithReference(*tree, reference, 1);
   std::printf(
       "bag replay map: %llu occupied voxels (map_stats), %zu in the saved map, precision %.3f "
       "against %zu visible-surface voxels\n",

@@ -10,8 +10,7 @@
 #include "hdr_stereo/sim/image_scene.h"
 #include "hdr_stereo/sim/scene_file.h"
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 namespace {
 
 const std::string kArt = std::string(HDR_STEREO_DATA_DIR) + "/middlebury/Art";
@@ -110,5 +109,4 @@ TEST(ImageScene, OneExposureCannotCoverItButABracketCan) {
 }
 
 }  // namespace
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

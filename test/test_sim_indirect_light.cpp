@@ -10,8 +10,7 @@
 #include "hdr_stereo/sim/scene_file.h"
 #include "hdr_stereo/sim/scene_renderer.h"
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 namespace {
 
 // Floor A (z = 0, 0..1 x 0..1, facing up) lit uniformly by an ambient light
@@ -93,5 +92,4 @@ TEST(IndirectLight, ReplacesTheStandInAmbients) {
 }
 
 }  // namespace
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

@@ -8,8 +8,7 @@
 #include "hdr_stereo/sim/scene_file.h"
 #include "hdr_stereo/sim/scene_renderer.h"
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 namespace {
 
 // A camera `height` m above the origin looking straight down (view +-5.4 m
@@ -99,5 +98,4 @@ TEST(Lighting, LampFallsOffWithDistanceSquaredAndCosine) {
 }
 
 }  // namespace
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

@@ -1,5 +1,5 @@
 // The simulator's camera presets: `ideal` reproduces the simulator as it was
-// before the realism effects (issue 12) bit for bit; `realistic` differs.
+// before the realism effects bit for bit; `realistic` differs.
 #include <gtest/gtest.h>
 
 #include <opencv2/core.hpp>
@@ -32,8 +32,8 @@ struct Baseline {
   uint64_t hash;
 };
 
-// Captured with the simulator of commit 9239d3b (before issue 12), options
-// at their defaults, at 320x240 to keep the test quick. Float rounding in
+// Captured with the simulator of commit 9239d3b (before the realism effects),
+// options at their defaults, at 320x240 to keep the test quick. Float rounding in
 // OpenCV (resize, RNG) may differ between its versions: the hashes hold for
 // the OpenCV they were captured with.
 constexpr const char* kBaselineOpenCv = "4.6.0";

@@ -1,4 +1,4 @@
-// The costs a real camera pays (issue 12), each against a closed-form value:
+// The costs a real camera pays (the realistic preset), each against a closed-form value:
 // the sensor's response curves, fixed-pattern noise and dark current, the
 // lens's veiling glare, and odometry-like pose noise.
 #include <gtest/gtest.h>
@@ -12,8 +12,7 @@
 #include "hdr_stereo/sim/odometry_noise.h"
 #include "hdr_stereo/sim/sensor_model.h"
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 namespace {
 
 SensorParameters withResponse(SensorResponse response) {
@@ -258,5 +257,4 @@ TEST(OdometryNoise, StandingStillAddsNoError) {
 }
 
 }  // namespace
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

@@ -14,8 +14,7 @@
 #include "hdr_stereo/sim/scene_memory.h"
 #include "hdr_stereo/sim/surface_texture.h"
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 namespace {
 
 std::string errorOf(const std::string& yaml) {
@@ -149,7 +148,7 @@ TEST(SceneFile, MissingTrajectoryAndUnknownTypesAreErrors) {
             std::string::npos);
 }
 
-// Issue 14.8: a duplicate key was accepted (YAML keeps one silently).
+// A duplicate key was once accepted (YAML keeps one silently).
 TEST(SceneFile, DuplicateKeysAreErrors) {
   const std::string top =
       errorOf(std::string(kMinimal) + "trajectory: {pose: {position: [5, 0, 1]}}\n");
@@ -181,7 +180,7 @@ TEST(SceneFile, HugeObjectListsAreRefusedBeforeParsingThem) {
   EXPECT_NE(size.find("a scene file may have"), std::string::npos) << size;
 }
 
-// Issue 14.7: ten 40 x 40 m faces at texel_m 0.004 took 1.6 GB and 58 s; the
+// Ten 40 x 40 m faces at texel_m 0.004 took 1.6 GB and 58 s; the
 // estimate refuses them at parse time, naming the estimate and the budget.
 TEST(SceneMemory, HugeTexturesAreRefusedWithTheEstimate) {
   std::string yaml = "objects:\n";
@@ -350,5 +349,4 @@ TEST(LampSchedule, ParsesTextForms) {
 }
 
 }  // namespace
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

@@ -11,8 +11,7 @@
 #include "hdr_stereo/sim/scene_file.h"
 #include "hdr_stereo/sim/sensor_model.h"
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 namespace {
 
 constexpr double kLuminance = 50.0;  // [cd/m^2]
@@ -135,5 +134,4 @@ TEST(SimStereoCamera, DoublingTheShutterDoublesTheSceneMean) {
 }
 
 }  // namespace
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

@@ -3,8 +3,7 @@
 
 #include "hdr_stereo/sim/trajectory.h"
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 namespace {
 
 TEST(Trajectory, OpticalFrameLooksAlongTheHeading) {
@@ -51,5 +50,4 @@ TEST(Trajectory, StaticPoseIsConstant) {
 }
 
 }  // namespace
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

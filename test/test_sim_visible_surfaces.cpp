@@ -6,8 +6,7 @@
 #include "hdr_stereo/sim/scene_file.h"
 #include "hdr_stereo/sim/visible_surfaces.h"
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 namespace {
 
 TEST(VoxelSet, KeysAndCentresMatchOctomapConvention) {
@@ -68,5 +67,4 @@ TEST(VisibleSurfaces, ShedDriveSeesObstacleFrontsNotTheirInsides) {
 }
 
 }  // namespace
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

@@ -266,7 +266,7 @@ TEST(ToMono8, AcceptsGreyAndColourRejectsOthers) {
   EXPECT_THROW(hdr_stereo_ros::toMono8(image), hdr_stereo_ros::ImageError);
 }
 
-// Issue 14.1: width x 3 wrapped in 32 bits, so this passed the size check and
+// Once, width x 3 wrapped in 32 bits, so this passed the size check and
 // OpenCV threw (cv::Exception, which stereo_node did not catch).
 TEST(ToMono8, RejectsSizesWhoseProductsOverflow32Bits) {
   sensor_msgs::Image image;

@@ -10,8 +10,7 @@
 #include "hdr_stereo/stereo/disparity_statistics.h"
 #include "hdr_stereo/stereo/reprojection.h"
 
-namespace hdr_stereo {
-namespace stereo {
+namespace hdr_stereo::stereo {
 namespace {
 
 // Random texture, lightly smoothed so the SAD surface is well behaved.
@@ -225,5 +224,4 @@ TEST(Reprojection, MatchesTheCameraModelAndMarksInvalidPixels) {
 }
 
 }  // namespace
-}  // namespace stereo
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::stereo

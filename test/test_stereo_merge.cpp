@@ -5,8 +5,7 @@
 
 #include "hdr_stereo/stereo/disparity_merge.h"
 
-namespace hdr_stereo {
-namespace stereo {
+namespace hdr_stereo::stereo {
 namespace {
 
 DisparityImage source(float disparity, float confidence) {
@@ -112,5 +111,4 @@ TEST(CycleMerger, MergesByTheFramesMergeTag) {
 }
 
 }  // namespace
-}  // namespace stereo
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::stereo

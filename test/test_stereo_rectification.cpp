@@ -7,8 +7,7 @@
 
 #include "hdr_stereo/stereo/rectification.h"
 
-namespace hdr_stereo {
-namespace stereo {
+namespace hdr_stereo::stereo {
 namespace {
 
 EyeCalibration identity(int width, int height) {
@@ -59,5 +58,4 @@ TEST(Rectifier, RejectsBadCalibrationAndSizes) {
 }
 
 }  // namespace
-}  // namespace stereo
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::stereo

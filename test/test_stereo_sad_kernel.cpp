@@ -24,8 +24,7 @@
 #include "hdr_stereo/stereo/block_matcher.h"
 #include "hdr_stereo/stereo/prefilter.h"
 
-namespace hdr_stereo {
-namespace stereo {
+namespace hdr_stereo::stereo {
 namespace {
 
 using Pair = std::pair<cv::Mat, cv::Mat>;
@@ -368,5 +367,4 @@ TEST(SadKernel, EveryPathEqualsTheDirectImplementationOfTheRules) {
 }
 
 }  // namespace
-}  // namespace stereo
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::stereo

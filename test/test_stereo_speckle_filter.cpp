@@ -11,8 +11,7 @@
 
 #include "hdr_stereo/stereo/speckle_filter.h"
 
-namespace hdr_stereo {
-namespace stereo {
+namespace hdr_stereo::stereo {
 namespace {
 
 constexpr int16_t kInvalid = -16;
@@ -93,5 +92,4 @@ TEST(SpeckleFilter, RefusesOtherTypes) {
 }
 
 }  // namespace
-}  // namespace stereo
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::stereo

@@ -43,15 +43,16 @@
 #include <string>
 #include <vector>
 
-#include "experiment_cli.h"
 #include "hdr_stereo/camera/sim_camera_preset.h"
 #include "hdr_stereo/camera/sim_stereo_camera.h"
+#include "hdr_stereo/eval/experiment_cli.h"
 #include "hdr_stereo/exposure/coverage_prober.h"
 #include "hdr_stereo/exposure/cycle_pattern.h"
 #include "hdr_stereo/exposure/exposure_scheduler.h"
 #include "hdr_stereo/exposure/exposure_space.h"
 #include "hdr_stereo/exposure/grey_world_controller.h"
 #include "hdr_stereo/exposure/limit_prober.h"
+#include "hdr_stereo/exposure/scheduler_ranges.h"
 #include "hdr_stereo/sim/image_scene.h"
 #include "hdr_stereo/sim/lens_glare.h"
 #include "hdr_stereo/sim/sensor_model.h"
@@ -60,15 +61,12 @@
 #include "hdr_stereo/stereo/disparity_quality.h"
 #include "hdr_stereo/stereo/valid_mask.h"
 
-namespace hs = hdr_stereo;
-
+namespace hdr_stereo::eval {
 namespace {
 
 const char kUsage[] =
     "usage: bracket_eval FOLDER... [--contrast R] [--camera realistic|ideal] [--json]\n"
     "                    [--sweep N] [--n-exposures N] [--window W]";
-
-using hs::experiments::JsonObject;
 
 struct Options {
   std::vector<std::string> folders;
@@ -108,9 +106,9 @@ struct PairedBad2 {
 
 struct Quality {
   double valid = 0.0, bad2 = 0.0, coverage = 0.0;
-  std::vector<double> settings;      // the exposure settings the method used
-  hs::stereo::DisparityImage image;  // the method's disparity and confidence
-  PairedBad2 paired;                 // against the best single exposure
+  std::vector<double> settings;  // the exposure settings the method used
+  stereo::DisparityImage image;  // the method's disparity and confidence
+  PairedBad2 paired;             // against the best single exposure
 };
 
 // Valid pixels of known truth: their confidence and whether they are bad-2.
@@ -118,8 +116,7 @@ struct KnownMatch {
   float confidence;
   bool bad;
 };
-std::vector<KnownMatch> knownMatches(const hs::stereo::DisparityImage& image,
-                                     const cv::Mat1f& truth) {
+std::vector<KnownMatch> knownMatches(const stereo::DisparityImage& image, const cv::Mat1f& truth) {
   std::vector<KnownMatch> matches;
   for (int y = 0; y < truth.rows; ++y) {
     for (int x = 0; x < truth.cols; ++x) {
@@ -173,7 +170,7 @@ PairedBad2 pairedWithSingle(const Quality& method, const Quality& single, const 
 class RelitPair {
  public:
   RelitPair(const std::string& folder, const Options& options)
-      : scene_(hs::sim::ImageScene::load(folder, sceneOptions(options))),
+      : scene_(sim::ImageScene::load(folder, sceneOptions(options))),
         camera_(cameraOptions(options)),
         sensor_(camera_.sensor, camera_.seed),
         space_(simRange(camera_), 1.0 / kFrameRateHz) {
@@ -183,8 +180,8 @@ class RelitPair {
     left_ = scene_.leftLuminance().clone();
     right_ = scene_.rightLuminance().clone();
     // Glare is linear in the light, so the static scene needs it once.
-    hs::sim::applyVeilingGlare(camera_.glare, &left_);
-    hs::sim::applyVeilingGlare(camera_.glare, &right_);
+    sim::applyVeilingGlare(camera_.glare, &left_);
+    sim::applyVeilingGlare(camera_.glare, &right_);
     left_pattern_ = sensor_.makeFixedPattern(left_.size(), 0, 1.0);
     right_pattern_ = sensor_.makeFixedPattern(right_.size(), 1, camera_.right_gain_ratio);
     // Disparity range wide enough for the scene: its largest true disparity,
@@ -194,12 +191,12 @@ class RelitPair {
     params_.window_size = options.window;
     params_.num_disparities =
         std::clamp(16 * static_cast<int>(std::ceil((max_disparity + 1.0) / 16.0)), 16, 256);
-    matcher_ = std::make_unique<hs::stereo::BlockMatcher>(params_);
+    matcher_ = std::make_unique<stereo::BlockMatcher>(params_);
   }
 
-  const hs::exposure::ExposureSpace& space() const { return space_; }
-  const hs::stereo::MatcherParams& params() const { return params_; }
-  const hs::sim::SensorParameters& sensor() const { return camera_.sensor; }
+  const exposure::ExposureSpace& space() const { return space_; }
+  const stereo::MatcherParams& params() const { return params_; }
+  const sim::SensorParameters& sensor() const { return camera_.sensor; }
   int known() const { return known_; }
   const cv::Mat1f& truth() const { return truth_; }
   cv::Size size() const { return left_.size(); }
@@ -213,17 +210,17 @@ class RelitPair {
                    right_pattern_.gain.empty() ? nullptr : &right_pattern_);
     ++frame_;
   }
-  hs::stereo::DisparityImage match(const cv::Mat& left, const cv::Mat& right) {
+  stereo::DisparityImage match(const cv::Mat& left, const cv::Mat& right) {
     return matcher_->compute(left, right);
   }
-  hs::stereo::DisparityImage frameAt(double setting) {
+  stereo::DisparityImage frameAt(double setting) {
     cv::Mat1b left, right;
     expose(setting, &left, &right);
     return match(left, right);
   }
-  Quality quality(const hs::stereo::DisparityImage& image, std::vector<double> settings) const {
-    const hs::stereo::DisparityQuality q =
-        hs::stereo::evaluateDisparity(image.disparity, truth_, kBadThresholdPx);
+  Quality quality(const stereo::DisparityImage& image, std::vector<double> settings) const {
+    const stereo::DisparityQuality q =
+        stereo::evaluateDisparity(image.disparity, truth_, kBadThresholdPx);
     Quality result;
     result.valid = q.valid_fraction();
     result.bad2 = q.bad_rate();
@@ -236,39 +233,39 @@ class RelitPair {
  private:
   static constexpr double kFrameRateHz = 25.0;  // the reference camera's
 
-  static hs::sim::ImageSceneOptions sceneOptions(const Options& options) {
-    hs::sim::ImageSceneOptions scene;
+  static sim::ImageSceneOptions sceneOptions(const Options& options) {
+    sim::ImageSceneOptions scene;
     scene.contrast_ratio = options.contrast;
     return scene;
   }
-  static hs::camera::SimStereoCameraOptions cameraOptions(const Options& options) {
-    hs::camera::SimStereoCameraOptions camera;
-    hs::camera::applySimCameraPreset(hs::camera::parseSimCameraPreset(options.camera), &camera);
+  static camera::SimStereoCameraOptions cameraOptions(const Options& options) {
+    camera::SimStereoCameraOptions camera;
+    camera::applySimCameraPreset(camera::parseSimCameraPreset(options.camera), &camera);
     return camera;
   }
-  static hs::camera::ExposureRange simRange(const hs::camera::SimStereoCameraOptions& camera) {
-    hs::camera::ExposureRange range = camera.exposure_range;
+  static camera::ExposureRange simRange(const camera::SimStereoCameraOptions& camera) {
+    camera::ExposureRange range = camera.exposure_range;
     // As SimStereoCamera: an unset maximum shutter is one frame period.
     if (range.shutter_max_s <= 0.0) range.shutter_max_s = 1.0 / kFrameRateHz;
     return range;
   }
 
-  hs::sim::ImageScene scene_;
-  hs::camera::SimStereoCameraOptions camera_;
-  hs::sim::SensorModel sensor_;
-  hs::exposure::ExposureSpace space_;
-  hs::stereo::MatcherParams params_;
-  std::unique_ptr<hs::stereo::BlockMatcher> matcher_;
+  sim::ImageScene scene_;
+  camera::SimStereoCameraOptions camera_;
+  sim::SensorModel sensor_;
+  exposure::ExposureSpace space_;
+  stereo::MatcherParams params_;
+  std::unique_ptr<stereo::BlockMatcher> matcher_;
   cv::Mat1f truth_, left_, right_;
-  hs::sim::FixedPattern left_pattern_, right_pattern_;
+  sim::FixedPattern left_pattern_, right_pattern_;
   int known_ = 0;
   uint64_t frame_ = 0;
 };
 
-hs::stereo::DisparityImage mergeAt(RelitPair& pair, const std::vector<double>& settings) {
-  std::vector<hs::stereo::DisparityImage> set;
+stereo::DisparityImage mergeAt(RelitPair& pair, const std::vector<double>& settings) {
+  std::vector<stereo::DisparityImage> set;
   for (double s : settings) set.push_back(pair.frameAt(s));
-  return hs::stereo::mergeByConfidence(set);
+  return stereo::mergeByConfidence(set);
 }
 
 // Mertens fusion of one eye's exposures to an 8-bit image.
@@ -281,8 +278,7 @@ cv::Mat1b fuse(const std::vector<cv::Mat>& exposures) {
 }
 
 std::map<std::string, Quality> evaluate(const std::string& folder, const Options& options,
-                                        hs::experiments::Progress& progress,
-                                        std::string* settings_text) {
+                                        Progress& progress, std::string* settings_text) {
   RelitPair pair(folder, options);
   std::map<std::string, Quality> results;
   const auto log = [&](const std::string& what) { progress.step(folder + ": " + what); };
@@ -290,15 +286,15 @@ std::map<std::string, Quality> evaluate(const std::string& folder, const Options
   log("sweep of " + std::to_string(options.sweep) + " single exposures");
   Quality best;
   best.coverage = -1.0;
-  for (double s : hs::exposure::probeSettings(options.sweep)) {
+  for (double s : exposure::probeSettings(options.sweep)) {
     const Quality q = pair.quality(pair.frameAt(s), {s});
     if (q.coverage > best.coverage) best = q;
   }
   results["single"] = best;
 
   log("auto exposure");
-  const hs::exposure::SchedulerConfig scheduler;  // the package's defaults
-  const hs::exposure::GreyWorldController grey_world(scheduler.auto_target, pair.space().spanDb());
+  const exposure::SchedulerConfig scheduler;  // the package's defaults
+  const exposure::GreyWorldController grey_world(scheduler.auto_target, pair.space().spanDb());
   double setting = scheduler.fixed_setting;  // start mid-range
   cv::Mat1b left, right;
   int auto_frames = 0;
@@ -311,7 +307,7 @@ std::map<std::string, Quality> evaluate(const std::string& folder, const Options
   results["auto"] = pair.quality(pair.match(left, right), {setting});
 
   const std::vector<double> bracket =
-      hs::exposure::CyclePattern(hs::exposure::CyclePatternType::kRampUpDown, options.n_exposures)
+      exposure::CyclePattern(exposure::CyclePatternType::kRampUpDown, options.n_exposures)
           .settings({});
   log("Mertens fusion");
   {
@@ -329,13 +325,13 @@ std::map<std::string, Quality> evaluate(const std::string& folder, const Options
 
   log("adaptive selection");
   {
-    const std::vector<double> probe = hs::exposure::probeSettings(scheduler.probe_settings);
-    std::vector<hs::stereo::ValidMask> masks;
-    for (double s : probe) masks.push_back(hs::stereo::validMaskOf(pair.frameAt(s)));
-    std::vector<hs::exposure::CoverageSample> samples;
+    const std::vector<double> probe = exposure::probeSettings(scheduler.probe_settings);
+    std::vector<stereo::ValidMask> masks;
+    for (double s : probe) masks.push_back(stereo::validMaskOf(pair.frameAt(s)));
+    std::vector<exposure::CoverageSample> samples;
     for (size_t i = 0; i < probe.size(); ++i) samples.push_back({probe[i], &masks[i]});
-    const auto choice = hs::exposure::chooseCoverageSettings(samples, options.n_exposures,
-                                                             scheduler.min_valid_count);
+    const auto choice =
+        exposure::chooseCoverageSettings(samples, options.n_exposures, scheduler.min_valid_count);
     results["adaptive"] = pair.quality(mergeAt(pair, choice.settings), choice.settings);
   }
   for (const auto& m : kMethods) {
@@ -408,8 +404,8 @@ void printTable(const std::map<std::string, Quality>& results) {
 }
 
 // The command line, every flag declared once with the option it sets.
-hs::experiments::CommandLine commandLine(Options* o) {
-  hs::experiments::CommandLine line("bracket_eval", kUsage);
+CommandLine commandLine(Options* o) {
+  CommandLine line("bracket_eval", kUsage);
   line.option("--contrast", &o->contrast)
       .option("--camera", &o->camera)
       .flag("--json", &o->json_only)
@@ -424,94 +420,83 @@ void validate(const Options& options) {
   if (options.folders.empty()) {
     throw std::invalid_argument(std::string("no FOLDER given; ") + kUsage);
   }
-  if (!(options.contrast >= 1.0 && options.contrast <= 1e6)) {
-    throw std::invalid_argument("--contrast " + std::to_string(options.contrast) +
-                                " is outside [1, 1e6]");
+  checkFlag({"--contrast", 1.0, 1e6}, options.contrast);
+  camera::parseSimCameraPreset(options.camera);  // throws naming the presets
+  checkFlag({"--sweep", kMinSweepSettings, kMaxSweepSettings}, options.sweep);
+  // One setting is no bracket; the most, the camera's (its cycle's range).
+  checkFlag({"--n-exposures", 2, exposure::ranges::kNExposures.max}, options.n_exposures);
+}
+
+// The tool, on options that validate().
+int run(Options& options, const CommandLine& /*line*/) {
+  if (!options.json_only) {
+    camera::SimStereoCameraOptions camera;
+    camera::applySimCameraPreset(camera::parseSimCameraPreset(options.camera), &camera);
+    std::printf(
+        "bracket_eval: contrast %g:1, camera %s (sensor response %s, glare %.0f%%), "
+        "single = oracle over %d settings, nE = %d, adaptive probe %d settings, "
+        "bad-2 threshold %g px, one frame per setting, matcher window %d\n",
+        options.contrast, options.camera.c_str(), sim::toString(camera.sensor.response).c_str(),
+        100 * camera.glare.scatteredFraction(), options.sweep, options.n_exposures,
+        exposure::SchedulerConfig().probe_settings, kBadThresholdPx, options.window);
+    std::fflush(stdout);
   }
-  hs::camera::parseSimCameraPreset(options.camera);  // throws naming the presets
-  if (options.sweep < 21 || options.sweep > 101) {
-    throw std::invalid_argument("--sweep " + std::to_string(options.sweep) +
-                                " is outside [21, 101]");
+  Progress progress("bracket_eval", options.folders.size() * kMethods.size());
+  std::vector<std::map<std::string, Quality>> all;
+  std::vector<std::string> texts;
+  for (const auto& folder : options.folders) {
+    std::string text;
+    all.push_back(evaluate(folder, options, progress, &text));
+    texts.push_back(text);
   }
-  if (options.n_exposures < 2 || options.n_exposures > 16) {
-    throw std::invalid_argument("--n-exposures " + std::to_string(options.n_exposures) +
-                                " is outside [2, 16]");
+  if (!options.json_only) {
+    for (size_t i = 0; i < all.size(); ++i) {
+      std::printf("\n%s", texts[i].c_str());
+      printTable(all[i]);
+    }
   }
+  if (all.size() == 1) {
+    std::cout << jsonOf(all.front(), true).str() << std::endl;
+    return 0;
+  }
+  // Several folders: the geometric mean over them, and each one.
+  std::map<std::string, Quality> mean;
+  for (const auto& m : kMethods) {
+    Quality q;
+    for (const auto& r : all) {
+      q.valid += std::log(std::max(r.at(m).valid, 1e-6));
+      q.bad2 += std::log(std::max(r.at(m).bad2, 1e-6));
+      q.coverage += std::log(std::max(r.at(m).coverage, 1e-6));
+      q.paired += r.at(m).paired;  // the paired rates pool the scenes' pixels
+    }
+    const double n = static_cast<double>(all.size());
+    q.valid = std::exp(q.valid / n);
+    q.bad2 = std::exp(q.bad2 / n);
+    q.coverage = std::exp(q.coverage / n);
+    mean[m] = q;
+  }
+  if (!options.json_only) {
+    std::printf(
+        "\ngeometric mean over %zu scenes (both match, equal count: pooled over their "
+        "pixels)\n",
+        all.size());
+    printTable(mean);
+  }
+  JsonObject json = jsonOf(mean, false);
+  JsonObject scenes;
+  for (size_t i = 0; i < all.size(); ++i) {
+    std::string name = options.folders[i];
+    while (!name.empty() && name.back() == '/') name.pop_back();
+    scenes.add(name.substr(name.find_last_of('/') + 1), jsonOf(all[i], true));
+  }
+  std::cout << json.add("scenes", scenes).str() << std::endl;
+  return 0;
 }
 
 }  // namespace
+}  // namespace hdr_stereo::eval
 
 int main(int argc, char** argv) {
-  try {
-    Options options;
-    const auto line = commandLine(&options);
-    if (!line.parse(argc, argv)) return 0;
-    validate(options);
-    if (!options.json_only) {
-      hs::camera::SimStereoCameraOptions camera;
-      hs::camera::applySimCameraPreset(hs::camera::parseSimCameraPreset(options.camera), &camera);
-      std::printf(
-          "bracket_eval: contrast %g:1, camera %s (sensor response %s, glare %.0f%%), "
-          "single = oracle over %d settings, nE = %d, adaptive probe %d settings, "
-          "bad-2 threshold %g px, one frame per setting, matcher window %d\n",
-          options.contrast, options.camera.c_str(),
-          hs::sim::toString(camera.sensor.response).c_str(), 100 * camera.glare.scatteredFraction(),
-          options.sweep, options.n_exposures, hs::exposure::SchedulerConfig().probe_settings,
-          kBadThresholdPx, options.window);
-      std::fflush(stdout);
-    }
-    hs::experiments::Progress progress("bracket_eval", options.folders.size() * kMethods.size());
-    std::vector<std::map<std::string, Quality>> all;
-    std::vector<std::string> texts;
-    for (const auto& folder : options.folders) {
-      std::string text;
-      all.push_back(evaluate(folder, options, progress, &text));
-      texts.push_back(text);
-    }
-    if (!options.json_only) {
-      for (size_t i = 0; i < all.size(); ++i) {
-        std::printf("\n%s", texts[i].c_str());
-        printTable(all[i]);
-      }
-    }
-    if (all.size() == 1) {
-      std::cout << jsonOf(all.front(), true).str() << std::endl;
-      return 0;
-    }
-    // Several folders: the geometric mean over them, and each one.
-    std::map<std::string, Quality> mean;
-    for (const auto& m : kMethods) {
-      Quality q;
-      for (const auto& r : all) {
-        q.valid += std::log(std::max(r.at(m).valid, 1e-6));
-        q.bad2 += std::log(std::max(r.at(m).bad2, 1e-6));
-        q.coverage += std::log(std::max(r.at(m).coverage, 1e-6));
-        q.paired += r.at(m).paired;  // the paired rates pool the scenes' pixels
-      }
-      const double n = static_cast<double>(all.size());
-      q.valid = std::exp(q.valid / n);
-      q.bad2 = std::exp(q.bad2 / n);
-      q.coverage = std::exp(q.coverage / n);
-      mean[m] = q;
-    }
-    if (!options.json_only) {
-      std::printf(
-          "\ngeometric mean over %zu scenes (both match, equal count: pooled over their "
-          "pixels)\n",
-          all.size());
-      printTable(mean);
-    }
-    JsonObject json = jsonOf(mean, false);
-    JsonObject scenes;
-    for (size_t i = 0; i < all.size(); ++i) {
-      std::string name = options.folders[i];
-      while (!name.empty() && name.back() == '/') name.pop_back();
-      scenes.add(name.substr(name.find_last_of('/') + 1), jsonOf(all[i], true));
-    }
-    std::cout << json.add("scenes", scenes).str() << std::endl;
-  } catch (const std::exception& error) {
-    std::cerr << "bracket_eval: " << error.what() << "\n";
-    return 1;
-  }
-  return 0;
+  using namespace hdr_stereo::eval;
+  return runTool("bracket_eval", argc, argv, commandLine, validate, run);
 }

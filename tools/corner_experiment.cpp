@@ -32,9 +32,9 @@
 #include <string>
 #include <vector>
 
-#include "experiment_cli.h"
-#include "experiment_rig.h"
 #include "hdr_stereo/camera/sim_camera_preset.h"
+#include "hdr_stereo/eval/experiment_cli.h"
+#include "hdr_stereo/eval/experiment_rig.h"
 #include "hdr_stereo/exposure/exposure_scheduler.h"
 #include "hdr_stereo/exposure/exposure_space.h"
 #include "hdr_stereo/stereo/block_matcher.h"
@@ -42,8 +42,7 @@
 #include "hdr_stereo/stereo/disparity_quality.h"
 #include "hdr_stereo/stereo/disparity_statistics.h"
 
-namespace hs = hdr_stereo;
-
+namespace hdr_stereo::eval {
 namespace {
 
 constexpr int kAutoSettleFrames = 100;  // 4 s at 25 Hz: the grey-world loop converges well before
@@ -68,17 +67,14 @@ struct Options {
   int frames_per_set = 5;  // the paper merges five frames for every technique
   int fixed_sweep = 21;    // settings over the full range Table I's best fixed is chosen from
   bool table1_only = false;
-  std::vector<hs::experiments::ExposureTechnique> techniques =
-      hs::experiments::parseTechniques("auto,fixed_dark,fixed_lit,paper,full_bracket,adaptive");
+  std::vector<ExposureTechnique> techniques =
+      parseTechniques("auto,fixed_dark,fixed_lit,paper,full_bracket,adaptive");
 };
 
-using hs::experiments::evenSettings;
-using hs::experiments::ExperimentRig;
-
 ExperimentRig makeRig(const Options& options, bool lamp_on_always,
-                      hs::exposure::ExposureMode mode = hs::exposure::ExposureMode::kFixed,
+                      exposure::ExposureMode mode = exposure::ExposureMode::kFixed,
                       double fixed_setting = 50.0) {
-  hs::experiments::RigOptions rig;
+  RigOptions rig;
   rig.scene = options.scene;
   rig.camera = options.camera;
   rig.width = options.width;
@@ -92,19 +88,19 @@ ExperimentRig makeRig(const Options& options, bool lamp_on_always,
 struct TechniqueResult {
   std::string name;
   std::string key;  // its name in the JSON
-  hs::stereo::DisparityStatistics stats;
-  hs::stereo::DisparityImage merged;
-  hs::stereo::DisparityQuality quality;  // against the simulator's ground truth
+  stereo::DisparityStatistics stats;
+  stereo::DisparityImage merged;
+  stereo::DisparityQuality quality;  // against the simulator's ground truth
 };
 
 // The merged set's statistics and its quality against the rig's ground truth
 // (the static scene's, from the last frame grabbed).
 TechniqueResult resultOf(const std::string& name, const std::string& key, ExperimentRig& rig,
-                         const std::vector<hs::stereo::DisparityImage>& set) {
-  auto merged = hs::stereo::mergeByConfidence(set);
+                         const std::vector<stereo::DisparityImage>& set) {
+  auto merged = stereo::mergeByConfidence(set);
   const auto quality =
-      hs::stereo::evaluateDisparity(merged.disparity, rig.camera().groundTruthDisparity());
-  return {name, key, hs::stereo::computeStatistics(merged), merged, quality};
+      stereo::evaluateDisparity(merged.disparity, rig.camera().groundTruthDisparity());
+  return {name, key, stereo::computeStatistics(merged), merged, quality};
 }
 
 // The setting (of `candidates`) whose single settled frame has the most valid disparities.
@@ -112,7 +108,7 @@ double bestFixedSetting(ExperimentRig& rig, const std::vector<double>& candidate
   double best = candidates.front();
   uint32_t best_count = 0;
   for (double setting : candidates) {
-    const auto stats = hs::stereo::computeStatistics(rig.match(rig.grabSettled(setting)));
+    const auto stats = stereo::computeStatistics(rig.match(rig.grabSettled(setting)));
     if (stats.valid_count > best_count) {
       best_count = stats.valid_count;
       best = setting;
@@ -122,16 +118,15 @@ double bestFixedSetting(ExperimentRig& rig, const std::vector<double>& candidate
 }
 
 std::vector<TechniqueResult> tableOne(const Options& options, std::ostream& report,
-                                      hs::experiments::Progress& progress,
-                                      double* best_fixed_setting) {
+                                      Progress& progress, double* best_fixed_setting) {
   const std::vector<double> bracket = evenSettings(options.frames_per_set);
   std::vector<TechniqueResult> results;
 
   {  // Auto: let the grey-world loop settle (kAutoSettleFrames), then take five frames.
     progress.step("Table I, auto");
-    auto rig = makeRig(options, true, hs::exposure::ExposureMode::kAuto);
+    auto rig = makeRig(options, true, exposure::ExposureMode::kAuto);
     for (int i = 0; i < kAutoSettleFrames; ++i) rig.step();
-    std::vector<hs::stereo::DisparityImage> set;
+    std::vector<stereo::DisparityImage> set;
     for (int i = 0; i < options.frames_per_set; ++i) set.push_back(rig.match(rig.step()));
     results.push_back(resultOf("Auto", "auto", rig, set));
   }
@@ -140,7 +135,7 @@ std::vector<TechniqueResult> tableOne(const Options& options, std::ostream& repo
     auto rig = makeRig(options, true);
     progress.step("Table I, best fixed of " + std::to_string(options.fixed_sweep) + " settings");
     best_fixed = bestFixedSetting(rig, evenSettings(options.fixed_sweep));
-    std::vector<hs::stereo::DisparityImage> set;
+    std::vector<stereo::DisparityImage> set;
     set.push_back(rig.match(rig.grabSettled(best_fixed)));
     while (static_cast<int>(set.size()) < options.frames_per_set)
       set.push_back(rig.match(rig.grab()));
@@ -149,12 +144,12 @@ std::vector<TechniqueResult> tableOne(const Options& options, std::ostream& repo
   {  // Bracketed: five exposures over the full shutter and gain range.
     progress.step("Table I, bracketed");
     auto rig = makeRig(options, true);
-    std::vector<hs::stereo::DisparityImage> set;
+    std::vector<stereo::DisparityImage> set;
     for (double setting : bracket) set.push_back(rig.match(rig.grabSettled(setting)));
     results.push_back(resultOf("Bracketed", "bracketed", rig, set));
   }
 
-  const hs::stereo::MatcherParams matcher;  // the rig's matcher runs at the defaults
+  const stereo::MatcherParams matcher;  // the rig's matcher runs at the defaults
   report << "## Table I: static corner, lamp on, " << options.frames_per_set
          << " frames merged per technique\n\n"
          << "Scene " << options.scene << ", camera preset " << options.camera << ", "
@@ -183,11 +178,10 @@ std::vector<TechniqueResult> tableOne(const Options& options, std::ostream& repo
 
 // Table I as JSON: {auto, best_fixed, bracketed: {valid, mean_confidence,
 // bad2}, best_fixed_setting}.
-hs::experiments::JsonObject tableOneJson(const std::vector<TechniqueResult>& results,
-                                         double best_fixed) {
-  hs::experiments::JsonObject json;
+JsonObject tableOneJson(const std::vector<TechniqueResult>& results, double best_fixed) {
+  JsonObject json;
   for (const auto& r : results) {
-    json.add(r.key, hs::experiments::JsonObject()
+    json.add(r.key, JsonObject()
                         .add("valid", r.stats.valid_count)
                         .add("mean_confidence", std::lround(r.stats.mean_confidence))
                         .add("bad2", r.quality.bad_rate(), 5));
@@ -231,23 +225,22 @@ struct Timeline {
   std::vector<double> start_s;      // its first frame [s]
   std::vector<double> valid_count;  // N of each merged set
   // Each merged set against the simulator's ground truth (the static scene's).
-  std::vector<hs::stereo::DisparityQuality> quality;
+  std::vector<stereo::DisparityQuality> quality;
   std::vector<double> frame_time_s;
   std::vector<double> frame_set_n;  // per frame, N of the merged set it is part of (0: none)
 };
 
-Timeline runTimeline(const Options& options, hs::experiments::ExposureTechnique technique,
-                     double fixed_setting) {
-  hs::experiments::RigOptions rig_options;
+Timeline runTimeline(const Options& options, ExposureTechnique technique, double fixed_setting) {
+  RigOptions rig_options;
   rig_options.scene = options.scene;
   rig_options.camera = options.camera;
   rig_options.width = options.width;
   rig_options.height = options.height;
   rig_options.lamp_schedules["halogen"] = {{options.lamp_on_s, options.lamp_off_s}};
-  rig_options.scheduler = hs::experiments::schedulerFor(technique, fixed_setting);
+  rig_options.scheduler = schedulerFor(technique, fixed_setting);
   ExperimentRig rig(rig_options);
-  Timeline t{hs::experiments::techniqueName(technique), {}, {}, {}, {}, {}, {}};
-  hs::stereo::CycleMerger merger(options.frames_per_set);
+  Timeline t{techniqueName(technique), {}, {}, {}, {}, {}, {}};
+  stereo::CycleMerger merger(options.frames_per_set);
   std::vector<size_t> merged_frames;  // indices of the frames given to the merger
   while (rig.camera().nextFrameTime() < options.duration_s) {
     const auto frame = rig.step();
@@ -255,10 +248,10 @@ Timeline runTimeline(const Options& options, hs::experiments::ExposureTechnique 
     const auto& label = rig.lastLabel();
     t.frame_time_s.push_back(frame.stamp_s);
     t.frame_set_n.push_back(0.0);
-    if (label.merge.kind == hs::stereo::MergeTag::Kind::kNone) continue;
+    if (label.merge.kind == stereo::MergeTag::Kind::kNone) continue;
     merged_frames.push_back(t.frame_time_s.size() - 1);
     if (!merger.add(disparity, label.merge)) continue;
-    const double n = hs::stereo::computeStatistics(merger.merged()).valid_count;
+    const double n = stereo::computeStatistics(merger.merged()).valid_count;
     // A set is the frames given to the merger since the last one it dropped.
     const size_t k = static_cast<size_t>(merger.mergedFrames());
     for (size_t i = merged_frames.size() - k; i < merged_frames.size(); ++i) {
@@ -267,8 +260,8 @@ Timeline runTimeline(const Options& options, hs::experiments::ExposureTechnique 
     t.time_s.push_back(frame.stamp_s);
     t.start_s.push_back(t.frame_time_s[merged_frames[merged_frames.size() - k]]);
     t.valid_count.push_back(n);
-    t.quality.push_back(hs::stereo::evaluateDisparity(merger.merged().disparity,
-                                                      rig.camera().groundTruthDisparity()));
+    t.quality.push_back(
+        stereo::evaluateDisparity(merger.merged().disparity, rig.camera().groundTruthDisparity()));
   }
   return t;
 }
@@ -332,9 +325,7 @@ PhaseSummary summarise(const Timeline& t, const Options& options) {
   return summary;
 }
 
-hs::experiments::JsonObject figureFive(const Options& options, std::ostream& report,
-                                       hs::experiments::Progress& progress) {
-  using hs::experiments::ExposureTechnique;
+JsonObject figureFive(const Options& options, std::ostream& report, Progress& progress) {
   double fixed_dark = 0.0, fixed_lit = 0.0;
   {
     Options off = options;
@@ -352,12 +343,11 @@ hs::experiments::JsonObject figureFive(const Options& options, std::ostream& rep
   for (const auto technique : options.techniques) {
     if (std::find(fig5_techniques.begin(), fig5_techniques.end(), technique) ==
         fig5_techniques.end()) {
-      throw std::invalid_argument("corner_experiment: technique " +
-                                  hs::experiments::techniqueName(technique) +
+      throw std::invalid_argument("corner_experiment: technique " + techniqueName(technique) +
                                   " is not one of Fig. 5's");
     }
     const double fixed = technique == ExposureTechnique::kFixedLit ? fixed_lit : fixed_dark;
-    progress.step("Fig. 5, " + hs::experiments::techniqueName(technique));
+    progress.step("Fig. 5, " + techniqueName(technique));
     timelines.push_back(runTimeline(options, technique, fixed));
   }
 
@@ -378,7 +368,7 @@ hs::experiments::JsonObject figureFive(const Options& options, std::ostream& rep
          << "| Technique | mean N lamp off (before) | bad-2 | mean N lamp on | bad-2 |"
             " mean N lamp off (after) | bad-2 | recovery on [s] | recovery off [s] |\n"
          << "|---|---|---|---|---|---|---|---|---|\n";
-  hs::experiments::JsonObject json;
+  JsonObject json;
   for (const auto& t : timelines) {
     for (size_t i = 0; i < t.time_s.size(); ++i) {
       csv << t.name << "," << t.time_s[i] << "," << t.valid_count[i] << ","
@@ -395,7 +385,7 @@ hs::experiments::JsonObject figureFive(const Options& options, std::ostream& rep
     report << std::defaultfloat << " |\n";
     std::vector<double> recovery;  // to the 10 ms the report shows
     for (double r : s.recovery_s) recovery.push_back(std::round(100.0 * r) / 100.0);
-    json.add(t.name, hs::experiments::JsonObject()
+    json.add(t.name, JsonObject()
                          .add("lamp_off_before", std::lround(s.mean[0]))
                          .add("lamp_on", std::lround(s.mean[1]))
                          .add("lamp_off_after", std::lround(s.mean[2]))
@@ -406,8 +396,8 @@ hs::experiments::JsonObject figureFive(const Options& options, std::ostream& rep
 }
 
 // The command line, every flag declared once with the option it sets.
-hs::experiments::CommandLine commandLine(Options* o) {
-  hs::experiments::CommandLine line("corner_experiment", kUsage);
+CommandLine commandLine(Options* o) {
+  CommandLine line("corner_experiment", kUsage);
   line.option("--out", &o->out)
       .option("--camera", &o->camera)
       .option("--scene", &o->scene)
@@ -416,48 +406,42 @@ hs::experiments::CommandLine commandLine(Options* o) {
       .option("--height", &o->height)
       .option("--lamp-on", &o->lamp_on_s)
       .option("--lamp-off", &o->lamp_off_s)
-      .option("--techniques", &o->techniques, hs::experiments::parseTechniques,
-              hs::experiments::techniqueNames)
+      .option("--techniques", &o->techniques, parseTechniques, techniqueNames)
       .option("--fixed-sweep", &o->fixed_sweep)
       .flag("--table1-only", &o->table1_only);
   return line;
 }
 
 void validate(const Options& options) {
-  hs::camera::parseSimCameraPreset(options.camera);  // an unknown preset fails here, not mid-run
-  if (options.fixed_sweep < 21 || options.fixed_sweep > 101) {
-    throw std::invalid_argument("--fixed-sweep " + std::to_string(options.fixed_sweep) +
-                                " is outside [21, 101]");
-  }
+  camera::parseSimCameraPreset(options.camera);  // an unknown preset fails here, not mid-run
+  checkFlag({"--fixed-sweep", kMinSweepSettings, kMaxSweepSettings}, options.fixed_sweep);
+}
+
+// The tool, on options that validate().
+int run(Options& options, const CommandLine& line) {
+  std::cout << "corner_experiment: " << line.settings() << std::endl;
+  createOutputDirectory(options.out);
+  Progress progress("corner_experiment",
+                    3 + (options.table1_only ? 0 : 1 + options.techniques.size()));
+  std::ostringstream report;
+  report << "# corner_lamp experiments (paper Sec. V-C)\n\n";
+  double best_fixed = 0.0;
+  const auto results = tableOne(options, report, progress, &best_fixed);
+  writeDisparityMontage(results, options.out + "/table1_disparity.png");
+  JsonObject json;
+  json.add("table1", tableOneJson(results, best_fixed));
+  if (!options.table1_only) json.add("fig5", figureFive(options, report, progress));
+  std::ofstream(options.out + "/report.md") << report.str();
+  std::cout << report.str() << "\nWritten to " << options.out << "/\n";
+  // Last line: the numbers as one JSON object, for scripts.
+  std::cout << json.str() << std::endl;
+  return 0;
 }
 
 }  // namespace
+}  // namespace hdr_stereo::eval
 
 int main(int argc, char** argv) {
-  try {
-    Options options;
-    const auto line = commandLine(&options);
-    if (!line.parse(argc, argv)) return 0;
-    validate(options);
-    std::cout << "corner_experiment: " << line.settings() << std::endl;
-    hs::experiments::createOutputDirectory(options.out);
-    hs::experiments::Progress progress(
-        "corner_experiment", 3 + (options.table1_only ? 0 : 1 + options.techniques.size()));
-    std::ostringstream report;
-    report << "# corner_lamp experiments (paper Sec. V-C)\n\n";
-    double best_fixed = 0.0;
-    const auto results = tableOne(options, report, progress, &best_fixed);
-    writeDisparityMontage(results, options.out + "/table1_disparity.png");
-    hs::experiments::JsonObject json;
-    json.add("table1", tableOneJson(results, best_fixed));
-    if (!options.table1_only) json.add("fig5", figureFive(options, report, progress));
-    std::ofstream(options.out + "/report.md") << report.str();
-    std::cout << report.str() << "\nWritten to " << options.out << "/\n";
-    // Last line: the numbers as one JSON object, for scripts.
-    std::cout << json.str() << std::endl;
-  } catch (const std::exception& error) {
-    std::cerr << "corner_experiment: " << error.what() << "\n";
-    return 1;
-  }
-  return 0;
+  using namespace hdr_stereo::eval;
+  return runTool("corner_experiment", argc, argv, commandLine, validate, run);
 }

@@ -22,19 +22,18 @@
 #include <string>
 #include <vector>
 
-#include "experiment_cli.h"
-#include "hdr_stereo/common/run_summary.h"
+#include "hdr_stereo/eval/experiment_cli.h"
+#include "hdr_stereo/eval/run_summary.h"
 #include "hdr_stereo/mapping/map_file.h"
 #include "hdr_stereo/mapping/occupied_voxels.h"
 #include "hdr_stereo/mapping/top_view.h"
 
-namespace hs = hdr_stereo;
-
+namespace hdr_stereo::eval {
 namespace {
 
 struct Run {
   std::string folder;
-  hs::RunSummary summary;
+  RunSummary summary;
   std::unique_ptr<octomap::OcTree> map;
 };
 
@@ -45,7 +44,7 @@ std::string fixed(double value, int digits) {
 }
 
 std::string table(const std::vector<Run>& runs) {
-  using Cell = std::function<std::string(const hs::RunSummary&)>;
+  using Cell = std::function<std::string(const RunSummary&)>;
   const std::vector<std::pair<std::string, Cell>> rows = {
       {"voxel fill (occupied voxels)", [](auto& s) { return std::to_string(s.occupied_voxels); }},
       {"precision vs ground truth",
@@ -73,7 +72,7 @@ std::string table(const std::vector<Run>& runs) {
   };
   std::ostringstream out;
   out << "| |";
-  for (const auto& run : runs) out << " " << hs::runLabel(run.summary) << " |";
+  for (const auto& run : runs) out << " " << runLabel(run.summary) << " |";
   out << "\n|---|";
   for (size_t i = 0; i < runs.size(); ++i) out << "---|";
   out << "\n";
@@ -87,12 +86,12 @@ std::string table(const std::vector<Run>& runs) {
 
 const char kUsage[] = "usage: demo_report --out DIR RUN_FOLDER [RUN_FOLDER ...]";
 
-hs::experiments::JsonObject jsonOf(const std::vector<Run>& runs) {
-  hs::experiments::JsonObject json;
+JsonObject jsonOf(const std::vector<Run>& runs) {
+  JsonObject json;
   for (const auto& run : runs) {
     const auto& s = run.summary;
     const double nan = std::nan("");
-    json.add(s.mode, hs::experiments::JsonObject()
+    json.add(s.mode, JsonObject()
                          .add("voxel_fill", s.occupied_voxels)
                          .add("precision", s.compared_with_truth ? s.precision : nan, 4)
                          .add("recall", s.compared_with_truth ? s.recall : nan, 4)
@@ -106,11 +105,13 @@ hs::experiments::JsonObject jsonOf(const std::vector<Run>& runs) {
 }
 
 }  // namespace
+}  // namespace hdr_stereo::eval
 
 int main(int argc, char** argv) {
+  using namespace hdr_stereo::eval;
   std::string out;
   std::vector<std::string> folders;
-  hs::experiments::CommandLine line("demo_report", kUsage);
+  CommandLine line("demo_report", kUsage);
   line.option("--out", &out).positional(&folders);
   try {
     if (!line.parse(argc, argv)) return 0;
@@ -126,14 +127,15 @@ int main(int argc, char** argv) {
   for (const auto& folder : folders) runs.push_back({folder, {}, nullptr});
   try {
     for (auto& run : runs) {
-      run.summary = hs::readRunSummary(run.folder + "/run.yaml");
-      if (!run.summary.map_path.empty()) run.map = hs::mapping::loadMap(run.summary.map_path);
+      run.summary = readRunSummary(run.folder + "/run.yaml");
+      if (!run.summary.map_path.empty())
+        run.map = hdr_stereo::mapping::loadMap(run.summary.map_path);
     }
     // One extent for all maps, so that they compare at a glance.
     const octomap::OcTree empty(
         runs.front().summary.resolution_m > 0 ? runs.front().summary.resolution_m : 0.25);
-    std::vector<hs::mapping::TopViewOptions> views(runs.size());
-    std::optional<hs::mapping::TopViewExtent> extent;
+    std::vector<hdr_stereo::mapping::TopViewOptions> views(runs.size());
+    std::optional<hdr_stereo::mapping::TopViewExtent> extent;
     for (size_t i = 0; i < runs.size(); ++i) {
       auto& view = views[i];
       view.path = runs[i].summary.path;
@@ -141,7 +143,7 @@ int main(int argc, char** argv) {
       view.max_z = 2.5;
       view.pixels_per_m = 30.0;
       const auto& s = runs[i].summary;
-      view.title = s.scene + ", " + hs::runLabel(s) + ": " + std::to_string(s.occupied_voxels) +
+      view.title = s.scene + ", " + runLabel(s) + ": " + std::to_string(s.occupied_voxels) +
                    " voxels" +
                    (s.compared_with_truth
                         ? ", precision " + fixed(s.precision, 2) + ", recall " + fixed(s.recall, 2)
@@ -150,10 +152,10 @@ int main(int argc, char** argv) {
       // the map's voxels off it in their own colour.
       const std::string truth_path = runs[i].folder + "/truth.bt";
       if (std::ifstream(truth_path).good()) {
-        const auto truth = hs::mapping::loadMap(truth_path);
+        const auto truth = hdr_stereo::mapping::loadMap(truth_path);
         const double r = truth->getResolution();
         // A pruned leaf stands for all the voxels it covers.
-        for (const auto& cell : hs::mapping::occupiedCells(*truth)) {
+        for (const auto& cell : hdr_stereo::mapping::occupiedCells(*truth)) {
           const int n = std::max(1, static_cast<int>(std::lround(cell.size / r)));
           const Eigen::Vector3d first = cell.centre - Eigen::Vector3d::Constant((n - 1) * r / 2);
           for (int i = 0; i < n; ++i)
@@ -162,24 +164,24 @@ int main(int argc, char** argv) {
                 view.truth.push_back(first + r * Eigen::Vector3d(i, j, k));
         }
       }
-      const auto e = hs::mapping::topViewExtent(runs[i].map ? *runs[i].map : empty, view);
-      extent = extent ? hs::mapping::unite(*extent, e) : e;
+      const auto e = hdr_stereo::mapping::topViewExtent(runs[i].map ? *runs[i].map : empty, view);
+      extent = extent ? hdr_stereo::mapping::unite(*extent, e) : e;
     }
     std::vector<cv::Mat> images;
     for (size_t i = 0; i < runs.size(); ++i) {
       views[i].extent = extent;
-      images.push_back(hs::mapping::renderTopView(runs[i].map ? *runs[i].map : empty, views[i]));
+      images.push_back(
+          hdr_stereo::mapping::renderTopView(runs[i].map ? *runs[i].map : empty, views[i]));
     }
     const std::string png = out + "/map_top.png";
-    if (!cv::imwrite(png, hs::mapping::sideBySide(images))) {
+    if (!cv::imwrite(png, hdr_stereo::mapping::sideBySide(images))) {
       throw std::runtime_error("cannot write " + png);
     }
 
     std::ostringstream md;
     const auto& first = runs.front().summary;
     md << "# hdr_stereo demo: " << first.scene << ", ";
-    for (size_t i = 0; i < runs.size(); ++i)
-      md << (i ? " vs " : "") << hs::runLabel(runs[i].summary);
+    for (size_t i = 0; i < runs.size(); ++i) md << (i ? " vs " : "") << runLabel(runs[i].summary);
     md << "\n\nThe live ROS pipeline (camera_node on the simulator, stereo_node, mapper_node) on "
           "simulated time; map at "
        << first.resolution_m

@@ -36,10 +36,10 @@
 #include <unordered_map>
 #include <vector>
 
-#include "experiment_cli.h"
-#include "experiment_rig.h"
 #include "hdr_stereo/camera/sim_camera_preset.h"
-#include "hdr_stereo/mapping/ground_truth_comparison.h"
+#include "hdr_stereo/eval/experiment_cli.h"
+#include "hdr_stereo/eval/experiment_rig.h"
+#include "hdr_stereo/eval/ground_truth_comparison.h"
 #include "hdr_stereo/mapping/mapper_params.h"
 #include "hdr_stereo/mapping/occupancy_map.h"
 #include "hdr_stereo/mapping/occupied_voxels.h"
@@ -51,8 +51,7 @@
 #include "hdr_stereo/stereo/disparity_statistics.h"
 #include "hdr_stereo/stereo/reprojection.h"
 
-namespace hs = hdr_stereo;
-
+namespace hdr_stereo::eval {
 namespace {
 
 std::string usage() {
@@ -65,7 +64,7 @@ std::string usage() {
          "--truth-range: the evaluation's alone (default --max-range), e.g. to compare maps\n"
          "of several ranges against the same surfaces;\n"
          "--without: effects of the camera preset taken back, of " +
-         hs::experiments::joinList(hs::camera::simCameraEffects());
+         joinList(camera::simCameraEffects());
 }
 
 struct Options {
@@ -82,8 +81,8 @@ struct Options {
   int width = 640;
   int height = 480;
   int frame_step = 1;  // integrate every k-th frame (the exposure loop still sees every frame)
-  std::vector<hs::experiments::ExposureTechnique> techniques =
-      hs::experiments::parseTechniques("auto,fixed,paper,full_bracket,adaptive");
+  std::vector<ExposureTechnique> techniques =
+      parseTechniques("auto,fixed,paper,full_bracket,adaptive");
   double reprobe_drop = -1.0;  // >= 0: the adaptive scheduler's, else its default
   // Frames of the trajectory skipped before the first one the scheduler sees:
   // shifts every probe and set against the scene (each technique alike), to
@@ -92,11 +91,11 @@ struct Options {
   // The mapper's range (points farther are not hits) and the ground truth's
   // (surfaces farther are not "seen") [m]; truth_range_m <= 0: max_range_m, or
   // the ground truth's own default when the mapper has no fixed range (0).
-  double max_range_m = hs::mapping::IntegrationParams().max_range;
+  double max_range_m = mapping::IntegrationParams().max_range;
   double truth_range_m = 0.0;
   double truthRange() const {
     if (truth_range_m > 0.0) return truth_range_m;
-    return max_range_m > 0.0 ? max_range_m : hs::sim::VisibleSurfaceOptions().max_range_m;
+    return max_range_m > 0.0 ? max_range_m : sim::VisibleSurfaceOptions().max_range_m;
   }
   // The mapper's sensor model (depth: the default, from each frame's measured
   // depth uncertainty; constant: octomap_server's).
@@ -135,7 +134,7 @@ size_t bandOf(double range_m, size_t bands) {
 }
 
 // Voxel -> the range [m] from the camera of the first point that fell into it.
-using FirstSeen = std::unordered_map<hs::mapping::PackedKey, float>;
+using FirstSeen = std::unordered_map<mapping::PackedKey, float>;
 
 // A map's precision and recall in one range band.
 struct BandComparison {
@@ -149,12 +148,12 @@ struct BandComparison {
 std::vector<BandComparison> compareByBand(const octomap::OcTree& tree, const FirstSeen& map_seen,
                                           const FirstSeen& reference_seen, size_t bands,
                                           int tolerance_voxels) {
-  const std::vector<hs::mapping::PackedKey> map = hs::mapping::occupiedVoxelKeys(tree);
-  std::vector<hs::mapping::PackedKey> reference;
+  const std::vector<mapping::PackedKey> map = mapping::occupiedVoxelKeys(tree);
+  std::vector<mapping::PackedKey> reference;
   reference.reserve(reference_seen.size());
   for (const auto& entry : reference_seen) reference.push_back(entry.first);
-  auto split = [&](const std::vector<hs::mapping::PackedKey>& keys, const FirstSeen& seen) {
-    std::vector<std::vector<hs::mapping::PackedKey>> by_band(bands);
+  auto split = [&](const std::vector<mapping::PackedKey>& keys, const FirstSeen& seen) {
+    std::vector<std::vector<mapping::PackedKey>> by_band(bands);
     for (const auto packed : keys) {
       const auto it = seen.find(packed);
       const double range = it == seen.end() ? std::numeric_limits<double>::infinity() : it->second;
@@ -166,8 +165,8 @@ std::vector<BandComparison> compareByBand(const octomap::OcTree& tree, const Fir
   const auto reference_bands = split(reference, reference_seen);
   std::vector<BandComparison> result(bands);
   for (size_t b = 0; b < bands; ++b) {
-    const auto precision = hs::mapping::compareVoxels(map_bands[b], reference, tolerance_voxels);
-    const auto recall = hs::mapping::compareVoxels(map, reference_bands[b], tolerance_voxels);
+    const auto precision = compareVoxels(map_bands[b], reference, tolerance_voxels);
+    const auto recall = compareVoxels(map, reference_bands[b], tolerance_voxels);
     result[b].map_voxels = precision.map_voxels;
     result[b].precision = precision.precision;
     result[b].reference_voxels = recall.reference_voxels;
@@ -190,7 +189,7 @@ const PaperRun kPaper[] = {
 
 struct RunResult {
   uint64_t voxel_fill = 0;
-  hs::mapping::MapComparison truth;
+  MapComparison truth;
   std::vector<BandComparison> bands;
   // Matched pixels over all frames: valid, valid where the truth is known, of those wrong.
   uint64_t valid_pixels = 0, known_pixels = 0, bad_pixels = 0;
@@ -209,8 +208,8 @@ struct RunResult {
 };
 
 // The run's camera as every technique's rig sees it (the scheduler left to the caller).
-hs::experiments::RigOptions cameraOf(const Options& options, const std::string& scene) {
-  hs::experiments::RigOptions rig_options;
+RigOptions cameraOf(const Options& options, const std::string& scene) {
+  RigOptions rig_options;
   rig_options.scene = scene;
   rig_options.camera = options.camera;
   rig_options.without = options.without;
@@ -231,8 +230,8 @@ constexpr int kToleranceVoxels = 1;
 constexpr double kBadDisparityPx = 1.0;
 constexpr int kFixedPoints = 5;
 double bestFixedSetting(const Options& options, const std::string& scene) {
-  hs::experiments::ExperimentRig rig(cameraOf(options, scene));
-  const std::vector<double> candidates = hs::experiments::evenSettings(kFixedCandidates);
+  ExperimentRig rig(cameraOf(options, scene));
+  const std::vector<double> candidates = evenSettings(kFixedCandidates);
   std::vector<double> totals(candidates.size(), 0.0);
   const double end_s = rig.camera().trajectoryDuration();
   for (int p = 0; p < kFixedPoints; ++p) {
@@ -242,28 +241,26 @@ double bestFixedSetting(const Options& options, const std::string& scene) {
       rig.camera().skipFrames(static_cast<uint64_t>((t - now) / rig.camera().framePeriod()));
     }
     for (size_t i = 0; i < candidates.size(); ++i) {
-      totals[i] +=
-          hs::stereo::computeStatistics(rig.match(rig.grabSettled(candidates[i]))).valid_count;
+      totals[i] += stereo::computeStatistics(rig.match(rig.grabSettled(candidates[i]))).valid_count;
     }
   }
   return candidates[std::max_element(totals.begin(), totals.end()) - totals.begin()];
 }
 
-RunResult runDrive(const Options& options, const std::string& scene,
-                   hs::experiments::ExposureTechnique technique, double fixed_setting,
-                   const hs::sim::VoxelSet& reference) {
-  hs::experiments::RigOptions rig_options = cameraOf(options, scene);
-  rig_options.scheduler = hs::experiments::schedulerFor(technique, fixed_setting);
+RunResult runDrive(const Options& options, const std::string& scene, ExposureTechnique technique,
+                   double fixed_setting, const sim::VoxelSet& reference) {
+  RigOptions rig_options = cameraOf(options, scene);
+  rig_options.scheduler = schedulerFor(technique, fixed_setting);
   if (options.reprobe_drop >= 0.0) rig_options.scheduler.reprobe_drop = options.reprobe_drop;
-  hs::experiments::ExperimentRig rig(rig_options);
+  ExperimentRig rig(rig_options);
 
   rig.camera().skipFrames(static_cast<uint64_t>(options.start_frames));
-  hs::mapping::OccupancyParams occupancy;
+  mapping::OccupancyParams occupancy;
   occupancy.resolution = options.resolution_m;
-  hs::mapping::IntegrationParams integration;
+  mapping::IntegrationParams integration;
   integration.max_range = options.max_range_m;
-  integration.sensor_model = hs::mapping::parseSensorModel(options.sensor_model);
-  hs::mapping::OccupancyMap map(occupancy, integration);
+  integration.sensor_model = mapping::parseSensorModel(options.sensor_model);
+  mapping::OccupancyMap map(occupancy, integration);
   const auto model = rig.camera().model();
   const double end_s = rig.camera().trajectoryDuration();
   std::vector<Eigen::Vector3d> path;
@@ -277,10 +274,10 @@ RunResult runDrive(const Options& options, const std::string& scene,
     const auto frame = rig.step();
     const auto disparity = rig.matchAndReport(frame);
     if (const auto probe = rig.scheduler().takeProbeResult()) {
-      std::cerr << "drive_experiment: " << scene << " " << hs::experiments::techniqueName(technique)
-                << " probe at " << frame.stamp_s << " s: " << probe->status << "\n";
+      std::cerr << "drive_experiment: " << scene << " " << techniqueName(technique) << " probe at "
+                << frame.stamp_s << " s: " << probe->status << "\n";
     }
-    const auto quality = hs::stereo::evaluateDisparity(
+    const auto quality = stereo::evaluateDisparity(
         disparity.disparity, rig.camera().groundTruthDisparity(), kBadDisparityPx);
     result.valid_pixels += static_cast<uint64_t>(quality.valid);
     result.known_pixels += static_cast<uint64_t>(quality.valid_known);
@@ -289,27 +286,27 @@ RunResult runDrive(const Options& options, const std::string& scene,
     const Eigen::Isometry3d& pose = *frame.world_from_camera;
     path.push_back(pose.translation());
     if (k % options.frame_step != 0) continue;
-    const cv::Mat points = hs::stereo::reprojectTo3d(disparity.disparity, model);
-    hs::mapping::PointCloud cloud;
+    const cv::Mat points = stereo::reprojectTo3d(disparity.disparity, model);
+    mapping::PointCloud cloud;
     cloud.reserve(points.total());
     for (auto it = points.begin<cv::Vec3f>(); it != points.end<cv::Vec3f>(); ++it) {
       cloud.emplace_back((*it)[0], (*it)[1], (*it)[2]);
     }
-    const auto uncertainty = hs::mapping::cloudUncertainty(
-        cloud, hs::stereo::measureDepthUncertainty(disparity.disparity, model,
-                                                   rig.matcherParams().window_size));
-    const hs::mapping::PointCloud world = hs::mapping::transformCloud(cloud, pose);
+    const auto uncertainty = mapping::cloudUncertainty(
+        cloud, stereo::measureDepthUncertainty(disparity.disparity, model,
+                                               rig.matcherParams().window_size));
+    const mapping::PointCloud world = mapping::transformCloud(cloud, pose);
     // The range each voxel is first hit from (points the mapper takes as hits:
     // with the depth model, those within half a voxel of range sigma).
-    const bool depth_model = integration.sensor_model == hs::mapping::SensorModel::kDepth;
-    const double sigma_limit = hs::mapping::reliableRangeSigma(options.resolution_m);
+    const bool depth_model = integration.sensor_model == mapping::SensorModel::kDepth;
+    const double sigma_limit = mapping::reliableRangeSigma(options.resolution_m);
     octomap::OcTreeKey key;
     for (size_t i = 0; i < cloud.size(); ++i) {
       const double range_sq = cloud[i].squaredNorm();
       if (!(range_sq >= min_range_sq && range_sq <= max_range_sq)) continue;
       if (depth_model && !(uncertainty[i].range_sigma_m <= sigma_limit)) continue;
       if (map.tree().coordToKeyChecked(world[i].x(), world[i].y(), world[i].z(), key)) {
-        first_seen.try_emplace(hs::mapping::packKey(key), static_cast<float>(std::sqrt(range_sq)));
+        first_seen.try_emplace(mapping::packKey(key), static_cast<float>(std::sqrt(range_sq)));
       }
     }
     const auto integrated = map.integrate(world, pose.translation().cast<float>(), &uncertainty);
@@ -317,54 +314,52 @@ RunResult runDrive(const Options& options, const std::string& scene,
     ++result.integrated_clouds;
   }
 
-  if (technique == hs::experiments::ExposureTechnique::kAdaptive) {
+  if (technique == ExposureTechnique::kAdaptive) {
     std::cerr << "drive_experiment: " << scene << " adaptive: " << rig.scheduler().reprobesOnDrop()
               << " probes on a drop of N\n";
   }
   result.voxel_fill = map.statistics().occupied_voxels;
   std::vector<Eigen::Vector3d> centres;
   for (const auto& key : reference.keys) centres.push_back(reference.centre(key));
-  result.truth = hs::mapping::compareWithReference(map.tree(), centres, kToleranceVoxels);
+  result.truth = compareWithReference(map.tree(), centres, kToleranceVoxels);
   FirstSeen reference_seen;
   octomap::OcTreeKey key;
   for (size_t i = 0; i < centres.size(); ++i) {
     const auto& c = centres[i];
     if (map.tree().coordToKeyChecked(c.x(), c.y(), c.z(), key)) {
-      reference_seen.try_emplace(hs::mapping::packKey(key), reference.first_range_m[i]);
+      reference_seen.try_emplace(mapping::packKey(key), reference.first_range_m[i]);
     }
   }
   result.bands = compareByBand(map.tree(), first_seen, reference_seen,
                                bandNames(options.truthRange()).size(), kToleranceVoxels);
-  hs::mapping::TopViewOptions view;
+  mapping::TopViewOptions view;
   view.path = path;
   view.min_z = 0.25;
   view.max_z = 2.5;
   view.pixels_per_m = 20.0;
   std::ostringstream title;
-  title << scene << " " << hs::experiments::techniqueName(technique) << ": " << result.voxel_fill
-        << " voxels";
+  title << scene << " " << techniqueName(technique) << ": " << result.voxel_fill << " voxels";
   view.title = title.str();
   view.truth = centres;
   view.truth_tolerance_voxels = kToleranceVoxels;
-  result.top_view = hs::mapping::renderTopView(map.tree(), view);
+  result.top_view = mapping::renderTopView(map.tree(), view);
   return result;
 }
 
 // The command line, every flag declared once with the option it sets.
-hs::experiments::CommandLine commandLine(Options* o) {
-  hs::experiments::CommandLine line("drive_experiment", usage());
+CommandLine commandLine(Options* o) {
+  CommandLine line("drive_experiment", usage());
   line.option("--out", &o->out)
       .option("--camera", &o->camera)
-      .option("--scenes", &o->scenes, hs::experiments::splitList, hs::experiments::joinList)
+      .option("--scenes", &o->scenes, splitList, joinList)
       .option("--resolution", &o->resolution_m)
       .option("--width", &o->width)
       .option("--height", &o->height)
       .option("--frame-step", &o->frame_step)
-      .option("--techniques", &o->techniques, hs::experiments::parseTechniques,
-              hs::experiments::techniqueNames)
+      .option("--techniques", &o->techniques, parseTechniques, techniqueNames)
       .option("--reprobe-drop", &o->reprobe_drop)
       .option("--start-frames", &o->start_frames)
-      .option("--without", &o->without, hs::experiments::splitList, hs::experiments::joinList)
+      .option("--without", &o->without, splitList, joinList)
       .option("--seed", &o->seed)
       .option("--max-range", &o->max_range_m)
       .option("--truth-range", &o->truth_range_m)
@@ -372,170 +367,169 @@ hs::experiments::CommandLine commandLine(Options* o) {
   return line;
 }
 
+void validate(const Options& options) {
+  if (options.start_frames < 0) throw std::invalid_argument("--start-frames must be >= 0");
+  if (options.seed < 0) throw std::invalid_argument("--seed must be >= 0");
+  mapping::parseSensorModel(options.sensor_model);  // an unknown name fails here
+  camera::parseSimCameraPreset(options.camera);     // and an unknown preset
+  {
+    mapping::OccupancyParams check;  // the mapper's own resolution check
+    check.resolution = options.resolution_m;
+    const std::string problem = check.validate();
+    if (!problem.empty()) throw std::invalid_argument("--resolution: " + problem);
+  }
+  if (options.width <= 0 || options.height <= 0) {
+    throw std::invalid_argument("--width " + std::to_string(options.width) + " --height " +
+                                std::to_string(options.height) + " must be > 0 pixels");
+  }
+  {
+    mapping::IntegrationParams check;  // the mapper's own range check
+    check.max_range = options.max_range_m;
+    const std::string problem = check.validate();
+    if (!problem.empty()) throw std::invalid_argument("--max-range: " + problem);
+  }
+  if (options.truth_range_m < 0.0) {
+    throw std::invalid_argument("--truth-range " + std::to_string(options.truth_range_m) +
+                                " must be > 0 (or 0: --max-range)");
+  }
+  {
+    camera::SimStereoCameraOptions check;  // unknown effect names fail here, not mid-run
+    for (const auto& effect : options.without) camera::withoutSimCameraEffect(effect, &check);
+  }
+}
+
+// The tool, on options that validate().
+int run(Options& options, const CommandLine& line) {
+  options.frame_step = std::max(1, options.frame_step);
+  std::cout << "drive_experiment: " << line.settings() << std::endl;
+  createOutputDirectory(options.out);
+  Progress progress("drive_experiment", options.scenes.size() * options.techniques.size());
+  std::ostringstream table;
+  JsonObject json;
+  // The settings as the runs use them (runDrive's mapper, the truth's range).
+  mapping::IntegrationParams integration;
+  integration.max_range = options.max_range_m;
+  const exposure::SchedulerConfig scheduler;
+  std::ostringstream map_range;
+  map_range << std::fixed << std::setprecision(2);
+  if (options.sensor_model == "constant") {
+    map_range << integration.constantModelMaxRange() << " m";
+  } else {
+    if (options.max_range_m > 0.0) map_range << options.max_range_m << " m or less (";
+    map_range << "where a point's range sigma reaches half a voxel; mean per run: max_range_m "
+                 "in the JSON"
+              << (options.max_range_m > 0.0 ? ")" : "");
+  }
+  table << std::fixed << std::setprecision(2)
+        << "# Table II on the simulator: every exposure technique\n\n"
+        << "Camera preset " << options.camera
+        << (options.without.empty() ? "" : " without " + joinList(options.without))
+        << (options.seed == 1 ? "" : ", noise seed " + std::to_string(options.seed)) << ", "
+        << options.width << "x" << options.height << ", voxels " << options.resolution_m
+        << " m, hit threshold " << integration.hit_threshold << ", sensor model "
+        << options.sensor_model << ", map range " << map_range.str() << ", every "
+        << options.frame_step
+        << ". frame integrated; precision/recall against the surfaces a perfect sensor sees"
+           " within "
+        << options.truthRange() << " m (tolerance " << kToleranceVoxels
+        << " voxel). fixed: the best of " << kFixedCandidates << " settings at " << kFixedPoints
+        << " points of the run; paper: the cycle with limit probing; full_bracket: "
+        << scheduler.n_exposures
+        << " settings over the full range; adaptive: coverage-chosen settings, probes without"
+           " dead time. Matched pixels: valid disparities per frame, and the share of them more "
+           "than "
+        << kBadDisparityPx << " px from the true disparity.\n\n"
+        << "| Run | Scene | Distance (m) | Technique | Voxel fill | Recall | Precision |"
+           " Valid per frame | Wrong (%) | Paper voxel fill auto / multi |\n"
+        << "|---|---|---|---|---|---|---|---|---|---|\n";
+  // The same runs per range band (by the voxel's distance from the trajectory).
+  const std::vector<std::string> band_names = bandNames(options.truthRange());
+  std::ostringstream band_table;
+  band_table << std::fixed
+             << "\nPer range band (the range a voxel was first seen at, m): precision /"
+                " recall (map voxels in the band)\n\n| Run | Scene | Technique |";
+  for (const auto& b : band_names) band_table << " " << b << " m |";
+  band_table << "\n|---|---|---|";
+  for (size_t b = 0; b < band_names.size(); ++b) band_table << "---|";
+  band_table << "\n";
+  int run = 0;
+  for (const auto& scene : options.scenes) {
+    ++run;
+    RigOptions probe;
+    probe.scene = scene;
+    probe.camera = "ideal";  // only its geometry is used, the same in every preset
+    probe.width = options.width;
+    probe.height = options.height;
+    ExperimentRig truth_rig(probe);
+    sim::VisibleSurfaceOptions truth_options;
+    truth_options.resolution_m = options.resolution_m;
+    truth_options.max_range_m = options.truthRange();
+    const auto reference = sim::computeVisibleSurfaceVoxels(
+        &truth_rig.camera().renderer(), truth_rig.camera().model(), truth_options);
+    const double distance = truth_rig.camera().scene().trajectory.length();
+    std::string paper = "-";
+    for (const auto& p : kPaper) {
+      if (scene == p.scene)
+        paper = std::to_string(p.auto_fill) + " / " + std::to_string(p.multi_fill);
+    }
+
+    std::vector<cv::Mat> views;
+    JsonObject scene_json;
+    for (size_t k = 0; k < options.techniques.size(); ++k) {
+      const auto technique = options.techniques[k];
+      const double fixed =
+          technique == ExposureTechnique::kFixed ? bestFixedSetting(options, scene) : 50.0;
+      const std::string& name = techniqueName(technique);
+      progress.step("run " + std::to_string(run) + " " + scene + ", " + name);
+      const auto r = runDrive(options, scene, technique, fixed, reference);
+      table << "| " << run << " | " << scene << " | " << std::setprecision(1) << distance << " | "
+            << name
+            << (technique == ExposureTechnique::kFixed
+                    ? " (" + std::to_string(static_cast<int>(std::lround(fixed))) + ")"
+                    : std::string())
+            << " | " << r.voxel_fill << " | " << std::setprecision(2) << r.truth.recall << " | "
+            << r.truth.precision << " | " << std::setprecision(0) << r.validPerFrame() << " | "
+            << std::setprecision(1) << 100.0 * r.badShare() << " | " << paper << " |\n";
+      JsonObject bands_json;
+      band_table << "| " << run << " | " << scene << " | " << name;
+      for (size_t b = 0; b < r.bands.size(); ++b) {
+        const auto& band = r.bands[b];
+        bands_json.add(band_names[b], JsonObject()
+                                          .add("map_voxels", band.map_voxels)
+                                          .add("precision", band.precision, 4)
+                                          .add("reference_voxels", band.reference_voxels)
+                                          .add("recall", band.recall, 4));
+        band_table << " | " << std::setprecision(2) << band.precision << " / " << band.recall
+                   << " (" << band.map_voxels << ")";
+      }
+      band_table << " |\n";
+      scene_json.add(name, JsonObject()
+                               .add("voxel_fill", r.voxel_fill)
+                               .add("precision", r.truth.precision, 4)
+                               .add("recall", r.truth.recall, 4)
+                               .add("valid_per_frame", std::llround(r.validPerFrame()))
+                               .add("bad_share", r.badShare(), 4)
+                               .add("max_range_m", r.meanMaxRange(), 2)
+                               .add("bands", bands_json));
+      views.push_back(r.top_view);
+    }
+    json.add(scene, scene_json);
+    if (!views.empty()) {
+      cv::imwrite(options.out + "/" + scene + "_top.png", mapping::sideBySide(views));
+    }
+  }
+  table << band_table.str();
+  std::ofstream(options.out + "/table2.md") << table.str();
+  std::cout << table.str() << "\nWritten to " << options.out << "/\n";
+  // Last line: per scene, per technique, the map's numbers as one JSON object.
+  std::cout << json.str() << std::endl;
+  return 0;
+}
+
 }  // namespace
+}  // namespace hdr_stereo::eval
 
 int main(int argc, char** argv) {
-  try {
-    Options options;
-    const auto line = commandLine(&options);
-    if (!line.parse(argc, argv)) return 0;
-    options.frame_step = std::max(1, options.frame_step);
-    if (options.start_frames < 0) throw std::invalid_argument("--start-frames must be >= 0");
-    if (options.seed < 0) throw std::invalid_argument("--seed must be >= 0");
-    hs::mapping::parseSensorModel(options.sensor_model);  // an unknown name fails here
-    hs::camera::parseSimCameraPreset(options.camera);     // and an unknown preset
-    {
-      hs::mapping::OccupancyParams check;  // the mapper's own resolution check
-      check.resolution = options.resolution_m;
-      const std::string problem = check.validate();
-      if (!problem.empty()) throw std::invalid_argument("--resolution: " + problem);
-    }
-    if (options.width <= 0 || options.height <= 0) {
-      throw std::invalid_argument("--width " + std::to_string(options.width) + " --height " +
-                                  std::to_string(options.height) + " must be > 0 pixels");
-    }
-    {
-      hs::mapping::IntegrationParams check;  // the mapper's own range check
-      check.max_range = options.max_range_m;
-      const std::string problem = check.validate();
-      if (!problem.empty()) throw std::invalid_argument("--max-range: " + problem);
-    }
-    if (options.truth_range_m < 0.0) {
-      throw std::invalid_argument("--truth-range " + std::to_string(options.truth_range_m) +
-                                  " must be > 0 (or 0: --max-range)");
-    }
-    {
-      hs::camera::SimStereoCameraOptions check;  // unknown effect names fail here, not mid-run
-      for (const auto& effect : options.without) hs::camera::withoutSimCameraEffect(effect, &check);
-    }
-    std::cout << "drive_experiment: " << line.settings() << std::endl;
-    hs::experiments::createOutputDirectory(options.out);
-    hs::experiments::Progress progress("drive_experiment",
-                                       options.scenes.size() * options.techniques.size());
-    std::ostringstream table;
-    hs::experiments::JsonObject json;
-    // The settings as the runs use them (runDrive's mapper, the truth's range).
-    hs::mapping::IntegrationParams integration;
-    integration.max_range = options.max_range_m;
-    const hs::exposure::SchedulerConfig scheduler;
-    std::ostringstream map_range;
-    map_range << std::fixed << std::setprecision(2);
-    if (options.sensor_model == "constant") {
-      map_range << integration.constantModelMaxRange() << " m";
-    } else {
-      if (options.max_range_m > 0.0) map_range << options.max_range_m << " m or less (";
-      map_range << "where a point's range sigma reaches half a voxel; mean per run: max_range_m "
-                   "in the JSON"
-                << (options.max_range_m > 0.0 ? ")" : "");
-    }
-    table << std::fixed << std::setprecision(2)
-          << "# Table II on the simulator: every exposure technique\n\n"
-          << "Camera preset " << options.camera
-          << (options.without.empty() ? ""
-                                      : " without " + hs::experiments::joinList(options.without))
-          << (options.seed == 1 ? "" : ", noise seed " + std::to_string(options.seed)) << ", "
-          << options.width << "x" << options.height << ", voxels " << options.resolution_m
-          << " m, hit threshold " << integration.hit_threshold << ", sensor model "
-          << options.sensor_model << ", map range " << map_range.str() << ", every "
-          << options.frame_step
-          << ". frame integrated; precision/recall against the surfaces a perfect sensor sees"
-             " within "
-          << options.truthRange() << " m (tolerance " << kToleranceVoxels
-          << " voxel). fixed: the best of " << kFixedCandidates << " settings at " << kFixedPoints
-          << " points of the run; paper: the cycle with limit probing; full_bracket: "
-          << scheduler.n_exposures
-          << " settings over the full range; adaptive: coverage-chosen settings, probes without"
-             " dead time. Matched pixels: valid disparities per frame, and the share of them more "
-             "than "
-          << kBadDisparityPx << " px from the true disparity.\n\n"
-          << "| Run | Scene | Distance (m) | Technique | Voxel fill | Recall | Precision |"
-             " Valid per frame | Wrong (%) | Paper voxel fill auto / multi |\n"
-          << "|---|---|---|---|---|---|---|---|---|---|\n";
-    // The same runs per range band (by the voxel's distance from the trajectory).
-    const std::vector<std::string> band_names = bandNames(options.truthRange());
-    std::ostringstream band_table;
-    band_table << std::fixed
-               << "\nPer range band (the range a voxel was first seen at, m): precision /"
-                  " recall (map voxels in the band)\n\n| Run | Scene | Technique |";
-    for (const auto& b : band_names) band_table << " " << b << " m |";
-    band_table << "\n|---|---|---|";
-    for (size_t b = 0; b < band_names.size(); ++b) band_table << "---|";
-    band_table << "\n";
-    int run = 0;
-    for (const auto& scene : options.scenes) {
-      ++run;
-      hs::experiments::RigOptions probe;
-      probe.scene = scene;
-      probe.camera = "ideal";  // only its geometry is used, the same in every preset
-      probe.width = options.width;
-      probe.height = options.height;
-      hs::experiments::ExperimentRig truth_rig(probe);
-      hs::sim::VisibleSurfaceOptions truth_options;
-      truth_options.resolution_m = options.resolution_m;
-      truth_options.max_range_m = options.truthRange();
-      const auto reference = hs::sim::computeVisibleSurfaceVoxels(
-          &truth_rig.camera().renderer(), truth_rig.camera().model(), truth_options);
-      const double distance = truth_rig.camera().scene().trajectory.length();
-      std::string paper = "-";
-      for (const auto& p : kPaper) {
-        if (scene == p.scene)
-          paper = std::to_string(p.auto_fill) + " / " + std::to_string(p.multi_fill);
-      }
-
-      std::vector<cv::Mat> views;
-      hs::experiments::JsonObject scene_json;
-      for (size_t k = 0; k < options.techniques.size(); ++k) {
-        const auto technique = options.techniques[k];
-        const double fixed = technique == hs::experiments::ExposureTechnique::kFixed
-                                 ? bestFixedSetting(options, scene)
-                                 : 50.0;
-        const std::string& name = hs::experiments::techniqueName(technique);
-        progress.step("run " + std::to_string(run) + " " + scene + ", " + name);
-        const auto r = runDrive(options, scene, technique, fixed, reference);
-        table << "| " << run << " | " << scene << " | " << std::setprecision(1) << distance << " | "
-              << name
-              << (technique == hs::experiments::ExposureTechnique::kFixed
-                      ? " (" + std::to_string(static_cast<int>(std::lround(fixed))) + ")"
-                      : std::string())
-              << " | " << r.voxel_fill << " | " << std::setprecision(2) << r.truth.recall << " | "
-              << r.truth.precision << " | " << std::setprecision(0) << r.validPerFrame() << " | "
-              << std::setprecision(1) << 100.0 * r.badShare() << " | " << paper << " |\n";
-        hs::experiments::JsonObject bands_json;
-        band_table << "| " << run << " | " << scene << " | " << name;
-        for (size_t b = 0; b < r.bands.size(); ++b) {
-          const auto& band = r.bands[b];
-          bands_json.add(band_names[b], hs::experiments::JsonObject()
-                                            .add("map_voxels", band.map_voxels)
-                                            .add("precision", band.precision, 4)
-                                            .add("reference_voxels", band.reference_voxels)
-                                            .add("recall", band.recall, 4));
-          band_table << " | " << std::setprecision(2) << band.precision << " / " << band.recall
-                     << " (" << band.map_voxels << ")";
-        }
-        band_table << " |\n";
-        scene_json.add(name, hs::experiments::JsonObject()
-                                 .add("voxel_fill", r.voxel_fill)
-                                 .add("precision", r.truth.precision, 4)
-                                 .add("recall", r.truth.recall, 4)
-                                 .add("valid_per_frame", std::llround(r.validPerFrame()))
-                                 .add("bad_share", r.badShare(), 4)
-                                 .add("max_range_m", r.meanMaxRange(), 2)
-                                 .add("bands", bands_json));
-        views.push_back(r.top_view);
-      }
-      json.add(scene, scene_json);
-      if (!views.empty()) {
-        cv::imwrite(options.out + "/" + scene + "_top.png", hs::mapping::sideBySide(views));
-      }
-    }
-    table << band_table.str();
-    std::ofstream(options.out + "/table2.md") << table.str();
-    std::cout << table.str() << "\nWritten to " << options.out << "/\n";
-    // Last line: per scene, per technique, the map's numbers as one JSON object.
-    std::cout << json.str() << std::endl;
-  } catch (const std::exception& error) {
-    std::cerr << "drive_experiment: " << error.what() << "\n";
-    return 1;
-  }
-  return 0;
+  using namespace hdr_stereo::eval;
+  return runTool("drive_experiment", argc, argv, commandLine, validate, run);
 }

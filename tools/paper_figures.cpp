@@ -36,12 +36,12 @@
 #include <string>
 #include <vector>
 
-#include "experiment_cli.h"
-#include "experiment_rig.h"
+#include "hdr_stereo/eval/experiment_cli.h"
+#include "hdr_stereo/eval/experiment_rig.h"
+#include "hdr_stereo/eval/ground_truth_comparison.h"
 #include "hdr_stereo/exposure/coverage_prober.h"
 #include "hdr_stereo/exposure/cycle_pattern.h"
 #include "hdr_stereo/exposure/limit_prober.h"
-#include "hdr_stereo/mapping/ground_truth_comparison.h"
 #include "hdr_stereo/mapping/occupancy_map.h"
 #include "hdr_stereo/mapping/point_cloud.h"
 #include "hdr_stereo/mapping/top_view.h"
@@ -53,17 +53,13 @@
 #include "hdr_stereo/stereo/reprojection.h"
 #include "hdr_stereo/stereo/valid_mask.h"
 
-namespace hs = hdr_stereo;
-using hs::experiments::ExperimentRig;
-
+namespace hdr_stereo::eval {
 namespace {
 
 const char kUsage[] =
     "usage: paper_figures [--out DIR] [--camera realistic|ideal]\n"
     "                     [--figures fig2,fig3,fig4,fig6,patterns] [--corner FILE]\n"
     "                     [--drive SCENE] [--fig6-range M] [--pattern-drive SCENE]";
-
-using hs::experiments::JsonObject;
 
 struct Options {
   std::string out = "results/figures";
@@ -80,13 +76,13 @@ struct Options {
 };
 
 const std::vector<std::string> kFigures = {"fig2", "fig3", "fig4", "fig6", "patterns"};
-using Technique = hs::experiments::ExposureTechnique;
+using Technique = ExposureTechnique;
 const std::vector<Technique> kFig3Techniques = {Technique::kPaper, Technique::kAdaptive};
 const std::vector<Technique> kFig6Techniques = {Technique::kAuto, Technique::kPaper,
                                                 Technique::kFullBracket, Technique::kAdaptive};
-const std::vector<hs::exposure::CyclePatternType> kPatterns = {
-    hs::exposure::CyclePatternType::kRampUpDown, hs::exposure::CyclePatternType::kSawTooth,
-    hs::exposure::CyclePatternType::kSine};
+const std::vector<exposure::CyclePatternType> kPatterns = {exposure::CyclePatternType::kRampUpDown,
+                                                           exposure::CyclePatternType::kSawTooth,
+                                                           exposure::CyclePatternType::kSine};
 const std::vector<int> kPatternExposures = {3, 5, 7, 9};  // the paper's nE
 
 // How many progress steps (runs) a figure takes.
@@ -98,112 +94,112 @@ int stepsOf(const std::string& figure) {
 }
 
 struct DriveResult {
-  std::unique_ptr<hs::mapping::OccupancyMap> map;
+  std::unique_ptr<mapping::OccupancyMap> map;
   std::vector<Eigen::Vector3d> path;
   double valid_per_s = 0.0;  // valid disparities of all frames per second of the drive
-  hs::mapping::MapComparison truth;
+  MapComparison truth;
 };
 
 // One drive mapped as drive_experiment maps it (every frame matched,
 // reprojected, moved by the true pose and integrated), out to `range_m`.
 DriveResult mapDrive(const Options& options, const std::string& scene,
-                     const hs::exposure::SchedulerConfig& scheduler, double range_m) {
-  hs::experiments::RigOptions rig_options;
+                     const exposure::SchedulerConfig& scheduler, double range_m) {
+  RigOptions rig_options;
   rig_options.scene = scene;
   rig_options.camera = options.camera;
   rig_options.scheduler = scheduler;
   ExperimentRig rig(rig_options);
-  hs::mapping::OccupancyParams occupancy;
+  mapping::OccupancyParams occupancy;
   occupancy.resolution = options.resolution_m;
-  hs::mapping::IntegrationParams integration;
+  mapping::IntegrationParams integration;
   integration.max_range = range_m;
   DriveResult result;
-  result.map = std::make_unique<hs::mapping::OccupancyMap>(occupancy, integration);
+  result.map = std::make_unique<mapping::OccupancyMap>(occupancy, integration);
   const auto model = rig.camera().model();
   const double end_s = rig.camera().trajectoryDuration();
   double valid_sum = 0.0;
   while (rig.camera().nextFrameTime() <= end_s + 1e-9) {
     const auto frame = rig.step();
     const auto disparity = rig.matchAndReport(frame);
-    valid_sum += hs::stereo::validMaskOf(disparity).count();
+    valid_sum += stereo::validMaskOf(disparity).count();
     const Eigen::Isometry3d& pose = *frame.world_from_camera;
     result.path.push_back(pose.translation());
-    const cv::Mat points = hs::stereo::reprojectTo3d(disparity.disparity, model);
-    hs::mapping::PointCloud cloud;
+    const cv::Mat points = stereo::reprojectTo3d(disparity.disparity, model);
+    mapping::PointCloud cloud;
     cloud.reserve(points.total());
     for (auto it = points.begin<cv::Vec3f>(); it != points.end<cv::Vec3f>(); ++it) {
       cloud.emplace_back((*it)[0], (*it)[1], (*it)[2]);
     }
     // The depth sensor model's input, as drive_experiment and stereo_node give it.
-    const auto uncertainty = hs::mapping::cloudUncertainty(
-        cloud, hs::stereo::measureDepthUncertainty(disparity.disparity, model,
-                                                   rig.matcherParams().window_size));
-    result.map->integrate(hs::mapping::transformCloud(cloud, pose),
-                          pose.translation().cast<float>(), &uncertainty);
+    const auto uncertainty = mapping::cloudUncertainty(
+        cloud, stereo::measureDepthUncertainty(disparity.disparity, model,
+                                               rig.matcherParams().window_size));
+    result.map->integrate(mapping::transformCloud(cloud, pose), pose.translation().cast<float>(),
+                          &uncertainty);
   }
   result.valid_per_s = end_s > 0.0 ? valid_sum / end_s : 0.0;
   // Recall against what a perfect sensor sees within the same range.
-  hs::experiments::RigOptions probe = rig_options;
+  RigOptions probe = rig_options;
   probe.camera = "ideal";  // only its geometry is used, the same in every preset
   ExperimentRig truth_rig(probe);
-  hs::sim::VisibleSurfaceOptions truth_options;
+  sim::VisibleSurfaceOptions truth_options;
   truth_options.resolution_m = options.resolution_m;
   // A mapper without a fixed range (0: the sensor model's own) is judged
   // against the truth's default range.
   if (range_m > 0.0) truth_options.max_range_m = range_m;
-  const auto reference = hs::sim::computeVisibleSurfaceVoxels(
+  const auto reference = sim::computeVisibleSurfaceVoxels(
       &truth_rig.camera().renderer(), truth_rig.camera().model(), truth_options);
   std::vector<Eigen::Vector3d> centres;
   for (const auto& key : reference.keys) centres.push_back(reference.centre(key));
-  result.truth = hs::mapping::compareWithReference(result.map->tree(), centres, 1);
+  result.truth = compareWithReference(result.map->tree(), centres, 1);
   return result;
 }
 
-ExperimentRig cornerRig(const Options& options, const hs::exposure::SchedulerConfig& scheduler) {
-  hs::experiments::RigOptions rig;
+ExperimentRig cornerRig(const Options& options, const exposure::SchedulerConfig& scheduler) {
+  RigOptions rig;
   rig.scene = options.corner;
   rig.camera = options.camera;
   rig.scheduler = scheduler;
   return ExperimentRig(rig);
 }
 
-hs::exposure::SchedulerConfig fixedScheduler() {
-  hs::exposure::SchedulerConfig config;
-  config.mode = hs::exposure::ExposureMode::kFixed;
+exposure::SchedulerConfig fixedScheduler() {
+  exposure::SchedulerConfig config;
+  config.mode = exposure::ExposureMode::kFixed;
   return config;
 }
 
-JsonObject figureTwo(const Options& options, hs::experiments::Progress& progress) {
-  const hs::exposure::SchedulerConfig defaults;
+JsonObject figureTwo(const Options& options, Progress& progress) {
+  const exposure::SchedulerConfig defaults;
   auto rig = cornerRig(options, fixedScheduler());
   progress.step("fig2, sweep of " + std::to_string(options.sweep) + " settings");
   std::ofstream sweep(options.out + "/fig2_sweep.csv");
   sweep << "setting,valid_count\n";
-  for (double s : hs::exposure::probeSettings(options.sweep)) {
-    const auto stats = hs::stereo::computeStatistics(rig.match(rig.grabSettled(s)));
+  for (double s : exposure::probeSettings(options.sweep)) {
+    const auto stats = stereo::computeStatistics(rig.match(rig.grabSettled(s)));
     sweep << s << "," << stats.valid_count << "\n";
   }
   // The probe itself: eight settings, one settled frame each, as the scheduler takes them.
-  const std::vector<double> probe = hs::exposure::probeSettings(defaults.probe_settings);
-  std::vector<hs::exposure::ProbeSample> samples;
-  std::vector<hs::stereo::ValidMask> masks;
+  const std::vector<double> probe = exposure::probeSettings(defaults.probe_settings);
+  std::vector<exposure::ProbeSample> samples;
+  std::vector<stereo::ValidMask> masks;
   std::ofstream histograms(options.out + "/fig2_histograms.csv");
   histograms << "setting,grey_level,pixels\n";
   for (double s : probe) {
     const auto frame = rig.grabSettled(s);
-    masks.push_back(hs::stereo::validMaskOf(rig.match(frame)));
+    masks.push_back(stereo::validMaskOf(rig.match(frame)));
     samples.push_back({s, masks.back().count()});
     std::vector<int> counts(256, 0);
     for (auto it = frame.left.begin<uint8_t>(); it != frame.left.end<uint8_t>(); ++it)
       ++counts[*it];
     for (int g = 0; g < 256; ++g) histograms << s << "," << g << "," << counts[g] << "\n";
   }
-  const auto result = hs::exposure::evaluateProbe(samples, defaults.threshold_fraction,
-                                                  defaults.min_valid_count, {});
-  std::vector<hs::exposure::CoverageSample> coverage;
+  const auto result =
+      exposure::evaluateProbe(samples, defaults.threshold_fraction, defaults.min_valid_count, {});
+  std::vector<exposure::CoverageSample> coverage;
   for (size_t i = 0; i < probe.size(); ++i) coverage.push_back({probe[i], &masks[i]});
-  const auto choice = hs::exposure::chooseCoverageSettings(coverage, defaults.n_exposures,
-                                                           defaults.min_valid_count);
+  const auto choice =
+      exposure::chooseCoverageSettings(coverage, defaults.n_exposures, defaults.min_valid_count);
   std::ofstream limits(options.out + "/fig2_limits.csv");
   limits << "probe_setting,valid_count\n";
   for (const auto& sample : result.samples)
@@ -218,17 +214,17 @@ JsonObject figureTwo(const Options& options, hs::experiments::Progress& progress
   return json;
 }
 
-JsonObject figureThree(const Options& options, hs::experiments::Progress& progress) {
+JsonObject figureThree(const Options& options, Progress& progress) {
   std::ofstream csv(options.out + "/fig3.csv");
   csv << "technique,time_s,commanded_setting,effective_setting,limit_min,limit_max,role,"
          "valid_count\n";
   JsonObject json;
   for (const auto technique : kFig3Techniques) {
-    const std::string& name = hs::experiments::techniqueName(technique);
-    hs::experiments::RigOptions rig_options;
+    const std::string& name = techniqueName(technique);
+    RigOptions rig_options;
     rig_options.scene = options.drive;
     rig_options.camera = options.camera;
-    rig_options.scheduler = hs::experiments::schedulerFor(technique, 50.0);
+    rig_options.scheduler = schedulerFor(technique, 50.0);
     ExperimentRig rig(rig_options);
     const double end_s = rig.camera().trajectoryDuration();
     std::ostringstream what;
@@ -238,13 +234,12 @@ JsonObject figureThree(const Options& options, hs::experiments::Progress& progre
     int frames = 0;
     while (rig.camera().nextFrameTime() <= end_s + 1e-9) {
       const auto frame = rig.step();
-      const auto n = hs::stereo::validMaskOf(rig.matchAndReport(frame)).count();
+      const auto n = stereo::validMaskOf(rig.matchAndReport(frame)).count();
       const auto& label = rig.lastLabel();
       csv << name << "," << frame.stamp_s << "," << label.commanded_setting.value_or(NAN) << ","
           << label.effective_setting.value_or(NAN) << "," << label.limits.min << ","
           << label.limits.max << ","
-          << (label.role == hs::exposure::FrameRole::kProbe ? "probe" : "cycle") << "," << n
-          << "\n";
+          << (label.role == exposure::FrameRole::kProbe ? "probe" : "cycle") << "," << n << "\n";
       valid_sum += n;
       ++frames;
     }
@@ -264,14 +259,14 @@ cv::Mat colourDisparity(const cv::Mat& disparity, double max_disparity) {
   return coloured;
 }
 
-JsonObject figureFour(const Options& options, hs::experiments::Progress& progress) {
-  const hs::exposure::SchedulerConfig defaults;
+JsonObject figureFour(const Options& options, Progress& progress) {
+  const exposure::SchedulerConfig defaults;
   const std::vector<double> bracket =
-      hs::exposure::CyclePattern(defaults.pattern, defaults.n_exposures).settings({});
+      exposure::CyclePattern(defaults.pattern, defaults.n_exposures).settings({});
   auto rig = cornerRig(options, fixedScheduler());
   progress.step("fig4, one bracket of " + std::to_string(bracket.size()));
-  const hs::stereo::MatcherParams matcher;
-  std::vector<hs::stereo::DisparityImage> set;
+  const stereo::MatcherParams matcher;
+  std::vector<stereo::DisparityImage> set;
   std::vector<cv::Mat> images, tiles;
   std::ofstream csv(options.out + "/fig4.csv");
   csv << "image,setting,valid_count,bad2\n";
@@ -282,11 +277,11 @@ JsonObject figureFour(const Options& options, hs::experiments::Progress& progres
     truth = rig.camera().groundTruthDisparity();
     images.push_back(frame.left);
   }
-  set.push_back(hs::stereo::mergeByConfidence(set));
+  set.push_back(stereo::mergeByConfidence(set));
   JsonObject json;
   for (size_t i = 0; i < set.size(); ++i) {
     const bool merged = i == bracket.size();
-    const auto quality = hs::stereo::evaluateDisparity(set[i].disparity, truth);
+    const auto quality = stereo::evaluateDisparity(set[i].disparity, truth);
     const std::string label =
         merged ? "merged" : "setting " + std::to_string(std::lround(bracket[i]));
     csv << (merged ? "merged" : "exposure") << "," << (merged ? -1.0 : bracket[i]) << ","
@@ -314,7 +309,7 @@ JsonObject figureFour(const Options& options, hs::experiments::Progress& progres
 }
 
 // The axis-aligned box of a scene object's faces (a quad or a box).
-Eigen::AlignedBox3d objectBox(const hs::sim::Scene& scene, const std::string& name) {
+Eigen::AlignedBox3d objectBox(const sim::Scene& scene, const std::string& name) {
   Eigen::AlignedBox3d box;
   for (const auto& q : scene.quads) {
     // A box's faces are named after it and the face: "obstacle+x", ...
@@ -341,8 +336,8 @@ int occupiedInBox(const octomap::OcTree& tree, const Eigen::AlignedBox3d& box, d
   return count;
 }
 
-JsonObject figureSix(const Options& options, hs::experiments::Progress& progress) {
-  hs::experiments::RigOptions scene_rig;
+JsonObject figureSix(const Options& options, Progress& progress) {
+  RigOptions scene_rig;
   scene_rig.scene = options.obstacle_scene;
   scene_rig.camera = "ideal";
   const Eigen::AlignedBox3d box =
@@ -355,10 +350,10 @@ JsonObject figureSix(const Options& options, hs::experiments::Progress& progress
                                       box.max().y(), box.max().z()});
   std::vector<cv::Mat> views;
   for (const auto technique : kFig6Techniques) {
-    const std::string& name = hs::experiments::techniqueName(technique);
+    const std::string& name = techniqueName(technique);
     progress.step("fig6, " + options.obstacle_scene + " " + name);
-    const auto r = mapDrive(options, options.obstacle_scene,
-                            hs::experiments::schedulerFor(technique, 50.0), options.fig6_range_m);
+    const auto r = mapDrive(options, options.obstacle_scene, schedulerFor(technique, 50.0),
+                            options.fig6_range_m);
     const int inside = occupiedInBox(r.map->tree(), box, options.resolution_m);
     const auto fill = r.map->statistics().occupied_voxels;
     csv << name << "," << inside << "," << fill << "," << r.truth.recall << "," << r.truth.precision
@@ -367,33 +362,33 @@ JsonObject figureSix(const Options& options, hs::experiments::Progress& progress
                        .add("obstacle_voxels", inside)
                        .add("voxel_fill", fill)
                        .add("recall", r.truth.recall, 4));
-    hs::mapping::TopViewOptions view;
+    mapping::TopViewOptions view;
     view.path = r.path;
     view.min_z = 0.25;
     view.max_z = 2.5;
     view.pixels_per_m = 20.0;
     view.title = name + ": " + std::to_string(inside) + " obstacle voxels";
-    views.push_back(hs::mapping::renderTopView(r.map->tree(), view));
+    views.push_back(mapping::renderTopView(r.map->tree(), view));
   }
-  cv::imwrite(options.out + "/fig6_top.png", hs::mapping::sideBySide(views));
+  cv::imwrite(options.out + "/fig6_top.png", mapping::sideBySide(views));
   return json;
 }
 
-JsonObject patternTable(const Options& options, hs::experiments::Progress& progress) {
+JsonObject patternTable(const Options& options, Progress& progress) {
   std::ofstream csv(options.out + "/patterns.csv");
   csv << "pattern,n_exposures,valid_per_s,recall,precision,voxel_fill\n";
   JsonObject json;
   json.addText("drive", options.pattern_drive);
   for (const auto type : kPatterns) {
-    const std::string name = hs::exposure::cyclePatternName(type);
+    const std::string name = exposure::cyclePatternName(type);
     JsonObject pattern;
     for (int n : kPatternExposures) {
       progress.step("patterns, " + options.pattern_drive + " " + name + " nE " + std::to_string(n));
-      hs::exposure::SchedulerConfig config;  // the default limits mode
+      exposure::SchedulerConfig config;  // the default limits mode
       config.pattern = type;
       config.n_exposures = n;
-      const auto r = mapDrive(options, options.pattern_drive, config,
-                              hs::mapping::IntegrationParams().max_range);
+      const auto r =
+          mapDrive(options, options.pattern_drive, config, mapping::IntegrationParams().max_range);
       csv << name << "," << n << "," << std::lround(r.valid_per_s) << "," << r.truth.recall << ","
           << r.truth.precision << "," << r.map->statistics().occupied_voxels << "\n";
       pattern.add(std::to_string(n), JsonObject()
@@ -406,11 +401,11 @@ JsonObject patternTable(const Options& options, hs::experiments::Progress& progr
 }
 
 // The command line, every flag declared once with the option it sets.
-hs::experiments::CommandLine commandLine(Options* o) {
-  hs::experiments::CommandLine line("paper_figures", kUsage);
+CommandLine commandLine(Options* o) {
+  CommandLine line("paper_figures", kUsage);
   line.option("--out", &o->out)
       .option("--camera", &o->camera)
-      .option("--figures", &o->figures, hs::experiments::splitList, hs::experiments::joinList)
+      .option("--figures", &o->figures, splitList, joinList)
       .option("--corner", &o->corner)
       .option("--drive", &o->drive)
       .option("--fig6-range", &o->fig6_range_m)
@@ -424,40 +419,34 @@ void validate(const Options& options) {
       throw std::invalid_argument("--figures: unknown figure '" + f +
                                   "' (known: fig2, fig3, fig4, fig6, patterns)");
   }
-  if (!(options.fig6_range_m >= 1.0 && options.fig6_range_m <= 100.0)) {
-    throw std::invalid_argument("--fig6-range " + std::to_string(options.fig6_range_m) +
-                                " is outside [1, 100] m");
+  checkFlag({"--fig6-range", 1.0, 100.0}, options.fig6_range_m, "m");
+}
+
+// The tool, on options that validate().
+int run(Options& options, const CommandLine& line) {
+  std::cout << "paper_figures: " << line.settings() << " (fig2 sweep " << options.sweep
+            << " settings, fig6 obstacle '" << options.obstacle << "' of " << options.obstacle_scene
+            << ", voxels " << options.resolution_m << " m)" << std::endl;
+  createOutputDirectory(options.out);
+  int steps = 0;
+  for (const auto& f : options.figures) steps += stepsOf(f);
+  Progress progress("paper_figures", steps);
+  JsonObject json;
+  for (const auto& f : options.figures) {
+    json.add(f, f == "fig2"   ? figureTwo(options, progress)
+                : f == "fig3" ? figureThree(options, progress)
+                : f == "fig4" ? figureFour(options, progress)
+                : f == "fig6" ? figureSix(options, progress)
+                              : patternTable(options, progress));
   }
+  std::cout << json.str() << std::endl;
+  return 0;
 }
 
 }  // namespace
+}  // namespace hdr_stereo::eval
 
 int main(int argc, char** argv) {
-  try {
-    Options options;
-    const auto line = commandLine(&options);
-    if (!line.parse(argc, argv)) return 0;
-    validate(options);
-    std::cout << "paper_figures: " << line.settings() << " (fig2 sweep " << options.sweep
-              << " settings, fig6 obstacle '" << options.obstacle << "' of "
-              << options.obstacle_scene << ", voxels " << options.resolution_m << " m)"
-              << std::endl;
-    hs::experiments::createOutputDirectory(options.out);
-    int steps = 0;
-    for (const auto& f : options.figures) steps += stepsOf(f);
-    hs::experiments::Progress progress("paper_figures", steps);
-    JsonObject json;
-    for (const auto& f : options.figures) {
-      json.add(f, f == "fig2"   ? figureTwo(options, progress)
-                  : f == "fig3" ? figureThree(options, progress)
-                  : f == "fig4" ? figureFour(options, progress)
-                  : f == "fig6" ? figureSix(options, progress)
-                                : patternTable(options, progress));
-    }
-    std::cout << json.str() << std::endl;
-  } catch (const std::exception& error) {
-    std::cerr << "paper_figures: " << error.what() << "\n";
-    return 1;
-  }
-  return 0;
+  using namespace hdr_stereo::eval;
+  return runTool("paper_figures", argc, argv, commandLine, validate, run);
 }

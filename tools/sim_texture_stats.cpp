@@ -11,24 +11,23 @@
 #include <string>
 #include <vector>
 
-#include "experiment_cli.h"
 #include "hdr_stereo/camera/sim_camera_preset.h"
 #include "hdr_stereo/common/stereo_camera_model.h"
+#include "hdr_stereo/eval/experiment_cli.h"
 #include "hdr_stereo/sim/rasterizer.h"
 #include "hdr_stereo/sim/scene_file.h"
-
-namespace hs = hdr_stereo;
 
 int main(int argc, char** argv) {
   constexpr double kWeakContrast = 0.1;
   constexpr int kSamples = 40;
-  hs::camera::SimCameraPreset preset = hs::camera::SimCameraPreset::kRealistic;
+  hdr_stereo::camera::SimCameraPreset preset = hdr_stereo::camera::SimCameraPreset::kRealistic;
   std::vector<std::string> scenes;
-  hs::experiments::CommandLine line(
+  hdr_stereo::eval::CommandLine line(
       "sim_texture_stats", "usage: sim_texture_stats [--camera realistic|ideal] [scene ...]");
   line.option(
-          "--camera", [&](const std::string& v) { preset = hs::camera::parseSimCameraPreset(v); },
-          [&] { return hs::camera::toString(preset); })
+          "--camera",
+          [&](const std::string& v) { preset = hdr_stereo::camera::parseSimCameraPreset(v); },
+          [&] { return hdr_stereo::camera::toString(preset); })
       .positional(&scenes);
   try {
     if (!line.parse(argc, argv)) return 0;
@@ -40,18 +39,19 @@ int main(int argc, char** argv) {
     scenes = {"corner_lamp",           "shed_drive",        "shadow_obstacle", "loading_dock",
               "indoor_outdoor_indoor", "industrial_street", "underpass"};
   }
-  hs::camera::SimStereoCameraOptions options;
-  hs::camera::applySimCameraPreset(preset, &options);
-  const auto model = hs::StereoCameraModel::reference(options.width, options.height);
+  hdr_stereo::camera::SimStereoCameraOptions options;
+  hdr_stereo::camera::applySimCameraPreset(preset, &options);
+  const auto model = hdr_stereo::StereoCameraModel::reference(options.width, options.height);
   std::cout << "sim_texture_stats: " << line.settings() << ", " << model.width << "x"
             << model.height << ", weak: texture contrast <= " << kWeakContrast << ", " << kSamples
             << " poses along a trajectory\n";
-  hs::experiments::JsonObject json;
-  std::cout << "| scene (" << hs::camera::toString(preset)
+  hdr_stereo::eval::JsonObject json;
+  std::cout << "| scene (" << hdr_stereo::camera::toString(preset)
             << ") | weakly textured | sky or background | richly textured |\n|---|---|---|---|\n";
   for (const auto& name : scenes) {
     try {
-      const hs::sim::Scene scene = hs::sim::loadSceneFile(hs::sim::resolveScenePath(name));
+      const hdr_stereo::sim::Scene scene =
+          hdr_stereo::sim::loadSceneFile(hdr_stereo::sim::resolveScenePath(name));
       std::vector<bool> weak(scene.quads.size());
       for (size_t q = 0; q < scene.quads.size(); ++q) {
         const auto& texture = scene.quads[q].texture;
@@ -59,15 +59,15 @@ int main(int argc, char** argv) {
         if (options.rendering.weak_textures && texture.realistic_contrast >= 0.0) {
           contrast = texture.realistic_contrast;
         }
-        weak[q] =
-            texture.kind == hs::sim::TextureSpec::Kind::kProcedural && contrast <= kWeakContrast;
+        weak[q] = texture.kind == hdr_stereo::sim::TextureSpec::Kind::kProcedural &&
+                  contrast <= kWeakContrast;
       }
       const double duration = scene.trajectory.duration();
       const int samples = duration > 0.0 ? kSamples : 1;
       double weak_pixels = 0, sky_pixels = 0, total = 0;
-      hs::sim::Raster raster;
+      hdr_stereo::sim::Raster raster;
       for (int s = 0; s < samples; ++s) {
-        hs::sim::View view;
+        hdr_stereo::sim::View view;
         view.width = model.width;
         view.height = model.height;
         view.fx = model.fx;
@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
         view.far_m = scene.max_range_m;
         view.world_from_view =
             scene.trajectory.worldFromCamera(samples > 1 ? duration * s / (samples - 1) : 0.0);
-        hs::sim::rasterize(scene.quads, view, &raster);
+        hdr_stereo::sim::rasterize(scene.quads, view, &raster);
         for (int i = 0; i < static_cast<int>(raster.quad.total()); ++i) {
           const int id = raster.quad(i);
           if (id < 0) {
@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
       std::printf("| %s | %.0f %% | %.0f %% | %.0f %% |\n", name.c_str(), 100 * weak_pixels / total,
                   100 * sky_pixels / total, 100 * (total - weak_pixels - sky_pixels) / total);
       std::fflush(stdout);
-      json.add(name, hs::experiments::JsonObject()
+      json.add(name, hdr_stereo::eval::JsonObject()
                          .add("weak", weak_pixels / total, 4)
                          .add("sky", sky_pixels / total, 4)
                          .add("rich", (total - weak_pixels - sky_pixels) / total, 4));

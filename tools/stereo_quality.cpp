@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "experiment_cli.h"
+#include "hdr_stereo/eval/experiment_cli.h"
 #include "hdr_stereo/stereo/block_matcher.h"
 #include "hdr_stereo/stereo/disparity_quality.h"
 
@@ -35,9 +35,9 @@ void accumulate(hdr_stereo::stereo::DisparityQuality& sum,
   sum.bad += scene.bad;
 }
 
-hdr_stereo::experiments::JsonObject json(const hdr_stereo::stereo::DisparityQuality& ours,
-                                         const hdr_stereo::stereo::DisparityQuality& bm) {
-  using hdr_stereo::experiments::JsonObject;
+hdr_stereo::eval::JsonObject json(const hdr_stereo::stereo::DisparityQuality& ours,
+                                  const hdr_stereo::stereo::DisparityQuality& bm) {
+  using hdr_stereo::eval::JsonObject;
   return JsonObject()
       .add("ours",
            JsonObject().add("valid", ours.valid_fraction(), 5).add("bad2", ours.bad_rate(), 5))
@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
   ours.window_size = 15;
   ours.num_disparities = 64;
   std::vector<std::string> positional;
-  hdr_stereo::experiments::CommandLine cli("stereo_quality", kUsage);
+  hdr_stereo::eval::CommandLine cli("stereo_quality", kUsage);
   cli.option("--data", &data)
       .option("--window", &ours.window_size)
       .option("--disparities", &ours.num_disparities)
@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
               "bm bad2", "ours >= bm valid, <= bm bad-2");
   bool all_pass = true;
   DisparityQuality sum_ours, sum_bm;
-  hdr_stereo::experiments::JsonObject scenes_json;
+  hdr_stereo::eval::JsonObject scenes_json;
   for (const char* scene : kScenes) {
     const std::string dir = data + "/middlebury/" + scene + "/";
     const cv::Mat left = cv::imread(dir + "view1.png", cv::IMREAD_GRAYSCALE);

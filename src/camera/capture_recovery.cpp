@@ -4,8 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 
 CaptureRecovery::CaptureRecovery(int max_consecutive_failures, double retry_period_s, Clock clock,
                                  Sleep sleep)
@@ -65,5 +64,4 @@ bool CaptureRecovery::captureFailed(const std::string& what, std::string* error)
   return true;
 }
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

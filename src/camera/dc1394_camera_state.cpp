@@ -4,8 +4,7 @@
 #include <cctype>
 #include <vector>
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 namespace {
 
 std::string failed(const Dc1394Result& result) {
@@ -156,5 +155,4 @@ bool readDc1394PixelFormat(Dc1394Device& device, const Dc1394Options& options,
   return true;
 }
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

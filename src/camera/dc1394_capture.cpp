@@ -3,8 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 namespace {
 
 std::string milliseconds(double s) {
@@ -113,5 +112,4 @@ bool dequeueDc1394Frames(std::vector<Dc1394OpenCamera>& cameras, double frame_pe
   }
 }
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

@@ -3,8 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 
 Dc1394DelayMeasurement::Dc1394DelayMeasurement(const Exposure& base, const ExposureRange& range,
                                                int max_delay_frames, size_t eyes)
@@ -97,5 +96,4 @@ std::optional<Exposure> Dc1394DelayMeasurement::onFrame(const std::vector<double
   return std::nullopt;
 }
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

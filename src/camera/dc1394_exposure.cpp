@@ -5,8 +5,7 @@
 #include <cstdio>
 #include <limits>
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 namespace {
 
 std::string failed(Dc1394Feature feature, const Dc1394Result& result) {
@@ -336,5 +335,4 @@ Exposure clampExposure(const Exposure& exposure, const ExposureRange& range) {
   return clamped;
 }
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

@@ -4,8 +4,7 @@
 
 #include <algorithm>
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 namespace {
 
 bool isSixteenBit(const std::string& coding) {
@@ -146,5 +145,4 @@ bool splitDc1394Stereo(const Dc1394Image& frame, const Dc1394PixelFormat& format
   return true;
 }
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

@@ -14,8 +14,7 @@
 
 #include "hdr_stereo/camera/dc1394_bus.h"
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 namespace {
 
 Dc1394Result check(dc1394error_t error, const char* call) {
@@ -629,5 +628,4 @@ bool libdc1394KnowsVideoMode(const std::string& mode) {
   return videoModes().count(mode) > 0;
 }
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

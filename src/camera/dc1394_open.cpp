@@ -5,8 +5,7 @@
 #include "hdr_stereo/camera/dc1394_camera_state.h"
 #include "hdr_stereo/camera/dc1394_format7.h"
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 namespace {
 
 struct Wanted {
@@ -119,5 +118,4 @@ bool openDc1394Cameras(Dc1394Bus& bus, const Dc1394Options& options,
   return true;
 }
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

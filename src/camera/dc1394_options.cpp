@@ -6,8 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 namespace {
 
 // The IIDC mono video modes (the backend hands grey images to the matcher), the
@@ -192,5 +191,4 @@ std::string Dc1394Options::validate() const {
   return "";
 }
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

@@ -7,8 +7,7 @@
 #include <stdexcept>
 #include <thread>
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 namespace {
 
 // Image size a video mode implies before the camera says: "640x480_mono8" or
@@ -496,5 +495,4 @@ std::unique_ptr<StereoCamera> makeDc1394StereoCamera(const Dc1394Options& option
   return std::make_unique<Dc1394StereoCamera>(options, makeLibdc1394Bus(), clock, sleep);
 }
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

@@ -8,8 +8,7 @@
 
 #include "hdr_stereo/camera/dc1394_capture.h"
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 namespace {
 
 // A uniform number in [0, 1) from (seed, stream, index), the same whatever
@@ -164,5 +163,4 @@ bool FaultySimStereoCamera::grab(StereoFrame* frame, std::string* error) {
   return true;
 }
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

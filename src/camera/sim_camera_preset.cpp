@@ -2,8 +2,7 @@
 
 #include <stdexcept>
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 
 SimCameraPreset parseSimCameraPreset(const std::string& name) {
   if (name == "ideal") return SimCameraPreset::kIdeal;
@@ -107,5 +106,4 @@ void withoutSimCameraEffect(const std::string& effect, SimStereoCameraOptions* o
   throw std::invalid_argument("camera effect '" + effect + "' is not one of " + names);
 }
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

@@ -8,8 +8,7 @@
 
 #include <Eigen/Geometry>
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 
 namespace {
 void require(bool ok, const std::string& what) {
@@ -224,5 +223,4 @@ bool SimStereoCamera::grab(StereoFrame* frame, std::string* error) {
   return true;
 }
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

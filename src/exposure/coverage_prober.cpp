@@ -9,8 +9,7 @@
 
 #include "hdr_stereo/exposure/exposure_space.h"
 
-namespace hdr_stereo {
-namespace exposure {
+namespace hdr_stereo::exposure {
 namespace {
 
 constexpr double kSameSetting = 1e-6;
@@ -147,7 +146,7 @@ namespace {
 // rate well above 1/25 is all but surely mapped, and only a setting that sees
 // it can add a surface. On a moving camera the measured rate is low (what
 // moves between the pair's frames reads as noise), and weighing by it alone
-// dropped such settings for repeats of the strongest (issue 11's drives).
+// dropped such settings for repeats of the strongest (on the simulated drives).
 // The slots left after the set cover go to the expected coverage.
 // `usable`: the best-exposed masks the choice weighs; `raw`: the frames' own
 // (what the chosen settings cover).
@@ -420,5 +419,4 @@ CoverageChoice chooseCoverageSettings(const std::vector<CoverageSample>& samples
   return choice;
 }
 
-}  // namespace exposure
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::exposure

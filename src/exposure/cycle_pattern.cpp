@@ -3,8 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace hdr_stereo {
-namespace exposure {
+namespace hdr_stereo::exposure {
 
 std::optional<CyclePatternType> parseCyclePattern(const std::string& name) {
   if (name == "ramp") return CyclePatternType::kRampUpDown;
@@ -56,5 +55,4 @@ std::vector<double> CyclePattern::settings(const ExposureLimits& limits) const {
   return values;
 }
 
-}  // namespace exposure
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::exposure

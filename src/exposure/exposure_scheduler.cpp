@@ -5,16 +5,10 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace hdr_stereo {
-namespace exposure {
-namespace {
+#include "hdr_stereo/exposure/scheduler_ranges.h"
 
-template <typename T>
-bool outside(std::ostringstream& message, const char* name, T value, T lo, T hi) {
-  if (value >= lo && value <= hi) return false;  // NaN fails this too
-  message << name << " = " << value << " is outside [" << lo << ", " << hi << "]";
-  return true;
-}
+namespace hdr_stereo::exposure {
+namespace {
 
 FrameRole roleOf(ExposureMode mode) {
   switch (mode) {
@@ -83,19 +77,20 @@ std::string exposureModeName(ExposureMode mode) {
 }
 
 std::string validate(const SchedulerConfig& c) {
-  std::ostringstream m;
-  if (outside(m, "n_exposures", c.n_exposures, 1, 64) ||
-      outside(m, "probe_period", c.probe_period_s, 0.01, 1e6) ||
-      outside(m, "probe_settings", c.probe_settings, 2, 256) ||
-      outside(m, "settle_time", c.settle_time_s, 0.0, 60.0) ||
-      outside(m, "threshold_fraction", c.threshold_fraction, 0.0, 1.0) ||
-      outside(m, "sample_timeout", c.sample_timeout_s, 0.0, 600.0) ||
-      outside(m, "fixed_setting", c.fixed_setting, kMinSetting, kMaxSetting) ||
-      outside(m, "auto_target", c.auto_target, 0.001, 1.0) ||
-      outside(m, "sweep_settings", c.sweep_settings, 2, 1001) ||
-      outside(m, "response_delay", c.response_delay_s, 0.0, 10.0) ||
-      outside(m, "reprobe_drop", c.reprobe_drop, 0.0, 1.0)) {
-    return m.str();
+  using common::outsideRange;
+  for (const std::string& error : {outsideRange(ranges::kNExposures, c.n_exposures),
+                                   outsideRange(ranges::kProbePeriod, c.probe_period_s),
+                                   outsideRange(ranges::kProbeSettings, c.probe_settings),
+                                   outsideRange(ranges::kSettleTime, c.settle_time_s),
+                                   outsideRange(ranges::kThresholdFraction, c.threshold_fraction),
+                                   outsideRange(ranges::kMinValidCount, c.min_valid_count),
+                                   outsideRange(ranges::kSampleTimeout, c.sample_timeout_s),
+                                   outsideRange(ranges::kFixedSetting, c.fixed_setting),
+                                   outsideRange(ranges::kAutoTarget, c.auto_target),
+                                   outsideRange(ranges::kSweepSettings, c.sweep_settings),
+                                   outsideRange(ranges::kResponseDelay, c.response_delay_s),
+                                   outsideRange(ranges::kReprobeDrop, c.reprobe_drop)}) {
+    if (!error.empty()) return error;
   }
   return "";
 }
@@ -646,5 +641,4 @@ std::optional<ProbeResult> ExposureScheduler::takeProbeResult() {
   return result;
 }
 
-}  // namespace exposure
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::exposure

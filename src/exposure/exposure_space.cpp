@@ -5,8 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace hdr_stereo {
-namespace exposure {
+namespace hdr_stereo::exposure {
 namespace {
 
 // Gain in dB is 20 log10 of the amplitude ratio; in natural log units:
@@ -100,5 +99,4 @@ camera::Exposure ExposureSpace::fromRaw(const RawExposure& raw) const {
   return exposure;
 }
 
-}  // namespace exposure
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::exposure

@@ -5,8 +5,7 @@
 
 #include "hdr_stereo/exposure/exposure_space.h"
 
-namespace hdr_stereo {
-namespace exposure {
+namespace hdr_stereo::exposure {
 namespace {
 // A fraction of the full correction per step: saturated and black pixels make
 // the mean a biased estimate of the exposure error.
@@ -26,5 +25,4 @@ double GreyWorldController::next(double setting, double mean_level) const {
   return std::clamp(setting + step, kMinSetting, kMaxSetting);
 }
 
-}  // namespace exposure
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::exposure

@@ -5,8 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace hdr_stereo {
-namespace exposure {
+namespace hdr_stereo::exposure {
 namespace {
 
 // The setting between an accepted probe point `in` and its rejected outer
@@ -86,5 +85,4 @@ ProbeResult evaluateProbe(const std::vector<ProbeSample>& samples, double thresh
   return result;
 }
 
-}  // namespace exposure
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::exposure

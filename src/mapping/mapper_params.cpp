@@ -4,25 +4,27 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "hdr_stereo/mapping/mapper_ranges.h"
+
 namespace hdr_stereo::mapping {
 
 namespace {
 
 // "" when min <= value <= max (NaN fails), else the field and its range.
 std::string checkRange(const char* name, double value, double min, double max) {
-  if (value >= min && value <= max) return "";
-  std::ostringstream message;
-  message << name << " = " << value << " is outside [" << min << ", " << max << "]";
-  return message.str();
+  return common::outsideRange(name, value, min, max);
+}
+
+std::string checkRange(const common::ParameterRange& range, double value) {
+  return common::outsideRange(range, value);
 }
 
 }  // namespace
 
 std::string OccupancyParams::validate() const {
   for (const std::string& error :
-       {checkRange("resolution", resolution, 0.001, 100.0),
-        checkRange("prob_hit", prob_hit, 0.5, 1.0), checkRange("prob_miss", prob_miss, 0.0, 0.5),
-        checkRange("clamp_min", clamp_min, 0.0, 0.5),
+       {checkRange(ranges::kMapResolution, resolution), checkRange("prob_hit", prob_hit, 0.5, 1.0),
+        checkRange("prob_miss", prob_miss, 0.0, 0.5), checkRange("clamp_min", clamp_min, 0.0, 0.5),
         checkRange("clamp_max", clamp_max, 0.5, 1.0)}) {
     if (!error.empty()) return error;
   }
@@ -53,10 +55,9 @@ SensorModel parseSensorModel(const std::string& name) {
 }
 
 std::string IntegrationParams::validate() const {
-  for (const std::string& error : {checkRange("min_range", min_range, 0.0, 1.0e5),
-                                   checkRange("max_range", max_range, 0.0, 1.0e5),
-                                   checkRange("hit_threshold", hit_threshold, 1, 1.0e6),
-                                   checkRange("threads", threads, 1, 64)}) {
+  for (const std::string& error :
+       {checkRange(ranges::kMinRange, min_range), checkRange(ranges::kMaxRange, max_range),
+        checkRange(ranges::kHitThreshold, hit_threshold), checkRange(ranges::kThreads, threads)}) {
     if (!error.empty()) return error;
   }
   if (!(constantModelMaxRange() > min_range)) {

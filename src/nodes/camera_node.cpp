@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
   try {
-    hdr_stereo_camera::CameraDriver driver(nh, pnh);
+    hdr_stereo_ros::CameraDriver driver(nh, pnh);
     driver.spin();
   } catch (const hdr_stereo_ros::ParameterError& error) {
     ROS_FATAL("%s", error.what());

@@ -28,9 +28,10 @@
 #include "hdr_stereo/SaveMap.h"
 #include "hdr_stereo/common/atomic_file.h"
 #include "hdr_stereo/common/frame_accounting.h"
-#include "hdr_stereo/common/run_summary.h"
-#include "hdr_stereo/mapping/ground_truth_comparison.h"
+#include "hdr_stereo/eval/ground_truth_comparison.h"
+#include "hdr_stereo/eval/run_summary.h"
 #include "hdr_stereo/mapping/map_file.h"
+#include "hdr_stereo/mapping/mapper_ranges.h"
 #include "hdr_stereo/mapping/top_view.h"
 #include "hdr_stereo/ros/camera_info_conversion.h"
 #include "hdr_stereo/ros/launch_end.h"
@@ -61,8 +62,12 @@ class SimRunMonitor {
         pnh_, "duration", trajectory_s > 0.0 ? trajectory_s : 10.0, 0.1, 3600.0,
         "s of scene time (default: the scene's trajectory)");
     clock_start_s_ = hdr_stereo_ros::boundedParam(pnh_, "clock_start", 1.0, 0.0, 1e9, "s");
-    resolution_m_ = hdr_stereo_ros::boundedParam(pnh_, "resolution", 0.25, 0.01, 10.0, "m");
-    max_range_m_ = hdr_stereo_ros::boundedParam(pnh_, "max_range", 15.0, 0.1, 1000.0, "m");
+    namespace ranges = hdr_stereo::mapping::ranges;
+    resolution_m_ = hdr_stereo_ros::boundedParam(pnh_, "resolution", 0.25, ranges::kResolution.min,
+                                                 ranges::kResolution.max, "m");
+    max_range_m_ =
+        hdr_stereo_ros::boundedParam(pnh_, "max_range", hdr_stereo::mapping::kConstantModelMaxRange,
+                                     0.1, ranges::kMaxRange.max, "m");
     top_view_min_z_ =
         hdr_stereo_ros::boundedParam(pnh_, "top_view_min_z", 0.25, -100.0, 100.0, "m");
     top_view_max_z_ = hdr_stereo_ros::boundedParam(pnh_, "top_view_max_z", 2.5, -100.0, 100.0, "m");
@@ -167,7 +172,7 @@ class SimRunMonitor {
   }
 
   void finish() {
-    hdr_stereo::RunSummary run;
+    hdr_stereo::eval::RunSummary run;
     run.scene = scene_;
     run.mode = mode_;
     run.limits = limits_;
@@ -204,7 +209,7 @@ class SimRunMonitor {
     std::ostringstream summary;
     summary << std::fixed << std::setprecision(3);
     summary << "# hdr_stereo run: " << scene_
-            << (mode_.empty() ? "" : ", mode " + hdr_stereo::runLabel(run)) << "\n\n"
+            << (mode_.empty() ? "" : ", mode " + hdr_stereo::eval::runLabel(run)) << "\n\n"
             << "- scene time: " << run.scene_time_s << " s (wall " << run.wall_time_s << " s)\n"
             << "- frames published " << run.frames.published << ", matched " << run.frames.matched
             << ", integrated " << run.frames.integrated << ", dropped " << run.frames.dropped()
@@ -229,18 +234,18 @@ class SimRunMonitor {
     if (!run.error.empty()) summary << "- incomplete: " << run.error << "\n";
     std::ofstream(output_dir_ + "/summary.md") << summary.str();
     // Last: its presence says the run is over (scripts/run_demo waits for it).
-    hdr_stereo::writeRunSummary(run, output_dir_ + "/run.yaml");
+    hdr_stereo::eval::writeRunSummary(run, output_dir_ + "/run.yaml");
     ROS_INFO_STREAM("sim_run_monitor: run finished\n" << summary.str());
   }
 
-  void summarizeMap(const std::string& map_path, hdr_stereo::RunSummary* run) {
+  void summarizeMap(const std::string& map_path, hdr_stereo::eval::RunSummary* run) {
     const auto tree = hdr_stereo::mapping::loadMap(map_path);
     hdr_stereo::mapping::TopViewOptions view;
     view.path = path_;
     // Between ground and roof: what a vehicle would hit (the paper's Fig. 7).
     view.min_z = top_view_min_z_;
     view.max_z = top_view_max_z_;
-    view.title = scene_ + (mode_.empty() ? "" : ", " + hdr_stereo::runLabel(*run)) +
+    view.title = scene_ + (mode_.empty() ? "" : ", " + hdr_stereo::eval::runLabel(*run)) +
                  cv::format(": occupied voxels %.2f-%.2f m high, vehicle path in black", view.min_z,
                             view.max_z);
     if (!left_info_ || !right_info_) {
@@ -255,7 +260,7 @@ class SimRunMonitor {
     const auto voxels = hdr_stereo::sim::computeVisibleSurfaceVoxels(renderer_.get(), model, truth);
     std::vector<Eigen::Vector3d> centres;
     for (const auto& key : voxels.keys) centres.push_back(voxels.centre(key));
-    const auto comparison = hdr_stereo::mapping::compareWithReference(*tree, centres, 1);
+    const auto comparison = hdr_stereo::eval::compareWithReference(*tree, centres, 1);
     // The truth beside the map (demo_report draws its outline), and the top
     // view with it: the voxels off the truth in their own colour.
     octomap::OcTree truth_tree(resolution_m_);
@@ -278,7 +283,8 @@ class SimRunMonitor {
   std::string scene_, output_dir_, mode_, limits_, world_frame_, camera_frame_;
   bool end_launch_ = false;  // end the roslaunch run when the run is over
   double top_view_min_z_ = 0.25, top_view_max_z_ = 2.5;
-  double duration_s_ = 0.0, clock_start_s_ = 1.0, resolution_m_ = 0.25, max_range_m_ = 15.0;
+  double duration_s_ = 0.0, clock_start_s_ = 1.0, resolution_m_ = 0.25,
+         max_range_m_ = hdr_stereo::mapping::kConstantModelMaxRange;
   ros::Subscriber exposure_sub_, map_stats_sub_, disparity_stats_sub_, limits_sub_, left_info_sub_,
       right_info_sub_;
   ros::ServiceClient save_client_;

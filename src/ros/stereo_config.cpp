@@ -4,38 +4,37 @@
 #include <sstream>
 
 #include "hdr_stereo/ros/parameters.h"
+#include "hdr_stereo/stereo/matcher_ranges.h"
 
 namespace hdr_stereo_ros {
 
-namespace {
-constexpr int kMaxWindowSad = 32767;  // the matcher's int16 costs
-}
-
 std::string sanitizeStereoConfig(hdr_stereo::StereoConfig& config) {
+  namespace ranges = hdr_stereo::stereo::ranges;
   const auto lo = hdr_stereo::StereoConfig::__getMin__();
   const auto hi = hdr_stereo::StereoConfig::__getMax__();
   std::ostringstream changes;
-  if (config.correlation_window_size % 2 == 0) {
+  if (!ranges::isOddWindow(config.correlation_window_size)) {
     changes << "~correlation_window_size = " << config.correlation_window_size
             << " must be odd in [" << lo.correlation_window_size << ", "
             << hi.correlation_window_size << "] pixels";
     config.correlation_window_size |= 1;
     changes << "; ";
   }
-  if (config.prefilter_size % 2 == 0) {
+  if (!ranges::isOddWindow(config.prefilter_size)) {
     changes << "~prefilter_size = " << config.prefilter_size << " must be odd in ["
             << lo.prefilter_size << ", " << hi.prefilter_size << "] pixels";
     config.prefilter_size |= 1;
     changes << "; ";
   }
-  if (config.disparity_range % 16 != 0) {
-    changes << "~disparity_range = " << config.disparity_range << " must be a multiple of 16 in ["
-            << lo.disparity_range << ", " << hi.disparity_range << "] pixels";
-    config.disparity_range = std::max(16, config.disparity_range / 16 * 16);
+  if (!ranges::isDisparityMultiple(config.disparity_range)) {
+    changes << "~disparity_range = " << config.disparity_range << " must be a multiple of "
+            << ranges::kDisparityStep << " in [" << lo.disparity_range << ", " << hi.disparity_range
+            << "] pixels";
+    config.disparity_range = ranges::disparityMultipleBelow(config.disparity_range);
     changes << "; ";
   }
   const int window = config.correlation_window_size;
-  const int max_cap = kMaxWindowSad / (2 * window * window);
+  const int max_cap = ranges::maxPrefilterCap(window);
   if (config.prefilter_cap > max_cap) {
     changes << "~prefilter_cap = " << config.prefilter_cap << " must lie in [" << lo.prefilter_cap
             << ", " << max_cap << "] grey levels for window " << window << "; ";

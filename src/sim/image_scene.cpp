@@ -9,8 +9,7 @@
 
 #include "hdr_stereo/sim/scene_file.h"
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 
 namespace {
 
@@ -185,5 +184,4 @@ void ImageScene::expose(const SensorModel& sensor, double shutter_s, double gain
   sensor.expose(right_luminance_, shutter_s, gain_db, 2 * frame + 1, right);
 }
 
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

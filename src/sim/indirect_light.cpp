@@ -7,8 +7,7 @@
 
 #include "hdr_stereo/sim/rasterizer.h"
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 
 namespace {
 
@@ -179,5 +178,4 @@ void addIndirectLight(const Scene& scene, const std::vector<double>& mean_albedo
   }
 }
 
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

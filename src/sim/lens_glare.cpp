@@ -6,8 +6,7 @@
 #include <cmath>
 #include <sstream>
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 
 namespace {
 // [reduced pixels]: a point's light moves at most to its block's centre,
@@ -101,5 +100,4 @@ void applyVeilingGlare(const GlareParameters& parameters, cv::Mat1f* luminance) 
   cv::scaleAdd(*luminance, 1.0 - parameters.scatteredFraction(), veil, *luminance);
 }
 
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

@@ -6,8 +6,7 @@
 
 #include "hdr_stereo/sim/rasterizer.h"
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 
 namespace {
 
@@ -234,5 +233,4 @@ std::vector<FaceLightMap> computeLightMaps(const Scene& scene) {
   return maps;
 }
 
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

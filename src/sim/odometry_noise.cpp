@@ -4,8 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 
 std::string OdometryNoiseParameters::validate() const {
   std::ostringstream error;
@@ -44,5 +43,4 @@ Eigen::Isometry3d OdometryNoise::reported(const Eigen::Isometry3d& true_pose) {
   return pose;
 }
 
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

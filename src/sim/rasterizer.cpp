@@ -6,8 +6,7 @@
 #include <cmath>
 #include <limits>
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 
 namespace {
 
@@ -192,5 +191,4 @@ void rasterize(const std::vector<Quad>& quads, const View& view, Raster* raster)
   }
 }
 
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

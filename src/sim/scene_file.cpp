@@ -16,8 +16,7 @@
 #include <set>
 #include <sstream>
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 
 namespace {
 
@@ -595,5 +594,4 @@ std::string resolveScenePath(const std::string& name_or_path) {
   return shippedScenesDirectory() + "/" + name_or_path + ".yaml";
 }
 
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

@@ -7,8 +7,7 @@
 #include "hdr_stereo/sim/scene_file.h"
 #include "hdr_stereo/sim/surface_texture.h"
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 
 std::size_t estimateSceneMemoryBytes(const Scene& scene) {
   std::size_t lamps = 0;
@@ -53,5 +52,4 @@ void checkSceneMemory(const Scene& scene, const std::string& source_name,
   throw SceneError(message.str());
 }
 
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

@@ -10,8 +10,7 @@
 
 #include "hdr_stereo/sim/surface_texture.h"
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 
 namespace {
 constexpr int kMaxMipLevels = 12;
@@ -262,5 +261,4 @@ void SceneRenderer::renderSum(const std::vector<Eigen::Isometry3d>& world_from_c
   }
 }
 
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

@@ -5,8 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 
 namespace {
 constexpr size_t kNormalTableSize = size_t{1} << 21;  // power of two: indices wrap by mask
@@ -219,5 +218,4 @@ void SensorModel::expose(const cv::Mat1f& luminance, double shutter_s, double ga
   }
 }
 
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

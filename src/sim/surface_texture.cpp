@@ -12,8 +12,7 @@
 #include "hdr_stereo/common/regular_file.h"
 #include "hdr_stereo/sim/scene_file.h"
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 
 namespace {
 constexpr int kMaxTextureSide = 4096;
@@ -159,5 +158,4 @@ cv::Mat1f makeAlbedoTexture(const Quad& quad) {
   return albedo;
 }
 
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

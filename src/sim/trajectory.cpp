@@ -3,8 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 
 namespace {
 constexpr double kDegToRad = M_PI / 180.0;
@@ -62,5 +61,4 @@ Eigen::Isometry3d Trajectory::worldFromCamera(double time_s) const {
   return opticalPose(w);
 }
 
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

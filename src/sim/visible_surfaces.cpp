@@ -4,8 +4,7 @@
 #include <cmath>
 #include <unordered_map>
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 
 namespace {
 
@@ -88,5 +87,4 @@ VoxelSet computeVisibleSurfaceVoxels(SceneRenderer* renderer, const StereoCamera
   return voxels;
 }
 
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

@@ -10,65 +10,84 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "hdr_stereo/stereo/matcher_ranges.h"
 #include "hdr_stereo/stereo/prefilter.h"
 #include "sad_kernel.h"
 
-namespace hdr_stereo {
-namespace stereo {
+namespace hdr_stereo::stereo {
 
 namespace {
 
-// Costs are int16: the largest window SAD, window^2 x 2 cap, must stay below 2^15.
-constexpr int kMaxWindowSad = 32767;
 // Below this, a band's start-up (window rows summed from scratch) costs more than it gains.
 constexpr int kMinBandRows = 32;
 
+// NaN is outside too.
 template <typename T>
-bool outside(T value, T low, T high) {
-  return !(value >= low && value <= high);
+bool outside(T value, const common::ParameterRange& range) {
+  return !(value >= range.min && value <= range.max);
 }
 
 }  // namespace
 
 std::string MatcherParams::validate() const {
+  using namespace ranges;
+  // "[lo, hi]" of a range, its bounds as T.
+  auto in = [](const ParameterRange& r, auto as) {
+    std::ostringstream text;
+    text << "[" << static_cast<decltype(as)>(r.min) << ", " << static_cast<decltype(as)>(r.max)
+         << "]";
+    return text.str();
+  };
   std::ostringstream error;
-  if (outside(window_size, 5, 21) || window_size % 2 == 0) {
-    error << "window_size = " << window_size << " must be odd in [5, 21] pixels";
-  } else if (outside(min_disparity, -128, 128)) {
-    error << "min_disparity = " << min_disparity << " must lie in [-128, 128] pixels";
-  } else if (outside(num_disparities, 16, 256) || num_disparities % 16 != 0) {
-    error << "num_disparities = " << num_disparities
-          << " must be a multiple of 16 in [16, 256] pixels";
-  } else if (outside(prefilter_size, 5, 255) || prefilter_size % 2 == 0) {
-    error << "prefilter_size = " << prefilter_size << " must be odd in [5, 255] pixels";
-  } else if (outside(prefilter_cap, 1, 63)) {
-    error << "prefilter_cap = " << prefilter_cap << " must lie in [1, 63] grey levels";
-  } else if (window_size * window_size * 2 * prefilter_cap > kMaxWindowSad) {
+  if (outside(window_size, kWindowSize) || !isOddWindow(window_size)) {
+    error << "window_size = " << window_size << " must be odd in " << in(kWindowSize, 0)
+          << " pixels";
+  } else if (outside(min_disparity, kMinDisparity)) {
+    error << "min_disparity = " << min_disparity << " must lie in " << in(kMinDisparity, 0)
+          << " pixels";
+  } else if (outside(num_disparities, kNumDisparities) || !isDisparityMultiple(num_disparities)) {
+    error << "num_disparities = " << num_disparities << " must be a multiple of " << kDisparityStep
+          << " in " << in(kNumDisparities, 0) << " pixels";
+  } else if (outside(prefilter_size, kPrefilterSize) || !isOddWindow(prefilter_size)) {
+    error << "prefilter_size = " << prefilter_size << " must be odd in " << in(kPrefilterSize, 0)
+          << " pixels";
+  } else if (outside(prefilter_cap, kPrefilterCap)) {
+    error << "prefilter_cap = " << prefilter_cap << " must lie in " << in(kPrefilterCap, 0)
+          << " grey levels";
+  } else if (prefilter_cap > maxPrefilterCap(window_size)) {
     error << "prefilter_cap = " << prefilter_cap << " must be at most "
-          << kMaxWindowSad / (2 * window_size * window_size) << " for window_size " << window_size
-          << " (16-bit SAD)";
-  } else if (outside(texture_threshold, 0.0, 1e6)) {
-    error << "texture_threshold = " << texture_threshold << " must lie in [0, 1e6]";
-  } else if (outside(uniqueness_ratio, 0.0, 100.0)) {
-    error << "uniqueness_ratio = " << uniqueness_ratio << " must lie in [0, 100] %";
-  } else if (outside(left_right_max_diff, 0, 256)) {
-    error << "left_right_max_diff = " << left_right_max_diff << " must lie in [0, 256] pixels";
-  } else if (outside(speckle_size, 0, 100000)) {
-    error << "speckle_size = " << speckle_size << " must lie in [0, 100000] pixels";
-  } else if (outside(speckle_range, 0.0, 256.0)) {
-    error << "speckle_range = " << speckle_range << " must lie in [0, 256] pixels";
-  } else if (outside(black_level, -1, 254)) {
-    error << "black_level = " << black_level << " must lie in [-1, 254] grey levels (-1: none)";
-  } else if (outside(saturation_level, black_level + 1, 256)) {
-    error << "saturation_level = " << saturation_level << " must lie in [black_level + 1, 256]"
-          << " grey levels (256: none)";
-  } else if (outside(max_clipped_fraction, 0.0, 1.0)) {
-    error << "max_clipped_fraction = " << max_clipped_fraction << " must lie in [0, 1]";
-  } else if (outside(min_border_disparities, 2, num_disparities)) {
-    error << "min_border_disparities = " << min_border_disparities
-          << " must lie in [2, num_disparities] pixels";
-  } else if (outside(threads, 0, 64)) {
-    error << "threads = " << threads << " must lie in [0, 64] (0: OpenCV's thread count)";
+          << maxPrefilterCap(window_size) << " for window_size " << window_size << " (16-bit SAD)";
+  } else if (outside(texture_threshold, kTextureThreshold)) {
+    error << "texture_threshold = " << texture_threshold << " must lie in "
+          << in(kTextureThreshold, 0.0);
+  } else if (outside(uniqueness_ratio, kUniquenessRatio)) {
+    error << "uniqueness_ratio = " << uniqueness_ratio << " must lie in "
+          << in(kUniquenessRatio, 0.0) << " %";
+  } else if (outside(left_right_max_diff, kLeftRightMaxDiff)) {
+    error << "left_right_max_diff = " << left_right_max_diff << " must lie in "
+          << in(kLeftRightMaxDiff, 0) << " pixels";
+  } else if (outside(speckle_size, kSpeckleSize)) {
+    error << "speckle_size = " << speckle_size << " must lie in " << in(kSpeckleSize, 0)
+          << " pixels";
+  } else if (outside(speckle_range, kSpeckleRange)) {
+    error << "speckle_range = " << speckle_range << " must lie in " << in(kSpeckleRange, 0.0)
+          << " pixels";
+  } else if (outside(black_level, kBlackLevel)) {
+    error << "black_level = " << black_level << " must lie in " << in(kBlackLevel, 0)
+          << " grey levels (-1: none)";
+  } else if (outside(saturation_level, kSaturationLevel) || saturation_level <= black_level) {
+    error << "saturation_level = " << saturation_level << " must lie in [black_level + 1, "
+          << static_cast<int>(kSaturationLevel.max) << "] grey levels (256: none)";
+  } else if (outside(max_clipped_fraction, kMaxClippedFraction)) {
+    error << "max_clipped_fraction = " << max_clipped_fraction << " must lie in "
+          << in(kMaxClippedFraction, 0.0);
+  } else if (outside(min_border_disparities, kMinBorderDisparities) ||
+             min_border_disparities > num_disparities) {
+    error << "min_border_disparities = " << min_border_disparities << " must lie in ["
+          << static_cast<int>(kMinBorderDisparities.min) << ", num_disparities] pixels";
+  } else if (outside(threads, kThreads)) {
+    error << "threads = " << threads << " must lie in " << in(kThreads, 0)
+          << " (0: OpenCV's thread count)";
   }
   return error.str();
 }
@@ -204,5 +223,4 @@ void BlockMatcher::compute(const cv::Mat& left, const cv::Mat& right, DisparityI
       bands);
 }
 
-}  // namespace stereo
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::stereo

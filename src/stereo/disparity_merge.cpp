@@ -5,8 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace hdr_stereo {
-namespace stereo {
+namespace hdr_stereo::stereo {
 
 void DisparityMerger::reset() {
   merged_ = DisparityImage();
@@ -110,5 +109,4 @@ DisparityImage mergeByConfidence(const std::vector<DisparityImage>& sources) {
   return merger.merged();
 }
 
-}  // namespace stereo
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::stereo

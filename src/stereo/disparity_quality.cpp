@@ -7,8 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace hdr_stereo {
-namespace stereo {
+namespace hdr_stereo::stereo {
 
 DisparityQuality evaluateDisparity(const cv::Mat& disparity, const cv::Mat& truth,
                                    double bad_threshold_px) {
@@ -67,5 +66,4 @@ cv::Mat readMiddleburyTruth(const std::string& path, double scale) {
   return truth;
 }
 
-}  // namespace stereo
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::stereo

@@ -3,8 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-namespace hdr_stereo {
-namespace stereo {
+namespace hdr_stereo::stereo {
 
 DisparityStatistics computeStatistics(const DisparityImage& image, double processing_time_s) {
   if (image.disparity.type() != CV_32FC1 || image.confidence.type() != CV_32FC1 ||
@@ -36,5 +35,4 @@ DisparityStatistics computeStatistics(const DisparityImage& image, double proces
   return stats;
 }
 
-}  // namespace stereo
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::stereo

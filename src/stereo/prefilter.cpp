@@ -5,8 +5,7 @@
 #include <algorithm>
 #include <cstdint>
 
-namespace hdr_stereo {
-namespace stereo {
+namespace hdr_stereo::stereo {
 
 namespace {
 
@@ -103,5 +102,4 @@ void clippedMask(const cv::Mat& src, int black_level, int saturation_level, cv::
   clippedMaskRows(src, black_level, saturation_level, 0, src.rows, dst);
 }
 
-}  // namespace stereo
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::stereo

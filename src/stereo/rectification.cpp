@@ -7,8 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace hdr_stereo {
-namespace stereo {
+namespace hdr_stereo::stereo {
 
 namespace {
 template <typename M>
@@ -67,5 +66,4 @@ void Rectifier::rectify(const cv::Mat& raw, cv::Mat& rectified) const {
   cv::remap(raw, rectified, map_x_, map_y_, cv::INTER_LINEAR, cv::BORDER_CONSTANT);
 }
 
-}  // namespace stereo
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::stereo

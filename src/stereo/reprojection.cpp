@@ -4,8 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace hdr_stereo {
-namespace stereo {
+namespace hdr_stereo::stereo {
 
 cv::Mat reprojectTo3d(const cv::Mat& disparity, const StereoCameraModel& model) {
   if (disparity.type() != CV_32FC1) {
@@ -46,5 +45,4 @@ cv::Mat reprojectTo3d(const cv::Mat& disparity, const StereoCameraModel& model) 
   return points;
 }
 
-}  // namespace stereo
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::stereo

@@ -25,8 +25,7 @@
 #endif
 #endif
 
-namespace hdr_stereo {
-namespace stereo {
+namespace hdr_stereo::stereo {
 
 namespace {
 
@@ -611,5 +610,4 @@ void matchRowBand(const SadKernelConfig& config, const cv::Mat& left, const cv::
   match_band(config, s, left, right_padded, clipped, row_begin, row_end, disparity16, confidence);
 }
 
-}  // namespace stereo
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::stereo

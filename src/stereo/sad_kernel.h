@@ -11,8 +11,7 @@
 
 #include "hdr_stereo/stereo/block_matcher.h"
 
-namespace hdr_stereo {
-namespace stereo {
+namespace hdr_stereo::stereo {
 
 struct SadKernelConfig {
   SadKernel kernel = SadKernel::kAuto;  // resolved by resolveSadKernel before the bands run
@@ -39,5 +38,4 @@ void matchRowBand(const SadKernelConfig& config, const cv::Mat& left, const cv::
                   int pad_left, const cv::Mat& clipped, int row_begin, int row_end,
                   cv::Mat& disparity16, cv::Mat& confidence);
 
-}  // namespace stereo
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::stereo

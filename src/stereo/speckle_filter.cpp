@@ -5,8 +5,7 @@
 #include <cstring>
 #include <stdexcept>
 
-namespace hdr_stereo {
-namespace stereo {
+namespace hdr_stereo::stereo {
 
 namespace {
 
@@ -172,5 +171,4 @@ void SpeckleFilter::apply(cv::Mat& disparity, int16_t invalid, int max_speckle_s
   }
 }
 
-}  // namespace stereo
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::stereo

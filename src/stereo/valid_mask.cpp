@@ -6,8 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace hdr_stereo {
-namespace stereo {
+namespace hdr_stereo::stereo {
 namespace {
 
 uint32_t popcount(uint8_t byte) {
@@ -83,5 +82,4 @@ uint32_t countNew(const ValidMask& covered, const ValidMask& candidate) {
   return n;
 }
 
-}  // namespace stereo
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::stereo

@@ -14,10 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "experiment_rig.h"
+#include "hdr_stereo/eval/experiment_rig.h"
 #include "hdr_stereo/stereo/disparity_noise.h"
-
-namespace hs = hdr_stereo;
 
 namespace {
 
@@ -45,12 +43,12 @@ int main(int argc, char** argv) {
   const std::string technique = argc > 3 ? argv[3] : "full_bracket";
   const int stride = argc > 4 ? std::stoi(argv[4]) : 15;
   const int max_frames = argc > 5 ? std::stoi(argv[5]) : 100000;
-  hs::experiments::RigOptions options;
+  hdr_stereo::eval::RigOptions options;
   options.scene = scene;
   options.camera = camera;
   options.scheduler =
-      hs::experiments::schedulerFor(hs::experiments::parseTechniques(technique).front(), 50.0);
-  hs::experiments::ExperimentRig rig(options);
+      hdr_stereo::eval::schedulerFor(hdr_stereo::eval::parseTechniques(technique).front(), 50.0);
+  hdr_stereo::eval::ExperimentRig rig(options);
   const auto model = rig.camera().model();
   const double fb = model.fx * model.baseline_m;
   const double end_s = rig.camera().trajectoryDuration();
@@ -129,7 +127,7 @@ int main(int argc, char** argv) {
         }
         locking_est = std::sqrt(sq);
       }
-      const auto noise = hs::stereo::estimateDisparityNoise(masked, stride);
+      const auto noise = hdr_stereo::stereo::estimateDisparityNoise(masked, stride);
       const double rms = std::sqrt(sq / errors.size());
       const double robust = robustSigma(errors);
       Acc& acc = table[{static_cast<int>(setting / 10.0), band}];

@@ -15,8 +15,7 @@
 #include <functional>
 #include <string>
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 
 class CaptureRecovery {
  public:
@@ -66,5 +65,4 @@ class CaptureRecovery {
   std::string last_reopen_cause_;
 };
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

@@ -19,8 +19,7 @@
 // dc1394_libdc1394.cpp and its test include <dc1394/dc1394.h>.
 struct __dc1394_video_frame;
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 
 // Outcome of a libdc1394 call: ok, or the call that failed and why.
 struct Dc1394Result {
@@ -197,5 +196,4 @@ Dc1394Result deinterlaceDc1394Stereo(const cv::Mat& interleaved, cv::Mat* stacke
 // Whether the real device maps this video mode name to a libdc1394 mode.
 bool libdc1394KnowsVideoMode(const std::string& mode);
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

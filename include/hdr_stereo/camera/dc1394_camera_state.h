@@ -17,8 +17,7 @@
 #include "hdr_stereo/camera/dc1394_frame.h"
 #include "hdr_stereo/camera/dc1394_options.h"
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 
 // Point Grey's registers (offsets from the command base 0xF0F00000). Bit 31
 // (IIDC bit 0) says the register is there.
@@ -44,5 +43,4 @@ bool resetDc1394CameraState(Dc1394Device& device, const Dc1394Options& options, 
 bool readDc1394PixelFormat(Dc1394Device& device, const Dc1394Options& options,
                            Dc1394PixelFormat* format, std::string* error);
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

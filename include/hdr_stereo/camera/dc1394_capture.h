@@ -12,8 +12,7 @@
 #include "hdr_stereo/camera/dc1394_bus.h"
 #include "hdr_stereo/camera/dc1394_open.h"
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 
 // The longest a frame may take [s]: the frame being exposed and read out, the
 // next one, and the longest shutter. A frame later than that is lost.
@@ -40,5 +39,4 @@ bool dequeueDc1394Frames(std::vector<Dc1394OpenCamera>& cameras, double frame_pe
                          double timeout_s, int max_drops, Dc1394Frames* frames, size_t* failed,
                          std::string* failure);
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

@@ -17,8 +17,7 @@
 
 #include "hdr_stereo/camera/stereo_camera.h"
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 
 class Dc1394DelayMeasurement {
  public:
@@ -73,5 +72,4 @@ class Dc1394DelayMeasurement {
   std::string note_;
 };
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

@@ -19,8 +19,7 @@
 #include "hdr_stereo/camera/dc1394_options.h"
 #include "hdr_stereo/camera/stereo_camera.h"
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 
 // How one feature of one camera is commanded.
 struct Dc1394FeatureControl {
@@ -127,5 +126,4 @@ ExposureRange configuredDc1394ExposureRange(const Dc1394Options& options, double
 
 Exposure clampExposure(const Exposure& exposure, const ExposureRange& range);
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

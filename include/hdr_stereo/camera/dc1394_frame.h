@@ -15,8 +15,7 @@
 
 #include "hdr_stereo/camera/dc1394_bus.h"
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 
 // How one camera's pixels are laid out, as read from it on opening.
 struct Dc1394PixelFormat {
@@ -62,5 +61,4 @@ bool decodeDc1394Grey(const Dc1394Image& frame, const Dc1394PixelFormat& format,
 bool splitDc1394Stereo(const Dc1394Image& frame, const Dc1394PixelFormat& format, cv::Mat* high,
                        cv::Mat* low, std::string* error);
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

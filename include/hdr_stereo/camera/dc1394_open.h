@@ -17,8 +17,7 @@
 #include "hdr_stereo/camera/dc1394_frame.h"
 #include "hdr_stereo/camera/dc1394_options.h"
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 
 struct Dc1394OpenCamera {
   std::unique_ptr<Dc1394Device> device;
@@ -36,5 +35,4 @@ bool openDc1394Cameras(Dc1394Bus& bus, const Dc1394Options& options,
 std::string describeDc1394Camera(const Dc1394Bus& bus, uint64_t guid, const std::string& eye,
                                  const std::string& model = "");
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

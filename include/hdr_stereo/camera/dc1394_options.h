@@ -11,8 +11,7 @@
 
 #include "hdr_stereo/common/stereo_camera_model.h"
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 
 // Format7 region of interest [pixels]; width or height 0 means the full sensor.
 struct Dc1394Roi {
@@ -118,5 +117,4 @@ std::optional<uint64_t> parseDc1394Guid(const std::string& text);
 // Always 16 digits with "0x", as errors and logs name cameras.
 std::string formatDc1394Guid(uint64_t guid);
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

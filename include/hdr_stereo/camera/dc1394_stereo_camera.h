@@ -34,8 +34,7 @@
 #include "hdr_stereo/camera/dc1394_options.h"
 #include "hdr_stereo/camera/stereo_camera.h"
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 
 class Dc1394StereoCamera : public StereoCamera {
  public:
@@ -157,5 +156,4 @@ class Dc1394StereoCamera : public StereoCamera {
 // Throws std::invalid_argument when the options are invalid.
 std::unique_ptr<StereoCamera> makeDc1394StereoCamera(const Dc1394Options& options);
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

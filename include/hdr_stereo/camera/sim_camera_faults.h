@@ -24,8 +24,7 @@
 #include "hdr_stereo/camera/capture_recovery.h"
 #include "hdr_stereo/camera/sim_stereo_camera.h"
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 
 struct SimCameraFaults {
   // Frames (the simulator's frame numbers, 0 at scene time 0) never delivered.
@@ -102,5 +101,4 @@ class FaultySimStereoCamera : public StereoCamera {
   Injected injected_;
 };
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

@@ -1,7 +1,7 @@
 #pragma once
 
-// The simulated camera as a whole: `ideal` is the simulator before issue 12
-// (linear 8-bit output, no fixed-pattern noise, no glare, no motion blur,
+// The simulated camera as a whole: `ideal` is the simulator before the realism
+// effects (linear 8-bit output, no fixed-pattern noise, no glare, no motion blur,
 // identical eyes, hand-set bounce light, every surface richly textured),
 // `realistic` pays the costs a real camera and site impose on bracketing
 // (doc/simulator.md, "Camera presets"). Experiments and the main job default
@@ -12,8 +12,7 @@
 
 #include "hdr_stereo/camera/sim_stereo_camera.h"
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 
 enum class SimCameraPreset { kIdeal, kRealistic };
 
@@ -35,5 +34,4 @@ const std::vector<std::string>& simCameraEffects();
 // std::invalid_argument naming the known effects when `effect` is none of them.
 void withoutSimCameraEffect(const std::string& effect, SimStereoCameraOptions* options);
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

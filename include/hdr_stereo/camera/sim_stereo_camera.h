@@ -17,8 +17,7 @@
 #include "hdr_stereo/sim/scene_renderer.h"
 #include "hdr_stereo/sim/sensor_model.h"
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 
 struct SimStereoCameraOptions {
   uint64_t seed = 1;  // same seed, same images
@@ -129,5 +128,4 @@ class SimStereoCamera : public StereoCamera {
   cv::Mat1f depth_, disparity_, left_luminance_, right_luminance_;
 };
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

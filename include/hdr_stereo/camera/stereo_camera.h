@@ -14,14 +14,11 @@
 
 #include "hdr_stereo/common/stereo_camera_model.h"
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 class CaptureRecovery;
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 
 // An exposure in the camera's absolute units.
 struct Exposure {
@@ -80,5 +77,4 @@ class StereoCamera {
   virtual const CaptureRecovery* recovery() const { return nullptr; }
 };
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

@@ -17,7 +17,7 @@
 //   probe spacing around the chosen settings.
 // On a noisy camera a frame's valid pixels are a random draw of those it can
 // match, so another frame where most are seen adds more to the merged set
-// than one at a setting that sees little (issue 11, realistic camera).
+// than one at a setting that sees little (realistic camera).
 // No probed setting reaching `min_gain` falls back to the full range, evenly.
 //
 // Every rule weighs a pixel only at the settings within one probe spacing of
@@ -42,8 +42,7 @@
 
 #include "hdr_stereo/stereo/valid_mask.h"
 
-namespace hdr_stereo {
-namespace exposure {
+namespace hdr_stereo::exposure {
 
 struct CoverageSample {
   double setting = 0.0;
@@ -79,5 +78,4 @@ std::optional<double> redrawRate(const std::vector<CoverageSample>& samples, uin
 CoverageChoice chooseCoverageSettings(const std::vector<CoverageSample>& samples, int n_settings,
                                       uint32_t min_gain);
 
-}  // namespace exposure
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::exposure

@@ -16,8 +16,7 @@
 
 #include "hdr_stereo/exposure/exposure_limits.h"
 
-namespace hdr_stereo {
-namespace exposure {
+namespace hdr_stereo::exposure {
 
 enum class CyclePatternType { kRampUpDown, kSawTooth, kSine };
 
@@ -49,5 +48,4 @@ class CyclePattern {
   int n_exposures_;
 };
 
-}  // namespace exposure
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::exposure

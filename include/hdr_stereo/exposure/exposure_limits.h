@@ -5,13 +5,11 @@
 
 #include "hdr_stereo/exposure/exposure_space.h"
 
-namespace hdr_stereo {
-namespace exposure {
+namespace hdr_stereo::exposure {
 
 struct ExposureLimits {
   double min = kMinSetting;
   double max = kMaxSetting;
 };
 
-}  // namespace exposure
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::exposure

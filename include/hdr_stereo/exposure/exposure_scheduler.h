@@ -42,8 +42,7 @@
 #include "hdr_stereo/stereo/disparity_merge.h"
 #include "hdr_stereo/stereo/valid_mask.h"
 
-namespace hdr_stereo {
-namespace exposure {
+namespace hdr_stereo::exposure {
 
 enum class ExposureMode { kBracket, kAuto, kFixed, kSweep };
 // What a frame was commanded for (ExposureInfo.mode).
@@ -264,5 +263,4 @@ class ExposureScheduler {
   std::vector<std::deque<uint32_t>> levels_;  // per setting index, the last kLevelSets N
 };
 
-}  // namespace exposure
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::exposure

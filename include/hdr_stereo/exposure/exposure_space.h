@@ -10,8 +10,7 @@
 
 #include "hdr_stereo/camera/stereo_camera.h"
 
-namespace hdr_stereo {
-namespace exposure {
+namespace hdr_stereo::exposure {
 
 constexpr double kMinSetting = 0.0;
 constexpr double kMaxSetting = 100.0;
@@ -54,5 +53,4 @@ class ExposureSpace {
   double log_max_;  // ... at E = 100
 };
 
-}  // namespace exposure
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::exposure

@@ -6,8 +6,7 @@
 // the previous command has settled, so the camera's response delay cannot make
 // it oscillate.
 
-namespace hdr_stereo {
-namespace exposure {
+namespace hdr_stereo::exposure {
 
 class GreyWorldController {
  public:
@@ -24,5 +23,4 @@ class GreyWorldController {
   double setting_per_ln_;  // settings per natural-log unit of exposure
 };
 
-}  // namespace exposure
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::exposure

@@ -14,8 +14,7 @@
 
 #include "hdr_stereo/exposure/exposure_limits.h"
 
-namespace hdr_stereo {
-namespace exposure {
+namespace hdr_stereo::exposure {
 
 struct ProbeSample {
   double setting = 0.0;
@@ -51,5 +50,4 @@ std::vector<double> probeSettings(int count);
 ProbeResult evaluateProbe(const std::vector<ProbeSample>& samples, double threshold_fraction,
                           uint32_t min_valid_count, const ExposureLimits& previous);
 
-}  // namespace exposure
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::exposure

@@ -5,6 +5,8 @@
 #include <memory>
 #include <string>
 
+#include "hdr_stereo/mapping/mapper_ranges.h"
+
 namespace hdr_stereo::mapping {
 
 // Parameters fixed for a map's life: voxel size and the log-odds sensor model.
@@ -38,8 +40,6 @@ enum class SensorModel {
 const char* sensorModelName(SensorModel model);
 SensorModel parseSensorModel(const std::string& name);
 
-// The constant model's range when max_range is 0 (octomap_server's users set theirs) [m].
-constexpr double kConstantModelMaxRange = 15.0;
 
 // Parameters of the integration of one cloud; may change between clouds.
 struct IntegrationParams {

@@ -17,8 +17,7 @@
 #include "hdr_stereo/common/stereo_camera_model.h"
 #include "hdr_stereo/sim/sensor_model.h"
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 
 struct ImageSceneOptions {
   // Geometry of the pair (Middlebury 2005/2006 third size): z = f B / (d + offset).
@@ -71,5 +70,4 @@ class ImageScene {
   cv::Mat1f left_illuminance_, right_illuminance_;
 };
 
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

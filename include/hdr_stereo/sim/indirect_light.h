@@ -18,8 +18,7 @@
 #include "hdr_stereo/sim/light_maps.h"
 #include "hdr_stereo/sim/scene.h"
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 
 struct IndirectLightOptions {
   double patch_m = 0.5;       // receiver patch size [m]
@@ -32,5 +31,4 @@ struct IndirectLightOptions {
 void addIndirectLight(const Scene& scene, const std::vector<double>& mean_albedo,
                       const IndirectLightOptions& options, std::vector<FaceLightMap>* maps);
 
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

@@ -15,8 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 
 struct GlareComponent {
   double fraction = 0.0;  // share of every point's light in this component, 0..0.5
@@ -39,5 +38,4 @@ struct GlareParameters {
 // image 64 times smaller.
 void applyVeilingGlare(const GlareParameters& parameters, cv::Mat1f* luminance);
 
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

@@ -11,8 +11,7 @@
 
 #include "hdr_stereo/sim/scene.h"
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 
 struct FaceLightMap {
   cv::Mat1f fixed;  // illuminance [lux] from sun, sky and ambient; rows along edge_v
@@ -26,5 +25,4 @@ cv::Size lightMapSize(const Quad& quad, double lightmap_texel_m);
 // One entry per scene quad (emitters get empty maps).
 std::vector<FaceLightMap> computeLightMaps(const Scene& scene);
 
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

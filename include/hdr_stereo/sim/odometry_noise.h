@@ -12,8 +12,7 @@
 #include <random>
 #include <string>
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 
 struct OdometryNoiseParameters {
   // Random-walk growth of the position error per axis [m per sqrt(m) travelled].
@@ -47,5 +46,4 @@ class OdometryNoise {
   double yaw_error_rad_ = 0.0;
 };
 
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

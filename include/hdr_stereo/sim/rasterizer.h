@@ -13,8 +13,7 @@
 
 #include "hdr_stereo/sim/scene.h"
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 
 struct View {
   bool orthographic = false;
@@ -41,5 +40,4 @@ struct Raster {
 
 void rasterize(const std::vector<Quad>& quads, const View& view, Raster* raster);
 
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

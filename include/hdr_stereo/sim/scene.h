@@ -14,8 +14,7 @@
 
 #include "hdr_stereo/sim/trajectory.h"
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 
 // How a surface's albedo varies: fractal value noise, or a grey image.
 struct TextureSpec {
@@ -99,5 +98,4 @@ struct Scene {
   int findLamp(const std::string& name) const;
 };
 
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

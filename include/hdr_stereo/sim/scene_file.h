@@ -9,8 +9,7 @@
 
 #include "hdr_stereo/sim/scene.h"
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 
 class SceneError : public std::runtime_error {
  public:
@@ -40,5 +39,4 @@ std::string shippedScenesDirectory();
 // ending in .yaml) -> the file to load.
 std::string resolveScenePath(const std::string& name_or_path);
 
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

@@ -9,8 +9,7 @@
 
 #include "hdr_stereo/sim/scene.h"
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 
 // What a scene may take by default [bytes]: 1 GiB, ~6x the largest shipped scene (174 MiB).
 constexpr std::size_t kSceneMemoryBudgetBytes = std::size_t{1} << 30;
@@ -28,5 +27,4 @@ std::size_t estimateSceneMemoryBytes(const Scene& scene);
 void checkSceneMemory(const Scene& scene, const std::string& source_name,
                       std::size_t budget_bytes = kSceneMemoryBudgetBytes);
 
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

@@ -17,8 +17,7 @@
 #include "hdr_stereo/sim/rasterizer.h"
 #include "hdr_stereo/sim/scene.h"
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 
 // How much of the real world's light and surfaces a scene is rendered with;
 // the defaults render the scene file as the ideal simulator did.
@@ -110,5 +109,4 @@ class SceneRenderer {
   std::vector<Raster> sub_pose_rasters_;
 };
 
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

@@ -16,8 +16,7 @@
 #include <string>
 #include <vector>
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 
 // How the ADC's charge reading becomes the 8-bit output.
 enum class SensorResponse {
@@ -101,5 +100,4 @@ class SensorModel {
   std::vector<uint8_t> response_lut_;  // non-linear responses: fine reading -> output
 };
 
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

@@ -11,8 +11,7 @@
 #include "hdr_stereo/sim/scene.h"
 #include "hdr_stereo/sim/scene_memory.h"
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 
 // Texel size used for a face [m]: its texel_m, else from the texture scale.
 double texelSize(const Quad& quad);
@@ -51,5 +50,4 @@ cv::Mat decodeTextureImage(const EncodedTexture& encoded, const std::string& pat
 // longer the one the scene was parsed (and its memory estimated) with.
 cv::Mat1f makeAlbedoTexture(const Quad& quad);
 
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

@@ -8,8 +8,7 @@
 
 #include <vector>
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 
 // A vehicle-style pose: position of the left camera's optical centre and its
 // heading (yaw about world z, 0 = looking along +x, positive turns left),
@@ -49,5 +48,4 @@ class Trajectory {
   double duration_s_ = 0.0;
 };
 
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

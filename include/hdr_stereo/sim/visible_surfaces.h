@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "hdr_stereo/common/stereo_camera_model.h"
+#include "hdr_stereo/mapping/mapper_ranges.h"
 #include "hdr_stereo/sim/scene_renderer.h"
 
-namespace hdr_stereo {
-namespace sim {
+namespace hdr_stereo::sim {
 
 struct VoxelSet {
   double resolution_m = 0.1;
@@ -36,8 +36,8 @@ struct VoxelSet {
 
 struct VisibleSurfaceOptions {
   double resolution_m = 0.1;
-  double max_range_m = 15.0;  // farther surfaces are not "seen" (the mapper's range)
-  double time_step_s = 0.2;   // trajectory sampled at this interval, and at its end
+  double max_range_m = mapping::kConstantModelMaxRange;  // farther are not "seen"
+  double time_step_s = 0.2;  // trajectory sampled at this interval, and at its end
   // Pixels sampled: every pixel_step-th; 0 chooses it so that a voxel at
   // max_range spans at least two samples.
   int pixel_step = 0;
@@ -47,5 +47,4 @@ struct VisibleSurfaceOptions {
 VoxelSet computeVisibleSurfaceVoxels(SceneRenderer* renderer, const StereoCameraModel& model,
                                      const VisibleSurfaceOptions& options = {});
 
-}  // namespace sim
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::sim

@@ -17,8 +17,7 @@
 
 #include "hdr_stereo/stereo/speckle_filter.h"
 
-namespace hdr_stereo {
-namespace stereo {
+namespace hdr_stereo::stereo {
 
 enum class Prefilter {
   kXSobel,              // 3x3 horizontal Sobel, as StereoBM's default (stereo_image_proc)
@@ -102,5 +101,4 @@ class BlockMatcher {
   SpeckleFilter speckle_filter_;
 };
 
-}  // namespace stereo
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::stereo

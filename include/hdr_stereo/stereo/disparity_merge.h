@@ -9,8 +9,7 @@
 
 #include "hdr_stereo/stereo/block_matcher.h"
 
-namespace hdr_stereo {
-namespace stereo {
+namespace hdr_stereo::stereo {
 
 // Merged confidence: the winner's where some source matched; elsewhere the
 // highest confidence any source had (texture seen, but no valid match).
@@ -82,5 +81,4 @@ class CycleMerger {
 // One-shot merge of a set; throws std::invalid_argument on an empty set or mismatched sizes.
 DisparityImage mergeByConfidence(const std::vector<DisparityImage>& sources);
 
-}  // namespace stereo
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::stereo

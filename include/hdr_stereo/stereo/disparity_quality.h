@@ -9,8 +9,7 @@
 
 #include "hdr_stereo/stereo/block_matcher.h"
 
-namespace hdr_stereo {
-namespace stereo {
+namespace hdr_stereo::stereo {
 
 struct DisparityQuality {
   int total = 0;        // pixels [pixels]
@@ -34,5 +33,4 @@ cv::Mat stereoBmDisparity(const cv::Mat& left, const cv::Mat& right, const Match
 // value = scale x disparity, 0 = unknown. Returns CV_32FC1 disparity [pixels].
 cv::Mat readMiddleburyTruth(const std::string& path, double scale = 3.0);
 
-}  // namespace stereo
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::stereo

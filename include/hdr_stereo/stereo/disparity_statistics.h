@@ -7,8 +7,7 @@
 
 #include "hdr_stereo/stereo/block_matcher.h"
 
-namespace hdr_stereo {
-namespace stereo {
+namespace hdr_stereo::stereo {
 
 struct DisparityStatistics {
   uint32_t valid_count = 0;            // pixels with a valid disparity [pixels]
@@ -21,5 +20,4 @@ struct DisparityStatistics {
 
 DisparityStatistics computeStatistics(const DisparityImage& image, double processing_time_s = 0.0);
 
-}  // namespace stereo
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::stereo

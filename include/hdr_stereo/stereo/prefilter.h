@@ -7,8 +7,7 @@
 
 #include "hdr_stereo/stereo/block_matcher.h"
 
-namespace hdr_stereo {
-namespace stereo {
+namespace hdr_stereo::stereo {
 
 // dst = clamp(response, -cap, cap) + cap as CV_8UC1 (so cap is "no response").
 // src: CV_8UC1. rows [row_begin, row_end) only (dst must be allocated).
@@ -24,5 +23,4 @@ void clippedMask(const cv::Mat& src, int black_level, int saturation_level, cv::
 void clippedMaskRows(const cv::Mat& src, int black_level, int saturation_level, int row_begin,
                      int row_end, cv::Mat& dst);
 
-}  // namespace stereo
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::stereo

@@ -9,8 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace hdr_stereo {
-namespace stereo {
+namespace hdr_stereo::stereo {
 
 struct EyeCalibration {
   cv::Size size;          // raw image size [pixels]
@@ -36,5 +35,4 @@ class Rectifier {
   cv::Mat map_x_, map_y_;
 };
 
-}  // namespace stereo
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::stereo

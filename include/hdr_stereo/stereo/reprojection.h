@@ -6,8 +6,7 @@
 
 #include "hdr_stereo/common/stereo_camera_model.h"
 
-namespace hdr_stereo {
-namespace stereo {
+namespace hdr_stereo::stereo {
 
 // CV_32FC3 of (x, y, z) in the left optical frame [m], one per pixel; NaN where
 // the disparity is invalid (NaN) or not positive (point at or beyond infinity),
@@ -16,5 +15,4 @@ namespace stereo {
 // disparity: CV_32FC1 of the model's size [pixels]. Throws std::invalid_argument.
 cv::Mat reprojectTo3d(const cv::Mat& disparity, const StereoCameraModel& model);
 
-}  // namespace stereo
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::stereo

@@ -15,8 +15,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace hdr_stereo {
-namespace stereo {
+namespace hdr_stereo::stereo {
 
 // One instance per thread: it keeps its label buffers between calls.
 class SpeckleFilter {
@@ -40,5 +39,4 @@ class SpeckleFilter {
   std::vector<int32_t> size_;    // per run: its length, then per root: the region's size
 };
 
-}  // namespace stereo
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::stereo

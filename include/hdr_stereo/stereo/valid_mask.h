@@ -10,8 +10,7 @@
 
 #include "hdr_stereo/stereo/block_matcher.h"
 
-namespace hdr_stereo {
-namespace stereo {
+namespace hdr_stereo::stereo {
 
 struct ValidMask {
   int width = 0;
@@ -42,5 +41,4 @@ void subtract(ValidMask* a, const ValidMask& b);
 // Pixels set in `candidate` but not in `covered`: what adding it would gain.
 uint32_t countNew(const ValidMask& covered, const ValidMask& candidate);
 
-}  // namespace stereo
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::stereo

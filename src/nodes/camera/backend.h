@@ -12,7 +12,7 @@
 #include "hdr_stereo/camera/sim_camera_faults.h"
 #include "hdr_stereo/camera/stereo_camera.h"
 
-namespace hdr_stereo_camera {
+namespace hdr_stereo_ros {
 
 struct Backend {
   std::unique_ptr<hdr_stereo::camera::StereoCamera> camera;
@@ -36,4 +36,4 @@ Backend makeDc1394Backend(const ros::NodeHandle& pnh,
                           hdr_stereo::camera::Dc1394StereoCamera::Clock clock,
                           hdr_stereo::camera::Dc1394StereoCamera::Sleep sleep);
 
-}  // namespace hdr_stereo_camera
+}  // namespace hdr_stereo_ros

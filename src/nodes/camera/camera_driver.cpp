@@ -13,7 +13,7 @@
 #include "hdr_stereo/ros/exposure_feedback.h"
 #include "hdr_stereo/ros/parameters.h"
 
-namespace hdr_stereo_camera {
+namespace hdr_stereo_ros {
 namespace {
 
 using hdr_stereo::CameraConfig;
@@ -646,4 +646,4 @@ void CameraDriver::diagnoseExposure(diagnostic_updater::DiagnosticStatusWrapper&
   status.add("camera auto exposure", camera_auto_);
 }
 
-}  // namespace hdr_stereo_camera
+}  // namespace hdr_stereo_ros

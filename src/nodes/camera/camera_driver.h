@@ -31,7 +31,7 @@
 #include "rig_tf.h"
 #include "stereo_camera_info.h"
 
-namespace hdr_stereo_camera {
+namespace hdr_stereo_ros {
 
 class CameraDriver {
  public:
@@ -142,4 +142,4 @@ class CameraDriver {
   uint64_t frames_not_at_command_ = 0;
 };
 
-}  // namespace hdr_stereo_camera
+}  // namespace hdr_stereo_ros

@@ -13,7 +13,7 @@
 #include "hdr_stereo/ros/frame_memory.h"
 #include "hdr_stereo/ros/parameters.h"
 
-namespace hdr_stereo_camera {
+namespace hdr_stereo_ros {
 
 class CameraNodelet : public nodelet::Nodelet {
  public:
@@ -43,6 +43,6 @@ class CameraNodelet : public nodelet::Nodelet {
   std::thread grab_thread_;
 };
 
-}  // namespace hdr_stereo_camera
+}  // namespace hdr_stereo_ros
 
-PLUGINLIB_EXPORT_CLASS(hdr_stereo_camera::CameraNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(hdr_stereo_ros::CameraNodelet, nodelet::Nodelet)

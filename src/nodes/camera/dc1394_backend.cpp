@@ -6,7 +6,7 @@
 #include "backend.h"
 #include "hdr_stereo/ros/parameters.h"
 
-namespace hdr_stereo_camera {
+namespace hdr_stereo_ros {
 
 Backend makeDc1394Backend(const ros::NodeHandle& pnh) {
   return makeDc1394Backend(
@@ -96,4 +96,4 @@ Backend makeDc1394Backend(const ros::NodeHandle& pnh,
   return backend;
 }
 
-}  // namespace hdr_stereo_camera
+}  // namespace hdr_stereo_ros

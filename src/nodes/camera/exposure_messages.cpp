@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace hdr_stereo_camera {
+namespace hdr_stereo_ros {
 namespace {
 
 uint8_t modeOf(hdr_stereo::exposure::FrameRole role) {
@@ -94,4 +94,4 @@ hdr_stereo::ExposureLimits toExposureLimits(const hdr_stereo::exposure::ProbeRes
   return limits;
 }
 
-}  // namespace hdr_stereo_camera
+}  // namespace hdr_stereo_ros

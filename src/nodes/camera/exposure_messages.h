@@ -9,7 +9,7 @@
 #include "hdr_stereo/exposure/exposure_scheduler.h"
 #include "hdr_stereo/exposure/exposure_space.h"
 
-namespace hdr_stereo_camera {
+namespace hdr_stereo_ros {
 
 // `effective_setting`: the setting the frame was really exposed at (the
 // simulator's truth, or the command a response delay old on hardware).
@@ -22,4 +22,4 @@ uint8_t toLimitsMode(hdr_stereo::exposure::LimitsMode mode);
 
 hdr_stereo::ExposureLimits toExposureLimits(const hdr_stereo::exposure::ProbeResult& result);
 
-}  // namespace hdr_stereo_camera
+}  // namespace hdr_stereo_ros

@@ -9,7 +9,7 @@
 #include "hdr_stereo/ros/parameters.h"
 #include "hdr_stereo/sim/scene_file.h"
 
-namespace hdr_stereo_camera {
+namespace hdr_stereo_ros {
 namespace {
 
 // ~lamp_schedules: {lamp name: "on:off,on:off,..."} in scene time [s] (the
@@ -140,4 +140,4 @@ Backend makeSimBackend(const ros::NodeHandle& pnh, double rate_factor) {
   return backend;
 }
 
-}  // namespace hdr_stereo_camera
+}  // namespace hdr_stereo_ros

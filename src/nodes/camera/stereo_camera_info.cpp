@@ -10,7 +10,7 @@
 #include "hdr_stereo/ros/camera_info_conversion.h"
 #include "hdr_stereo/ros/parameters.h"
 
-namespace hdr_stereo_camera {
+namespace hdr_stereo_ros {
 
 namespace {
 
@@ -84,4 +84,4 @@ sensor_msgs::CameraInfo StereoCameraInfo::right(const ros::Time& stamp, int widt
   return info(right_manager_.get(), right_model_, "right", stamp, width, height);
 }
 
-}  // namespace hdr_stereo_camera
+}  // namespace hdr_stereo_ros

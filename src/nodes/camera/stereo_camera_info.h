@@ -14,7 +14,7 @@
 
 #include "hdr_stereo/common/stereo_camera_model.h"
 
-namespace hdr_stereo_camera {
+namespace hdr_stereo_ros {
 
 class StereoCameraInfo {
  public:
@@ -44,4 +44,4 @@ class StereoCameraInfo {
   bool warned_[2] = {false, false};  // left, right
 };
 
-}  // namespace hdr_stereo_camera
+}  // namespace hdr_stereo_ros

@@ -5,12 +5,14 @@
 #include <string>
 
 #include "hdr_stereo/mapping/mapper_params.h"
+#include "hdr_stereo/mapping/mapper_ranges.h"
 
 namespace hdr_stereo_ros {
 
-// ~resolution's range [m]; a map loaded from ~map_file is held to it too.
-constexpr double kMinResolutionM = 0.01;
-constexpr double kMaxResolutionM = 10.0;
+// ~resolution's range [m] (the core's, mapper_ranges.h); a map loaded from
+// ~map_file is held to it too.
+constexpr double kMinResolutionM = hdr_stereo::mapping::ranges::kResolution.min;
+constexpr double kMaxResolutionM = hdr_stereo::mapping::ranges::kResolution.max;
 
 // ~save_directory's default: $ROS_HOME, else ~/.ros (ROS's own folder).
 std::string defaultSaveDirectory();

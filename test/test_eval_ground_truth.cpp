@@ -1,11 +1,17 @@
 // The map of a simulated drive against the simulator's ground truth: clouds
 // from the renderer's true depth along the trajectory, integrated through the
-// poses, must cover the visible surfaces (recall) and little else (precision).
+// poses, must cover the visible surfaces (recall) and little else (precision);
+// and the comparison itself on a few voxels.
 #include <gtest/gtest.h>
 
-#include <cmath>
+#include <octomap/OcTree.h>
 
-#include "hdr_stereo/mapping/ground_truth_comparison.h"
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "hdr_stereo/eval/ground_truth_comparison.h"
+#include "hdr_stereo/mapping/mapper_ranges.h"
 #include "hdr_stereo/mapping/occupancy_map.h"
 #include "hdr_stereo/sim/scene_file.h"
 #include "hdr_stereo/sim/scene_renderer.h"
@@ -15,7 +21,7 @@ namespace hdr_stereo::mapping {
 namespace {
 
 constexpr double kResolution = 0.25;
-constexpr double kMaxRange = 15.0;
+constexpr double kMaxRange = kConstantModelMaxRange;
 constexpr double kTimeStep = 0.2;
 
 // The organised cloud a perfect stereo sensor gives at `pose` (NaN: no surface).
@@ -66,8 +72,8 @@ TEST(GroundTruth, TrueDepthDriveMapsTheVisibleSurfaces) {
   options.time_step_s = kTimeStep;
   const sim::VoxelSet truth = sim::computeVisibleSurfaceVoxels(&renderer, model, options);
   ASSERT_GT(truth.size(), 1000u);
-  const MapComparison comparison = compareWithReference(map.tree(), truth, 1);
-  const MapComparison exact = compareWithReference(map.tree(), truth, 0);
+  const eval::MapComparison comparison = eval::compareWithReference(map.tree(), truth, 1);
+  const eval::MapComparison exact = eval::compareWithReference(map.tree(), truth, 0);
   std::cout << times.size() << " clouds: " << comparison.map_voxels << " occupied, "
             << comparison.reference_voxels << " visible; tolerance 1: precision "
             << comparison.precision << " recall " << comparison.recall
@@ -78,7 +84,27 @@ TEST(GroundTruth, TrueDepthDriveMapsTheVisibleSurfaces) {
 
   sim::VoxelSet other_resolution = truth;
   other_resolution.resolution_m = 0.1;
-  EXPECT_THROW(compareWithReference(map.tree(), other_resolution, 1), std::invalid_argument);
+  EXPECT_THROW(eval::compareWithReference(map.tree(), other_resolution, 1), std::invalid_argument);
+}
+
+TEST(GroundTruthComparison, PrecisionAndRecallWithTolerance) {
+  octomap::OcTree tree(1.0);
+  tree.updateNode(0.5, 0.5, 0.5, true);   // matches the reference exactly
+  tree.updateNode(3.5, 0.5, 0.5, true);   // one voxel off the reference at 2.5
+  tree.updateNode(10.5, 0.5, 0.5, true);  // no reference near
+  const std::vector<Eigen::Vector3d> reference = {{0.4, 0.6, 0.5},
+                                                  {0.6, 0.4, 0.5},  // same voxel
+                                                  {2.5, 0.5, 0.5},
+                                                  {20.5, 0.5, 0.5}};
+  const eval::MapComparison tolerant = eval::compareWithReference(tree, reference, 1);
+  EXPECT_EQ(tolerant.map_voxels, 3u);
+  EXPECT_EQ(tolerant.reference_voxels, 3u);
+  EXPECT_DOUBLE_EQ(tolerant.precision, 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(tolerant.recall, 2.0 / 3.0);
+  const eval::MapComparison exact = eval::compareWithReference(tree, reference, 0);
+  EXPECT_DOUBLE_EQ(exact.precision, 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(exact.recall, 1.0 / 3.0);
+  EXPECT_THROW(eval::compareWithReference(tree, reference, -1), std::invalid_argument);
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 
 #include "hdr_stereo/common/frame_accounting.h"
 
-namespace hdr_stereo {
+namespace hdr_stereo::eval {
 
 struct RunSummary {
   std::string scene;
@@ -46,4 +46,4 @@ std::string runLabel(const RunSummary& summary);
 void writeRunSummary(const RunSummary& summary, const std::string& path);
 RunSummary readRunSummary(const std::string& path);
 
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::eval

@@ -16,7 +16,7 @@
 #include "hdr_stereo/sim/scene.h"
 #include "hdr_stereo/stereo/block_matcher.h"
 
-namespace hdr_stereo::experiments {
+namespace hdr_stereo::eval {
 
 struct RigOptions {
   std::string scene;  // shipped scene name or file
@@ -95,4 +95,4 @@ exposure::SchedulerConfig schedulerFor(ExposureTechnique technique, double fixed
 // `count` settings evenly over the full exposure range [0, 100].
 std::vector<double> evenSettings(int count);
 
-}  // namespace hdr_stereo::experiments
+}  // namespace hdr_stereo::eval

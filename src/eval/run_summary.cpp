@@ -1,4 +1,4 @@
-#include "hdr_stereo/common/run_summary.h"
+#include "hdr_stereo/eval/run_summary.h"
 
 #include "hdr_stereo/common/atomic_file.h"
 
@@ -6,7 +6,7 @@
 
 #include <stdexcept>
 
-namespace hdr_stereo {
+namespace hdr_stereo::eval {
 
 std::string runLabel(const RunSummary& s) {
   return s.limits.empty() ? s.mode : s.mode + " (" + s.limits + ")";
@@ -91,4 +91,4 @@ RunSummary readRunSummary(const std::string& path) {
   }
 }
 
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::eval

@@ -8,12 +8,16 @@
 
 #include <chrono>
 #include <cstdint>
+#include <exception>
 #include <functional>
+#include <iostream>
 #include <string>
 #include <type_traits>
 #include <vector>
 
-namespace hdr_stereo::experiments {
+#include "hdr_stereo/common/parameter_range.h"
+
+namespace hdr_stereo::eval {
 
 class CommandLine {
  public:
@@ -101,4 +105,33 @@ class JsonObject {
 // A JSON number with `digits` significant digits; null when not finite.
 std::string jsonNumber(double value, int digits = 6);
 
-}  // namespace hdr_stereo::experiments
+// Throws std::invalid_argument "<flag> <value> is outside [min, max]" (and the
+// unit) when `value` is outside `range` (NaN is outside); `range.name` is the flag.
+void checkFlag(const common::ParameterRange& range, double value, const std::string& unit = "");
+
+// Settings of a sweep over the full exposure range (a tool's fixed-exposure
+// candidates or oracle): from every fifth setting (21) to every one (101).
+inline constexpr int kMinSweepSettings = 21;
+inline constexpr int kMaxSweepSettings = 101;
+
+// The experiment tools' main(), in one place: `commandLine(&options)` declares
+// the flags, --help prints the usage and exits 0, `validate(options)` refuses
+// what the tool cannot run (std::invalid_argument naming the flag), and
+// `run(options, line)` is the tool, returning its exit status. Whatever is
+// thrown is printed as "<tool>: <what>" on stderr, exit status 1.
+template <typename Options, typename Run>
+int runTool(const std::string& tool, int argc, char** argv, CommandLine (*commandLine)(Options*),
+            void (*validate)(const Options&), Run run) {
+  try {
+    Options options;
+    const CommandLine line = commandLine(&options);
+    if (!line.parse(argc, argv)) return 0;
+    validate(options);
+    return run(options, line);
+  } catch (const std::exception& error) {
+    std::cerr << tool << ": " << error.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace hdr_stereo::eval

@@ -1,4 +1,4 @@
-#include "experiment_rig.h"
+#include "hdr_stereo/eval/experiment_rig.h"
 
 #include <opencv2/core.hpp>
 
@@ -12,7 +12,7 @@
 #include "hdr_stereo/sim/scene_file.h"
 #include "hdr_stereo/stereo/valid_mask.h"
 
-namespace hdr_stereo::experiments {
+namespace hdr_stereo::eval {
 
 ExperimentRig::ExperimentRig(const RigOptions& options) {
   camera::SimStereoCameraOptions sim;
@@ -153,4 +153,4 @@ std::vector<double> evenSettings(int count) {
   return settings;
 }
 
-}  // namespace hdr_stereo::experiments
+}  // namespace hdr_stereo::eval

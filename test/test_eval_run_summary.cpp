@@ -7,9 +7,9 @@
 #include <string>
 
 #include "hdr_stereo/common/frame_accounting.h"
-#include "hdr_stereo/common/run_summary.h"
+#include "hdr_stereo/eval/run_summary.h"
 
-namespace hdr_stereo {
+namespace hdr_stereo::eval {
 namespace {
 
 TEST(FrameAccounting, CountsEachStageAndDropsUpToTheEnd) {
@@ -133,4 +133,4 @@ TEST(RunSummary, AMissingOrBrokenFileNamesItself) {
 }
 
 }  // namespace
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::eval

@@ -9,7 +9,7 @@
 #include "hdr_stereo/mapping/voxel_key.h"
 #include "hdr_stereo/sim/visible_surfaces.h"
 
-namespace hdr_stereo::mapping {
+namespace hdr_stereo::eval {
 
 // Precision and recall of a map's occupied voxels against a reference (the
 // voxels of the surfaces a perfect sensor would have seen, from the simulator's
@@ -26,8 +26,9 @@ struct MapComparison {
 };
 
 // Compares two voxel key sets of the same resolution.
-MapComparison compareVoxels(const std::vector<PackedKey>& map_voxels,
-                            const std::vector<PackedKey>& reference_voxels, int tolerance_voxels);
+MapComparison compareVoxels(const std::vector<mapping::PackedKey>& map_voxels,
+                            const std::vector<mapping::PackedKey>& reference_voxels,
+                            int tolerance_voxels);
 
 // The reference as points [m] in the map frame (voxel centres or surface samples
 // at any density): each is keyed at the map's resolution, duplicates merged,
@@ -42,4 +43,4 @@ MapComparison compareWithReference(const octomap::OcTree& map,
 MapComparison compareWithReference(const octomap::OcTree& map, const sim::VoxelSet& reference,
                                    int tolerance_voxels = 1);
 
-}  // namespace hdr_stereo::mapping
+}  // namespace hdr_stereo::eval

@@ -1,4 +1,4 @@
-#include "experiment_cli.h"
+#include "hdr_stereo/eval/experiment_cli.h"
 
 #include <cmath>
 #include <iomanip>
@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace hdr_stereo::experiments {
+namespace hdr_stereo::eval {
 
 namespace {
 
@@ -172,4 +172,12 @@ std::string jsonNumber(double value, int digits) {
   return text.str();
 }
 
-}  // namespace hdr_stereo::experiments
+void checkFlag(const common::ParameterRange& range, double value, const std::string& unit) {
+  if (value >= range.min && value <= range.max) return;
+  std::ostringstream message;
+  message << range.name << " " << value << " is outside [" << range.min << ", " << range.max << "]"
+          << (unit.empty() ? "" : " " + unit);
+  throw std::invalid_argument(message.str());
+}
+
+}  // namespace hdr_stereo::eval

@@ -1,4 +1,4 @@
-#include "hdr_stereo/mapping/ground_truth_comparison.h"
+#include "hdr_stereo/eval/ground_truth_comparison.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,12 @@
 
 #include "hdr_stereo/mapping/occupied_voxels.h"
 
-namespace hdr_stereo::mapping {
+namespace hdr_stereo::eval {
+
+using mapping::occupiedVoxelKeys;
+using mapping::PackedKey;
+using mapping::packKey;
+using mapping::unpackKey;
 
 namespace {
 
@@ -93,4 +98,4 @@ MapComparison compareWithReference(const octomap::OcTree& map, const sim::VoxelS
   return compareWithReference(map, centres, tolerance_voxels);
 }
 
-}  // namespace hdr_stereo::mapping
+}  // namespace hdr_stereo::eval
