@@ -1,6 +1,8 @@
 # camera: the stereo camera interface, its backends (sim, dc1394) and camera_node.
 target_sources(hdr_stereo_nodes PRIVATE
   src/nodes/camera/camera_driver.cpp
+  src/nodes/camera/sim_clock.cpp
+  src/nodes/camera/camera_diagnostics.cpp
   src/nodes/camera/exposure_messages.cpp
   src/nodes/camera/stereo_camera_info.cpp
   src/nodes/camera/sim_backend.cpp

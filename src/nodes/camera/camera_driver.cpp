@@ -2,7 +2,6 @@
 
 #include <cv_bridge/cv_bridge.h>
 #include <ros/callback_queue.h>
-#include <rosgraph_msgs/Clock.h>
 
 #include <opencv2/core.hpp>
 
@@ -110,9 +109,7 @@ sensor_msgs::ImagePtr toImage(const cv::Mat& image, const std_msgs::Header& head
 
 CameraDriver::CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh,
                            Dc1394BackendMaker make_dc1394)
-    : nh_(nh), pnh_(pnh), image_transport_(nh), diagnostics_(nh, pnh, pnh.getNamespace()) {
-  // Statuses named by the private namespace, not the process: as a nodelet the
-  // process is the manager, shared with the other nodelets.
+    : nh_(nh), pnh_(pnh), image_transport_(nh) {
   backend_name_ = hdr_stereo_ros::choiceParam(pnh_, "backend", "sim", {"sim", "dc1394"});
   const CameraConfig start = startConfig(pnh_);
   frame_id_ = hdr_stereo_ros::typedParam(pnh_, "frame_id", std::string("stereo_optical"));
@@ -124,21 +121,9 @@ CameraDriver::CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
   if (hdr_stereo_ros::typedParam(pnh_, "publish_tf", true)) {
     rig_tf_ = std::make_unique<RigTf>(pnh_, frame_id_, simulated);
   }
-  publish_clock_ = hdr_stereo_ros::typedParam(pnh_, "publish_clock", false);
-  rate_factor_ = hdr_stereo_ros::boundedParam(pnh_, "rate_factor", 1.0, 0.0, 1000.0,
-                                              "x real time (0: as fast as possible)");
-  wait_for_probe_stats_ = hdr_stereo_ros::typedParam(pnh_, "wait_for_probe_stats", true);
-  stats_wait_timeout_s_ =
-      hdr_stereo_ros::boundedParam(pnh_, "stats_wait_timeout", 5.0, 0.0, 600.0, "s wall time");
-  wait_for_stereo_s_ = hdr_stereo_ros::boundedParam(pnh_, "wait_for_stereo", 0.0, 0.0, 600.0,
-                                                    "s wall time (sim backend)");
-  clock_start_s_ =
-      hdr_stereo_ros::boundedParam(pnh_, "clock_start", 1.0, 0.0, 1e9, "s of ROS time");
-  if (publish_clock_ && !simulated) {
-    throw hdr_stereo_ros::ParameterError("parameter ~publish_clock needs ~backend sim");
-  }
+  const SimClock::Params clock = SimClock::readParams(pnh_, simulated);
 
-  backend_ = simulated     ? makeSimBackend(pnh_, rate_factor_)
+  backend_ = simulated     ? makeSimBackend(pnh_, clock.rate_factor)
              : make_dc1394 ? make_dc1394(pnh_)
                            : makeDc1394Backend(pnh_);
   // The simulator knows its delay; a real camera's is known when configured,
@@ -159,7 +144,6 @@ CameraDriver::CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
     camera_info_ = std::make_unique<StereoCameraInfo>(nh_, model, frame_id_, left_url, right_url);
   }
   refreshExposureSpace();
-  expected_rate_hz_ = 1.0 / backend_.camera->framePeriod();
   try {
     scheduler_ = std::make_unique<hdr_stereo::exposure::ExposureScheduler>(
         schedulerConfig(start, response_delay_s_, responseDelayKnown()),
@@ -178,9 +162,8 @@ CameraDriver::CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
   right_info_pub_ = nh_.advertise<sensor_msgs::CameraInfo>("right/camera_info", 5);
   exposure_info_pub_ = nh_.advertise<hdr_stereo::ExposureInfo>("exposure_info", 5);
   exposure_limits_pub_ = nh_.advertise<hdr_stereo::ExposureLimits>("exposure_limits", 5, true);
-  // Every tick matters to a sim-time node (timers, stamps): a deep queue, as
-  // /clock messages are tiny, so a briefly stalled subscriber misses none.
-  if (publish_clock_) clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 100);
+  clock_ = std::make_unique<SimClock>(
+      nh_, clock, [this] { spinCallbacks(); }, [this] { return running(); });
   stats_sub_ = nh_.subscribe("disparity_stats", 50, &CameraDriver::onDisparityStats, this);
 
   // The server reads the (already checked) start values and calls back once.
@@ -189,16 +172,13 @@ CameraDriver::CameraDriver(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
   reconfigure_->setCallback(
       [this](CameraConfig& config, uint32_t level) { onReconfigure(config, level); });
 
-  diagnostics_.setHardwareID(backend_.hardware_id);
-  frame_rate_ = std::make_unique<diagnostic_updater::FrequencyStatus>(
-      diagnostic_updater::FrequencyStatusParam(&expected_rate_hz_, &expected_rate_hz_, 0.1, 10),
-      "frame rate");
-  diagnostics_.add(*frame_rate_);
-  diagnostics_.add("camera", this, &CameraDriver::diagnoseCamera);
-  diagnostics_.add("exposure", this, &CameraDriver::diagnoseExposure);
+  const double rate_hz = 1.0 / backend_.camera->framePeriod();
+  diagnostics_ = std::make_unique<CameraDiagnostics>(nh_, pnh_, backend_name_, backend_,
+                                                     *scheduler_, *clock_, rate_hz);
+  diagnostics_->setResponseDelaySource(response_delay_source_);
+  diagnostics_->setCameraAuto(camera_auto_);
   ROS_INFO("camera_node: backend %s (%s), %dx%d at %.3g Hz, mode %s", backend_name_.c_str(),
-           backend_.hardware_id.c_str(), model.width, model.height, expected_rate_hz_,
-           start.mode.c_str());
+           backend_.hardware_id.c_str(), model.width, model.height, rate_hz, start.mode.c_str());
 }
 
 void CameraDriver::refreshExposureSpace() {
@@ -242,60 +222,17 @@ void CameraDriver::applyMode() {
     if (!switched) ROS_WARN("camera_node: camera auto exposure refused: %s", error.c_str());
   }
   camera_auto_ = want_camera_auto && switched;
+  if (diagnostics_) diagnostics_->setCameraAuto(camera_auto_);
 }
 
-ros::Time CameraDriver::rosStamp(double stamp_s) {
-  if (!stamp_offset_s_) {
-    if (!backend_.simulated) {
-      stamp_offset_s_ = 0.0;  // the backend stamps with the wall clock
-    } else if (publish_clock_) {
-      // Scene time starts at clock_start (not 0: ROS reads time 0 as "unset").
-      stamp_offset_s_ = clock_start_s_;
-    } else {
-      stamp_offset_s_ = ros::WallTime::now().toSec() - stamp_s;
-    }
-  }
-  return ros::Time(stamp_s + *stamp_offset_s_);
-}
-
-double CameraDriver::sceneStamp(const ros::Time& stamp) const {
-  return stamp.toSec() - stamp_offset_s_.value_or(0.0);
-}
-
-void CameraDriver::awaitStereoNode() {
-  // The simulator can wait for its consumers, so that even the first probe's
-  // frames reach the stereo node: a publisher of disparity_stats and
-  // subscribers of both eyes' images and infos.
-  if (!backend_.simulated || wait_for_stereo_s_ <= 0.0) return;
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(wait_for_stereo_s_);
-  auto connected = [this] {
-    const auto images = [](const image_transport::Publisher& raw,
-                           const image_transport::Publisher& rect) {
-      return raw.getNumSubscribers() + (rect ? rect.getNumSubscribers() : 0) > 0;
-    };
-    return stats_sub_.getNumPublishers() > 0 && images(left_raw_pub_, left_rect_pub_) &&
-           images(right_raw_pub_, right_rect_pub_) && left_info_pub_.getNumSubscribers() > 0 &&
-           right_info_pub_.getNumSubscribers() > 0;
+bool CameraDriver::stereoNodeConnected() const {
+  const auto images = [](const image_transport::Publisher& raw,
+                         const image_transport::Publisher& rect) {
+    return raw.getNumSubscribers() + (rect ? rect.getNumSubscribers() : 0) > 0;
   };
-  for (int waited = 0; running() && !connected(); ++waited) {
-    // Sim-time nodes started meanwhile (rosbag record) see valid time: the
-    // scene's start, which the first frame then carries (10 Hz).
-    if (publish_clock_ && waited % 10 == 0) {
-      rosgraph_msgs::Clock clock;
-      clock.clock = ros::Time(clock_start_s_);
-      clock_pub_.publish(clock);
-    }
-    if (ros::WallTime::now() > deadline) {
-      ROS_WARN("camera_node: no stereo node connected within %.1f s (~wait_for_stereo); starting",
-               wait_for_stereo_s_);
-      return;
-    }
-    ros::WallDuration(0.01).sleep();
-    spinCallbacks();
-  }
-  // Connections complete one topic at a time; give the last ones a moment.
-  ros::WallDuration(0.5).sleep();
-  spinCallbacks();
+  return stats_sub_.getNumPublishers() > 0 && images(left_raw_pub_, left_rect_pub_) &&
+         images(right_raw_pub_, right_rect_pub_) && left_info_pub_.getNumSubscribers() > 0 &&
+         right_info_pub_.getNumSubscribers() > 0;
 }
 
 void CameraDriver::spinCallbacks() {
@@ -306,7 +243,7 @@ void CameraDriver::spinCallbacks() {
 }
 
 void CameraDriver::spin() {
-  awaitStereoNode();
+  clock_->awaitStereoNode([this] { return stereoNodeConnected(); });
   while (running()) step();
 }
 
@@ -314,43 +251,43 @@ void CameraDriver::step() {
   hdr_stereo::camera::StereoFrame frame;
   std::string error;
   if (!backend_.camera->grab(&frame, &error)) {
-    ++grab_failures_;
-    last_error_ = error;
     ROS_ERROR_THROTTLE(5.0, "camera_node (%s): %s", backend_name_.c_str(), error.c_str());
     spinCallbacks();
-    onGrabFailed();
+    onGrabFailed(error);
     return;
   }
-  last_error_.clear();
-  onGrabbed(frame);
+  diagnostics_->onGrabbed(frame);
   adoptMeasuredDelay();
-  ++frames_;
   refreshExposureSpace();
-  expected_rate_hz_ = 1.0 / backend_.camera->framePeriod();  // hardware: the rate read back
+  // Hardware: the rate read back.
+  diagnostics_->setExpectedRate(1.0 / backend_.camera->framePeriod());
   // A camera that refused its auto exposure on opening: the scheduler's own then.
-  if (camera_auto_ && !backend_.dc1394->cameraAutoExposure()) camera_auto_ = false;
+  if (camera_auto_ && !backend_.dc1394->cameraAutoExposure()) {
+    camera_auto_ = false;
+    diagnostics_->setCameraAuto(false);
+  }
 
   const double mean_level = scheduler_->config().mode == ExposureMode::kAuto && !frame.left.empty()
                                 ? cv::mean(frame.left)[0] / 255.0
                                 : 0.0;
   auto plan = scheduler_->onFrame(frame.stamp_s, mean_level);
   checkExposureTaken(frame, &plan);
-  const ros::Time stamp = rosStamp(frame.stamp_s);
-  if (publish_clock_) {
-    rosgraph_msgs::Clock clock;
-    clock.clock = stamp;
-    clock_pub_.publish(clock);
-  }
+  const ros::Time stamp = clock_->rosStamp(frame.stamp_s);
+  clock_->publishClock(stamp);
   publishFrame(frame, plan, stamp);
   if (plan.command && !camera_auto_) {
     backend_.camera->commandExposure(space_->toExposure(*plan.command));
   }
-  frame_rate_->tick();
+  diagnostics_->tick();
   spinCallbacks();
-  if (plan.frame.sample_index >= 0) awaitProbeStats(frame.stamp_s);
+  if (plan.frame.sample_index >= 0) {
+    clock_->awaitProbeStats(
+        frame.stamp_s, backend_.camera->framePeriod(), stats_sub_.getNumPublishers() > 0,
+        [this](double stamp_s) { return scheduler_->awaitingValidCount(stamp_s); });
+  }
   publishProbeResult(stamp);
-  diagnostics_.update();
-  pace(frame.stamp_s);
+  diagnostics_->update();
+  clock_->pace(frame.stamp_s, backend_.camera->framePeriod());
 }
 
 bool CameraDriver::responseDelayKnown() const {
@@ -371,56 +308,21 @@ void CameraDriver::adoptMeasuredDelay() {
   response_delay_s_ = std::max(status.shutter_delay_frames, status.gain_delay_frames) *
                       backend_.camera->framePeriod();
   response_delay_source_ = hdr_stereo::ExposureInfo::DELAY_MEASURED;
+  diagnostics_->setResponseDelaySource(response_delay_source_);
   scheduler_->configure(schedulerConfig(last_good_config_, response_delay_s_, true));
   ROS_INFO("camera_node: response delay measured (%s): %.3f s, exposure labels and probes use it",
            status.delay_measurement.c_str(), response_delay_s_);
 }
 
-void CameraDriver::onGrabFailed() {
-  if (!outage_) {
-    // A stall or a lost camera begins: said at once, not at the next period.
-    outage_ = true;
-    ++outages_;
-    outage_start_ = ros::WallTime::now();
-    outage_failures_ = 0;
-    diagnostics_.force_update();
-  }
-  ++outage_failures_;
-  // The camera closed to be reopened: said at once too.
-  const auto* recovery = backend_.camera->recovery();
-  const bool reopening = recovery && recovery->reopening();
-  if (reopening && !was_reopening_) diagnostics_.force_update();
-  was_reopening_ = reopening;
+void CameraDriver::onGrabFailed(const std::string& error) {
+  diagnostics_->onGrabFailed(error);
   // Scene time passes while the simulated camera fails (a stall, a
   // disconnect): /clock goes on with it, so sim-time nodes do not freeze.
-  if (publish_clock_ && backend_.sim_faults && stamp_offset_s_) {
+  if (backend_.sim_faults && clock_->started()) {
     const auto& simulator = backend_.sim_faults->simulator();
-    rosgraph_msgs::Clock clock;
-    clock.clock = rosStamp(simulator.nextFrameTime() - simulator.framePeriod());
-    clock_pub_.publish(clock);
+    clock_->publishClock(clock_->rosStamp(simulator.nextFrameTime() - simulator.framePeriod()));
   }
-  diagnostics_.update();
-}
-
-void CameraDriver::onGrabbed(const hdr_stereo::camera::StereoFrame& frame) {
-  // Frames that never came (dropped, lost in a stall) show as a gap in the
-  // backend's frame numbers.
-  if (last_sequence_ && frame.sequence > *last_sequence_ + 1) {
-    frames_missing_ += frame.sequence - *last_sequence_ - 1;
-  }
-  last_sequence_ = frame.sequence;
-  was_reopening_ = false;
-  if (!outage_) return;
-  outage_ = false;
-  const auto* recovery = backend_.camera->recovery();
-  const std::string reopened =
-      recovery && recovery->reopens() > 0
-          ? "; reopened " + std::to_string(recovery->reopens()) + " time(s) so far"
-          : "";
-  ROS_WARN("camera_node (%s): frames again after %llu failed grab(s) over %.2f s (wall)%s",
-           backend_name_.c_str(), static_cast<unsigned long long>(outage_failures_),
-           (ros::WallTime::now() - outage_start_).toSec(), reopened.c_str());
-  diagnostics_.force_update();
+  diagnostics_->update();
 }
 
 void CameraDriver::checkExposureTaken(const hdr_stereo::camera::StereoFrame& frame,
@@ -430,7 +332,7 @@ void CameraDriver::checkExposureTaken(const hdr_stereo::camera::StereoFrame& fra
   if (!backend_.simulated || !frame.true_exposure || !plan->frame.effective_setting) return;
   const double shown = space_->toSetting(*frame.true_exposure);
   if (std::abs(shown - *plan->frame.effective_setting) <= kSameSetting) return;
-  ++frames_not_at_command_;
+  diagnostics_->onExposureNotTaken();
   ROS_WARN_THROTTLE(5.0,
                     "camera_node (%s): frame %.3f exposed at setting %.2f, not the %.2f commanded "
                     "(the camera did not take a command); labelled with %.2f, command sent again",
@@ -473,35 +375,6 @@ void CameraDriver::publishFrame(const hdr_stereo::camera::StereoFrame& frame,
   right_info_pub_.publish(camera_info_->right(stamp, frame.right.cols, frame.right.rows));
 }
 
-void CameraDriver::awaitProbeStats(double stamp_s) {
-  // Only a simulated camera can wait; and only for a stereo node that is there.
-  if (!backend_.simulated || !wait_for_probe_stats_ || stats_sub_.getNumPublishers() == 0) return;
-  // Once a wait has timed out, the stereo node is connected but silent (it
-  // drops every pair, or pairs none): one frame period per probe frame then,
-  // until its disparity_stats come again, not ~stats_wait_timeout each time.
-  const double timeout_s = stats_silent_
-                               ? std::min(stats_wait_timeout_s_, backend_.camera->framePeriod())
-                               : stats_wait_timeout_s_;
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
-  while (running() && scheduler_->awaitingValidCount(stamp_s)) {
-    if (ros::WallTime::now() > deadline) {
-      ++stats_waits_timed_out_;
-      if (!stats_silent_) {
-        ROS_WARN(
-            "camera_node: no disparity_stats for probe frame %.3f within %.1f s (wall); "
-            "waiting at most a frame period per probe frame until they come again",
-            stamp_s, stats_wait_timeout_s_);
-      }
-      stats_silent_ = true;
-      break;
-    }
-    ros::WallDuration(0.001).sleep();
-    spinCallbacks();
-  }
-  // The pause is not the camera's: do not catch up on it.
-  pace_scene_s_.reset();
-}
-
 void CameraDriver::publishProbeResult(const ros::Time& stamp) {
   const auto result = scheduler_->takeProbeResult();
   if (!result) return;
@@ -510,140 +383,16 @@ void CameraDriver::publishProbeResult(const ros::Time& stamp) {
   message.header.stamp = stamp;
   message.header.frame_id = frame_id_;
   exposure_limits_pub_.publish(message);
-  if (!result->limits_updated) {
-    ++probes_kept_;
-    // Without a stereo node nothing can be measured: a camera run alone (for
-    // calibration, or recording) keeps its settings, as it should.
-    if (stats_sub_.getNumPublishers() > 0) {
-      ROS_WARN("camera_node: limit probe: %s", result->status.c_str());
-    } else {
-      ROS_INFO_ONCE("camera_node: limit probe: no disparity_stats publisher (no stereo node): %s",
-                    result->status.c_str());
-    }
-  } else {
-    result->fell_back_to_full_range ? ++probes_full_range_ : ++probes_updated_;
-    ROS_DEBUG("camera_node: limit probe: %s", result->status.c_str());
-  }
-  last_probe_status_ = result->status;
-}
-
-void CameraDriver::pace(double stamp_s) {
-  if (!backend_.simulated || rate_factor_ <= 0.0) return;
-  const ros::WallTime now = ros::WallTime::now();
-  if (!pace_scene_s_) {
-    pace_scene_s_ = stamp_s;
-    pace_wall_ = now;
-  }
-  // The next frame is due one frame period (scaled) after this one.
-  const double due = (stamp_s - *pace_scene_s_ + backend_.camera->framePeriod()) / rate_factor_;
-  const ros::WallTime when = pace_wall_ + ros::WallDuration(due);
-  if (when > now) {
-    (when - now).sleep();
-  } else if ((now - when).toSec() > 2.0 * backend_.camera->framePeriod() / rate_factor_) {
-    pace_scene_s_.reset();  // fell behind: run on at the rate from here, no burst
-  }
+  diagnostics_->onProbeResult(*result, stats_sub_.getNumPublishers() > 0);
 }
 
 void CameraDriver::onDisparityStats(const hdr_stereo::DisparityStats::ConstPtr& stats) {
-  stats_silent_ = false;
+  clock_->onStats();
   std::string error;
   const auto mask = hdr_stereo_ros::validMaskOf(*stats, &error);
   if (!error.empty()) ROS_ERROR_THROTTLE(5.0, "camera_node: %s; mask not used", error.c_str());
-  scheduler_->onValidity(sceneStamp(stats->header.stamp), stats->valid_count,
+  scheduler_->onValidity(clock_->sceneStamp(stats->header.stamp), stats->valid_count,
                          mask ? &*mask : nullptr);
-}
-
-void CameraDriver::diagnoseCamera(diagnostic_updater::DiagnosticStatusWrapper& status) {
-  // One wording for every backend's faults (capture_recovery.h): what failed,
-  // that the camera is being reopened, and after recovery how often it was.
-  const auto* recovery = backend_.camera->recovery();
-  const int reopens = recovery ? recovery->reopens() : 0;
-  const uint64_t not_taken = static_cast<uint64_t>(scheduler_->commandsNotTaken());
-  if (!last_error_.empty()) {
-    const bool reopening = recovery && recovery->reopening();
-    status.summary(diagnostic_msgs::DiagnosticStatus::ERROR,
-                   (reopening ? "camera lost, reconnecting: " : "no frame: ") + last_error_);
-  } else if (frames_missing_ > frames_missing_reported_ || not_taken > not_taken_reported_) {
-    status.summaryf(diagnostic_msgs::DiagnosticStatus::WARN,
-                    "capturing; since the last report %llu frame(s) missing, %llu exposure "
-                    "command(s) not taken (sent again)",
-                    static_cast<unsigned long long>(frames_missing_ - frames_missing_reported_),
-                    static_cast<unsigned long long>(not_taken - not_taken_reported_));
-  } else {
-    status.summary(diagnostic_msgs::DiagnosticStatus::OK,
-                   reopens == 0 ? std::string("capturing")
-                                : "capturing; recovered after " + std::to_string(reopens) +
-                                      " reopen(s), last because: " + recovery->lastReopenCause());
-  }
-  frames_missing_reported_ = frames_missing_;
-  not_taken_reported_ = not_taken;
-  status.add("backend", backend_name_);
-  status.add("frames", frames_);
-  status.add("failed grabs", grab_failures_);
-  status.add("frames missing (gaps in the frame numbers)", frames_missing_);
-  status.add("stalls (runs of failed grabs)", outages_);
-  status.add("exposure commands not taken (sent again)", not_taken);
-  status.add("frames not at their commanded exposure (relabelled)", frames_not_at_command_);
-  if (recovery) {
-    status.add("reopens", reopens);
-    status.add("last reopen cause", recovery->lastReopenCause());
-    status.add("max consecutive failures", recovery->maxConsecutiveFailures());
-    status.add("retry period [s]", recovery->retryPeriod());
-  }
-  if (backend_.sim_faults) {
-    const auto& injected = backend_.sim_faults->injected();
-    status.add("injected: dropped frames", injected.dropped_frames);
-    status.add("injected: stalled grabs", injected.stalled_grabs);
-    status.add("injected: disconnected grabs", injected.disconnected_grabs);
-    status.add("injected: failed exposure commands", injected.failed_exposure_commands);
-    status.add("capture timeout [s]", backend_.sim_faults->captureTimeout());
-  }
-  if (backend_.dc1394) {
-    const auto& dc1394 = backend_.dc1394->status();
-    status.add("frames dropped to keep the eyes in step", dc1394.frames_dropped);
-    status.add("frame rate read back [Hz]", dc1394.frame_rate_hz);
-    if (!dc1394.frame_rate_note.empty()) status.add("frame rate", dc1394.frame_rate_note);
-    status.add("frame period measured [s]", dc1394.measured_period_s);
-    if (!dc1394.format7_packets.empty()) status.add("format7 packets", dc1394.format7_packets);
-    status.add("eye offset, right - left [ms]", dc1394.eye_offset_s * 1e3);
-    status.add("frames behind (already in the ring)", dc1394.frames_behind);
-    status.add("corrupt frames (embedded counter)", dc1394.corrupt_frames);
-    status.add("last corrupt frame", dc1394.last_corrupt_frame);
-    status.add("shutter delay [frames]", dc1394.shutter_delay_frames);
-    status.add("gain delay [frames]", dc1394.gain_delay_frames);
-    status.add("delay measurement", dc1394.delay_measurement);
-    status.add("exposure writes not taken", dc1394.exposure_mismatches);
-    status.add("last exposure write not taken", dc1394.last_exposure_mismatch);
-    status.add("camera auto exposure refused", dc1394.auto_exposure_error);
-    status.add("exposure embedded in frames", dc1394.embedded_exposure);
-    status.add("little-endian pixels", dc1394.little_endian);
-    status.add("bayer", dc1394.bayer.empty() ? "none" : dc1394.bayer);
-    status.add("capture timeout [s]", backend_.dc1394->captureTimeout());
-  }
-}
-
-void CameraDriver::diagnoseExposure(diagnostic_updater::DiagnosticStatusWrapper& status) {
-  const auto& limits = scheduler_->limits();
-  const auto level = probes_kept_ > 0 || stats_waits_timed_out_ > 0
-                         ? diagnostic_msgs::DiagnosticStatus::WARN
-                         : diagnostic_msgs::DiagnosticStatus::OK;
-  status.summary(level, last_probe_status_.empty() ? "no probe finished yet" : last_probe_status_);
-  status.add("mode", hdr_stereo::exposure::exposureModeName(scheduler_->config().mode));
-  status.add("limits", hdr_stereo::exposure::limitsModeName(scheduler_->config().limits));
-  status.add("response delay [s]", scheduler_->config().response_delay_s);
-  status.add("response delay", response_delay_source_ == hdr_stereo::ExposureInfo::DELAY_MEASURED
-                                   ? "measured"
-                               : responseDelayKnown() ? "known"
-                                                      : "assumed (settle time)");
-  status.add("probes on a drop of N", scheduler_->reprobesOnDrop());
-  status.add("probes restarted (frames missing)", scheduler_->probeRestarts());
-  status.add("limit min", limits.min);
-  status.add("limit max", limits.max);
-  status.add("probes updated", probes_updated_);
-  status.add("probes kept (N missing)", probes_kept_);
-  status.add("probes fell back to full range", probes_full_range_);
-  status.add("probe N waits timed out", stats_waits_timed_out_);
-  status.add("camera auto exposure", camera_auto_);
 }
 
 }  // namespace hdr_stereo_ros

@@ -7,7 +7,7 @@
 
 #include "hdr_stereo/ros/parameters.h"
 
-namespace hdr_stereo_camera {
+namespace hdr_stereo_ros {
 
 Eigen::Isometry3d parseMount(const std::string& name, const std::string& text) {
   std::istringstream in(text);
@@ -68,4 +68,4 @@ void RigTf::publishPose(const Eigen::Isometry3d& world_from_camera, const ros::T
   broadcaster_->sendTransform(pose);
 }
 
-}  // namespace hdr_stereo_camera
+}  // namespace hdr_stereo_ros

@@ -23,7 +23,7 @@
 #include <memory>
 #include <string>
 
-namespace hdr_stereo_camera {
+namespace hdr_stereo_ros {
 
 // "x y z yaw pitch roll" as base_from_camera; throws
 // hdr_stereo_ros::ParameterError naming ~`name` and the text unless it is six
@@ -47,4 +47,4 @@ class RigTf {
   std::unique_ptr<tf2_ros::StaticTransformBroadcaster> static_broadcaster_;
 };
 
-}  // namespace hdr_stereo_camera
+}  // namespace hdr_stereo_ros
