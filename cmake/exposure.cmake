@@ -6,7 +6,9 @@ target_sources(hdr_stereo_core PRIVATE
   src/exposure/limit_prober.cpp
   src/exposure/coverage_prober.cpp
   src/exposure/grey_world_controller.cpp
-  src/exposure/exposure_scheduler.cpp)
+  src/exposure/scheduler_config.cpp
+  src/exposure/exposure_scheduler.cpp
+  src/exposure/scheduler_probe.cpp)
 
 hdr_stereo_add_gtest(test_exposure_space test/test_exposure_space.cpp)
 hdr_stereo_add_gtest(test_exposure_cycle_pattern test/test_exposure_cycle_pattern.cpp)

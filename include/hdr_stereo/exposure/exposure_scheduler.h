@@ -28,6 +28,10 @@
 //   cycle setting's N falls by reprobe_drop from its recent level. With the
 //   delay not known, the probe steps with the settle time as the paper's does;
 // - full: the nE settings over the full range, never probed (the plain bracket).
+//
+// Files: the modes and configuration are scheduler_config.h; the frame loop,
+// commands and cycle exposure_scheduler.cpp; the probe state machine (probes,
+// samples, the adaptive choice, re-probes, frames missing) scheduler_probe.cpp.
 
 #include <cstdint>
 #include <deque>
@@ -39,51 +43,11 @@
 #include "hdr_stereo/exposure/cycle_pattern.h"
 #include "hdr_stereo/exposure/grey_world_controller.h"
 #include "hdr_stereo/exposure/limit_prober.h"
+#include "hdr_stereo/exposure/scheduler_config.h"
 #include "hdr_stereo/stereo/disparity_merge.h"
 #include "hdr_stereo/stereo/valid_mask.h"
 
 namespace hdr_stereo::exposure {
-
-enum class ExposureMode { kBracket, kAuto, kFixed, kSweep };
-// What a frame was commanded for (ExposureInfo.mode).
-enum class FrameRole { kCycle, kProbe, kAuto, kFixed, kSweep };
-
-// Where the bracket's settings come from (see above).
-enum class LimitsMode { kPaper, kAdaptive, kFull };
-
-// "bracket", "auto", "fixed", "sweep" (cfg/Camera.cfg); empty if unknown.
-std::optional<ExposureMode> parseExposureMode(const std::string& name);
-std::string exposureModeName(ExposureMode mode);
-// "paper", "adaptive", "full" (cfg/Camera.cfg); empty if unknown.
-std::optional<LimitsMode> parseLimitsMode(const std::string& name);
-std::string limitsModeName(LimitsMode mode);
-
-struct SchedulerConfig {
-  ExposureMode mode = ExposureMode::kBracket;
-  CyclePatternType pattern = CyclePatternType::kRampUpDown;
-  int n_exposures = 5;               // nE
-  double probe_period_s = 5.0;       // probe start to probe start [s]
-  int probe_settings = 8;            // settings per probe over the full range
-  double settle_time_s = 0.2;        // command to first usable frame [s]
-  double threshold_fraction = 0.25;  // of the best N
-  uint32_t min_valid_count = 200;    // absolute threshold floor [pixels]
-  double sample_timeout_s = 1.0;     // N of a probe arriving later than this after its last
-                                     // sample frame counts as missing [s]
-  double fixed_setting = 50.0;       // fixed mode [0..100]
-  double auto_target = 0.18;         // grey-world target mean, fraction of full scale
-  int sweep_settings = 11;           // settings per sweep over the full range
-  double response_delay_s = 0.2;     // the camera's: command to first frame taken with it [s]
-  // True when response_delay_s is the camera's own (the simulator's, or
-  // configured); false when it is only assumed, so adaptive probes settle.
-  bool response_delay_known = true;
-  LimitsMode limits = LimitsMode::kAdaptive;
-  // Adaptive: probe now when a cycle setting's N falls below (1 - reprobe_drop)
-  // of its recent level; 0 probes on the period only [0..1].
-  double reprobe_drop = 0.3;
-};
-
-// Empty if usable, else the first field out of range, with its range.
-std::string validate(const SchedulerConfig& config);
 
 // What the scheduler knows about the frame just grabbed.
 struct FrameLabel {
