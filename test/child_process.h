@@ -13,15 +13,21 @@
 
 namespace hdr_stereo::test {
 
-// Runs `command` through the shell, stdout and stderr together; returns the
-// exit status (-1 when it did not exit normally or could not start) and output.
-inline std::pair<int, std::string> runCaptured(const std::string& command) {
-  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+// Runs `command` through the shell; returns the exit status (-1 when it did
+// not exit normally or could not start) and its standard output (stderr goes
+// where the command sends it: add "2>&1" to keep it too, or use runCaptured).
+inline std::pair<int, std::string> runStdout(const std::string& command) {
+  FILE* pipe = ::popen(command.c_str(), "r");
   std::string output;
   char buffer[512];
   while (pipe && std::fgets(buffer, sizeof(buffer), pipe) != nullptr) output += buffer;
   const int status = pipe ? ::pclose(pipe) : -1;
   return {status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+// The same with stdout and stderr together.
+inline std::pair<int, std::string> runCaptured(const std::string& command) {
+  return runStdout(command + " 2>&1");
 }
 
 // Starts `args` (args[0] looked up on PATH) in the background; its pid (the

@@ -13,19 +13,16 @@
 #include <regex>
 #include <string>
 
+#include "child_process.h"
+
 namespace {
 
 const std::string kArt = std::string(HDR_STEREO_DATA_DIR) + "/middlebury/Art";
 
 // Runs `command`, returns its stdout; `status` gets the exit status.
 std::string run(const std::string& command, int* status) {
-  std::string output;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return output;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe)) output += buffer.data();
-  const int raw = pclose(pipe);
-  *status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  auto [exit_status, output] = hdr_stereo::test::runStdout(command);
+  *status = exit_status;
   return output;
 }
 

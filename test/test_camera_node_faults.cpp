@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "child_process.h"
 #include "ros_wait.h"
 
 namespace {
@@ -294,13 +295,10 @@ TEST_F(CameraNodeFaults, FramesAreLabelledWithTheExposureTheyReallyHad) {
 // Runs camera_node to its end (at most 30 s) with the given arguments; its
 // exit code and output.
 int runCameraNode(const std::string& arguments, std::string* output) {
-  const std::string command = "timeout 30 " HDR_STEREO_CAMERA_NODE " " + arguments + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return -1;
-  char buffer[512];
-  while (std::fgets(buffer, sizeof(buffer), pipe) != nullptr) *output += buffer;
-  const int status = ::pclose(pipe);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const auto [status, text] =
+      hdr_stereo::test::runCaptured("timeout 30 " HDR_STEREO_CAMERA_NODE " " + arguments);
+  *output += text;
+  return status;
 }
 
 TEST(CameraNodeFaultParameters, BadValuesAreRefusedWithNameValueAndRange) {

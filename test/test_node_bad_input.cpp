@@ -30,6 +30,7 @@
 #include <thread>
 #include <vector>
 
+#include "child_process.h"
 #include "hdr_stereo/common/atomic_file.h"
 #include "hdr_stereo/mapping/map_file.h"
 
@@ -52,15 +53,8 @@ NodeRun runNode(const std::string& node, const std::string& arguments, int inter
                                         std::to_string(30 - interrupt_after_s) + " " +
                                         std::to_string(interrupt_after_s) + " "
                                   : "timeout 30 ";
-  const std::string command = timeout + node + " " + arguments + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  NodeRun run;
-  if (pipe == nullptr) return run;
-  char buffer[512];
-  while (std::fgets(buffer, sizeof(buffer), pipe) != nullptr) run.output += buffer;
-  const int status = ::pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
+  const auto [exit_code, output] = hdr_stereo::test::runCaptured(timeout + node + " " + arguments);
+  return {exit_code, output};
 }
 
 bool contains(const std::string& text, const std::string& part) {
