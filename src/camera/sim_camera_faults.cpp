@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "hdr_stereo/camera/dc1394_capture.h"
+#include "hdr_stereo/common/parameter_range.h"
 
 namespace hdr_stereo::camera {
 namespace {
@@ -41,19 +42,15 @@ SimCameraFaults FaultySimStereoCamera::checked(const SimCameraFaults& faults) {
 }
 
 std::string SimCameraFaults::validate() const {
-  std::ostringstream m;
-  auto range = [&m](const char* name, double value, double lo, double hi, const char* unit) {
-    if (value >= lo && value <= hi) return false;  // NaN fails this too
-    m << name << " = " << value << " is outside [" << lo << ", " << hi << "] " << unit;
-    return true;
-  };
-  if (range("fault_drop_probability", drop_probability, 0.0, 0.9, "") ||
-      range("fault_fail_exposure_fraction", fail_exposure_fraction, 0.0, 0.9, "") ||
-      range("fault_stall_duration", stall_duration_s, 0.0, 600.0, "s") ||
-      range("fault_disconnect_duration", disconnect_duration_s, 0.0, 600.0, "s") ||
-      range("max_consecutive_failures", max_consecutive_failures, 1, 1000, "frames") ||
-      range("retry_period", retry_period_s, 0.1, 60.0, "s")) {
-    return m.str();
+  using common::outsideRange;
+  for (const std::string& error :
+       {outsideRange("fault_drop_probability", drop_probability, 0.0, 0.9),
+        outsideRange("fault_fail_exposure_fraction", fail_exposure_fraction, 0.0, 0.9),
+        outsideRange("fault_stall_duration", stall_duration_s, 0.0, 600.0, "s"),
+        outsideRange("fault_disconnect_duration", disconnect_duration_s, 0.0, 600.0, "s"),
+        outsideRange("max_consecutive_failures", max_consecutive_failures, 1, 1000, "frames"),
+        outsideRange("retry_period", retry_period_s, 0.1, 60.0, "s")}) {
+    if (!error.empty()) return error;
   }
   if (!std::isfinite(stall_at_s) || !std::isfinite(disconnect_at_s)) {
     return "fault_stall_at and fault_disconnect_at must be finite (< 0: none)";

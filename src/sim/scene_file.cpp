@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "hdr_stereo/common/parameter_range.h"
 #include "hdr_stereo/common/regular_file.h"
 #include "hdr_stereo/sim/scene_memory.h"
 #include "hdr_stereo/sim/surface_texture.h"
@@ -78,11 +79,8 @@ class Reader {
     } catch (const YAML::Exception&) {
       fail(node, "'" + key + "' must be a number");
     }
-    if (!std::isfinite(value) || value < min || value > max) {
-      std::ostringstream what;
-      what << "'" << key << "' = " << value << " is outside [" << min << ", " << max << "]";
-      fail(node, what.str());
-    }
+    const std::string outside = common::outsideRange(("'" + key + "'").c_str(), value, min, max);
+    if (!outside.empty()) fail(node, outside);
     return value;
   }
 
