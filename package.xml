@@ -48,7 +48,7 @@
   <exec_depend>rosbag</exec_depend>
   <exec_depend>roslaunch</exec_depend>
   <exec_depend>rviz</exec_depend>
-  <!-- scripts/make_figures draws doc/results with it -->
+  <!-- tools/make_figures draws doc/results with it -->
   <exec_depend>python3-matplotlib</exec_depend>
 
   <!-- roslaunch-check of every launch file -->

@@ -25,11 +25,11 @@ if(TARGET test_bracket_eval)
     HDR_STEREO_BRACKET_EVAL="$<TARGET_FILE:bracket_eval>")
 endif()
 
-# Data of the paper's Fig. 2, 3 and 4 (scripts/plot_figures draws them).
+# Data of the paper's Fig. 2, 3 and 4 (tools/plot_figures draws them).
 hdr_stereo_add_tool(paper_figures tools/paper_figures.cpp hdr_stereo_eval)
 target_compile_definitions(paper_figures PRIVATE HDR_STEREO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# drive_experiment's range bands and scripts/compare_techniques (the protocol
+# drive_experiment's range bands and tools/compare_techniques (the protocol
 # for "A is at least as good as B" on the drives) on one small run, two draws.
 hdr_stereo_add_gtest(test_compare_techniques test/test_compare_techniques.cpp)
 if(TARGET test_compare_techniques)

@@ -1,6 +1,6 @@
 // The drives' evaluation end to end on a small run (shadow_obstacle at
 // 320x240 on the ideal camera): drive_experiment's range bands add up to the
-// map's own numbers, and scripts/compare_techniques, over two draws of one
+// map's own numbers, and tools/compare_techniques, over two draws of one
 // run, prints its verdict table and a last-line JSON with every key, and
 // resumes from its cache.
 #include <gtest/gtest.h>
@@ -17,7 +17,7 @@
 namespace {
 
 const std::string kTool = HDR_STEREO_DRIVE_EXPERIMENT;
-const std::string kCompare = std::string(HDR_STEREO_SOURCE_DIR) + "/scripts/compare_techniques";
+const std::string kCompare = std::string(HDR_STEREO_SOURCE_DIR) + "/tools/compare_techniques";
 const std::string kSmall = " --scenes shadow_obstacle --camera ideal --width 320 --height 240";
 
 // Runs `command` (its own redirections kept), returns its output; `status`
@@ -207,7 +207,7 @@ TEST(CompareTechniques, StatisticsMatchTheTables) {
   int status = -1;
   const std::string out =
       run("cd " + std::string(HDR_STEREO_SOURCE_DIR) +
-              "/scripts && /usr/bin/python3 -c 'import noninferiority as n; "
+              "/tools && /usr/bin/python3 -c 'import noninferiority as n; "
               "print(round(n.t_quantile(0.95, 19), 4), round(n.t_quantile(0.95, 4), 4), "
               "round(n.t_quantile(0.99, 9), 4), [round(p, 4) for p in n.holm([0.01, 0.04, 0.03, "
               "0.005])])' 2>&1",

@@ -10,7 +10,7 @@
 //            adaptive cycle.
 // usage: kUsage below (corner_experiment --help).
 // Writes DIR/report.md, DIR/table1_disparity.png and DIR/fig5.csv (per merged
-// set: technique, time_s, valid_count, bad2; scripts/plot_figures DIR draws
+// set: technique, time_s, valid_count, bad2; tools/plot_figures DIR draws
 // fig5.png from it); prints the report and, as its last line, one JSON object
 // {"table1": {auto, best_fixed, bracketed: {valid, mean_confidence, bad2},
 // best_fixed_setting}, "fig5": {technique: {lamp_off_before, lamp_on,

@@ -20,7 +20,7 @@
 //         drive: valid disparities per second and map recall (patterns.csv).
 // usage: kUsage below (paper_figures --help).
 // Prints the settings it used and, as its last line, one JSON object of the
-// figures' numbers. scripts/plot_figures draws the CSVs.
+// figures' numbers. tools/plot_figures draws the CSVs.
 #include <Eigen/Geometry>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>

@@ -8,7 +8,7 @@
 // frames.csv (per frame) and summary.json to ~output_dir, prints the summary
 // as one JSON line on stdout and exits (the launch file marks it required, so
 // the run ends with it). scripts/soak draws soak.png from the CSVs
-// (scripts/plot_figures, matplotlib).
+// (tools/plot_figures, matplotlib).
 #include <ros/ros.h>
 
 #include <dirent.h>

@@ -1,5 +1,5 @@
 """The statistics of an "A is at least as good as B" claim, as
-scripts/compare_techniques judges it (the standard library only):
+tools/compare_techniques judges it (the standard library only):
 
 - per run (scene x camera preset), the paired differences A - B of one
   measure over the draws (noise seeds x start offsets);

@@ -1,6 +1,6 @@
 """Our stereo_node and Debian's stereo_image_proc/disparity nodelet on the same
 bag: valid disparities per frame, agreement where both are valid, and CPU time
-per frame of each process. Run through scripts/compare_stereo_image_proc (it
+per frame of each process. Run through tools/compare_stereo_image_proc (it
 sets up the environment); see there for the options."""
 
 import argparse
