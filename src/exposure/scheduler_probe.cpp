@@ -80,7 +80,7 @@ void ExposureScheduler::adaptiveFrame(double stamp_s, FramePlan* plan) {
     // one (on a drive it serves the first probe period, up to half a run). A
     // pair there with fewer than min_valid_count pixels gives no rate and the
     // set cover chooses; a pair at a weak setting measures its marginal
-    // pixels' rate, lower than the scene's (doc/exposure.md).
+    // pixels' rate, lower than the scene's (doc/results/exposure_history.md).
     if (config_.response_delay_known) {
       settings.push_back(redraw_setting_ ? *redraw_setting_ : settings[settings.size() / 2]);
     }
