@@ -1,5 +1,6 @@
 // scripts/check_layout on this source tree, and on small trees that break each
-// of its rules (so that a check that passes is a check that can fail).
+// of its rules (so that a check that passes is a check that can fail): which
+// module may include which, and no tracker numbers in the package's files.
 
 #include <gtest/gtest.h>
 
@@ -7,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "child_process.h"
 
@@ -78,6 +81,29 @@ TEST(CheckLayout, TheSimulatedCameraMayIncludeSimButNoModuleIncludesEvalOrRos) {
     EXPECT_EQ(status, 1) << file << " including " << header << ": " << output;
     EXPECT_NE(output.find(file + ":1:"), std::string::npos) << output;
   }
+}
+
+TEST(CheckLayout, AnIssueNumberOrAStopNumberAnywhereFails) {
+  // Built from parts, so that this file does not cite one itself.
+  const std::string issue = std::string("Iss") + "ue";
+  const std::string stop = std::string("st") + "op";
+  for (const auto& [file, text] : std::vector<std::pair<std::string, std::string>>{
+           {"src/stereo/a.cpp", "// the fix of " + issue + " 14.3\n"},
+           {"doc/results/history.md", "Tried at " + stop + " 27 and not kept.\n"},
+           {"scripts/run_thing", "# see " + issue + "s #12\n"},
+           {"README.md", "text\n(" + issue + " 4's acceptance)\n"}}) {
+    ScratchTree tree;
+    tree.write(file, text);
+    const auto [status, output] = hdr_stereo::test::runCaptured(kScript + " " + tree.root());
+    EXPECT_EQ(status, 1) << file << ": " << output;
+    EXPECT_NE(output.find(file + ":"), std::string::npos) << output;
+  }
+  ScratchTree fine;
+  fine.write("doc/a.md", "Numbers without a tracker: " + stop + "s at 3 frames, " + issue +
+                             "d to 2 cameras; a build folder is not ours.\n");
+  fine.write("build/x.md", issue + " 3\n");
+  EXPECT_EQ(hdr_stereo::test::runCaptured(kScript + " " + fine.root()).first, 0)
+      << hdr_stereo::test::runCaptured(kScript + " " + fine.root()).second;
 }
 
 TEST(CheckLayout, ARootThatIsNotTheSourceTreeIsRefused) {
