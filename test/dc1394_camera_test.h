@@ -12,8 +12,7 @@
 #include "fake_dc1394_bus.h"
 #include "hdr_stereo/camera/dc1394_stereo_camera.h"
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 
 constexpr uint64_t kLeft = 0x00b09d0100a1b2c3ULL;
 constexpr uint64_t kRight = 0x00b09d0100a1b2c4ULL;
@@ -65,5 +64,4 @@ class Dc1394StereoCameraTest : public ::testing::Test {
   std::string error_;
 };
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

@@ -13,8 +13,7 @@
 #include "dc1394_camera_test.h"
 #include "hdr_stereo/camera/dc1394_format7.h"
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 namespace {
 
 class Dc1394PairTest : public Dc1394StereoCameraTest {
@@ -369,5 +368,4 @@ TEST_F(Dc1394PairTest, MsbAlignedTwelveBitMonoKeepsItsTopByte) {
 }
 
 }  // namespace
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

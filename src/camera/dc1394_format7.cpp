@@ -4,8 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 namespace {
 
 // Doublings from the speed to S1600, the speed a bandwidth unit is counted at.
@@ -171,5 +170,4 @@ bool configureDc1394Format7(Dc1394Device& device, const Dc1394Options& options, 
   return true;
 }
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

@@ -3,8 +3,7 @@
 #include <algorithm>
 #include <vector>
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 
 void Dc1394FramePeriod::add(double stamp_s, bool fresh) {
   if (!fresh) {
@@ -25,5 +24,4 @@ std::optional<double> Dc1394FramePeriod::period() const {
   return sorted[sorted.size() / 2];
 }
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

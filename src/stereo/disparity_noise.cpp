@@ -7,8 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace hdr_stereo {
-namespace stereo {
+namespace hdr_stereo::stereo {
 
 namespace {
 
@@ -67,5 +66,4 @@ mapping::StereoDepthUncertainty measureDepthUncertainty(const cv::Mat& disparity
   return rig;
 }
 
-}  // namespace stereo
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::stereo

@@ -18,8 +18,7 @@
 #include "hdr_stereo/camera/dc1394_bus.h"
 #include "hdr_stereo/camera/dc1394_options.h"
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 
 // Isochronous bandwidth of one bus: units per cycle (one unit is a quadlet's
 // time at S1600), cycles per second.
@@ -62,5 +61,4 @@ bool planDc1394Packets(const Dc1394PacketParameters& camera, double frame_rate_h
 bool configureDc1394Format7(Dc1394Device& device, const Dc1394Options& options, int cameras_on_bus,
                             Dc1394PacketPlan* plan, std::string* error);
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

@@ -11,8 +11,7 @@
 #include <deque>
 #include <optional>
 
-namespace hdr_stereo {
-namespace camera {
+namespace hdr_stereo::camera {
 
 class Dc1394FramePeriod {
  public:
@@ -34,5 +33,4 @@ class Dc1394FramePeriod {
   std::deque<double> intervals_;
 };
 
-}  // namespace camera
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::camera

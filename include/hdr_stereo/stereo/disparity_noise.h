@@ -17,8 +17,7 @@
 #include "hdr_stereo/common/stereo_camera_model.h"
 #include "hdr_stereo/mapping/depth_sensor_model.h"
 
-namespace hdr_stereo {
-namespace stereo {
+namespace hdr_stereo::stereo {
 
 struct DisparityNoise {
   double sigma_px = 0.0;    // standard deviation of the disparity error [pixels]; 0 without samples
@@ -41,5 +40,4 @@ mapping::StereoDepthUncertainty measureDepthUncertainty(const cv::Mat& disparity
                                                         const StereoCameraModel& model,
                                                         int window_size);
 
-}  // namespace stereo
-}  // namespace hdr_stereo
+}  // namespace hdr_stereo::stereo
