@@ -253,7 +253,7 @@ TEST_F(StereoNodePipeline, DropsBadFramesAndKeepsRunning) {
   })) << "stereo_node stopped after bad frames";
   EXPECT_FALSE(got_.stats.back()->has_exposure);
   EXPECT_GT(got_.stats.back()->valid_fraction, 0.3);
-  // Issue 14: the drops are counted per reason in disparity_stats (mono16: the
+  // The drops are counted per reason in disparity_stats (mono16: the
   // image; a right eye of another size and a NaN Tx: the camera_info).
   const auto& last = *got_.stats.back();
   ASSERT_EQ(last.drop_reasons.size(), last.drop_counts.size());
@@ -300,7 +300,7 @@ TEST_F(StereoNodePipeline, NonFiniteExposureInfoIsRefused) {
   EXPECT_TRUE(std::isfinite(got_.stats.back()->exposure_setting));
 }
 
-// Issue 14.8: after a gap in one eye, the older incomplete pairs were dropped
+// After a gap in one eye, the older incomplete pairs were once dropped
 // without a log line. They are counted (`unpaired`) and logged.
 TEST_F(StereoNodePipeline, CountsPairsLostToAGapInOneEye) {
   std::vector<std::string> errors;
