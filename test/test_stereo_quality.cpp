@@ -16,7 +16,8 @@
 #include "hdr_stereo/stereo/block_matcher.h"
 #include "hdr_stereo/stereo/disparity_quality.h"
 
-namespace hdr_stereo::stereo {
+namespace hdr_stereo {
+namespace stereo {
 namespace {
 
 class MiddleburyQuality : public testing::TestWithParam<std::string> {};
