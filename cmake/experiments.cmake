@@ -54,6 +54,6 @@ endif()
 # A diagnostic of the mapper's depth sensor model (doc/results/sensor_model):
 # the truth-free disparity noise estimate against the simulator's true error.
 # Not installed: it is no part of the product.
-add_executable(disparity_sigma_study doc/results/sensor_model/disparity_sigma_study.cpp)
+add_executable(disparity_sigma_study tools/disparity_sigma_study.cpp)
 hdr_stereo_configure(disparity_sigma_study)
 target_link_libraries(disparity_sigma_study hdr_stereo_eval)
