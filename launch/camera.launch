@@ -51,6 +51,8 @@
   <arg name="external_trigger" default="" doc="dc1394: hardware trigger" />
   <arg name="trigger_source" default="" doc="dc1394: trigger input 0..3" />
   <arg name="trigger_rising_edge" default="" doc="dc1394: trigger polarity" />
+  <arg name="format7_packet_size" default="" doc="dc1394: Format7 bytes per packet; 0: computed from frame_rate and the bus bandwidth" />
+  <arg name="embedded_frame_info" default="" doc="dc1394: Point Grey embedded frame info (exposure and frame counter in each frame)" />
   <arg name="dma_buffers" default="" doc="dc1394: capture ring [frames]" />
   <arg name="load_factory_defaults" default="" doc="dc1394: reset the cameras' features at open" />
   <arg name="shutter_delay_frames" default="" doc="dc1394: frames from a shutter command to its effect" />
@@ -97,6 +99,10 @@
         <param name="trigger_source" type="int" value="$(arg trigger_source)" if="$(eval trigger_source != '')" />
         <param name="trigger_rising_edge" value="$(arg trigger_rising_edge)"
                if="$(eval trigger_rising_edge != '')" />
+        <param name="format7_packet_size" type="int" value="$(arg format7_packet_size)"
+               if="$(eval format7_packet_size != '')" />
+        <param name="embedded_frame_info" value="$(arg embedded_frame_info)"
+               if="$(eval embedded_frame_info != '')" />
         <param name="dma_buffers" type="int" value="$(arg dma_buffers)" if="$(eval dma_buffers != '')" />
         <param name="load_factory_defaults" value="$(arg load_factory_defaults)"
                if="$(eval load_factory_defaults != '')" />

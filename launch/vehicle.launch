@@ -57,6 +57,8 @@
   <arg name="external_trigger" default="" />
   <arg name="trigger_source" default="" />
   <arg name="trigger_rising_edge" default="" />
+  <arg name="format7_packet_size" default="" />
+  <arg name="embedded_frame_info" default="" />
   <arg name="dma_buffers" default="" />
   <arg name="load_factory_defaults" default="" />
   <arg name="shutter_delay_frames" default="" />
@@ -68,7 +70,7 @@
   <arg name="disparities" default="64" />
   <arg name="resolution" default="0.25" />
   <arg name="hit_threshold" default="2" />
-  <arg name="max_range" default="15.0" />
+  <arg name="max_range" default="0.0" doc="0: the sensor model's own range" />
   <arg name="map_file" default="" />
   <arg name="save_directory" default="" doc="save_map writes only here or below; empty: $ROS_HOME" />
 
