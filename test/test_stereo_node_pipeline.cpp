@@ -271,8 +271,34 @@ TEST_F(StereoNodePipeline, DropsBadFramesAndKeepsRunning) {
 // camera_info binning was ignored: the images, half the camera_info's size,
 // were dropped as "differs from its camera_info" (and matched, the depth came
 // from the unbinned focal length). Matched with the binned model, as
-// image_geometry's.
+// image_geometry's. With ~rectify (stereo_node_rectify.test) a binned pair is
+// refused instead: the rectification maps are made from the full-resolution
+// K, D, R, P (doc: rectify binned images upstream); dropped as camera_info.
 TEST_F(StereoNodePipeline, BinnedCameraInfoGivesTheBinnedModel) {
+  if (ros::param::param<bool>("stereo/rectify", false)) {
+    const auto cameraInfoDrops = [&] {
+      const auto& last = *got_.stats.back();
+      for (size_t i = 0; i < last.drop_reasons.size(); ++i) {
+        if (last.drop_reasons[i] == "camera_info") return last.drop_counts.at(i);
+      }
+      return uint64_t{0};
+    };
+    publishFrame(ros::Time(299.0));
+    ASSERT_TRUE(waitUntil([&] {
+      return !got_.stats.empty() && got_.stats.back()->header.stamp == ros::Time(299.0);
+    })) << "the unbinned pair before the binned one was not matched";
+    const uint64_t before = cameraInfoDrops();
+    ros::WallDuration(0.3).sleep();
+    publishFrame(ros::Time(300.0), "mono8", -1, kWidth, false, true, true);
+    ros::WallDuration(0.3).sleep();
+    publishFrame(ros::Time(301.0));
+    ASSERT_TRUE(waitUntil([&] {
+      return !got_.stats.empty() && got_.stats.back()->header.stamp == ros::Time(301.0);
+    })) << "the unbinned pair after the binned one was not matched";
+    EXPECT_EQ(cameraInfoDrops(), before + 1) << "the binned pair was not refused with ~rectify";
+    for (const auto& s : got_.stats) EXPECT_NE(s->header.stamp, ros::Time(300.0));
+    return;
+  }
   publishFrame(ros::Time(300.0), "mono8", -1, kWidth, false, true, true);
   ASSERT_TRUE(waitUntil([&] {
     return got_.disparity && got_.disparity->header.stamp == ros::Time(300.0);
