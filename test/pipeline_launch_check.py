@@ -68,8 +68,11 @@ class PipelineLaunchTest(unittest.TestCase):
         rospy.Subscriber("/tf_static", TFMessage, self.on_static)
         wall_end = time.time() + self.timeout
         while not rospy.is_shutdown() and time.time() < wall_end:
+            # Every topic asserted below, not just the map: the mapper's first
+            # cloud can make the map before a points2 reaches this node.
             stats = self.got("map")
-            if stats is not None and stats.occupied_voxels > 0 and self.got("voxels") is not None:
+            if (stats is not None and stats.occupied_voxels > 0 and
+                    all(self.got(name) is not None for name in topics)):
                 break
             time.sleep(0.1)
         for name, (topic, _) in topics.items():
