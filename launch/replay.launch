@@ -17,6 +17,8 @@
   <arg name="nodelets" default="true" doc="stereo and mapper as nodelets in one manager" />
   <arg name="resolution" default="0.25" doc="map voxel size [m]" />
   <arg name="exit_at_end" default="false" doc="stop the launch when the bag has played" />
+  <arg name="input_queue" default="50"
+       doc="stereo_node's ~input_queue_size and ~queue_size: frames held while the matcher is busy (the player does not wait for it; 2 s at 25 Hz)" />
   <arg name="save_directory" default=""
        doc="where save_map may write (and below); empty: $ROS_HOME (~/.ros)" />
 
@@ -34,6 +36,10 @@
   <group ns="$(arg camera)">
     <group ns="stereo_node">
       <param name="rectify" value="$(arg rectify)" />
+      <!-- rosbag play publishes at the bag's pace whatever the matcher's: on a
+           loaded machine a one-message input queue lost runs of pairs. -->
+      <param name="input_queue_size" value="$(arg input_queue)" />
+      <param name="queue_size" value="$(arg input_queue)" />
     </group>
     <node unless="$(arg nodelets)" pkg="hdr_stereo" type="stereo_node" name="stereo_node"
           output="screen">

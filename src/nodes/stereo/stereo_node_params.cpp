@@ -7,6 +7,9 @@ namespace hdr_stereo_ros {
 StereoNodeParams readStereoNodeParams(const ros::NodeHandle& pnh) {
   StereoNodeParams params;
   params.queue_size = boundedParam(pnh, "queue_size", 5, 1, 1000, "messages");
+  // Live: the newest frame of each input (1), a busy matcher skips stale ones.
+  // A bag replay wants every frame: a queue that holds the player's burst.
+  params.input_queue_size = boundedParam(pnh, "input_queue_size", 1, 1, 1000, "messages");
   params.approximate_sync = typedParam(pnh, "approximate_sync", false);
   params.rectify = typedParam(pnh, "rectify", false);
   params.confidence_encoding = choiceParam(pnh, "confidence_encoding", "32FC1", {"32FC1", "16UC1"});

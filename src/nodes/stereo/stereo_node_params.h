@@ -10,6 +10,7 @@ namespace hdr_stereo_ros {
 // each checked against its range at start; throws ParameterError naming it.
 struct StereoNodeParams {
   int queue_size = 5;                 // synchronizer queue [messages]
+  int input_queue_size = 1;           // subscriber queue of each input [messages]
   bool approximate_sync = false;      // ApproximateTime instead of ExactTime
   bool rectify = false;               // subscribe image_raw and rectify here
   std::string confidence_encoding;    // "32FC1" or "16UC1"

@@ -38,14 +38,14 @@ StereoPairInput::StereoPairInput(ros::NodeHandle nh, const ros::NodeHandle& pnh,
   }
   image_transport::TransportHints hints("raw", ros::TransportHints(), pnh);
   try {
-    left_image_.subscribe(it_, "left/" + image, 1, hints);
-    right_image_.subscribe(it_, "right/" + image, 1, hints);
+    left_image_.subscribe(it_, "left/" + image, params.input_queue_size, hints);
+    right_image_.subscribe(it_, "right/" + image, params.input_queue_size, hints);
   } catch (const image_transport::TransportLoadException& error) {
     throw ParameterError("parameter ~image_transport = '" + transport +
                          "': cannot be loaded: " + error.what());
   }
-  left_info_.subscribe(nh, "left/camera_info", 1);
-  right_info_.subscribe(nh, "right/camera_info", 1);
+  left_info_.subscribe(nh, "left/camera_info", params.input_queue_size);
+  right_info_.subscribe(nh, "right/camera_info", params.input_queue_size);
   if (params.approximate_sync) {
     approximate_ = std::make_unique<message_filters::Synchronizer<ApproximatePolicy>>(
         ApproximatePolicy(params.queue_size), left_image_, left_info_, right_image_, right_info_);
