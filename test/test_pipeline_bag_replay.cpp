@@ -51,8 +51,8 @@ struct Params {
   int width = 320;
   int height = 240;
   double shutter_s = 0.005;
-  double rate = 0.5;                                                   // rosbag play -r
-  double resolution_m = 0.25;                                          // mapper.launch's default
+  double rate = 0.5;                                                 // rosbag play -r
+  double resolution_m = 0.25;                                        // mapper.launch's default
   double max_range_m = hdr_stereo::mapping::kConstantModelMaxRange;  // mapper.launch's
   double min_valid_fraction = 0.0;
   double min_precision = 0.0;

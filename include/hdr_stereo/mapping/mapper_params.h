@@ -40,7 +40,6 @@ enum class SensorModel {
 const char* sensorModelName(SensorModel model);
 SensorModel parseSensorModel(const std::string& name);
 
-
 // Parameters of the integration of one cloud; may change between clouds.
 struct IntegrationParams {
   SensorModel sensor_model = SensorModel::kDepth;

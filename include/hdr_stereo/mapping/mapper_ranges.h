@@ -23,13 +23,12 @@ namespace hdr_stereo::mapping::ranges {
 
 using common::ParameterRange;
 
-
 // Voxel edge [m]: the node's ~resolution; a map it loads is held to it too.
 inline constexpr ParameterRange kResolution{"resolution", 0.01, 10.0};
 // What a map may have at all (OccupancyParams, a map file) [m]: wider than
 // the node's, so that a file is refused by the node's rule, naming it.
 inline constexpr ParameterRange kMapResolution{"resolution", 0.001, 100.0};
-inline constexpr ParameterRange kMinRange{"min_range", 0.0, 100.0};       // [m]
+inline constexpr ParameterRange kMinRange{"min_range", 0.0, 100.0};  // [m]
 // 0: the sensor model's own range [m].
 inline constexpr ParameterRange kMaxRange{"max_range", 0.0, 1000.0};
 inline constexpr ParameterRange kHitThreshold{"hit_threshold", 1, 1000};  // [points]
