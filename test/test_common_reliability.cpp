@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "error_message.h"
 #include "hdr_stereo/common/atomic_file.h"
 #include "hdr_stereo/common/drop_log.h"
 #include "hdr_stereo/common/image_header.h"
@@ -103,14 +104,7 @@ std::string tempName(const std::string& suffix) {
   return "/tmp/hdr_stereo_reliability_" + std::to_string(::getpid()) + suffix;
 }
 
-std::string errorOf(const std::function<void()>& call) {
-  try {
-    call();
-  } catch (const std::exception& error) {
-    return error.what();
-  }
-  return "";
-}
+using hdr_stereo::test::errorOf;
 
 // A FIFO blocked open() (deaf to SIGINT), a device was read for gigabytes, a
 // folder gave a misleading message: each is refused at once, by name.

@@ -10,6 +10,7 @@
 #include <string>
 #include <utility>
 
+#include "error_message.h"
 #include "hdr_stereo/ros/camera_info_conversion.h"
 #include "hdr_stereo/ros/exposure_feedback.h"
 #include "hdr_stereo/ros/point_cloud_conversion.h"
@@ -288,14 +289,7 @@ TEST(ToMono8, RejectsSizesWhoseProductsOverflow32Bits) {
   EXPECT_THROW(hdr_stereo_ros::toMono8(image), hdr_stereo_ros::ImageError);
 }
 
-std::string errorOf(const std::function<void()>& call) {
-  try {
-    call();
-  } catch (const std::exception& error) {
-    return error.what();
-  }
-  return "";
-}
+using hdr_stereo::test::errorOf;
 
 // The messages say what is wrong and nothing else: a step smaller than a row
 // said "does not fit its data".
