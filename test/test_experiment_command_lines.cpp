@@ -41,6 +41,10 @@ TEST(ExperimentCommandLines, BadValuesAreRefusedBeforeAnyWork) {
       {HDR_STEREO_DRIVE_EXPERIMENT, "--resolution -1", "--resolution"},
       {HDR_STEREO_DRIVE_EXPERIMENT, "--width 0", "--width 0"},
       {HDR_STEREO_CORNER_EXPERIMENT, "--camera foo", "camera preset 'foo'"},
+      {HDR_STEREO_DRIVE_EXPERIMENT, "--auto-targets 0.18,2", "'2' is not a target in [0.01, 0.9]"},
+      {HDR_STEREO_DRIVE_EXPERIMENT, "--auto-metering spot", "--auto-metering 'spot'"},
+      {HDR_STEREO_CORNER_EXPERIMENT, "--auto-targets 0.3,0.3", "0.3 given twice"},
+      {HDR_STEREO_CORNER_EXPERIMENT, "--auto-metering spot", "--auto-metering 'spot'"},
   };
   for (const auto& c : cases) {
     const auto [status, output] =

@@ -13,8 +13,11 @@
 // set: technique, time_s, valid_count, bad2; tools/plot_figures DIR draws
 // fig5.png from it); prints the report and, as its last line, one JSON object
 // {"table1": {auto, best_fixed, bracketed: {valid, mean_confidence, bad2},
-// best_fixed_setting}, "fig5": {technique: {lamp_off_before, lamp_on,
+// best_fixed_setting, auto_target, auto_valid_by_target: {target: valid}},
+// "fig5": {auto_target, technique: {lamp_off_before, lamp_on,
 // lamp_off_after, recovery_s: [on, off], bad2: [off before, on, off after]}}}
+// Auto is the best of --auto-targets (a camera aims at mid-grey output, the
+// grey world's default 0.18 is a reflectance), named in the report and JSON.
 // ("fig5" left out with --table1-only).
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -27,6 +30,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -51,7 +55,10 @@ const char kUsage[] =
     "usage: corner_experiment [--out DIR] [--camera realistic|ideal] [--scene FILE] [--duration "
     "S]\n"
     "                         [--width W --height H] [--lamp-on S --lamp-off S]\n"
-    "                         [--techniques a,b,...] [--fixed-sweep N] [--table1-only]";
+    "                         [--techniques a,b,...] [--fixed-sweep N] [--table1-only]\n"
+    "                         [--auto-targets T,...] [--auto-metering average|centre_weighted]\n"
+    "--auto-targets: auto exposure's grey-world targets (fraction of full scale); Table I and\n"
+    "Fig. 5 give auto's best of them, naming it (default 0.18,0.3,0.4,0.5)";
 
 struct Options {
   std::string out = "results/corner";
@@ -67,13 +74,17 @@ struct Options {
   int frames_per_set = 5;  // the paper merges five frames for every technique
   int fixed_sweep = 21;    // settings over the full range Table I's best fixed is chosen from
   bool table1_only = false;
+  // Auto exposure at each target (Table I: the one with most valid disparities,
+  // Fig. 5: the one with the highest mean N over the run), metered so.
+  std::vector<double> auto_targets = parseAutoTargets(kAutoTargetSweep);
+  std::string auto_metering = "average";
   std::vector<ExposureTechnique> techniques =
       parseTechniques("auto,fixed_dark,fixed_lit,paper,full_bracket,adaptive");
 };
 
 ExperimentRig makeRig(const Options& options, bool lamp_on_always,
                       exposure::ExposureMode mode = exposure::ExposureMode::kFixed,
-                      double fixed_setting = 50.0) {
+                      double fixed_setting = 50.0, double auto_target = 0.18) {
   RigOptions rig;
   rig.scene = options.scene;
   rig.camera = options.camera;
@@ -82,6 +93,8 @@ ExperimentRig makeRig(const Options& options, bool lamp_on_always,
   if (!lamp_on_always) rig.lamp_schedules["halogen"] = {{options.lamp_on_s, options.lamp_off_s}};
   rig.scheduler.mode = mode;
   rig.scheduler.fixed_setting = fixed_setting;
+  rig.scheduler.auto_target = auto_target;
+  rig.scheduler.auto_metering = parseAutoMetering(options.auto_metering);
   return ExperimentRig(rig);
 }
 
@@ -117,18 +130,43 @@ double bestFixedSetting(ExperimentRig& rig, const std::vector<double>& candidate
   return best;
 }
 
+// Auto at each target of the sweep: its valid disparities, and the best target.
+struct AutoSweep {
+  std::vector<double> targets;
+  std::vector<uint32_t> valid;
+  double best_target = 0.0;
+};
+
+std::string targetText(double target) {
+  std::ostringstream text;
+  text << target;
+  return text.str();
+}
+
 std::vector<TechniqueResult> tableOne(const Options& options, std::ostream& report,
-                                      Progress& progress, double* best_fixed_setting) {
+                                      Progress& progress, double* best_fixed_setting,
+                                      AutoSweep* sweep) {
   const std::vector<double> bracket = evenSettings(options.frames_per_set);
   std::vector<TechniqueResult> results;
 
-  {  // Auto: let the grey-world loop settle (kAutoSettleFrames), then take five frames.
-    progress.step("Table I, auto");
-    auto rig = makeRig(options, true, exposure::ExposureMode::kAuto);
-    for (int i = 0; i < kAutoSettleFrames; ++i) rig.step();
-    std::vector<stereo::DisparityImage> set;
-    for (int i = 0; i < options.frames_per_set; ++i) set.push_back(rig.match(rig.step()));
-    results.push_back(resultOf("Auto", "auto", rig, set));
+  {  // Auto: at each target let the grey-world loop settle (kAutoSettleFrames),
+     // then take five frames; the target with the most valid disparities is auto's.
+    progress.step("Table I, auto at " + autoTargetNames(options.auto_targets));
+    std::optional<TechniqueResult> best;
+    for (double target : options.auto_targets) {
+      auto rig = makeRig(options, true, exposure::ExposureMode::kAuto, 50.0, target);
+      for (int i = 0; i < kAutoSettleFrames; ++i) rig.step();
+      std::vector<stereo::DisparityImage> set;
+      for (int i = 0; i < options.frames_per_set; ++i) set.push_back(rig.match(rig.step()));
+      auto result = resultOf("Auto (target " + targetText(target) + ")", "auto", rig, set);
+      sweep->targets.push_back(target);
+      sweep->valid.push_back(result.stats.valid_count);
+      if (!best || result.stats.valid_count > best->stats.valid_count) {
+        best = std::move(result);
+        sweep->best_target = target;
+      }
+    }
+    results.push_back(std::move(*best));
   }
   double best_fixed = 0.0;
   {  // Best fixed: the best of a sweep over the full range, five frames at it.
@@ -159,8 +197,12 @@ std::vector<TechniqueResult> tableOne(const Options& options, std::ostream& repo
   for (double s : bracket) report << " " << s;
   report << "; best fixed setting " << best_fixed << " (most valid disparities of "
          << options.fixed_sweep << " settings over the full range); auto after "
-         << kAutoSettleFrames << " frames of the grey-world loop. Bad-2: valid pixels more "
-         << "than 2 px from the simulator's true disparity.\n\n"
+         << kAutoSettleFrames << " frames of the grey-world loop (" << options.auto_metering
+         << " metering), the best of its targets:";
+  for (size_t i = 0; i < sweep->targets.size(); ++i) {
+    report << (i ? ", " : " ") << sweep->targets[i] << " (" << sweep->valid[i] << " valid)";
+  }
+  report << ". Bad-2: valid pixels more than 2 px from the simulator's true disparity.\n\n"
          << "| Exposure method | Mean confidence | Valid disparities | Valid fraction | Bad-2 |\n"
          << "|---|---|---|---|---|\n";
   for (const auto& r : results) {
@@ -178,7 +220,8 @@ std::vector<TechniqueResult> tableOne(const Options& options, std::ostream& repo
 
 // Table I as JSON: {auto, best_fixed, bracketed: {valid, mean_confidence,
 // bad2}, best_fixed_setting}.
-JsonObject tableOneJson(const std::vector<TechniqueResult>& results, double best_fixed) {
+JsonObject tableOneJson(const std::vector<TechniqueResult>& results, double best_fixed,
+                        const AutoSweep& sweep) {
   JsonObject json;
   for (const auto& r : results) {
     json.add(r.key, JsonObject()
@@ -186,7 +229,13 @@ JsonObject tableOneJson(const std::vector<TechniqueResult>& results, double best
                         .add("mean_confidence", std::lround(r.stats.mean_confidence))
                         .add("bad2", r.quality.bad_rate(), 5));
   }
-  return json.add("best_fixed_setting", best_fixed);
+  JsonObject by_target;
+  for (size_t i = 0; i < sweep.targets.size(); ++i) {
+    by_target.add(targetText(sweep.targets[i]), sweep.valid[i]);
+  }
+  return json.add("best_fixed_setting", best_fixed)
+      .add("auto_target", sweep.best_target)
+      .add("auto_valid_by_target", by_target);
 }
 
 cv::Mat colourDisparity(const cv::Mat& disparity, double max_disparity) {
@@ -230,7 +279,8 @@ struct Timeline {
   std::vector<double> frame_set_n;  // per frame, N of the merged set it is part of (0: none)
 };
 
-Timeline runTimeline(const Options& options, ExposureTechnique technique, double fixed_setting) {
+Timeline runTimeline(const Options& options, ExposureTechnique technique, double fixed_setting,
+                     double auto_target = 0.18) {
   RigOptions rig_options;
   rig_options.scene = options.scene;
   rig_options.camera = options.camera;
@@ -238,6 +288,8 @@ Timeline runTimeline(const Options& options, ExposureTechnique technique, double
   rig_options.height = options.height;
   rig_options.lamp_schedules["halogen"] = {{options.lamp_on_s, options.lamp_off_s}};
   rig_options.scheduler = schedulerFor(technique, fixed_setting);
+  rig_options.scheduler.auto_target = auto_target;
+  rig_options.scheduler.auto_metering = parseAutoMetering(options.auto_metering);
   ExperimentRig rig(rig_options);
   Timeline t{techniqueName(technique), {}, {}, {}, {}, {}, {}};
   stereo::CycleMerger merger(options.frames_per_set);
@@ -340,6 +392,8 @@ JsonObject figureFive(const Options& options, std::ostream& report, Progress& pr
       ExposureTechnique::kAuto,  ExposureTechnique::kFixedDark,   ExposureTechnique::kFixedLit,
       ExposureTechnique::kPaper, ExposureTechnique::kFullBracket, ExposureTechnique::kAdaptive};
   std::vector<Timeline> timelines;
+  double fig5_auto_target = 0.0;
+  std::vector<double> fig5_auto_mean;  // per target, the mean N over the run's frames
   for (const auto technique : options.techniques) {
     if (std::find(fig5_techniques.begin(), fig5_techniques.end(), technique) ==
         fig5_techniques.end()) {
@@ -348,7 +402,26 @@ JsonObject figureFive(const Options& options, std::ostream& report, Progress& pr
     }
     const double fixed = technique == ExposureTechnique::kFixedLit ? fixed_lit : fixed_dark;
     progress.step("Fig. 5, " + techniqueName(technique));
-    timelines.push_back(runTimeline(options, technique, fixed));
+    if (technique != ExposureTechnique::kAuto) {
+      timelines.push_back(runTimeline(options, technique, fixed));
+      continue;
+    }
+    // Auto: the target whose run has the highest mean N over its frames.
+    std::optional<Timeline> best;
+    double best_mean = -1.0;
+    for (double target : options.auto_targets) {
+      Timeline t = runTimeline(options, technique, fixed, target);
+      double sum = 0.0;
+      for (double n : t.frame_set_n) sum += n;
+      const double mean = t.frame_set_n.empty() ? 0.0 : sum / t.frame_set_n.size();
+      fig5_auto_mean.push_back(mean);
+      if (mean > best_mean) {
+        best_mean = mean;
+        fig5_auto_target = target;
+        best = std::move(t);
+      }
+    }
+    timelines.push_back(std::move(*best));
   }
 
   std::ofstream csv(options.out + "/fig5.csv");
@@ -358,8 +431,17 @@ JsonObject figureFive(const Options& options, std::ostream& report, Progress& pr
          << "fixed_dark: setting " << fixed_dark << " (best with the lamp off of "
          << options.fixed_sweep << " settings over the full range); fixed_lit: setting "
          << fixed_lit << " (best with it on"
-         << (fixed_dark == fixed_lit ? "; the same setting, so their curves coincide" : "")
-         << "). Mean over each phase's frames of the N of the"
+         << (fixed_dark == fixed_lit ? "; the same setting, so their curves coincide" : "") << ")."
+         << (fig5_auto_mean.empty()
+                 ? std::string()
+                 : " auto: target " + targetText(fig5_auto_target) + ", the best of");
+  for (size_t i = 0; i < fig5_auto_mean.size(); ++i) {
+    report << (i ? ", " : " ") << options.auto_targets[i] << " (mean N "
+           << std::lround(fig5_auto_mean[i]) << ")";
+  }
+  report << (fig5_auto_mean.empty() ? ""
+                                    : " over the run (" + options.auto_metering + " metering).")
+         << " Mean over each phase's frames of the N of the"
          << " merged set each frame is part of (0 for frames no set uses); recovery: switch to"
          << " the first set at " << 100.0 * kRecovered << "% of the technique's level in the"
          << " phase's last " << kSteadyWindowS << " s. Bad-2:"
@@ -369,6 +451,7 @@ JsonObject figureFive(const Options& options, std::ostream& report, Progress& pr
             " mean N lamp off (after) | bad-2 | recovery on [s] | recovery off [s] |\n"
          << "|---|---|---|---|---|---|---|---|---|\n";
   JsonObject json;
+  if (!fig5_auto_mean.empty()) json.add("auto_target", fig5_auto_target);
   for (const auto& t : timelines) {
     for (size_t i = 0; i < t.time_s.size(); ++i) {
       csv << t.name << "," << t.time_s[i] << "," << t.valid_count[i] << ","
@@ -408,13 +491,16 @@ CommandLine commandLine(Options* o) {
       .option("--lamp-off", &o->lamp_off_s)
       .option("--techniques", &o->techniques, parseTechniques, techniqueNames)
       .option("--fixed-sweep", &o->fixed_sweep)
-      .flag("--table1-only", &o->table1_only);
+      .flag("--table1-only", &o->table1_only)
+      .option("--auto-targets", &o->auto_targets, parseAutoTargets, autoTargetNames)
+      .option("--auto-metering", &o->auto_metering);
   return line;
 }
 
 void validate(const Options& options) {
   camera::parseSimCameraPreset(options.camera);  // an unknown preset fails here, not mid-run
   checkFlag({"--fixed-sweep", kMinSweepSettings, kMaxSweepSettings}, options.fixed_sweep);
+  parseAutoMetering(options.auto_metering);  // an unknown metering fails here
 }
 
 // The tool, on options that validate().
@@ -426,10 +512,11 @@ int run(Options& options, const CommandLine& line) {
   std::ostringstream report;
   report << "# corner_lamp experiments (paper Sec. V-C)\n\n";
   double best_fixed = 0.0;
-  const auto results = tableOne(options, report, progress, &best_fixed);
+  AutoSweep sweep;
+  const auto results = tableOne(options, report, progress, &best_fixed, &sweep);
   writeDisparityMontage(results, options.out + "/table1_disparity.png");
   JsonObject json;
-  json.add("table1", tableOneJson(results, best_fixed));
+  json.add("table1", tableOneJson(results, best_fixed, sweep));
   if (!options.table1_only) json.add("fig5", figureFive(options, report, progress));
   std::ofstream(options.out + "/report.md") << report.str();
   std::cout << report.str() << "\nWritten to " << options.out << "/\n";

@@ -19,7 +19,9 @@
 // Writes DIR/table2.md and DIR/<scene>_top.png (the techniques left to right);
 // prints the table and, as its last line, one JSON object {scene: {technique:
 // {voxel_fill, precision, recall, valid_per_frame, bad_share, bands: {band:
-// {map_voxels, precision, reference_voxels, recall}}}}}.
+// {map_voxels, precision, reference_voxels, recall}}}}}; with --auto-targets
+// of more than one, auto's also has target (the best's) and by_target
+// {target: {voxel_fill, precision, recall}}.
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -30,6 +32,7 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -60,9 +63,16 @@ std::string usage() {
          "                        [--techniques a,b,...] [--reprobe-drop F] [--start-frames K]\n"
          "                        [--without effect,...] [--seed N] [--max-range M]\n"
          "                        [--truth-range T] [--sensor-model depth|constant]\n"
+         "                        [--auto-targets T,...] [--auto-metering "
+         "average|centre_weighted]\n"
          "--max-range: the mapper's range and the evaluation's [m] (default the mapper's);\n"
          "--truth-range: the evaluation's alone (default --max-range), e.g. to compare maps\n"
          "of several ranges against the same surfaces;\n"
+         "--auto-targets: auto exposure's grey-world targets (fraction of full scale; default\n"
+         "0.18): auto is the one whose map has the highest recall, named in the table and\n"
+         "JSON (Table II sweeps " +
+         std::string(kAutoTargetSweep) +
+         ");\n"
          "--without: effects of the camera preset taken back, of " +
          joinList(camera::simCameraEffects());
 }
@@ -100,6 +110,9 @@ struct Options {
   // The mapper's sensor model (depth: the default, from each frame's measured
   // depth uncertainty; constant: octomap_server's).
   std::string sensor_model = "depth";
+  // Auto exposure at each target, the one with the highest recall reported (one: that one).
+  std::vector<double> auto_targets = {exposure::SchedulerConfig().auto_target};
+  std::string auto_metering = "average";
 };
 
 // Upper edges of the range bands [m] (the last band is open above): where the
@@ -248,9 +261,11 @@ double bestFixedSetting(const Options& options, const std::string& scene) {
 }
 
 RunResult runDrive(const Options& options, const std::string& scene, ExposureTechnique technique,
-                   double fixed_setting, const sim::VoxelSet& reference) {
+                   double fixed_setting, const sim::VoxelSet& reference, double auto_target) {
   RigOptions rig_options = cameraOf(options, scene);
   rig_options.scheduler = schedulerFor(technique, fixed_setting);
+  rig_options.scheduler.auto_target = auto_target;
+  rig_options.scheduler.auto_metering = parseAutoMetering(options.auto_metering);
   if (options.reprobe_drop >= 0.0) rig_options.scheduler.reprobe_drop = options.reprobe_drop;
   ExperimentRig rig(rig_options);
 
@@ -363,7 +378,9 @@ CommandLine commandLine(Options* o) {
       .option("--seed", &o->seed)
       .option("--max-range", &o->max_range_m)
       .option("--truth-range", &o->truth_range_m)
-      .option("--sensor-model", &o->sensor_model);
+      .option("--sensor-model", &o->sensor_model)
+      .option("--auto-targets", &o->auto_targets, parseAutoTargets, autoTargetNames)
+      .option("--auto-metering", &o->auto_metering);
   return line;
 }
 
@@ -372,6 +389,7 @@ void validate(const Options& options) {
   if (options.seed < 0) throw std::invalid_argument("--seed must be >= 0");
   mapping::parseSensorModel(options.sensor_model);  // an unknown name fails here
   camera::parseSimCameraPreset(options.camera);     // and an unknown preset
+  parseAutoMetering(options.auto_metering);         // and an unknown metering
   {
     mapping::OccupancyParams check;  // the mapper's own resolution check
     check.resolution = options.resolution_m;
@@ -432,7 +450,10 @@ int run(Options& options, const CommandLine& line) {
         << ". frame integrated; precision/recall against the surfaces a perfect sensor sees"
            " within "
         << options.truthRange() << " m (tolerance " << kToleranceVoxels
-        << " voxel). fixed: the best of " << kFixedCandidates << " settings at " << kFixedPoints
+        << " voxel). auto: grey world at target " << autoTargetNames(options.auto_targets)
+        << (options.auto_targets.size() > 1 ? " (the one with the highest recall)" : "") << ", "
+        << options.auto_metering << " metering; fixed: the best of " << kFixedCandidates
+        << " settings at " << kFixedPoints
         << " points of the run; paper: the cycle with limit probing; full_bracket: "
         << scheduler.n_exposures
         << " settings over the full range; adaptive: coverage-chosen settings, probes without"
@@ -481,13 +502,33 @@ int run(Options& options, const CommandLine& line) {
           technique == ExposureTechnique::kFixed ? bestFixedSetting(options, scene) : 50.0;
       const std::string& name = techniqueName(technique);
       progress.step("run " + std::to_string(run) + " " + scene + ", " + name);
-      const auto r = runDrive(options, scene, technique, fixed, reference);
+      // Auto: at each target, the map with the highest recall.
+      const std::vector<double> targets = technique == ExposureTechnique::kAuto
+                                              ? options.auto_targets
+                                              : std::vector<double>{options.auto_targets[0]};
+      std::optional<RunResult> best;
+      double best_target = targets.front();
+      JsonObject by_target;
+      for (double target : targets) {
+        RunResult r = runDrive(options, scene, technique, fixed, reference, target);
+        by_target.add(autoTargetNames({target}), JsonObject()
+                                                     .add("voxel_fill", r.voxel_fill)
+                                                     .add("precision", r.truth.precision, 4)
+                                                     .add("recall", r.truth.recall, 4));
+        if (!best || r.truth.recall > best->truth.recall) {
+          best = std::move(r);
+          best_target = target;
+        }
+      }
+      const RunResult& r = *best;
+      const bool swept = technique == ExposureTechnique::kAuto && targets.size() > 1;
       table << "| " << run << " | " << scene << " | " << std::setprecision(1) << distance << " | "
             << name
             << (technique == ExposureTechnique::kFixed
                     ? " (" + std::to_string(static_cast<int>(std::lround(fixed))) + ")"
                     : std::string())
-            << " | " << r.voxel_fill << " | " << std::setprecision(2) << r.truth.recall << " | "
+            << (swept ? " (target " + autoTargetNames({best_target}) + ")" : std::string()) << " | "
+            << r.voxel_fill << " | " << std::setprecision(2) << r.truth.recall << " | "
             << r.truth.precision << " | " << std::setprecision(0) << r.validPerFrame() << " | "
             << std::setprecision(1) << 100.0 * r.badShare() << " | " << paper << " |\n";
       JsonObject bands_json;
@@ -503,14 +544,16 @@ int run(Options& options, const CommandLine& line) {
                    << " (" << band.map_voxels << ")";
       }
       band_table << " |\n";
-      scene_json.add(name, JsonObject()
-                               .add("voxel_fill", r.voxel_fill)
-                               .add("precision", r.truth.precision, 4)
-                               .add("recall", r.truth.recall, 4)
-                               .add("valid_per_frame", std::llround(r.validPerFrame()))
-                               .add("bad_share", r.badShare(), 4)
-                               .add("max_range_m", r.meanMaxRange(), 2)
-                               .add("bands", bands_json));
+      JsonObject technique_json;
+      technique_json.add("voxel_fill", r.voxel_fill)
+          .add("precision", r.truth.precision, 4)
+          .add("recall", r.truth.recall, 4)
+          .add("valid_per_frame", std::llround(r.validPerFrame()))
+          .add("bad_share", r.badShare(), 4)
+          .add("max_range_m", r.meanMaxRange(), 2)
+          .add("bands", bands_json);
+      if (swept) technique_json.add("target", best_target).add("by_target", by_target);
+      scene_json.add(name, technique_json);
       views.push_back(r.top_view);
     }
     json.add(scene, scene_json);

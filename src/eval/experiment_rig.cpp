@@ -9,6 +9,8 @@
 #include <stdexcept>
 
 #include "hdr_stereo/camera/sim_camera_preset.h"
+#include "hdr_stereo/exposure/metering.h"
+#include "hdr_stereo/exposure/scheduler_ranges.h"
 #include "hdr_stereo/sim/scene_file.h"
 #include "hdr_stereo/stereo/valid_mask.h"
 
@@ -58,7 +60,10 @@ camera::StereoFrame ExperimentRig::grabSettled(double setting) {
 
 camera::StereoFrame ExperimentRig::step() {
   auto frame = grab();
-  const auto plan = scheduler_->onFrame(frame.stamp_s, cv::mean(frame.left)[0] / 255.0);
+  const cv::Mat& left = frame.left;
+  const auto plan = scheduler_->onFrame(
+      frame.stamp_s, exposure::meteredLevel(left.data, left.cols, left.rows, left.step,
+                                            scheduler_->config().auto_metering));
   last_label_ = plan.frame;
   if (plan.command) command(*plan.command);
   return frame;
@@ -145,6 +150,52 @@ exposure::SchedulerConfig schedulerFor(ExposureTechnique technique, double fixed
       break;
   }
   return config;
+}
+
+std::vector<double> parseAutoTargets(const std::string& list) {
+  std::vector<double> targets;
+  for (const std::string& text : splitList(list)) {
+    size_t used = 0;
+    double value = 0.0;
+    try {
+      value = std::stod(text, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != text.size() || !(value >= exposure::ranges::kAutoTarget.min &&
+                                 value <= exposure::ranges::kAutoTarget.max)) {
+      std::ostringstream error;
+      error << "--auto-targets: '" << text << "' is not a target in ["
+            << exposure::ranges::kAutoTarget.min << ", " << exposure::ranges::kAutoTarget.max
+            << "] (fraction of full scale)";
+      throw std::invalid_argument(error.str());
+    }
+    if (std::find(targets.begin(), targets.end(), value) != targets.end()) {
+      throw std::invalid_argument("--auto-targets: " + text + " given twice");
+    }
+    targets.push_back(value);
+  }
+  if (targets.empty()) throw std::invalid_argument("--auto-targets: no target in '" + list + "'");
+  return targets;
+}
+
+std::string autoTargetNames(const std::vector<double>& targets) {
+  std::vector<std::string> names;
+  for (double t : targets) {
+    std::ostringstream text;
+    text << t;
+    names.push_back(text.str());
+  }
+  return joinList(names);
+}
+
+exposure::Metering parseAutoMetering(const std::string& name) {
+  const auto metering = exposure::parseMetering(name);
+  if (!metering) {
+    throw std::invalid_argument("--auto-metering '" + name +
+                                "' is not one of: average, centre_weighted");
+  }
+  return *metering;
 }
 
 std::vector<double> evenSettings(int count) {

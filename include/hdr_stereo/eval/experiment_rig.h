@@ -92,6 +92,17 @@ std::string techniqueNames(const std::vector<ExposureTechnique>& techniques);
 // The scheduler configuration of a technique (fixed ones at `fixed_setting`).
 exposure::SchedulerConfig schedulerFor(ExposureTechnique technique, double fixed_setting);
 
+// Auto exposure's targets an experiment sweeps (--auto-targets "0.18,0.3"):
+// each within the scheduler's auto_target range, distinct; throws
+// std::invalid_argument naming the value and the range.
+std::vector<double> parseAutoTargets(const std::string& list);
+std::string autoTargetNames(const std::vector<double>& targets);
+// The sweep the paper's tables report auto's best over: from a grey card's
+// reflectance (0.18, the scheduler's default) to mid-grey output (0.5).
+inline const char kAutoTargetSweep[] = "0.18,0.3,0.4,0.5";
+// --auto-metering: average or centre_weighted; throws std::invalid_argument otherwise.
+exposure::Metering parseAutoMetering(const std::string& name);
+
 // `count` settings evenly over the full exposure range [0, 100].
 std::vector<double> evenSettings(int count);
 

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "hdr_stereo/exposure/cycle_pattern.h"
+#include "hdr_stereo/exposure/metering.h"
 
 namespace hdr_stereo::exposure {
 
@@ -40,9 +41,13 @@ struct SchedulerConfig {
   double sample_timeout_s = 1.0;     // N of a probe arriving later than this after its last
                                      // sample frame counts as missing [s]
   double fixed_setting = 50.0;       // fixed mode [0..100]
-  double auto_target = 0.18;         // grey-world target mean, fraction of full scale
-  int sweep_settings = 11;           // settings per sweep over the full range
-  double response_delay_s = 0.2;     // the camera's: command to first frame taken with it [s]
+  // Grey-world target, fraction of the output's full scale: 0.18 (the
+  // default) is a grey card's reflectance; a camera's exposure control aims
+  // its metered level at mid-grey of the output, about 0.5.
+  double auto_target = 0.18;
+  Metering auto_metering = Metering::kAverage;  // how auto meters a frame (metering.h)
+  int sweep_settings = 11;                      // settings per sweep over the full range
+  double response_delay_s = 0.2;  // the camera's: command to first frame taken with it [s]
   // True when response_delay_s is the camera's own (the simulator's, or
   // configured); false when it is only assumed, so adaptive probes settle.
   bool response_delay_known = true;

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "exposure_messages.h"
+#include "hdr_stereo/exposure/metering.h"
 #include "hdr_stereo/ros/exposure_feedback.h"
 #include "hdr_stereo/ros/parameters.h"
 
@@ -49,6 +50,8 @@ CameraConfig startConfig(const ros::NodeHandle& pnh) {
   c.sweep_settings =
       boundedParam(pnh, "sweep_settings", d.sweep_settings, lo.sweep_settings, hi.sweep_settings);
   c.auto_target = boundedParam(pnh, "auto_target", d.auto_target, lo.auto_target, hi.auto_target);
+  c.auto_metering = hdr_stereo_ros::choiceParam(pnh, "auto_metering", d.auto_metering,
+                                                {"average", "centre_weighted"});
   return c;
 }
 
@@ -61,6 +64,9 @@ std::string reconfigureError(const CameraConfig& c) {
   }
   if (!hdr_stereo::exposure::parseCyclePattern(c.pattern)) {
     return "pattern '" + c.pattern + "' is not one of: ramp sawtooth sine";
+  }
+  if (!hdr_stereo::exposure::parseMetering(c.auto_metering)) {
+    return "auto_metering '" + c.auto_metering + "' is not one of: average centre_weighted";
   }
   return hdr_stereo_ros::configRangeError(c);
 }
@@ -87,6 +93,8 @@ hdr_stereo::exposure::SchedulerConfig schedulerConfig(const CameraConfig& c,
   s.fixed_setting = c.fixed_setting;
   s.sweep_settings = c.sweep_settings;
   s.auto_target = c.auto_target;
+  s.auto_metering = hdr_stereo::exposure::parseMetering(c.auto_metering)
+                        .value_or(hdr_stereo::exposure::Metering::kAverage);
   return s;
 }
 
@@ -267,9 +275,14 @@ void CameraDriver::step() {
     diagnostics_->setCameraAuto(false);
   }
 
-  const double mean_level = scheduler_->config().mode == ExposureMode::kAuto && !frame.left.empty()
-                                ? cv::mean(frame.left)[0] / 255.0
-                                : 0.0;
+  const cv::Mat& left = frame.left;
+  double mean_level = 0.0;
+  if (scheduler_->config().mode == ExposureMode::kAuto && !left.empty()) {
+    mean_level = left.type() == CV_8UC1 ? hdr_stereo::exposure::meteredLevel(
+                                              left.data, left.cols, left.rows, left.step,
+                                              scheduler_->config().auto_metering)
+                                        : cv::mean(left)[0] / 255.0;
+  }
   auto plan = scheduler_->onFrame(frame.stamp_s, mean_level);
   checkExposureTaken(frame, &plan);
   const ros::Time stamp = clock_->rosStamp(frame.stamp_s);
