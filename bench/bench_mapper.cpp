@@ -1,5 +1,6 @@
 // Speed of integrating one realistic 640x480 stereo cloud (Middlebury ground
-// truth scaled to depths up to 15 m) into an empty OcTree: our integrator
+// truth scaled to depths up to 15 m; and at 1280x960, a Bumblebee XB3's size,
+// four times the points) into an empty OcTree: our integrator
 // (binning, deduplicated exact rays, one sorted tree pass) against OctoMap's
 // insertPointCloud, raw (octomap_server's path) and discretized. Names differ
 // only in hdr_stereo / octomap_raw / octomap_discrete, so ratios read off
@@ -32,33 +33,43 @@ struct Cloud {
   Eigen::Vector3f origin;
 };
 
-const std::vector<Cloud>& clouds() {
-  static const std::vector<Cloud> all = [] {
-    std::vector<Cloud> out;
-    int index = 0;
-    for (const std::string& scene : hdr_stereo::test::middleburyScenes()) {
-      for (int view : {1, 5}) {
-        const auto pose = hdr_stereo::test::worldFromCamera(0.1 * index++);
-        Cloud cloud;
-        cloud.points = hdr_stereo::mapping::transformCloud(
-            hdr_stereo::test::middleburyCloud(HDR_STEREO_DATA_DIR, scene, view, kMaxRange), pose);
-        for (const auto& p : cloud.points) {
-          if (p.allFinite()) cloud.octomap_points.push_back(p.x(), p.y(), p.z());
-        }
-        cloud.origin = pose.translation().cast<float>();
-        out.push_back(std::move(cloud));
+// The 12 clouds at one size, made once per size.
+std::vector<Cloud> makeClouds(int width, int height) {
+  std::vector<Cloud> out;
+  int index = 0;
+  for (const std::string& scene : hdr_stereo::test::middleburyScenes()) {
+    for (int view : {1, 5}) {
+      const auto pose = hdr_stereo::test::worldFromCamera(0.1 * index++);
+      Cloud cloud;
+      cloud.points = hdr_stereo::mapping::transformCloud(
+          hdr_stereo::test::middleburyCloud(HDR_STEREO_DATA_DIR, scene, view, kMaxRange, width,
+                                            height),
+          pose);
+      for (const auto& p : cloud.points) {
+        if (p.allFinite()) cloud.octomap_points.push_back(p.x(), p.y(), p.z());
       }
+      cloud.origin = pose.translation().cast<float>();
+      out.push_back(std::move(cloud));
     }
-    return out;
-  }();
-  return all;
+  }
+  return out;
+}
+
+const std::vector<Cloud>& clouds(int width) {
+  // Each made on first use: a run of one size does not wait for the other.
+  if (width == 1280) {
+    static const std::vector<Cloud> xb3 = makeClouds(1280, 960);
+    return xb3;
+  }
+  static const std::vector<Cloud> reference = makeClouds(640, 480);
+  return reference;
 }
 
 enum class Method { kHdrStereo, kOctomapRaw, kOctomapDiscrete };
 
 void integrateCloud(benchmark::State& state, Method method, double resolution, int threads,
-                    int hit_threshold) {
-  const auto& all = clouds();
+                    int hit_threshold, int width /* 640 or 1280 */) {
+  const auto& all = clouds(width);
   IntegrationParams params;
   params.min_range = 0.0;
   params.max_range = kMaxRange;
@@ -116,23 +127,37 @@ void registerAll() {
       // Threshold 1: the same map as octomap_discrete, so equal work.
       benchmark::RegisterBenchmark(
           ("integrate_cloud/" + std::string(name) + "/" + res + "/threads_1").c_str(),
-          integrateCloud, method, resolution, 1, 1)
+          integrateCloud, method, resolution, 1, 1, 640)
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime()
           ->ComputeStatistics("min", minimum);
     }
     benchmark::RegisterBenchmark(("integrate_cloud/hdr_stereo/" + res + "/threads_2").c_str(),
-                                 integrateCloud, Method::kHdrStereo, resolution, 2, 1)
+                                 integrateCloud, Method::kHdrStereo, resolution, 2, 1, 640)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime()
         ->ComputeStatistics("min", minimum);
     benchmark::RegisterBenchmark(
         ("integrate_cloud/hdr_stereo/" + res + "/threads_1/hit_threshold_2").c_str(),
-        integrateCloud, Method::kHdrStereo, resolution, 1, 2)
+        integrateCloud, Method::kHdrStereo, resolution, 1, 2, 640)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime()
         ->ComputeStatistics("min", minimum);
   }
+  // A Bumblebee XB3's 1280x960 clouds at the vehicle voxel, one and two threads.
+  for (const auto& [method, name] : methods) {
+    benchmark::RegisterBenchmark(
+        ("integrate_cloud/" + std::string(name) + "/1280x960/res_0.25m/threads_1").c_str(),
+        integrateCloud, method, 0.25, 1, 1, 1280)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->ComputeStatistics("min", minimum);
+  }
+  benchmark::RegisterBenchmark("integrate_cloud/hdr_stereo/1280x960/res_0.25m/threads_2",
+                               integrateCloud, Method::kHdrStereo, 0.25, 2, 1, 1280)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime()
+      ->ComputeStatistics("min", minimum);
 }
 
 }  // namespace

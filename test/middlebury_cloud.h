@@ -1,7 +1,8 @@
 #pragma once
 
 // Realistic stereo clouds for the mapper's tests and benchmark: real Middlebury
-// ground-truth disparity, resized to the reference rig's 640x480 and scaled so
+// ground-truth disparity, resized to the reference rig's 640x480 (or another
+// size of the same optics, e.g. a Bumblebee XB3's 1280x960) and scaled so
 // that depths span a vehicle's range (the farthest point at `max_depth_m`),
 // reprojected through StereoCameraModel into an organised cloud (unknown
 // disparities give NaN points, as a stereo node's points2 does).
@@ -27,15 +28,17 @@ inline const std::vector<std::string>& middleburyScenes() {
   return scenes;
 }
 
-// The cloud of `scene`'s view `view` (1 or 5) in the left optical frame.
+// The cloud of `scene`'s view `view` (1 or 5) in the left optical frame, at
+// width x height pixels.
 inline mapping::PointCloud middleburyCloud(const std::string& data_dir, const std::string& scene,
                                            int view = 1,
-                                           double max_depth_m = mapping::kConstantModelMaxRange) {
+                                           double max_depth_m = mapping::kConstantModelMaxRange,
+                                           int width = 640, int height = 480) {
   const std::string path =
       data_dir + "/middlebury/" + scene + "/disp" + std::to_string(view) + ".png";
   const cv::Mat raw = cv::imread(path, cv::IMREAD_GRAYSCALE);
   if (raw.empty()) throw std::runtime_error("cannot read " + path);
-  const StereoCameraModel model = StereoCameraModel::reference(640, 480);
+  const StereoCameraModel model = StereoCameraModel::reference(width, height);
   cv::Mat disparity;
   // Nearest neighbour keeps unknown (0) pixels unknown.
   cv::resize(raw, disparity, cv::Size(model.width, model.height), 0, 0, cv::INTER_NEAREST);
