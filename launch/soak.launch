@@ -1,7 +1,8 @@
 <!-- The simulator pipeline in real time for scripts/soak: camera_node (sim,
      640x480 at the scene's 25 Hz by default, exposure bracketing with limit
-     probing), stereo_node and mapper_node as in hdr_stereo_sim.launch, on a
-     looping scene, with soak_monitor measuring frames, latency, CPU and memory
+     probing), stereo_node and mapper_node as in hdr_stereo_sim.launch (as
+     nodelets of one manager, as vehicle.launch runs them; nodelets:=false: as
+     three nodes), on a looping scene, with soak_monitor measuring frames, latency, CPU and memory
      until `duration` (wall seconds from the first frame) is over; then the run
      ends. width, height, rate and disparities size the camera and the search
      (a Bumblebee XB3 head: 1280x960 at 15 Hz, 128 disparities).
@@ -16,10 +17,15 @@
   <arg name="height" default="480" doc="image height [pixels]" />
   <arg name="rate" default="0" doc="frame rate [Hz]; 0: the scene's" />
   <arg name="disparities" default="64" doc="disparities searched, multiple of 16" />
+  <arg name="nodelets" default="true"
+       doc="camera, stereo and mapper as nodelets in one manager; false: as three nodes" />
 
   <param name="/use_sim_time" value="true" />
 
-  <node pkg="hdr_stereo" type="camera_node" name="camera" output="screen" required="true">
+  <node if="$(arg nodelets)" pkg="nodelet" type="nodelet" name="soak_manager" args="manager"
+        output="screen" required="true" />
+  <!-- The camera's private parameters, the same for the node and the nodelet. -->
+  <group ns="camera">
     <param name="backend" value="sim" />
     <param name="scene" value="$(arg scene)" />
     <param name="mode" value="$(arg mode)" />
@@ -29,22 +35,35 @@
     <param name="height" value="$(arg height)" />
     <param name="frame_rate" value="$(arg rate)" />
     <param name="wait_for_stereo" value="20" />
-  </node>
+  </group>
+  <node unless="$(arg nodelets)" pkg="hdr_stereo" type="camera_node" name="camera"
+        output="screen" required="true" />
+  <node if="$(arg nodelets)" pkg="nodelet" type="nodelet" name="camera"
+        args="load hdr_stereo/camera soak_manager" output="screen" required="true" />
 
   <!-- The simulator's raw images are rectified already. -->
-  <node pkg="hdr_stereo" type="stereo_node" name="stereo" output="screen">
+  <param name="stereo/disparity_range" value="$(arg disparities)" />
+  <node unless="$(arg nodelets)" pkg="hdr_stereo" type="stereo_node" name="stereo" output="screen">
     <remap from="left/image_rect" to="left/image_raw" />
     <remap from="right/image_rect" to="right/image_raw" />
-    <param name="disparity_range" value="$(arg disparities)" />
+  </node>
+  <node if="$(arg nodelets)" pkg="nodelet" type="nodelet" name="stereo"
+        args="load hdr_stereo/stereo soak_manager" output="screen" required="true">
+    <remap from="left/image_rect" to="left/image_raw" />
+    <remap from="right/image_rect" to="right/image_raw" />
   </node>
 
   <include file="$(find hdr_stereo)/launch/mapper.launch">
     <arg name="camera" value="/" />
+    <arg name="manager" value="soak_manager" if="$(arg nodelets)" />
   </include>
 
   <node pkg="hdr_stereo" type="soak_monitor" name="soak_monitor" output="screen" required="true">
     <param name="duration" value="$(arg duration)" />
     <param name="output_dir" value="$(arg output_dir)" />
-    <rosparam param="nodes">[camera, stereo, mapper]</rosparam>
+    <!-- The processes sampled (by name: soak_manager, not the main job's
+         pipeline_manager, which may run beside it): the manager holds all three. -->
+    <rosparam if="$(arg nodelets)" param="nodes">[soak_manager]</rosparam>
+    <rosparam unless="$(arg nodelets)" param="nodes">[camera, stereo, mapper]</rosparam>
   </node>
 </launch>

@@ -65,10 +65,15 @@ void StereoOutput::publishFrame(const hdr_stereo::stereo::DisparityImage& result
     // disparity noise: what the mapper's depth sensor model reads.
     const auto rig =
         hdr_stereo::stereo::measureDepthUncertainty(disparity, model, params.window_size);
+    // Row by row through pointers: a cv::Mat iterator (and the end iterator
+    // rebuilt per pixel) cost a fifth of stereo_node's time at 1280x960.
     hdr_stereo::mapping::CloudUncertainty uncertainty;
     uncertainty.reserve(points.total());
-    for (auto it = points.begin<cv::Vec3f>(); it != points.end<cv::Vec3f>(); ++it) {
-      uncertainty.push_back(rig.of(Eigen::Vector3f((*it)[0], (*it)[1], (*it)[2])));
+    for (int v = 0; v < points.rows; ++v) {
+      const cv::Vec3f* row = points.ptr<cv::Vec3f>(v);
+      for (int u = 0; u < points.cols; ++u) {
+        uncertainty.push_back(rig.of(Eigen::Vector3f(row[u][0], row[u][1], row[u][2])));
+      }
     }
     points_pub_.publish(shared(toStereoPointCloud2(points, left_grey,
                                                    cloud_confidence_ ? &result.confidence : nullptr,
