@@ -4,6 +4,7 @@
 #include <opencv2/core.hpp>
 
 #include <cmath>
+#include <vector>
 
 #include "hdr_stereo/camera/sim_stereo_camera.h"
 #include "hdr_stereo/sim/scene_file.h"
@@ -57,6 +58,69 @@ TEST(SimStereoCamera, ExposureTakesEffectAfterTheResponseDelay) {
   EXPECT_EQ(frame.sequence, static_cast<uint64_t>(k + 5));
   EXPECT_DOUBLE_EQ(frame.true_exposure->shutter_s, 0.001);
   EXPECT_DOUBLE_EQ(frame.true_exposure->gain_db, 6.0);
+}
+
+// Exposure transitions: gain a frame before the shutter, a command a frame
+// late on both eyes, the right eye a frame after the left; each frame says
+// what each eye was exposed at.
+TEST(SimStereoCamera, ShutterAndGainAndTheEyesTakeACommandOnTheirOwnFrames) {
+  SimStereoCameraOptions options;
+  options.width = 32;
+  options.height = 24;
+  options.gain_lag_frames = -1;
+  options.eye_lag_probability = 1.0;
+  SimStereoCamera camera(scenePath("corner_lamp"), options);
+  StereoFrame frame;
+  std::string error;
+  ASSERT_TRUE(camera.grab(&frame, &error));  // frame 0, then a command due at frame 5
+  camera.commandExposure({0.001, 6.0});
+  std::vector<Exposure> left, right;
+  for (int i = 1; i <= 7; ++i) {
+    ASSERT_TRUE(camera.grab(&frame, &error));
+    ASSERT_TRUE(frame.true_exposure && frame.true_exposure_right);
+    left.push_back(*frame.true_exposure);
+    right.push_back(*frame.true_exposure_right);
+  }
+  // Frames 1..7: left gain at 4, shutter at 5; right a frame later each.
+  for (int i = 1; i <= 7; ++i) {
+    const Exposure& l = left[i - 1];
+    const Exposure& r = right[i - 1];
+    EXPECT_DOUBLE_EQ(l.gain_db, i >= 4 ? 6.0 : 0.0) << "frame " << i;
+    EXPECT_DOUBLE_EQ(l.shutter_s, i >= 5 ? 0.001 : 0.005) << "frame " << i;
+    EXPECT_DOUBLE_EQ(r.gain_db, i >= 5 ? 6.0 : 0.0) << "frame " << i;
+    EXPECT_DOUBLE_EQ(r.shutter_s, i >= 6 ? 0.001 : 0.005) << "frame " << i;
+  }
+}
+
+TEST(SimStereoCamera, JitterAndEyeLagHitTheirShareOfCommands) {
+  SimStereoCameraOptions options;
+  options.width = 32;
+  options.height = 24;
+  options.command_jitter_probability = 0.2;
+  options.eye_lag_probability = 0.25;
+  SimStereoCamera camera(scenePath("corner_lamp"), options);
+  StereoFrame frame;
+  std::string error;
+  // One command every 8 frames, alternating: count where each eye first shows it.
+  int late = 0, apart = 0;
+  const int commands = 400;
+  for (int c = 0; c < commands; ++c) {
+    const double shutter = c % 2 ? 0.002 : 0.004;
+    camera.commandExposure({shutter, 0.0});
+    int first[2] = {-1, -1};
+    for (int i = 1; i <= 8; ++i) {
+      ASSERT_TRUE(camera.grab(&frame, &error));
+      if (first[0] < 0 && frame.true_exposure->shutter_s == shutter) first[0] = i;
+      if (first[1] < 0 && frame.true_exposure_right->shutter_s == shutter) first[1] = i;
+    }
+    ASSERT_GE(first[0], 5);  // 5: on time (the 200 ms delay), 6: a frame late
+    ASSERT_LE(first[1], 7);
+    late += first[0] == 6;
+    apart += first[1] != first[0];
+  }
+  // Binomial: 3 standard deviations of 400 draws.
+  EXPECT_NEAR(late / double(commands), 0.2, 3 * std::sqrt(0.2 * 0.8 / commands));
+  EXPECT_NEAR(apart / double(commands), 0.25, 3 * std::sqrt(0.25 * 0.75 / commands));
 }
 
 TEST(SimStereoCamera, ClampsExposureToItsRange) {

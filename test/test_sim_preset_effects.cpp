@@ -19,6 +19,26 @@ using camera::SimStereoCameraOptions;
 using sim_test::framesHash;
 using sim_test::small;
 
+// Each eye's shutter and gain, frame by frame, under a command every frame
+// (a tiny image: only the timing matters).
+uint64_t exposureTimeline(camera::SimStereoCameraOptions options) {
+  options.width = 16;
+  options.height = 16;
+  camera::SimStereoCamera sim_camera(sim::shippedScenesDirectory() + "/corner_lamp.yaml", options);
+  camera::StereoFrame frame;
+  std::string error;
+  uint64_t h = sim_test::kFnvOffsetBasis;
+  for (int i = 0; i < 60; ++i) {
+    sim_camera.commandExposure({i % 3 ? 0.002 : 0.03, i % 2 ? 6.0 : 0.0});
+    EXPECT_TRUE(sim_camera.grab(&frame, &error)) << error;
+    for (const auto* e : {&*frame.true_exposure, &*frame.true_exposure_right}) {
+      const double values[2] = {e->shutter_s, e->gain_db};
+      h = sim_test::hashBytes(cv::Mat(1, 2, CV_64F, const_cast<double*>(values)), h);
+    }
+  }
+  return h;
+}
+
 TEST(SimPresets, EachEffectIsTakenBackAloneAndUnknownOnesAreNamed) {
   SimStereoCameraOptions realistic;
   camera::applySimCameraPreset(camera::SimCameraPreset::kRealistic, &realistic);
@@ -26,10 +46,14 @@ TEST(SimPresets, EachEffectIsTakenBackAloneAndUnknownOnesAreNamed) {
   SimStereoCameraOptions all_back = realistic;
   // Rendered once (the cost above), not once per effect.
   const uint64_t realistic_hash = framesHash("industrial_street", small(realistic));
+  const uint64_t realistic_timing = exposureTimeline(realistic);
   for (const auto& effect : camera::simCameraEffects()) {
     SimStereoCameraOptions one = realistic;
     camera::withoutSimCameraEffect(effect, &one);
-    EXPECT_NE(framesHash("industrial_street", small(one)), realistic_hash)
+    // The exposure transitions change when each eye takes a command, not
+    // what a settled frame looks like.
+    const bool timing = exposureTimeline(one) != realistic_timing;
+    EXPECT_TRUE(timing || framesHash("industrial_street", small(one)) != realistic_hash)
         << effect << " changed nothing";
     camera::withoutSimCameraEffect(effect, &all_back);
   }

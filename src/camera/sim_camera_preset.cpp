@@ -50,6 +50,18 @@ const Effect kEffects[] = {
      [](const SimStereoCameraOptions& ideal, SimStereoCameraOptions* options) {
        options->rendering.weak_textures = ideal.rendering.weak_textures;
      }},
+    {"feature_delays",
+     [](const SimStereoCameraOptions& ideal, SimStereoCameraOptions* options) {
+       options->gain_lag_frames = ideal.gain_lag_frames;
+     }},
+    {"command_jitter",
+     [](const SimStereoCameraOptions& ideal, SimStereoCameraOptions* options) {
+       options->command_jitter_probability = ideal.command_jitter_probability;
+     }},
+    {"eye_phase",
+     [](const SimStereoCameraOptions& ideal, SimStereoCameraOptions* options) {
+       options->eye_lag_probability = ideal.eye_lag_probability;
+     }},
 };
 
 }  // namespace
@@ -83,6 +95,19 @@ void applySimCameraPreset(SimCameraPreset preset, SimStereoCameraOptions* option
   options->right_gain_ratio = 1.02;
   options->rendering.indirect_light = true;
   options->rendering.weak_textures = true;
+  // Exposure transitions (doc/simulator.md, "Exposure transitions"). Gain
+  // takes effect a frame before the shutter: libcamera's default sensor
+  // delays (exposure 2 frames, analogue gain 1), for sensors it has no
+  // measurement of.
+  options->gain_lag_frames = -1;
+  // Assumed, not measured: one command in five lands after the sensor latched
+  // the next frame's settings (a host whose write comes 8 ms later than usual
+  // at 25 Hz once in five frames).
+  options->command_jitter_probability = 0.2;
+  // Free-running eyes are 0 to half a period apart (the capture keeps them
+  // within that, doc/dc1394.md); a command falls between their latches with
+  // the chance of their offset in periods, 0.25 on average.
+  options->eye_lag_probability = 0.25;
 }
 
 const std::vector<std::string>& simCameraEffects() {

@@ -36,6 +36,12 @@ SimStereoCamera::SimStereoCamera(const std::string& scene_path,
   require(options.right_rotation_deg.cwiseAbs().maxCoeff() <= 5.0,
           "right_rotation_deg must be within [-5, 5] degrees about each axis");
   require(options.pose_noise.validate().empty(), options.pose_noise.validate());
+  require(options.gain_lag_frames >= -3 && options.gain_lag_frames <= 3,
+          "gain_lag_frames must be in [-3, 3] frames");
+  require(options.command_jitter_probability >= 0.0 && options.command_jitter_probability <= 1.0,
+          "command_jitter_probability must be in [0, 1]");
+  require(options.eye_lag_probability >= 0.0 && options.eye_lag_probability <= 1.0,
+          "eye_lag_probability must be in [0, 1]");
   options_ = options;
   renderer_ =
       std::make_unique<sim::SceneRenderer>(sim::loadSceneFile(scene_path), options.rendering);
@@ -53,7 +59,7 @@ SimStereoCamera::SimStereoCamera(const std::string& scene_path,
           "exposure_range shutter must satisfy 0 < shutter_min_s <= shutter_max_s");
   require(range_.gain_min_db <= range_.gain_max_db,
           "exposure_range gain must satisfy gain_min_db <= gain_max_db");
-  current_ = clamp(options.initial_exposure);
+  current_[0] = current_[1] = clamp(options.initial_exposure);
   const cv::Size size(model_.width, model_.height);
   left_pattern_ = sensor_.makeFixedPattern(size, 0, 1.0);
   right_pattern_ = sensor_.makeFixedPattern(size, 1, options.right_gain_ratio);
@@ -83,14 +89,56 @@ Exposure SimStereoCamera::clamp(const Exposure& exposure) const {
   return clamped;
 }
 
+double SimStereoCamera::transitionDraw() {
+  // SplitMix64 of (seed, draw): reproducible per seed, independent of the
+  // noise table and of how many frames were rendered.
+  uint64_t z =
+      options_.seed * 0x9E3779B97F4A7C15ull + (++transition_draws_) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * (1.0 / 9007199254740992.0);
+}
+
 void SimStereoCamera::commandExposure(const Exposure& exposure) {
   // Issued at the time of the last grabbed frame (0 before the first).
   const double issued_s = next_sequence_ > 0 ? (next_sequence_ - 1) * period_s_ : 0.0;
   const double ready = std::ceil((issued_s + delay_s_) / period_s_ - 1e-9);
-  const uint64_t sequence = std::max<uint64_t>(next_sequence_, static_cast<uint64_t>(ready));
-  // A later command never takes effect before an earlier one.
-  while (!pending_.empty() && pending_.back().sequence > sequence) pending_.pop_back();
-  pending_.push_back({sequence, clamp(exposure)});
+  uint64_t sequence = std::max<uint64_t>(next_sequence_, static_cast<uint64_t>(ready));
+  // Drawn only where the effect is on, so that without it the frames are
+  // those of the camera before it.
+  if (options_.command_jitter_probability > 0.0 &&
+      transitionDraw() < options_.command_jitter_probability) {
+    ++sequence;
+  }
+  const bool right_late =
+      options_.eye_lag_probability > 0.0 && transitionDraw() < options_.eye_lag_probability;
+  const Exposure clamped = clamp(exposure);
+  for (int eye = 0; eye < 2; ++eye) {
+    const uint64_t shutter_at = sequence + (eye == 1 && right_late ? 1 : 0);
+    const int64_t gain_at = static_cast<int64_t>(shutter_at) + options_.gain_lag_frames;
+    const uint64_t at[2] = {shutter_at, static_cast<uint64_t>(std::max<int64_t>(
+                                            static_cast<int64_t>(next_sequence_), gain_at))};
+    const double value[2] = {clamped.shutter_s, clamped.gain_db};
+    for (int feature = 0; feature < 2; ++feature) {
+      // A later command never takes effect before an earlier one.
+      auto& pending = pending_[eye][feature];
+      while (!pending.empty() && pending.back().sequence > at[feature]) pending.pop_back();
+      pending.push_back({at[feature], value[feature]});
+    }
+  }
+}
+
+void SimStereoCamera::applyPending(uint64_t sequence) {
+  for (int eye = 0; eye < 2; ++eye) {
+    for (int feature = 0; feature < 2; ++feature) {
+      auto& pending = pending_[eye][feature];
+      while (!pending.empty() && pending.front().sequence <= sequence) {
+        (feature == 0 ? current_[eye].shutter_s : current_[eye].gain_db) = pending.front().value;
+        pending.pop_front();
+      }
+    }
+  }
 }
 
 bool SimStereoCamera::setLampSchedule(const std::string& lamp,
@@ -100,10 +148,7 @@ bool SimStereoCamera::setLampSchedule(const std::string& lamp,
 
 void SimStereoCamera::skipFrames(uint64_t frames) {
   next_sequence_ += frames;
-  while (!pending_.empty() && pending_.front().sequence < next_sequence_) {
-    current_ = pending_.front().exposure;
-    pending_.pop_front();
-  }
+  if (next_sequence_ > 0) applyPending(next_sequence_ - 1);
 }
 
 Eigen::Isometry3d SimStereoCamera::rightFromLeft() const {
@@ -173,10 +218,9 @@ bool SimStereoCamera::grab(StereoFrame* frame, std::string* error) {
     return false;
   }
   const uint64_t sequence = next_sequence_++;
-  while (!pending_.empty() && pending_.front().sequence <= sequence) {
-    current_ = pending_.front().exposure;
-    pending_.pop_front();
-  }
+  applyPending(sequence);
+  const Exposure& left_exposure = current_[0];
+  const Exposure& right_exposure = current_[1];
   const double time_s = sequence * period_s_;
   renderer_->setTime(time_s);
   const Eigen::Isometry3d left_pose = renderer_->scene().trajectory.worldFromCamera(time_s);
@@ -185,23 +229,27 @@ bool SimStereoCamera::grab(StereoFrame* frame, std::string* error) {
   // Fresh buffers: a consumer may still hold the last frame's images.
   cv::Mat1f depth, left_luminance, right_luminance;
   renderer_->render(left_pose, model_, &left_luminance, &depth);
-  last_sub_poses_ = options_.motion_blur_step_px > 0.0
-                        ? subPoses(time_s, current_.shutter_s, left_pose, depth)
-                        : 1;
+  last_sub_poses_ =
+      options_.motion_blur_step_px > 0.0
+          ? subPoses(time_s, std::max(left_exposure.shutter_s, right_exposure.shutter_s), left_pose,
+                     depth)
+          : 1;
   if (last_sub_poses_ > 1) {
     cv::Mat1f centre = left_luminance;
-    renderBlurred(time_s, current_.shutter_s, last_sub_poses_, false, &centre, &left_luminance);
-    renderBlurred(time_s, current_.shutter_s, last_sub_poses_, true, nullptr, &right_luminance);
+    renderBlurred(time_s, left_exposure.shutter_s, last_sub_poses_, false, &centre,
+                  &left_luminance);
+    renderBlurred(time_s, right_exposure.shutter_s, last_sub_poses_, true, nullptr,
+                  &right_luminance);
   } else {
     renderer_->render(right_pose, model_, &right_luminance);
   }
   sim::applyVeilingGlare(options_.glare, &left_luminance);
   sim::applyVeilingGlare(options_.glare, &right_luminance);
   cv::Mat1b left, right;
-  sensor_.expose(left_luminance, current_.shutter_s, current_.gain_db, 2 * sequence, &left,
-                 left_pattern_.gain.empty() ? nullptr : &left_pattern_);
-  sensor_.expose(right_luminance, current_.shutter_s, current_.gain_db, 2 * sequence + 1, &right,
-                 right_pattern_.gain.empty() ? nullptr : &right_pattern_);
+  sensor_.expose(left_luminance, left_exposure.shutter_s, left_exposure.gain_db, 2 * sequence,
+                 &left, left_pattern_.gain.empty() ? nullptr : &left_pattern_);
+  sensor_.expose(right_luminance, right_exposure.shutter_s, right_exposure.gain_db,
+                 2 * sequence + 1, &right, right_pattern_.gain.empty() ? nullptr : &right_pattern_);
 
   cv::Mat1f disparity(depth.size());
   const float fb = static_cast<float>(model_.fx * model_.baseline_m);
@@ -217,7 +265,10 @@ bool SimStereoCamera::grab(StereoFrame* frame, std::string* error) {
   frame->right = right;
   frame->stamp_s = time_s;
   frame->sequence = sequence;
-  frame->true_exposure = current_;
+  // Each eye's applied exposure, as the dc1394 backend reports both cameras'.
+  frame->true_exposure = left_exposure;
+  frame->true_exposure_right = right_exposure;
+  frame->eye_offset_s = 0.0;
   true_pose_ = left_pose;
   frame->world_from_camera = pose_noise_ ? pose_noise_->reported(left_pose) : left_pose;
   return true;

@@ -47,6 +47,19 @@ struct SimStereoCameraOptions {
   Eigen::Vector3d right_rotation_deg = Eigen::Vector3d::Zero();
   // Drift of the reported pose (frame.world_from_camera); rendering uses the true one.
   sim::OdometryNoiseParameters pose_noise;
+
+  // Exposure transitions as real cameras have them (doc/simulator.md,
+  // "Exposure transitions"); the defaults take every command on schedule, on
+  // both eyes, shutter and gain together.
+  // Frames between a command's SHUTTER and its GAIN taking effect (-1: gain a
+  // frame before the shutter, as libcamera's default sensor delays; -3..3).
+  int gain_lag_frames = 0;
+  // Chance that a command takes effect one frame late on both eyes (where in
+  // the frame the host wrote it, against where the sensor latches it), 0..1.
+  double command_jitter_probability = 0.0;
+  // Chance that the right eye takes a command one frame after the left (free
+  // running eyes out of phase by up to half a period), 0..1.
+  double eye_lag_probability = 0.0;
 };
 
 class SimStereoCamera : public StereoCamera {
@@ -82,8 +95,9 @@ class SimStereoCamera : public StereoCamera {
   // Scene time of the next frame to be grabbed [s].
   double nextFrameTime() const { return next_sequence_ * period_s_; }
   uint64_t nextSequence() const { return next_sequence_; }
-  // Exposure the next frame will be taken with, if no command changes it.
-  Exposure currentExposure() const { return current_; }
+  // Exposure the next frame will be taken with, if no command changes it
+  // (the left eye's; currentExposure(1) the right eye's).
+  Exposure currentExposure(int eye = 0) const { return current_[eye]; }
   // Time of the trajectory's last waypoint [s] (0 for a static scene).
   double trajectoryDuration() const { return renderer_->scene().trajectory.duration(); }
   const sim::Scene& scene() const { return renderer_->scene(); }
@@ -113,12 +127,16 @@ class SimStereoCamera : public StereoCamera {
   ExposureRange range_;
   double period_s_ = 0.04;
   double delay_s_ = 0.2;
-  Exposure current_;
+  Exposure current_[2];  // per eye: left, right
   struct Pending {
     uint64_t sequence;  // first frame taken with it
-    Exposure exposure;
+    double value;       // shutter [s] or gain [dB]
   };
-  std::deque<Pending> pending_;
+  // Per eye (left, right) and feature (shutter, gain): values not yet in force.
+  std::deque<Pending> pending_[2][2];
+  uint64_t transition_draws_ = 0;        // commands drawn for jitter and eye lag so far
+  double transitionDraw();               // uniform in [0, 1), from the seed
+  void applyPending(uint64_t sequence);  // what is due by frame `sequence`
   uint64_t next_sequence_ = 0;
   SimStereoCameraOptions options_;
   sim::FixedPattern left_pattern_, right_pattern_;
