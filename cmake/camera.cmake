@@ -41,11 +41,14 @@ target_sources(hdr_stereo_core PRIVATE
   src/camera/dc1394_delay_measurement.cpp
   src/camera/dc1394_exposure.cpp
   src/camera/dc1394_stereo_camera.cpp
-  src/camera/dc1394_libdc1394.cpp)
+  src/camera/dc1394_libdc1394.cpp
+  src/camera/feature_delay_line.cpp)
 hdr_stereo_add_gtest(test_camera_dc1394_libdc1394 test/test_camera_dc1394_libdc1394.cpp)
 hdr_stereo_add_gtest(test_camera_dc1394_options test/test_camera_dc1394_options.cpp)
 hdr_stereo_add_gtest(test_camera_dc1394 test/test_camera_dc1394.cpp)
 hdr_stereo_add_gtest(test_camera_dc1394_pair test/test_camera_dc1394_pair.cpp)
+# Shutter and gain delays apart: the faster feature held back.
+hdr_stereo_add_gtest(test_camera_feature_delay_line test/test_camera_feature_delay_line.cpp)
 # The simulator's injected camera faults through CaptureRecovery, on scene time.
 hdr_stereo_add_gtest(test_sim_camera_faults test/test_sim_camera_faults.cpp)
 # camera_node with backend:=dc1394 and no such cameras: no images, a clear error

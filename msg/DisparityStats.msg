@@ -10,9 +10,11 @@ float64 mean_confidence     # mean texture confidence over all pixels [confidenc
 float64 mean_valid_confidence  # mean confidence over valid pixels [confidence units]
 bool has_exposure           # true when an ExposureInfo with this stamp was seen
 float64 exposure_setting    # effective exposure setting of the frame [0..100]
+uint8 exposure_transition   # the frame's ExposureInfo.transition (TRANSITION_*; 0 without one)
 float64 processing_time_s   # wall time of matching and statistics [s]
 uint64 frames_dropped       # stereo pairs stereo_node dropped since start (all reasons) [frames]
-string[] drop_reasons       # each reason seen: image, camera_info, opencv, matcher, unpaired
+string[] drop_reasons       # each reason seen: image, camera_info, opencv, matcher, unpaired,
+                            # eyes_apart (ExposureInfo TRANSITION_EYES_APART: not matched)
 uint64[] drop_counts        # pairs dropped for drop_reasons[i] since start [frames]
 # Valid mask, sent for probe frames (ExposureInfo MODE_PROBE) and frames whose
 # ExposureInfo had not arrived (has_exposure false), empty otherwise:

@@ -60,3 +60,17 @@ uint8 DELAY_MEASURED=2      # measured by the backend at start (dc1394: ~measure
                             # frames say KNOWN or ASSUMED as above
 float64 response_delay_s    # [s]
 uint8 response_delay_source
+
+# Whether the frame was taken mid-transition, from each eye's applied exposure
+# as the backend reports it (exposure::checkFrameExposure: the dc1394 backend's
+# read-back and embedded frame info of both cameras, the simulator's state).
+# Such a frame is MERGE_NONE and samples no probe; effective_setting is the
+# left eye's.
+uint8 TRANSITION_NONE=0
+uint8 TRANSITION_EYES_APART=1          # the eyes at different exposures: stereo_node drops it
+uint8 TRANSITION_SHUTTER_GAIN_APART=2  # shutter and gain of different commands: matched, not merged
+uint8 TRANSITION_NOT_AS_LABELLED=3     # both eyes at one exposure, another than the label's (a
+                                       # read-back, dc1394): matched, not merged
+uint8 transition
+float64 right_effective_setting  # the right eye's applied exposure as a setting [0..100];
+                                 # effective_setting where the backend reports one eye only

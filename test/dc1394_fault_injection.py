@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-# Shows that each dc1394 backend test catches the fault it is about: for every
+# Shows that each dc1394 backend test (and each exposure-transition test) catches
+# the fault it is about: for every
 # fix, undo it in the source (small edits), rebuild the test binary, run its
 # test, and put the source back (from memory, not git, so that uncommitted
 # work survives). Every line must say FAILED (or rc=124, killed after 20 s,
@@ -13,7 +14,12 @@ EXPO = "src/camera/dc1394_exposure.cpp"
 CAM = "src/camera/dc1394_stereo_camera.cpp"
 FRAME = "src/camera/dc1394_frame.cpp"
 F7 = "src/camera/dc1394_format7.cpp"
+TRANS = "src/exposure/exposure_transition.cpp"
 BASIC, PAIR = "test_camera_dc1394", "test_camera_dc1394_pair"
+SIM_TRANS = "test_exposure_transition"
+# The transition rule with its per-eye comparison taken out (the detection off).
+EYES_OFF = (TRANS, "if (frame.true_exposure && frame.true_exposure_right) {", "if (frame.true_exposure && frame.true_exposure_right && false) {")
+CURVE_OFF = (TRANS, "if (*eye && !onTheCurve(**eye, space)) {", "if (*eye && !onTheCurve(**eye, space) && false) {")
 # (name, [(file, fix, undone)], test filter, test binary)
 muts = [
  # First pass.
@@ -46,6 +52,9 @@ muts = [
  ("P6 backlog visible", [(CAM, "const int newer = static_cast<int>(std::floor(since_taken / frame_period_s_ + 1e-6));", "const int newer = static_cast<int>(0.0 * since_taken);")], "FramesAlreadyInTheRingKeepTheExposureTheyWereTakenWith", PAIR),
  ("P7 corrupt frames", [(CAM, "    if (*counters[i] != expected) {", "    if (*counters[i] != expected && false) {")], "ShiftedFramesAreCaughtByTheEmbeddedFrameCounter", PAIR),
  ("P8 white balance, sharpness", [(STATE, "quieten(device, Dc1394Feature::kWhiteBalance, false, error) &&\n         quieten(device, Dc1394Feature::kSharpness, false, error);", "true;")], "WhiteBalanceAndSharpnessAreTakenOutOfAuto", PAIR),
+ # Exposure transitions: the same rule on the simulator and on the fake bus.
+ ("T1 transitions detected (sim)", [EYES_OFF, CURVE_OFF], "SimFramesAreNeverMergedOrProbedUnderAWrongTag", SIM_TRANS),
+ ("T2 transitions detected (fake bus)", [EYES_OFF, CURVE_OFF], "FramesWithTheEyesApartAreNeverMergedOrProbed", PAIR),
  ("P8 MSB-aligned depth", [(FRAME, "if (bits < 16 && msbAligned(values, bits)) bits = 16;", "if (bits < 0 && msbAligned(values, bits)) bits = 16;")], "MsbAlignedTwelveBitMonoKeepsItsTopByte", PAIR),
 ]
 only = sys.argv[1:]

@@ -12,6 +12,8 @@
 
 #include "dc1394_camera_test.h"
 #include "hdr_stereo/camera/dc1394_format7.h"
+#include "hdr_stereo/exposure/exposure_scheduler.h"
+#include "hdr_stereo/exposure/exposure_transition.h"
 
 namespace hdr_stereo::camera {
 namespace {
@@ -202,6 +204,64 @@ TEST_F(Dc1394PairTest, EachEyeHasItsOwnReadBackDelaysAndStamps) {
   EXPECT_NEAR(camera->status().eye_offset_s, period / 3.0, 1e-9);
   EXPECT_NEAR(camera->appliedExposure(0).shutter_s, 0.0042 + 0.0011 * 19, 1e-12);
   EXPECT_NEAR(camera->appliedExposure(1).shutter_s, 0.025, 1e-12);  // 25.1 ms, in 1 ms steps
+}
+
+// Eyes out of step on a real pair: the right camera takes SHUTTER a frame
+// after the left (3 frames, GAIN 2 on both). Bracketing under the adaptive
+// scheduler, labelled by the later delay as camera_node labels them, with
+// each frame's per-eye exposure from the backend (read-back, delays, frame
+// info): no frame is merged or probed unless both cameras, by the fake's
+// own record of what each delivered, were at the label's exposure.
+TEST_F(Dc1394PairTest, FramesWithTheEyesApartAreNeverMergedOrProbed) {
+  auto left = add(absoluteCamera(kLeft, 10));
+  auto right = add(absoluteCamera(kRight, 20));
+  left->shutter_delay_frames = left->gain_delay_frames = right->gain_delay_frames = 2;
+  right->shutter_delay_frames = 3;
+  right->phase_s = 0.4 / 30.0;
+  for (auto* eye : {left.get(), right.get()}) eye->level_per_exposure = 4000.0;
+  options_.measure_response_delay = true;
+  auto camera = make();
+  for (int i = 0; i < 80 && !camera->status().delays_measured; ++i) {
+    ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
+    camera->commandExposure({0.005, 0.0});
+  }
+  ASSERT_TRUE(camera->status().delays_measured) << camera->status().delay_measurement;
+  const exposure::ExposureSpace space(camera->exposureRange(), camera->framePeriod());
+  exposure::SchedulerConfig config;
+  config.response_delay_s = camera->status().shutter_delay_frames * camera->framePeriod();
+  exposure::ExposureScheduler scheduler(config, camera->framePeriod(), space.spanDb());
+  const auto near = [](const Exposure& a, const Exposure& b) {
+    return std::abs(a.shutter_s - b.shutter_s) <= 0.01 * b.shutter_s &&
+           std::abs(a.gain_db - b.gain_db) <= 0.05;
+  };
+  int merged = 0, apart = 0, wrong = 0;
+  for (int i = 0; i < 300; ++i) {
+    ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
+    auto plan = scheduler.onFrame(frame_.stamp_s);
+    const auto shown = exposure::labelByFrameExposure(frame_, space, false, &scheduler, &plan);
+    if (plan.command) camera->commandExposure(space.toExposure(*plan.command));
+    const Exposure l = left->delivered.back().exposure, r = right->delivered.back().exposure;
+    if (!near(l, r)) {
+      ++apart;
+      EXPECT_EQ(shown.transition, exposure::ExposureTransition::kEyesApart) << "grab " << i;
+    }
+    const auto& label = plan.frame;
+    const bool merges = label.merge.kind != stereo::MergeTag::Kind::kNone;
+    if (label.sample_index >= 0) scheduler.onValidCount(frame_.stamp_s, 1000);
+    if ((!merges && label.sample_index < 0) || !label.effective_setting) continue;
+    merged += merges;
+    const Exposure tagged = space.toExposure(*label.effective_setting);
+    const bool right_tag = near(l, tagged) && near(r, tagged);
+    wrong += !right_tag;
+    EXPECT_TRUE(right_tag) << "grab " << i << " tagged " << *label.effective_setting << ": left "
+                           << l.shutter_s << " s " << l.gain_db << " dB, right " << r.shutter_s
+                           << " s " << r.gain_db << " dB";
+  }
+  EXPECT_GE(apart, 50);   // the case is there
+  EXPECT_GE(merged, 20);  // and frames still merge
+  EXPECT_EQ(wrong, 0);
+  RecordProperty("eyes_apart", apart);
+  RecordProperty("merged", merged);
 }
 
 // A consumer slower than the camera: frames pile up in the ring. A command

@@ -99,12 +99,15 @@ class StereoNodePipeline : public testing::Test {
   // One frame; exposure_index < 0: no ExposureInfo.
   void publishFrame(ros::Time stamp, const std::string& encoding = "mono8", int exposure_index = -1,
                     int right_width = kWidth, bool nan_info = false, bool right_image = true,
-                    bool binned = false) {
+                    bool binned = false, uint8_t transition = 0) {
     if (exposure_index >= 0) {
       hdr_stereo::ExposureInfo info;
       info.header.stamp = stamp;
       info.mode = hdr_stereo::ExposureInfo::MODE_BRACKET;
       info.effective_setting = 40.0 + exposure_index;
+      info.transition = transition;
+      info.right_effective_setting = info.effective_setting + (transition == 1 ? 14.3 : 0.0);
+      if (transition != 0) info.merge = hdr_stereo::ExposureInfo::MERGE_NONE;
       info.cycle_index = exposure_index;
       info.n_exposures = 2;
       exposure_pub_.publish(info);
@@ -266,6 +269,29 @@ TEST_F(StereoNodePipeline, DropsBadFramesAndKeepsRunning) {
   EXPECT_GE(drops["image"], 1u);
   EXPECT_GE(drops["camera_info"], 2u);
   EXPECT_EQ(last.frames_dropped, sum);
+}
+
+// A pair the camera tagged with its eyes apart is not matched (dropped as
+// eyes_apart, counted in disparity_stats); one with shutter and gain apart
+// is matched, its tag in its statistics.
+TEST_F(StereoNodePipeline, FramesWithTheEyesApartAreDroppedAndCounted) {
+  publishFrame(ros::Time(250.0), "mono8", 0, kWidth, false, true, false,
+               hdr_stereo::ExposureInfo::TRANSITION_EYES_APART);
+  ros::WallDuration(0.3).sleep();
+  publishFrame(ros::Time(250.04), "mono8", 1, kWidth, false, true, false,
+               hdr_stereo::ExposureInfo::TRANSITION_SHUTTER_GAIN_APART);
+  ASSERT_TRUE(waitUntil([&] {
+    return !got_.stats.empty() && got_.stats.back()->header.stamp == ros::Time(250.04);
+  })) << "the pair with shutter and gain apart was not matched";
+  for (const auto& s : got_.stats) EXPECT_NE(s->header.stamp, ros::Time(250.0));
+  const auto& last = *got_.stats.back();
+  EXPECT_EQ(last.exposure_transition, hdr_stereo::ExposureInfo::TRANSITION_SHUTTER_GAIN_APART);
+  EXPECT_GT(last.valid_fraction, 0.3);
+  uint64_t eyes_apart = 0;
+  for (size_t i = 0; i < last.drop_reasons.size(); ++i) {
+    if (last.drop_reasons[i] == "eyes_apart") eyes_apart = last.drop_counts.at(i);
+  }
+  EXPECT_EQ(eyes_apart, 1u);
 }
 
 // camera_info binning was ignored: the images, half the camera_info's size,

@@ -58,7 +58,8 @@ const char kUsage[] =
     "                         [--techniques a,b,...] [--fixed-sweep N] [--table1-only]\n"
     "                         [--auto-targets T,...] [--auto-metering average|centre_weighted]\n"
     "--auto-targets: auto exposure's grey-world targets (fraction of full scale); Table I and\n"
-    "Fig. 5 give auto's best of them, naming it (default 0.18,0.3,0.4,0.5)";
+    "Fig. 5 give auto's best of them, naming it (default 0.18,0.3,0.4,0.5)\n"
+    "                         [--without effect,...] (effects of the camera preset taken back)";
 
 struct Options {
   std::string out = "results/corner";
@@ -69,6 +70,7 @@ struct Options {
   double lamp_on_s = 11.3;
   double lamp_off_s = 21.7;
   std::string camera = "realistic";  // simulated camera preset: realistic or ideal
+  std::vector<std::string> without;  // effects of the preset taken back (simCameraEffects)
   int width = 640;
   int height = 480;
   int frames_per_set = 5;  // the paper merges five frames for every technique
@@ -88,6 +90,7 @@ ExperimentRig makeRig(const Options& options, bool lamp_on_always,
   RigOptions rig;
   rig.scene = options.scene;
   rig.camera = options.camera;
+  rig.without = options.without;
   rig.width = options.width;
   rig.height = options.height;
   if (!lamp_on_always) rig.lamp_schedules["halogen"] = {{options.lamp_on_s, options.lamp_off_s}};
@@ -157,7 +160,12 @@ std::vector<TechniqueResult> tableOne(const Options& options, std::ostream& repo
       auto rig = makeRig(options, true, exposure::ExposureMode::kAuto, 50.0, target);
       for (int i = 0; i < kAutoSettleFrames; ++i) rig.step();
       std::vector<stereo::DisparityImage> set;
-      for (int i = 0; i < options.frames_per_set; ++i) set.push_back(rig.match(rig.step()));
+      while (static_cast<int>(set.size()) < options.frames_per_set) {
+        const auto frame = rig.step();
+        // As stereo_node: a frame with its eyes apart is not matched.
+        if (rig.lastExposure().transition == exposure::ExposureTransition::kEyesApart) continue;
+        set.push_back(rig.match(frame));
+      }
       auto result = resultOf("Auto (target " + targetText(target) + ")", "auto", rig, set);
       sweep->targets.push_back(target);
       sweep->valid.push_back(result.stats.valid_count);
@@ -190,7 +198,8 @@ std::vector<TechniqueResult> tableOne(const Options& options, std::ostream& repo
   const stereo::MatcherParams matcher;  // the rig's matcher runs at the defaults
   report << "## Table I: static corner, lamp on, " << options.frames_per_set
          << " frames merged per technique\n\n"
-         << "Scene " << options.scene << ", camera preset " << options.camera << ", "
+         << "Scene " << options.scene << ", camera preset " << options.camera
+         << (options.without.empty() ? "" : " without " + joinList(options.without)) << ", "
          << options.width << "x" << options.height << ", matcher window " << matcher.window_size
          << ", disparities " << matcher.min_disparity << ".." << matcher.maxDisparity()
          << ". Bracket settings:";
@@ -284,6 +293,7 @@ Timeline runTimeline(const Options& options, ExposureTechnique technique, double
   RigOptions rig_options;
   rig_options.scene = options.scene;
   rig_options.camera = options.camera;
+  rig_options.without = options.without;
   rig_options.width = options.width;
   rig_options.height = options.height;
   rig_options.lamp_schedules["halogen"] = {{options.lamp_on_s, options.lamp_off_s}};
@@ -493,7 +503,8 @@ CommandLine commandLine(Options* o) {
       .option("--fixed-sweep", &o->fixed_sweep)
       .flag("--table1-only", &o->table1_only)
       .option("--auto-targets", &o->auto_targets, parseAutoTargets, autoTargetNames)
-      .option("--auto-metering", &o->auto_metering);
+      .option("--auto-metering", &o->auto_metering)
+      .option("--without", &o->without, splitList, joinList);
   return line;
 }
 
@@ -501,6 +512,8 @@ void validate(const Options& options) {
   camera::parseSimCameraPreset(options.camera);  // an unknown preset fails here, not mid-run
   checkFlag({"--fixed-sweep", kMinSweepSettings, kMaxSweepSettings}, options.fixed_sweep);
   parseAutoMetering(options.auto_metering);  // an unknown metering fails here
+  camera::SimStereoCameraOptions check;      // unknown effect names fail here, not mid-run
+  for (const auto& effect : options.without) camera::withoutSimCameraEffect(effect, &check);
 }
 
 // The tool, on options that validate().

@@ -207,6 +207,7 @@ struct RunResult {
   // Matched pixels over all frames: valid, valid where the truth is known, of those wrong.
   uint64_t valid_pixels = 0, known_pixels = 0, bad_pixels = 0;
   int frames = 0;
+  int frames_eyes_apart = 0;  // taken with the eyes at different exposures: not matched
   // The mapper's max range summed over the integrated clouds (the depth model's varies) [m].
   double max_range_sum_m = 0.0;
   int integrated_clouds = 0;
@@ -287,6 +288,13 @@ RunResult runDrive(const Options& options, const std::string& scene, ExposureTec
   RunResult result;
   for (uint64_t k = 0; rig.camera().nextFrameTime() <= end_s + 1e-9; ++k) {
     const auto frame = rig.step();
+    // As stereo_node: a frame with its eyes apart is not matched, nor mapped.
+    if (rig.lastExposure().transition == exposure::ExposureTransition::kEyesApart) {
+      ++result.frames;
+      ++result.frames_eyes_apart;
+      path.push_back(frame.world_from_camera->translation());
+      continue;
+    }
     const auto disparity = rig.matchAndReport(frame);
     if (const auto probe = rig.scheduler().takeProbeResult()) {
       std::cerr << "drive_experiment: " << scene << " " << techniqueName(technique) << " probe at "
@@ -329,6 +337,9 @@ RunResult runDrive(const Options& options, const std::string& scene, ExposureTec
     ++result.integrated_clouds;
   }
 
+  std::cerr << "drive_experiment: " << scene << " " << techniqueName(technique) << ": "
+            << result.frames_eyes_apart << " of " << result.frames
+            << " frames with the eyes apart (not matched)\n";
   if (technique == ExposureTechnique::kAdaptive) {
     std::cerr << "drive_experiment: " << scene << " adaptive: " << rig.scheduler().reprobesOnDrop()
               << " probes on a drop of N\n";

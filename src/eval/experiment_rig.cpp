@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "hdr_stereo/camera/sim_camera_preset.h"
+#include "hdr_stereo/exposure/exposure_transition.h"
 #include "hdr_stereo/exposure/metering.h"
 #include "hdr_stereo/exposure/scheduler_ranges.h"
 #include "hdr_stereo/sim/scene_file.h"
@@ -50,10 +51,12 @@ camera::StereoFrame ExperimentRig::grabSettled(double setting) {
   const camera::Exposure wanted = space_->toExposure(setting);
   for (int i = 0; i < 100; ++i) {
     auto frame = grab();
-    if (std::abs(frame.true_exposure->shutter_s - wanted.shutter_s) <= 1e-9 &&
-        std::abs(frame.true_exposure->gain_db - wanted.gain_db) <= 1e-9) {
-      return frame;
-    }
+    // Both eyes, shutter and gain: the eyes and the features settle apart.
+    const auto at = [&](const std::optional<camera::Exposure>& e) {
+      return e && std::abs(e->shutter_s - wanted.shutter_s) <= 1e-9 &&
+             std::abs(e->gain_db - wanted.gain_db) <= 1e-9;
+    };
+    if (at(frame.true_exposure) && at(frame.true_exposure_right)) return frame;
   }
   throw std::runtime_error("exposure command never took effect");
 }
@@ -61,9 +64,11 @@ camera::StereoFrame ExperimentRig::grabSettled(double setting) {
 camera::StereoFrame ExperimentRig::step() {
   auto frame = grab();
   const cv::Mat& left = frame.left;
-  const auto plan = scheduler_->onFrame(
-      frame.stamp_s, exposure::meteredLevel(left.data, left.cols, left.rows, left.step,
-                                            scheduler_->config().auto_metering));
+  auto plan = scheduler_->onFrame(frame.stamp_s,
+                                  exposure::meteredLevel(left.data, left.cols, left.rows, left.step,
+                                                         scheduler_->config().auto_metering));
+  // Labelled by what the eyes were exposed at, as camera_node labels them.
+  last_exposure_ = exposure::labelByFrameExposure(frame, *space_, true, scheduler_.get(), &plan);
   last_label_ = plan.frame;
   if (plan.command) command(*plan.command);
   return frame;

@@ -142,6 +142,15 @@ void ExposureScheduler::planSet(bool new_set) {
 }
 
 void ExposureScheduler::onExposureNotTaken(double stamp_s, double shown_setting, FramePlan* plan) {
+  relabel(stamp_s, shown_setting, true, plan);
+}
+
+void ExposureScheduler::onFrameInTransition(double stamp_s, double shown_setting, FramePlan* plan) {
+  relabel(stamp_s, shown_setting, false, plan);
+}
+
+void ExposureScheduler::relabel(double stamp_s, double shown_setting, bool not_taken,
+                                FramePlan* plan) {
   // The command the frame should show: the last one issued a response delay
   // before it (not one issued after this frame, in this plan).
   const Command* expected = nullptr;
@@ -157,7 +166,8 @@ void ExposureScheduler::onExposureNotTaken(double stamp_s, double shown_setting,
   label.settled = false;
   label.sample_index = -1;
   label.merge = stereo::MergeTag::none();  // not the exposure its set or probe asked for
-  if (expected && (!last_not_taken_s_ || *last_not_taken_s_ != expected->issued_after_s)) {
+  if (not_taken && expected &&
+      (!last_not_taken_s_ || *last_not_taken_s_ != expected->issued_after_s)) {
     ++commands_not_taken_;
     last_not_taken_s_ = expected->issued_after_s;
   }
@@ -184,7 +194,7 @@ void ExposureScheduler::onExposureNotTaken(double stamp_s, double shown_setting,
     return;
   }
   // Sent again, unless a newer command (in this plan or still in flight) supersedes it.
-  if (expected && !plan->command && expected == &commands_.back()) {
+  if (not_taken && expected && !plan->command && expected == &commands_.back()) {
     command(expected->setting, expected->role, expected->cycle_index, stamp_s, plan,
             expected->merge, expected->setting_index);
   }

@@ -67,10 +67,12 @@ std::optional<hdr_stereo::stereo::ValidMask> validMaskOf(const hdr_stereo::Dispa
 }
 
 std::string exposureInfoError(const hdr_stereo::ExposureInfo& info) {
-  const std::pair<const char*, double> settings[] = {{"commanded_setting", info.commanded_setting},
-                                                     {"effective_setting", info.effective_setting},
-                                                     {"limit_min", info.limit_min},
-                                                     {"limit_max", info.limit_max}};
+  const std::pair<const char*, double> settings[] = {
+      {"commanded_setting", info.commanded_setting},
+      {"effective_setting", info.effective_setting},
+      {"right_effective_setting", info.right_effective_setting},
+      {"limit_min", info.limit_min},
+      {"limit_max", info.limit_max}};
   for (const auto& [name, value] : settings) {
     if (!(value >= 0.0 && value <= 100.0)) {
       std::ostringstream error;
@@ -87,6 +89,9 @@ std::string exposureInfoError(const hdr_stereo::ExposureInfo& info) {
       error << name << " = " << value << " is not finite";
       return error.str();
     }
+  }
+  if (info.transition > hdr_stereo::ExposureInfo::TRANSITION_NOT_AS_LABELLED) {
+    return "transition = " + std::to_string(info.transition) + " is not one of 0, 1, 2, 3";
   }
   return "";
 }

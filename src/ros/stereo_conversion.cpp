@@ -184,6 +184,7 @@ hdr_stereo::DisparityStats toDisparityStatsMsg(const hdr_stereo::stereo::Dispari
   msg.processing_time_s = stats.processing_time_s;
   msg.has_exposure = exposure != nullptr;
   msg.exposure_setting = exposure ? exposure->effective_setting : 0.0;
+  msg.exposure_transition = exposure ? exposure->transition : 0;
   return msg;
 }
 

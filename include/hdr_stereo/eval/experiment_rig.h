@@ -13,6 +13,7 @@
 #include "hdr_stereo/camera/sim_stereo_camera.h"
 #include "hdr_stereo/exposure/exposure_scheduler.h"
 #include "hdr_stereo/exposure/exposure_space.h"
+#include "hdr_stereo/exposure/exposure_transition.h"
 #include "hdr_stereo/sim/scene.h"
 #include "hdr_stereo/stereo/block_matcher.h"
 
@@ -47,6 +48,10 @@ class ExperimentRig {
   camera::StereoFrame step();
   // The scheduler's label of the frame the last step() grabbed (role, cycle index).
   const exposure::FrameLabel& lastLabel() const { return last_label_; }
+  // What its eyes were exposed at: a frame mid-transition is labelled not
+  // merged, and one with its eyes apart is not to be matched
+  // (exposure_transition.h), as stereo_node does with camera_node's frames.
+  const exposure::FrameExposure& lastExposure() const { return last_exposure_; }
   stereo::DisparityImage match(const camera::StereoFrame& frame);
   const stereo::MatcherParams& matcherParams() const { return matcher_.params(); }
   // Matches `frame` and gives its N to the scheduler (the limit prober needs it).
@@ -58,6 +63,7 @@ class ExperimentRig {
   std::unique_ptr<exposure::ExposureScheduler> scheduler_;
   stereo::BlockMatcher matcher_;
   exposure::FrameLabel last_label_;
+  exposure::FrameExposure last_exposure_;
 };
 
 // Creates `path` and its parents; throws std::runtime_error when it cannot.

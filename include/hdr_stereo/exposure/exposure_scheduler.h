@@ -102,6 +102,12 @@ class ExposureScheduler {
   // a probe sample on it is undone, and the command is sent again when no
   // newer one supersedes it (plan->command).
   void onExposureNotTaken(double stamp_s, double shown_setting, FramePlan* plan);
+  // The frame just planned was taken mid-transition (exposure_transition.h:
+  // eyes or shutter and gain apart): labelled as onExposureNotTaken labels
+  // it (the left eye's setting, not merged, a probe sample on it undone), but
+  // the command is neither counted as not taken nor sent again: the camera
+  // is taking it.
+  void onFrameInTransition(double stamp_s, double shown_setting, FramePlan* plan);
 
   // The outcome of the latest finished probe, once.
   std::optional<ProbeResult> takeProbeResult();
@@ -136,6 +142,8 @@ class ExposureScheduler {
   int missedFrames(double stamp_s);
   // A probe that lost frames to a gap: restarted, or finished saying so.
   void onGap(double stamp_s, int missed);
+  // onExposureNotTaken and onFrameInTransition; `not_taken`: count and resend.
+  void relabel(double stamp_s, double shown_setting, bool not_taken, FramePlan* plan);
   void restartProbe();
   void noteRestarts();  // the finished probe's restarts, in its result
 

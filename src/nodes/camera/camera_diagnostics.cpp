@@ -119,6 +119,11 @@ void CameraDiagnostics::diagnoseCamera(diagnostic_updater::DiagnosticStatusWrapp
   status.add("stalls (runs of failed grabs)", outages_);
   status.add("exposure commands not taken (sent again)", not_taken);
   status.add("frames not at their commanded exposure (relabelled)", frames_not_at_command_);
+  for (const char* reason : {"eyes_apart", "shutter_gain_apart", "not_as_labelled"}) {
+    const auto it = transitions_.find(reason);
+    status.add(std::string("frames mid-transition: ") + reason,
+               it == transitions_.end() ? 0 : it->second);
+  }
   if (recovery) {
     status.add("reopens", reopens);
     status.add("last reopen cause", recovery->lastReopenCause());

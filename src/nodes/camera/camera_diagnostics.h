@@ -11,6 +11,7 @@
 #include <ros/ros.h>
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -37,6 +38,8 @@ class CameraDiagnostics {
   void onGrabbed(const hdr_stereo::camera::StereoFrame& frame);
   // A frame was not at its commanded exposure (relabelled).
   void onExposureNotTaken() { ++frames_not_at_command_; }
+  // A frame was taken mid-transition (exposure_transition.h), by reason.
+  void onTransition(const std::string& reason) { ++transitions_[reason]; }
   // A probe ended; `stereo_connected`: a stereo node publishes disparity_stats.
   void onProbeResult(const hdr_stereo::exposure::ProbeResult& result, bool stereo_connected);
 
@@ -54,6 +57,7 @@ class CameraDiagnostics {
   void diagnoseCamera(diagnostic_updater::DiagnosticStatusWrapper& status);
   void diagnoseExposure(diagnostic_updater::DiagnosticStatusWrapper& status);
 
+  std::map<std::string, uint64_t> transitions_;  // frames mid-transition, by reason
   std::string backend_name_;
   const Backend& backend_;
   const hdr_stereo::exposure::ExposureScheduler& scheduler_;

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "exposure_messages.h"
+#include "hdr_stereo/camera/feature_delay_line.h"
 #include "hdr_stereo/exposure/metering.h"
 #include "hdr_stereo/ros/exposure_feedback.h"
 #include "hdr_stereo/ros/parameters.h"
@@ -105,9 +106,6 @@ bool sameRange(const hdr_stereo::camera::ExposureRange& a,
          a.shutter_raw_min == b.shutter_raw_min && a.shutter_raw_max == b.shutter_raw_max &&
          a.gain_raw_min == b.gain_raw_min && a.gain_raw_max == b.gain_raw_max;
 }
-
-// Exposure settings closer than this are the same (the simulator's are exact).
-constexpr double kSameSetting = 1e-3;
 
 sensor_msgs::ImagePtr toImage(const cv::Mat& image, const std_msgs::Header& header) {
   return cv_bridge::CvImage(header, "mono8", image).toImageMsg();
@@ -284,13 +282,11 @@ void CameraDriver::step() {
                                         : cv::mean(left)[0] / 255.0;
   }
   auto plan = scheduler_->onFrame(frame.stamp_s, mean_level);
-  checkExposureTaken(frame, &plan);
+  const auto shown = checkExposureTaken(frame, &plan);
   const ros::Time stamp = clock_->rosStamp(frame.stamp_s);
   clock_->publishClock(stamp);
-  publishFrame(frame, plan, stamp);
-  if (plan.command && !camera_auto_) {
-    backend_.camera->commandExposure(space_->toExposure(*plan.command));
-  }
+  publishFrame(frame, plan, shown, stamp);
+  if (!camera_auto_) commandExposure(plan.command);
   diagnostics_->tick();
   spinCallbacks();
   if (plan.frame.sample_index >= 0) {
@@ -301,6 +297,23 @@ void CameraDriver::step() {
   publishProbeResult(stamp);
   diagnostics_->update();
   clock_->pace(frame.stamp_s, backend_.camera->framePeriod());
+}
+
+void CameraDriver::commandExposure(const std::optional<double>& setting) {
+  const auto command =
+      setting ? std::optional<hdr_stereo::camera::Exposure>(space_->toExposure(*setting))
+              : std::nullopt;
+  if (!backend_.dc1394) {
+    if (command) backend_.camera->commandExposure(*command);
+    return;
+  }
+  // IIDC cameras whose SHUTTER and GAIN take effect on different frames
+  // (delays measured or configured): the faster feature is written later,
+  // so that each frame shows one command (feature_delay_line.h), and the
+  // frames labelled by the later delay are at their label.
+  const auto& status = backend_.dc1394->status();
+  delay_line_.setDelays(status.shutter_delay_frames, status.gain_delay_frames);
+  if (const auto write = delay_line_.onFrame(command)) backend_.camera->commandExposure(*write);
 }
 
 bool CameraDriver::responseDelayKnown() const {
@@ -338,24 +351,30 @@ void CameraDriver::onGrabFailed(const std::string& error) {
   diagnostics_->update();
 }
 
-void CameraDriver::checkExposureTaken(const hdr_stereo::camera::StereoFrame& frame,
-                                      hdr_stereo::exposure::FramePlan* plan) {
-  // Only where the backend knows the exposure exactly (the simulator): a
-  // camera's read-back is rounded to its registers' steps.
-  if (!backend_.simulated || !frame.true_exposure || !plan->frame.effective_setting) return;
-  const double shown = space_->toSetting(*frame.true_exposure);
-  if (std::abs(shown - *plan->frame.effective_setting) <= kSameSetting) return;
+hdr_stereo::exposure::FrameExposure CameraDriver::checkExposureTaken(
+    const hdr_stereo::camera::StereoFrame& frame, hdr_stereo::exposure::FramePlan* plan) {
+  // Mid-transition frames on any backend that reports the applied exposure;
+  // a frame at another setting than its label only where the backend knows
+  // it exactly (the simulator): a camera's read-back is rounded to its
+  // registers' steps.
+  bool not_taken = false;
+  const auto shown = hdr_stereo::exposure::labelByFrameExposure(frame, *space_, backend_.simulated,
+                                                                scheduler_.get(), plan, &not_taken);
+  if (shown.transition != hdr_stereo::exposure::ExposureTransition::kNone) {
+    diagnostics_->onTransition(hdr_stereo::exposure::transitionName(shown.transition));
+  }
+  if (!not_taken) return shown;
   diagnostics_->onExposureNotTaken();
   ROS_WARN_THROTTLE(5.0,
-                    "camera_node (%s): frame %.3f exposed at setting %.2f, not the %.2f commanded "
-                    "(the camera did not take a command); labelled with %.2f, command sent again",
-                    backend_name_.c_str(), frame.stamp_s, shown, *plan->frame.effective_setting,
-                    shown);
-  scheduler_->onExposureNotTaken(frame.stamp_s, shown, plan);
+                    "camera_node (%s): frame %.3f exposed at setting %.2f, not the one commanded "
+                    "(the camera did not take a command); labelled with it, command sent again",
+                    backend_name_.c_str(), frame.stamp_s, *shown.left_setting);
+  return shown;
 }
 
 void CameraDriver::publishFrame(const hdr_stereo::camera::StereoFrame& frame,
                                 const hdr_stereo::exposure::FramePlan& plan,
+                                const hdr_stereo::exposure::FrameExposure& shown,
                                 const ros::Time& stamp) {
   std_msgs::Header header;
   header.stamp = stamp;
@@ -370,6 +389,16 @@ void CameraDriver::publishFrame(const hdr_stereo::camera::StereoFrame& frame,
           ? space_->toSetting(*frame.true_exposure)
           : plan.frame.effective_setting.value_or(plan.frame.commanded_setting.value_or(0.0));
   hdr_stereo::ExposureInfo info = toExposureInfo(plan.frame, effective, *space_);
+  info.right_effective_setting = shown.right_setting.value_or(effective);
+  info.transition = toTransition(shown.transition);
+  if (frame.true_exposure && info.transition != hdr_stereo::ExposureInfo::TRANSITION_NONE) {
+    // Off the space's curve: the shutter and gain the left eye really had.
+    info.shutter_s = frame.true_exposure->shutter_s;
+    info.gain_db = frame.true_exposure->gain_db;
+    const auto raw = space_->toRaw(*frame.true_exposure);
+    info.shutter_raw = raw.shutter;
+    info.gain_raw = raw.gain;
+  }
   info.limits_mode = toLimitsMode(scheduler_->config().limits);
   info.response_delay_s = scheduler_->config().response_delay_s;
   info.response_delay_source = response_delay_source_;

@@ -20,8 +20,10 @@
 
 #include "backend.h"
 #include "camera_diagnostics.h"
+#include "hdr_stereo/camera/feature_delay_line.h"
 #include "hdr_stereo/exposure/exposure_scheduler.h"
 #include "hdr_stereo/exposure/exposure_space.h"
+#include "hdr_stereo/exposure/exposure_transition.h"
 #include "rig_tf.h"
 #include "sim_clock.h"
 #include "stereo_camera_info.h"
@@ -52,11 +54,16 @@ class CameraDriver {
   // A response delay the backend measured replaces the configured or assumed one.
   void adoptMeasuredDelay();
   bool responseDelayKnown() const;
-  void checkExposureTaken(const hdr_stereo::camera::StereoFrame& frame,
-                          hdr_stereo::exposure::FramePlan* plan);
+  // The frame's label corrected by what its eyes were exposed at
+  // (exposure_transition.h).
+  hdr_stereo::exposure::FrameExposure checkExposureTaken(
+      const hdr_stereo::camera::StereoFrame& frame, hdr_stereo::exposure::FramePlan* plan);
   void publishFrame(const hdr_stereo::camera::StereoFrame& frame,
-                    const hdr_stereo::exposure::FramePlan& plan, const ros::Time& stamp);
+                    const hdr_stereo::exposure::FramePlan& plan,
+                    const hdr_stereo::exposure::FrameExposure& shown, const ros::Time& stamp);
   void publishProbeResult(const ros::Time& stamp);
+  // The scheduler's command (if any) to the camera, through delay_line_ on dc1394.
+  void commandExposure(const std::optional<double>& setting);
   // The stereo node's topics are connected (images, infos, disparity_stats).
   bool stereoNodeConnected() const;
   void refreshExposureSpace();
@@ -72,6 +79,7 @@ class CameraDriver {
   Backend backend_;
   std::unique_ptr<hdr_stereo::exposure::ExposureSpace> space_;
   std::unique_ptr<hdr_stereo::exposure::ExposureScheduler> scheduler_;
+  hdr_stereo::camera::FeatureDelayLine delay_line_;  // dc1394: shutter and gain delays apart
   std::unique_ptr<StereoCameraInfo> camera_info_;
 
   // Parameters.

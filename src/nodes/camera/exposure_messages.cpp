@@ -38,6 +38,21 @@ uint8_t mergeOf(const hdr_stereo::stereo::MergeTag& tag) {
 
 }  // namespace
 
+uint8_t toTransition(hdr_stereo::exposure::ExposureTransition transition) {
+  using hdr_stereo::ExposureInfo;
+  switch (transition) {
+    case hdr_stereo::exposure::ExposureTransition::kEyesApart:
+      return ExposureInfo::TRANSITION_EYES_APART;
+    case hdr_stereo::exposure::ExposureTransition::kShutterGainApart:
+      return ExposureInfo::TRANSITION_SHUTTER_GAIN_APART;
+    case hdr_stereo::exposure::ExposureTransition::kNotAsLabelled:
+      return ExposureInfo::TRANSITION_NOT_AS_LABELLED;
+    case hdr_stereo::exposure::ExposureTransition::kNone:
+      break;
+  }
+  return ExposureInfo::TRANSITION_NONE;
+}
+
 uint8_t toLimitsMode(hdr_stereo::exposure::LimitsMode mode) {
   using hdr_stereo::ExposureInfo;
   switch (mode) {

@@ -8,6 +8,7 @@
 
 #include "hdr_stereo/exposure/exposure_scheduler.h"
 #include "hdr_stereo/exposure/exposure_space.h"
+#include "hdr_stereo/exposure/exposure_transition.h"
 
 namespace hdr_stereo_ros {
 
@@ -16,6 +17,9 @@ namespace hdr_stereo_ros {
 hdr_stereo::ExposureInfo toExposureInfo(const hdr_stereo::exposure::FrameLabel& label,
                                         double effective_setting,
                                         const hdr_stereo::exposure::ExposureSpace& space);
+
+// ExposureInfo TRANSITION_* of a transition.
+uint8_t toTransition(hdr_stereo::exposure::ExposureTransition transition);
 
 // ExposureInfo LIMITS_* of a limits mode.
 uint8_t toLimitsMode(hdr_stereo::exposure::LimitsMode mode);

@@ -1,6 +1,7 @@
 // Parameters of the sim backend, checked at start.
 #include <XmlRpcValue.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "backend.h"
@@ -96,6 +97,23 @@ Backend makeSimBackend(const ros::NodeHandle& pnh, double rate_factor) {
       hdr_stereo_ros::choiceParam(pnh, "camera", "ideal", {"ideal", "realistic"});
   hdr_stereo::camera::applySimCameraPreset(hdr_stereo::camera::parseSimCameraPreset(preset),
                                            &options);
+  // ~camera_without: effects of the preset taken back, "a,b" (the names of
+  // drive_experiment --without), to tell which one a run turns on.
+  const std::string without = hdr_stereo_ros::typedParam(pnh, "camera_without", std::string());
+  std::string effects_left_out;
+  for (size_t start = 0; start < without.size();) {
+    const size_t comma = std::min(without.find(',', start), without.size());
+    const std::string effect = without.substr(start, comma - start);
+    start = comma + 1;
+    if (effect.empty()) continue;
+    try {
+      hdr_stereo::camera::withoutSimCameraEffect(effect, &options);
+    } catch (const std::invalid_argument& e) {
+      throw hdr_stereo_ros::ParameterError("parameter ~camera_without = '" + without +
+                                           "': " + e.what());
+    }
+    effects_left_out += (effects_left_out.empty() ? "" : ",") + effect;
+  }
   options.seed = static_cast<uint64_t>(boundedParam(pnh, "seed", 1, 0, 1 << 30));
   options.width = boundedParam(pnh, "width", options.width, 16, 4096, "pixels");
   options.height = boundedParam(pnh, "height", options.height, 16, 4096, "pixels");
@@ -122,8 +140,9 @@ Backend makeSimBackend(const ros::NodeHandle& pnh, double rate_factor) {
   auto camera = hdr_stereo::camera::SimStereoCamera::create(
       hdr_stereo::sim::resolveScenePath(scene), options, &error);
   if (!camera) throw hdr_stereo_ros::ParameterError("parameter ~scene = '" + scene + "': " + error);
-  backend.hardware_id =
-      "sim " + scene + " (" + preset + " camera) seed " + std::to_string(options.seed);
+  backend.hardware_id = "sim " + scene + " (" + preset + " camera" +
+                        (effects_left_out.empty() ? "" : " without " + effects_left_out) +
+                        ") seed " + std::to_string(options.seed);
   backend.simulated = true;
   backend.response_delay_s = options.response_delay_s;
   if (faulty) {

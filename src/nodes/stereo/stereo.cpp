@@ -1,6 +1,7 @@
 #include "stereo.h"
 
 #include <chrono>
+#include <cstdio>
 
 #include "hdr_stereo/ros/camera_info_conversion.h"
 #include "hdr_stereo/ros/exposure_feedback.h"
@@ -114,6 +115,18 @@ void Stereo::match(const sensor_msgs::ImageConstPtr& left_msg,
                    const sensor_msgs::CameraInfoConstPtr& left_info,
                    const sensor_msgs::ImageConstPtr& right_msg,
                    const sensor_msgs::CameraInfoConstPtr& right_info) {
+  // A pair whose eyes were exposed apart (one eye took an exposure command a
+  // frame before the other) is not matched: SAD compares grey levels, and
+  // the eyes' levels differ by a bracket step (doc/exposure.md, "Exposure
+  // transitions", the measurement that decided dropping over compensating).
+  auto exposure = exposures_.at(left_info->header.stamp);
+  if (exposure && exposure->transition == hdr_stereo::ExposureInfo::TRANSITION_EYES_APART) {
+    char what[160];
+    std::snprintf(what, sizeof(what), "eyes exposed at settings %.2f and %.2f",
+                  exposure->effective_setting, exposure->right_effective_setting);
+    drops_.skip("eyes_apart", what);
+    return;
+  }
   hdr_stereo::StereoCameraModel model;
   cv::Mat left, right;
   try {
@@ -145,7 +158,7 @@ void Stereo::match(const sensor_msgs::ImageConstPtr& left_msg,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   diagnostics_->matched(seconds);
 
-  const auto exposure = exposures_.at(header.stamp);
+  if (!exposure) exposure = exposures_.at(header.stamp);  // arrived while matching
   // The statistics pass and the valid mask cost ~7% of a frame (perf): only
   // for a listener (the camera, sim_run_monitor), not for nobody.
   if (output_.wantsStats()) {
