@@ -71,5 +71,49 @@ TEST(DisparityNoise, TheDepthUncertaintyIsTheRigsWithTheMeasuredSigma) {
   EXPECT_NEAR(rig.disparity_sigma_px, 0.25, 0.02);
 }
 
+TEST(DisparityNoise, APixelsSigmaFollowsItsTextureEnergy) {
+  const StereoCameraModel model = StereoCameraModel::reference(640, 480);
+  const cv::Mat disparity = planeWithNoise(0.25, 0.0, 15, 5);
+  // Three quarters of the pixels at confidence 400, a quarter at 100 and the
+  // first row at 0: the median valid confidence, C_ref, is 400.
+  cv::Mat confidence(disparity.size(), CV_32FC1, cv::Scalar(400.0f));
+  confidence.colRange(0, 160).setTo(100.0f);
+  confidence.row(0).setTo(0.0f);
+  const auto frame = measureFrameDepthUncertainty(disparity, confidence, model, 15);
+  EXPECT_FLOAT_EQ(frame.reference_confidence, 400.0f);
+  EXPECT_NEAR(frame.rig.disparity_sigma_px, 0.25, 0.02);
+
+  cv::Mat points(disparity.size(), CV_32FC3, cv::Scalar(0.5f, 0.2f, 8.0f));
+  points.at<cv::Vec3f>(5, 400) = cv::Vec3f(NAN, NAN, NAN);
+  const auto uncertainty = pixelUncertainty(points, confidence, frame);
+  ASSERT_EQ(uncertainty.size(), points.total());
+  const auto at = [&](int v, int u) { return uncertainty[v * points.cols + u]; };
+  const auto typical = frame.rig.of(Eigen::Vector3f(0.5f, 0.2f, 8.0f));
+  // At C_ref the frame's own sigma; at a quarter of it four times that.
+  EXPECT_FLOAT_EQ(at(10, 400).range_sigma_m, typical.range_sigma_m);
+  EXPECT_FLOAT_EQ(at(10, 400).footprint_m, typical.footprint_m);
+  EXPECT_NEAR(at(10, 50).range_sigma_m, 4.0f * typical.range_sigma_m, 1e-6);
+  EXPECT_FLOAT_EQ(at(10, 50).footprint_m, typical.footprint_m);
+  // No confidence or no point: nothing the mapper would use.
+  EXPECT_EQ(at(0, 400).range_sigma_m, 0.0f);
+  EXPECT_EQ(at(5, 400).range_sigma_m, 0.0f);
+}
+
+TEST(DisparityNoise, PixelUncertaintyRefusesMismatchedImages) {
+  const StereoCameraModel model = StereoCameraModel::reference(640, 480);
+  const cv::Mat disparity = planeWithNoise(0.25, 0.0, 15, 6);
+  const cv::Mat confidence(disparity.size(), CV_32FC1, cv::Scalar(100.0f));
+  EXPECT_THROW(measureFrameDepthUncertainty(disparity, cv::Mat(10, 10, CV_32FC1), model, 15),
+               std::invalid_argument);
+  EXPECT_THROW(
+      measureFrameDepthUncertainty(disparity, cv::Mat(disparity.size(), CV_8UC1), model, 15),
+      std::invalid_argument);
+  const auto frame = measureFrameDepthUncertainty(disparity, confidence, model, 15);
+  EXPECT_THROW(pixelUncertainty(cv::Mat(10, 10, CV_32FC3), confidence, frame),
+               std::invalid_argument);
+  EXPECT_THROW(pixelUncertainty(cv::Mat(disparity.size(), CV_32FC1), confidence, frame),
+               std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace hdr_stereo::stereo

@@ -315,9 +315,10 @@ RunResult runDrive(const Options& options, const std::string& scene, ExposureTec
     for (auto it = points.begin<cv::Vec3f>(); it != points.end<cv::Vec3f>(); ++it) {
       cloud.emplace_back((*it)[0], (*it)[1], (*it)[2]);
     }
-    const auto uncertainty = mapping::cloudUncertainty(
-        cloud, stereo::measureDepthUncertainty(disparity.disparity, model,
-                                               rig.matcherParams().window_size));
+    const auto uncertainty = stereo::pixelUncertainty(
+        points, disparity.confidence,
+        stereo::measureFrameDepthUncertainty(disparity.disparity, disparity.confidence, model,
+                                             rig.matcherParams().window_size));
     const mapping::PointCloud world = mapping::transformCloud(cloud, pose);
     // The range each voxel is first hit from (points the mapper takes as hits:
     // with the depth model, those within half a voxel of range sigma).

@@ -131,9 +131,10 @@ DriveResult mapDrive(const Options& options, const std::string& scene,
       cloud.emplace_back((*it)[0], (*it)[1], (*it)[2]);
     }
     // The depth sensor model's input, as drive_experiment and stereo_node give it.
-    const auto uncertainty = mapping::cloudUncertainty(
-        cloud, stereo::measureDepthUncertainty(disparity.disparity, model,
-                                               rig.matcherParams().window_size));
+    const auto uncertainty = stereo::pixelUncertainty(
+        points, disparity.confidence,
+        stereo::measureFrameDepthUncertainty(disparity.disparity, disparity.confidence, model,
+                                             rig.matcherParams().window_size));
     result.map->integrate(mapping::transformCloud(cloud, pose), pose.translation().cast<float>(),
                           &uncertainty);
   }

@@ -66,4 +66,58 @@ mapping::StereoDepthUncertainty measureDepthUncertainty(const cv::Mat& disparity
   return rig;
 }
 
+FrameDepthUncertainty measureFrameDepthUncertainty(const cv::Mat& disparity,
+                                                   const cv::Mat& confidence,
+                                                   const StereoCameraModel& model,
+                                                   int window_size) {
+  if (confidence.type() != CV_32FC1 || confidence.size() != disparity.size()) {
+    throw std::invalid_argument(
+        "measureFrameDepthUncertainty: the confidence must be CV_32FC1 of the disparity's size");
+  }
+  FrameDepthUncertainty frame;
+  frame.rig = measureDepthUncertainty(disparity, model, window_size);
+  std::vector<float> valid;
+  for (int v = 0; v < disparity.rows; ++v) {
+    const float* d = disparity.ptr<float>(v);
+    const float* c = confidence.ptr<float>(v);
+    for (int u = 0; u < disparity.cols; ++u) {
+      if (std::isfinite(d[u]) && c[u] > 0.0f) valid.push_back(c[u]);
+    }
+  }
+  if (!valid.empty()) {
+    auto middle = valid.begin() + static_cast<std::ptrdiff_t>(valid.size() / 2);
+    std::nth_element(valid.begin(), middle, valid.end());
+    frame.reference_confidence = *middle;
+  }
+  return frame;
+}
+
+mapping::CloudUncertainty pixelUncertainty(const cv::Mat& points, const cv::Mat& confidence,
+                                           const FrameDepthUncertainty& frame) {
+  if (points.type() != CV_32FC3 || confidence.type() != CV_32FC1 ||
+      points.size() != confidence.size()) {
+    throw std::invalid_argument(
+        "pixelUncertainty: points must be CV_32FC3 and the confidence CV_32FC1 of their size");
+  }
+  mapping::CloudUncertainty uncertainty;
+  uncertainty.reserve(points.total());
+  for (int v = 0; v < points.rows; ++v) {
+    const cv::Vec3f* row = points.ptr<cv::Vec3f>(v);
+    const float* c = confidence.ptr<float>(v);
+    for (int u = 0; u < points.cols; ++u) {
+      const Eigen::Vector3f p(row[u][0], row[u][1], row[u][2]);
+      if (!(c[u] > 0.0f) || !p.allFinite()) {
+        uncertainty.emplace_back();
+        continue;
+      }
+      mapping::StereoDepthUncertainty own = frame.rig;
+      if (frame.reference_confidence > 0.0) {
+        own.disparity_sigma_px *= frame.reference_confidence / c[u];
+      }
+      uncertainty.push_back(own.of(p));
+    }
+  }
+  return uncertainty;
+}
+
 }  // namespace hdr_stereo::stereo

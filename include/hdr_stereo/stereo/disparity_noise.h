@@ -40,4 +40,30 @@ mapping::StereoDepthUncertainty measureDepthUncertainty(const cv::Mat& disparity
                                                         const StereoCameraModel& model,
                                                         int window_size);
 
+// The frame's sigma_d holds for its typical pixel; a pixel's own error scales
+// inversely with its window's texture energy C (the confidence): the SAD cost
+// about its minimum rises with the window's summed gradient, C, while the image
+// noise it competes with does not, so sigma_d(pixel) = sigma_d C_ref / C(pixel),
+// with C_ref the median confidence of the frame's valid pixels (the pixels the
+// frame's sigma_d is the median error of). Weakly textured windows (a surface
+// washed out near saturation, a companded highlight) then carry the larger
+// error they have, which the frame's median cannot show.
+struct FrameDepthUncertainty {
+  mapping::StereoDepthUncertainty rig;  // f, B and the frame's sigma_d
+  double reference_confidence = 0.0;    // C_ref [confidence units]; 0: no valid pixel
+};
+
+// measureDepthUncertainty and C_ref of `confidence` (CV_32FC1, the matcher's,
+// the disparity's size; std::invalid_argument otherwise) over the valid pixels.
+FrameDepthUncertainty measureFrameDepthUncertainty(const cv::Mat& disparity,
+                                                   const cv::Mat& confidence,
+                                                   const StereoCameraModel& model, int window_size);
+
+// Per pixel of `points` (CV_32FC3, left optical frame, the confidence's size;
+// std::invalid_argument otherwise), row-major: its range sigma with its own
+// sigma_d (above) and its footprint. Non-finite points and pixels of zero
+// confidence get zeros (the mapper drops them anyway).
+mapping::CloudUncertainty pixelUncertainty(const cv::Mat& points, const cv::Mat& confidence,
+                                           const FrameDepthUncertainty& frame);
+
 }  // namespace hdr_stereo::stereo

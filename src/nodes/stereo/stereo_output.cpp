@@ -61,20 +61,12 @@ void StereoOutput::publishFrame(const hdr_stereo::stereo::DisparityImage& result
   }
   if (want_points) {
     const cv::Mat points = hdr_stereo::stereo::reprojectTo3d(disparity, model);
-    // Each point's depth uncertainty, from the rig and the frame's measured
-    // disparity noise: what the mapper's depth sensor model reads.
-    const auto rig =
-        hdr_stereo::stereo::measureDepthUncertainty(disparity, model, params.window_size);
-    // Row by row through pointers: a cv::Mat iterator (and the end iterator
-    // rebuilt per pixel) cost a fifth of stereo_node's time at 1280x960.
-    hdr_stereo::mapping::CloudUncertainty uncertainty;
-    uncertainty.reserve(points.total());
-    for (int v = 0; v < points.rows; ++v) {
-      const cv::Vec3f* row = points.ptr<cv::Vec3f>(v);
-      for (int u = 0; u < points.cols; ++u) {
-        uncertainty.push_back(rig.of(Eigen::Vector3f(row[u][0], row[u][1], row[u][2])));
-      }
-    }
+    // Each point's depth uncertainty, from the rig, the frame's measured
+    // disparity noise and its window's texture energy: what the mapper's depth
+    // sensor model reads.
+    const auto frame = hdr_stereo::stereo::measureFrameDepthUncertainty(
+        disparity, result.confidence, model, params.window_size);
+    const auto uncertainty = hdr_stereo::stereo::pixelUncertainty(points, result.confidence, frame);
     points_pub_.publish(shared(toStereoPointCloud2(points, left_grey,
                                                    cloud_confidence_ ? &result.confidence : nullptr,
                                                    header, &uncertainty)));
