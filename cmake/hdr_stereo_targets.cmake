@@ -6,12 +6,21 @@ if(HDR_STEREO_WERROR)
   list(APPEND HDR_STEREO_WARNING_FLAGS -Werror)
 endif()
 
+# Floating point as on x86-64, whose baseline has no FMA: on AArch64 GCC fuses
+# a * b + c by default, which moves the mapper's ray traversal off OctoMap's
+# in the last bit (test_mapping_integrator's exact log-odds equality failed so
+# under qemu). test/cross/CMakeLists.txt sets the same for its cross build.
+set(HDR_STEREO_ARCH_FLAGS "")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64)$")
+  set(HDR_STEREO_ARCH_FLAGS -ffp-contract=off)
+endif()
+
 # Dependencies' headers are SYSTEM so that their warnings are not ours.
 set(HDR_STEREO_SYSTEM_INCLUDES ${OpenCV_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OCTOMAP_INCLUDE_DIRS}
   ${YAML_CPP_INCLUDE_DIR} ${DC1394_INCLUDE_DIRS})
 
 function(hdr_stereo_configure target)
-  target_compile_options(${target} PRIVATE ${HDR_STEREO_WARNING_FLAGS})
+  target_compile_options(${target} PRIVATE ${HDR_STEREO_WARNING_FLAGS} ${HDR_STEREO_ARCH_FLAGS})
   target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
   target_include_directories(${target} SYSTEM PUBLIC ${HDR_STEREO_SYSTEM_INCLUDES})
 endfunction()

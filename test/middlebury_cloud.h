@@ -10,12 +10,12 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "grey_image.h"
 #include "hdr_stereo/common/stereo_camera_model.h"
 #include "hdr_stereo/mapping/mapper_ranges.h"
 #include "hdr_stereo/mapping/point_cloud.h"
@@ -36,7 +36,7 @@ inline mapping::PointCloud middleburyCloud(const std::string& data_dir, const st
                                            int width = 640, int height = 480) {
   const std::string path =
       data_dir + "/middlebury/" + scene + "/disp" + std::to_string(view) + ".png";
-  const cv::Mat raw = cv::imread(path, cv::IMREAD_GRAYSCALE);
+  const cv::Mat raw = readGreyImage(path);
   if (raw.empty()) throw std::runtime_error("cannot read " + path);
   const StereoCameraModel model = StereoCameraModel::reference(width, height);
   cv::Mat disparity;

@@ -1,4 +1,4 @@
-// The SAD kernel's instruction-set paths (portable, SSE2, AVX2, AVX-512BW) against each
+// The SAD kernel's instruction-set paths (portable, SSE2, AVX2, AVX-512BW, NEON) against each
 // other, bit for bit: disparity and confidence of every pixel, on the Middlebury
 // pairs and on random images, over the matcher's parameter space. The portable
 // path is the reference (plain C++); each SIMD path this CPU runs must equal it.
@@ -8,11 +8,12 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/calib3d.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -21,6 +22,7 @@
 #include <utility>
 #include <vector>
 
+#include "grey_image.h"
 #include "hdr_stereo/stereo/block_matcher.h"
 #include "hdr_stereo/stereo/prefilter.h"
 
@@ -31,7 +33,7 @@ using Pair = std::pair<cv::Mat, cv::Mat>;
 
 std::vector<SadKernel> simdKernels() {
   std::vector<SadKernel> kernels;
-  for (SadKernel k : {SadKernel::kSse2, SadKernel::kAvx2, SadKernel::kAvx512}) {
+  for (SadKernel k : {SadKernel::kSse2, SadKernel::kAvx2, SadKernel::kAvx512, SadKernel::kNeon}) {
     if (sadKernelAvailable(k)) kernels.push_back(k);
   }
   return kernels;
@@ -75,8 +77,8 @@ std::vector<Pair> middleburyPairs() {
   std::vector<Pair> pairs;
   for (const char* scene : {"Aloe", "Art", "Books", "Cloth1", "Dolls", "Moebius"}) {
     const std::string dir = std::string(HDR_STEREO_DATA_DIR) + "/middlebury/" + scene + "/";
-    const cv::Mat left = cv::imread(dir + "view1.png", cv::IMREAD_GRAYSCALE);
-    const cv::Mat right = cv::imread(dir + "view5.png", cv::IMREAD_GRAYSCALE);
+    const cv::Mat left = test::readGreyImage(dir + "view1.png");
+    const cv::Mat right = test::readGreyImage(dir + "view5.png");
     if (!left.empty() && !right.empty()) pairs.emplace_back(left, right);
   }
   return pairs;
@@ -95,6 +97,9 @@ TEST(SadKernel, AutoIsAvailableAndNamed) {
 #if defined(__x86_64__)
   EXPECT_TRUE(sadKernelAvailable(SadKernel::kSse2));
 #endif
+#if defined(__aarch64__)
+  EXPECT_TRUE(sadKernelAvailable(SadKernel::kNeon));
+#endif
   // HDR_STEREO_SAD_KERNEL forces a path (run this test with each name, as
   // doc/stereo.md does); unset, kAuto takes the widest this CPU has.
   const char* forced = std::getenv("HDR_STEREO_SAD_KERNEL");
@@ -102,7 +107,7 @@ TEST(SadKernel, AutoIsAvailableAndNamed) {
     EXPECT_EQ(std::string(sadKernelName(chosen)), forced);
   } else {
     SadKernel widest = SadKernel::kPortable;
-    for (SadKernel k : {SadKernel::kSse2, SadKernel::kAvx2, SadKernel::kAvx512}) {
+    for (SadKernel k : {SadKernel::kSse2, SadKernel::kAvx2, SadKernel::kAvx512, SadKernel::kNeon}) {
       if (sadKernelAvailable(k)) widest = k;
     }
     EXPECT_EQ(chosen, widest);
@@ -190,6 +195,74 @@ TEST(SadKernel, PathsAgreeBitForBitOnRandomImagesAndParameters) {
   }
   EXPECT_GT(compared, 20);
   EXPECT_GT(valid, 0);
+}
+
+// FNV-1a over the bytes of a matrix, continuing from `h`.
+uint64_t hashBytes(const cv::Mat& m, uint64_t h) {
+  const cv::Mat c = m.isContinuous() ? m : m.clone();
+  const auto* p = c.ptr<uint8_t>();
+  for (size_t i = 0; i < c.total() * c.elemSize(); ++i) h = (h ^ p[i]) * 1099511628211ull;
+  return h;
+}
+
+// The chosen path's disparities and confidences on the Middlebury pairs and on
+// random pairs and parameters, as one digest: printed, and compared with
+// HDR_STEREO_SAD_DIGEST when that is set. scripts/check_aarch64 runs this test
+// on the x86-64 build (its widest path), then on the AArch64 build under qemu
+// (NEON) with the x86 digest: NEON against the x86 paths bit for bit, not only
+// against the portable path of its own build.
+TEST(SadKernel, DigestAgreesAcrossMachines) {
+  const std::vector<Pair> pairs = middleburyPairs();
+  ASSERT_EQ(pairs.size(), 6u) << "Middlebury pairs missing under " HDR_STEREO_DATA_DIR;
+  uint64_t h = 1469598103934665603ull;
+  long valid = 0;
+  auto add = [&](const Pair& pair, const MatcherParams& params) {
+    const DisparityImage result = BlockMatcher(params).compute(pair.first, pair.second);
+    h = hashBytes(result.confidence, hashBytes(result.disparity, h));
+    valid += cv::countNonZero(result.disparity == result.disparity);
+  };
+  for (const Pair& pair : pairs) {
+    for (int disparities : {64, 128}) {
+      for (bool checks : {true, false}) {
+        MatcherParams params;
+        params.window_size = 11;
+        params.num_disparities = disparities;
+        params.left_right_check = checks;
+        params.border_search = checks;
+        params.threads = 1;
+        add(pair, params);
+      }
+    }
+  }
+  cv::RNG rng(20261224);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int width = rng.uniform(160, 320);
+    const int height = rng.uniform(40, 120);
+    const Pair pair = randomPair(rng, width, height, 20, true);
+    MatcherParams params;
+    params.window_size = 5 + 2 * rng.uniform(0, 9);
+    params.num_disparities = 16 * rng.uniform(1, 9);
+    params.min_disparity = rng.uniform(-20, 20);
+    params.prefilter_cap = std::min(31, 32767 / (2 * params.window_size * params.window_size));
+    params.uniqueness_ratio = rng.uniform(0, 3) == 0 ? 0.0 : rng.uniform(0.0, 40.0);
+    params.left_right_check = rng.uniform(0, 2) == 1;
+    params.border_search = rng.uniform(0, 2) == 1;
+    params.min_border_disparities = std::min(params.num_disparities, 16);
+    params.speckle_size = rng.uniform(0, 2) == 0 ? 0 : 50;
+    params.threads = 1;
+    if (width < params.window_size + params.num_disparities) continue;
+    ASSERT_EQ(params.validate(), "");
+    add(pair, params);
+  }
+  EXPECT_GT(valid, 0);
+  char digest[17];
+  std::snprintf(digest, sizeof(digest), "%016llx", static_cast<unsigned long long>(h));
+  std::cout << "sad digest " << digest << " (" << sadKernelName(resolveSadKernel(SadKernel::kAuto))
+            << ")\n";
+  const char* expected = std::getenv("HDR_STEREO_SAD_DIGEST");
+  if (expected != nullptr && *expected != '\0') {
+    EXPECT_EQ(std::string(digest), expected);
+  }
 }
 
 // The matcher's rules, written out directly (doc/stereo.md, "Matching"):

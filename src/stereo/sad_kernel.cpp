@@ -1,10 +1,11 @@
 // Hot loop of the block matcher, compiled with -O3 (cmake/stereo.cmake). The row
-// loop (sad_kernel_rows.inc) is compiled four times, against four lane types:
-// portable (plain int16 arrays, any CPU), SSE2 (part of every x86-64 CPU), AVX2
-// (16 int16 lanes; compiled here under `#pragma GCC target("avx2")`, so the
-// build stays plain x86-64 and only CPUs that report AVX2 at run time take it)
-// and AVX-512BW (32 lanes, likewise). All paths give bit-identical disparities
-// and confidences.
+// loop (sad_kernel_rows.inc) is compiled once per lane type the target has:
+// portable (plain int16 arrays, any CPU); on x86-64 SSE2 (part of every x86-64
+// CPU), AVX2 (16 int16 lanes; compiled here under `#pragma GCC
+// target("avx2")`, so the build stays plain x86-64 and only CPUs that report
+// AVX2 at run time take it) and AVX-512BW (32 lanes, likewise); on AArch64
+// NEON (8 lanes, part of every AArch64 CPU). All paths give bit-identical
+// disparities and confidences.
 #include "sad_kernel.h"
 
 #include <algorithm>
@@ -23,6 +24,11 @@
 #if defined(__GNUC__) && !defined(__clang__)
 #define HDR_STEREO_HAVE_AVX2 1
 #endif
+#endif
+
+#if defined(__aarch64__)
+#include <arm_neon.h>
+#define HDR_STEREO_HAVE_NEON 1
 #endif
 
 namespace hdr_stereo::stereo {
@@ -464,6 +470,73 @@ struct Lanes {
 #pragma GCC pop_options
 #endif  // HDR_STEREO_HAVE_AVX2
 
+#ifdef HDR_STEREO_HAVE_NEON
+// AArch64 Advanced SIMD: 8 int16 lanes, as SSE2, with the operations the
+// row loop needs spelled in NEON (wrapping add/sub, signed min and compares
+// to all-ones lanes, as the other paths). Hand-written rather than through a
+// portable SIMD library: the row loop is already written once against these
+// ~25 operations, so NEON is one more lane type and no new dependency.
+namespace neon {
+alignas(16) constexpr int16_t kIota[8] = {0, 1, 2, 3, 4, 5, 6, 7};
+// Bit i of byte i % 8: the weights that turn all-ones bytes into a bit mask.
+alignas(16) constexpr uint8_t kBitWeights[16] = {1, 2, 4, 8, 16, 32, 64, 128,
+                                                 1, 2, 4, 8, 16, 32, 64, 128};
+struct Lanes {
+  static constexpr int kLanes = 8;
+  using Reg = int16x8_t;
+  using Mask = Reg;
+  static Reg zero() { return vdupq_n_s16(0); }
+  static Reg set1(int16_t value) { return vdupq_n_s16(value); }
+  static Reg iota() { return vld1q_s16(kIota); }
+  static Reg load(const int16_t* p) { return vld1q_s16(p); }
+  static Reg loadu(const int16_t* p) { return vld1q_s16(p); }
+  static void store(int16_t* p, Reg r) { vst1q_s16(p, r); }
+  static void storeu(int16_t* p, Reg r) { vst1q_s16(p, r); }
+  static Reg add(Reg a, Reg b) { return vaddq_s16(a, b); }
+  static Reg sub(Reg a, Reg b) { return vsubq_s16(a, b); }
+  static Reg min(Reg a, Reg b) { return vminq_s16(a, b); }
+  static Reg greater(Reg a, Reg b) { return vreinterpretq_s16_u16(vcgtq_s16(a, b)); }
+  static Reg equal(Reg a, Reg b) { return vreinterpretq_s16_u16(vceqq_s16(a, b)); }
+  // (a * b) >> 16 as unsigned: widening products, then their upper halves
+  // (the odd 16-bit elements, little-endian) of both.
+  static Reg mulhiUnsigned(Reg a, Reg b) {
+    const uint16x8_t ua = vreinterpretq_u16_s16(a);
+    const uint16x8_t ub = vreinterpretq_u16_s16(b);
+    const uint32x4_t low = vmull_u16(vget_low_u16(ua), vget_low_u16(ub));
+    const uint32x4_t high = vmull_high_u16(ua, ub);
+    return vreinterpretq_s16_u16(
+        vuzp2q_u16(vreinterpretq_u16_u32(low), vreinterpretq_u16_u32(high)));
+  }
+  static Reg select(Reg mask, Reg a, Reg b) { return vbslq_s16(vreinterpretq_u16_s16(mask), a, b); }
+  static Mask emptyMask() { return zero(); }
+  static Reg shiftIn(Reg a, Reg next) { return vextq_s16(a, next, 1); }
+  static int16_t firstLane(Reg a) { return vgetq_lane_s16(a, 0); }
+  static void cleanUpper() {}
+  static Reg absDiff(uint8_t l, const uint8_t* r) {
+    return vreinterpretq_s16_u16(vabdl_u8(vdup_n_u8(l), vld1_u8(r)));
+  }
+  static void absDiff2(uint8_t l, const uint8_t* r, Reg* d0, Reg* d1) {
+    const uint8x16_t rv = vld1q_u8(r);
+    const uint8x16_t lv = vdupq_n_u8(l);
+    *d0 = vreinterpretq_s16_u16(vabdl_u8(vget_low_u8(lv), vget_low_u8(rv)));
+    *d1 = vreinterpretq_s16_u16(vabdl_high_u8(lv, rv));
+  }
+  static int16_t horizontalMin(Reg a) { return vminvq_s16(a); }
+  static Reg broadcastMin(Reg a) { return vdupq_n_s16(vminvq_s16(a)); }
+  // All-ones lanes narrowed to all-ones bytes (a then b), weighted by their
+  // bit and summed per half: bit i is lane i of a, bit 8 + i lane i of b.
+  static uint64_t maskBits2(Reg a, Reg b) {
+    const uint8x16_t bytes =
+        vcombine_u8(vmovn_u16(vreinterpretq_u16_s16(a)), vmovn_u16(vreinterpretq_u16_s16(b)));
+    const uint8x16_t bits = vandq_u8(bytes, vld1q_u8(kBitWeights));
+    return static_cast<uint64_t>(vaddv_u8(vget_low_u8(bits))) |
+           (static_cast<uint64_t>(vaddv_u8(vget_high_u8(bits))) << 8);
+  }
+};
+#include "sad_kernel_rows.inc"
+}  // namespace neon
+#endif  // HDR_STEREO_HAVE_NEON
+
 }  // namespace
 
 bool sadKernelAvailable(SadKernel kernel) {
@@ -491,6 +564,12 @@ bool sadKernelAvailable(SadKernel kernel) {
 #else
       return false;
 #endif
+    case SadKernel::kNeon:
+#ifdef HDR_STEREO_HAVE_NEON
+      return true;  // Advanced SIMD is part of every AArch64 CPU
+#else
+      return false;
+#endif
   }
   return false;
 }
@@ -507,6 +586,8 @@ const char* sadKernelName(SadKernel kernel) {
       return "avx2";
     case SadKernel::kAvx512:
       return "avx512";
+    case SadKernel::kNeon:
+      return "neon";
   }
   return "?";
 }
@@ -519,8 +600,8 @@ SadKernel automaticSadKernel() {
   static const SadKernel chosen = [] {
     const char* forced = std::getenv("HDR_STEREO_SAD_KERNEL");
     if (forced != nullptr && *forced != '\0' && std::string(forced) != "auto") {
-      for (SadKernel k :
-           {SadKernel::kPortable, SadKernel::kSse2, SadKernel::kAvx2, SadKernel::kAvx512}) {
+      for (SadKernel k : {SadKernel::kPortable, SadKernel::kSse2, SadKernel::kAvx2,
+                          SadKernel::kAvx512, SadKernel::kNeon}) {
         if (std::string(forced) != sadKernelName(k)) continue;
         if (!sadKernelAvailable(k)) {
           throw std::invalid_argument(std::string("HDR_STEREO_SAD_KERNEL = ") + forced +
@@ -529,8 +610,9 @@ SadKernel automaticSadKernel() {
         return k;
       }
       throw std::invalid_argument(std::string("HDR_STEREO_SAD_KERNEL = '") + forced +
-                                  "' must be auto, portable, sse2, avx2 or avx512");
+                                  "' must be auto, portable, sse2, avx2, avx512 or neon");
     }
+    if (sadKernelAvailable(SadKernel::kNeon)) return SadKernel::kNeon;
     if (sadKernelAvailable(SadKernel::kAvx512)) return SadKernel::kAvx512;
     if (sadKernelAvailable(SadKernel::kAvx2)) return SadKernel::kAvx2;
     if (sadKernelAvailable(SadKernel::kSse2)) return SadKernel::kSse2;
@@ -602,6 +684,11 @@ void matchRowBand(const SadKernelConfig& config, const cv::Mat& left, const cv::
 #ifdef HDR_STEREO_HAVE_SSE2
     case SadKernel::kSse2:
       match_band = sse2::matchBand;
+      break;
+#endif
+#ifdef HDR_STEREO_HAVE_NEON
+    case SadKernel::kNeon:
+      match_band = neon::matchBand;
       break;
 #endif
     default:

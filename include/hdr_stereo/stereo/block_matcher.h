@@ -27,11 +27,13 @@ enum class Prefilter {
 // The SAD kernel's instruction set. Every path gives bit-identical disparities
 // and confidences; they differ only in speed.
 enum class SadKernel {
-  kAuto,      // HDR_STEREO_SAD_KERNEL (auto, portable, sse2, avx2, avx512) if set, else the fastest
+  kAuto,      // HDR_STEREO_SAD_KERNEL (auto, portable, sse2, avx2, avx512, neon) if set, else the
+              // fastest
   kPortable,  // plain C++, any CPU
   kSse2,      // x86-64 baseline
   kAvx2,      // chosen at run time on CPUs that have it; the build stays plain x86-64
   kAvx512,    // AVX-512BW, likewise; disparity counts not a multiple of 32 run the AVX2 loop
+  kNeon,      // AArch64 Advanced SIMD (part of every AArch64 CPU)
 };
 
 // Whether this build and CPU can run the kernel (kAuto: always).
