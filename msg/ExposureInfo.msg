@@ -40,6 +40,8 @@ uint8 MERGE_BY_MODE=0
 uint8 MERGE_SET=1      # one of an exposure set: set_index of set_size (cycle, adaptive probe)
 uint8 MERGE_GROUP=2    # merged with the ~merge_frames frames around it (auto, fixed, sweep)
 uint8 MERGE_NONE=3     # not merged (the paper's probe frames)
+uint8 MERGE_LOST=4     # set_index of set_size, but taken at another exposure (mid-transition,
+                       # a command not taken): not merged; the set completes without it
 uint8 merge
 uint32 set_index            # position in its set [0..set_size-1]
 uint32 set_size             # frames in its set
@@ -64,8 +66,8 @@ uint8 response_delay_source
 # Whether the frame was taken mid-transition, from each eye's applied exposure
 # as the backend reports it (exposure::checkFrameExposure: the dc1394 backend's
 # read-back and embedded frame info of both cameras, the simulator's state).
-# Such a frame is MERGE_NONE and samples no probe; effective_setting is the
-# left eye's.
+# Such a frame is MERGE_LOST (a set member) or MERGE_NONE and samples no
+# probe; effective_setting is the left eye's.
 uint8 TRANSITION_NONE=0
 uint8 TRANSITION_EYES_APART=1          # the eyes at different exposures: stereo_node drops it
 uint8 TRANSITION_SHUTTER_GAIN_APART=2  # shutter and gain of different commands: matched, not merged

@@ -246,7 +246,7 @@ TEST_F(Dc1394PairTest, FramesWithTheEyesApartAreNeverMergedOrProbed) {
       EXPECT_EQ(shown.transition, exposure::ExposureTransition::kEyesApart) << "grab " << i;
     }
     const auto& label = plan.frame;
-    const bool merges = label.merge.kind != stereo::MergeTag::Kind::kNone;
+    const bool merges = label.merge.merges();
     if (label.sample_index >= 0) scheduler.onValidCount(frame_.stamp_s, 1000);
     if ((!merges && label.sample_index < 0) || !label.effective_setting) continue;
     merged += merges;

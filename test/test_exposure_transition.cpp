@@ -93,7 +93,7 @@ TEST(ExposureTransition, SimFramesAreNeverMergedOrProbedUnderAWrongTag) {
     if (eyes_apart) {
       EXPECT_EQ(rig.lastExposure().transition, ExposureTransition::kEyesApart) << "frame " << i;
     }
-    const bool merges = label.merge.kind != stereo::MergeTag::Kind::kNone;
+    const bool merges = label.merge.merges();
     const bool probes = label.sample_index >= 0;
     merged += merges;
     probed += probes;

@@ -85,6 +85,28 @@ TEST(CycleMerger, MergesEachCompletedExposureCycle) {
   EXPECT_EQ(merger.merged().disparity.at<float>(0, 0), 8.0f);
 }
 
+// A set member taken mid-transition holds its place without its data: the
+// set completes without it, from the frames it has; a set of lost places only
+// merges nothing. Without the lost place the set never completes.
+TEST(CycleMerger, ALostPlaceCompletesTheSetWithoutIt) {
+  CycleMerger merger(5);
+  EXPECT_FALSE(merger.add(source(1, 10), MergeTag::set(0, 3)));
+  EXPECT_FALSE(merger.add(source(2, 30), MergeTag::lost(1, 3)));  // its data is not taken
+  EXPECT_TRUE(merger.add(source(3, 20), MergeTag::set(2, 3)));
+  EXPECT_EQ(merger.mergedFrames(), 3);
+  EXPECT_EQ(merger.merged().disparity.at<float>(0, 0), 3.0f);
+  EXPECT_FALSE(merger.lose(MergeTag::lost(0, 2)));
+  EXPECT_FALSE(merger.lose(MergeTag::lost(1, 2)));  // nothing to merge
+  EXPECT_FALSE(merger.add(source(4, 5), MergeTag::set(0, 2)));
+  EXPECT_TRUE(merger.lose(MergeTag::lost(1, 2)));
+  EXPECT_EQ(merger.merged().disparity.at<float>(0, 0), 4.0f);
+  EXPECT_THROW(merger.lose(MergeTag::lost(2, 2)), std::invalid_argument);
+  CycleMerger without(5);
+  EXPECT_FALSE(without.add(source(1, 10), MergeTag::set(0, 3)));
+  EXPECT_FALSE(without.add(source(2, 30), MergeTag::none()));
+  EXPECT_FALSE(without.add(source(3, 20), MergeTag::set(2, 3)));
+}
+
 // The one merge rule stereo_node and the experiments share: by the merge tag
 // the camera's scheduler gives each frame.
 TEST(CycleMerger, MergesByTheFramesMergeTag) {

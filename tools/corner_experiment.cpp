@@ -310,7 +310,7 @@ Timeline runTimeline(const Options& options, ExposureTechnique technique, double
     const auto& label = rig.lastLabel();
     t.frame_time_s.push_back(frame.stamp_s);
     t.frame_set_n.push_back(0.0);
-    if (label.merge.kind == stereo::MergeTag::Kind::kNone) continue;
+    if (label.merge.kind == stereo::MergeTag::Kind::kNone) continue;  // a lost place counts
     merged_frames.push_back(t.frame_time_s.size() - 1);
     if (!merger.add(disparity, label.merge)) continue;
     const double n = stereo::computeStatistics(merger.merged()).valid_count;

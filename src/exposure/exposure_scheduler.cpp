@@ -165,7 +165,11 @@ void ExposureScheduler::relabel(double stamp_s, double shown_setting, bool not_t
   label.effective_setting = shown_setting;
   label.settled = false;
   label.sample_index = -1;
-  label.merge = stereo::MergeTag::none();  // not the exposure its set or probe asked for
+  // Not the exposure its set or probe asked for: a set member's place is
+  // lost (the set completes without it), anything else is not merged.
+  label.merge = label.merge.kind == stereo::MergeTag::Kind::kSet
+                    ? stereo::MergeTag::lost(label.merge.index, label.merge.size)
+                    : stereo::MergeTag::none();
   if (not_taken && expected &&
       (!last_not_taken_s_ || *last_not_taken_s_ != expected->issued_after_s)) {
     ++commands_not_taken_;

@@ -28,6 +28,10 @@ MergeTag mergeTagOf(const ExposureInfo* info) {
       return MergeTag::group();
     case ExposureInfo::MERGE_NONE:
       return MergeTag::none();
+    case ExposureInfo::MERGE_LOST: {
+      const MergeTag place = set(info->set_index, info->set_size, "set_index of set_size");
+      return MergeTag::lost(place.index, place.size);
+    }
     case ExposureInfo::MERGE_BY_MODE:
     default:
       if (info->mode == ExposureInfo::MODE_BRACKET) {

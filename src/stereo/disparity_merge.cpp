@@ -56,24 +56,51 @@ void DisparityMerger::add(const DisparityImage& source) {
 
 CycleMerger::CycleMerger(int frames_per_merge) : frames_per_merge_(std::max(1, frames_per_merge)) {}
 
+void CycleMerger::place(bool tagged, uint64_t bit, bool size_changed) {
+  if (tagged != set_tagged_ || (indices_seen_ & bit) || size_changed) {
+    current_.reset();
+    indices_seen_ = 0;
+    lost_ = 0;
+  }
+  set_tagged_ = tagged;
+  indices_seen_ |= bit;
+}
+
+bool CycleMerger::setDone(bool tagged, int n_exposures) const {
+  return tagged ? indices_seen_ ==
+                      (n_exposures == 64 ? ~uint64_t{0} : (uint64_t{1} << n_exposures) - 1)
+                : current_.sourceCount() >= frames_per_merge_;
+}
+
 bool CycleMerger::add(const DisparityImage& frame, int cycle_index, int n_exposures) {
   const bool tagged =
       n_exposures > 0 && n_exposures <= 64 && cycle_index >= 0 && cycle_index < n_exposures;
   const uint64_t bit = tagged ? uint64_t{1} << cycle_index : 0;
   const bool size_changed =
       current_.sourceCount() > 0 && current_.merged().disparity.size() != frame.disparity.size();
-  if (tagged != set_tagged_ || (indices_seen_ & bit) || size_changed) {
-    current_.reset();
-    indices_seen_ = 0;
-  }
-  set_tagged_ = tagged;
-  indices_seen_ |= bit;
+  place(tagged, bit, size_changed);
   current_.add(frame);
-  const bool done = tagged ? indices_seen_ == (n_exposures == 64 ? ~uint64_t{0}
-                                                                 : (uint64_t{1} << n_exposures) - 1)
-                           : current_.sourceCount() >= frames_per_merge_;
+  const bool done = setDone(tagged, n_exposures);
   if (done) complete();
   return done;
+}
+
+bool CycleMerger::lose(const MergeTag& tag) {
+  if (tag.size < 1 || tag.size > 64 || tag.index < 0 || tag.index >= tag.size) {
+    throw std::invalid_argument("cycle merge: lost set index " + std::to_string(tag.index) +
+                                " of size " + std::to_string(tag.size) +
+                                " is outside [0, size) with size in [1, 64]");
+  }
+  place(true, uint64_t{1} << tag.index, false);
+  ++lost_;
+  if (!setDone(true, tag.size)) return false;
+  if (current_.sourceCount() == 0) {  // every place lost: nothing to merge
+    indices_seen_ = 0;
+    lost_ = 0;
+    return false;
+  }
+  complete();
+  return true;
 }
 
 bool CycleMerger::add(const DisparityImage& frame, const MergeTag& tag) {
@@ -88,6 +115,8 @@ bool CycleMerger::add(const DisparityImage& frame, const MergeTag& tag) {
       return add(frame, tag.index, tag.size);
     case MergeTag::Kind::kGroup:
       return add(frame, 0, 0);
+    case MergeTag::Kind::kLost:
+      return lose(tag);
     case MergeTag::Kind::kNone:
       return false;
   }
@@ -97,9 +126,10 @@ bool CycleMerger::add(const DisparityImage& frame, const MergeTag& tag) {
 void CycleMerger::complete() {
   merged_.disparity = current_.merged().disparity.clone();
   merged_.confidence = current_.merged().confidence.clone();
-  merged_frames_ = current_.sourceCount();
+  merged_frames_ = current_.sourceCount() + lost_;
   current_.reset();
   indices_seen_ = 0;
+  lost_ = 0;
 }
 
 DisparityImage mergeByConfidence(const std::vector<DisparityImage>& sources) {

@@ -36,9 +36,12 @@ class DisparityMerger {
 // - kGroup: merged with the frames_per_merge frames around it (auto, fixed,
 //   sweep, or frames without a label);
 // - kNone: not merged (the paper's probe: its settling frames are at settings
-//   in transition and its samples 0.24 s apart).
+//   in transition and its samples 0.24 s apart);
+// - kLost: `index` of a set of `size`, but taken at another exposure (mid
+//   transition, or a command not taken): not merged, its place in the set
+//   counts as held, so that the set completes without it.
 struct MergeTag {
-  enum class Kind { kSet, kGroup, kNone };
+  enum class Kind { kSet, kGroup, kNone, kLost };
   Kind kind = Kind::kGroup;
   int index = 0;
   int size = 0;
@@ -46,6 +49,9 @@ struct MergeTag {
   static MergeTag set(int index, int size) { return {Kind::kSet, index, size}; }
   static MergeTag group() { return {Kind::kGroup, 0, 0}; }
   static MergeTag none() { return {Kind::kNone, 0, 0}; }
+  static MergeTag lost(int index, int size) { return {Kind::kLost, index, size}; }
+  // The frame's data joins a merge (a set member or a group).
+  bool merges() const { return kind == Kind::kSet || kind == Kind::kGroup; }
 };
 
 // Groups a stream of frames into exposure sets and merges each one as it
@@ -61,10 +67,15 @@ class CycleMerger {
   explicit CycleMerger(int frames_per_merge = 5);
   // True when this frame completed a cycle; merged() then holds its merge.
   bool add(const DisparityImage& frame, int cycle_index, int n_exposures);
-  // The same by the frame's merge tag; a kNone frame is not merged (false).
+  // The same by the frame's merge tag; a kNone frame is not merged (false),
+  // a kLost one holds its place only (lose()).
   bool add(const DisparityImage& frame, const MergeTag& tag);
+  // A kLost frame's place: the set holds its index without its data; true
+  // when that completed a set holding at least one frame (merged() then has it).
+  bool lose(const MergeTag& tag);
   const DisparityImage& merged() const { return merged_; }
-  // Frames in the last completed set: the last mergedFrames() frames added.
+  // Frames in the last completed set: the last mergedFrames() frames added
+  // (lost places included).
   int mergedFrames() const { return merged_frames_; }
 
  private:
@@ -74,7 +85,11 @@ class CycleMerger {
   uint64_t indices_seen_ = 0;  // bit i: the current set holds cycle index i
   bool set_tagged_ = false;    // the current set is of tagged frames
   int frames_per_merge_;
+  int lost_ = 0;  // places of the current set held by lost frames
 
+  // Starts a new set when `bit` is held already (or tagging or size changed).
+  void place(bool tagged, uint64_t bit, bool size_changed);
+  bool setDone(bool tagged, int n_exposures) const;
   void complete();
 };
 

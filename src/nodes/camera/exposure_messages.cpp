@@ -32,6 +32,8 @@ uint8_t mergeOf(const hdr_stereo::stereo::MergeTag& tag) {
       return ExposureInfo::MERGE_GROUP;
     case hdr_stereo::stereo::MergeTag::Kind::kNone:
       return ExposureInfo::MERGE_NONE;
+    case hdr_stereo::stereo::MergeTag::Kind::kLost:
+      return ExposureInfo::MERGE_LOST;
   }
   return ExposureInfo::MERGE_GROUP;
 }

@@ -111,6 +111,30 @@ cv::Mat Stereo::prepare(const sensor_msgs::Image& image, const sensor_msgs::Came
   return rectified;
 }
 
+void Stereo::dropEyesApart(const hdr_stereo::ExposureInfo& exposure,
+                           const sensor_msgs::CameraInfo& left_info,
+                           const sensor_msgs::CameraInfo& right_info) {
+  char what[160];
+  std::snprintf(what, sizeof(what), "eyes exposed at settings %.2f and %.2f",
+                exposure.effective_setting, exposure.right_effective_setting);
+  drops_.skip("eyes_apart", what);
+  // Its place in its exposure set is lost: the set completes without it.
+  if (!output_.wantsMerge()) return;
+  try {
+    const hdr_stereo::stereo::MergeTag tag = mergeTagOf(&exposure);
+    if (tag.kind != hdr_stereo::stereo::MergeTag::Kind::kLost || !merger_.lose(tag)) return;
+    hdr_stereo::stereo::MatcherParams params;
+    {
+      std::lock_guard<std::mutex> lock(matcher_mutex_);
+      params = matcher_.params();
+    }
+    output_.publishMerged(merger_.merged(), fromCameraInfo(left_info, right_info), params,
+                          left_info.header, principalPointOffset(left_info, right_info));
+  } catch (const std::exception& error) {
+    ROS_WARN_THROTTLE(5.0, "stereo_node: frame not merged: %s", error.what());
+  }
+}
+
 void Stereo::match(const sensor_msgs::ImageConstPtr& left_msg,
                    const sensor_msgs::CameraInfoConstPtr& left_info,
                    const sensor_msgs::ImageConstPtr& right_msg,
@@ -121,10 +145,7 @@ void Stereo::match(const sensor_msgs::ImageConstPtr& left_msg,
   // transitions", the measurement that decided dropping over compensating).
   auto exposure = exposures_.at(left_info->header.stamp);
   if (exposure && exposure->transition == hdr_stereo::ExposureInfo::TRANSITION_EYES_APART) {
-    char what[160];
-    std::snprintf(what, sizeof(what), "eyes exposed at settings %.2f and %.2f",
-                  exposure->effective_setting, exposure->right_effective_setting);
-    drops_.skip("eyes_apart", what);
+    dropEyesApart(*exposure, *left_info, *right_info);
     return;
   }
   hdr_stereo::StereoCameraModel model;

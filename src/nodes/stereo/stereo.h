@@ -51,6 +51,11 @@ class Stereo {
              const sensor_msgs::CameraInfoConstPtr& left_info,
              const sensor_msgs::ImageConstPtr& right_msg,
              const sensor_msgs::CameraInfoConstPtr& right_info);
+  // A pair the camera tagged with its eyes exposed apart: counted as dropped,
+  // its place in its exposure set lost (the set may complete without it).
+  void dropEyesApart(const hdr_stereo::ExposureInfo& exposure,
+                     const sensor_msgs::CameraInfo& left_info,
+                     const sensor_msgs::CameraInfo& right_info);
 
   StereoNodeParams params_;
   boost::recursive_mutex reconfigure_mutex_;
