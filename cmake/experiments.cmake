@@ -25,6 +25,10 @@ if(TARGET test_bracket_eval)
     HDR_STEREO_BRACKET_EVAL="$<TARGET_FILE:bracket_eval>")
 endif()
 
+# Why a pair with its eyes exposed apart is dropped, not compensated
+# (doc/exposure.md, "Exposure transitions").
+hdr_stereo_add_tool(eyes_apart_study tools/eyes_apart_study.cpp hdr_stereo_eval)
+
 # Data of the paper's Fig. 2, 3 and 4 (tools/plot_figures draws them).
 hdr_stereo_add_tool(paper_figures tools/paper_figures.cpp hdr_stereo_eval)
 target_compile_definitions(paper_figures PRIVATE HDR_STEREO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
