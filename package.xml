@@ -64,5 +64,6 @@
   <test_depend>image_proc</test_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml" />
+    <nodelet plugin="${prefix}/config/soak_monitor_nodelet.xml" />
   </export>
 </package>

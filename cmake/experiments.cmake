@@ -7,8 +7,16 @@ hdr_stereo_add_tool(corner_experiment tools/corner_experiment.cpp hdr_stereo_eva
 # simulator's ground truth and stops the run (launch/hdr_stereo_sim.launch).
 hdr_stereo_add_node(sim_run_monitor src/nodes/sim_run_monitor.cpp)
 target_link_libraries(sim_run_monitor hdr_stereo_eval)
-# scripts/soak's measuring node (launch/soak.launch).
+# scripts/soak's measuring node (launch/soak.launch), and the same as a nodelet
+# in the pipeline's manager (config/soak_monitor_nodelet.xml), where the clouds
+# reach it as pointers.
 hdr_stereo_add_node(soak_monitor src/nodes/soak_monitor.cpp)
+add_library(hdr_stereo_soak_monitor SHARED src/nodes/soak/soak_monitor_nodelet.cpp)
+hdr_stereo_configure(hdr_stereo_soak_monitor)
+target_link_libraries(hdr_stereo_soak_monitor hdr_stereo_ros)
+install(TARGETS hdr_stereo_soak_monitor
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 
 hdr_stereo_add_tool(drive_experiment tools/drive_experiment.cpp hdr_stereo_eval)
 

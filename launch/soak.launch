@@ -58,12 +58,20 @@
     <arg name="manager" value="soak_manager" if="$(arg nodelets)" />
   </include>
 
-  <node pkg="hdr_stereo" type="soak_monitor" name="soak_monitor" output="screen" required="true">
+  <!-- In the manager the clouds reach it as pointers (a 1280x960 points2 is
+       39 MB); it ends the manager, and so the run, when it is done. -->
+  <group ns="soak_monitor">
     <param name="duration" value="$(arg duration)" />
     <param name="output_dir" value="$(arg output_dir)" />
+  </group>
+  <node if="$(arg nodelets)" pkg="nodelet" type="nodelet" name="soak_monitor"
+        args="load hdr_stereo/soak_monitor soak_manager" output="screen" required="true">
     <!-- The processes sampled (by name: soak_manager, not the main job's
          pipeline_manager, which may run beside it): the manager holds all three. -->
-    <rosparam if="$(arg nodelets)" param="nodes">[soak_manager]</rosparam>
-    <rosparam unless="$(arg nodelets)" param="nodes">[camera, stereo, mapper]</rosparam>
+    <rosparam param="nodes">[soak_manager]</rosparam>
+  </node>
+  <node unless="$(arg nodelets)" pkg="hdr_stereo" type="soak_monitor" name="soak_monitor"
+        output="screen" required="true">
+    <rosparam param="nodes">[camera, stereo, mapper]</rosparam>
   </node>
 </launch>
