@@ -146,6 +146,45 @@ HDR_STEREO_INLINE int decideWord(const Reg (&sad)[kRegs], bool test_uniqueness, 
   return __builtin_ctzll(best_bits[0]);
 }
 
+// decideWord for 65 to 128 costs (two mask words, 128 disparities of a
+// Bumblebee XB3's 1280x960): the same broadcast minimum and vector threshold;
+// the winner is the lowest set bit over both words, and the uniqueness test
+// clears the winner's neighbours by index, as isUnique (they may straddle the
+// words). Same results as bestIndex and isUnique.
+template <int kRegs>
+HDR_STEREO_INLINE int decideTwoWords(const Reg (&sad)[kRegs], bool test_uniqueness, Reg q,
+                                     bool q_full, int* min_cost, bool* unique) {
+  static_assert(kRegs * kLanes > 64 && kRegs * kLanes <= 128, "two mask words");
+  Reg min_v = sad[0];
+  for (int b = 1; b < kRegs; ++b) min_v = Lanes::min(min_v, sad[b]);
+  min_v = Lanes::broadcastMin(min_v);
+  *min_cost = Lanes::firstLane(min_v);
+  Mask at_best[kRegs];
+  for (int b = 0; b < kRegs; ++b) at_best[b] = Lanes::equal(sad[b], min_v);
+  uint64_t best_bits[kMaskWords];
+  maskBits<kRegs>(at_best, best_bits);
+  const int best_k =
+      best_bits[0] != 0 ? __builtin_ctzll(best_bits[0]) : 64 + __builtin_ctzll(best_bits[1]);
+  if (test_uniqueness) {
+    const Reg product = q_full ? min_v : Lanes::mulhiUnsigned(min_v, q);
+    const Reg excess = Lanes::min(product, Lanes::sub(Lanes::set1(kMaxCost - 1), min_v));
+    const Reg limit = Lanes::add(Lanes::add(min_v, excess), Lanes::set1(1));
+    Mask close[kRegs];
+    for (int b = 0; b < kRegs; ++b) close[b] = Lanes::greater(limit, sad[b]);
+    uint64_t close_bits[kMaskWords];
+    maskBits<kRegs>(close, close_bits);
+    uint64_t others = 0;
+    for (int w = 0; w < 2; ++w) {
+      const int low = best_k - 1 - 64 * w;
+      const uint64_t neighbours =
+          low >= 64 || low < -2 ? 0 : (low >= 0 ? uint64_t{7} << low : uint64_t{7} >> -low);
+      others |= close_bits[w] & ~neighbours;
+    }
+    *unique = others == 0;
+  }
+  return best_k;
+}
+
 // Right-image minima for the left-right check: the left pixel's cost at index k
 // belongs to right pixel (base + k), so both are walked contiguously. With each
 // minimum, the first left column that reaches it: columns come in increasing
@@ -273,8 +312,9 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
     Reg sad[kRegs];
     for (int b = 0; b < kRegs; ++b) sad[b] = Lanes::zero();
     RightMinima<kRegs> right_minima;
-    // Up to 64 disparities: decideWord.
+    // Up to 64 disparities: decideWord; up to 128: decideTwoWords.
     constexpr bool kOneWord = kRegs * kLanes <= 64;
+    constexpr bool kTwoWords = !kOneWord && kRegs * kLanes <= 128;
     const bool uniqueness_in_word = s.uniqueness_q16 > 0;
     const bool q_full = s.uniqueness_q16 > 0xffff;
     const Reg q_v = Lanes::set1(static_cast<int16_t>(s.uniqueness_q16 & 0xffff));
@@ -332,6 +372,11 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
           best_k =
               decideWord<kRegs>(masked_sad, uniqueness_in_word, q_v, q_full, &min_cost, &unique);
           accepted = unique;
+        } else if constexpr (kTwoWords) {
+          bool unique = true;
+          best_k = decideTwoWords<kRegs>(masked_sad, uniqueness_in_word, q_v, q_full, &min_cost,
+                                         &unique);
+          accepted = unique;
         } else {
           best_k = bestIndex<kRegs>(masked_sad, &min_cost);
           if (s.uniqueness_q16 > 0) {
@@ -344,6 +389,10 @@ void matchRows(const SadKernelConfig& config, const BandSetup& s, const cv::Mat&
       } else if constexpr (kOneWord) {
         bool unique = true;
         best_k = decideWord<kRegs>(sad, uniqueness_in_word, q_v, q_full, &min_cost, &unique);
+        accepted = unique;
+      } else if constexpr (kTwoWords) {
+        bool unique = true;
+        best_k = decideTwoWords<kRegs>(sad, uniqueness_in_word, q_v, q_full, &min_cost, &unique);
         accepted = unique;
       } else {
         best_k = bestIndex<kRegs>(sad, &min_cost);
