@@ -243,7 +243,10 @@ TEST(ProbeGapsAdaptive, AGapInTheCycleRestartsNothing) {
   EXPECT_EQ(scheduler.probeRestarts(), 0);
 }
 
-TEST(ProbeGapsAdaptive, AProbeFrameNotAtItsSettingRestartsTheProbe) {
+// The frame is there but at another exposure (a command not taken, or
+// taken late): that setting alone is commanded again after the probe's
+// others, not the whole probe.
+TEST(ProbeGapsAdaptive, AProbeFrameNotAtItsSettingIsTakenAgain) {
   ExposureScheduler scheduler(adaptiveConfig(), kFramePeriod, kSpanDb);
   // Commands 1 .. 8 are the first probe's; the third is not taken.
   const FaultyRun r = runFaulty(scheduler, 60, {}, {3});
@@ -251,7 +254,8 @@ TEST(ProbeGapsAdaptive, AProbeFrameNotAtItsSettingRestartsTheProbe) {
   EXPECT_EQ(scheduler.commandsNotTaken(), 1);
   ASSERT_GE(r.results.size(), 1u);
   EXPECT_TRUE(r.results[0].limits_updated) << r.results[0].status;
-  EXPECT_EQ(r.results[0].restarts, 1);
+  EXPECT_EQ(r.results[0].restarts, 0);
+  EXPECT_EQ(scheduler.probeRestarts(), 0);
   EXPECT_EQ(r.results[0].covered_count, 100u);
   expectSamplesAtTheirSettings(r, adaptiveFirstProbeSettings());
 }

@@ -183,6 +183,16 @@ void ExposureScheduler::relabel(double stamp_s, double shown_setting, bool not_t
   if (sampled) {
     probe_.sample_stamps[sample].reset();
     if (probe_.consecutive) {
+      // The frame showed another exposure (a command taken late, eyes or
+      // features mid-transition): that setting is taken again after the
+      // probe's others, once per setting at most; beyond, it is lost.
+      if (probe_.retaken < static_cast<int>(probe_.settings.size())) {
+        ++probe_.retaken;
+        probe_.retakes.push_back(static_cast<size_t>(sample));
+        probe_.active = true;
+        probe_.evaluating = false;
+        return;
+      }
       onGap(stamp_s, 0);  // that setting's frame is lost
       return;
     }

@@ -89,11 +89,18 @@ void ExposureScheduler::adaptiveFrame(double stamp_s, FramePlan* plan) {
   }
   if (probe_.consecutive) {
     // One setting a frame; the response delay tells which frame shows which.
-    const int index = static_cast<int>(probe_.next++);
+    // Then the settings whose frame showed another exposure, again.
     const int size = static_cast<int>(probe_.settings.size());
+    int index = 0;
+    if (probe_.next < probe_.settings.size()) {
+      index = static_cast<int>(probe_.next++);
+    } else {
+      index = static_cast<int>(probe_.retakes.front());
+      probe_.retakes.pop_front();
+    }
     command(probe_.settings[index], FrameRole::kProbe, 0, stamp_s, plan,
             stereo::MergeTag::set(index, size));
-    if (index + 1 == size) {
+    if (probe_.next == probe_.settings.size() && probe_.retakes.empty()) {
       probe_.active = false;
       probe_.evaluating = true;
       probe_.finished_s = stamp_s + config_.response_delay_s + frame_period_s_;

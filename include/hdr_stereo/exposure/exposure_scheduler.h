@@ -136,6 +136,10 @@ class ExposureScheduler {
     bool consecutive = false;  // adaptive with a known delay: one frame per setting
     int id = 0;
     int restarts = 0;  // times this probe started again after missing frames
+    // Consecutive probe: settings whose frame showed another exposure, to be
+    // commanded again after the others; how many were.
+    std::deque<size_t> retakes;
+    int retaken = 0;
   };
 
   // Frames missing between the last frame and the one stamped `stamp_s`.
