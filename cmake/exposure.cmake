@@ -10,7 +10,8 @@ target_sources(hdr_stereo_core PRIVATE
   src/exposure/scheduler_config.cpp
   src/exposure/exposure_scheduler.cpp
   src/exposure/scheduler_probe.cpp
-  src/exposure/exposure_transition.cpp)
+  src/exposure/exposure_transition.cpp
+  src/exposure/eye_level_check.cpp)
 
 hdr_stereo_add_gtest(test_exposure_space test/test_exposure_space.cpp)
 hdr_stereo_add_gtest(test_exposure_cycle_pattern test/test_exposure_cycle_pattern.cpp)

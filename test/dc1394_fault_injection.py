@@ -18,8 +18,10 @@ TRANS = "src/exposure/exposure_transition.cpp"
 BASIC, PAIR = "test_camera_dc1394", "test_camera_dc1394_pair"
 SIM_TRANS = "test_exposure_transition"
 # The transition rule with its per-eye comparison taken out (the detection off).
-EYES_OFF = (TRANS, "if (frame.true_exposure && frame.true_exposure_right) {", "if (frame.true_exposure && frame.true_exposure_right && false) {")
+EYES_OFF = (TRANS, "if (frame.true_exposure && frame.true_exposure_right && frame.left_exposure_reported &&", "if (frame.true_exposure && frame.true_exposure_right && false &&")
 CURVE_OFF = (TRANS, "if (*eye && !onTheCurve(**eye, space)) {", "if (*eye && !onTheCurve(**eye, space) && false) {")
+# The level rule's decision taken out (eyes never apart by their levels).
+LEVELS_OFF = ("src/exposure/eye_level_check.cpp", "  if (!apart && ratio->log_ratio) {", "  apart = false;\n  if (!apart && ratio->log_ratio) {")
 # (name, [(file, fix, undone)], test filter, test binary)
 muts = [
  # First pass.
@@ -55,6 +57,9 @@ muts = [
  # Exposure transitions: the same rule on the simulator and on the fake bus.
  ("T1 transitions detected (sim)", [EYES_OFF, CURVE_OFF], "SimFramesAreNeverMergedOrProbedUnderAWrongTag", SIM_TRANS),
  ("T2 transitions detected (fake bus)", [EYES_OFF, CURVE_OFF], "FramesWithTheEyesApartAreNeverMergedOrProbed", PAIR),
+ # Without read-back: the eyes' levels tell them apart.
+ ("T3 eyes apart by levels (sim)", [LEVELS_OFF], "WithoutReadBackFramesWithTheEyesApartAreNeverMergedOrProbed", SIM_TRANS),
+ ("T4 eyes apart by levels (fake bus)", [LEVELS_OFF], "WithoutFrameInfoTheLevelsKeepEyesApartFramesOut", PAIR),
  ("P8 MSB-aligned depth", [(FRAME, "if (bits < 16 && msbAligned(values, bits)) bits = 16;", "if (bits < 0 && msbAligned(values, bits)) bits = 16;")], "MsbAlignedTwelveBitMonoKeepsItsTopByte", PAIR),
 ]
 only = sys.argv[1:]

@@ -6,7 +6,9 @@
 // shifted by lost packets, and the features memory channel 0 leaves in auto.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -212,56 +214,112 @@ TEST_F(Dc1394PairTest, EachEyeHasItsOwnReadBackDelaysAndStamps) {
 // each frame's per-eye exposure from the backend (read-back, delays, frame
 // info): no frame is merged or probed unless both cameras, by the fake's
 // own record of what each delivered, were at the label's exposure.
-TEST_F(Dc1394PairTest, FramesWithTheEyesApartAreNeverMergedOrProbed) {
-  auto left = add(absoluteCamera(kLeft, 10));
-  auto right = add(absoluteCamera(kRight, 20));
-  left->shutter_delay_frames = left->gain_delay_frames = right->gain_delay_frames = 2;
-  right->shutter_delay_frames = 3;
-  right->phase_s = 0.4 / 30.0;
-  for (auto* eye : {left.get(), right.get()}) eye->level_per_exposure = 4000.0;
-  options_.measure_response_delay = true;
-  auto camera = make();
-  for (int i = 0; i < 80 && !camera->status().delays_measured; ++i) {
-    ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
-    camera->commandExposure({0.005, 0.0});
-  }
-  ASSERT_TRUE(camera->status().delays_measured) << camera->status().delay_measurement;
-  const exposure::ExposureSpace space(camera->exposureRange(), camera->framePeriod());
-  exposure::SchedulerConfig config;
-  config.response_delay_s = camera->status().shutter_delay_frames * camera->framePeriod();
-  exposure::ExposureScheduler scheduler(config, camera->framePeriod(), space.spanDb());
-  const auto near = [](const Exposure& a, const Exposure& b) {
-    return std::abs(a.shutter_s - b.shutter_s) <= 0.01 * b.shutter_s &&
-           std::abs(a.gain_db - b.gain_db) <= 0.05;
-  };
-  int merged = 0, apart = 0, wrong = 0;
-  for (int i = 0; i < 300; ++i) {
-    ASSERT_TRUE(camera->grab(&frame_, &error_)) << error_;
-    auto plan = scheduler.onFrame(frame_.stamp_s);
-    const auto shown = exposure::labelByFrameExposure(frame_, space, false, &scheduler, &plan);
-    if (plan.command) camera->commandExposure(space.toExposure(*plan.command));
-    const Exposure l = left->delivered.back().exposure, r = right->delivered.back().exposure;
-    if (!near(l, r)) {
-      ++apart;
-      EXPECT_EQ(shown.transition, exposure::ExposureTransition::kEyesApart) << "grab " << i;
+struct EyesApartRun {
+  int apart = 0;         // frames whose eyes were apart, by the fake's record
+  int apart_seen = 0;    // of which the eyes' pictures differ (not both clipped alike)
+  int missed = 0;        // eyes apart in their pictures, not tagged
+  int false_alarms = 0;  // tagged apart, eyes at one exposure
+  int merged = 0;
+  int wrong = 0;  // merged or probed under a wrong tag
+};
+
+class Dc1394EyesApartTest : public Dc1394PairTest {
+ protected:
+  // `embedded`: the cameras embed SHUTTER and GAIN in their frames (else the
+  // backend can only infer each eye's exposure, and `levels` decides).
+  EyesApartRun run(bool embedded, exposure::EyeLevelCheck* levels) {
+    EyesApartRun out;
+    auto left = add(absoluteCamera(kLeft, 10));
+    auto right = add(absoluteCamera(kRight, 20));
+    left->shutter_delay_frames = left->gain_delay_frames = right->gain_delay_frames = 2;
+    right->shutter_delay_frames = 3;
+    right->phase_s = 0.4 / 30.0;
+    for (auto* eye : {left.get(), right.get()}) {
+      eye->level_per_exposure = 4000.0;
+      if (embedded) eye->registers[kDc1394FrameInfoRegister] = kDc1394RegisterPresent;
     }
-    const auto& label = plan.frame;
-    const bool merges = label.merge.merges();
-    if (label.sample_index >= 0) scheduler.onValidCount(frame_.stamp_s, 1000);
-    if ((!merges && label.sample_index < 0) || !label.effective_setting) continue;
-    merged += merges;
-    const Exposure tagged = space.toExposure(*label.effective_setting);
-    const bool right_tag = near(l, tagged) && near(r, tagged);
-    wrong += !right_tag;
-    EXPECT_TRUE(right_tag) << "grab " << i << " tagged " << *label.effective_setting << ": left "
-                           << l.shutter_s << " s " << l.gain_db << " dB, right " << r.shutter_s
-                           << " s " << r.gain_db << " dB";
+    options_.measure_response_delay = true;
+    auto camera = make();
+    for (int i = 0; i < 80 && !camera->status().delays_measured; ++i) {
+      EXPECT_TRUE(camera->grab(&frame_, &error_)) << error_;
+      camera->commandExposure({0.005, 0.0});
+    }
+    EXPECT_TRUE(camera->status().delays_measured) << camera->status().delay_measurement;
+    EXPECT_EQ(camera->status().embedded_exposure, embedded);
+    const exposure::ExposureSpace space(camera->exposureRange(), camera->framePeriod());
+    exposure::SchedulerConfig config;
+    config.response_delay_s = camera->status().shutter_delay_frames * camera->framePeriod();
+    exposure::ExposureScheduler scheduler(config, camera->framePeriod(), space.spanDb());
+    const auto near = [](const Exposure& a, const Exposure& b) {
+      return std::abs(a.shutter_s - b.shutter_s) <= 0.01 * b.shutter_s &&
+             std::abs(a.gain_db - b.gain_db) <= 0.05;
+    };
+    // The fake's picture at an exposure (FakeCamera::pixels), black at 0 and
+    // 1 and white from 254 up alike (clipped: no level to compare, no texture).
+    const auto level = [&](const Exposure& e) {
+      const double v =
+          std::min(255.0, std::round(4000.0 * e.shutter_s * std::pow(10.0, e.gain_db / 20.0)));
+      return v <= 1.0 ? 0.0 : v >= 254.0 ? 255.0 : v;
+    };
+    for (int i = 0; i < 300; ++i) {
+      EXPECT_TRUE(camera->grab(&frame_, &error_)) << error_;
+      EXPECT_EQ(frame_.left_exposure_reported, embedded);
+      EXPECT_EQ(frame_.right_exposure_reported, embedded);
+      auto plan = scheduler.onFrame(frame_.stamp_s);
+      const auto shown =
+          exposure::labelByFrameExposure(frame_, space, false, &scheduler, &plan, nullptr, levels);
+      if (plan.command) camera->commandExposure(space.toExposure(*plan.command));
+      const Exposure l = left->delivered.back().exposure, r = right->delivered.back().exposure;
+      const bool tagged = shown.transition == exposure::ExposureTransition::kEyesApart;
+      const bool seen = level(l) != level(r);
+      out.apart += !near(l, r);
+      out.apart_seen += seen;
+      out.missed += seen && !tagged;
+      out.false_alarms += tagged && near(l, r);
+      EXPECT_TRUE(tagged || !(embedded ? !near(l, r) : seen)) << "grab " << i;
+      const auto& label = plan.frame;
+      const bool merges = label.merge.merges();
+      if (label.sample_index >= 0) scheduler.onValidCount(frame_.stamp_s, 1000);
+      if ((!merges && label.sample_index < 0) || !label.effective_setting) continue;
+      out.merged += merges;
+      const Exposure tag = space.toExposure(*label.effective_setting);
+      // With the read-back: at the tag's exposure. From the levels alone: the
+      // pictures the tag's exposure gives (eyes clipped alike are one pair).
+      const bool right_tag = embedded ? near(l, tag) && near(r, tag)
+                                      : level(l) == level(tag) && level(r) == level(tag);
+      out.wrong += !right_tag;
+      EXPECT_TRUE(right_tag) << "grab " << i << " tagged " << *label.effective_setting << ": left "
+                             << l.shutter_s << " s " << l.gain_db << " dB, right " << r.shutter_s
+                             << " s " << r.gain_db << " dB";
+    }
+    return out;
   }
-  EXPECT_GE(apart, 50);   // the case is there
-  EXPECT_GE(merged, 20);  // and frames still merge
-  EXPECT_EQ(wrong, 0);
-  RecordProperty("eyes_apart", apart);
-  RecordProperty("merged", merged);
+};
+
+TEST_F(Dc1394EyesApartTest, FramesWithTheEyesApartAreNeverMergedOrProbed) {
+  const auto out = run(true, nullptr);
+  EXPECT_GE(out.apart, 50);   // the case is there
+  EXPECT_GE(out.merged, 20);  // and frames still merge
+  EXPECT_EQ(out.wrong, 0);
+  RecordProperty("eyes_apart", out.apart);
+  RecordProperty("merged", out.merged);
+}
+
+// The same pair without embedded frame info: each eye's exposure is only
+// inferred from the writes and the delays, so the eyes' levels tell them apart.
+TEST_F(Dc1394EyesApartTest, WithoutFrameInfoTheLevelsKeepEyesApartFramesOut) {
+  exposure::EyeLevelCheck levels;
+  const auto out = run(false, &levels);
+  EXPECT_GE(out.apart_seen, 50);
+  EXPECT_GE(out.merged, 20);
+  EXPECT_EQ(out.wrong, 0);
+  RecordProperty("eyes_apart", out.apart);
+  RecordProperty("eyes_apart_in_their_pictures", out.apart_seen);
+  RecordProperty("missed", out.missed);
+  RecordProperty("false_alarms", out.false_alarms);
+  RecordProperty("merged", out.merged);
+  std::printf("eyes apart %d (%d in their pictures), missed %d, false alarms %d, merged %d\n",
+              out.apart, out.apart_seen, out.missed, out.false_alarms, out.merged);
 }
 
 // A consumer slower than the camera: frames pile up in the ring. A command

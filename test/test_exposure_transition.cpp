@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <string>
 
@@ -68,7 +69,7 @@ bool exposedAt(const std::optional<camera::Exposure>& eye, const camera::Exposur
 // The simulator with the realistic preset's transition effects (and only
 // those, at a size that renders fast), bracketing under the adaptive
 // scheduler: probes on consecutive frames, then cycles.
-TEST(ExposureTransition, SimFramesAreNeverMergedOrProbedUnderAWrongTag) {
+eval::RigOptions transitionRig() {
   eval::RigOptions options;
   options.scene = "corner_lamp";
   options.width = 64;
@@ -78,7 +79,11 @@ TEST(ExposureTransition, SimFramesAreNeverMergedOrProbedUnderAWrongTag) {
       options.without.push_back(effect);
     }
   }
-  eval::ExperimentRig rig(options);
+  return options;
+}
+
+TEST(ExposureTransition, SimFramesAreNeverMergedOrProbedUnderAWrongTag) {
+  eval::ExperimentRig rig(transitionRig());
   std::map<std::string, int> seen;  // frames by what really happened
   int merged = 0, probed = 0, wrong = 0;
   for (int i = 0; i < 400; ++i) {
@@ -119,6 +124,85 @@ TEST(ExposureTransition, SimFramesAreNeverMergedOrProbedUnderAWrongTag) {
   RecordProperty("shutter_gain_apart", seen["shutter_gain_apart"]);
   RecordProperty("merged", merged);
   RecordProperty("probed", probed);
+}
+
+// The same camera withholding each eye's exposure: the eyes' levels tell
+// them apart (eye_level_check.h). No frame whose eyes were apart, by the
+// simulator's truth, is merged or probed; counted: the rule's misses (eyes
+// apart, not tagged) and false alarms (tagged, eyes in step: frames lost).
+// A frame a command late on both eyes is still labelled by the schedule:
+// levels compare the eyes, not the frame with its label.
+TEST(ExposureTransition, WithoutReadBackFramesWithTheEyesApartAreNeverMergedOrProbed) {
+  auto options = transitionRig();
+  options.report_exposure = false;
+  eval::ExperimentRig rig(options);
+  int apart = 0, missed = 0, false_alarms = 0, merged = 0, wrong = 0, late = 0;
+  int within_a_step_merged = 0;
+  for (int i = 0; i < 400; ++i) {
+    const auto frame = rig.step();
+    ASSERT_FALSE(frame.true_exposure || frame.true_exposure_right) << "frame " << i;
+    const auto& label = rig.lastLabel();
+    const auto& [l, r] = rig.camera().lastEyeExposures();
+    const bool eyes_apart = !exposedAt(r, l);
+    // Less than the finest step the scheduler commands (an explored
+    // midpoint, half a probe spacing) apart: one eye's gain a frame behind
+    // its shutter, not the eyes on different commands.
+    const bool within_a_step = std::abs(rig.space().toSetting(l) - rig.space().toSetting(r)) <
+                               50.0 / (rig.scheduler().config().probe_settings - 1);
+    const bool tagged = rig.lastExposure().transition == ExposureTransition::kEyesApart;
+    EXPECT_TRUE(rig.lastExposure().by_levels);
+    apart += eyes_apart;
+    missed += eyes_apart && !tagged;
+    false_alarms += tagged && !eyes_apart;
+    const bool merges = label.merge.merges();
+    const bool probes = label.sample_index >= 0;
+    merged += merges;
+    if (probes) rig.matchAndReport(frame);
+    if ((!merges && !probes) || !label.effective_setting) continue;
+    const camera::Exposure at = rig.space().toExposure(*label.effective_setting);
+    late += !eyes_apart && !exposedAt(l, at);
+    within_a_step_merged += eyes_apart && within_a_step;
+    wrong += eyes_apart && !within_a_step;
+    EXPECT_FALSE(eyes_apart && !within_a_step)
+        << "frame " << i << (merges ? " merged" : "") << (probes ? " probed" : "") << " as setting "
+        << *label.effective_setting << ", eyes at " << l.shutter_s << " s " << l.gain_db
+        << " dB and " << r.shutter_s << " s " << r.gain_db << " dB";
+  }
+  EXPECT_GE(apart, 30);
+  EXPECT_GE(merged, 100);
+  EXPECT_EQ(wrong, 0);
+  RecordProperty("eyes_apart", apart);
+  RecordProperty("missed", missed);
+  RecordProperty("false_alarms", false_alarms);
+  RecordProperty("merged", merged);
+  RecordProperty("late_on_both_eyes_merged_or_probed", late);
+  RecordProperty("apart_within_a_step_merged_or_probed", within_a_step_merged);
+  std::printf(
+      "eyes apart %d, missed %d, false alarms %d, merged %d, both eyes late %d, apart within a "
+      "step merged or probed %d\n",
+      apart, missed, false_alarms, merged, late, within_a_step_merged);
+}
+
+// Levels: deciles unclipped in both eyes; a frame black or white says nothing.
+TEST(ExposureTransition, EyeLevelRatioIsTakenOverTheUnclippedDeciles) {
+  cv::Mat1b left(10, 10), right(10, 10);
+  for (int i = 0; i < 100; ++i) {
+    left(i) = static_cast<uint8_t>(std::min(255, 20 + 3 * i));
+    right(i) = static_cast<uint8_t>(std::min(255, 2 * (20 + 3 * i)));
+  }
+  const auto ratio = exposure::eyeLevelRatio(left, right);
+  ASSERT_TRUE(ratio);
+  ASSERT_TRUE(ratio->log_ratio);
+  EXPECT_NEAR(*ratio->log_ratio, std::log(0.5), 0.02);  // right's clipped deciles left out
+  // One eye white: no decile to compare, a bound from those the other holds.
+  const auto white = exposure::eyeLevelRatio(cv::Mat1b(10, 10, uint8_t{255}), right);
+  ASSERT_TRUE(white);
+  EXPECT_FALSE(white->log_ratio);
+  EXPECT_FALSE(white->at_most);
+  ASSERT_TRUE(white->at_least);
+  EXPECT_NEAR(*white->at_least, std::log(253.5 / (right(9) + 0.5)), 1e-9);  // its 10 % decile
+  EXPECT_FALSE(
+      exposure::eyeLevelRatio(cv::Mat1b(10, 10, uint8_t{0}), cv::Mat1b(10, 10, uint8_t{0})));
 }
 
 }  // namespace

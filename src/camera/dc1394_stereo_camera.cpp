@@ -452,6 +452,18 @@ bool Dc1394StereoCamera::captureFrame(StereoFrame* frame, std::string* error) {
   frame->true_exposure = exposureOf(0);
   frame->true_exposure_right.reset();
   if (images.size() > 1) frame->true_exposure_right = exposureOf(1);
+  // Reported where the camera embeds the registers the frame was taken
+  // with; else inferred from the writes and the delays, which a command
+  // landing late in a frame or eyes out of phase make wrong.
+  const auto reported = [&](size_t i) {
+    return i < images.size() && cameras_[i].format.embedded_shutter_quadlet >= 0 &&
+           cameras_[i].format.embedded_gain_quadlet >= 0 &&
+           embeddedDc1394Exposure(images[i], cameras_[i].format).has_value();
+  };
+  // One camera's two eyes (interleaved) are one exposure: never apart, so
+  // as good as reported for telling them apart.
+  frame->left_exposure_reported = images.size() == 1 || reported(0);
+  frame->right_exposure_reported = images.size() == 1 || reported(1);
   frame->world_from_camera.reset();
   for (size_t i = 0; i < images.size(); ++i) eyes_[i].last_stamp_s = images[i].stamp_s;
   if (measuring_ && !measureDelay(images, left, right, &failure)) command_error_ = failure;

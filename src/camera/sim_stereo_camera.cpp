@@ -268,6 +268,12 @@ bool SimStereoCamera::grab(StereoFrame* frame, std::string* error) {
   // Each eye's applied exposure, as the dc1394 backend reports both cameras'.
   frame->true_exposure = left_exposure;
   frame->true_exposure_right = right_exposure;
+  last_eye_exposures_ = {left_exposure, right_exposure};
+  if (!options_.report_exposure) {
+    frame->true_exposure.reset();
+    frame->true_exposure_right.reset();
+    frame->left_exposure_reported = frame->right_exposure_reported = false;
+  }
   frame->eye_offset_s = 0.0;
   true_pose_ = left_pose;
   frame->world_from_camera = pose_noise_ ? pose_noise_->reported(left_pose) : left_pose;

@@ -25,6 +25,7 @@ ExperimentRig::ExperimentRig(const RigOptions& options) {
   sim.width = options.width;
   sim.height = options.height;
   sim.lamp_schedules = options.lamp_schedules;
+  sim.report_exposure = options.report_exposure;
   camera_ = std::make_unique<camera::SimStereoCamera>(sim::resolveScenePath(options.scene), sim);
   space_ =
       std::make_unique<exposure::ExposureSpace>(camera_->exposureRange(), camera_->framePeriod());
@@ -68,7 +69,8 @@ camera::StereoFrame ExperimentRig::step() {
                                   exposure::meteredLevel(left.data, left.cols, left.rows, left.step,
                                                          scheduler_->config().auto_metering));
   // Labelled by what the eyes were exposed at, as camera_node labels them.
-  last_exposure_ = exposure::labelByFrameExposure(frame, *space_, true, scheduler_.get(), &plan);
+  last_exposure_ = exposure::labelByFrameExposure(frame, *space_, true, scheduler_.get(), &plan,
+                                                  nullptr, &levels_);
   last_label_ = plan.frame;
   if (plan.command) command(*plan.command);
   return frame;

@@ -43,7 +43,8 @@ FrameExposure checkFrameExposure(const camera::StereoFrame& frame, const Exposur
   FrameExposure result;
   if (frame.true_exposure) result.left_setting = space.toSetting(*frame.true_exposure);
   if (frame.true_exposure_right) result.right_setting = space.toSetting(*frame.true_exposure_right);
-  if (frame.true_exposure && frame.true_exposure_right) {
+  if (frame.true_exposure && frame.true_exposure_right && frame.left_exposure_reported &&
+      frame.right_exposure_reported) {
     const camera::Exposure& l = *frame.true_exposure;
     const camera::Exposure& r = *frame.true_exposure_right;
     if (!sameRatio(l.shutter_s, r.shutter_s) || !sameRatio(linearExposure(l), linearExposure(r))) {
@@ -62,9 +63,22 @@ FrameExposure checkFrameExposure(const camera::StereoFrame& frame, const Exposur
 
 FrameExposure labelByFrameExposure(const camera::StereoFrame& frame, const ExposureSpace& space,
                                    bool exact, ExposureScheduler* scheduler, FramePlan* plan,
-                                   bool* not_taken) {
+                                   bool* not_taken, EyeLevelCheck* levels) {
   if (not_taken) *not_taken = false;
   FrameExposure shown = checkFrameExposure(frame, space);
+  if (levels && !(frame.left_exposure_reported && frame.right_exposure_reported)) {
+    shown.by_levels = true;
+    const bool apart =
+        levels->eyesApart(frame.left, frame.right, plan->frame.effective_setting, space);
+    // Eyes apart first, as by the read-back (a shutter and gain apart seen
+    // on an inferred exposure does not say the eyes were together).
+    if (apart) {
+      const auto at = shown.left_setting ? shown.left_setting : plan->frame.effective_setting;
+      shown.transition = ExposureTransition::kEyesApart;
+      if (at) scheduler->onFrameInTransition(frame.stamp_s, *at, plan);
+      return shown;
+    }
+  }
   if (!shown.left_setting) return shown;
   if (shown.transition != ExposureTransition::kNone) {
     scheduler->onFrameInTransition(frame.stamp_s, *shown.left_setting, plan);

@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hdr_stereo/camera/stereo_camera.h"
@@ -60,6 +61,10 @@ struct SimStereoCameraOptions {
   // Chance that the right eye takes a command one frame after the left (free
   // running eyes out of phase by up to half a period), 0..1.
   double eye_lag_probability = 0.0;
+  // false: the frames say neither eye's exposure (true_exposure unset, as a
+  // camera without read-back), for the rule that tells the eyes apart by
+  // their levels; lastEyeExposures() keeps the truth.
+  bool report_exposure = true;
 };
 
 class SimStereoCamera : public StereoCamera {
@@ -85,6 +90,8 @@ class SimStereoCamera : public StereoCamera {
 
   // Ground truth of the last grabbed frame, left view: z of the visible surface
   // [m] (+inf where none, e.g. sky) and disparity f*B/z [px] (0 where none). CV_32F.
+  // Each eye's exposure at the last frame, whether or not the frames report it.
+  const std::pair<Exposure, Exposure>& lastEyeExposures() const { return last_eye_exposures_; }
   const cv::Mat1f& groundTruthDepth() const { return depth_; }
   const cv::Mat1f& groundTruthDisparity() const { return disparity_; }
   // Luminance [cd/m^2] reaching the sensor in the last frame (after motion
@@ -122,6 +129,7 @@ class SimStereoCamera : public StereoCamera {
                      const cv::Mat1f* centre, cv::Mat1f* luminance);
 
   std::unique_ptr<sim::SceneRenderer> renderer_;
+  std::pair<Exposure, Exposure> last_eye_exposures_;  // left, right
   sim::SensorModel sensor_;
   StereoCameraModel model_;
   ExposureRange range_;

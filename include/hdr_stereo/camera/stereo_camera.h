@@ -51,6 +51,14 @@ struct StereoFrame {
   // cameras, written one after the other, each holding its own read-back
   // value and delay); unset when the backend does not tell the eyes apart.
   std::optional<Exposure> true_exposure_right;
+  // Whether each eye's exposure is the camera's own report of this frame (the
+  // simulator's state, the registers a dc1394 camera embeds in its frames)
+  // rather than inferred from the commands and the delays (a dc1394 camera
+  // without embedded frame info) or unknown (unset). The eyes are compared
+  // only where both are reported; elsewhere their levels tell them apart
+  // (exposure/eye_level_check.h).
+  bool left_exposure_reported = true;
+  bool right_exposure_reported = true;
   // The right eye's capture time minus the left's [s]; 0 where the eyes are
   // one exposure (a simulator, an interleaved stereo head).
   double eye_offset_s = 0.0;

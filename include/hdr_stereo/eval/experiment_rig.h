@@ -30,6 +30,9 @@ struct RigOptions {
   int height = 480;
   std::map<std::string, std::vector<sim::LampInterval>> lamp_schedules;
   exposure::SchedulerConfig scheduler;
+  // false: the camera withholds each eye's exposure
+  // (SimStereoCameraOptions::report_exposure); the eyes' levels tell them apart.
+  bool report_exposure = true;
 };
 
 class ExperimentRig {
@@ -64,6 +67,7 @@ class ExperimentRig {
   stereo::BlockMatcher matcher_;
   exposure::FrameLabel last_label_;
   exposure::FrameExposure last_exposure_;
+  exposure::EyeLevelCheck levels_;  // where the camera withholds the eyes' exposures
 };
 
 // Creates `path` and its parents; throws std::runtime_error when it cannot.

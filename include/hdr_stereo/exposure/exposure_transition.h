@@ -9,6 +9,9 @@
 // effect on different frames). Such a frame is exposed at no setting its
 // label can name: it is merged with nothing and samples no probe; its eyes
 // apart, it is not matched either (doc/exposure.md, "Exposure transitions").
+// Where the backend cannot report an eye's exposure (StereoFrame's
+// *_exposure_reported), the eyes' levels tell them apart instead
+// (eye_level_check.h), with the same tag and consequences.
 
 #include <optional>
 #include <string>
@@ -16,6 +19,7 @@
 #include "hdr_stereo/camera/stereo_camera.h"
 #include "hdr_stereo/exposure/exposure_scheduler.h"
 #include "hdr_stereo/exposure/exposure_space.h"
+#include "hdr_stereo/exposure/eye_level_check.h"
 
 namespace hdr_stereo::exposure {
 
@@ -42,10 +46,15 @@ struct FrameExposure {
   ExposureTransition transition = ExposureTransition::kNone;
   std::optional<double> left_setting;   // the left eye's applied exposure as a setting
   std::optional<double> right_setting;  // the right eye's, where the backend reports it
+  // The eyes were compared by their levels (an eye's exposure not reported),
+  // not by their read-back.
+  bool by_levels = false;
 };
 
-// From the frame's true_exposure (left) and true_exposure_right; no
-// transition is seen where the backend reports neither.
+// From the frame's true_exposure (left) and true_exposure_right; the eyes
+// are compared only where both are reported (an inferred exposure is no
+// evidence of where an eye really was); no transition is seen where the
+// backend reports neither.
 FrameExposure checkFrameExposure(const camera::StereoFrame& frame, const ExposureSpace& space);
 
 // The one rule camera_node and the experiments label a planned frame by: a
@@ -54,9 +63,12 @@ FrameExposure checkFrameExposure(const camera::StereoFrame& frame, const Exposur
 // simulator, whose applied exposure is exact), to onExposureNotTaken
 // (`not_taken`, may be null, is set); else (a read-back, rounded to the
 // camera's steps) when more than kSameExposureRatio off, it is
-// kNotAsLabelled, to onFrameInTransition.
+// kNotAsLabelled, to onFrameInTransition. Where an eye's exposure is not
+// reported and `levels` is given, `levels` decides whether the eyes are
+// apart (kEyesApart, to onFrameInTransition at the left eye's setting where
+// known, else the label's).
 FrameExposure labelByFrameExposure(const camera::StereoFrame& frame, const ExposureSpace& space,
                                    bool exact, ExposureScheduler* scheduler, FramePlan* plan,
-                                   bool* not_taken = nullptr);
+                                   bool* not_taken = nullptr, EyeLevelCheck* levels = nullptr);
 
 }  // namespace hdr_stereo::exposure

@@ -124,6 +124,9 @@ void CameraDiagnostics::diagnoseCamera(diagnostic_updater::DiagnosticStatusWrapp
     status.add(std::string("frames mid-transition: ") + reason,
                it == transitions_.end() ? 0 : it->second);
   }
+  status.add("frames whose eyes were compared by their levels (exposure not reported)",
+             compared_by_levels_);
+  status.add("frames mid-transition told by levels", transitions_by_levels_);
   if (recovery) {
     status.add("reopens", reopens);
     status.add("last reopen cause", recovery->lastReopenCause());

@@ -39,7 +39,13 @@ class CameraDiagnostics {
   // A frame was not at its commanded exposure (relabelled).
   void onExposureNotTaken() { ++frames_not_at_command_; }
   // A frame was taken mid-transition (exposure_transition.h), by reason.
-  void onTransition(const std::string& reason) { ++transitions_[reason]; }
+  // `by_levels`: told from the eyes' levels, not from read-back.
+  void onTransition(const std::string& reason, bool by_levels = false) {
+    ++transitions_[reason];
+    if (by_levels) ++transitions_by_levels_;
+  }
+  // A frame whose eyes were compared by their levels (an eye's exposure not reported).
+  void onEyesComparedByLevels() { ++compared_by_levels_; }
   // A probe ended; `stereo_connected`: a stereo node publishes disparity_stats.
   void onProbeResult(const hdr_stereo::exposure::ProbeResult& result, bool stereo_connected);
 
@@ -58,6 +64,8 @@ class CameraDiagnostics {
   void diagnoseExposure(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   std::map<std::string, uint64_t> transitions_;  // frames mid-transition, by reason
+  uint64_t compared_by_levels_ = 0;
+  uint64_t transitions_by_levels_ = 0;
   std::string backend_name_;
   const Backend& backend_;
   const hdr_stereo::exposure::ExposureScheduler& scheduler_;

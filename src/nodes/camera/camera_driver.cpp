@@ -358,10 +358,12 @@ hdr_stereo::exposure::FrameExposure CameraDriver::checkExposureTaken(
   // it exactly (the simulator): a camera's read-back is rounded to its
   // registers' steps.
   bool not_taken = false;
-  const auto shown = hdr_stereo::exposure::labelByFrameExposure(frame, *space_, backend_.simulated,
-                                                                scheduler_.get(), plan, &not_taken);
+  const auto shown = hdr_stereo::exposure::labelByFrameExposure(
+      frame, *space_, backend_.simulated, scheduler_.get(), plan, &not_taken, &levels_);
+  if (shown.by_levels) diagnostics_->onEyesComparedByLevels();
   if (shown.transition != hdr_stereo::exposure::ExposureTransition::kNone) {
-    diagnostics_->onTransition(hdr_stereo::exposure::transitionName(shown.transition));
+    diagnostics_->onTransition(hdr_stereo::exposure::transitionName(shown.transition),
+                               shown.by_levels);
   }
   if (!not_taken) return shown;
   diagnostics_->onExposureNotTaken();

@@ -79,6 +79,8 @@ class CameraDriver {
   Backend backend_;
   std::unique_ptr<hdr_stereo::exposure::ExposureSpace> space_;
   std::unique_ptr<hdr_stereo::exposure::ExposureScheduler> scheduler_;
+  // Eyes apart by their levels where the backend does not report an eye's exposure.
+  hdr_stereo::exposure::EyeLevelCheck levels_;
   hdr_stereo::camera::FeatureDelayLine delay_line_;  // dc1394: shutter and gain delays apart
   std::unique_ptr<StereoCameraInfo> camera_info_;
 
