@@ -18,12 +18,16 @@
 
 namespace {
 
+// shutter_s 0: a bracket, a new shutter every frame (0.2, 0.8, 3, 11, 40 ms),
+// so that the lamps' flicker is averaged anew every frame.
 void BM_RenderStereoPair(benchmark::State& state, const std::string& scene,
                          hdr_stereo::camera::SimCameraPreset preset, double shutter_s) {
+  const double bracket[5] = {0.0002, 0.0008, 0.003, 0.011, 0.04};
   const std::string path = hdr_stereo::sim::shippedScenesDirectory() + "/" + scene + ".yaml";
   hdr_stereo::camera::SimStereoCameraOptions options;
   hdr_stereo::camera::applySimCameraPreset(preset, &options);
-  options.initial_exposure.shutter_s = shutter_s;
+  options.initial_exposure.shutter_s = shutter_s > 0.0 ? shutter_s : bracket[0];
+  if (shutter_s <= 0.0) options.response_delay_s = 0.0;
   auto camera = std::make_unique<hdr_stereo::camera::SimStereoCamera>(path, options);
   hdr_stereo::camera::StereoFrame frame;
   std::string error;
@@ -37,6 +41,7 @@ void BM_RenderStereoPair(benchmark::State& state, const std::string& scene,
       camera = std::make_unique<hdr_stereo::camera::SimStereoCamera>(path, options);
       state.ResumeTiming();
     }
+    if (shutter_s <= 0.0) camera->commandExposure({bracket[frames % 5], 0.0});
     if (!camera->grab(&frame, &error)) state.SkipWithError(error.c_str());
     benchmark::DoNotOptimize(frame.left.data);
     sub_poses += camera->lastSubPoses();
@@ -66,7 +71,7 @@ constexpr auto kIdeal = hdr_stereo::camera::SimCameraPreset::kIdeal;
 constexpr auto kRealistic = hdr_stereo::camera::SimCameraPreset::kRealistic;
 
 // Per scene: ideal (at the initial 5 ms, as before the presets), realistic at
-// 5 ms and at 40 ms.
+// 5 ms, at 40 ms and bracketed.
 #define HDR_STEREO_SCENE_BENCHMARK(scene)                                                         \
   BENCHMARK_CAPTURE(BM_RenderStereoPair, scene##_ideal, std::string(#scene), kIdeal, 0.005)       \
       ->Unit(benchmark::kMillisecond);                                                            \
@@ -75,6 +80,9 @@ constexpr auto kRealistic = hdr_stereo::camera::SimCameraPreset::kRealistic;
       ->Unit(benchmark::kMillisecond);                                                            \
   BENCHMARK_CAPTURE(BM_RenderStereoPair, scene##_realistic_40ms, std::string(#scene), kRealistic, \
                     0.04)                                                                         \
+      ->Unit(benchmark::kMillisecond);                                                            \
+  BENCHMARK_CAPTURE(BM_RenderStereoPair, scene##_realistic_bracket, std::string(#scene),          \
+                    kRealistic, 0.0)                                                              \
       ->Unit(benchmark::kMillisecond)
 
 HDR_STEREO_SCENE_BENCHMARK(corner_lamp);

@@ -9,7 +9,8 @@ frame_rate_hz: 25
 lightmap_texel_m: 0.03
 
 materials:
-  partition: {albedo: 0.5, contrast: 0.6, scale_m: 0.08}
+  # The partitions' faced board has a satin sheen (the realistic preset's gloss).
+  partition: {albedo: 0.5, contrast: 0.6, scale_m: 0.08, specular: 0.04, shininess: 10}
   room: {albedo: 0.4, contrast: 0.3, realistic_contrast: 0.03, scale_m: 0.4}  # painted walls
 
 objects:
@@ -23,7 +24,8 @@ objects:
 lights:
   - {type: ambient, name: room_lights, illuminance_lux: 60}
   - {type: lamp, name: halogen, position: [2.2, 1.3, 1.4], intensity_cd: 100000,
-     direction: [1.33, -0.77, -0.5], cone_deg: 35, falloff_deg: 15}
+     direction: [1.33, -0.77, -0.5], cone_deg: 35, falloff_deg: 15,
+     flicker_hz: 100, flicker_depth: 0.1}  # incandescent on 50 Hz mains
 
 trajectory:
   pose: {position: [0.0, 0.0, 1.0], yaw_deg: 0}

@@ -11,6 +11,8 @@ materials:
   painted: {albedo: 0.45, contrast: 0.35, realistic_contrast: 0.03, scale_m: 0.25}
   brick: {albedo: 0.3, contrast: 0.5, scale_m: 0.15}
   metal: {albedo: 0.35, contrast: 0.4, scale_m: 0.3}
+  painted_metal: {albedo: 0.35, contrast: 0.4, scale_m: 0.3, specular: 0.04, shininess: 30}
+  vehicle_paint: {albedo: 0.35, contrast: 0.4, scale_m: 0.3, specular: 0.04, shininess: 100}
   crate: {albedo: 0.45, contrast: 0.6, scale_m: 0.08}
   dark: {albedo: 0.12, contrast: 0.6, scale_m: 0.1}
   roof: {albedo: 0.3, contrast: 0.2, realistic_contrast: 0.03, scale_m: 0.5}
@@ -25,10 +27,10 @@ objects:
   - {type: box, name: workshop_wall_y1_0, texture: brick, center: [-1.5, 5, 2], size: [10.8, 0.2, 4], omit: [-z]}
   - {type: box, name: workshop_roof, texture: roof, center: [-1.5, 0, 4.125], size: [11.2, 10.2, 0.25]}
   - {type: box, name: bench, texture: dark, center: [-3.5, 3, 0.45], size: [3, 1, 0.9], omit: [-z]}
-  - {type: box, name: machine, texture: metal, center: [-0.6, -2.75, 0.8], size: [1.8, 1.5, 1.6], omit: [-z]}
+  - {type: box, name: machine, texture: painted_metal, center: [-0.6, -2.75, 0.8], size: [1.8, 1.5, 1.6], omit: [-z]}
   - {type: box, name: tool_cabinet, texture: crate, center: [1.6, 4, 0.95], size: [1.2, 1.6, 1.9], omit: [-z]}
   - {type: box, name: planter, texture: concrete, center: [8.75, 2.25, 0.4], size: [1.5, 1.5, 0.8], omit: [-z]}
-  - {type: box, name: van, texture: metal, center: [12.25, -3.5, 1.1], size: [4.5, 2, 2.2], omit: [-z]}
+  - {type: box, name: van, texture: vehicle_paint, center: [12.25, -3.5, 1.1], size: [4.5, 2, 2.2], omit: [-z]}
   - {type: box, name: wall_court_left, texture: brick, center: [10, 8.15, 1.5], size: [12, 0.3, 3], omit: [-z]}
   - {type: box, name: wall_court_right, texture: brick, center: [10, -8.15, 1.5], size: [12, 0.3, 3], omit: [-z]}
   - {type: box, name: store_wall_x0_0, texture: painted, center: [16, -3.8, 2.5], size: [0.2, 4.4, 5], omit: [-z]}
@@ -43,7 +45,7 @@ objects:
   - {type: box, name: drums, texture: dark, center: [22.9, 0, 0.45], size: [0.8, 1.6, 0.9], omit: [-z]}
 
 lights:
-  - {type: lamp, name: ceiling_lamp, position: [-2, 0, 3.7], intensity_cd: 3000}
+  - {type: lamp, name: ceiling_lamp, position: [-2, 0, 3.7], intensity_cd: 3000, flicker_hz: 100, flicker_depth: 0.35}
   - {type: ambient, name: workshop_bounce, illuminance_lux: 10, bounce: true, region: {min: [-7, -5, 0], max: [4, 5, 4]}}
   - {type: ambient, name: store_bounce, illuminance_lux: 3, bounce: true, region: {min: [16, -6, 0], max: [28, 6, 5]}}
   - {type: sun, name: sun, azimuth_deg: 120, elevation_deg: 50, illuminance_lux: 80000}

@@ -12,6 +12,8 @@ materials:
   painted: {albedo: 0.45, contrast: 0.35, realistic_contrast: 0.03, scale_m: 0.25}
   brick: {albedo: 0.3, contrast: 0.5, scale_m: 0.15}
   metal: {albedo: 0.35, contrast: 0.4, scale_m: 0.3}
+  painted_metal: {albedo: 0.35, contrast: 0.4, scale_m: 0.3, specular: 0.04, shininess: 30}
+  vehicle_paint: {albedo: 0.35, contrast: 0.4, scale_m: 0.3, specular: 0.04, shininess: 100}
   crate: {albedo: 0.45, contrast: 0.6, scale_m: 0.08}
   dark: {albedo: 0.12, contrast: 0.6, scale_m: 0.1}
   roof: {albedo: 0.3, contrast: 0.2, realistic_contrast: 0.03, scale_m: 0.5}
@@ -25,8 +27,8 @@ objects:
   - {type: box, name: passage_roof, texture: brick, center: [22, 0, 6.5], size: [6, 12, 5]}
   - {type: box, name: passage_wall_left, texture: brick, center: [22, 5.25, 2], size: [6, 1.5, 4], omit: [-z]}
   - {type: box, name: passage_wall_right, texture: brick, center: [22, -5.25, 2], size: [6, 1.5, 4], omit: [-z]}
-  - {type: box, name: truck, texture: metal, center: [5.5, -3.6, 1.5], size: [7, 2.4, 3], omit: [-z]}
-  - {type: box, name: container, texture: metal, center: [13, 3.8, 1.3], size: [6, 2.4, 2.6], omit: [-z]}
+  - {type: box, name: truck, texture: vehicle_paint, center: [5.5, -3.6, 1.5], size: [7, 2.4, 3], omit: [-z]}
+  - {type: box, name: container, texture: painted_metal, center: [13, 3.8, 1.3], size: [6, 2.4, 2.6], omit: [-z]}
   - {type: box, name: skip_bin, texture: dark, center: [28, -3.25, 0.65], size: [2, 1.5, 1.3], omit: [-z]}
   - {type: box, name: street_end, texture: painted, center: [43, -4.5, 4.5], size: [6, 19, 9], omit: [-z]}
   - {type: box, name: yard_left, texture: concrete, center: [24.5, 19, 3], size: [5, 22, 6], omit: [-z]}
@@ -36,7 +38,7 @@ objects:
   - {type: box, name: forklift, texture: dark, center: [32.25, 20.65, 1], size: [1.5, 1.3, 2], omit: [-z]}
 
 lights:
-  - {type: lamp, name: passage_lamp, position: [22, 0, 3.8], intensity_cd: 600}
+  - {type: lamp, name: passage_lamp, position: [22, 0, 3.8], intensity_cd: 600, flicker_hz: 100, flicker_depth: 0.5}
   - {type: ambient, name: passage_bounce, illuminance_lux: 8, bounce: true, region: {min: [19, -4.5, 0], max: [25, 4.5, 4]}}
   - {type: sun, name: sun, azimuth_deg: 110, elevation_deg: 35, illuminance_lux: 80000}
   - {type: sky, name: sky, illuminance_lux: 15000, zenith_cd_m2: 3000, horizon_cd_m2: 6500}

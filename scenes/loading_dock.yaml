@@ -12,6 +12,8 @@ materials:
   painted: {albedo: 0.45, contrast: 0.35, realistic_contrast: 0.03, scale_m: 0.25}
   brick: {albedo: 0.3, contrast: 0.5, scale_m: 0.15}
   metal: {albedo: 0.35, contrast: 0.4, scale_m: 0.3}
+  painted_metal: {albedo: 0.35, contrast: 0.4, scale_m: 0.3, specular: 0.04, shininess: 30}
+  vehicle_paint: {albedo: 0.35, contrast: 0.4, scale_m: 0.3, specular: 0.04, shininess: 100}
   crate: {albedo: 0.45, contrast: 0.6, scale_m: 0.08}
   dark: {albedo: 0.12, contrast: 0.6, scale_m: 0.1}
   roof: {albedo: 0.3, contrast: 0.2, realistic_contrast: 0.03, scale_m: 0.5}

@@ -12,6 +12,8 @@ materials:
   painted: {albedo: 0.45, contrast: 0.35, realistic_contrast: 0.03, scale_m: 0.25}
   brick: {albedo: 0.3, contrast: 0.5, scale_m: 0.15}
   metal: {albedo: 0.35, contrast: 0.4, scale_m: 0.3}
+  painted_metal: {albedo: 0.35, contrast: 0.4, scale_m: 0.3, specular: 0.04, shininess: 30}
+  vehicle_paint: {albedo: 0.35, contrast: 0.4, scale_m: 0.3, specular: 0.04, shininess: 100}
   crate: {albedo: 0.45, contrast: 0.6, scale_m: 0.08}
   dark: {albedo: 0.12, contrast: 0.6, scale_m: 0.1}
   roof: {albedo: 0.3, contrast: 0.2, realistic_contrast: 0.03, scale_m: 0.5}
@@ -24,7 +26,7 @@ objects:
   - {type: box, name: obstacle, texture: crate, center: [9.4, 0.1, 0.55], size: [0.8, 1.6, 1.1], omit: [-z]}
   - {type: box, name: bin, texture: dark, center: [10.9, 2.2, 0.6], size: [0.8, 0.8, 1.2], omit: [-z]}
   - {type: box, name: facade, texture: brick, center: [27, 0, 6], size: [6, 40, 12], omit: [-z]}
-  - {type: box, name: kiosk, texture: metal, center: [18, -4.5, 1.25], size: [2, 3, 2.5], omit: [-z]}
+  - {type: box, name: kiosk, texture: painted_metal, center: [18, -4.5, 1.25], size: [2, 3, 2.5], omit: [-z]}
 
 lights:
   - {type: sun, name: sun, azimuth_deg: 165, elevation_deg: 40, illuminance_lux: 80000}

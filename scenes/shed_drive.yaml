@@ -12,6 +12,8 @@ materials:
   painted: {albedo: 0.45, contrast: 0.35, realistic_contrast: 0.03, scale_m: 0.25}
   brick: {albedo: 0.3, contrast: 0.5, scale_m: 0.15}
   metal: {albedo: 0.35, contrast: 0.4, scale_m: 0.3}
+  painted_metal: {albedo: 0.35, contrast: 0.4, scale_m: 0.3, specular: 0.04, shininess: 30}
+  vehicle_paint: {albedo: 0.35, contrast: 0.4, scale_m: 0.3, specular: 0.04, shininess: 100}
   crate: {albedo: 0.45, contrast: 0.6, scale_m: 0.08}
   dark: {albedo: 0.12, contrast: 0.6, scale_m: 0.1}
   roof: {albedo: 0.3, contrast: 0.2, realistic_contrast: 0.03, scale_m: 0.5}
@@ -33,7 +35,7 @@ objects:
   - {type: box, name: pallets, texture: crate, center: [14.8, -1, 0.4], size: [1.2, 1.2, 0.8], omit: [-z]}
   - {type: box, name: shelving, texture: metal, center: [12, 4.4, 1.3], size: [8, 0.8, 2.6], omit: [-z]}
   - {type: box, name: workbench, texture: dark, center: [16.5, 2.5, 0.45], size: [2, 1, 0.9], omit: [-z]}
-  - {type: box, name: trailer, texture: metal, center: [2.5, 5.25, 1.2], size: [5, 2.5, 2.4], omit: [-z]}
+  - {type: box, name: trailer, texture: painted_metal, center: [2.5, 5.25, 1.2], size: [5, 2.5, 2.4], omit: [-z]}
   - {type: box, name: containers, texture: brick, center: [0, -7.75, 1.3], size: [8, 2.5, 2.6], omit: [-z]}
   - {type: box, name: facade, texture: brick, center: [30, 0, 4.5], size: [4, 30, 9], omit: [-z]}
   - {type: box, name: yard_crates, texture: crate, center: [22.6, 2.1, 0.6], size: [1.2, 1.2, 1.2], omit: [-z]}

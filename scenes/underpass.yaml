@@ -12,16 +12,18 @@ materials:
   painted: {albedo: 0.45, contrast: 0.35, realistic_contrast: 0.03, scale_m: 0.25}
   brick: {albedo: 0.3, contrast: 0.5, scale_m: 0.15}
   metal: {albedo: 0.35, contrast: 0.4, scale_m: 0.3}
+  painted_metal: {albedo: 0.35, contrast: 0.4, scale_m: 0.3, specular: 0.04, shininess: 30}
+  vehicle_paint: {albedo: 0.35, contrast: 0.4, scale_m: 0.3, specular: 0.04, shininess: 100}
   crate: {albedo: 0.45, contrast: 0.6, scale_m: 0.08}
   dark: {albedo: 0.12, contrast: 0.6, scale_m: 0.1}
   roof: {albedo: 0.3, contrast: 0.2, realistic_contrast: 0.03, scale_m: 0.5}
 
 objects:
   - {type: rectangle, name: ground, texture: asphalt, origin: [-10, -20, 0], u: [60, 0, 0], v: [0, 40, 0], texel_m: 0.03}
-  - {type: box, name: car_left_0, texture: metal, center: [3, 5.25, 0.75], size: [2, 4.5, 1.5], omit: [-z]}
-  - {type: box, name: car_left_1, texture: metal, center: [6, 5.25, 0.75], size: [2, 4.5, 1.5], omit: [-z]}
-  - {type: box, name: car_left_2, texture: metal, center: [9, 5.25, 0.75], size: [2, 4.5, 1.5], omit: [-z]}
-  - {type: box, name: car_right, texture: metal, center: [7, -4.9, 0.75], size: [2, 4.2, 1.5], omit: [-z]}
+  - {type: box, name: car_left_0, texture: vehicle_paint, center: [3, 5.25, 0.75], size: [2, 4.5, 1.5], omit: [-z]}
+  - {type: box, name: car_left_1, texture: vehicle_paint, center: [6, 5.25, 0.75], size: [2, 4.5, 1.5], omit: [-z]}
+  - {type: box, name: car_left_2, texture: vehicle_paint, center: [9, 5.25, 0.75], size: [2, 4.5, 1.5], omit: [-z]}
+  - {type: box, name: car_right, texture: vehicle_paint, center: [7, -4.9, 0.75], size: [2, 4.2, 1.5], omit: [-z]}
   - {type: box, name: barrier, texture: crate, center: [11.15, -2.35, 0.5], size: [0.3, 2.3, 1], omit: [-z]}
   - {type: box, name: overpass_building, texture: painted, center: [20.5, 0, 8.8], size: [13, 24, 10.4]}
   - {type: box, name: tunnel_wall_left, texture: painted, center: [20.5, 7.75, 1.8], size: [13, 8.5, 3.6], omit: [-z]}
@@ -31,12 +33,12 @@ objects:
   - {type: box, name: bollards, texture: dark, center: [30.2, -1.8, 0.5], size: [0.4, 0.4, 1], omit: [-z]}
   - {type: box, name: bollards_b, texture: dark, center: [30.2, 1.8, 0.5], size: [0.4, 0.4, 1], omit: [-z]}
   - {type: box, name: far_building, texture: brick, center: [46, 0, 4], size: [4, 30, 8], omit: [-z]}
-  - {type: box, name: van, texture: metal, center: [35.5, 3.5, 1.1], size: [5, 2, 2.2], omit: [-z]}
+  - {type: box, name: van, texture: vehicle_paint, center: [35.5, 3.5, 1.1], size: [5, 2, 2.2], omit: [-z]}
 
 lights:
-  - {type: lamp, name: tunnel_lamp_0, position: [16, 0, 3.5], intensity_cd: 400, range_m: 12}
-  - {type: lamp, name: tunnel_lamp_1, position: [20.5, 0, 3.5], intensity_cd: 400, range_m: 12}
-  - {type: lamp, name: tunnel_lamp_2, position: [25, 0, 3.5], intensity_cd: 400, range_m: 12}
+  - {type: lamp, name: tunnel_lamp_0, position: [16, 0, 3.5], intensity_cd: 400, range_m: 12, flicker_hz: 100, flicker_depth: 0.35}
+  - {type: lamp, name: tunnel_lamp_1, position: [20.5, 0, 3.5], intensity_cd: 400, range_m: 12, flicker_hz: 100, flicker_depth: 0.35}
+  - {type: lamp, name: tunnel_lamp_2, position: [25, 0, 3.5], intensity_cd: 400, range_m: 12, flicker_hz: 100, flicker_depth: 0.35}
   - {type: ambient, name: tunnel_bounce, illuminance_lux: 5, bounce: true, region: {min: [14, -3.5, 0], max: [27, 3.5, 3.6]}}
   - {type: sun, name: sun, azimuth_deg: 200, elevation_deg: 50, illuminance_lux: 80000}
   - {type: sky, name: sky, illuminance_lux: 15000, zenith_cd_m2: 3000, horizon_cd_m2: 6500}

@@ -47,13 +47,17 @@ TEST(SimPresets, EachEffectIsTakenBackAloneAndUnknownOnesAreNamed) {
   // Rendered once (the cost above), not once per effect.
   const uint64_t realistic_hash = framesHash("industrial_street", small(realistic));
   const uint64_t realistic_timing = exposureTimeline(realistic);
+  const uint64_t realistic_corner_hash = framesHash("corner_lamp", small(realistic));
   for (const auto& effect : camera::simCameraEffects()) {
     SimStereoCameraOptions one = realistic;
     camera::withoutSimCameraEffect(effect, &one);
     // The exposure transitions change when each eye takes a command, not
     // what a settled frame looks like.
     const bool timing = exposureTimeline(one) != realistic_timing;
-    EXPECT_TRUE(timing || framesHash("industrial_street", small(one)) != realistic_hash)
+    // corner_lamp's glossy room and flickering halogen where the street's
+    // frames halfway show neither a highlight nor a lamp.
+    EXPECT_TRUE(timing || framesHash("industrial_street", small(one)) != realistic_hash ||
+                framesHash("corner_lamp", small(one)) != realistic_corner_hash)
         << effect << " changed nothing";
     camera::withoutSimCameraEffect(effect, &all_back);
   }
@@ -65,6 +69,7 @@ TEST(SimPresets, EachEffectIsTakenBackAloneAndUnknownOnesAreNamed) {
   EXPECT_TRUE(no_glare.rendering.indirect_light);
   // Every effect taken back is the ideal camera.
   EXPECT_EQ(framesHash("shed_drive", small(all_back)), framesHash("shed_drive", small(ideal)));
+  EXPECT_EQ(framesHash("corner_lamp", small(all_back)), framesHash("corner_lamp", small(ideal)));
   try {
     camera::withoutSimCameraEffect("lens_flare", &no_glare);
     ADD_FAILURE() << "no exception";

@@ -132,6 +132,45 @@ TEST(SceneFile, RealismKeysAreReadAndChecked) {
   EXPECT_NE(flag.find("'bounce' must be true or false"), std::string::npos) << flag;
 }
 
+TEST(SceneFile, FlickerAndGlossAreReadAndChecked) {
+  const Scene scene = parseScene(
+      "materials:\n"
+      "  paint: {albedo: 0.35, specular: 0.04, shininess: 30}\n"
+      "objects:\n"
+      "  - {type: rectangle, texture: paint, origin: [0, 0, 0], u: [1, 0, 0], v: [0, 1, 0]}\n"
+      "lights:\n"
+      "  - {type: lamp, position: [0, 0, 2], intensity_cd: 100, flicker_hz: 100,\n"
+      "     flicker_depth: 0.35}\n"
+      "trajectory: {pose: {position: [0, 0, 1]}}\n",
+      "gloss.yaml");
+  EXPECT_DOUBLE_EQ(scene.quads[0].texture.specular, 0.04);
+  EXPECT_DOUBLE_EQ(scene.quads[0].texture.shininess, 30.0);
+  EXPECT_DOUBLE_EQ(scene.lights[0].flicker_hz, 100.0);
+  EXPECT_DOUBLE_EQ(scene.lights[0].flicker_depth, 0.35);
+  // Each bad value: the file and line, the field, its value and its range.
+  const std::string lamp =
+      std::string(kMinimal) + "lights:\n  - {type: lamp, position: [0, 0, 2], intensity_cd: 1, ";
+  const std::string depth = errorOf(lamp + "flicker_hz: 100, flicker_depth: 1.5}\n");
+  EXPECT_NE(depth.find("bad.yaml:6:"), std::string::npos) << depth;
+  EXPECT_NE(depth.find("'flicker_depth' = 1.5 is outside [0, 1]"), std::string::npos) << depth;
+  const std::string hz = errorOf(lamp + "flicker_hz: -50, flicker_depth: 0.3}\n");
+  EXPECT_NE(hz.find("'flicker_hz' = -50 is outside [0, 1000]"), std::string::npos) << hz;
+  const std::string shininess = errorOf(
+      "objects:\n"
+      "  - {type: rectangle, texture: {specular: 0.04, shininess: 0.5}, origin: [0, 0, 0],\n"
+      "     u: [1, 0, 0], v: [0, 1, 0]}\n"
+      "trajectory: {pose: {position: [0, 0, 1]}}\n");
+  EXPECT_NE(shininess.find("bad.yaml:2:"), std::string::npos) << shininess;
+  EXPECT_NE(shininess.find("'shininess' = 0.5 is outside [1, 10000]"), std::string::npos)
+      << shininess;
+  const std::string specular = errorOf(
+      "objects:\n"
+      "  - {type: rectangle, texture: {specular: 1.2}, origin: [0, 0, 0],\n"
+      "     u: [1, 0, 0], v: [0, 1, 0]}\n"
+      "trajectory: {pose: {position: [0, 0, 1]}}\n");
+  EXPECT_NE(specular.find("'specular' = 1.2 is outside [0, 1]"), std::string::npos) << specular;
+}
+
 TEST(SceneFile, BadYamlNamesLine) {
   const std::string error = errorOf("objects:\n  - {type: box\ntrajectory: [\n");
   EXPECT_EQ(error.rfind("bad.yaml:", 0), 0u) << error;

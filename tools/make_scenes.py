@@ -30,11 +30,13 @@ class Scene:
         self.trajectory = None
         self.extra = {}
 
-    def material(self, name, albedo, contrast, scale_m, realistic_contrast=None):
+    def material(self, name, albedo, contrast, scale_m, realistic_contrast=None, specular=None,
+                 shininess=None):
         # realistic_contrast: what the surface really has (painted walls, roofs:
         # weakly textured), used by the realistic camera preset; contrast is
-        # the ideal preset's (every surface richly textured).
-        self.materials[name] = (albedo, contrast, scale_m, realistic_contrast)
+        # the ideal preset's (every surface richly textured). specular and
+        # shininess: a glossy finish (the realistic preset's gloss).
+        self.materials[name] = (albedo, contrast, scale_m, realistic_contrast, specular, shininess)
 
     def rect(self, name, origin, u, v, texture, **kw):
         fields = ["type: rectangle", "name: %s" % name, "texture: %s" % texture,
@@ -114,7 +116,7 @@ class Scene:
                            (name, lux, flag, region))
 
     def lamp(self, name, position, intensity, direction=None, cone=None, falloff=None,
-             range_m=None):
+             range_m=None, flicker=None):
         fields = ["type: lamp", "name: %s" % name, "position: %s" % v3(position),
                   "intensity_cd: %g" % intensity]
         if direction is not None:
@@ -125,6 +127,9 @@ class Scene:
             fields.append("falloff_deg: %g" % falloff)
         if range_m is not None:
             fields.append("range_m: %g" % range_m)
+        if flicker is not None:
+            # (flicker_hz, flicker_depth): mains flicker (the realistic preset's).
+            fields.append("flicker_hz: %g, flicker_depth: %g" % flicker)
         self.lights.append("{%s}" % ", ".join(fields))
 
     def drive(self, waypoints, speed=1.5, hold=2.0):
@@ -148,9 +153,11 @@ class Scene:
             out.append("%s: %s" % (k, val))
         out.append("")
         out.append("materials:")
-        for name, (a, c, s, rc) in self.materials.items():
+        for name, (a, c, s, rc, ks, m) in self.materials.items():
             weak = "" if rc is None else ", realistic_contrast: %g" % rc
-            out.append("  %s: {albedo: %g, contrast: %g%s, scale_m: %g}" % (name, a, c, weak, s))
+            gloss = "" if ks is None else ", specular: %g, shininess: %g" % (ks, m)
+            out.append("  %s: {albedo: %g, contrast: %g%s, scale_m: %g%s}" %
+                       (name, a, c, weak, s, gloss))
         out.append("")
         out.append("objects:")
         out += ["  - " + o for o in self.objects]
@@ -175,6 +182,12 @@ def outdoor_materials(s):
     s.material("painted", 0.45, 0.35, 0.25, realistic_contrast=0.03)
     s.material("brick", 0.3, 0.5, 0.15)
     s.material("metal", 0.35, 0.4, 0.3)
+    # Painted steel (trailers, containers, kiosks, machines) and vehicles'
+    # clear-coated paint: the Lambertian part as "metal", a specular lobe of a
+    # dielectric's normal-incidence Fresnel reflectance (n = 1.5: 0.04) with
+    # a broad (30) or a clear coat's narrower (100) Blinn-Phong exponent.
+    s.material("painted_metal", 0.35, 0.4, 0.3, specular=0.04, shininess=30)
+    s.material("vehicle_paint", 0.35, 0.4, 0.3, specular=0.04, shininess=100)
     s.material("crate", 0.45, 0.6, 0.08)
     s.material("dark", 0.12, 0.6, 0.1)
     s.material("roof", 0.3, 0.2, 0.5, realistic_contrast=0.03)
@@ -200,7 +213,7 @@ so the view holds a dark interior and a bright doorway at once (paper Fig. 7).""
     s.box("shelving", (8.0, 4.0, 0), (16.0, 4.8, 2.6), "metal", omit="[-z]")
     s.box("workbench", (15.5, 2.0, 0), (17.5, 3.0, 0.9), "dark")
     # Yard: a trailer and stacked containers; a facade beyond the far door.
-    s.box("trailer", (0.0, 4.0, 0), (5.0, 6.5, 2.4), "metal")
+    s.box("trailer", (0.0, 4.0, 0), (5.0, 6.5, 2.4), "painted_metal")
     s.box("containers", (-4.0, -9.0, 0), (4.0, -6.5, 2.6), "brick")
     s.box("facade", (28.0, -15.0, 0), (32.0, 15.0, 9.0), "brick")
     s.box("yard_crates", (22.0, 1.5, 0), (23.2, 2.7, 1.2), "crate")
@@ -229,7 +242,7 @@ behind it. Auto exposure exposes the facade and misses the obstacle.""")
     s.box("bin", (10.5, 1.8, 0), (11.3, 2.6, 1.2), "dark")
     # Sunlit facade behind the carport.
     s.box("facade", (24.0, -20.0, 0), (30.0, 20.0, 12.0), "brick")
-    s.box("kiosk", (17.0, -6.0, 0), (19.0, -3.0, 2.5), "metal")
+    s.box("kiosk", (17.0, -6.0, 0), (19.0, -3.0, 2.5), "painted_metal")
     s.sun_and_sky(azimuth=165, elevation=40)
     s.drive([((0.0, 0.0, 1.2), 0), ((4.2, 0.0, 1.2), 0)], speed=1.0)
     s.write()
@@ -272,13 +285,14 @@ door into a sunlit courtyard and in through the door of a dark store room.""")
     s.building("workshop", (-7, -5, 0), (4, 5, 4.0), "brick", doors_x1=[(-1.5, 1.5, 3.0)],
                roof_texture="roof")
     s.box("bench", (-5.0, 2.5, 0), (-2.0, 3.5, 0.9), "dark")
-    s.box("machine", (-1.5, -3.5, 0), (0.3, -2.0, 1.6), "metal")
+    s.box("machine", (-1.5, -3.5, 0), (0.3, -2.0, 1.6), "painted_metal")
     s.box("tool_cabinet", (1.0, 3.2, 0), (2.2, 4.8, 1.9), "crate")
-    s.lamp("ceiling_lamp", (-2.0, 0.0, 3.7), 3000)
+    # A fluorescent fitting on a magnetic ballast: 100 Hz (50 Hz mains), 35 %.
+    s.lamp("ceiling_lamp", (-2.0, 0.0, 3.7), 3000, flicker=(100, 0.35))
     s.ambient("workshop_bounce", 10, (-7, -5, 0), (4, 5, 4), bounce=True)
     # Courtyard obstacles.
     s.box("planter", (8.0, 1.5, 0), (9.5, 3.0, 0.8), "concrete")
-    s.box("van", (10.0, -4.5, 0), (14.5, -2.5, 2.2), "metal")
+    s.box("van", (10.0, -4.5, 0), (14.5, -2.5, 2.2), "vehicle_paint")
     s.box("wall_court_left", (4.0, 8.0, 0), (16.0, 8.3, 3.0), "brick")
     s.box("wall_court_right", (4.0, -8.3, 0), (16.0, -8.0, 3.0), "brick")
     s.building("store", (16, -6, 0), (28, 6, 5.0), "painted", doors_x0=[(-1.6, 1.6, 3.2)],
@@ -309,11 +323,12 @@ trucks and containers, through a dark covered passage, then a left turn.""")
     s.box("passage_roof", (19.0, -6.0, 4.0), (25.0, 6.0, 9.0), "brick")
     s.box("passage_wall_left", (19.0, 4.5, 0), (25.0, 6.0, 4.0), "brick")
     s.box("passage_wall_right", (19.0, -6.0, 0), (25.0, -4.5, 4.0), "brick")
-    s.lamp("passage_lamp", (22.0, 0.0, 3.8), 600)
+    # A cheap LED fitting (IEEE 1789's LED lamps span a few % to 100 %): 50 %.
+    s.lamp("passage_lamp", (22.0, 0.0, 3.8), 600, flicker=(100, 0.5))
     s.ambient("passage_bounce", 8, (19, -4.5, 0), (25, 4.5, 4), bounce=True)
     # Parked vehicles and containers.
-    s.box("truck", (2.0, -4.8, 0), (9.0, -2.4, 3.0), "metal")
-    s.box("container", (10.0, 2.6, 0), (16.0, 5.0, 2.6), "metal")
+    s.box("truck", (2.0, -4.8, 0), (9.0, -2.4, 3.0), "vehicle_paint")
+    s.box("container", (10.0, 2.6, 0), (16.0, 5.0, 2.6), "painted_metal")
     s.box("skip_bin", (27.0, -4.0, 0), (29.0, -2.5, 1.3), "dark")
     # After the turn: a yard towards +y.
     s.box("street_end", (40.0, -14.0, 0), (46.0, 5.0, 9.0), "painted")
@@ -339,22 +354,23 @@ and barriers.""")
     s.extra["lightmap_texel_m"] = 0.1
     s.rect("ground", (-10, -20, 0), (60, 0, 0), (0, 40, 0), "asphalt", texel_m=0.03)
     for i, x in enumerate((2.0, 5.0, 8.0)):
-        s.box("car_left_%d" % i, (x, 3.0, 0), (x + 2.0, 7.5, 1.5), "metal")
-    s.box("car_right", (6.0, -7.0, 0), (8.0, -2.8, 1.5), "metal")
+        s.box("car_left_%d" % i, (x, 3.0, 0), (x + 2.0, 7.5, 1.5), "vehicle_paint")
+    s.box("car_right", (6.0, -7.0, 0), (8.0, -2.8, 1.5), "vehicle_paint")
     s.box("barrier", (11.0, -3.5, 0), (11.3, -1.2, 1.0), "crate")
     # Underpass x 14..27 under a building (y -12..12), road opening y -3.5..3.5, 3.6 m high.
     s.box("overpass_building", (14.0, -12.0, 3.6), (27.0, 12.0, 14.0), "painted")
     s.box("tunnel_wall_left", (14.0, 3.5, 0), (27.0, 12.0, 3.6), "painted")
     s.box("tunnel_wall_right", (14.0, -12.0, 0), (27.0, -3.5, 3.6), "painted")
+    # Fluorescent fittings on magnetic ballasts: 100 Hz (50 Hz mains), 35 %.
     for i, x in enumerate((16.0, 20.5, 25.0)):
-        s.lamp("tunnel_lamp_%d" % i, (x, 0.0, 3.5), 400, range_m=12)
+        s.lamp("tunnel_lamp_%d" % i, (x, 0.0, 3.5), 400, range_m=12, flicker=(100, 0.35))
     s.ambient("tunnel_bounce", 5, (14, -3.5, 0), (27, 3.5, 3.6), bounce=True)
     s.box("pillar", (20.0, -3.4, 0), (20.6, -2.8, 3.6), "concrete")
     s.box("crates_inside", (23.0, 2.2, 0), (24.2, 3.4, 1.2), "crate")
     s.box("bollards", (30.0, -2.0, 0), (30.4, -1.6, 1.0), "dark")
     s.box("bollards_b", (30.0, 1.6, 0), (30.4, 2.0, 1.0), "dark")
     s.box("far_building", (44.0, -15.0, 0), (48.0, 15.0, 8.0), "brick")
-    s.box("van", (33.0, 2.5, 0), (38.0, 4.5, 2.2), "metal")
+    s.box("van", (33.0, 2.5, 0), (38.0, 4.5, 2.2), "vehicle_paint")
     s.sun_and_sky(azimuth=200, elevation=50)
     s.drive([((-2.0, 0.0, 1.2), 0), ((36.4, 0.0, 1.2), 0)], speed=2.0)
     s.write()

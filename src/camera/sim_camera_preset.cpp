@@ -58,6 +58,14 @@ const Effect kEffects[] = {
      [](const SimStereoCameraOptions& ideal, SimStereoCameraOptions* options) {
        options->command_jitter_probability = ideal.command_jitter_probability;
      }},
+    {"flicker",
+     [](const SimStereoCameraOptions& ideal, SimStereoCameraOptions* options) {
+       options->rendering.flicker = ideal.rendering.flicker;
+     }},
+    {"gloss",
+     [](const SimStereoCameraOptions& ideal, SimStereoCameraOptions* options) {
+       options->rendering.gloss = ideal.rendering.gloss;
+     }},
     {"eye_phase",
      [](const SimStereoCameraOptions& ideal, SimStereoCameraOptions* options) {
        options->eye_lag_probability = ideal.eye_lag_probability;
@@ -108,6 +116,10 @@ void applySimCameraPreset(SimCameraPreset preset, SimStereoCameraOptions* option
   // within that, doc/dc1394.md); a command falls between their latches with
   // the chance of their offset in periods, 0.25 on average.
   options->eye_lag_probability = 0.25;
+  // The lamps' mains flicker and the materials' gloss, by what the scene
+  // file gives each lamp and material (doc/simulator.md).
+  options->rendering.flicker = true;
+  options->rendering.gloss = true;
 }
 
 const std::vector<std::string>& simCameraEffects() {

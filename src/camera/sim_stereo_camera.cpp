@@ -228,6 +228,10 @@ bool SimStereoCamera::grab(StereoFrame* frame, std::string* error) {
 
   // Fresh buffers: a consumer may still hold the last frame's images.
   cv::Mat1f depth, left_luminance, right_luminance;
+  // Lamp flicker over each eye's own shutter, centred on the frame time as
+  // the motion blur's is; the eyes are exposed at the same time (the
+  // simulator has no time offset between them).
+  renderer_->setExposureInterval(time_s - left_exposure.shutter_s / 2, left_exposure.shutter_s);
   renderer_->render(left_pose, model_, &left_luminance, &depth);
   last_sub_poses_ =
       options_.motion_blur_step_px > 0.0
@@ -238,9 +242,11 @@ bool SimStereoCamera::grab(StereoFrame* frame, std::string* error) {
     cv::Mat1f centre = left_luminance;
     renderBlurred(time_s, left_exposure.shutter_s, last_sub_poses_, false, &centre,
                   &left_luminance);
+    renderer_->setExposureInterval(time_s - right_exposure.shutter_s / 2, right_exposure.shutter_s);
     renderBlurred(time_s, right_exposure.shutter_s, last_sub_poses_, true, nullptr,
                   &right_luminance);
   } else {
+    renderer_->setExposureInterval(time_s - right_exposure.shutter_s / 2, right_exposure.shutter_s);
     renderer_->render(right_pose, model_, &right_luminance);
   }
   sim::applyVeilingGlare(options_.glare, &left_luminance);

@@ -158,20 +158,21 @@ std::vector<FaceLightMap> computeLightMaps(const Scene& scene) {
     DirectionalShadow shadow;
     Eigen::Vector3d toward;
     double lux_per_cos;  // illuminance on a face with n.l = 1
+    bool sun;
   };
   std::vector<Directional> directionals;
   for (const auto& light : scene.lights) {
     if (light.kind == Light::Kind::kSun && light.illuminance_lux > 0.0) {
       directionals.push_back({DirectionalShadow(quads, light.direction, kSunShadowMapSide),
-                              light.direction, light.illuminance_lux});
+                              light.direction, light.illuminance_lux, true});
     } else if (light.kind == Light::Kind::kSky && light.illuminance_lux > 0.0) {
       const auto directions = skyDirections(light.sky_directions);
       double cos_sum = 0.0;
       for (const auto& d : directions) cos_sum += d.z();
       // Scaled so that an open horizontal face receives illuminance_lux.
       for (const auto& d : directions) {
-        directionals.push_back(
-            {DirectionalShadow(quads, d, kSkyShadowMapSide), d, light.illuminance_lux / cos_sum});
+        directionals.push_back({DirectionalShadow(quads, d, kSkyShadowMapSide), d,
+                                light.illuminance_lux / cos_sum, false});
       }
     }
   }
@@ -187,6 +188,8 @@ std::vector<FaceLightMap> computeLightMaps(const Scene& scene) {
     const int nv = size.height;
     const Eigen::Vector3d normal = quad.normal();
     map.fixed = cv::Mat1f(nv, nu, 0.0f);
+    const bool glossy = quad.texture.specular > 0.0;
+    if (glossy) map.sun = cv::Mat1f(nv, nu, 0.0f);
     for (size_t l = 0; l < scene.lights.size(); ++l) {
       const Light& light = scene.lights[l];
       if (light.kind == Light::Kind::kLamp) map.lamps[l] = cv::Mat1f(nv, nu, 0.0f);
@@ -200,7 +203,9 @@ std::vector<FaceLightMap> computeLightMaps(const Scene& scene) {
         for (const auto& d : directionals) {
           const double cosine = normal.dot(d.toward);
           if (cosine <= 0.0) continue;
-          fixed += d.lux_per_cos * cosine * d.shadow.visibility(point, normal);
+          const double lux = d.lux_per_cos * cosine * d.shadow.visibility(point, normal);
+          fixed += lux;
+          if (glossy && d.sun) map.sun(j, i) += static_cast<float>(lux);
         }
         for (size_t l = 0; l < scene.lights.size(); ++l) {
           const Light& light = scene.lights[l];

@@ -169,7 +169,7 @@ class SceneParser {
     }
     r.checkKeys(node, "a texture",
                 {"albedo", "contrast", "realistic_contrast", "scale_m", "image", "albedo_min",
-                 "albedo_max"});
+                 "albedo_max", "specular", "shininess"});
     TextureSpec spec;
     spec.albedo = r.number(node, "albedo", spec.albedo, 0.0, 1.0);
     spec.contrast = r.number(node, "contrast", spec.contrast, 0.0, 0.95);
@@ -192,6 +192,8 @@ class SceneParser {
     }
     spec.albedo_min = r.number(node, "albedo_min", spec.albedo_min, 0.0, 1.0);
     spec.albedo_max = r.number(node, "albedo_max", spec.albedo_max, spec.albedo_min, 1.0);
+    spec.specular = r.number(node, "specular", spec.specular, 0.0, 1.0);
+    spec.shininess = r.number(node, "shininess", spec.shininess, 1.0, 10000.0);
     return spec;
   }
 
@@ -349,7 +351,7 @@ class SceneParser {
     } else if (type == "lamp") {
       r.checkKeys(node, "a lamp",
                   {"type", "name", "position", "intensity_cd", "direction", "cone_deg",
-                   "falloff_deg", "range_m", "schedule"});
+                   "falloff_deg", "range_m", "schedule", "flicker_hz", "flicker_depth"});
       light.kind = Light::Kind::kLamp;
       light.position = r.vector3(r.required(node, "position", "a lamp"), "position");
       light.intensity_cd =
@@ -363,6 +365,8 @@ class SceneParser {
       light.falloff_deg = r.number(node, "falloff_deg", 0.0, 0.0, 180.0);
       light.range_m = r.number(node, "range_m", 0.0, 0.0, 1e6);
       if (node["schedule"]) light.schedule = schedule(node["schedule"]);
+      light.flicker_hz = r.number(node, "flicker_hz", 0.0, 0.0, 1000.0);
+      light.flicker_depth = r.number(node, "flicker_depth", 0.0, 0.0, 1.0);
     } else {
       r.fail(node["type"], "unknown light type '" + type + "' (sun, sky, ambient, lamp)");
     }

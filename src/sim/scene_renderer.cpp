@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 
@@ -36,7 +37,39 @@ inline float sampleBilinear(const SceneRenderer::MipView& texture, float s, floa
   const float bottom = row1[0] + fx * (row1[1] - row1[0]);
   return top + fy * (bottom - top);
 }
+
+// Mip chain of a luminance texture, level 0 the texture itself.
+std::vector<cv::Mat1f> mipChain(const cv::Mat1f& luminance) {
+  std::vector<cv::Mat1f> mips(1, luminance);
+  while (static_cast<int>(mips.size()) < kMaxMipLevels &&
+         std::min(mips.back().cols, mips.back().rows) > 2) {
+    cv::Mat1f half;
+    const cv::Mat1f& last = mips.back();
+    cv::resize(last, half, cv::Size((last.cols + 1) / 2, (last.rows + 1) / 2), 0, 0,
+               cv::INTER_AREA);
+    mips.push_back(half);
+  }
+  return mips;
+}
+
+// Lambertian: L = albedo * E / pi, E upsampled to the albedo's texels.
+cv::Mat1f lambertian(const cv::Mat1f& albedo, const cv::Mat1f& irradiance) {
+  cv::Mat1f upsampled;
+  cv::resize(irradiance, upsampled, albedo.size(), 0, 0, cv::INTER_LINEAR);
+  return albedo.mul(upsampled) * (1.0 / M_PI);
+}
 }  // namespace
+
+double flickerFactor(double hz, double depth, double start_s, double shutter_s) {
+  if (hz <= 0.0 || depth <= 0.0) return 1.0;
+  const double w = 2.0 * M_PI * hz;
+  // Mean of cos(w t) over the shutter, its limit cos(w t0) for a short one.
+  const double mean_cos =
+      w * shutter_s < 1e-6
+          ? std::cos(w * start_s)
+          : (std::sin(w * (start_s + shutter_s)) - std::sin(w * start_s)) / (w * shutter_s);
+  return 1.0 + depth * mean_cos;
+}
 
 SceneRenderer::SceneRenderer(Scene scene, const RendererOptions& options)
     : scene_(std::move(scene)), options_(options) {
@@ -55,6 +88,61 @@ SceneRenderer::SceneRenderer(Scene scene, const RendererOptions& options)
     }
   }
   light_maps_ = computeLightMaps(scene_);
+  flicker_group_.assign(scene_.lights.size(), -1);
+  if (options_.flicker) {
+    for (size_t l = 0; l < scene_.lights.size(); ++l) {
+      const Light& light = scene_.lights[l];
+      if (light.kind != Light::Kind::kLamp || light.flicker_hz <= 0.0 ||
+          light.flicker_depth <= 0.0) {
+        continue;
+      }
+      const auto it = std::find(flicker_hz_.begin(), flicker_hz_.end(), light.flicker_hz);
+      flicker_group_[l] = static_cast<int>(it - flicker_hz_.begin());
+      if (it == flicker_hz_.end()) flicker_hz_.push_back(light.flicker_hz);
+    }
+    flicker_factor_.assign(flicker_hz_.size(), 0.0);  // every lamp at its mean
+  }
+  gloss_index_.assign(scene_.quads.size(), -1);
+  if (options_.gloss) {
+    for (size_t i = 0; i < scene_.quads.size(); ++i) {
+      const Quad& quad = scene_.quads[i];
+      if (quad.texture.specular <= 0.0 || quad.emission_cd_m2 > 0.0) continue;
+      const FaceLightMap& map = light_maps_[i];
+      Gloss gloss;
+      gloss.origin = quad.origin.cast<float>();
+      gloss.edge_u = quad.edge_u.cast<float>();
+      gloss.edge_v = quad.edge_v.cast<float>();
+      gloss.normal = quad.normal().cast<float>();
+      const double m = quad.texture.shininess;
+      gloss.lobe_scale = static_cast<float>(quad.texture.specular * (m + 8.0) / (8.0 * M_PI));
+      gloss.shininess = static_cast<float>(m);
+      gloss.min_cos = static_cast<float>(std::pow(1e-3, 1.0 / m));
+      for (size_t l = 0; l < scene_.lights.size(); ++l) {
+        const Light& light = scene_.lights[l];
+        GlossLight lit;
+        lit.light = l;
+        lit.flicker_group = flicker_group_[l];
+        lit.flicker_depth = static_cast<float>(light.flicker_depth);
+        // Only lights that reach the face: each costs every pixel of it.
+        if (light.kind == Light::Kind::kSun && !map.sun.empty() && cv::countNonZero(map.sun) > 0) {
+          lit.directional = true;
+          lit.direction = light.direction.normalized().cast<float>();
+          lit.irradiance = map.sun;  // one sun layer: scenes have one sun
+        } else if (light.kind == Light::Kind::kLamp && !map.lamps[l].empty() &&
+                   cv::countNonZero(map.lamps[l]) > 0) {
+          lit.directional = false;
+          lit.position = light.position.cast<float>();
+          lit.irradiance = map.lamps[l].clone();  // direct only: before the bounce is added
+        } else {
+          continue;
+        }
+        gloss.lights.push_back(std::move(lit));
+      }
+      if (gloss.lights.empty()) continue;
+      gloss_index_[i] = static_cast<int>(gloss_.size());
+      gloss_.push_back(std::move(gloss));
+    }
+  }
   surfaces_.resize(scene_.quads.size());
   std::vector<double> mean_albedo(scene_.quads.size());
   for (size_t i = 0; i < scene_.quads.size(); ++i) {
@@ -110,28 +198,43 @@ void SceneRenderer::combine(size_t index) {
   const Quad& quad = scene_.quads[index];
   Surface& surface = surfaces_[index];
   cv::Mat1f luminance;
+  surface.steady.clear();
+  surface.modulated.clear();
   if (quad.emission_cd_m2 > 0.0) {
     const double mean = std::max(cv::mean(surface.albedo)[0], 1e-6);
     luminance = surface.albedo * (quad.emission_cd_m2 / mean);
   } else {
     const FaceLightMap& map = light_maps_[index];
     cv::Mat1f irradiance = map.fixed.clone();
+    std::vector<cv::Mat1f> modulated(flicker_hz_.size());
     for (size_t l = 0; l < map.lamps.size(); ++l) {
-      if (lamp_on_[l] && !map.lamps[l].empty()) irradiance += map.lamps[l];
+      if (!lamp_on_[l] || map.lamps[l].empty()) continue;
+      irradiance += map.lamps[l];
+      const int group = flicker_group_[l];
+      if (group < 0) continue;
+      // The lamp's swing about its mean: depth x its irradiance.
+      const cv::Mat1f swing = map.lamps[l] * scene_.lights[l].flicker_depth;
+      if (modulated[group].empty()) {
+        modulated[group] = swing;
+      } else {
+        modulated[group] += swing;
+      }
     }
-    cv::Mat1f upsampled;
-    cv::resize(irradiance, upsampled, surface.albedo.size(), 0, 0, cv::INTER_LINEAR);
-    // Lambertian: L = albedo * E / pi.
-    luminance = surface.albedo.mul(upsampled) * (1.0 / M_PI);
+    luminance = lambertian(surface.albedo, irradiance);
+    if (std::any_of(modulated.begin(), modulated.end(),
+                    [](const cv::Mat1f& swing) { return !swing.empty(); })) {
+      surface.modulated.resize(modulated.size());
+    }
+    for (size_t g = 0; g < surface.modulated.size(); ++g) {
+      if (!modulated[g].empty()) {
+        surface.modulated[g] = mipChain(lambertian(surface.albedo, modulated[g]));
+      }
+    }
   }
-  surface.mips.assign(1, luminance);
-  while (static_cast<int>(surface.mips.size()) < kMaxMipLevels &&
-         std::min(surface.mips.back().cols, surface.mips.back().rows) > 2) {
-    cv::Mat1f half;
-    const cv::Mat1f& last = surface.mips.back();
-    cv::resize(last, half, cv::Size((last.cols + 1) / 2, (last.rows + 1) / 2), 0, 0,
-               cv::INTER_AREA);
-    surface.mips.push_back(half);
+  surface.mips = mipChain(luminance);
+  if (!surface.modulated.empty()) {
+    for (const cv::Mat1f& mip : surface.mips) surface.steady.push_back(mip.clone());
+    applyFlicker(index);
   }
   surface.views.clear();
   for (const cv::Mat1f& mip : surface.mips) {
@@ -144,6 +247,57 @@ void SceneRenderer::combine(size_t index) {
     view.max_y = mip.rows - 1.001f;
     surface.views.push_back(view);
   }
+}
+
+void SceneRenderer::applyFlicker(size_t index) {
+  Surface& surface = surfaces_[index];
+  for (size_t k = 0; k < surface.mips.size(); ++k) {
+    // In place: the mips' views keep pointing at their data.
+    surface.steady[k].copyTo(surface.mips[k]);
+    for (size_t g = 0; g < surface.modulated.size(); ++g) {
+      if (surface.modulated[g].empty()) continue;
+      cv::scaleAdd(surface.modulated[g][k], flicker_factor_[g], surface.mips[k], surface.mips[k]);
+    }
+  }
+}
+
+void SceneRenderer::setExposureInterval(double start_s, double shutter_s) {
+  if (flicker_hz_.empty()) return;
+  bool changed = false;
+  for (size_t g = 0; g < flicker_hz_.size(); ++g) {
+    const double factor = flickerFactor(flicker_hz_[g], 1.0, start_s, shutter_s) - 1.0;
+    if (factor != flicker_factor_[g]) changed = true;
+    flicker_factor_[g] = factor;
+  }
+  if (!changed) return;
+  for (size_t i = 0; i < surfaces_.size(); ++i) {
+    if (!surfaces_[i].modulated.empty()) applyFlicker(i);
+  }
+}
+
+float SceneRenderer::specular(const Gloss& gloss, const Eigen::Vector3f& eye_centre, float s,
+                              float t) const {
+  const Eigen::Vector3f point = gloss.origin + s * gloss.edge_u + t * gloss.edge_v;
+  const Eigen::Vector3f to_eye = (eye_centre - point).normalized();
+  float sum = 0.0f;
+  for (const GlossLight& lit : gloss.lights) {
+    if (!lit.directional && !lamp_on_[lit.light]) continue;
+    const Eigen::Vector3f to_light =
+        lit.directional ? lit.direction : Eigen::Vector3f((lit.position - point).normalized());
+    const Eigen::Vector3f half = to_eye + to_light;
+    const float n_dot_h = gloss.normal.dot(half) / half.norm();
+    if (!(n_dot_h > gloss.min_cos)) continue;
+    const cv::Mat1f& map = lit.irradiance;
+    const int i = std::clamp(static_cast<int>(s * map.cols), 0, map.cols - 1);
+    const int j = std::clamp(static_cast<int>(t * map.rows), 0, map.rows - 1);
+    float irradiance = map(j, i);
+    if (lit.flicker_group >= 0) {
+      irradiance *=
+          1.0f + static_cast<float>(flicker_factor_[lit.flicker_group]) * lit.flicker_depth;
+    }
+    sum += gloss.lobe_scale * std::pow(n_dot_h, gloss.shininess) * irradiance;
+  }
+  return sum;
 }
 
 SceneRenderer::Eye SceneRenderer::prepareEye(const Eigen::Isometry3d& world_from_camera,
@@ -170,7 +324,9 @@ SceneRenderer::Eye SceneRenderer::prepareEye(const Eigen::Isometry3d& world_from
     eye.faces[i].mip_per_z = static_cast<float>(1.0 / (model.fx * surfaces_[i].texel_m));
     eye.faces[i].max_level = static_cast<int>(surfaces_[i].mips.size()) - 1;
     eye.faces[i].levels = surfaces_[i].views.data();
+    eye.faces[i].gloss = gloss_index_[i] >= 0 ? &gloss_[gloss_index_[i]] : nullptr;
   }
+  eye.centre = world_from_camera.translation().cast<float>();
   // Sky luminance depends on the ray's elevation: world z of (x/z, y/z, 1).
   const Eigen::Matrix3d& rotation = world_from_camera.linear();
   eye.up = rotation.row(2);
@@ -216,6 +372,7 @@ void SceneRenderer::shadeRow(const Eye& eye, const StereoCameraModel& model, int
     const float footprint = inv_w * face.mip_per_z;
     const int level = footprint < 2.0f ? 0 : std::min(floatExponent(footprint), face.max_level);
     out[u] = sampleBilinear(face.levels[level], s, t);
+    if (face.gloss) out[u] += specular(*face.gloss, eye.centre, s, t);
     if (z_out) z_out[u] = inv_w;
   }
 }

@@ -29,7 +29,8 @@ void applySimCameraPreset(SimCameraPreset preset, SimStereoCameraOptions* option
 // tell which one a result turns on: glare, motion_blur, companding,
 // fixed_pattern (PRNU, DSNU, dark current and the eyes' gain difference),
 // indirect_light, weak_textures, feature_delays (shutter and gain apart),
-// command_jitter, eye_phase (the right eye a frame late).
+// command_jitter, eye_phase (the right eye a frame late), flicker (the lamps'
+// mains flicker), gloss (specular materials).
 const std::vector<std::string>& simCameraEffects();
 // Sets `effect`'s options of `options` back to the ideal preset's; throws
 // std::invalid_argument naming the known effects when `effect` is none of them.

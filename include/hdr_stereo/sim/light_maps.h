@@ -17,6 +17,9 @@ struct FaceLightMap {
   cv::Mat1f fixed;  // illuminance [lux] from sun, sky and ambient; rows along edge_v
   // Per light index of a lamp: its illuminance when on; empty where it adds nothing.
   std::vector<cv::Mat1f> lamps;
+  // Glossy faces only (TextureSpec::specular > 0): the sun's share of `fixed`
+  // (direct, shadowed), which lights their specular lobe.
+  cv::Mat1f sun;
 };
 
 // Texels of a face's light map: its size over lightmap_texel_m, each side in [2, 256].

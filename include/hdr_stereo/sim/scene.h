@@ -29,6 +29,11 @@ struct TextureSpec {
   cv::Size image_size;       // kImage: its size from its header, read at parse time
   double albedo_min = 0.05;  // kImage: reflectance of black
   double albedo_max = 0.9;   // kImage: reflectance of white
+  // Gloss (rendered with RendererOptions::gloss): a normalised Blinn-Phong
+  // lobe of this albedo and exponent on top of the Lambertian reflection, lit
+  // by the sun and the lamps, seen from each eye's own centre. 0: matt.
+  double specular = 0.0;   // 0..1
+  double shininess = 1.0;  // >= 1
 };
 
 // One planar, one-sided face: points origin + s*edge_u + t*edge_v, s,t in [0,1],
@@ -79,6 +84,11 @@ struct Light {
   double range_m = 0.0;      // lamp light is ignored beyond this (0: unlimited)
   // Empty: always on.
   std::vector<LampInterval> schedule;
+  // Lamp: mains flicker (rendered with RendererOptions::flicker): the light
+  // output is intensity x (1 + flicker_depth x cos(2 pi flicker_hz t)), t in
+  // scene time, averaged over each frame's shutter. 0 Hz or depth 0: steady.
+  double flicker_hz = 0.0;
+  double flicker_depth = 0.0;  // (max - min) / (max + min), 0..1
 
   bool isOnAt(double time_s) const;
 };
