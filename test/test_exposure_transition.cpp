@@ -132,13 +132,12 @@ TEST(ExposureTransition, SimFramesAreNeverMergedOrProbedUnderAWrongTag) {
 // apart, not tagged) and false alarms (tagged, eyes in step: frames lost).
 // A frame a command late on both eyes is still labelled by the schedule:
 // levels compare the eyes, not the frame with its label.
-TEST(ExposureTransition, WithoutReadBackFramesWithTheEyesApartAreNeverMergedOrProbed) {
-  auto options = transitionRig();
+void expectEyesApartNeverMergedWithoutReadBack(eval::RigOptions options, int frames) {
   options.report_exposure = false;
   eval::ExperimentRig rig(options);
   int apart = 0, missed = 0, false_alarms = 0, merged = 0, wrong = 0, late = 0;
   int within_a_step_merged = 0;
-  for (int i = 0; i < 400; ++i) {
+  for (int i = 0; i < frames; ++i) {
     const auto frame = rig.step();
     ASSERT_FALSE(frame.true_exposure || frame.true_exposure_right) << "frame " << i;
     const auto& label = rig.lastLabel();
@@ -168,19 +167,41 @@ TEST(ExposureTransition, WithoutReadBackFramesWithTheEyesApartAreNeverMergedOrPr
         << *label.effective_setting << ", eyes at " << l.shutter_s << " s " << l.gain_db
         << " dB and " << r.shutter_s << " s " << r.gain_db << " dB";
   }
-  EXPECT_GE(apart, 30);
-  EXPECT_GE(merged, 100);
+  EXPECT_GE(apart, frames / 13);
+  EXPECT_GE(merged, frames / 4);
   EXPECT_EQ(wrong, 0);
-  RecordProperty("eyes_apart", apart);
-  RecordProperty("missed", missed);
-  RecordProperty("false_alarms", false_alarms);
-  RecordProperty("merged", merged);
-  RecordProperty("late_on_both_eyes_merged_or_probed", late);
-  RecordProperty("apart_within_a_step_merged_or_probed", within_a_step_merged);
+  ::testing::Test::RecordProperty("eyes_apart", apart);
+  ::testing::Test::RecordProperty("missed", missed);
+  ::testing::Test::RecordProperty("false_alarms", false_alarms);
+  ::testing::Test::RecordProperty("merged", merged);
+  ::testing::Test::RecordProperty("late_on_both_eyes_merged_or_probed", late);
+  ::testing::Test::RecordProperty("apart_within_a_step_merged_or_probed", within_a_step_merged);
   std::printf(
-      "eyes apart %d, missed %d, false alarms %d, merged %d, both eyes late %d, apart within a "
-      "step merged or probed %d\n",
-      apart, missed, false_alarms, merged, late, within_a_step_merged);
+      "%s: eyes apart %d, missed %d, false alarms %d, merged %d, both eyes late %d, apart within "
+      "a step merged or probed %d\n",
+      options.scene.c_str(), apart, missed, false_alarms, merged, late, within_a_step_merged);
+}
+
+TEST(ExposureTransition, WithoutReadBackFramesWithTheEyesApartAreNeverMergedOrProbed) {
+  expectEyesApartNeverMergedWithoutReadBack(transitionRig(), 400);
+}
+
+// Every effect of the realistic preset on (glare, blur, companding, fixed
+// pattern noise, the eyes' gain ratio, bounce light, weak textures), on the
+// lit corner and on a drive: what the eyes see apart besides their exposure.
+// A measurement, not yet a guarantee (run with
+// --gtest_also_run_disabled_tests): it fails today on frames the levels
+// cannot tell, white in both eyes at every decile, or the first frames
+// after the first command, before the in-step spread is known
+// (doc/exposure.md, "Eyes apart from the levels").
+TEST(ExposureTransition, DISABLED_WithoutReadBackTheWholeRealisticPresetKeepsEyesApartFramesOut) {
+  for (const char* scene : {"corner_lamp", "shadow_obstacle"}) {
+    eval::RigOptions options;
+    options.scene = scene;
+    options.width = 160;
+    options.height = 120;
+    expectEyesApartNeverMergedWithoutReadBack(options, 300);
+  }
 }
 
 // Levels: deciles unclipped in both eyes; a frame black or white says nothing.

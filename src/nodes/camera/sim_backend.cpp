@@ -114,6 +114,10 @@ Backend makeSimBackend(const ros::NodeHandle& pnh, double rate_factor) {
     }
     effects_left_out += (effects_left_out.empty() ? "" : ",") + effect;
   }
+  // ~camera_report_exposure: false withholds each eye's applied exposure (a
+  // camera without read-back), so that the eyes' levels tell them apart.
+  options.report_exposure =
+      hdr_stereo_ros::typedParam(pnh, "camera_report_exposure", options.report_exposure);
   options.seed = static_cast<uint64_t>(boundedParam(pnh, "seed", 1, 0, 1 << 30));
   options.width = boundedParam(pnh, "width", options.width, 16, 4096, "pixels");
   options.height = boundedParam(pnh, "height", options.height, 16, 4096, "pixels");
