@@ -107,5 +107,29 @@ TEST(GroundTruthComparison, PrecisionAndRecallWithTolerance) {
   EXPECT_THROW(eval::compareWithReference(tree, reference, -1), std::invalid_argument);
 }
 
+// A voxel hit from beyond the reference's range of every viewpoint is neither
+// right nor wrong: counted apart, out of the precision; recall unchanged.
+TEST(GroundTruthComparison, VoxelsBeyondTheReferencesReachAreNotJudged) {
+  octomap::OcTree tree(1.0);
+  tree.updateNode(0.5, 0.5, 0.5, true);   // on the reference
+  tree.updateNode(5.5, 0.5, 0.5, true);   // off it, within reach: wrong
+  tree.updateNode(30.5, 0.5, 0.5, true);  // off it, beyond reach: not judged
+  tree.updateNode(12.5, 0.5, 0.5, true);  // beyond reach but next to a true voxel
+  const std::vector<Eigen::Vector3d> reference = {{0.5, 0.5, 0.5}, {11.5, 0.5, 0.5}};
+  const eval::ReferenceReach reach{{{0.0, 0.5, 0.5}}, 11.6};
+  const eval::MapComparison all = eval::compareWithReference(tree, reference, 1);
+  const eval::MapComparison judged = eval::compareWithReference(tree, reference, 1, reach);
+  EXPECT_EQ(all.map_voxels, 4u);
+  EXPECT_DOUBLE_EQ(all.precision, 2.0 / 4.0);
+  EXPECT_EQ(judged.map_voxels, 3u);
+  EXPECT_EQ(judged.beyond_reach_voxels, 1u);
+  EXPECT_DOUBLE_EQ(judged.precision, 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(judged.recall, all.recall);
+  EXPECT_DOUBLE_EQ(judged.recall, 1.0);
+  // Without the tolerance's slack the voxel next to the edge is out of reach too.
+  const eval::MapComparison exact = eval::compareWithReference(tree, reference, 0, reach);
+  EXPECT_EQ(exact.beyond_reach_voxels, 2u);
+}
+
 }  // namespace
 }  // namespace hdr_stereo::mapping

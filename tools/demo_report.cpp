@@ -51,6 +51,10 @@ std::string table(const std::vector<Run>& runs) {
        [](auto& s) { return s.compared_with_truth ? fixed(s.precision, 3) : std::string("-"); }},
       {"recall vs ground truth",
        [](auto& s) { return s.compared_with_truth ? fixed(s.recall, 3) : std::string("-"); }},
+      {"voxels beyond the truth's range (not judged)",
+       [](auto& s) {
+         return s.compared_with_truth ? std::to_string(s.beyond_truth_voxels) : std::string("-");
+       }},
       {"frames published", [](auto& s) { return std::to_string(s.frames.published); }},
       {"frames matched", [](auto& s) { return std::to_string(s.frames.matched); }},
       {"clouds integrated", [](auto& s) { return std::to_string(s.frames.integrated); }},
@@ -95,6 +99,7 @@ JsonObject jsonOf(const std::vector<Run>& runs) {
                          .add("voxel_fill", s.occupied_voxels)
                          .add("precision", s.compared_with_truth ? s.precision : nan, 4)
                          .add("recall", s.compared_with_truth ? s.recall : nan, 4)
+                         .add("beyond_truth_voxels", s.beyond_truth_voxels)
                          .add("frames_published", s.frames.published)
                          .add("frames_matched", s.frames.matched)
                          .add("clouds_integrated", s.frames.integrated)

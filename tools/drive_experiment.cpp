@@ -156,12 +156,15 @@ struct BandComparison {
 };
 
 // Per band: the precision of the map's voxels first seen in it (against every
-// true voxel, so that one across a band edge still counts) and the recall of
-// the true voxels the perfect sensor first saw in it (against every map voxel).
+// true voxel, so that one across a band edge still counts; of the voxels
+// within the truth's reach) and the recall of the true voxels the perfect
+// sensor first saw in it (against every map voxel).
 std::vector<BandComparison> compareByBand(const octomap::OcTree& tree, const FirstSeen& map_seen,
                                           const FirstSeen& reference_seen, size_t bands,
-                                          int tolerance_voxels) {
+                                          int tolerance_voxels, const ReferenceReach& reach) {
   const std::vector<mapping::PackedKey> map = mapping::occupiedVoxelKeys(tree);
+  const std::vector<mapping::PackedKey> judged =
+      voxelsWithinReach(tree, map, reach, tolerance_voxels);
   std::vector<mapping::PackedKey> reference;
   reference.reserve(reference_seen.size());
   for (const auto& entry : reference_seen) reference.push_back(entry.first);
@@ -174,7 +177,7 @@ std::vector<BandComparison> compareByBand(const octomap::OcTree& tree, const Fir
     }
     return by_band;
   };
-  const auto map_bands = split(map, map_seen);
+  const auto map_bands = split(judged, map_seen);
   const auto reference_bands = split(reference, reference_seen);
   std::vector<BandComparison> result(bands);
   for (size_t b = 0; b < bands; ++b) {
@@ -348,7 +351,11 @@ RunResult runDrive(const Options& options, const std::string& scene, ExposureTec
   result.voxel_fill = map.statistics().occupied_voxels;
   std::vector<Eigen::Vector3d> centres;
   for (const auto& key : reference.keys) centres.push_back(reference.centre(key));
-  result.truth = compareWithReference(map.tree(), centres, kToleranceVoxels);
+  // The truth holds the surfaces seen within its range of the path: a voxel
+  // farther than that from every pose (hit from beyond the truth's range) is
+  // not judged, neither right nor wrong, and counted apart.
+  const ReferenceReach reach{path, options.truthRange()};
+  result.truth = compareWithReference(map.tree(), centres, kToleranceVoxels, reach);
   FirstSeen reference_seen;
   octomap::OcTreeKey key;
   for (size_t i = 0; i < centres.size(); ++i) {
@@ -358,7 +365,7 @@ RunResult runDrive(const Options& options, const std::string& scene, ExposureTec
     }
   }
   result.bands = compareByBand(map.tree(), first_seen, reference_seen,
-                               bandNames(options.truthRange()).size(), kToleranceVoxels);
+                               bandNames(options.truthRange()).size(), kToleranceVoxels, reach);
   mapping::TopViewOptions view;
   view.path = path;
   view.min_z = 0.25;
@@ -462,7 +469,9 @@ int run(Options& options, const CommandLine& line) {
         << ". frame integrated; precision/recall against the surfaces a perfect sensor sees"
            " within "
         << options.truthRange() << " m (tolerance " << kToleranceVoxels
-        << " voxel). auto: grey world at target " << autoTargetNames(options.auto_targets)
+        << " voxel; precision of the map voxels within that range of the path, the others, hit"
+           " from farther, are beyond_truth_voxels in the JSON). auto: grey world at target "
+        << autoTargetNames(options.auto_targets)
         << (options.auto_targets.size() > 1 ? " (the one with the highest recall)" : "") << ", "
         << options.auto_metering << " metering; fixed: the best of " << kFixedCandidates
         << " settings at " << kFixedPoints
@@ -560,6 +569,7 @@ int run(Options& options, const CommandLine& line) {
       technique_json.add("voxel_fill", r.voxel_fill)
           .add("precision", r.truth.precision, 4)
           .add("recall", r.truth.recall, 4)
+          .add("beyond_truth_voxels", r.truth.beyond_reach_voxels)
           .add("valid_per_frame", std::llround(r.validPerFrame()))
           .add("bad_share", r.badShare(), 4)
           .add("max_range_m", r.meanMaxRange(), 2)

@@ -71,9 +71,10 @@ MapComparison compareVoxels(const std::vector<PackedKey>& map_voxels,
   return comparison;
 }
 
-MapComparison compareWithReference(const octomap::OcTree& map,
-                                   const std::vector<Eigen::Vector3d>& reference_points,
-                                   int tolerance_voxels) {
+namespace {
+
+std::vector<PackedKey> referenceKeys(const octomap::OcTree& map,
+                                     const std::vector<Eigen::Vector3d>& reference_points) {
   std::vector<PackedKey> reference;
   reference.reserve(reference_points.size());
   octomap::OcTreeKey key;
@@ -82,7 +83,55 @@ MapComparison compareWithReference(const octomap::OcTree& map,
       reference.push_back(packKey(key));
     }
   }
-  return compareVoxels(occupiedVoxelKeys(map), reference, tolerance_voxels);
+  return reference;
+}
+
+}  // namespace
+
+MapComparison compareWithReference(const octomap::OcTree& map,
+                                   const std::vector<Eigen::Vector3d>& reference_points,
+                                   int tolerance_voxels) {
+  return compareVoxels(occupiedVoxelKeys(map), referenceKeys(map, reference_points),
+                       tolerance_voxels);
+}
+
+std::vector<PackedKey> voxelsWithinReach(const octomap::OcTree& map,
+                                         const std::vector<PackedKey>& keys,
+                                         const ReferenceReach& reach, int tolerance_voxels) {
+  if (tolerance_voxels < 0) throw std::invalid_argument("tolerance_voxels must be >= 0");
+  // A true voxel's centre lies within range_m; a map voxel within the
+  // tolerance of it lies at most that many voxel diagonals farther.
+  const double slack = std::sqrt(3.0) * tolerance_voxels * map.getResolution();
+  const double reach_sq = std::pow(reach.range_m + slack, 2);
+  std::vector<PackedKey> within;
+  within.reserve(keys.size());
+  for (const PackedKey packed : keys) {
+    const octomap::point3d c = map.keyToCoord(unpackKey(packed));
+    const Eigen::Vector3d centre(c.x(), c.y(), c.z());
+    const bool reached = std::any_of(
+        reach.viewpoints.begin(), reach.viewpoints.end(),
+        [&](const Eigen::Vector3d& v) { return (centre - v).squaredNorm() <= reach_sq; });
+    if (reached) within.push_back(packed);
+  }
+  return within;
+}
+
+MapComparison compareWithReference(const octomap::OcTree& map,
+                                   const std::vector<Eigen::Vector3d>& reference_points,
+                                   int tolerance_voxels, const ReferenceReach& reach) {
+  const std::vector<PackedKey> occupied = occupiedVoxelKeys(map);
+  const std::vector<PackedKey> judged = voxelsWithinReach(map, occupied, reach, tolerance_voxels);
+  const std::vector<PackedKey> reference = referenceKeys(map, reference_points);
+  MapComparison comparison = compareVoxels(judged, reference, tolerance_voxels);
+  // Recall against every occupied voxel: a far voxel on a true surface still finds it.
+  comparison.matched_reference =
+      compareVoxels(occupied, reference, tolerance_voxels).matched_reference;
+  comparison.recall =
+      comparison.reference_voxels == 0
+          ? 1.0
+          : static_cast<double>(comparison.matched_reference) / comparison.reference_voxels;
+  comparison.beyond_reach_voxels = occupied.size() - judged.size();
+  return comparison;
 }
 
 MapComparison compareWithReference(const octomap::OcTree& map, const sim::VoxelSet& reference,

@@ -37,6 +37,7 @@ void writeRunSummary(const RunSummary& s, const std::string& path) {
   out << YAML::Key << "reference_voxels" << YAML::Value << s.reference_voxels;
   out << YAML::Key << "precision" << YAML::Value << s.precision;
   out << YAML::Key << "recall" << YAML::Value << s.recall;
+  out << YAML::Key << "beyond_truth_voxels" << YAML::Value << s.beyond_truth_voxels;
   out << YAML::Key << "map_path" << YAML::Value << s.map_path;
   out << YAML::Key << "error" << YAML::Value << s.error;
   out << YAML::Key << "path" << YAML::Value << YAML::Flow << YAML::BeginSeq;
@@ -80,6 +81,8 @@ RunSummary readRunSummary(const std::string& path) {
     s.reference_voxels = node["reference_voxels"].as<uint64_t>();
     s.precision = node["precision"].as<double>();
     s.recall = node["recall"].as<double>();
+    if (node["beyond_truth_voxels"])
+      s.beyond_truth_voxels = node["beyond_truth_voxels"].as<uint64_t>();
     s.map_path = node["map_path"].as<std::string>();
     s.error = node["error"].as<std::string>();
     for (const auto& p : node["path"]) {

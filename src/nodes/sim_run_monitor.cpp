@@ -229,7 +229,8 @@ class SimRunMonitor {
     if (run.compared_with_truth) {
       summary << "- against ground truth (" << run.reference_voxels
               << " voxels a perfect sensor sees, tolerance 1 voxel): precision " << run.precision
-              << ", recall " << run.recall << "\n";
+              << ", recall " << run.recall << "; " << run.beyond_truth_voxels
+              << " voxels farther than the truth's range from the path, not judged\n";
     }
     if (!run.error.empty()) summary << "- incomplete: " << run.error << "\n";
     std::ofstream(output_dir_ + "/summary.md") << summary.str();
@@ -260,7 +261,9 @@ class SimRunMonitor {
     const auto voxels = hdr_stereo::sim::computeVisibleSurfaceVoxels(renderer_.get(), model, truth);
     std::vector<Eigen::Vector3d> centres;
     for (const auto& key : voxels.keys) centres.push_back(voxels.centre(key));
-    const auto comparison = hdr_stereo::eval::compareWithReference(*tree, centres, 1);
+    // Voxels hit from beyond the truth's range of the path are not judged.
+    const hdr_stereo::eval::ReferenceReach reach{path_, max_range_m_};
+    const auto comparison = hdr_stereo::eval::compareWithReference(*tree, centres, 1, reach);
     // The truth beside the map (demo_report draws its outline), and the top
     // view with it: the voxels off the truth in their own colour.
     octomap::OcTree truth_tree(resolution_m_);
@@ -272,6 +275,7 @@ class SimRunMonitor {
     run->compared_with_truth = true;
     run->reference_voxels = comparison.reference_voxels;
     run->precision = comparison.precision;
+    run->beyond_truth_voxels = comparison.beyond_reach_voxels;
     run->recall = comparison.recall;
   }
 

@@ -22,7 +22,9 @@ struct MapComparison {
   std::size_t matched_map = 0;        // map voxels near a reference voxel
   std::size_t matched_reference = 0;  // reference voxels near a map voxel
   double precision = 0.0;             // matched_map / map_voxels (1 when the map is empty)
-  double recall = 0.0;                // matched_reference / reference_voxels (1 when empty)
+  // Occupied voxels beyond the reference's reach (ReferenceReach), not in map_voxels.
+  std::size_t beyond_reach_voxels = 0;
+  double recall = 0.0;  // matched_reference / reference_voxels (1 when empty)
 };
 
 // Compares two voxel key sets of the same resolution.
@@ -36,6 +38,26 @@ MapComparison compareVoxels(const std::vector<mapping::PackedKey>& map_voxels,
 MapComparison compareWithReference(const octomap::OcTree& map,
                                    const std::vector<Eigen::Vector3d>& reference_points,
                                    int tolerance_voxels = 1);
+
+// Where a reference of visible surfaces was taken: the surfaces a perfect
+// sensor saw from `viewpoints` within `range_m`. A map voxel farther than that
+// from every viewpoint (a point the mapper took from beyond the reference's
+// range) has no reference to be right or wrong against: it is counted in
+// beyond_reach_voxels and left out of the precision. Recall is unchanged.
+struct ReferenceReach {
+  std::vector<Eigen::Vector3d> viewpoints;  // [m], map frame
+  double range_m = 0.0;                     // [m]
+};
+MapComparison compareWithReference(const octomap::OcTree& map,
+                                   const std::vector<Eigen::Vector3d>& reference_points,
+                                   int tolerance_voxels, const ReferenceReach& reach);
+
+// The voxels of `keys` within the reach (with the tolerance's slack, so that a
+// voxel next to a true voxel at the edge of the range is judged).
+std::vector<mapping::PackedKey> voxelsWithinReach(const octomap::OcTree& map,
+                                                  const std::vector<mapping::PackedKey>& keys,
+                                                  const ReferenceReach& reach,
+                                                  int tolerance_voxels);
 
 // The simulator's ground truth (visible-surface voxels). Its resolution must be
 // the map's (throws std::invalid_argument otherwise): its voxel centres are

@@ -32,6 +32,8 @@ struct RunSummary {
   bool compared_with_truth = false;
   uint64_t reference_voxels = 0;  // voxels a perfect sensor sees
   double precision = 0.0, recall = 0.0;
+  // Occupied voxels farther than the truth's range from the path: not judged.
+  uint64_t beyond_truth_voxels = 0;
   std::string map_path;               // saved map, empty if saving failed
   std::string error;                  // why the run is incomplete, empty if it is not
   std::vector<Eigen::Vector3d> path;  // vehicle positions [m]
