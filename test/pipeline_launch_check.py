@@ -93,7 +93,16 @@ class PipelineLaunchTest(unittest.TestCase):
             mounts = [t for t in self.static
                       if t.header.frame_id == self.base and t.child_frame_id == self.camera]
         self.assertEqual(len(mounts), 1, "the mount on /tf_static: %s" % self.static)
+        # A cloud published after this node had listened to tf all along: the
+        # first ones can be stamped before the listener's earliest transform,
+        # which no buffer can look up (extrapolation into the past).
+        first = self.got("points").header.stamp
+        wall_end = time.time() + self.timeout
+        while (not rospy.is_shutdown() and time.time() < wall_end and
+               self.got("points").header.stamp <= first):
+            time.sleep(0.05)
         stamp = self.got("points").header.stamp
+        self.assertGreater(stamp, first, "no points2 after the first in %.0f s" % self.timeout)
         self.tf_buffer.lookup_transform(self.world, self.camera, stamp, rospy.Duration(5.0))
 
         # One namespace; with a manager, one process publishing every output.
