@@ -6,10 +6,6 @@ namespace hdr_stereo::exposure {
 
 namespace {
 
-double linearExposure(const camera::Exposure& exposure) {
-  return exposure.shutter_s * std::pow(10.0, exposure.gain_db / 20.0);
-}
-
 bool sameRatio(double a, double b) {
   return std::abs(a - b) <= kSameExposureRatio * std::max(a, b);
 }
@@ -47,7 +43,8 @@ FrameExposure checkFrameExposure(const camera::StereoFrame& frame, const Exposur
       frame.right_exposure_reported) {
     const camera::Exposure& l = *frame.true_exposure;
     const camera::Exposure& r = *frame.true_exposure_right;
-    if (!sameRatio(l.shutter_s, r.shutter_s) || !sameRatio(linearExposure(l), linearExposure(r))) {
+    if (!sameRatio(l.shutter_s, r.shutter_s) ||
+        !sameRatio(camera::linearExposure(l), camera::linearExposure(r))) {
       result.transition = ExposureTransition::kEyesApart;
       return result;
     }
@@ -97,7 +94,7 @@ FrameExposure labelByFrameExposure(const camera::StereoFrame& frame, const Expos
   const camera::Exposure labelled = space.toExposure(*plan->frame.effective_setting);
   const camera::Exposure& left = *frame.true_exposure;
   if (!sameRatio(left.shutter_s, labelled.shutter_s) ||
-      !sameRatio(linearExposure(left), linearExposure(labelled))) {
+      !sameRatio(camera::linearExposure(left), camera::linearExposure(labelled))) {
     shown.transition = ExposureTransition::kNotAsLabelled;
     scheduler->onFrameInTransition(frame.stamp_s, *shown.left_setting, plan);
   }

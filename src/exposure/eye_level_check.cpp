@@ -37,10 +37,6 @@ double median(std::vector<double> values) {
   return 0.5 * (upper + *std::max_element(values.begin(), values.begin() + mid));
 }
 
-double linearExposure(const camera::Exposure& exposure) {
-  return exposure.shutter_s * std::pow(10.0, exposure.gain_db / 20.0);
-}
-
 }  // namespace
 
 std::optional<EyeLevelRatio> eyeLevelRatio(const cv::Mat& left, const cv::Mat& right) {
@@ -114,8 +110,9 @@ bool EyeLevelCheck::eyesApart(const cv::Mat& left, const cv::Mat& right,
       half_width = 0.0;
     } else {
       centre = 0.0;
-      half_width = 0.5 * std::abs(std::log(linearExposure(space.toExposure(*label_setting)) /
-                                           linearExposure(space.toExposure(*previous))));
+      half_width =
+          0.5 * std::abs(std::log(camera::linearExposure(space.toExposure(*label_setting)) /
+                                  camera::linearExposure(space.toExposure(*previous))));
     }
   }
   bool apart = false;

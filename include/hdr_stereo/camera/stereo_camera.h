@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -25,6 +26,11 @@ struct Exposure {
   double shutter_s = 0.0;  // integration time [s]
   double gain_db = 0.0;    // analog gain [dB]
 };
+
+// What the sensor integrates, up to a constant: shutter x linear gain [s].
+inline double linearExposure(const Exposure& exposure) {
+  return exposure.shutter_s * std::pow(10.0, exposure.gain_db / 20.0);
+}
 
 // What the device can do: absolute limits and, for IIDC, the raw register range.
 struct ExposureRange {
