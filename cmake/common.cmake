@@ -11,3 +11,4 @@ target_sources(hdr_stereo_core PRIVATE
 
 hdr_stereo_add_gtest(test_stereo_camera_model test/test_stereo_camera_model.cpp)
 hdr_stereo_add_gtest(test_common_reliability test/test_common_reliability.cpp)
+hdr_stereo_add_gtest(test_common_enum_names test/test_common_enum_names.cpp)

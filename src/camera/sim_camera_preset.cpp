@@ -5,13 +5,11 @@
 namespace hdr_stereo::camera {
 
 SimCameraPreset parseSimCameraPreset(const std::string& name) {
-  if (name == "ideal") return SimCameraPreset::kIdeal;
-  if (name == "realistic") return SimCameraPreset::kRealistic;
-  throw std::invalid_argument("camera preset '" + name + "' is not one of realistic, ideal");
+  return common::parseEnum(kSimCameraPresetNames, "camera preset", name);
 }
 
 std::string toString(SimCameraPreset preset) {
-  return preset == SimCameraPreset::kIdeal ? "ideal" : "realistic";
+  return common::enumName(kSimCameraPresetNames, preset, "realistic");
 }
 
 namespace {

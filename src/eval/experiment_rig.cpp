@@ -197,12 +197,7 @@ std::string autoTargetNames(const std::vector<double>& targets) {
 }
 
 exposure::Metering parseAutoMetering(const std::string& name) {
-  const auto metering = exposure::parseMetering(name);
-  if (!metering) {
-    throw std::invalid_argument("--auto-metering '" + name +
-                                "' is not one of: average, centre_weighted");
-  }
-  return *metering;
+  return common::parseEnum(exposure::kMeteringNames, "--auto-metering", name);
 }
 
 std::vector<double> evenSettings(int count) {

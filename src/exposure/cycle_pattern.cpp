@@ -6,22 +6,11 @@
 namespace hdr_stereo::exposure {
 
 std::optional<CyclePatternType> parseCyclePattern(const std::string& name) {
-  if (name == "ramp") return CyclePatternType::kRampUpDown;
-  if (name == "sawtooth") return CyclePatternType::kSawTooth;
-  if (name == "sine") return CyclePatternType::kSine;
-  return std::nullopt;
+  return common::findEnum(kCyclePatternNames, name);
 }
 
 std::string cyclePatternName(CyclePatternType type) {
-  switch (type) {
-    case CyclePatternType::kRampUpDown:
-      return "ramp";
-    case CyclePatternType::kSawTooth:
-      return "sawtooth";
-    case CyclePatternType::kSine:
-      return "sine";
-  }
-  return "unknown";
+  return common::enumName(kCyclePatternNames, type);
 }
 
 CyclePattern::CyclePattern(CyclePatternType type, int n_exposures)

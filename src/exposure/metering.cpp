@@ -5,19 +5,11 @@
 namespace hdr_stereo::exposure {
 
 std::optional<Metering> parseMetering(const std::string& name) {
-  if (name == "average") return Metering::kAverage;
-  if (name == "centre_weighted") return Metering::kCentreWeighted;
-  return std::nullopt;
+  return common::findEnum(kMeteringNames, name);
 }
 
 std::string meteringName(Metering metering) {
-  switch (metering) {
-    case Metering::kAverage:
-      return "average";
-    case Metering::kCentreWeighted:
-      return "centre_weighted";
-  }
-  return "unknown";
+  return common::enumName(kMeteringNames, metering);
 }
 
 double meteredLevel(const uint8_t* data, int width, int height, size_t step, Metering metering) {

@@ -5,44 +5,19 @@
 namespace hdr_stereo::exposure {
 
 std::optional<LimitsMode> parseLimitsMode(const std::string& name) {
-  if (name == "paper") return LimitsMode::kPaper;
-  if (name == "adaptive") return LimitsMode::kAdaptive;
-  if (name == "full") return LimitsMode::kFull;
-  return std::nullopt;
+  return common::findEnum(kLimitsModeNames, name);
 }
 
 std::string limitsModeName(LimitsMode mode) {
-  switch (mode) {
-    case LimitsMode::kPaper:
-      return "paper";
-    case LimitsMode::kAdaptive:
-      return "adaptive";
-    case LimitsMode::kFull:
-      return "full";
-  }
-  return "unknown";
+  return common::enumName(kLimitsModeNames, mode);
 }
 
 std::optional<ExposureMode> parseExposureMode(const std::string& name) {
-  if (name == "bracket") return ExposureMode::kBracket;
-  if (name == "auto") return ExposureMode::kAuto;
-  if (name == "fixed") return ExposureMode::kFixed;
-  if (name == "sweep") return ExposureMode::kSweep;
-  return std::nullopt;
+  return common::findEnum(kExposureModeNames, name);
 }
 
 std::string exposureModeName(ExposureMode mode) {
-  switch (mode) {
-    case ExposureMode::kBracket:
-      return "bracket";
-    case ExposureMode::kAuto:
-      return "auto";
-    case ExposureMode::kFixed:
-      return "fixed";
-    case ExposureMode::kSweep:
-      return "sweep";
-  }
-  return "unknown";
+  return common::enumName(kExposureModeNames, mode);
 }
 
 std::string validate(const SchedulerConfig& c) {

@@ -45,13 +45,11 @@ std::unique_ptr<octomap::OcTree> makeOcTree(const OccupancyParams& params) {
 }
 
 const char* sensorModelName(SensorModel model) {
-  return model == SensorModel::kConstant ? "constant" : "depth";
+  return common::enumName(kSensorModelNames, model);
 }
 
 SensorModel parseSensorModel(const std::string& name) {
-  if (name == "depth") return SensorModel::kDepth;
-  if (name == "constant") return SensorModel::kConstant;
-  throw std::invalid_argument("sensor_model = '" + name + "' is none of depth, constant");
+  return common::parseEnum(kSensorModelNames, "sensor_model", name);
 }
 
 std::string IntegrationParams::validate() const {

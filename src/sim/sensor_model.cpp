@@ -27,22 +27,11 @@ double srgbEncode(double x) {
 }  // namespace
 
 SensorResponse parseSensorResponse(const std::string& name) {
-  if (name == "linear") return SensorResponse::kLinear;
-  if (name == "companded") return SensorResponse::kCompanded;
-  if (name == "gamma") return SensorResponse::kGamma;
-  throw std::invalid_argument("sensor response '" + name +
-                              "' is not one of linear, companded, gamma");
+  return common::parseEnum(kSensorResponseNames, "sensor response", name);
 }
 
 std::string toString(SensorResponse response) {
-  switch (response) {
-    case SensorResponse::kCompanded:
-      return "companded";
-    case SensorResponse::kGamma:
-      return "gamma";
-    default:
-      return "linear";
-  }
+  return common::enumName(kSensorResponseNames, response, "linear");
 }
 
 double SensorParameters::dynamicRangeDb() const {

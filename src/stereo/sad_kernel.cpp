@@ -575,21 +575,7 @@ bool sadKernelAvailable(SadKernel kernel) {
 }
 
 const char* sadKernelName(SadKernel kernel) {
-  switch (kernel) {
-    case SadKernel::kAuto:
-      return "auto";
-    case SadKernel::kPortable:
-      return "portable";
-    case SadKernel::kSse2:
-      return "sse2";
-    case SadKernel::kAvx2:
-      return "avx2";
-    case SadKernel::kAvx512:
-      return "avx512";
-    case SadKernel::kNeon:
-      return "neon";
-  }
-  return "?";
+  return common::enumName(kSadKernelNames, kernel, "?");
 }
 
 namespace {
@@ -600,17 +586,12 @@ SadKernel automaticSadKernel() {
   static const SadKernel chosen = [] {
     const char* forced = std::getenv("HDR_STEREO_SAD_KERNEL");
     if (forced != nullptr && *forced != '\0' && std::string(forced) != "auto") {
-      for (SadKernel k : {SadKernel::kPortable, SadKernel::kSse2, SadKernel::kAvx2,
-                          SadKernel::kAvx512, SadKernel::kNeon}) {
-        if (std::string(forced) != sadKernelName(k)) continue;
-        if (!sadKernelAvailable(k)) {
-          throw std::invalid_argument(std::string("HDR_STEREO_SAD_KERNEL = ") + forced +
-                                      ": this CPU or build has no such path");
-        }
-        return k;
+      const SadKernel k = common::parseEnum(kSadKernelNames, "HDR_STEREO_SAD_KERNEL", forced);
+      if (!sadKernelAvailable(k)) {
+        throw std::invalid_argument(std::string("HDR_STEREO_SAD_KERNEL = ") + forced +
+                                    ": this CPU or build has no such path");
       }
-      throw std::invalid_argument(std::string("HDR_STEREO_SAD_KERNEL = '") + forced +
-                                  "' must be auto, portable, sse2, avx2, avx512 or neon");
+      return k;
     }
     if (sadKernelAvailable(SadKernel::kNeon)) return SadKernel::kNeon;
     if (sadKernelAvailable(SadKernel::kAvx512)) return SadKernel::kAvx512;

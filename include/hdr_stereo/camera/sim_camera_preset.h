@@ -7,14 +7,21 @@
 // (doc/simulator.md, "Camera presets"). Experiments and the main job default
 // to `realistic`.
 
+#include <array>
 #include <string>
 #include <vector>
 
 #include "hdr_stereo/camera/sim_stereo_camera.h"
+#include "hdr_stereo/common/enum_names.h"
 
 namespace hdr_stereo::camera {
 
 enum class SimCameraPreset { kIdeal, kRealistic };
+
+inline constexpr std::array kSimCameraPresetNames{
+    common::EnumName<SimCameraPreset>{SimCameraPreset::kRealistic, "realistic"},
+    common::EnumName<SimCameraPreset>{SimCameraPreset::kIdeal, "ideal"},
+};
 
 // "ideal" or "realistic"; throws std::invalid_argument naming both otherwise.
 SimCameraPreset parseSimCameraPreset(const std::string& name);

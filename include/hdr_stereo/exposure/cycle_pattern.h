@@ -9,18 +9,27 @@
 // - sinusoidal: the ramp's order, but the settings are a sine sampled at nE
 //   evenly spaced phases from trough to crest, so they bunch near the limits.
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "hdr_stereo/common/enum_names.h"
 #include "hdr_stereo/exposure/exposure_limits.h"
 
 namespace hdr_stereo::exposure {
 
 enum class CyclePatternType { kRampUpDown, kSawTooth, kSine };
 
-// "ramp", "sawtooth", "sine" (the names of cfg/Camera.cfg); empty if unknown.
+// The names of cfg/Camera.cfg's pattern.
+inline constexpr std::array kCyclePatternNames{
+    common::EnumName<CyclePatternType>{CyclePatternType::kRampUpDown, "ramp"},
+    common::EnumName<CyclePatternType>{CyclePatternType::kSawTooth, "sawtooth"},
+    common::EnumName<CyclePatternType>{CyclePatternType::kSine, "sine"},
+};
+
+// The pattern of a kCyclePatternNames name; empty if unknown.
 std::optional<CyclePatternType> parseCyclePattern(const std::string& name);
 std::string cyclePatternName(CyclePatternType type);
 

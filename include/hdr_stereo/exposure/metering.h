@@ -5,16 +5,25 @@
 // the whole frame averaged, or centre-weighted, the classic camera mode in
 // which the middle of the picture, where the subject usually is, counts most.
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
 
+#include "hdr_stereo/common/enum_names.h"
+
 namespace hdr_stereo::exposure {
 
 enum class Metering { kAverage, kCentreWeighted };
 
-// "average", "centre_weighted" (cfg/Camera.cfg's auto_metering); empty if unknown.
+// The names of cfg/Camera.cfg's auto_metering.
+inline constexpr std::array kMeteringNames{
+    common::EnumName<Metering>{Metering::kAverage, "average"},
+    common::EnumName<Metering>{Metering::kCentreWeighted, "centre_weighted"},
+};
+
+// The metering of a kMeteringNames name; empty if unknown.
 std::optional<Metering> parseMetering(const std::string& name);
 std::string meteringName(Metering metering);
 

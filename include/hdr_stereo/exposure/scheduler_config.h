@@ -5,10 +5,12 @@
 // limits mode), and every number of the configuration with its check
 // (ranges in scheduler_ranges.h). The scheduler itself is exposure_scheduler.h.
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
 
+#include "hdr_stereo/common/enum_names.h"
 #include "hdr_stereo/exposure/cycle_pattern.h"
 #include "hdr_stereo/exposure/metering.h"
 
@@ -22,10 +24,23 @@ enum class FrameRole { kCycle, kProbe, kAuto, kFixed, kSweep };
 // adaptive, full).
 enum class LimitsMode { kPaper, kAdaptive, kFull };
 
-// "bracket", "auto", "fixed", "sweep" (cfg/Camera.cfg); empty if unknown.
+// The names of cfg/Camera.cfg's mode and limits.
+inline constexpr std::array kExposureModeNames{
+    common::EnumName<ExposureMode>{ExposureMode::kBracket, "bracket"},
+    common::EnumName<ExposureMode>{ExposureMode::kAuto, "auto"},
+    common::EnumName<ExposureMode>{ExposureMode::kFixed, "fixed"},
+    common::EnumName<ExposureMode>{ExposureMode::kSweep, "sweep"},
+};
+inline constexpr std::array kLimitsModeNames{
+    common::EnumName<LimitsMode>{LimitsMode::kPaper, "paper"},
+    common::EnumName<LimitsMode>{LimitsMode::kAdaptive, "adaptive"},
+    common::EnumName<LimitsMode>{LimitsMode::kFull, "full"},
+};
+
+// The mode of a kExposureModeNames name; empty if unknown.
 std::optional<ExposureMode> parseExposureMode(const std::string& name);
 std::string exposureModeName(ExposureMode mode);
-// "paper", "adaptive", "full" (cfg/Camera.cfg); empty if unknown.
+// The limits mode of a kLimitsModeNames name; empty if unknown.
 std::optional<LimitsMode> parseLimitsMode(const std::string& name);
 std::string limitsModeName(LimitsMode mode);
 

@@ -2,9 +2,11 @@
 
 #include <octomap/OcTree.h>
 
+#include <array>
 #include <memory>
 #include <string>
 
+#include "hdr_stereo/common/enum_names.h"
 #include "hdr_stereo/mapping/mapper_ranges.h"
 
 namespace hdr_stereo::mapping {
@@ -36,7 +38,12 @@ enum class SensorModel {
   // octomap_server's: every hit and miss alike, out to a fixed range.
   kConstant,
 };
-// "depth" / "constant"; parseSensorModel throws std::invalid_argument naming the value.
+inline constexpr std::array kSensorModelNames{
+    common::EnumName<SensorModel>{SensorModel::kDepth, "depth"},
+    common::EnumName<SensorModel>{SensorModel::kConstant, "constant"},
+};
+// "depth" / "constant"; parseSensorModel throws std::invalid_argument naming
+// the value and the names.
 const char* sensorModelName(SensorModel model);
 SensorModel parseSensorModel(const std::string& name);
 

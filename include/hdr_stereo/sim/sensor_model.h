@@ -12,9 +12,12 @@
 
 #include <opencv2/core.hpp>
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "hdr_stereo/common/enum_names.h"
 
 namespace hdr_stereo::sim {
 
@@ -30,6 +33,12 @@ enum class SensorResponse {
   // sRGB-like encoding of the 12-bit reading: 255 x (12.92 x below 0.0031308,
   // else 1.055 x^(1/2.4) - 0.055), x = reading / full scale.
   kGamma,
+};
+
+inline constexpr std::array kSensorResponseNames{
+    common::EnumName<SensorResponse>{SensorResponse::kLinear, "linear"},
+    common::EnumName<SensorResponse>{SensorResponse::kCompanded, "companded"},
+    common::EnumName<SensorResponse>{SensorResponse::kGamma, "gamma"},
 };
 
 // "linear", "companded", "gamma"; throws std::invalid_argument naming the

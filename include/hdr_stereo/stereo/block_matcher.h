@@ -13,8 +13,10 @@
 
 #include <opencv2/core.hpp>
 
+#include <array>
 #include <string>
 
+#include "hdr_stereo/common/enum_names.h"
 #include "hdr_stereo/stereo/speckle_filter.h"
 
 namespace hdr_stereo::stereo {
@@ -34,6 +36,15 @@ enum class SadKernel {
   kAvx2,      // chosen at run time on CPUs that have it; the build stays plain x86-64
   kAvx512,    // AVX-512BW, likewise; disparity counts not a multiple of 32 run the AVX2 loop
   kNeon,      // AArch64 Advanced SIMD (part of every AArch64 CPU)
+};
+
+inline constexpr std::array kSadKernelNames{
+    common::EnumName<SadKernel>{SadKernel::kAuto, "auto"},
+    common::EnumName<SadKernel>{SadKernel::kPortable, "portable"},
+    common::EnumName<SadKernel>{SadKernel::kSse2, "sse2"},
+    common::EnumName<SadKernel>{SadKernel::kAvx2, "avx2"},
+    common::EnumName<SadKernel>{SadKernel::kAvx512, "avx512"},
+    common::EnumName<SadKernel>{SadKernel::kNeon, "neon"},
 };
 
 // Whether this build and CPU can run the kernel (kAuto: always).

@@ -10,7 +10,10 @@
 
 #include "exposure_messages.h"
 #include "hdr_stereo/camera/feature_delay_line.h"
+#include "hdr_stereo/common/enum_names.h"
+#include "hdr_stereo/exposure/cycle_pattern.h"
 #include "hdr_stereo/exposure/metering.h"
+#include "hdr_stereo/exposure/scheduler_config.h"
 #include "hdr_stereo/ros/exposure_feedback.h"
 #include "hdr_stereo/ros/parameters.h"
 
@@ -18,7 +21,13 @@ namespace hdr_stereo_ros {
 namespace {
 
 using hdr_stereo::CameraConfig;
+using hdr_stereo::common::enumNameList;
+using hdr_stereo::common::unknownEnumMessage;
 using hdr_stereo::exposure::ExposureMode;
+using hdr_stereo::exposure::kCyclePatternNames;
+using hdr_stereo::exposure::kExposureModeNames;
+using hdr_stereo::exposure::kLimitsModeNames;
+using hdr_stereo::exposure::kMeteringNames;
 
 // The start values of cfg/Camera.cfg's parameters, each checked against the
 // range declared there (the one place the ranges live).
@@ -28,9 +37,10 @@ CameraConfig startConfig(const ros::NodeHandle& pnh) {
   const CameraConfig lo = CameraConfig::__getMin__();
   const CameraConfig hi = CameraConfig::__getMax__();
   CameraConfig c = d;
-  c.mode = hdr_stereo_ros::choiceParam(pnh, "mode", d.mode, {"bracket", "auto", "fixed", "sweep"});
-  c.pattern = hdr_stereo_ros::choiceParam(pnh, "pattern", d.pattern, {"ramp", "sawtooth", "sine"});
-  c.limits = hdr_stereo_ros::choiceParam(pnh, "limits", d.limits, {"paper", "adaptive", "full"});
+  c.mode = hdr_stereo_ros::choiceParam(pnh, "mode", d.mode, enumNameList(kExposureModeNames));
+  c.pattern =
+      hdr_stereo_ros::choiceParam(pnh, "pattern", d.pattern, enumNameList(kCyclePatternNames));
+  c.limits = hdr_stereo_ros::choiceParam(pnh, "limits", d.limits, enumNameList(kLimitsModeNames));
   c.reprobe_drop =
       boundedParam(pnh, "reprobe_drop", d.reprobe_drop, lo.reprobe_drop, hi.reprobe_drop);
   c.n_exposures = boundedParam(pnh, "n_exposures", d.n_exposures, lo.n_exposures, hi.n_exposures);
@@ -52,7 +62,7 @@ CameraConfig startConfig(const ros::NodeHandle& pnh) {
       boundedParam(pnh, "sweep_settings", d.sweep_settings, lo.sweep_settings, hi.sweep_settings);
   c.auto_target = boundedParam(pnh, "auto_target", d.auto_target, lo.auto_target, hi.auto_target);
   c.auto_metering = hdr_stereo_ros::choiceParam(pnh, "auto_metering", d.auto_metering,
-                                                {"average", "centre_weighted"});
+                                                enumNameList(kMeteringNames));
   return c;
 }
 
@@ -61,13 +71,13 @@ CameraConfig startConfig(const ros::NodeHandle& pnh) {
 // that is not one of the cfg's choices (the string edit_method is not enforced).
 std::string reconfigureError(const CameraConfig& c) {
   if (!hdr_stereo::exposure::parseExposureMode(c.mode)) {
-    return "mode '" + c.mode + "' is not one of: bracket auto fixed sweep";
+    return unknownEnumMessage(kExposureModeNames, "mode", c.mode);
   }
   if (!hdr_stereo::exposure::parseCyclePattern(c.pattern)) {
-    return "pattern '" + c.pattern + "' is not one of: ramp sawtooth sine";
+    return unknownEnumMessage(kCyclePatternNames, "pattern", c.pattern);
   }
   if (!hdr_stereo::exposure::parseMetering(c.auto_metering)) {
-    return "auto_metering '" + c.auto_metering + "' is not one of: average centre_weighted";
+    return unknownEnumMessage(kMeteringNames, "auto_metering", c.auto_metering);
   }
   return hdr_stereo_ros::configRangeError(c);
 }

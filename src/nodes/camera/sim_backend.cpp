@@ -93,8 +93,9 @@ Backend makeSimBackend(const ros::NodeHandle& pnh, double rate_factor) {
   hdr_stereo::camera::SimStereoCameraOptions options;
   // ~camera: the simulated camera preset (doc/simulator.md); the launch files
   // default to realistic, the node to ideal (the simulator its tests were written on).
-  const std::string preset =
-      hdr_stereo_ros::choiceParam(pnh, "camera", "ideal", {"ideal", "realistic"});
+  const std::string preset = hdr_stereo_ros::choiceParam(
+      pnh, "camera", "ideal",
+      hdr_stereo::common::enumNameList(hdr_stereo::camera::kSimCameraPresetNames));
   hdr_stereo::camera::applySimCameraPreset(hdr_stereo::camera::parseSimCameraPreset(preset),
                                            &options);
   // ~camera_without: effects of the preset taken back, "a,b" (the names of
