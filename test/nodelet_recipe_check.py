@@ -7,7 +7,7 @@
 #   ~timeout  s of wall time for the map
 import os
 import signal
-import subprocess
+import sys
 import threading
 import time
 import unittest
@@ -18,6 +18,9 @@ import rostest
 from hdr_stereo.msg import MapStats
 from sensor_msgs.msg import PointCloud2
 from stereo_msgs.msg import DisparityImage
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "tools"))
+from process_group import start_group, stop_group  # noqa: E402
 
 MARK = "<!-- nodelet recipe"
 
@@ -52,8 +55,7 @@ class NodeletRecipeTest(unittest.TestCase):
         # As typed, in one shell, in a process group of its own; stopped with
         # SIGTERM (a non-interactive shell's background jobs ignore SIGINT),
         # which roslaunch takes as Ctrl-C.
-        shell = subprocess.Popen(["bash", "-c", "\n".join(block) + "\nwait\n"],
-                                 start_new_session=True)
+        shell = start_group(["bash", "-c", "\n".join(block) + "\nwait\n"])
         try:
             timeout = rospy.get_param("~timeout", 90.0)
             end = time.time() + timeout
@@ -78,12 +80,7 @@ class NodeletRecipeTest(unittest.TestCase):
             for topic in ("/stereo/left/image_rect", "/stereo/disparity", "/stereo/points2"):
                 self.assertEqual(mine.get(topic), ["/stereo_manager"], topic)
         finally:
-            os.killpg(shell.pid, signal.SIGTERM)
-            try:
-                shell.wait(20.0)
-            except subprocess.TimeoutExpired:
-                os.killpg(shell.pid, signal.SIGKILL)
-                shell.wait()
+            stop_group(shell, signal.SIGTERM)
 
 
 if __name__ == "__main__":

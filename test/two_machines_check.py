@@ -12,8 +12,7 @@
 #   ~vehicle_args, ~base_args  extra roslaunch arguments (the simulator's)
 #   ~timeout                   s of wall time for the map
 import os
-import signal
-import subprocess
+import sys
 import tempfile
 import threading
 import time
@@ -26,23 +25,16 @@ import rostest
 from hdr_stereo.msg import MapStats
 from hdr_stereo.srv import SaveMap
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "tools"))
+from process_group import start_group, stop_group  # noqa: E402
+
 VEHICLE_IP, BASE_IP = "127.0.0.2", "127.0.0.3"
 
 
 def launch(ip, args):
     env = dict(os.environ, ROS_HOSTNAME=ip)
     env.pop("ROS_IP", None)
-    return subprocess.Popen(["roslaunch", "hdr_stereo", "vehicle.launch"] + args, env=env,
-                            start_new_session=True)
-
-
-def stop(process):
-    os.killpg(process.pid, signal.SIGINT)
-    try:
-        process.wait(20.0)
-    except subprocess.TimeoutExpired:
-        os.killpg(process.pid, signal.SIGKILL)
-        process.wait()
+    return start_group(["roslaunch", "hdr_stereo", "vehicle.launch"] + args, env=env)
 
 
 class TwoMachinesTest(unittest.TestCase):
@@ -88,8 +80,8 @@ class TwoMachinesTest(unittest.TestCase):
             self.assertGreater(os.path.getsize(path), 0)
         finally:
             if base is not None:
-                stop(base)
-            stop(vehicle)
+                stop_group(base)
+            stop_group(vehicle)
 
 
 if __name__ == "__main__":

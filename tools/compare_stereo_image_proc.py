@@ -6,7 +6,6 @@ sets up the environment); see there for the options."""
 import argparse
 import array
 import os
-import signal
 import subprocess
 import sys
 import tempfile
@@ -16,6 +15,9 @@ import rosbag
 import rosgraph
 import rospy
 from stereo_msgs.msg import DisparityImage
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from process_group import start_group, stop_group  # noqa: E402
 
 TOPICS = ["left/image_rect", "right/image_rect", "left/camera_info", "right/camera_info",
           "exposure_info"]
@@ -29,18 +31,11 @@ def cpu_seconds(pid):
 
 
 def start(command, log):
-    return subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT,
-                            preexec_fn=os.setsid)
+    return start_group(command, stdout=log, stderr=subprocess.STDOUT)
 
 
 def stop(process):
-    if process.poll() is None:
-        os.killpg(process.pid, signal.SIGINT)
-        try:
-            process.wait(10)
-        except subprocess.TimeoutExpired:
-            os.killpg(process.pid, signal.SIGKILL)
-            process.wait()
+    stop_group(process, timeout=10.0)
 
 
 def record(args, bag, log):
