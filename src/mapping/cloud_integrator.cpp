@@ -173,11 +173,24 @@ IntegrationResult CloudIntegrator::computeUpdate(const PointCloud& cloud,
 
   IntegrationResult result;
   result.points = cloud.size();
-  if (params_.sensor_model == SensorModel::kDepth && uncertainty != nullptr) {
-    computeDepthUpdate(cloud, *uncertainty, origin, tree, update, result);
-    result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return result;
-  }
+  const KeyBox box = params_.sensor_model == SensorModel::kDepth && uncertainty != nullptr
+                         ? computeDepthHits(cloud, *uncertainty, origin, tree, update, result)
+                         : computeConstantHits(cloud, origin, origin_key, tree, update, result);
+  result.clearing_rays = ray_ends_.size() - update.hit_voxels.size();
+  // One voxel of margin: float rounding may step the DDA one voxel past an end.
+  update_set_.reset(box.padded(1));
+  for (PackedKey hit : update.hit_voxels) update_set_.insert(unpackKey(hit), false);
+  traceRays(tree, toPoint3d(origin), update);
+  result.hit_voxels = update.hit_voxels.size();
+  result.free_voxels = update.free_voxels.size();
+  result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+KeyBox CloudIntegrator::computeConstantHits(const PointCloud& cloud, const Eigen::Vector3f& origin,
+                                            const octomap::OcTreeKey& origin_key,
+                                            const octomap::OcTree& tree, CloudUpdate& update,
+                                            IntegrationResult& result) {
   result.sensor_model = SensorModel::kConstant;
   result.max_range_m = params_.constantModelMaxRange();
   // Binning is split over the threads by cloud rows; the bins are merged.
@@ -232,19 +245,10 @@ IntegrationResult CloudIntegrator::computeUpdate(const PointCloud& cloud,
       box.extend(key);
     }
   }
-  result.clearing_rays = ray_ends_.size() - update.hit_voxels.size();
-  // One voxel of margin: float rounding may step the DDA one voxel past an end.
-  update_set_.reset(box.padded(1));
-  for (PackedKey hit : update.hit_voxels) update_set_.insert(unpackKey(hit), false);
-  traceRays(tree, origin_point, update);
-
-  result.hit_voxels = update.hit_voxels.size();
-  result.free_voxels = update.free_voxels.size();
-  result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return result;
+  return box;
 }
 
-void CloudIntegrator::computeDepthUpdate(const PointCloud& cloud,
+KeyBox CloudIntegrator::computeDepthHits(const PointCloud& cloud,
                                          const CloudUncertainty& uncertainty,
                                          const Eigen::Vector3f& origin, const octomap::OcTree& tree,
                                          CloudUpdate& update, IntegrationResult& result) {
@@ -382,12 +386,7 @@ void CloudIntegrator::computeDepthUpdate(const PointCloud& cloud,
       box.extend(key);
     }
   }
-  result.clearing_rays = ray_ends_.size() - update.hit_voxels.size();
-  update_set_.reset(box.padded(1));
-  for (PackedKey hit : update.hit_voxels) update_set_.insert(unpackKey(hit), false);
-  traceRays(tree, origin_point, update);
-  result.hit_voxels = update.hit_voxels.size();
-  result.free_voxels = update.free_voxels.size();
+  return box;
 }
 
 void CloudIntegrator::traceRays(const octomap::OcTree& tree, const octomap::point3d& origin,

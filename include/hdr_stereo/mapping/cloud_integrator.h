@@ -113,8 +113,14 @@ class CloudIntegrator {
   void binPoints(const Eigen::Vector3f* begin, const Eigen::Vector3f* end,
                  const Eigen::Vector3f& origin, const octomap::OcTree& tree, Bins& bins) const;
   void traceRays(const octomap::OcTree& tree, const octomap::point3d& origin, CloudUpdate& update);
-  // The depth model's update (computeUpdate with uncertainty, one thread).
-  void computeDepthUpdate(const PointCloud& cloud, const CloudUncertainty& uncertainty,
+  // A sensor model's part of computeUpdate: the hit voxels (and their log-odds)
+  // in `update`, the rays' ends in ray_ends_ (hits first) and the counts in
+  // `result`; returns the key box of the origin and the ends. The constant model
+  // bins on several threads, the depth model (with uncertainty) on one.
+  KeyBox computeConstantHits(const PointCloud& cloud, const Eigen::Vector3f& origin,
+                             const octomap::OcTreeKey& origin_key, const octomap::OcTree& tree,
+                             CloudUpdate& update, IntegrationResult& result);
+  KeyBox computeDepthHits(const PointCloud& cloud, const CloudUncertainty& uncertainty,
                           const Eigen::Vector3f& origin, const octomap::OcTree& tree,
                           CloudUpdate& update, IntegrationResult& result);
 
