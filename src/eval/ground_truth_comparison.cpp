@@ -49,26 +49,33 @@ std::vector<PackedKey> distinct(std::vector<PackedKey> keys) {
   return keys;
 }
 
+// The precision of the `judged` map voxels and the recall of the reference
+// against the `found` ones (each set distinct).
+MapComparison compareDistinct(const std::vector<PackedKey>& judged,
+                              const std::vector<PackedKey>& found,
+                              const std::vector<PackedKey>& reference, int tolerance_voxels) {
+  MapComparison comparison;
+  comparison.map_voxels = judged.size();
+  comparison.reference_voxels = reference.size();
+  comparison.matched_map = countMatched(
+      judged, std::unordered_set<PackedKey>(reference.begin(), reference.end()), tolerance_voxels);
+  comparison.matched_reference = countMatched(
+      reference, std::unordered_set<PackedKey>(found.begin(), found.end()), tolerance_voxels);
+  comparison.precision =
+      judged.empty() ? 1.0 : static_cast<double>(comparison.matched_map) / judged.size();
+  comparison.recall = reference.empty()
+                          ? 1.0
+                          : static_cast<double>(comparison.matched_reference) / reference.size();
+  return comparison;
+}
+
 }  // namespace
 
 MapComparison compareVoxels(const std::vector<PackedKey>& map_voxels,
                             const std::vector<PackedKey>& reference_voxels, int tolerance_voxels) {
   if (tolerance_voxels < 0) throw std::invalid_argument("tolerance_voxels must be >= 0");
   const std::vector<PackedKey> map = distinct(map_voxels);
-  const std::vector<PackedKey> reference = distinct(reference_voxels);
-  MapComparison comparison;
-  comparison.map_voxels = map.size();
-  comparison.reference_voxels = reference.size();
-  comparison.matched_map = countMatched(
-      map, std::unordered_set<PackedKey>(reference.begin(), reference.end()), tolerance_voxels);
-  comparison.matched_reference = countMatched(
-      reference, std::unordered_set<PackedKey>(map.begin(), map.end()), tolerance_voxels);
-  comparison.precision =
-      map.empty() ? 1.0 : static_cast<double>(comparison.matched_map) / map.size();
-  comparison.recall = reference.empty()
-                          ? 1.0
-                          : static_cast<double>(comparison.matched_reference) / reference.size();
-  return comparison;
+  return compareDistinct(map, map, distinct(reference_voxels), tolerance_voxels);
 }
 
 namespace {
@@ -121,15 +128,10 @@ MapComparison compareWithReference(const octomap::OcTree& map,
                                    int tolerance_voxels, const ReferenceReach& reach) {
   const std::vector<PackedKey> occupied = occupiedVoxelKeys(map);
   const std::vector<PackedKey> judged = voxelsWithinReach(map, occupied, reach, tolerance_voxels);
-  const std::vector<PackedKey> reference = referenceKeys(map, reference_points);
-  MapComparison comparison = compareVoxels(judged, reference, tolerance_voxels);
   // Recall against every occupied voxel: a far voxel on a true surface still finds it.
-  comparison.matched_reference =
-      compareVoxels(occupied, reference, tolerance_voxels).matched_reference;
-  comparison.recall =
-      comparison.reference_voxels == 0
-          ? 1.0
-          : static_cast<double>(comparison.matched_reference) / comparison.reference_voxels;
+  MapComparison comparison =
+      compareDistinct(distinct(judged), distinct(occupied),
+                      distinct(referenceKeys(map, reference_points)), tolerance_voxels);
   comparison.beyond_reach_voxels = occupied.size() - judged.size();
   return comparison;
 }
