@@ -10,10 +10,12 @@ target_sources(hdr_stereo_eval PRIVATE
 
 hdr_stereo_add_gtest(test_eval_ground_truth test/test_eval_ground_truth.cpp)
 hdr_stereo_add_gtest(test_eval_run_summary test/test_eval_run_summary.cpp)
+hdr_stereo_add_gtest(test_eval_experiment_rig test/test_eval_experiment_rig.cpp)
 # Frames mid-transition on the simulator (through the experiments' rig, as
 # camera_node labels them): never merged or probed under a wrong tag.
 hdr_stereo_add_gtest(test_exposure_transition test/test_exposure_transition.cpp)
-foreach(test test_eval_ground_truth test_eval_run_summary test_exposure_transition)
+foreach(test test_eval_ground_truth test_eval_run_summary test_eval_experiment_rig
+    test_exposure_transition)
   if(TARGET ${test})
     target_link_libraries(${test} hdr_stereo_eval)
   endif()

@@ -112,20 +112,13 @@ std::string joinList(const std::vector<std::string>& parts) {
 std::vector<ExposureTechnique> parseTechniques(const std::string& list) {
   std::vector<ExposureTechnique> techniques;
   for (const std::string& name : splitList(list)) {
-    const auto known = std::find(kTechniqueNames.begin(), kTechniqueNames.end(), name);
-    if (known == kTechniqueNames.end()) {
-      std::string names;
-      for (const auto& n : kTechniqueNames) names += (names.empty() ? "" : ", ") + n;
-      throw std::invalid_argument("unknown exposure technique '" + name + "' (known: " + names +
-                                  ")");
-    }
-    techniques.push_back(static_cast<ExposureTechnique>(known - kTechniqueNames.begin()));
+    techniques.push_back(common::parseEnum(kTechniqueNames, "exposure technique", name));
   }
   return techniques;
 }
 
-const std::string& techniqueName(ExposureTechnique technique) {
-  return kTechniqueNames[static_cast<size_t>(technique)];
+std::string techniqueName(ExposureTechnique technique) {
+  return common::enumName(kTechniqueNames, technique);
 }
 
 std::string techniqueNames(const std::vector<ExposureTechnique>& techniques) {

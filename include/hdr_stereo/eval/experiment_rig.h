@@ -5,12 +5,14 @@
 // frame without ROS (every frame is matched, so results do not depend on the
 // machine's speed).
 
+#include <array>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "hdr_stereo/camera/sim_stereo_camera.h"
+#include "hdr_stereo/common/enum_names.h"
 #include "hdr_stereo/exposure/exposure_scheduler.h"
 #include "hdr_stereo/exposure/exposure_space.h"
 #include "hdr_stereo/exposure/exposure_transition.h"
@@ -92,11 +94,18 @@ enum class ExposureTechnique {
   kFullBracket,
   kAdaptive
 };
-inline const std::vector<std::string> kTechniqueNames = {
-    "auto", "fixed_dark", "fixed_lit", "fixed", "paper", "full_bracket", "adaptive"};
+inline constexpr std::array kTechniqueNames{
+    common::EnumName<ExposureTechnique>{ExposureTechnique::kAuto, "auto"},
+    common::EnumName<ExposureTechnique>{ExposureTechnique::kFixedDark, "fixed_dark"},
+    common::EnumName<ExposureTechnique>{ExposureTechnique::kFixedLit, "fixed_lit"},
+    common::EnumName<ExposureTechnique>{ExposureTechnique::kFixed, "fixed"},
+    common::EnumName<ExposureTechnique>{ExposureTechnique::kPaper, "paper"},
+    common::EnumName<ExposureTechnique>{ExposureTechnique::kFullBracket, "full_bracket"},
+    common::EnumName<ExposureTechnique>{ExposureTechnique::kAdaptive, "adaptive"},
+};
 // Comma-separated names; throws std::invalid_argument naming an unknown one.
 std::vector<ExposureTechnique> parseTechniques(const std::string& list);
-const std::string& techniqueName(ExposureTechnique technique);
+std::string techniqueName(ExposureTechnique technique);
 // The names, comma-separated (what parseTechniques reads).
 std::string techniqueNames(const std::vector<ExposureTechnique>& techniques);
 // The scheduler configuration of a technique (fixed ones at `fixed_setting`).
