@@ -5,6 +5,7 @@ target_sources(hdr_stereo_core PRIVATE
   src/stereo/prefilter.cpp
   src/stereo/sad_kernel.cpp
   src/stereo/speckle_filter.cpp
+  src/stereo/narrow_run_filter.cpp
   src/stereo/disparity_merge.cpp
   src/stereo/valid_mask.cpp
   src/stereo/disparity_statistics.cpp
@@ -38,6 +39,7 @@ target_link_libraries(stereo_node hdr_stereo_nodes)
 hdr_stereo_add_gtest(test_stereo_matcher test/test_stereo_matcher.cpp)
 hdr_stereo_add_gtest(test_stereo_sad_kernel test/test_stereo_sad_kernel.cpp)
 hdr_stereo_add_gtest(test_stereo_speckle_filter test/test_stereo_speckle_filter.cpp)
+hdr_stereo_add_gtest(test_stereo_narrow_run_filter test/test_stereo_narrow_run_filter.cpp)
 hdr_stereo_add_gtest(test_stereo_merge test/test_stereo_merge.cpp)
 hdr_stereo_add_gtest(test_stereo_quality test/test_stereo_quality.cpp)
 # ... and the tool's command line, checked whole before any matching.

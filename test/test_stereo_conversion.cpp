@@ -428,6 +428,7 @@ TEST(StereoConfig, SanitizesAndMapsOntoMatcherParams) {
   EXPECT_EQ(defaults.num_disparities, core.num_disparities);
   EXPECT_EQ(defaults.left_right_check, core.left_right_check);
   EXPECT_EQ(defaults.border_search, core.border_search);
+  EXPECT_EQ(defaults.drop_narrow_runs, core.drop_narrow_runs);
   EXPECT_DOUBLE_EQ(defaults.speckle_range, core.speckle_range);
   EXPECT_DOUBLE_EQ(defaults.uniqueness_ratio, core.uniqueness_ratio);
   EXPECT_EQ(defaults.black_level, core.black_level);

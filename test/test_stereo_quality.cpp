@@ -1,12 +1,16 @@
 // The matcher against OpenCV StereoBM on the six Middlebury scenes: with the same
-// window (15) and disparity range (64) as stereo_image_proc's defaults, ours
-// must reach StereoBM's valid fraction at no higher bad-2 rate, scene by scene.
-// (tools/stereo_quality prints the same comparison as a table.)
+// window (15) and disparity range (64) as stereo_image_proc's defaults, the
+// matcher's rules without the narrow-run filter must reach StereoBM's valid
+// fraction at no higher bad-2 rate, scene by scene; the filter (on by
+// default) trades coverage for errors: what it drops is wrong more often than
+// what it keeps, so bad-2 falls on every scene.
+// (tools/stereo_quality prints the comparison as a table.)
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
 
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -30,7 +34,8 @@ TEST_P(MiddleburyQuality, ValidAtLeastStereoBmAtNoHigherBad2) {
   const cv::Mat truth = readMiddleburyTruth(dir + "disp1.png");
 
   MatcherParams ours;  // defaults: window 15, disparities 0..63
-  MatcherParams bm;    // stereo_image_proc's StereoBM settings
+  ours.drop_narrow_runs = false;
+  MatcherParams bm;  // stereo_image_proc's StereoBM settings
   bm.speckle_range = 4.0 / 16.0;
   const DisparityQuality q_ours =
       evaluateDisparity(BlockMatcher(ours).compute(left, right).disparity, truth);
@@ -39,6 +44,28 @@ TEST_P(MiddleburyQuality, ValidAtLeastStereoBmAtNoHigherBad2) {
   EXPECT_GT(q_bm.valid_fraction(), 0.3);
   EXPECT_GE(q_ours.valid_fraction(), q_bm.valid_fraction());
   EXPECT_LE(q_ours.bad_rate(), q_bm.bad_rate());
+}
+
+TEST_P(MiddleburyQuality, NarrowRunFilterDropsMoreWrongThanItKeeps) {
+  const std::string dir = std::string(HDR_STEREO_DATA_DIR) + "/middlebury/" + GetParam() + "/";
+  const cv::Mat left = cv::imread(dir + "view1.png", cv::IMREAD_GRAYSCALE);
+  const cv::Mat right = cv::imread(dir + "view5.png", cv::IMREAD_GRAYSCALE);
+  ASSERT_FALSE(left.empty() || right.empty()) << "missing " << dir;
+  const cv::Mat truth = readMiddleburyTruth(dir + "disp1.png");
+
+  MatcherParams without;
+  without.drop_narrow_runs = false;
+  const cv::Mat all = BlockMatcher(without).compute(left, right).disparity;
+  const cv::Mat kept = BlockMatcher(MatcherParams()).compute(left, right).disparity;
+  cv::Mat dropped = all.clone();
+  dropped.setTo(std::numeric_limits<float>::quiet_NaN(), kept == kept);
+  const DisparityQuality q_all = evaluateDisparity(all, truth);
+  const DisparityQuality q_kept = evaluateDisparity(kept, truth);
+  const DisparityQuality q_dropped = evaluateDisparity(dropped, truth);
+  ASSERT_GT(q_dropped.valid_known, 0);
+  EXPECT_EQ(q_kept.valid + q_dropped.valid, q_all.valid);
+  EXPECT_GT(q_dropped.bad_rate(), q_kept.bad_rate());
+  EXPECT_LT(q_kept.bad_rate(), q_all.bad_rate());
 }
 
 INSTANTIATE_TEST_SUITE_P(SixScenes, MiddleburyQuality,

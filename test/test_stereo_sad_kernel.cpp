@@ -271,7 +271,8 @@ TEST(SadKernel, DigestAgreesAcrossMachines) {
 // first smallest cost, StereoBM's uniqueness test, the border search's cut-off,
 // the equiangular subpixel fit (exact integer division), the left-right check
 // (the right pixel's best cost over all left pixels reached within
-// left_right_max_diff), then cv::filterSpeckles.
+// left_right_max_diff), then cv::filterSpeckles, then no row run of valid
+// pixels narrower than the window.
 DisparityImage directMatch(const cv::Mat& left, const cv::Mat& right, const MatcherParams& p) {
   cv::Mat l, r, clipped;
   prefilter(left, p.prefilter, p.prefilter_size, p.prefilter_cap, l);
@@ -379,6 +380,20 @@ DisparityImage directMatch(const cv::Mat& left, const cv::Mat& right, const Matc
     cv::filterSpeckles(disparity16, invalid, p.speckle_size,
                        static_cast<int>(std::lround(16.0 * p.speckle_range)));
   }
+  if (p.drop_narrow_runs) {
+    // A pixel keeps its match when the valid pixels around it on its row, it
+    // included, span at least the window.
+    const cv::Mat valid = disparity16 != invalid;
+    for (int y = 0; y < height; ++y) {
+      for (int x = 0; x < width; ++x) {
+        if (!valid.at<uint8_t>(y, x)) continue;
+        int begin = x, end = x + 1;
+        while (begin > 0 && valid.at<uint8_t>(y, begin - 1)) --begin;
+        while (end < width && valid.at<uint8_t>(y, end)) ++end;
+        if (end - begin < p.window_size) disparity16.at<int16_t>(y, x) = invalid;
+      }
+    }
+  }
   out.disparity = cv::Mat(height, width, CV_32FC1);
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
@@ -419,6 +434,7 @@ TEST(SadKernel, EveryPathEqualsTheDirectImplementationOfTheRules) {
     params.min_border_disparities = std::min(params.num_disparities, rng.uniform(2, 24));
     params.speckle_size = rng.uniform(0, 2) == 0 ? 0 : 20;
     params.speckle_range = rng.uniform(0, 3) * 0.5;
+    params.drop_narrow_runs = rng.uniform(0, 2) == 1;
     params.max_clipped_fraction = rng.uniform(0.0, 1.0);
     params.threads = 1;
     if (width < params.window_size + params.num_disparities) continue;

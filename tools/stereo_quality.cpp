@@ -1,13 +1,15 @@
 // stereo_quality: the matcher against OpenCV StereoBM on the six Middlebury
 // scenes (../shared/data/middlebury, single exposure), same window and disparity
 // range (stereo_image_proc's defaults: 15 and 64) and StereoBM otherwise at
-// stereo_image_proc's defaults. Prints valid fraction and bad-2 rate per scene.
+// stereo_image_proc's defaults. Prints valid fraction and bad-2 rate per scene:
+// of our matcher's rules without the narrow-run filter ("ours", judged against
+// StereoBM) and of its defaults (the filter on: "default").
 //   build/devel/lib/hdr_stereo/stereo_quality [--data DIR] [--window N] [--disparities N]
 // (or the three positionally, as before: [data_dir] [window] [disparities]).
 // The whole command line and the six scenes' files are checked before any
 // matching; --help prints the usage. Its last line is one JSON object {scene: {ours: {valid, bad2},
-// stereo_bm: {valid, bad2}}, all: ...}. Exit status 0 when ours reaches StereoBM's valid fraction
-// at no higher bad-2 on every scene, 1 otherwise, 2 on missing data.
+// default: {valid, bad2}, stereo_bm: {valid, bad2}}, all: ...}. Exit status 0 when ours reaches
+// StereoBM's valid fraction at no higher bad-2 on every scene, 1 otherwise, 2 on missing data.
 #include <opencv2/imgcodecs.hpp>
 
 #include <cstdio>
@@ -36,11 +38,15 @@ void accumulate(hdr_stereo::stereo::DisparityQuality& sum,
 }
 
 hdr_stereo::eval::JsonObject json(const hdr_stereo::stereo::DisparityQuality& ours,
+                                  const hdr_stereo::stereo::DisparityQuality& filtered,
                                   const hdr_stereo::stereo::DisparityQuality& bm) {
   using hdr_stereo::eval::JsonObject;
   return JsonObject()
       .add("ours",
            JsonObject().add("valid", ours.valid_fraction(), 5).add("bad2", ours.bad_rate(), 5))
+      .add("default", JsonObject()
+                          .add("valid", filtered.valid_fraction(), 5)
+                          .add("bad2", filtered.bad_rate(), 5))
       .add("stereo_bm",
            JsonObject().add("valid", bm.valid_fraction(), 5).add("bad2", bm.bad_rate(), 5));
 }
@@ -115,13 +121,17 @@ int main(int argc, char** argv) {
   bm.speckle_size = 100;
   bm.speckle_range = 4.0 / 16.0;
 
+  MatcherParams filtered = ours;  // the defaults, narrow runs dropped
+  ours.drop_narrow_runs = false;
   BlockMatcher matcher(ours);
+  BlockMatcher default_matcher(filtered);
   std::printf("window %d, disparities %d..%d; bad-2: valid pixels > 2 px from known truth\n",
               ours.window_size, ours.min_disparity, ours.maxDisparity());
-  std::printf("%-8s | %12s %10s | %12s %10s | %s\n", "scene", "ours valid", "ours bad2", "bm valid",
-              "bm bad2", "ours >= bm valid, <= bm bad-2");
+  std::printf("%-8s | %12s %10s | %12s %10s | %13s %12s | %s\n", "scene", "ours valid", "ours bad2",
+              "bm valid", "bm bad2", "default valid", "default bad2",
+              "ours >= bm valid, <= bm bad-2");
   bool all_pass = true;
-  DisparityQuality sum_ours, sum_bm;
+  DisparityQuality sum_ours, sum_bm, sum_filtered;
   hdr_stereo::eval::JsonObject scenes_json;
   for (const char* scene : kScenes) {
     const std::string dir = data + "/middlebury/" + scene + "/";
@@ -135,20 +145,25 @@ int main(int argc, char** argv) {
     const DisparityQuality q_ours =
         evaluateDisparity(matcher.compute(left, right).disparity, truth);
     const DisparityQuality q_bm = evaluateDisparity(stereoBmDisparity(left, right, bm), truth);
+    const DisparityQuality q_filtered =
+        evaluateDisparity(default_matcher.compute(left, right).disparity, truth);
     const bool pass =
         q_ours.valid_fraction() >= q_bm.valid_fraction() && q_ours.bad_rate() <= q_bm.bad_rate();
     all_pass = all_pass && pass;
-    std::printf("%-8s | %11.2f%% %9.2f%% | %11.2f%% %9.2f%% | %s\n", scene,
+    std::printf("%-8s | %11.2f%% %9.2f%% | %11.2f%% %9.2f%% | %12.2f%% %11.2f%% | %s\n", scene,
                 100 * q_ours.valid_fraction(), 100 * q_ours.bad_rate(), 100 * q_bm.valid_fraction(),
-                100 * q_bm.bad_rate(), pass ? "yes" : "NO");
-    scenes_json.add(scene, json(q_ours, q_bm));
+                100 * q_bm.bad_rate(), 100 * q_filtered.valid_fraction(),
+                100 * q_filtered.bad_rate(), pass ? "yes" : "NO");
+    scenes_json.add(scene, json(q_ours, q_filtered, q_bm));
+    accumulate(sum_filtered, q_filtered);
     accumulate(sum_ours, q_ours);
     accumulate(sum_bm, q_bm);
   }
-  std::printf("%-8s | %11.2f%% %9.2f%% | %11.2f%% %9.2f%% | %s\n", "all",
+  std::printf("%-8s | %11.2f%% %9.2f%% | %11.2f%% %9.2f%% | %12.2f%% %11.2f%% | %s\n", "all",
               100 * sum_ours.valid_fraction(), 100 * sum_ours.bad_rate(),
               100 * sum_bm.valid_fraction(), 100 * sum_bm.bad_rate(),
+              100 * sum_filtered.valid_fraction(), 100 * sum_filtered.bad_rate(),
               all_pass ? "yes on every scene" : "NOT on every scene");
-  std::printf("%s\n", scenes_json.add("all", json(sum_ours, sum_bm)).str().c_str());
+  std::printf("%s\n", scenes_json.add("all", json(sum_ours, sum_filtered, sum_bm)).str().c_str());
   return all_pass ? 0 : 1;
 }

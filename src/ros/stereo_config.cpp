@@ -67,6 +67,7 @@ hdr_stereo::stereo::MatcherParams toMatcherParams(const hdr_stereo::StereoConfig
   params.left_right_max_diff = config.left_right_max_diff;
   params.subpixel = config.subpixel;
   params.border_search = config.border_search;
+  params.drop_narrow_runs = config.drop_narrow_runs;
   params.min_border_disparities = std::min(config.min_border_disparities, config.disparity_range);
   params.black_level = config.black_level;
   params.saturation_level = config.saturation_level;
@@ -101,6 +102,7 @@ hdr_stereo::StereoConfig startStereoConfig(const ros::NodeHandle& nh) {
   c.left_right_check = typedParam(nh, "left_right_check", def.left_right_check);
   c.subpixel = typedParam(nh, "subpixel", def.subpixel);
   c.border_search = typedParam(nh, "border_search", def.border_search);
+  c.drop_narrow_runs = typedParam(nh, "drop_narrow_runs", def.drop_narrow_runs);
   // What a reconfigure would adjust (an even window, a range not a multiple
   // of 16) is refused at start: the user's value is never silently changed.
   hdr_stereo::StereoConfig adjusted = c;

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "hdr_stereo/stereo/matcher_ranges.h"
+#include "hdr_stereo/stereo/narrow_run_filter.h"
 #include "hdr_stereo/stereo/prefilter.h"
 #include "sad_kernel.h"
 
@@ -194,6 +195,8 @@ void BlockMatcher::compute(const cv::Mat& left, const cv::Mat& right, DisparityI
     speckle_filter_.apply(disparity16_, invalid, p.speckle_size,
                           static_cast<int>(std::lround(16.0 * p.speckle_range)));
   }
+
+  if (p.drop_narrow_runs) dropNarrowRuns(disparity16_, invalid, p.window_size);
 
   result.disparity.create(height, width, CV_32FC1);
   const float nan = std::numeric_limits<float>::quiet_NaN();

@@ -71,6 +71,8 @@ struct MatcherParams {
   // Left-border columns (where StereoBM gives up) searched over the disparities
   // whose window fits in the right image, if at least min_border_disparities do.
   bool border_search = true;
+  // Row runs of valid matches narrower than the window dropped (narrow_run_filter.h).
+  bool drop_narrow_runs = true;
   int min_border_disparities = 16;    // [pixels], 2..num_disparities
   int black_level = 4;                // pixels <= this are clipped black [grey levels]
   int saturation_level = 251;         // pixels >= this are saturated [grey levels]
