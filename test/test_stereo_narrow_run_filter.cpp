@@ -17,13 +17,13 @@ namespace {
 
 constexpr int16_t kInvalid = -16;
 
-// Widths of the maximal runs of valid pixels of each row.
-std::vector<int> runWidths(const cv::Mat& disparity, bool (*valid)(const cv::Mat&, int, int)) {
+// Widths of the maximal runs of valid (finite) pixels of each row.
+std::vector<int> runWidths(const cv::Mat& disparity) {
   std::vector<int> widths;
   for (int y = 0; y < disparity.rows; ++y) {
     int run = 0;
     for (int x = 0; x <= disparity.cols; ++x) {
-      if (x < disparity.cols && valid(disparity, y, x)) {
+      if (x < disparity.cols && std::isfinite(disparity.at<float>(y, x))) {
         ++run;
       } else if (run > 0) {
         widths.push_back(run);
@@ -34,8 +34,17 @@ std::vector<int> runWidths(const cv::Mat& disparity, bool (*valid)(const cv::Mat
   return widths;
 }
 
-bool validFloat(const cv::Mat& d, int y, int x) {
-  return std::isfinite(d.at<float>(y, x));
+// A float disparity in 1/16 pixels (the matcher's own units), kInvalid where NaN.
+cv::Mat sixteenths(const cv::Mat& disparity) {
+  cv::Mat fixed(disparity.size(), CV_16SC1);
+  for (int y = 0; y < fixed.rows; ++y) {
+    for (int x = 0; x < fixed.cols; ++x) {
+      const float d = disparity.at<float>(y, x);
+      fixed.at<int16_t>(y, x) =
+          std::isfinite(d) ? static_cast<int16_t>(std::lround(16.0f * d)) : kInvalid;
+    }
+  }
+  return fixed;
 }
 
 TEST(NarrowRunFilter, DropsExactlyTheRunsNarrowerThanTheWidth) {
@@ -87,31 +96,17 @@ TEST(NarrowRunFilter, TheMatcherKeepsNoRunNarrowerThanItsWindow) {
   params.drop_narrow_runs = true;
   const DisparityImage with = BlockMatcher(params).compute(left, right);
 
-  const auto widths_without = runWidths(without.disparity, validFloat);
-  const auto widths_with = runWidths(with.disparity, validFloat);
+  const auto widths_without = runWidths(without.disparity);
+  const auto widths_with = runWidths(with.disparity);
   int narrow_without = 0;
   for (int w : widths_without) narrow_without += w < params.window_size;
   ASSERT_GT(narrow_without, 0) << "the pair must give narrow runs for the filter to drop";
   for (int w : widths_with) EXPECT_GE(w, params.window_size);
 
   // With the filter: without it, then filtered (compared as 1/16 pixels).
-  cv::Mat expected16(without.disparity.size(), CV_16SC1);
-  for (int y = 0; y < expected16.rows; ++y) {
-    for (int x = 0; x < expected16.cols; ++x) {
-      const float d = without.disparity.at<float>(y, x);
-      expected16.at<int16_t>(y, x) =
-          std::isfinite(d) ? static_cast<int16_t>(std::lround(16.0f * d)) : kInvalid;
-    }
-  }
+  cv::Mat expected16 = sixteenths(without.disparity);
   dropNarrowRuns(expected16, kInvalid, params.window_size);
-  for (int y = 0; y < expected16.rows; ++y) {
-    for (int x = 0; x < expected16.cols; ++x) {
-      const float d = with.disparity.at<float>(y, x);
-      const int16_t got =
-          std::isfinite(d) ? static_cast<int16_t>(std::lround(16.0f * d)) : kInvalid;
-      ASSERT_EQ(got, expected16.at<int16_t>(y, x)) << "at (" << x << ", " << y << ")";
-    }
-  }
+  EXPECT_EQ(cv::countNonZero(sixteenths(with.disparity) != expected16), 0);
   // The confidence is the matcher's own, filter or not.
   EXPECT_EQ(cv::countNonZero(with.confidence != without.confidence), 0);
 }

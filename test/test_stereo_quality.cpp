@@ -26,12 +26,29 @@ namespace {
 
 class MiddleburyQuality : public testing::TestWithParam<std::string> {};
 
+// One Middlebury scene: views 1 and 5 and view 1's true disparity.
+struct Scene {
+  std::string dir;
+  cv::Mat left, right, truth;
+};
+
+Scene loadScene(const std::string& name) {
+  Scene scene;
+  scene.dir = std::string(HDR_STEREO_DATA_DIR) + "/middlebury/" + name + "/";
+  scene.left = cv::imread(scene.dir + "view1.png", cv::IMREAD_GRAYSCALE);
+  scene.right = cv::imread(scene.dir + "view5.png", cv::IMREAD_GRAYSCALE);
+  if (!scene.left.empty() && !scene.right.empty()) {
+    scene.truth = readMiddleburyTruth(scene.dir + "disp1.png");
+  }
+  return scene;
+}
+
 TEST_P(MiddleburyQuality, ValidAtLeastStereoBmAtNoHigherBad2) {
-  const std::string dir = std::string(HDR_STEREO_DATA_DIR) + "/middlebury/" + GetParam() + "/";
-  const cv::Mat left = cv::imread(dir + "view1.png", cv::IMREAD_GRAYSCALE);
-  const cv::Mat right = cv::imread(dir + "view5.png", cv::IMREAD_GRAYSCALE);
-  ASSERT_FALSE(left.empty() || right.empty()) << "missing " << dir;
-  const cv::Mat truth = readMiddleburyTruth(dir + "disp1.png");
+  const Scene scene = loadScene(GetParam());
+  ASSERT_FALSE(scene.left.empty() || scene.right.empty()) << "missing " << scene.dir;
+  const cv::Mat& left = scene.left;
+  const cv::Mat& right = scene.right;
+  const cv::Mat& truth = scene.truth;
 
   MatcherParams ours;  // defaults: window 15, disparities 0..63
   ours.drop_narrow_runs = false;
@@ -47,11 +64,11 @@ TEST_P(MiddleburyQuality, ValidAtLeastStereoBmAtNoHigherBad2) {
 }
 
 TEST_P(MiddleburyQuality, NarrowRunFilterDropsMoreWrongThanItKeeps) {
-  const std::string dir = std::string(HDR_STEREO_DATA_DIR) + "/middlebury/" + GetParam() + "/";
-  const cv::Mat left = cv::imread(dir + "view1.png", cv::IMREAD_GRAYSCALE);
-  const cv::Mat right = cv::imread(dir + "view5.png", cv::IMREAD_GRAYSCALE);
-  ASSERT_FALSE(left.empty() || right.empty()) << "missing " << dir;
-  const cv::Mat truth = readMiddleburyTruth(dir + "disp1.png");
+  const Scene scene = loadScene(GetParam());
+  ASSERT_FALSE(scene.left.empty() || scene.right.empty()) << "missing " << scene.dir;
+  const cv::Mat& left = scene.left;
+  const cv::Mat& right = scene.right;
+  const cv::Mat& truth = scene.truth;
 
   MatcherParams without;
   without.drop_narrow_runs = false;
